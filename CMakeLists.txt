@@ -1,0 +1,50 @@
+cmake_minimum_required(VERSION 3.18)
+project(fibnet VERSION 1.0.0 LANGUAGES CXX)
+
+# The reference implementation of Lake, Hadi, Lai & Barocas (2012): a Voronoi collagen network in
+# parallel with a neo-Hookean matrix. A small library (src/) and one thin tool per step (src/tools).
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(Qhull REQUIRED)
+find_package(GSL REQUIRED)
+find_package(Boost 1.70 REQUIRED COMPONENTS program_options)
+
+add_library(fibnet STATIC
+  src/textio.cpp
+  src/network.cpp
+  src/seeds.cpp
+  src/voronoi.cpp
+  src/clip.cpp
+  src/units.cpp
+  src/fibre_law.cpp
+  src/matrix_law.cpp
+  src/rve.cpp
+  src/newton.cpp
+  src/stress.cpp
+  src/solution.cpp
+  src/table.cpp
+  src/stats.cpp
+  src/cli.cpp)
+target_include_directories(fibnet PUBLIC src)
+target_compile_definitions(fibnet PUBLIC FIBNET_VERSION="${PROJECT_VERSION}")
+target_compile_options(fibnet PUBLIC -Wall -Wextra)
+# Boost.Graph is header-only; it comes with Boost's headers.
+target_link_libraries(fibnet PUBLIC Eigen3::Eigen Qhull::qhull_r GSL::gsl Boost::program_options)
+
+foreach(tool fn-generate fn-prestretch fn-solve fn-summarize fn-stats)
+  add_executable(${tool} src/tools/${tool}.cpp)
+  target_link_libraries(${tool} PRIVATE fibnet)
+endforeach()
+
+include(CTest)
+if(BUILD_TESTING)
+  add_subdirectory(tests)
+endif()

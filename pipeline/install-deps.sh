@@ -1,0 +1,19 @@
+#!/bin/sh
+# Installs what fibnet needs to build, test and draw, where it is missing (Debian 12 packages).
+# Run by the Makefile before the first build; does nothing when everything is present.
+set -eu
+PACKAGES="cmake make g++ libeigen3-dev libqhull-dev libboost-dev libboost-program-options-dev \
+libgsl-dev libgtest-dev gnuplot-nox"
+missing=""
+for p in $PACKAGES; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing="$missing $p"
+done
+[ -z "$missing" ] && exit 0
+echo "install-deps: installing:$missing" >&2
+if [ "$(id -u)" -ne 0 ]; then
+  if command -v sudo >/dev/null 2>&1; then SUDO=sudo; else
+    echo "install-deps: missing packages:$missing (run as root, or install them)" >&2; exit 1; fi
+else SUDO=""; fi
+$SUDO env DEBIAN_FRONTEND=noninteractive apt-get update -qq
+# shellcheck disable=SC2086
+$SUDO env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends $missing >/dev/null

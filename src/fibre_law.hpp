@@ -1,0 +1,30 @@
+// The fibre law (Eq. 1, MODEL.md 4), in natural units (force E_f A, length l0).
+//
+//   F(lambda) = (exp(B eps) - 1) / B,   eps = (lambda^2 - 1) / 2,   lambda = l / l0,
+// the same law in compression (F -> -1/B as lambda -> 0). B -> 0 is the linear law F = eps.
+// The stored energy is U = l0 u(lambda), u(lambda) = int_1^lambda F(t) dt, so dU/dl = F.
+//
+// With a = B/2 and w = lambda^2 - 1,
+//   u = ( [exp(a w) D(sqrt(a) lambda) - D(sqrt(a))] / sqrt(a) - (lambda - 1) ) / B,
+// D being Dawson's integral (GSL). That difference cancels catastrophically as a w -> 0 (near
+// lambda = 1, or for small B), where the series in a (exact integration of w^n, n >= 1)
+//   u = sum_{n>=1} a^(n-1) / (2 n!) sum_{k=0}^{n} C(n,k) 2^(n-k) du^(n+k+1) / (n+k+1),
+// du = lambda - 1, converges fast and has no cancellation. The switch is at |a w| = 1/2.
+#pragma once
+
+namespace fibnet {
+
+struct FibreLaw {
+  double B = 3.8;  // nonlinearity, paper (Model Formulation)
+
+  double force(double lambda) const;      // F / (E_f A)
+  double stiffness(double lambda) const;  // dF/dlambda = exp(B eps) lambda
+  double energy(double lambda) const;     // u = U / (E_f A l0)
+  // The two branches of energy(), exposed so that tests can check that they agree.
+  double energy_series(double lambda) const;
+  double energy_closed(double lambda) const;
+
+  static constexpr double kSwitch = 0.5;  // |a w| below which the series is used
+};
+
+}  // namespace fibnet

@@ -1,0 +1,25 @@
+// The non-fibrillar matrix: compressible neo-Hookean, homogeneous, no shear (Eq. 3, MODEL.md 5).
+//
+// For the diagonal stretch lambda = (l1, l2, l3), J = l1 l2 l3, beta = nu_m / (1 - 2 nu_m),
+// the energy per reference volume is
+//   Psi = G/2 (l1^2 + l2^2 + l3^2 - 3) + G/(2 beta) (J^(-2 beta) - 1)    (beta -> 0: -G ln J),
+// so that dPsi/dl_i = G (l_i - J^(-2 beta) / l_i) and the Cauchy stress (l_i / J) dPsi/dl_i is
+//   sigma_ii = G (l_i^2 / J - J^(-2 beta - 1))                                 (Eq. 3).
+// The second term is evaluated as G expm1(-2 beta ln J) / (2 beta), exact as beta -> 0.
+// Under uniaxial stretch with free sides the matrix alone has l2 = l3 = l1^(-nu_m) exactly.
+#pragma once
+#include <Eigen/Core>
+
+namespace fibnet {
+
+struct MatrixLaw {
+  MatrixLaw(double G, double nu);  // throws InputError unless G >= 0 and -1 < nu < 0.5
+  double G, nu, beta;
+
+  double energy(const Eigen::Vector3d& l) const;            // Psi; +inf if J <= 0
+  Eigen::Vector3d gradient(const Eigen::Vector3d& l) const;  // dPsi/dl_i
+  Eigen::Matrix3d hessian(const Eigen::Vector3d& l) const;   // d2Psi/dl_i dl_j
+  Eigen::Vector3d cauchy(const Eigen::Vector3d& l) const;    // sigma_ii, Eq. 3
+};
+
+}  // namespace fibnet

@@ -1,0 +1,147 @@
+#include "rve.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace fibnet {
+
+Rve::Rve(const Network& net, const FibreLaw& fibre, const MatrixLaw& matrix)
+    : net_(net), fibre_(fibre), matrix_(matrix) {
+  coord_.resize(net.nodes());
+  int interior = 0;
+  for (int i = 0; i < net.nodes(); ++i) {
+    if (!net.boundary(i)) {
+      for (int c = 0; c < 3; ++c) coord_[i][c] = {3 * interior + c, 1.0};
+      ++interior;
+    }
+  }
+  n_ = 3 * interior + 2;
+  const int l2 = n_ - 2, l3 = n_ - 1;
+  for (int i = 0; i < net.nodes(); ++i)
+    if (net.boundary(i)) coord_[i] = {Coord{-1, net.X[i][0]}, Coord{l2, net.X[i][1]}, Coord{l3, net.X[i][2]}};
+
+  // The pattern: every (dof_r, dof_s) a fibre couples, Psi's block, and the whole diagonal.
+  std::vector<Eigen::Triplet<double>> t;
+  auto dof = [&](int f, int r) { const auto& fb = net.fibres[f]; return coord_[r < 3 ? fb.a : fb.b][r % 3].dof; };
+  for (int f = 0; f < net.size(); ++f)
+    for (int r = 0; r < 6; ++r)
+      for (int s = 0; s < 6; ++s)
+        if (dof(f, r) >= 0 && dof(f, s) >= 0 && dof(f, r) >= dof(f, s)) t.emplace_back(dof(f, r), dof(f, s), 0.0);
+  for (int i = 0; i < n_; ++i) t.emplace_back(i, i, 0.0);
+  t.emplace_back(l3, l2, 0.0);
+  pattern_.resize(n_, n_);
+  pattern_.setFromTriplets(t.begin(), t.end());
+  pattern_.makeCompressed();
+
+  auto slot = [&](int row, int col) {
+    const int* begin = pattern_.innerIndexPtr() + pattern_.outerIndexPtr()[col];
+    const int* end = pattern_.innerIndexPtr() + pattern_.outerIndexPtr()[col + 1];
+    return static_cast<int>(std::lower_bound(begin, end, row) - pattern_.innerIndexPtr());
+  };
+  slot_.resize(net.size());
+  l0_.resize(net.size());
+  for (int f = 0; f < net.size(); ++f) {
+    l0_[f] = net.rest_length(f);
+    for (int r = 0; r < 6; ++r)
+      for (int s = 0; s < 6; ++s)
+        slot_[f][6 * r + s] = dof(f, r) >= 0 && dof(f, s) >= 0 && dof(f, r) >= dof(f, s) ? slot(dof(f, r), dof(f, s)) : -1;
+  }
+  diag_slot_.resize(n_);
+  for (int i = 0; i < n_; ++i) diag_slot_[i] = slot(i, i);
+  matrix_slot_ = {slot(l2, l2), slot(l3, l2), slot(l3, l3)};
+}
+
+Eigen::VectorXd Rve::affine_state(double l1, double l2, double l3) const {
+  Eigen::VectorXd q(n_);
+  const Eigen::Vector3d l(l1, l2, l3);
+  for (int i = 0; i < net_.nodes(); ++i)
+    if (!net_.boundary(i))
+      for (int c = 0; c < 3; ++c) q[coord_[i][c].dof] = l[c] * net_.X[i][c];
+  q[n_ - 2] = l2, q[n_ - 1] = l3;
+  return q;
+}
+
+void Rve::rescale(Eigen::VectorXd& q, double from, double to) const {
+  for (int i = 0; i < net_.nodes(); ++i)
+    if (!net_.boundary(i)) q[coord_[i][0].dof] *= to / from;
+}
+
+std::vector<Eigen::Vector3d> Rve::positions(const Eigen::VectorXd& q, double l1) const {
+  std::vector<Eigen::Vector3d> x(net_.nodes());
+  for (int i = 0; i < net_.nodes(); ++i)
+    for (int c = 0; c < 3; ++c) x[i][c] = coordinate(coord_[i][c], q, l1);
+  return x;
+}
+
+std::vector<FibreState> Rve::fibres(const Eigen::VectorXd& q, double l1) const {
+  const auto x = positions(q, l1);
+  std::vector<FibreState> out(net_.size());
+  for (int f = 0; f < net_.size(); ++f) {
+    const Eigen::Vector3d d = x[net_.fibres[f].b] - x[net_.fibres[f].a];
+    auto& s = out[f];
+    s.length = d.norm();
+    s.stretch = s.length / l0_[f];
+    s.force = fibre_.force(s.stretch);
+    s.direction = d / s.length;
+  }
+  return out;
+}
+
+double Rve::evaluate(const Eigen::VectorXd& q, double l1, Eigen::VectorXd* grad, SparseMatrix* hess) const {
+  const Eigen::Vector3d l = stretches(q, l1);
+  double E = matrix_.energy(l);
+  if (!std::isfinite(E)) return std::numeric_limits<double>::infinity();
+  if (grad) grad->setZero(n_);
+  double* H = nullptr;
+  if (hess) {
+    if (hess->nonZeros() != pattern_.nonZeros()) *hess = pattern_;
+    H = hess->valuePtr();
+    std::fill(H, H + hess->nonZeros(), 0.0);
+  }
+  const auto x = positions(q, l1);
+  for (int f = 0; f < net_.size(); ++f) {
+    const auto& fb = net_.fibres[f];
+    const Eigen::Vector3d d = x[fb.b] - x[fb.a];
+    const double len = d.norm(), lam = len / l0_[f];
+    E += l0_[f] * fibre_.energy(lam);
+    if (!grad && !H) continue;
+    const double F = fibre_.force(lam);
+    const Eigen::Vector3d n = d / len;
+    const Coord* c[6] = {&coord_[fb.a][0], &coord_[fb.a][1], &coord_[fb.a][2],
+                         &coord_[fb.b][0], &coord_[fb.b][1], &coord_[fb.b][2]};
+    if (grad)
+      for (int r = 0; r < 6; ++r)
+        if (c[r]->dof >= 0) (*grad)[c[r]->dof] += c[r]->coeff * (r < 3 ? -F : F) * n[r % 3];
+    if (H) {
+      Eigen::Matrix3d Kb = (fibre_.stiffness(lam) / l0_[f] - F / len) * n * n.transpose();
+      Kb.diagonal().array() += F / len;
+      const auto& slots = slot_[f];
+      for (int r = 0; r < 6; ++r)
+        for (int s = 0; s < 6; ++s)
+          if (int k = slots[6 * r + s]; k >= 0)
+            H[k] += c[r]->coeff * c[s]->coeff * ((r < 3) == (s < 3) ? 1 : -1) * Kb(r % 3, s % 3);
+    }
+  }
+  if (!std::isfinite(E)) return std::numeric_limits<double>::infinity();
+  if (grad) {
+    const Eigen::Vector3d g = matrix_.gradient(l);
+    (*grad)[n_ - 2] += g[1], (*grad)[n_ - 1] += g[2];
+  }
+  if (H) {
+    const Eigen::Matrix3d h = matrix_.hessian(l);
+    H[matrix_slot_[0]] += h(1, 1), H[matrix_slot_[1]] += h(2, 1), H[matrix_slot_[2]] += h(2, 2);
+  }
+  return E;
+}
+
+double Rve::residual(const Eigen::VectorXd& q, double l1, const Eigen::VectorXd& grad) const {
+  double r = n_ > 2 ? grad.head(n_ - 2).cwiseAbs().maxCoeff() : 0.0;
+  const Eigen::Vector3d l = stretches(q, l1);
+  const double J = l.prod();
+  r = std::max(r, std::abs(grad[n_ - 2] * l[1] / J));  // |sigma^tot_22|
+  r = std::max(r, std::abs(grad[n_ - 1] * l[2] / J));  // |sigma^tot_33|
+  return r;
+}
+
+}  // namespace fibnet

@@ -1,0 +1,83 @@
+// The RVE problem (MODEL.md 6, Fig. 2): energy, gradient and exact sparse Hessian.
+//
+// Unknowns q = (x of every interior node, lambda_2, lambda_3); lambda_1 is applied. Boundary
+// nodes move affinely with the faces, x = diag(lambda_1, lambda_2, lambda_3) X, so every node
+// coordinate is linear in q: x = P q + c. The energy, in natural units (MODEL.md 3, V0 = 1), is
+//   E(q) = sum_f l0_f u(l_f / l0_f) + Psi(lambda_1, lambda_2, lambda_3)
+// and, because x is linear in q, its Hessian is P^T K P with K the fibres' Hessians in node
+// coordinates, K_f = [[Kb, -Kb], [-Kb, Kb]],
+//   Kb = (dF/dl) n n^T + (F / l) (I - n n^T),
+// plus Psi's 2x2 block in (lambda_2, lambda_3). dE/dx = 0 is the interior force balance and
+// dE/dlambda_k = V sigma^tot_kk / lambda_k (k = 2, 3), so a stationary point of E has free
+// lateral faces. The Hessian's pattern is fixed; assembly writes into precomputed slots of it.
+#pragma once
+#include <Eigen/Core>
+#include <Eigen/SparseCore>
+#include <array>
+#include <vector>
+
+#include "fibre_law.hpp"
+#include "matrix_law.hpp"
+#include "network.hpp"
+
+namespace fibnet {
+
+using SparseMatrix = Eigen::SparseMatrix<double>;  // lower triangle of the symmetric Hessian
+
+struct FibreState {
+  double length, stretch, force;  // l, lambda_f = l / l0, F (natural units)
+  Eigen::Vector3d direction;      // n, from a to b
+};
+
+class Rve {
+ public:
+  // matrix.G in natural units (stress E_f A / s^2).
+  Rve(const Network& net, const FibreLaw& fibre, const MatrixLaw& matrix);
+
+  int dofs() const { return n_; }
+  const Network& network() const { return net_; }
+  const FibreLaw& fibre_law() const { return fibre_; }
+  const MatrixLaw& matrix_law() const { return matrix_; }
+
+  Eigen::VectorXd affine_state(double l1, double l2, double l3) const;
+  Eigen::Vector3d stretches(const Eigen::VectorXd& q, double l1) const { return {l1, q[n_ - 2], q[n_ - 1]}; }
+  // Map a state at lambda_1 = from to lambda_1 = to, moving interior nodes affinely along 1.
+  void rescale(Eigen::VectorXd& q, double from, double to) const;
+
+  std::vector<Eigen::Vector3d> positions(const Eigen::VectorXd& q, double l1) const;
+  std::vector<FibreState> fibres(const Eigen::VectorXd& q, double l1) const;
+
+  // E(q); fills the gradient and the Hessian (in the fixed pattern) when asked. +inf if the
+  // state is inadmissible (lambda_2 or lambda_3 <= 0) or a fibre energy overflows.
+  double evaluate(const Eigen::VectorXd& q, double l1, Eigen::VectorXd* grad, SparseMatrix* hess) const;
+  double energy(const Eigen::VectorXd& q, double l1) const { return evaluate(q, l1, nullptr, nullptr); }
+
+  // The equilibrium residual in natural units: the largest interior force component and the
+  // lateral stresses |sigma^tot_22|, |sigma^tot_33|.
+  double residual(const Eigen::VectorXd& q, double l1, const Eigen::VectorXd& grad) const;
+
+  const SparseMatrix& pattern() const { return pattern_; }
+  const std::vector<int>& diagonal_slots() const { return diag_slot_; }
+
+ private:
+  struct Coord {  // one node coordinate as a function of q
+    int dof;      // -1: fixed, = l1 * coeff (the 1-coordinate of a boundary node)
+    double coeff;
+  };
+  double coordinate(const Coord& c, const Eigen::VectorXd& q, double l1) const {
+    return c.dof < 0 ? l1 * c.coeff : c.coeff * q[c.dof];
+  }
+
+  Network net_;
+  FibreLaw fibre_;
+  MatrixLaw matrix_;
+  int n_ = 0;
+  std::vector<std::array<Coord, 3>> coord_;  // per node
+  std::vector<double> l0_;
+  SparseMatrix pattern_;
+  std::vector<std::array<int, 36>> slot_;  // per fibre: (r, s) of its 6x6 block -> value slot
+  std::vector<int> diag_slot_;
+  std::array<int, 3> matrix_slot_;  // (l2,l2), (l3,l2), (l3,l3)
+};
+
+}  // namespace fibnet

@@ -1,0 +1,52 @@
+#include "seeds.hpp"
+
+#include <cmath>
+#include <gsl/gsl_rng.h>
+#include <memory>
+
+#include "error.hpp"
+
+namespace fibnet {
+
+long seed_count(double density) {
+  constexpr double kParentVolume = 8.0;  // [-1, 1]^3 in RVE units
+  return std::lround(kParentVolume * density);
+}
+
+Points draw_seed_points(unsigned long seed, long count) {
+  std::unique_ptr<gsl_rng, void (*)(gsl_rng*)> rng(gsl_rng_alloc(gsl_rng_mt19937), gsl_rng_free);
+  gsl_rng_set(rng.get(), seed);
+  Points p(count);
+  for (auto& x : p)
+    for (int k = 0; k < 3; ++k) x[k] = 2.0 * gsl_rng_uniform(rng.get()) - 1.0;
+  return p;
+}
+
+void write_points(const std::string& path, const Points& p, const Header& header) {
+  AtomicFile out(path);
+  header.write(out);
+  out.printf("# points = %zu\n# columns = x y z\n", p.size());
+  for (const auto& x : p) out.printf("%.17g %.17g %.17g\n", x[0], x[1], x[2]);
+  out.printf("# end\n");
+  out.commit();
+}
+
+Points read_points(const std::string& path) {
+  LineReader in(path);
+  std::string first;
+  if (!in.raw(first)) in.fail("empty file (expected '# fibnet points 1')");
+  if (first != "# fibnet points 1") in.fail("not a fibnet points file, format 1");
+  std::vector<std::string> t;
+  Points p;
+  while (in.next(t)) {
+    if (t.size() != 3) in.fail("point line needs 3 columns (x y z), has " + std::to_string(t.size()));
+    p.emplace_back(in.to_double(t[0], "x"), in.to_double(t[1], "y"), in.to_double(t[2], "z"));
+  }
+  auto it = in.header().find("points");
+  if (it == in.header().end()) in.fail("missing '# points = <count>'");
+  if (std::to_string(p.size()) != it->second)
+    in.fail("truncated: " + std::to_string(p.size()) + " points, header says " + it->second);
+  return p;
+}
+
+}  // namespace fibnet

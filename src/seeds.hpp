@@ -1,0 +1,33 @@
+// Seed points of the Voronoi tessellation (MODEL.md 1) and their text format.
+//
+// The points are uniform in the parent box [-1, 1]^3 (twice the RVE, so that cells cut by the
+// parent's boundary never reach the clipped RVE). The draw is portable: GSL's gsl_rng_mt19937
+// seeded with gsl_rng_set(seed), and for point i = 0..n-1 three calls to gsl_rng_uniform give
+// x, y, z in that order, each mapped u -> 2u - 1. Any MT19937 with GSL's seeding gives the same
+// points.
+//
+//   # fibnet points 1
+//   # tool = fn-generate 1.0.0  ... parameters
+//   # points = N
+//   # columns = x y z
+//   <x> <y> <z>                  ...N lines
+//   # end
+#pragma once
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "textio.hpp"
+
+namespace fibnet {
+
+using Points = std::vector<Eigen::Vector3d>;
+
+// Seed-point count in the parent box for a density given per unit RVE volume.
+long seed_count(double density);
+Points draw_seed_points(unsigned long seed, long count);
+
+void write_points(const std::string& path, const Points& p, const Header& header);
+Points read_points(const std::string& path);
+
+}  // namespace fibnet

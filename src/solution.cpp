@@ -1,0 +1,39 @@
+#include "solution.hpp"
+
+#include <set>
+
+namespace fibnet {
+
+void write_solution(const std::string& path, const Solution& s, const Header& header) {
+  AtomicFile out(path);
+  header.write(out);
+  out.printf("# columns = key value\n");
+  for (const auto& [k, v] : s.fields) out.printf("%s %s\n", k.c_str(), v.c_str());
+  out.printf("# end\n");
+  out.commit();
+}
+
+Solution read_solution(const std::string& path) {
+  LineReader in(path);
+  std::string first;
+  if (!in.raw(first)) in.fail("empty file (expected '# fibnet solution 1')");
+  if (first != "# fibnet solution 1") in.fail("not a fibnet solution file, format 1");
+  Solution s;
+  std::set<std::string> seen;
+  std::string line;
+  bool ended = false;
+  while (in.raw(line)) {
+    if (line == "# end") { ended = true; continue; }
+    if (line.empty() || line[0] == '#') continue;
+    if (ended) in.fail("content after '# end'");
+    auto t = split(line);
+    if (t.empty()) continue;
+    if (t.size() != 2) in.fail("a solution line is 'key value', found " + std::to_string(t.size()) + " tokens");
+    if (!seen.insert(t[0]).second) in.fail("duplicate key '" + t[0] + "'");
+    s.add(t[0], t[1]);
+  }
+  if (!ended) in.fail("truncated: missing '# end'");
+  return s;
+}
+
+}  // namespace fibnet

@@ -1,0 +1,30 @@
+// The solution file: one solved RVE (README, "File formats: solution").
+//
+//   # fibnet solution 1
+//   # tool = fn-solve 1.0.0
+//   # param.<option> = <value>     ...every option of the run
+//   # columns = key value
+//   <key> <value>                  ...one line per field, in a fixed order
+//   # end
+// Values are numbers (%.17g), 0/1 flags, or single tokens (the network's path, the label).
+// Fields whose name starts with "time_" are wall-clock measurements: the only content that
+// differs between two runs of the same input.
+#pragma once
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "textio.hpp"
+
+namespace fibnet {
+
+struct Solution {
+  std::vector<std::pair<std::string, std::string>> fields;
+  void add(const std::string& key, const std::string& value) { fields.emplace_back(key, value); }
+  void add(const std::string& key, double value) { fields.emplace_back(key, fmt(value)); }
+};
+
+void write_solution(const std::string& path, const Solution& s, const Header& header);
+Solution read_solution(const std::string& path);
+
+}  // namespace fibnet

@@ -1,0 +1,115 @@
+#include "stats.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <gsl/gsl_cdf.h>
+#include <gsl/gsl_statistics_double.h>
+#include <numeric>
+
+#include "error.hpp"
+
+namespace fibnet {
+
+namespace {
+double two_sided_p(double t, double df) {
+  if (std::isnan(t)) return 1;
+  return 2 * gsl_cdf_tdist_Q(std::abs(t), df);
+}
+}  // namespace
+
+Describe describe(const std::vector<double>& x) {
+  Describe d;
+  d.n = static_cast<int>(x.size());
+  if (d.n == 0) return d;
+  d.mean = gsl_stats_mean(x.data(), 1, x.size());
+  if (d.n > 1) {
+    d.sd = gsl_stats_sd_m(x.data(), 1, x.size(), d.mean);
+    d.ci_half = gsl_cdf_tdist_Qinv(0.025, d.n - 1) * d.sd / std::sqrt(d.n);
+  }
+  return d;
+}
+
+FTest anova_oneway(const std::vector<std::vector<double>>& groups) {
+  const int k = static_cast<int>(groups.size());
+  int N = 0;
+  double total = 0;
+  for (const auto& g : groups) N += g.size(), total = std::accumulate(g.begin(), g.end(), total);
+  if (k < 2 || N <= k) throw InputError("ANOVA needs at least 2 groups and more observations than groups");
+  const double grand = total / N;
+  double ssb = 0, ssw = 0;
+  for (const auto& g : groups) {
+    const double m = gsl_stats_mean(g.data(), 1, g.size());
+    ssb += g.size() * (m - grand) * (m - grand);
+    for (double x : g) ssw += (x - m) * (x - m);
+  }
+  FTest r;
+  r.df1 = k - 1, r.df2 = N - k;
+  r.F = (ssb / r.df1) / (ssw / r.df2);
+  r.p = std::isfinite(r.F) ? gsl_cdf_fdist_Q(r.F, r.df1, r.df2) : 0.0;
+  return r;
+}
+
+FTest anova_repeated(const std::vector<std::vector<double>>& groups) {
+  const int k = static_cast<int>(groups.size());
+  if (k < 2) throw InputError("repeated-measures ANOVA needs at least 2 groups");
+  const size_t n = groups[0].size();
+  for (const auto& g : groups)
+    if (g.size() != n) throw InputError("repeated-measures ANOVA needs the same subjects in every group");
+  if (n < 2) throw InputError("repeated-measures ANOVA needs at least 2 subjects");
+  double grand = 0;
+  for (const auto& g : groups) for (double x : g) grand += x;
+  grand /= k * n;
+  double ss_groups = 0, ss_subjects = 0, ss_total = 0;
+  for (const auto& g : groups) {
+    const double m = gsl_stats_mean(g.data(), 1, n);
+    ss_groups += n * (m - grand) * (m - grand);
+    for (double x : g) ss_total += (x - grand) * (x - grand);
+  }
+  for (size_t s = 0; s < n; ++s) {
+    double m = 0;
+    for (const auto& g : groups) m += g[s];
+    m /= k;
+    ss_subjects += k * (m - grand) * (m - grand);
+  }
+  const double ss_error = std::max(ss_total - ss_groups - ss_subjects, 0.0);
+  FTest r;
+  r.df1 = k - 1, r.df2 = (k - 1) * (n - 1.0);
+  r.F = (ss_groups / r.df1) / (ss_error / r.df2);
+  r.p = std::isfinite(r.F) ? gsl_cdf_fdist_Q(r.F, r.df1, r.df2) : 0.0;
+  return r;
+}
+
+TTest ttest_two_sample(const std::vector<double>& a, const std::vector<double>& b) {
+  if (a.size() < 2 || b.size() < 2) throw InputError("a t-test needs at least 2 values per group");
+  const Describe da = describe(a), db = describe(b);
+  TTest r;
+  r.diff = da.mean - db.mean;
+  r.df = da.n + db.n - 2.0;
+  const double pooled = ((da.n - 1) * da.sd * da.sd + (db.n - 1) * db.sd * db.sd) / r.df;
+  r.t = r.diff / std::sqrt(pooled * (1.0 / da.n + 1.0 / db.n));
+  r.p = two_sided_p(r.t, r.df);
+  if (std::isinf(r.t)) r.p = 0;
+  return r;
+}
+
+TTest ttest_paired(const std::vector<double>& a, const std::vector<double>& b) {
+  if (a.size() != b.size() || a.size() < 2) throw InputError("a paired t-test needs two equal samples of at least 2");
+  std::vector<double> d(a.size());
+  for (size_t i = 0; i < a.size(); ++i) d[i] = a[i] - b[i];
+  const Describe dd = describe(d);
+  TTest r;
+  r.diff = dd.mean;
+  r.df = dd.n - 1.0;
+  r.t = dd.mean / (dd.sd / std::sqrt(dd.n));
+  r.p = std::isinf(r.t) ? 0.0 : two_sided_p(r.t, r.df);
+  return r;
+}
+
+double bonferroni(double p, int comparisons) { return std::min(1.0, p * comparisons); }
+
+double correlation(const std::vector<double>& x, const std::vector<double>& y) {
+  if (x.size() != y.size() || x.size() < 2) throw InputError("correlation needs two equal samples of at least 2");
+  return gsl_stats_correlation(x.data(), 1, y.data(), 1, x.size());
+}
+
+}  // namespace fibnet

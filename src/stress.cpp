@@ -1,0 +1,41 @@
+#include "stress.hpp"
+
+#include <limits>
+
+namespace fibnet {
+
+Eigen::Matrix3d collagen_stress(const Rve& rve, const Eigen::VectorXd& q, double l1) {
+  const Network& net = rve.network();
+  const auto x = rve.positions(q, l1);
+  const auto fs = rve.fibres(q, l1);
+  Eigen::Matrix3d s = Eigen::Matrix3d::Zero();
+  for (int f = 0; f < net.size(); ++f) {
+    const Eigen::Vector3d force = fs[f].force * fs[f].direction;  // dU/dx_b; dU/dx_a = -force
+    if (net.boundary(net.fibres[f].b)) s += x[net.fibres[f].b] * force.transpose();
+    if (net.boundary(net.fibres[f].a)) s -= x[net.fibres[f].a] * force.transpose();
+  }
+  return s / rve.stretches(q, l1).prod();
+}
+
+Measures measure(const Rve& rve, const Eigen::VectorXd& q, double l1) {
+  Measures m;
+  m.lambda = rve.stretches(q, l1);
+  m.J = m.lambda.prod();
+  m.poisson = l1 == 1 ? std::numeric_limits<double>::quiet_NaN()
+                      : -(0.5 * (m.lambda[1] + m.lambda[2]) - 1) / (l1 - 1);
+  m.sigma_col = collagen_stress(rve, q, l1);
+  m.sigma_nfm = rve.matrix_law().cauchy(m.lambda).asDiagonal();
+  m.sigma_tot = m.sigma_col + m.sigma_nfm;
+  const auto fs = rve.fibres(q, l1);
+  double sum = 0;
+  for (const auto& f : fs) {
+    sum += f.stretch;
+    m.tension += f.stretch > 1;
+    m.compression += f.stretch < 1;
+  }
+  const double n = static_cast<double>(fs.size());
+  m.mean_stretch = sum / n, m.tension /= n, m.compression /= n;
+  return m;
+}
+
+}  // namespace fibnet

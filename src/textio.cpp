@@ -1,0 +1,144 @@
+#include "textio.hpp"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdarg>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+#include <unistd.h>
+
+#include "error.hpp"
+
+namespace fibnet {
+
+std::string fmt(double x) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.17g", x);
+  return buf;
+}
+
+AtomicFile::AtomicFile(std::string path) : path_(std::move(path)) {
+  // The temporary lives beside the target (same file system, so rename is atomic) and carries
+  // the pid, so that concurrent make -j jobs never share one.
+  tmp_ = path_ + ".tmp." + std::to_string(::getpid());
+  f_ = std::fopen(tmp_.c_str(), "w");
+  if (!f_) throw InputError(path_ + ": cannot write: " + std::strerror(errno));
+}
+
+AtomicFile::~AtomicFile() {
+  if (f_) std::fclose(f_);
+  if (!done_) std::remove(tmp_.c_str());
+}
+
+void AtomicFile::printf(const char* format, ...) {
+  va_list ap;
+  va_start(ap, format);
+  std::vfprintf(f_, format, ap);
+  va_end(ap);
+}
+
+void AtomicFile::line(const std::string& s) {
+  std::fputs(s.c_str(), f_);
+  std::fputc('\n', f_);
+}
+
+void AtomicFile::commit() {
+  bool bad = std::ferror(f_) != 0;
+  bad |= std::fclose(f_) != 0;
+  f_ = nullptr;
+  if (bad) throw InputError(path_ + ": write failed");
+  if (std::rename(tmp_.c_str(), path_.c_str()) != 0)
+    throw InputError(path_ + ": cannot rename temporary file: " + std::strerror(errno));
+  done_ = true;
+}
+
+void Header::write(AtomicFile& out) const {
+  out.printf("# fibnet %s 1\n", kind.c_str());
+  out.printf("# tool = %s %s\n", tool.c_str(), FIBNET_VERSION);
+  for (const auto& [k, v] : items) out.printf("# %s = %s\n", k.c_str(), v.c_str());
+}
+
+std::vector<std::string> split(const std::string& s) {
+  std::vector<std::string> out;
+  std::istringstream in(s);
+  std::string t;
+  while (in >> t) out.push_back(t);
+  return out;
+}
+
+bool parse_header_item(const std::string& line, std::string& key, std::string& value) {
+  if (line.empty() || line[0] != '#') return false;
+  auto eq = line.find(" = ");
+  if (eq == std::string::npos) return false;
+  auto trim = [](std::string s) {
+    size_t a = s.find_first_not_of(" \t#"), b = s.find_last_not_of(" \t\r");
+    return a == std::string::npos ? std::string() : s.substr(a, b - a + 1);
+  };
+  key = trim(line.substr(0, eq));
+  value = trim(line.substr(eq + 3));
+  return !key.empty();
+}
+
+LineReader::LineReader(const std::string& path) : path_(path) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path + ": cannot open: " + std::strerror(errno));
+  std::string s;
+  while (std::getline(in, s)) {
+    if (s.find('\0') != std::string::npos)
+      throw InputError(path + ":" + std::to_string(lines_.size() + 1) + ": binary data (NUL byte)");
+    lines_.push_back(std::move(s));
+  }
+  if (in.bad()) throw InputError(path + ": read error");
+}
+
+bool LineReader::raw(std::string& line) {
+  if (pos_ >= lines_.size()) return false;
+  line = lines_[pos_++];
+  line_no_ = static_cast<int>(pos_);
+  return true;
+}
+
+bool LineReader::next(std::vector<std::string>& tokens) {
+  std::string s;
+  while (raw(s)) {
+    size_t a = s.find_first_not_of(" \t\r");
+    if (a == std::string::npos) continue;
+    if (s[a] == '#') {
+      std::string k, v;
+      if (parse_header_item(s.substr(a), k, v)) header_[k] = v;
+      continue;
+    }
+    tokens = split(s);
+    return true;
+  }
+  return false;
+}
+
+void LineReader::fail(const std::string& what) const { fail_at(line_no_, what); }
+
+void LineReader::fail_at(int line, const std::string& what) const {
+  throw InputError(path_ + ":" + std::to_string(line) + ": " + what);
+}
+
+double LineReader::to_double(const std::string& token, const char* what) const {
+  errno = 0;
+  char* end = nullptr;
+  double x = std::strtod(token.c_str(), &end);
+  if (end == token.c_str() || *end != '\0')
+    fail(std::string(what) + " is not a number: '" + token + "'");
+  if (!std::isfinite(x)) fail(std::string(what) + " is not finite: '" + token + "'");
+  return x;
+}
+
+long LineReader::to_long(const std::string& token, const char* what) const {
+  errno = 0;
+  char* end = nullptr;
+  long x = std::strtol(token.c_str(), &end, 10);
+  if (end == token.c_str() || *end != '\0' || errno == ERANGE)
+    fail(std::string(what) + " is not an integer: '" + token + "'");
+  return x;
+}
+
+}  // namespace fibnet

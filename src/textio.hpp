@@ -1,0 +1,79 @@
+// Plain-text files: the conventions every fibnet format shares (README, "File formats").
+//  - A file starts with '#' header lines. "# key = value" lines are metadata; the first line
+//    names the format ("# fibnet <kind> <version>").
+//  - Doubles are written with %.17g so that they read back to the same bits.
+//  - Outputs are written to a temporary name beside the target and renamed when complete, so
+//    that a failed run never leaves a half-written file under the real name.
+#pragma once
+#include <cstdio>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace fibnet {
+
+// %.17g: the shortest printf format that round-trips every double.
+std::string fmt(double x);
+
+// An output file that appears under its name only when commit() succeeds.
+class AtomicFile {
+ public:
+  explicit AtomicFile(std::string path);
+  ~AtomicFile();  // removes the temporary file unless committed
+  AtomicFile(const AtomicFile&) = delete;
+  AtomicFile& operator=(const AtomicFile&) = delete;
+
+  std::FILE* get() { return f_; }
+  void printf(const char* format, ...) __attribute__((format(printf, 2, 3)));
+  void line(const std::string& s);
+  void commit();  // flush, close, rename; throws InputError if the disk refused
+
+ private:
+  std::string path_, tmp_;
+  std::FILE* f_ = nullptr;
+  bool done_ = false;
+};
+
+// The header every output starts with: format line, producing tool and version, parameters.
+struct Header {
+  std::string kind;     // "network", "points", "solution", ...
+  std::string tool;     // "fn-solve"
+  std::vector<std::pair<std::string, std::string>> items;  // parameters and metadata, in order
+  void add(const std::string& key, const std::string& value) { items.emplace_back(key, value); }
+  void add(const std::string& key, double value) { items.emplace_back(key, fmt(value)); }
+  void write(AtomicFile& out) const;
+};
+
+// Line-by-line reader that knows where it is, for error messages "file:line: what".
+class LineReader {
+ public:
+  explicit LineReader(const std::string& path);  // throws InputError if unreadable
+
+  // Next line that is neither blank nor a comment, split on whitespace; false at end of file.
+  // '#' lines passed on the way are collected in header() ("# key = value" only).
+  bool next(std::vector<std::string>& tokens);
+  // Next line, whatever it is (for strict structural lines); false at end of file.
+  bool raw(std::string& line);
+
+  const std::map<std::string, std::string>& header() const { return header_; }
+  int line_number() const { return line_no_; }
+  const std::string& path() const { return path_; }
+  [[noreturn]] void fail(const std::string& what) const;   // at the current line
+  [[noreturn]] void fail_at(int line, const std::string& what) const;
+
+  double to_double(const std::string& token, const char* what) const;  // finite only
+  long to_long(const std::string& token, const char* what) const;
+
+ private:
+  std::string path_;
+  std::vector<std::string> lines_;
+  size_t pos_ = 0;
+  int line_no_ = 0;
+  std::map<std::string, std::string> header_;
+};
+
+// "key = value" from a '#' comment line, or false.
+bool parse_header_item(const std::string& line, std::string& key, std::string& value);
+std::vector<std::string> split(const std::string& s);
+
+}  // namespace fibnet

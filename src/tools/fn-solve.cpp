@@ -1,0 +1,135 @@
+// fn-solve: an RVE network, lambda_1 and the material parameters -> the solved RVE
+// (MODEL.md 4-6): stretches, Poisson's ratio, the stress tensors in Pa, fibre-stretch
+// statistics, and how the solve went (iterations, residual, time, stability certificate).
+#include <chrono>
+#include <cmath>
+#include <iostream>
+
+#include "cli.hpp"
+#include "error.hpp"
+#include "newton.hpp"
+#include "solution.hpp"
+#include "stress.hpp"
+
+using namespace fibnet;
+
+namespace {
+
+void write_fibres(const std::string& path, const Rve& rve, const Eigen::VectorXd& q, double l1,
+                  const Header& header, double force_unit) {
+  const Network& net = rve.network();
+  const auto x = rve.positions(q, l1);
+  const auto fs = rve.fibres(q, l1);
+  AtomicFile out(path);
+  header.write(out);
+  out.printf("# fibres = %d\n", net.size());
+  out.printf("# columns = id a b Xa Ya Za Xb Yb Zb xa ya za xb yb zb stretch force_N\n");
+  out.printf("# (X: reference, x: deformed, both in RVE-side units; stretch = l / l0)\n");
+  for (int f = 0; f < net.size(); ++f) {
+    const int a = net.fibres[f].a, b = net.fibres[f].b;
+    out.printf("%d %d %d", f, a, b);
+    for (const auto* v : {&net.X[a], &net.X[b], &x[a], &x[b]})
+      out.printf(" %.17g %.17g %.17g", (*v)[0], (*v)[1], (*v)[2]);
+    out.printf(" %.17g %.17g\n", fs[f].stretch, fs[f].force * force_unit);
+  }
+  out.printf("# end\n");
+  out.commit();
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Tool tool("fn-solve", "--network RVE.net --output RUN.sol [options]",
+            "Applies lambda_1 to the RVE, leaves the 2- and 3-faces free, and finds the stable\n"
+            "equilibrium of fibres (Eq. 1) in parallel with a neo-Hookean matrix (Eq. 3) by a\n"
+            "globalised Newton method with the exact sparse Hessian. Exit 1 if it cannot.");
+  tool.options.add_options()
+      ("network,n", po::value<std::string>()->required(), "the RVE network (fn-prestretch)")
+      ("output,o", po::value<std::string>()->required(), "output: the solution")
+      ("fibres", po::value<std::string>(), "output: per-fibre stretch and deformed coordinates")
+      ("label", po::value<std::string>()->default_value("-"), "a name for the run (e.g. its group)")
+      ("lambda1", po::value<double>()->default_value(1.1), "applied stretch lambda_1 (> 0)")
+      ("G", po::value<double>()->default_value(0.0), "matrix shear modulus G [Pa]")
+      ("nu-m", po::value<double>()->default_value(0.1), "matrix Poisson's ratio nu_m, in (-1, 0.5)")
+      ("B", po::value<double>()->default_value(3.8), "fibre nonlinearity B (>= 0)")
+      ("tol", po::value<double>()->default_value(1e-10), "residual tolerance [natural units]")
+      ("load-steps", po::value<int>()->default_value(1), "initial number of load steps")
+      ("max-iterations", po::value<int>()->default_value(100), "Newton iterations per load step")
+      ("verbose,v", "print one line per Newton iteration on stderr");
+  add_physical_options(tool.options, true);
+  return tool.main(argc, argv, [&](const po::variables_map& vm) {
+    const double l1 = vm["lambda1"].as<double>(), G = vm["G"].as<double>(), nu = vm["nu-m"].as<double>();
+    const double B = vm["B"].as<double>();
+    require(l1 > 0 && l1 <= 10, "lambda1", "must be in (0, 10]");
+    require(G >= 0 && std::isfinite(G), "G", "must be finite and >= 0");
+    require(nu > -1 && nu < 0.5, "nu-m", "must lie in (-1, 0.5); 0.5 is incompressible and outside this law");
+    require(B >= 0 && B <= 200, "B", "must be in [0, 200]");
+    NewtonOptions opt;
+    opt.tol = vm["tol"].as<double>();
+    opt.load_steps = vm["load-steps"].as<int>();
+    opt.max_iterations = vm["max-iterations"].as<int>();
+    opt.verbose = vm.count("verbose") > 0;
+    require(opt.tol > 0, "tol", "must be > 0");
+    require(opt.load_steps >= 1, "load-steps", "must be >= 1");
+    require(opt.max_iterations >= 1, "max-iterations", "must be >= 1");
+    const Physical phys = physical_options(vm, true);
+
+    const Network net = read_network(vm["network"].as<std::string>());
+    validate_rve(net);
+    const double side = phys.side(net.total_length());
+    const double unit = phys.stress_unit(side);  // Pa per natural stress unit
+    const Rve rve(net, FibreLaw{B}, MatrixLaw(G / unit, nu));
+    const NewtonResult r = solve(rve, l1, opt);
+    if (!r.converged) throw NumericalError(r.reason);
+    if (r.inertia.negative > 0) throw NumericalError("the equilibrium found is unstable");
+    const Measures m = measure(rve, r.q, l1);
+
+    Solution s;
+    s.add("label", vm["label"].as<std::string>());
+    s.add("network", vm["network"].as<std::string>());
+    s.add("fibres", net.size());
+    s.add("nodes", net.nodes());
+    s.add("dofs", rve.dofs());
+    s.add("side_um", side * 1e6);
+    s.add("G_Pa", G);
+    s.add("nu_m", nu);
+    s.add("B", B);
+    s.add("E_f_Pa", phys.fibre_modulus);
+    s.add("lambda1", m.lambda[0]);
+    s.add("lambda2", m.lambda[1]);
+    s.add("lambda3", m.lambda[2]);
+    s.add("J", m.J);
+    s.add("poisson", m.poisson);
+    const char* names[] = {"col", "nfm", "tot"};
+    const Eigen::Matrix3d* tensors[] = {&m.sigma_col, &m.sigma_nfm, &m.sigma_tot};
+    for (int k = 0; k < 3; ++k)
+      for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j)
+          s.add("sigma_" + std::string(names[k]) + "_" + std::to_string(i + 1) + std::to_string(j + 1) + "_Pa", (*tensors[k])(i, j) * unit);
+    s.add("nfm_share", m.sigma_tot(0, 0) != 0 ? m.sigma_nfm(0, 0) / m.sigma_tot(0, 0) : 0.0);
+    s.add("mean_fibre_stretch", m.mean_stretch);
+    s.add("tension_fraction", m.tension);
+    s.add("compression_fraction", m.compression);
+    s.add("energy", r.energy);
+    s.add("converged", 1);
+    s.add("iterations", r.iterations);
+    s.add("load_steps", r.load_steps);
+    s.add("halvings", r.halvings);
+    s.add("escapes", r.escapes);
+    s.add("residual", r.residual);
+    s.add("stable", r.inertia.stable() ? 1 : 0);
+    s.add("inertia_positive", r.inertia.positive);
+    s.add("inertia_negative", r.inertia.negative);
+    s.add("certificate_shift", r.inertia.shift);
+    s.add("lambda_min", r.inertia.lambda_min);
+    s.add("time_solve_s", r.seconds);
+    s.add("time_assembly_s", r.seconds_assembly);
+    s.add("time_factorisation_s", r.seconds_factorisation);
+    const Header h = tool.header("solution", vm);
+    if (vm.count("fibres")) {
+      Header hf = tool.header("fibres", vm);
+      write_fibres(vm["fibres"].as<std::string>(), rve, r.q, l1, hf, phys.fibre_modulus * phys.area());
+    }
+    write_solution(vm["output"].as<std::string>(), s, h);
+  });
+}

@@ -1,0 +1,121 @@
+// fn-stats: a summary table -> per-group mean, SD and 95% CI; one-way ANOVA with Bonferroni-
+// corrected post hoc t-tests (the paper's method); and the paired alternative, since the same
+// networks appear in every group (MODEL.md 7).
+#include <algorithm>
+#include <map>
+
+#include "cli.hpp"
+#include "error.hpp"
+#include "stats.hpp"
+#include "table.hpp"
+
+using namespace fibnet;
+
+namespace {
+std::vector<std::string> csv(const std::string& s) {
+  std::vector<std::string> out;
+  size_t a = 0;
+  while (a <= s.size()) {
+    size_t b = s.find(',', a);
+    if (b == std::string::npos) b = s.size();
+    if (b > a) out.push_back(s.substr(a, b - a));
+    a = b + 1;
+  }
+  return out;
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  Tool tool("fn-stats", "--input TABLE --output STATS [options]",
+            "Groups the rows of a summary table by one column and pairs them across groups by\n"
+            "another. Writes three blocks: per-group statistics of the chosen columns; the one-way\n"
+            "and repeated-measures ANOVA of the test column; and the post hoc t-tests, two-sample\n"
+            "and paired, with Bonferroni correction over all pairs of groups.");
+  tool.options.add_options()
+      ("input,i", po::value<std::string>()->required(), "summary table (fn-summarize)")
+      ("output,o", po::value<std::string>()->required(), "output: the statistics")
+      ("group-by", po::value<std::string>()->default_value("label"), "column that names the group")
+      ("pair-by", po::value<std::string>()->default_value("network"), "column that names the subject")
+      ("test", po::value<std::string>()->default_value("mean_fibre_stretch"), "column compared across groups")
+      ("columns", po::value<std::string>()->default_value(
+          "poisson,J,sigma_col_11_Pa,sigma_nfm_11_Pa,sigma_tot_11_Pa,nfm_share,mean_fibre_stretch"),
+          "comma-separated columns to describe per group");
+  return tool.main(argc, argv, [&](const po::variables_map& vm) {
+    const Table t = read_table(vm["input"].as<std::string>());
+    if (t.rows.empty()) throw InputError(t.source + ": the table has no rows");
+    const int gcol = t.column(vm["group-by"].as<std::string>());
+    const int pcol = t.column(vm["pair-by"].as<std::string>());
+    // Groups in order of first appearance; subjects likewise.
+    std::vector<std::string> groups, subjects;
+    for (const auto& row : t.rows) {
+      if (std::find(groups.begin(), groups.end(), row[gcol]) == groups.end()) groups.push_back(row[gcol]);
+      if (std::find(subjects.begin(), subjects.end(), row[pcol]) == subjects.end()) subjects.push_back(row[pcol]);
+    }
+    auto by_group = [&](const std::string& column) {
+      const auto x = t.numbers(column);
+      std::vector<std::vector<double>> g(groups.size());
+      for (size_t r = 0; r < t.rows.size(); ++r)
+        g[std::find(groups.begin(), groups.end(), t.rows[r][gcol]) - groups.begin()].push_back(x[r]);
+      return g;
+    };
+    // Paired values: [group][subject], requiring each subject once in each group.
+    auto paired = [&](const std::string& column) {
+      const auto x = t.numbers(column);
+      std::vector<std::vector<double>> g(groups.size(), std::vector<double>(subjects.size()));
+      std::vector<std::vector<int>> count(groups.size(), std::vector<int>(subjects.size(), 0));
+      for (size_t r = 0; r < t.rows.size(); ++r) {
+        size_t gi = std::find(groups.begin(), groups.end(), t.rows[r][gcol]) - groups.begin();
+        size_t si = std::find(subjects.begin(), subjects.end(), t.rows[r][pcol]) - subjects.begin();
+        g[gi][si] = x[r];
+        ++count[gi][si];
+      }
+      for (size_t gi = 0; gi < groups.size(); ++gi)
+        for (size_t si = 0; si < subjects.size(); ++si)
+          if (count[gi][si] != 1)
+            throw InputError(t.source + ": subject '" + subjects[si] + "' appears " + std::to_string(count[gi][si]) + " times in group '" + groups[gi] + "'; pairing needs exactly once");
+      return g;
+    };
+
+    Header h = tool.header("stats", vm);
+    h.add("groups", std::to_string(groups.size()));
+    h.add("subjects", std::to_string(subjects.size()));
+    AtomicFile out(vm["output"].as<std::string>());
+    h.write(out);
+    out.printf("# block 0: per-group statistics (95%% CI: Student t, n - 1 dof)\n");
+    out.printf("# columns = variable group n mean sd ci95_low ci95_high ci95_half\n");
+    for (const auto& column : csv(vm["columns"].as<std::string>())) {
+      const auto g = by_group(column);
+      for (size_t i = 0; i < groups.size(); ++i) {
+        const Describe d = describe(g[i]);
+        out.printf("%s %s %d %s %s %s %s %s\n", column.c_str(), groups[i].c_str(), d.n, fmt(d.mean).c_str(),
+                   fmt(d.sd).c_str(), fmt(d.mean - d.ci_half).c_str(), fmt(d.mean + d.ci_half).c_str(), fmt(d.ci_half).c_str());
+      }
+    }
+    const std::string test = vm["test"].as<std::string>();
+    out.printf("\n\n# block 1: ANOVA of %s across groups (oneway: the paper's; repeated: paired by %s)\n", test.c_str(), t.columns[pcol].c_str());
+    out.printf("# columns = test variable F df1 df2 p\n");
+    const FTest a = anova_oneway(by_group(test));
+    out.printf("oneway %s %s %s %s %s\n", test.c_str(), fmt(a.F).c_str(), fmt(a.df1).c_str(), fmt(a.df2).c_str(), fmt(a.p).c_str());
+    const auto pg = groups.size() > 1 && subjects.size() > 1 ? paired(test) : std::vector<std::vector<double>>{};
+    if (!pg.empty()) {
+      const FTest rm = anova_repeated(pg);
+      out.printf("repeated %s %s %s %s %s\n", test.c_str(), fmt(rm.F).c_str(), fmt(rm.df1).c_str(), fmt(rm.df2).c_str(), fmt(rm.p).c_str());
+    }
+    out.printf("\n\n# block 2: post hoc t-tests of %s, two-sided; p_bonferroni = min(1, p x %zu pairs)\n", test.c_str(), groups.size() * (groups.size() - 1) / 2);
+    out.printf("# columns = test variable group_a group_b diff t df p p_bonferroni\n");
+    const int m = static_cast<int>(groups.size() * (groups.size() - 1) / 2);
+    const auto g = by_group(test);
+    for (size_t i = 0; i < groups.size(); ++i)
+      for (size_t j = i + 1; j < groups.size(); ++j) {
+        const TTest r = ttest_two_sample(g[j], g[i]);
+        out.printf("two_sample %s %s %s %s %s %s %s %s\n", test.c_str(), groups[i].c_str(), groups[j].c_str(), fmt(r.diff).c_str(),
+                   fmt(r.t).c_str(), fmt(r.df).c_str(), fmt(r.p).c_str(), fmt(bonferroni(r.p, m)).c_str());
+        if (pg.empty()) continue;
+        const TTest s = ttest_paired(pg[j], pg[i]);
+        out.printf("paired %s %s %s %s %s %s %s %s\n", test.c_str(), groups[i].c_str(), groups[j].c_str(), fmt(s.diff).c_str(),
+                   fmt(s.t).c_str(), fmt(s.df).c_str(), fmt(s.p).c_str(), fmt(bonferroni(s.p, m)).c_str());
+      }
+    out.printf("# end\n");
+    out.commit();
+  });
+}

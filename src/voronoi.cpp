@@ -1,0 +1,57 @@
+#include "voronoi.hpp"
+
+#include <string>
+#include <unordered_map>
+
+#include "error.hpp"
+
+extern "C" {
+#include <libqhull_r/qhull_ra.h>
+}
+
+namespace fibnet {
+
+Voronoi voronoi(const Points& seeds) {
+  if (seeds.size() < 5) throw InputError("voronoi: need at least 5 seed points in 3D, got " + std::to_string(seeds.size()));
+  std::vector<coordT> coords;
+  coords.reserve(3 * seeds.size());
+  for (const auto& p : seeds) coords.insert(coords.end(), {p[0], p[1], p[2]});
+
+  qhT qh_storage;
+  qhT* qh = &qh_storage;
+  QHULL_LIB_CHECK
+  qh_zero(qh, stderr);
+  char options[] = "qhull v Qbb";
+  int exitcode = qh_new_qhull(qh, 3, static_cast<int>(seeds.size()), coords.data(), False, options,
+                              nullptr, stderr);
+  Voronoi out;
+  if (exitcode == 0) {
+    qh_setvoronoi_all(qh);  // facet->center = circumcentre of each Delaunay facet
+    facetT *facet, *neighbor, **neighborp;
+    vertexT *vertex, **vertexp;
+    std::unordered_map<unsigned, int> node_of;  // facet id -> node index
+    FORALLfacets {
+      if (facet->upperdelaunay) continue;
+      node_of[facet->id] = out.network.nodes();
+      out.network.X.emplace_back(facet->center[0], facet->center[1], facet->center[2]);
+      out.network.face.push_back(0);
+      std::vector<int> gen;
+      FOREACHvertex_(facet->vertices) gen.push_back(qh_pointid(qh, vertex->point));
+      out.generators.push_back(std::move(gen));
+    }
+    FORALLfacets {
+      if (facet->upperdelaunay) continue;
+      FOREACHneighbor_(facet) {
+        if (neighbor->upperdelaunay || neighbor->id < facet->id) continue;  // unbounded, or seen
+        out.network.fibres.push_back({node_of.at(facet->id), node_of.at(neighbor->id)});
+      }
+    }
+  }
+  qh_freeqhull(qh, !qh_ALL);
+  int curlong, totlong;
+  qh_memfreeshort(qh, &curlong, &totlong);
+  if (exitcode != 0) throw NumericalError("qhull failed with exit code " + std::to_string(exitcode));
+  return out;
+}
+
+}  // namespace fibnet

@@ -1,0 +1,75 @@
+// The RVE energy's gradient and Hessian against central finite differences, on a random
+// clipped network at a random perturbed state, for the paper's law and for hard cases.
+#include <gsl/gsl_rng.h>
+#include <gtest/gtest.h>
+
+#include "fixtures.hpp"
+#include "rve.hpp"
+
+using namespace fibnet;
+
+namespace {
+
+struct Case {
+  double B, G, nu, l1;
+};
+
+class RveDerivatives : public ::testing::TestWithParam<Case> {};
+
+Eigen::VectorXd perturbed_state(const Rve& rve, double l1, unsigned long seed, double amp) {
+  gsl_rng* r = gsl_rng_alloc(gsl_rng_mt19937);
+  gsl_rng_set(r, seed);
+  Eigen::VectorXd q = rve.affine_state(l1, 0.9, 0.95);
+  for (int i = 0; i < q.size() - 2; ++i) q[i] += amp * (2 * gsl_rng_uniform(r) - 1);
+  gsl_rng_free(r);
+  return q;
+}
+
+TEST_P(RveDerivatives, GradientAndHessianMatchFiniteDifferences) {
+  const Case c = GetParam();
+  const Network net = fixtures::rve_network();
+  const Rve rve(net, FibreLaw{c.B}, MatrixLaw(c.G, c.nu));
+  // Perturb by a fraction of the shortest fibre, so that no fibre is inverted or overstretched.
+  double lmin = 1;
+  for (int f = 0; f < net.size(); ++f) lmin = std::min(lmin, net.rest_length(f));
+  const Eigen::VectorXd q = perturbed_state(rve, c.l1, 11, 0.1 * lmin);
+  Eigen::VectorXd g;
+  SparseMatrix H;
+  const double E = rve.evaluate(q, c.l1, &g, &H);
+  ASSERT_TRUE(std::isfinite(E));
+  const Eigen::MatrixXd Hfull = Eigen::MatrixXd(H).selfadjointView<Eigen::Lower>();
+  const double h = 1e-4 * lmin;  // central differences: error ~ h^2 relative to the shortest fibre
+  double gerr = 0, herr = 0, gscale = g.cwiseAbs().maxCoeff(), hscale = Hfull.cwiseAbs().maxCoeff();
+  Eigen::VectorXd gp, gm;
+  for (int i = 0; i < q.size(); ++i) {
+    Eigen::VectorXd qp = q, qm = q;
+    qp[i] += h, qm[i] -= h;
+    const double fd = (rve.energy(qp, c.l1) - rve.energy(qm, c.l1)) / (2 * h);
+    gerr = std::max(gerr, std::abs(fd - g[i]));
+    rve.evaluate(qp, c.l1, &gp, nullptr);
+    rve.evaluate(qm, c.l1, &gm, nullptr);
+    herr = std::max(herr, ((gp - gm) / (2 * h) - Hfull.col(i)).cwiseAbs().maxCoeff());
+  }
+  // Allowed: truncation relative to the largest entry, plus the rounding of E (or g) over h.
+  const double eps = std::numeric_limits<double>::epsilon();
+  EXPECT_LT(gerr, 1e-6 * std::max(gscale, 1.0) + 100 * eps * std::abs(E) / h) << "gradient";
+  EXPECT_LT(herr, 1e-6 * std::max(hscale, 1.0) + 100 * eps * g.cwiseAbs().sum() / h) << "Hessian";
+}
+
+INSTANTIATE_TEST_SUITE_P(Laws, RveDerivatives,
+                         ::testing::Values(Case{3.8, 0.0, 0.1, 1.1},   // NoAg
+                                           Case{3.8, 0.05, 0.1, 1.1},  // with matrix
+                                           Case{0.0, 0.02, 0.0, 1.1},  // linear fibres, beta = 0
+                                           Case{30, 0.01, 0.49, 1.2},  // stiff, nearly incompressible
+                                           Case{3.8, 0.01, 0.3, 0.9}));  // compression
+
+TEST(Rve, ZeroEnergyAndGradientAtRest) {
+  const Network net = fixtures::rve_network();
+  const Rve rve(net, FibreLaw{3.8}, MatrixLaw(0.05, 0.1));
+  Eigen::VectorXd g;
+  const Eigen::VectorXd q = rve.affine_state(1, 1, 1);
+  EXPECT_EQ(rve.evaluate(q, 1, &g, nullptr), 0.0);
+  EXPECT_LT(g.cwiseAbs().maxCoeff(), 1e-15);
+}
+
+}  // namespace
