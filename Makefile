@@ -94,7 +94,9 @@ $(OUT)/tables/groups-stats.txt: $(OUT)/tables/groups.tsv $(BIN)/fn-stats
 
 # ---- tests -----------------------------------------------------------------------------------
 test: $(TOOLS)
+	cmake --build $(BUILD) -j$(JOBS)
 	cd $(BUILD) && ctest --output-on-failure -j$(JOBS)
+	@echo "make test: unit and pipeline tests passed"
 
 clean:
 	rm -rf $(OUT) $(BUILD)

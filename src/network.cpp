@@ -155,7 +155,7 @@ void validate_rve(const Network& net) {
     for (int j : adj[queue[q]])
       if (!reached[j]) reached[j] = 1, queue.push_back(j);
   for (int i = 0; i < net.nodes(); ++i)
-    if (!reached[i])
+    if (!reached[i] || adj[i].empty())
       throw InputError(where(net.node_line, i) + "node " + std::to_string(i) + (adj[i].empty() ? " belongs to no fibre" : " is not connected to the boundary"));
 }
 

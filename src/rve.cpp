@@ -6,8 +6,8 @@
 
 namespace fibnet {
 
-Rve::Rve(const Network& net, const FibreLaw& fibre, const MatrixLaw& matrix)
-    : net_(net), fibre_(fibre), matrix_(matrix) {
+Rve::Rve(const Network& net, const FibreLaw& fibre, const MatrixLaw& matrix, int axis)
+    : net_(net), fibre_(fibre), matrix_(matrix), axis_(axis) {
   coord_.resize(net.nodes());
   int interior = 0;
   for (int i = 0; i < net.nodes(); ++i) {
@@ -19,7 +19,11 @@ Rve::Rve(const Network& net, const FibreLaw& fibre, const MatrixLaw& matrix)
   n_ = 3 * interior + 2;
   const int l2 = n_ - 2, l3 = n_ - 1;
   for (int i = 0; i < net.nodes(); ++i)
-    if (net.boundary(i)) coord_[i] = {Coord{-1, net.X[i][0]}, Coord{l2, net.X[i][1]}, Coord{l3, net.X[i][2]}};
+    if (net.boundary(i)) {
+      coord_[i][axis_] = {-1, net.X[i][axis_]};
+      coord_[i][free_axis(0)] = {l2, net.X[i][free_axis(0)]};
+      coord_[i][free_axis(1)] = {l3, net.X[i][free_axis(1)]};
+    }
 
   // The pattern: every (dof_r, dof_s) a fibre couples, Psi's block, and the whole diagonal.
   std::vector<Eigen::Triplet<double>> t;
@@ -54,7 +58,8 @@ Rve::Rve(const Network& net, const FibreLaw& fibre, const MatrixLaw& matrix)
 
 Eigen::VectorXd Rve::affine_state(double l1, double l2, double l3) const {
   Eigen::VectorXd q(n_);
-  const Eigen::Vector3d l(l1, l2, l3);
+  Eigen::Vector3d l;
+  l[axis_] = l1, l[free_axis(0)] = l2, l[free_axis(1)] = l3;
   for (int i = 0; i < net_.nodes(); ++i)
     if (!net_.boundary(i))
       for (int c = 0; c < 3; ++c) q[coord_[i][c].dof] = l[c] * net_.X[i][c];
@@ -64,7 +69,7 @@ Eigen::VectorXd Rve::affine_state(double l1, double l2, double l3) const {
 
 void Rve::rescale(Eigen::VectorXd& q, double from, double to) const {
   for (int i = 0; i < net_.nodes(); ++i)
-    if (!net_.boundary(i)) q[coord_[i][0].dof] *= to / from;
+    if (!net_.boundary(i)) q[coord_[i][axis_].dof] *= to / from;
 }
 
 std::vector<Eigen::Vector3d> Rve::positions(const Eigen::VectorXd& q, double l1) const {
@@ -126,11 +131,12 @@ double Rve::evaluate(const Eigen::VectorXd& q, double l1, Eigen::VectorXd* grad,
   if (!std::isfinite(E)) return std::numeric_limits<double>::infinity();
   if (grad) {
     const Eigen::Vector3d g = matrix_.gradient(l);
-    (*grad)[n_ - 2] += g[1], (*grad)[n_ - 1] += g[2];
+    (*grad)[n_ - 2] += g[free_axis(0)], (*grad)[n_ - 1] += g[free_axis(1)];
   }
   if (H) {
     const Eigen::Matrix3d h = matrix_.hessian(l);
-    H[matrix_slot_[0]] += h(1, 1), H[matrix_slot_[1]] += h(2, 1), H[matrix_slot_[2]] += h(2, 2);
+    const int b = free_axis(0), c = free_axis(1);
+    H[matrix_slot_[0]] += h(b, b), H[matrix_slot_[1]] += h(c, b), H[matrix_slot_[2]] += h(c, c);
   }
   return E;
 }
@@ -139,8 +145,8 @@ double Rve::residual(const Eigen::VectorXd& q, double l1, const Eigen::VectorXd&
   double r = n_ > 2 ? grad.head(n_ - 2).cwiseAbs().maxCoeff() : 0.0;
   const Eigen::Vector3d l = stretches(q, l1);
   const double J = l.prod();
-  r = std::max(r, std::abs(grad[n_ - 2] * l[1] / J));  // |sigma^tot_22|
-  r = std::max(r, std::abs(grad[n_ - 1] * l[2] / J));  // |sigma^tot_33|
+  r = std::max(r, std::abs(grad[n_ - 2] * l[free_axis(0)] / J));  // |sigma^tot_22|
+  r = std::max(r, std::abs(grad[n_ - 1] * l[free_axis(1)] / J));  // |sigma^tot_33|
   return r;
 }
 

@@ -1,6 +1,7 @@
 // The RVE problem (MODEL.md 6, Fig. 2): energy, gradient and exact sparse Hessian.
 //
-// Unknowns q = (x of every interior node, lambda_2, lambda_3); lambda_1 is applied. Boundary
+// Unknowns q = (x of every interior node, lambda_2, lambda_3); lambda_1 is applied. (The loaded
+// axis may be any of the three, the other two then being free; the paper's is axis 1.) Boundary
 // nodes move affinely with the faces, x = diag(lambda_1, lambda_2, lambda_3) X, so every node
 // coordinate is linear in q: x = P q + c. The energy, in natural units (MODEL.md 3, V0 = 1), is
 //   E(q) = sum_f l0_f u(l_f / l0_f) + Psi(lambda_1, lambda_2, lambda_3)
@@ -32,16 +33,26 @@ struct FibreState {
 class Rve {
  public:
   // matrix.G in natural units (stress E_f A / s^2).
-  Rve(const Network& net, const FibreLaw& fibre, const MatrixLaw& matrix);
+  // axis: the loaded axis, 0, 1 or 2; the stretches of the other two are the last two unknowns.
+  Rve(const Network& net, const FibreLaw& fibre, const MatrixLaw& matrix, int axis = 0);
 
   int dofs() const { return n_; }
   const Network& network() const { return net_; }
   const FibreLaw& fibre_law() const { return fibre_; }
   const MatrixLaw& matrix_law() const { return matrix_; }
 
+  int axis() const { return axis_; }
+  // The free axes, in order: their stretches are q[dofs() - 2] and q[dofs() - 1].
+  int free_axis(int k) const { return (axis_ + 1 + k) % 3; }
+  // The state with every node affine: l1 along the loaded axis, l2 and l3 along the free ones.
   Eigen::VectorXd affine_state(double l1, double l2, double l3) const;
-  Eigen::Vector3d stretches(const Eigen::VectorXd& q, double l1) const { return {l1, q[n_ - 2], q[n_ - 1]}; }
-  // Map a state at lambda_1 = from to lambda_1 = to, moving interior nodes affinely along 1.
+  // (lambda_1, lambda_2, lambda_3) in the axes of the RVE, l1 being the loaded axis' stretch.
+  Eigen::Vector3d stretches(const Eigen::VectorXd& q, double l1) const {
+    Eigen::Vector3d l;
+    l[axis_] = l1, l[free_axis(0)] = q[n_ - 2], l[free_axis(1)] = q[n_ - 1];
+    return l;
+  }
+  // Map a state at l1 = from to l1 = to, moving interior nodes affinely along the loaded axis.
   void rescale(Eigen::VectorXd& q, double from, double to) const;
 
   std::vector<Eigen::Vector3d> positions(const Eigen::VectorXd& q, double l1) const;
@@ -71,6 +82,7 @@ class Rve {
   Network net_;
   FibreLaw fibre_;
   MatrixLaw matrix_;
+  int axis_ = 0;
   int n_ = 0;
   std::vector<std::array<Coord, 3>> coord_;  // per node
   std::vector<double> l0_;

@@ -21,8 +21,8 @@ Measures measure(const Rve& rve, const Eigen::VectorXd& q, double l1) {
   Measures m;
   m.lambda = rve.stretches(q, l1);
   m.J = m.lambda.prod();
-  m.poisson = l1 == 1 ? std::numeric_limits<double>::quiet_NaN()
-                      : -(0.5 * (m.lambda[1] + m.lambda[2]) - 1) / (l1 - 1);
+  const double lateral = 0.5 * (m.lambda[rve.free_axis(0)] + m.lambda[rve.free_axis(1)]);
+  m.poisson = l1 == 1 ? std::numeric_limits<double>::quiet_NaN() : -(lateral - 1) / (l1 - 1);
   m.sigma_col = collagen_stress(rve, q, l1);
   m.sigma_nfm = rve.matrix_law().cauchy(m.lambda).asDiagonal();
   m.sigma_tot = m.sigma_col + m.sigma_nfm;

@@ -5,3 +5,8 @@ foreach(t fibre_law matrix_law voronoi clip rve mechanics network_io stats)
   target_link_libraries(test_${t} PRIVATE fibnet GTest::gtest_main)
   gtest_discover_tests(test_${t} DISCOVERY_TIMEOUT 60)
 endforeach()
+
+# Pipeline checks: the tools as a user runs them.
+foreach(t bad_input determinism)
+  add_test(NAME pipeline.${t} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/pipeline/${t}.sh ${CMAKE_BINARY_DIR}/bin)
+endforeach()

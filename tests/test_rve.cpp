@@ -38,7 +38,7 @@ TEST_P(RveDerivatives, GradientAndHessianMatchFiniteDifferences) {
   const double E = rve.evaluate(q, c.l1, &g, &H);
   ASSERT_TRUE(std::isfinite(E));
   const Eigen::MatrixXd Hfull = Eigen::MatrixXd(H).selfadjointView<Eigen::Lower>();
-  const double h = 1e-4 * lmin;  // central differences: error ~ h^2 relative to the shortest fibre
+  const double h = 1e-4 * lmin / (1 + c.B);  // central differences: error ~ h^2 relative to the shortest fibre
   double gerr = 0, herr = 0, gscale = g.cwiseAbs().maxCoeff(), hscale = Hfull.cwiseAbs().maxCoeff();
   Eigen::VectorXd gp, gm;
   for (int i = 0; i < q.size(); ++i) {
@@ -56,12 +56,18 @@ TEST_P(RveDerivatives, GradientAndHessianMatchFiniteDifferences) {
   EXPECT_LT(herr, 1e-6 * std::max(hscale, 1.0) + 100 * eps * g.cwiseAbs().sum() / h) << "Hessian";
 }
 
+std::string case_name(const ::testing::TestParamInfo<Case>& info) {
+  const char* names[] = {"NoAg", "WithMatrix", "LinearFibresBetaZero", "StiffNearlyIncompressible", "Compression"};
+  return names[info.index];
+}
+
 INSTANTIATE_TEST_SUITE_P(Laws, RveDerivatives,
                          ::testing::Values(Case{3.8, 0.0, 0.1, 1.1},   // NoAg
                                            Case{3.8, 0.05, 0.1, 1.1},  // with matrix
                                            Case{0.0, 0.02, 0.0, 1.1},  // linear fibres, beta = 0
                                            Case{30, 0.01, 0.49, 1.2},  // stiff, nearly incompressible
-                                           Case{3.8, 0.01, 0.3, 0.9}));  // compression
+                                           Case{3.8, 0.01, 0.3, 0.9}),  // compression
+                         case_name);
 
 TEST(Rve, ZeroEnergyAndGradientAtRest) {
   const Network net = fixtures::rve_network();

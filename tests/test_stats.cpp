@@ -1,1 +1,61 @@
+// Statistics (MODEL.md 7) against values worked out by hand.
 #include <gtest/gtest.h>
+
+#include <cmath>
+#include <gsl/gsl_cdf.h>
+
+#include "stats.hpp"
+
+using namespace fibnet;
+
+namespace {
+
+TEST(Stats, DescribeGivesMeanSdAndStudentInterval) {
+  const Describe d = describe({1, 2, 3, 4, 5});
+  EXPECT_DOUBLE_EQ(d.mean, 3);
+  EXPECT_NEAR(d.sd, std::sqrt(2.5), 1e-15);
+  EXPECT_NEAR(d.ci_half, 2.7764451051977987 * std::sqrt(2.5) / std::sqrt(5.0), 1e-12);  // t_{0.975,4}
+}
+
+TEST(Stats, OneWayAnova) {
+  // Means 2, 5, 8; SS_between = 3 (9 + 0 + 9) = 54 on 2 dof, SS_within = 6 on 6 dof: F = 27.
+  const FTest a = anova_oneway({{1, 2, 3}, {4, 5, 6}, {7, 8, 9}});
+  EXPECT_NEAR(a.F, 27, 1e-12);
+  EXPECT_EQ(a.df1, 2);
+  EXPECT_EQ(a.df2, 6);
+  EXPECT_NEAR(a.p, gsl_cdf_fdist_Q(27, 2, 6), 1e-15);
+  EXPECT_NEAR(a.p, 0.001, 0.0005);
+}
+
+TEST(Stats, RepeatedMeasuresRemovesTheSubjects) {
+  // Subjects differ by large offsets, groups by +1 each: the within-subject error is zero-ish.
+  const std::vector<std::vector<double>> g = {{10, 20, 30}, {11.1, 21, 30.9}, {12, 22.1, 31.9}};
+  const FTest oneway = anova_oneway(g), rm = anova_repeated(g);
+  EXPECT_GT(oneway.p, 0.5);  // the offsets swamp the effect
+  EXPECT_LT(rm.p, 1e-3);     // pairing finds it
+  EXPECT_EQ(rm.df1, 2);
+  EXPECT_EQ(rm.df2, 4);
+}
+
+TEST(Stats, TwoSampleAndPairedT) {
+  const std::vector<double> a = {1, 2, 3, 4, 5}, b = {2, 4, 6, 8, 11};
+  // Pooled: means 3 and 6.2, variances 2.5 and 12.2, pooled 7.35, se = sqrt(7.35 * 0.4).
+  const TTest t = ttest_two_sample(b, a);
+  EXPECT_NEAR(t.diff, 3.2, 1e-12);
+  EXPECT_NEAR(t.t, 3.2 / std::sqrt(7.35 * 0.4), 1e-12);
+  EXPECT_EQ(t.df, 8);
+  EXPECT_NEAR(t.p, 2 * gsl_cdf_tdist_Q(t.t, 8), 1e-15);
+  // Paired differences 1, 2, 3, 4, 6: mean 3.2, sd sqrt(3.7).
+  const TTest p = ttest_paired(b, a);
+  EXPECT_NEAR(p.t, 3.2 / (std::sqrt(3.7) / std::sqrt(5.0)), 1e-12);
+  EXPECT_EQ(p.df, 4);
+  EXPECT_DOUBLE_EQ(bonferroni(0.02, 3), 0.06);
+  EXPECT_DOUBLE_EQ(bonferroni(0.5, 3), 1.0);
+}
+
+TEST(Stats, Correlation) {
+  EXPECT_NEAR(correlation({1, 2, 3, 4}, {2, 4, 6, 8}), 1.0, 1e-15);
+  EXPECT_NEAR(correlation({1, 2, 3, 4}, {8, 6, 4, 2}), -1.0, 1e-15);
+}
+
+}  // namespace

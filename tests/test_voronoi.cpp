@@ -1,1 +1,84 @@
+// The Voronoi network (MODEL.md 1) and the RVE made from it (MODEL.md 2): geometric invariants.
 #include <gtest/gtest.h>
+
+#include "clip.hpp"
+#include "error.hpp"
+#include "seeds.hpp"
+#include "voronoi.hpp"
+
+using namespace fibnet;
+
+namespace {
+
+TEST(Seeds, SameSeedSamePointsDifferentSeedOthers) {
+  const Points a = draw_seed_points(42, 100), b = draw_seed_points(42, 100), c = draw_seed_points(43, 100);
+  ASSERT_EQ(a.size(), 100u);
+  for (size_t i = 0; i < a.size(); ++i) EXPECT_EQ(a[i], b[i]);
+  EXPECT_NE(a[0], c[0]);
+  for (const auto& p : a) EXPECT_LE(p.cwiseAbs().maxCoeff(), 1.0);
+  EXPECT_EQ(seed_count(100), 800);
+}
+
+TEST(Voronoi, NodesAreCircumcentresOfEmptyDelaunaySpheres) {
+  const Points p = draw_seed_points(3, seed_count(30));
+  const Voronoi v = voronoi(p);
+  ASSERT_GT(v.network.nodes(), 1000);
+  for (int i = 0; i < v.network.nodes(); ++i) {
+    const auto& gen = v.generators[i];
+    ASSERT_EQ(gen.size(), 4u) << "a generic point set has simplicial Delaunay cells";
+    const Eigen::Vector3d& x = v.network.X[i];
+    const double r = (x - p[gen[0]]).norm();
+    for (int g : gen) EXPECT_NEAR((x - p[g]).norm(), r, 1e-9 * std::max(r, 1.0));
+    // Empty sphere: no seed point strictly inside (checked on nodes of moderate radius, the
+    // hull's far circumcentres being irrelevant to the RVE).
+    if (r > 2) continue;
+    for (size_t k = 0; k < p.size(); ++k) EXPECT_GE((x - p[k]).norm(), r * (1 - 1e-9));
+  }
+}
+
+TEST(Voronoi, InteriorNodesHaveDegreeFour) {
+  const Voronoi v = voronoi(draw_seed_points(5, seed_count(30)));
+  std::vector<int> degree(v.network.nodes(), 0);
+  for (const auto& f : v.network.fibres) ++degree[f.a], ++degree[f.b];
+  int deep = 0;
+  for (int i = 0; i < v.network.nodes(); ++i)
+    if (v.network.X[i].cwiseAbs().maxCoeff() < 0.6) {  // well inside the parent box
+      EXPECT_EQ(degree[i], 4) << "node " << i;
+      ++deep;
+    }
+  EXPECT_GT(deep, 100);
+}
+
+class RveNetwork : public ::testing::TestWithParam<double> {};
+
+TEST_P(RveNetwork, IsInsideOnFacesConnectedAndFourValent) {
+  const double p = GetParam();
+  const Voronoi v = voronoi(draw_seed_points(9, seed_count(60)));
+  ClipReport rep;
+  const Network net = prestretch_and_clip(v.network, p, 1e-9, &rep);
+  EXPECT_EQ(rep.nodes, net.nodes());
+  EXPECT_EQ(rep.fibres, net.size());
+  std::vector<int> degree(net.nodes(), 0);
+  for (const auto& f : net.fibres) ++degree[f.a], ++degree[f.b];
+  int boundary = 0;
+  for (int i = 0; i < net.nodes(); ++i) {
+    EXPECT_LE(net.X[i].cwiseAbs().maxCoeff(), 0.5);
+    if (net.boundary(i)) {
+      ++boundary;
+      EXPECT_EQ(net.X[i][face_axis(net.face[i])], face_coordinate(net.face[i])) << "exactly on its face";
+      EXPECT_GE(degree[i], 1);
+    } else if (rep.merged_nodes == 0) {
+      EXPECT_EQ(degree[i], 4) << "interior node " << i;
+    }
+  }
+  EXPECT_EQ(boundary, rep.boundary_nodes);
+  EXPECT_NO_THROW(validate_rve(net));  // nothing floats: every node reaches the boundary
+  // The counts add up: raw fibres that reach the RVE = kept + all removals.
+  EXPECT_EQ(rep.clipped_fibres, rep.fibres + rep.zero_length_fibres + rep.duplicate_fibres +
+                                    rep.component_fibres + rep.pruned_fibres);
+}
+
+INSTANTIATE_TEST_SUITE_P(Prestretch, RveNetwork, ::testing::Values(1.0, 1.5, 2.5, 4.0),
+                         [](const ::testing::TestParamInfo<double>& i) { return "p" + std::to_string(i.index); });
+
+}  // namespace

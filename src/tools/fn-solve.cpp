@@ -40,15 +40,17 @@ void write_fibres(const std::string& path, const Rve& rve, const Eigen::VectorXd
 
 int main(int argc, char** argv) {
   Tool tool("fn-solve", "--network RVE.net --output RUN.sol [options]",
-            "Applies lambda_1 to the RVE, leaves the 2- and 3-faces free, and finds the stable\n"
-            "equilibrium of fibres (Eq. 1) in parallel with a neo-Hookean matrix (Eq. 3) by a\n"
-            "globalised Newton method with the exact sparse Hessian. Exit 1 if it cannot.");
+            "Applies lambda_1 to the RVE along --axis (default 1), leaves the other faces free, and\n"
+            "finds the stable equilibrium of fibres (Eq. 1) in parallel with a neo-Hookean matrix\n"
+            "(Eq. 3) by Newton's method with the exact sparse Hessian and a trust region.\n"
+            "Exit 1, with the reason, if it cannot.");
   tool.options.add_options()
       ("network,n", po::value<std::string>()->required(), "the RVE network (fn-prestretch)")
       ("output,o", po::value<std::string>()->required(), "output: the solution")
       ("fibres", po::value<std::string>(), "output: per-fibre stretch and deformed coordinates")
       ("label", po::value<std::string>()->default_value("-"), "a name for the run (e.g. its group)")
       ("lambda1", po::value<double>()->default_value(1.1), "applied stretch lambda_1 (> 0)")
+      ("axis", po::value<int>()->default_value(1), "the loaded axis, 1, 2 or 3 (the paper's: 1); the other two are free")
       ("G", po::value<double>()->default_value(0.0), "matrix shear modulus G [Pa]")
       ("nu-m", po::value<double>()->default_value(0.1), "matrix Poisson's ratio nu_m, in (-1, 0.5)")
       ("B", po::value<double>()->default_value(3.8), "fibre nonlinearity B (>= 0)")
@@ -64,6 +66,8 @@ int main(int argc, char** argv) {
     require(G >= 0 && std::isfinite(G), "G", "must be finite and >= 0");
     require(nu > -1 && nu < 0.5, "nu-m", "must lie in (-1, 0.5); 0.5 is incompressible and outside this law");
     require(B >= 0 && B <= 200, "B", "must be in [0, 200]");
+    const int axis = vm["axis"].as<int>() - 1;
+    require(axis >= 0 && axis <= 2, "axis", "must be 1, 2 or 3");
     NewtonOptions opt;
     opt.tol = vm["tol"].as<double>();
     opt.load_steps = vm["load-steps"].as<int>();
@@ -78,7 +82,7 @@ int main(int argc, char** argv) {
     validate_rve(net);
     const double side = phys.side(net.total_length());
     const double unit = phys.stress_unit(side);  // Pa per natural stress unit
-    const Rve rve(net, FibreLaw{B}, MatrixLaw(G / unit, nu));
+    const Rve rve(net, FibreLaw{B}, MatrixLaw(G / unit, nu), axis);
     const NewtonResult r = solve(rve, l1, opt);
     if (!r.converged) throw NumericalError(r.reason);
     if (r.inertia.negative > 0) throw NumericalError("the equilibrium found is unstable");
@@ -106,7 +110,7 @@ int main(int argc, char** argv) {
       for (int i = 0; i < 3; ++i)
         for (int j = 0; j < 3; ++j)
           s.add("sigma_" + std::string(names[k]) + "_" + std::to_string(i + 1) + std::to_string(j + 1) + "_Pa", (*tensors[k])(i, j) * unit);
-    s.add("nfm_share", m.sigma_tot(0, 0) != 0 ? m.sigma_nfm(0, 0) / m.sigma_tot(0, 0) : 0.0);
+    s.add("nfm_share", m.sigma_tot(axis, axis) != 0 ? m.sigma_nfm(axis, axis) / m.sigma_tot(axis, axis) : 0.0);
     s.add("mean_fibre_stretch", m.mean_stretch);
     s.add("tension_fraction", m.tension);
     s.add("compression_fraction", m.compression);
