@@ -5,6 +5,20 @@
 
 namespace fibnet {
 
+FibreLaw::FibreLaw(double B_) : B(B_) {
+  // c_m = sum over n + k + 1 = m of a^(n-1) / (2 n!) C(n,k) 2^(n-k) / m.
+  const double a = 0.5 * B;
+  double an = 0.5;  // a^(n-1) / (2 n!)
+  for (int n = 1; n <= kTerms; ++n) {
+    if (n > 1) an *= a / n;
+    double binom = 1;
+    for (int k = 0; k <= n; ++k) {
+      c_[n + k + 1] += an * binom * std::ldexp(1.0, n - k) / (n + k + 1);
+      binom = binom * (n - k) / (k + 1);
+    }
+  }
+}
+
 double FibreLaw::force(double lambda) const {
   const double eps = 0.5 * (lambda - 1) * (lambda + 1);
   return B == 0 ? eps : std::expm1(B * eps) / B;
@@ -27,24 +41,10 @@ double FibreLaw::energy_closed(double lambda) const {
 }
 
 double FibreLaw::energy_series(double lambda) const {
-  const double a = 0.5 * B, du = lambda - 1;
-  double sum = 0;
-  double an = 0.5;  // a^(n-1) / (2 n!)
-  for (int n = 1; n <= 60; ++n) {
-    if (n > 1) an *= a / n;
-    // inner = sum_k C(n,k) 2^(n-k) du^(n+k+1) / (n+k+1)
-    double inner = 0, binom = 1, pow2 = std::ldexp(1.0, n), dupow = std::pow(du, n + 1);
-    for (int k = 0; k <= n; ++k) {
-      inner += binom * pow2 * dupow / (n + k + 1);
-      binom = binom * (n - k) / (k + 1);
-      pow2 *= 0.5;
-      dupow *= du;
-    }
-    const double term = an * inner;
-    sum += term;
-    if (std::abs(term) <= 1e-18 * std::abs(sum) || an == 0) break;
-  }
-  return sum;
+  const double du = lambda - 1;
+  double u = 0;
+  for (int m = static_cast<int>(c_.size()) - 1; m >= 2; --m) u = (u + c_[m]) * du;
+  return u * du;
 }
 
 }  // namespace fibnet

@@ -9,13 +9,17 @@
 // D being Dawson's integral (GSL). That difference cancels catastrophically as a w -> 0 (near
 // lambda = 1, or for small B), where the series in a (exact integration of w^n, n >= 1)
 //   u = sum_{n>=1} a^(n-1) / (2 n!) sum_{k=0}^{n} C(n,k) 2^(n-k) du^(n+k+1) / (n+k+1),
-// du = lambda - 1, converges fast and has no cancellation. The switch is at |a w| = 1/2.
+// du = lambda - 1, converges fast and has no cancellation. The switch is at |a w| = 1/2, where
+// n <= 18 terms reach 1e-21; collected by powers of du, the series is a polynomial of degree 37
+// whose coefficients depend on B alone, computed once and evaluated by Horner's rule.
 #pragma once
+#include <array>
 
 namespace fibnet {
 
 struct FibreLaw {
-  double B = 3.8;  // nonlinearity, paper (Model Formulation)
+  explicit FibreLaw(double B = 3.8);
+  double B;  // nonlinearity, paper (Model Formulation): 3.8
 
   double force(double lambda) const;      // F / (E_f A)
   double stiffness(double lambda) const;  // dF/dlambda = exp(B eps) lambda
@@ -25,6 +29,10 @@ struct FibreLaw {
   double energy_closed(double lambda) const;
 
   static constexpr double kSwitch = 0.5;  // |a w| below which the series is used
+  static constexpr int kTerms = 18;       // n = 1..kTerms
+
+ private:
+  std::array<double, 2 * kTerms + 2> c_{};  // u = sum_m c_m du^m, m = 0 .. 2 kTerms + 1
 };
 
 }  // namespace fibnet

@@ -81,6 +81,19 @@ TEST(FibreLaw, SeriesAndClosedFormAgreeWhereTheyMeet) {
   }
 }
 
+TEST(FibreLaw, SeriesMatchesClosedFormAcrossItsRange) {
+  // Inside the series' range but where the closed form still has most of its digits
+  // (|a w| >= 0.05, cancellation at most a factor ~40).
+  for (double B : {0.01, 0.1, 1.0, 3.8, 30.0}) {
+    const FibreLaw law{B};
+    for (double lam = 0.05; lam <= 8.0; lam += 0.01) {
+      const double aw = std::abs(0.5 * B * (lam * lam - 1));
+      if (aw < 0.05 || aw > FibreLaw::kSwitch) continue;
+      EXPECT_NEAR(law.energy_series(lam), law.energy_closed(lam), 1e-12 * law.energy_closed(lam)) << B << " " << lam;
+    }
+  }
+}
+
 TEST(FibreLaw, LinearLimitAsBVanishes) {
   // B -> 0: F = eps, u = (lambda^3 / 3 - lambda + 2/3) / 2.
   for (double lam = 0.3; lam <= 3.0; lam += 0.1) {
