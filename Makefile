@@ -1,58 +1,73 @@
 # fibnet: Lake, Hadi, Lai & Barocas (2012), from raw seeds to every table and figure.
 #
-# The pipeline, as in the paper's Methods:
-#   seed   --fn-generate-->   out/points/sS_dD.pts + out/raw/sS_dD.net  (Voronoi, Qhull)
-#   raw    --fn-prestretch--> out/rve/sS_dD_pP.net                      (align, clip, prune)
-#   rve    --fn-solve------>  out/sol/sS_dD_pP_GG_nuN.sol               (lambda_1 = 1.1, free sides)
-#   sols   --fn-summarize-->  out/tables/*.tsv
-#   table  --fn-stats------>  out/tables/*-stats.txt
-# Every file's name carries the parameters that made it, so a result leads back to its inputs.
-# Parameters come from data/ (model.txt, seeds.txt, groups.txt, sweep.txt).
+# The pipeline, as in the paper's Methods (every name carries the parameters that made it):
+#   seed S, density D  --fn-generate-->   out/points/sS_dD.pts, out/raw/sS_dD.net   (Voronoi, Qhull)
+#   raw network        --fn-prestretch--> out/rve/sS_dD_pP.net                      (align, clip, prune)
+#   RVE, G, nu_m       --fn-solve------>  out/sol/sS_dD_pP_GG_nuN.sol               (lambda_1 = 1.1)
+#                                         out/fib/....sol + .fib                    (with per-fibre data)
+#   solutions          --fn-summarize-->  out/tables/*.tsv
+#   tables             --fn-stats------>  out/tables/*-stats.txt, *-grid.txt
+#   tables, fibres     --gnuplot------->  figures/*.png, figures/*.svg
+# Parameters: data/model.txt, data/calibration.txt, data/seeds.txt, data/groups.txt, data/sweep.txt.
 #
-#   make all        the paper's study     make test    unit and pipeline tests
-#   make clean      remove out/ and build/
+#   make all          every figure and table          make test        unit, pipeline, reproduction
+#   make groups       the 15 group solves, tables     make sweep       the 330 sweep solves, tables
+#   make calibrate    the seed-density/prestretch calibration
+#   make readme       the README's tables from out/tables
+#   make clean        out/ and build/                 make clean-figures   the figures only
 # Solves run through $(RUN), empty by default: make -j200 RUN='srun -N1 -n1' runs them on Slurm.
+# A reduced study: make OUT=out-small FIG=out-small/figures SEEDS='1 2' SWEEP_G='1 110' ...
 
 SHELL := /bin/bash
 .DELETE_ON_ERROR:
 .SECONDEXPANSION:
 .SUFFIXES:
+.SECONDARY:
 
 BUILD ?= build
 BIN := $(BUILD)/bin
 OUT ?= out
+FIG ?= figures
+TAB := $(OUT)/tables
 RUN ?=
 JOBS ?= 2
+GNUPLOT ?= gnuplot
 
-param = $(shell awk '$$1 == "$(1)" { print $$2 }' data/model.txt)
-DENSITY := $(call param,seed_density)
-PRESTRETCH := $(call param,prestretch)
+# ---- parameters from data/ ------------------------------------------------------------------
+param = $(shell awk '$$1 == "$(1)" { print $$2 }' data/model.txt data/calibration.txt)
+row = $(shell awk '$$1 == "$(2)" { $$1 = ""; print }' data/$(1))
+DENSITY ?= $(call param,seed_density)
+PRESTRETCH ?= $(call param,prestretch)
 NU_M := $(call param,nu_m)
-SEEDS := $(shell awk '!/^#/ && NF { print $$1 }' data/seeds.txt)
+SEEDS ?= $(shell awk '!/^#/ && NF { print $$1 }' data/seeds.txt)
 GROUPS := $(shell awk '!/^#/ && NF { print $$1 }' data/groups.txt)
 group_G = $(shell awk '$$1 == "$(1)" { print $$2 }' data/groups.txt)
+SWEEP_G ?= $(call row,sweep.txt,G)
+SWEEP_NU ?= $(call row,sweep.txt,nu_m)
+NET := d$(DENSITY)_p$(PRESTRETCH)
+FIRST := $(firstword $(SEEDS))
 
-# The physical and fibre parameters every solve gets (from data/model.txt).
 SOLVE_FLAGS := --lambda1 $(call param,lambda1) --B $(call param,fibre_B) \
   --fibre-modulus $(call param,fibre_modulus) --fibre-radius $(call param,fibre_radius) \
   --concentration $(call param,concentration) --collagen-density $(call param,collagen_density) \
   --tol $(call param,tolerance)
 
-# Field f of a run's stem, e.g. $(call field,G,s1_d100_p2.5_G110_nu0.1) = 110.
+# Field f of a run's stem: $(call field,G,s1_d100_p2.5_G110_nu0.1) = 110.
 field = $(patsubst $(1)%,%,$(filter $(1)%,$(subst _, ,$(2))))
-NET := d$(DENSITY)_p$(PRESTRETCH)
+# The RVE network a run's stem names.
+rve_of = $(OUT)/rve/$(subst $(eval) ,_,$(filter s% d% p%,$(subst _, ,$(1)))).net
 # The label a solution carries: its group's name if (G, nu_m) is a group's, else "-".
 label_of = $(or $(shell awk '!/^#/ && $$2 == "$(1)" && $$3 == "$(2)" { print $$1 }' data/groups.txt),-)
+solve = $(RUN) $(BIN)/fn-solve --network $< $(SOLVE_FLAGS) --G $(call field,G,$*) \
+  --nu-m $(call field,nu,$*) --label $(call label_of,$(call field,G,$*),$(call field,nu,$*))
+col = $$(pipeline/column.sh $(1) $(2))
 
 TOOLS := $(addprefix $(BIN)/,fn-generate fn-prestretch fn-solve fn-summarize fn-stats)
 SOURCES := CMakeLists.txt $(wildcard src/*.hpp src/*.cpp src/tools/*.cpp)
 
-.PHONY: all tools deps test check clean clean-figures groups
-.SECONDARY:
+.PHONY: all tools deps test clean clean-figures groups sweep figures tables calibrate readme
 
-all: groups
-
-# ---- build ---------------------------------------------------------------------------------
+# ---- build ------------------------------------------------------------------------------------
 deps: $(BUILD)/deps.stamp
 $(BUILD)/deps.stamp: pipeline/install-deps.sh
 	@mkdir -p $(BUILD)
@@ -65,8 +80,8 @@ $(TOOLS) &: $(SOURCES) tests/CMakeLists.txt $(BUILD)/deps.stamp
 	cmake --build $(BUILD) -j$(JOBS)
 	@touch $(TOOLS)
 
-# ---- networks: seeds -> points -> raw Voronoi network -> RVE ---------------------------------
-$(OUT)/points/%.pts $(OUT)/raw/%.net: $(BIN)/fn-generate
+# ---- networks: seed -> points -> raw Voronoi network -> RVE -------------------------------------
+$(OUT)/points/%.pts $(OUT)/raw/%.net &: $(BIN)/fn-generate
 	@mkdir -p $(OUT)/points $(OUT)/raw
 	$(BIN)/fn-generate --seed $(call field,s,$*) --density $(call field,d,$*) \
 	  --points $(OUT)/points/$*.pts --output $(OUT)/raw/$*.net
@@ -75,24 +90,107 @@ $(OUT)/rve/%.net: $(OUT)/raw/$$(word 1,$$(subst _p, ,$$*)).net $(BIN)/fn-prestre
 	@mkdir -p $(@D)
 	$(BIN)/fn-prestretch --input $< --stretch $(call field,p,$*) --output $@
 
-# ---- solves ----------------------------------------------------------------------------------
-rve_of = $(OUT)/rve/$(subst $(eval) ,_,$(filter s% d% p%,$(subst _, ,$(1)))).net
+# ---- solves: out/sol without, out/fib with per-fibre output -----------------------------------
 $(OUT)/sol/%.sol: $$(call rve_of,$$*) $(BIN)/fn-solve
 	@mkdir -p $(@D)
-	$(RUN) $(BIN)/fn-solve --network $< --output $@ $(SOLVE_FLAGS) \
-	  --G $(call field,G,$*) --nu-m $(call field,nu,$*) \
-	  --label $(call label_of,$(call field,G,$*),$(call field,nu,$*))
+	$(solve) --output $@
+	@echo "solves: $$(ls $(@D) | grep -c '\.sol$$') done in $(@D)" >&2
 
-# ---- the three groups (Figs. 3-5): 5 networks x NoAg/LoAg/HiAg --------------------------------
-GROUP_SOLS := $(foreach g,$(GROUPS),$(foreach s,$(SEEDS),$(OUT)/sol/s$(s)_$(NET)_G$(call group_G,$(g))_nu$(NU_M).sol))
-groups: $(OUT)/tables/groups.tsv $(OUT)/tables/groups-stats.txt
-$(OUT)/tables/groups.tsv: $(GROUP_SOLS) $(BIN)/fn-summarize
+$(OUT)/fib/%.sol $(OUT)/fib/%.fib &: $$(call rve_of,$$*) $(BIN)/fn-solve
+	@mkdir -p $(@D)
+	$(solve) --output $(OUT)/fib/$*.sol --fibres $(OUT)/fib/$*.fib
+
+# ---- the three groups (Figs. 3-5): n networks x NoAg/LoAg/HiAg -------------------------------
+group_stem = s$(2)_$(NET)_G$(call group_G,$(1))_nu$(NU_M)
+GROUP_SOLS := $(foreach g,$(GROUPS),$(foreach s,$(SEEDS),$(OUT)/fib/$(call group_stem,$(g),$(s)).sol))
+GROUP_FIBS := $(GROUP_SOLS:.sol=.fib)
+groups: $(TAB)/groups.tsv $(TAB)/groups-stats.txt
+
+$(TAB)/groups.tsv: $(GROUP_SOLS) $(BIN)/fn-summarize
 	@mkdir -p $(@D)
 	$(BIN)/fn-summarize --output $@ $(GROUP_SOLS)
-$(OUT)/tables/groups-stats.txt: $(OUT)/tables/groups.tsv $(BIN)/fn-stats
-	$(BIN)/fn-stats --input $< --output $@ --group-by label --pair-by network
+$(TAB)/groups-stats.txt: $(TAB)/groups.tsv $(BIN)/fn-stats
+	$(BIN)/fn-stats --input $< --output $@ --group-by label --pair-by network --test mean_fibre_stretch
 
-# ---- tests -----------------------------------------------------------------------------------
+# ---- the sweep (Figs. 6-7): every network x G x nu_m ---------------------------------------------
+SWEEP_SOLS := $(foreach s,$(SEEDS),$(foreach G,$(SWEEP_G),$(foreach nu,$(SWEEP_NU),$(OUT)/sol/s$(s)_$(NET)_G$(G)_nu$(nu).sol)))
+SWEEP_COLUMNS := sigma_nfm_11_Pa,sigma_col_11_Pa,sigma_tot_11_Pa,poisson,mean_fibre_stretch,J
+sweep: $(TAB)/sweep.tsv $(TAB)/sweep-grid.txt $(TAB)/sweep-stats.txt
+
+$(TAB)/sweep.tsv: $(SWEEP_SOLS) $(BIN)/fn-summarize
+	@mkdir -p $(@D)
+	$(BIN)/fn-summarize --output $@ $(SWEEP_SOLS)
+$(TAB)/sweep-grid.txt: $(TAB)/sweep.tsv $(BIN)/fn-stats
+	$(BIN)/fn-stats --input $< --output $@ --grid G_Pa,nu_m --columns $(SWEEP_COLUMNS)
+$(TAB)/sweep-stats.txt: $(TAB)/sweep.tsv $(BIN)/fn-stats
+	$(BIN)/fn-stats --input $< --output $@ --group-by G_Pa --pair-by none --test poisson \
+	  --columns poisson,mean_fibre_stretch --correlate poisson,mean_fibre_stretch
+
+# ---- figures (gnuplot; PNG for the README, SVG as the vector format) ---------------------------
+FIGURES := fig1b fig3 fig4 fig5 fig6 fig7
+figures: $(foreach f,$(FIGURES),$(FIG)/$(f).png)
+# plot SCRIPT, NAME, VARIABLES: run gnuplot to temporary names, then rename both outputs.
+plot = mkdir -p $(FIG) && $(GNUPLOT) -e "out='$(FIG)/.$(2).tmp'; $(3)" figures/$(1).gp && \
+  mv $(FIG)/.$(2).tmp.png $(FIG)/$(2).png && mv $(FIG)/.$(2).tmp.svg $(FIG)/$(2).svg
+
+$(FIG)/fig1b.png $(FIG)/fig1b.svg &: figures/fig1b.gp figures/common.gp $(OUT)/rve/s$(FIRST)_$(NET).net $$(word 1,$$(FIG4_FIBS))
+	$(call plot,fig1b,fig1b,net='$(OUT)/rve/s$(FIRST)_$(NET).net'; fib='$(word 1,$(FIG4_FIBS))')
+
+$(FIG)/fig3.png $(FIG)/fig3.svg &: figures/fig3.gp figures/common.gp $(TAB)/groups-stats.txt
+	$(call plot,fig3,fig3,stats='$(TAB)/groups-stats.txt')
+
+FIG4_FIBS := $(foreach g,$(GROUPS),$(OUT)/fib/$(call group_stem,$(g),$(FIRST)).fib)
+$(FIG)/fig4.png $(FIG)/fig4.svg &: figures/fig4.gp figures/common.gp $(FIG4_FIBS)
+	$(call plot,fig4,fig4,f1='$(word 1,$(FIG4_FIBS))'; f2='$(word 2,$(FIG4_FIBS))'; f3='$(word 3,$(FIG4_FIBS))'; seed='$(FIRST)')
+
+fibs_of = $(foreach s,$(SEEDS),$(OUT)/fib/$(call group_stem,$(1),$(s)).fib)
+pvalue = $$(awk '$$1 == "two_sample" && $$3 == "$(2)" && $$4 == "$(3)" { print $$9 }' $(1))
+$(FIG)/fig5.png $(FIG)/fig5.svg &: figures/fig5.gp figures/common.gp $(GROUP_FIBS) $(TAB)/groups-stats.txt
+	$(call plot,fig5,fig5,stats='$(TAB)/groups-stats.txt'; noag='$(call fibs_of,NoAg)'; loag='$(call fibs_of,LoAg)'; hiag='$(call fibs_of,HiAg)'; \
+	  p01=$(call pvalue,$(TAB)/groups-stats.txt,NoAg,LoAg); p02=$(call pvalue,$(TAB)/groups-stats.txt,NoAg,HiAg); p12=$(call pvalue,$(TAB)/groups-stats.txt,LoAg,HiAg))
+
+$(FIG)/fig6.png $(FIG)/fig6.svg &: figures/fig6.gp figures/common.gp $(TAB)/sweep-grid.txt
+	$(call plot,fig6,fig6,grid='$(TAB)/sweep-grid.txt'; zoom=110)
+
+$(FIG)/fig7.png $(FIG)/fig7.svg &: figures/fig7.gp figures/common.gp $(TAB)/sweep-grid.txt $(TAB)/sweep.tsv $(TAB)/sweep-stats.txt
+	$(call plot,fig7,fig7,grid='$(TAB)/sweep-grid.txt'; zoom=110; runs='$(TAB)/sweep.tsv'; \
+	  cnu=$(call col,$(TAB)/sweep.tsv,poisson); cfs=$(call col,$(TAB)/sweep.tsv,mean_fibre_stretch); \
+	  r=$$(awk '$$1 == "pearson" { print $$5 }' $(TAB)/sweep-stats.txt))
+
+# ---- tables for the README ---------------------------------------------------------------------
+TABLES := $(TAB)/groups.md $(TAB)/stats.md $(TAB)/sweep.md $(TAB)/comparison.md
+tables: $(TABLES)
+$(TAB)/groups.md: pipeline/render-tables.sh $(TAB)/groups-stats.txt
+	pipeline/render-tables.sh groups $(TAB)/groups-stats.txt >$@.tmp && mv $@.tmp $@
+$(TAB)/stats.md: pipeline/render-tables.sh $(TAB)/groups-stats.txt
+	pipeline/render-tables.sh stats $(TAB)/groups-stats.txt >$@.tmp && mv $@.tmp $@
+$(TAB)/sweep.md: pipeline/render-tables.sh $(TAB)/sweep-grid.txt
+	pipeline/render-tables.sh sweep $< >$@.tmp && mv $@.tmp $@
+$(TAB)/comparison.md: pipeline/compare.sh data/paper.txt $(TAB)/groups.tsv $(TAB)/groups-stats.txt $(TAB)/sweep-grid.txt $(TAB)/sweep-stats.txt
+	pipeline/compare.sh data/paper.txt $(TAB) >$@.tmp && mv $@.tmp $@
+
+readme: $(TABLES)
+	pipeline/update-readme.sh README.md $(TAB)
+
+all: groups sweep figures tables
+
+# ---- calibration (make calibrate): NoAg over seed density x prestretch ------------------------------
+CAL_D ?= 60 80 100 120 150
+CAL_P ?= 1.5 2 2.5 3
+CAL_SOLS := $(foreach d,$(CAL_D),$(foreach p,$(CAL_P),$(foreach s,$(SEEDS),$(OUT)/sol/s$(s)_d$(d)_p$(p)_G0_nu$(NU_M).sol)))
+calibrate: $(OUT)/calibrate/verdict.txt $(FIG)/calibration.png
+	@cat $<
+$(OUT)/calibrate/runs.tsv: $(CAL_SOLS) $(BIN)/fn-summarize
+	@mkdir -p $(@D)
+	$(BIN)/fn-summarize --output $@ $(CAL_SOLS)
+$(OUT)/calibrate/grid.txt: $(OUT)/calibrate/runs.tsv $(BIN)/fn-stats
+	$(BIN)/fn-stats --input $< --output $@ --grid seed_density,prestretch --columns fibres,poisson,side_um,omega_11
+$(OUT)/calibrate/verdict.txt: $(OUT)/calibrate/grid.txt pipeline/calibrate-verdict.sh data/calibration.txt
+	pipeline/calibrate-verdict.sh $< data/calibration.txt >$@.tmp && mv $@.tmp $@
+$(FIG)/calibration.png $(FIG)/calibration.svg &: figures/calibration.gp figures/common.gp $(OUT)/calibrate/grid.txt
+	$(call plot,calibration,calibration,grid='$(OUT)/calibrate/grid.txt'; density=$(DENSITY); prestretch=$(PRESTRETCH); densities='$(CAL_D)')
+
+# ---- tests ------------------------------------------------------------------------------------
 test: $(TOOLS)
 	cmake --build $(BUILD) -j$(JOBS)
 	cd $(BUILD) && ctest --output-on-failure -j$(JOBS)
@@ -100,3 +198,5 @@ test: $(TOOLS)
 
 clean:
 	rm -rf $(OUT) $(BUILD)
+clean-figures:
+	rm -f $(foreach f,$(FIGURES) calibration,$(FIG)/$(f).png $(FIG)/$(f).svg)

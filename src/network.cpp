@@ -108,6 +108,7 @@ Network read_network(const std::string& path) {
     if (ended || s[0] != '#') in.fail("unexpected content after the fibre block");
   }
   if (!ended) in.fail("truncated: missing '# end'");
+  net.meta = in.header();
   return net;
 }
 

@@ -18,6 +18,7 @@
 //   # end
 #pragma once
 #include <Eigen/Core>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -36,12 +37,17 @@ struct Network {
   // Source lines of each node and fibre when read from a file (for error messages), else empty.
   std::vector<int> node_line, fibre_line;
   std::string source;
+  std::map<std::string, std::string> meta;  // the "# key = value" header items, when read
 
   int nodes() const { return static_cast<int>(X.size()); }
   int size() const { return static_cast<int>(fibres.size()); }
   bool boundary(int i) const { return face[i] != 0; }
   double rest_length(int f) const { return (X[fibres[f].b] - X[fibres[f].a]).norm(); }
   double total_length() const;
+  std::string meta_or(const std::string& key, const std::string& fallback) const {
+    auto it = meta.find(key);
+    return it == meta.end() ? fallback : it->second;
+  }
 };
 
 // Reads and checks the format: structure, counts, finite coordinates, face codes, node ids,

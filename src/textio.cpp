@@ -97,6 +97,8 @@ bool LineReader::raw(std::string& line) {
   if (pos_ >= lines_.size()) return false;
   line = lines_[pos_++];
   line_no_ = static_cast<int>(pos_);
+  std::string k, v;
+  if (parse_header_item(line, k, v)) header_[k] = v;
   return true;
 }
 
@@ -105,11 +107,7 @@ bool LineReader::next(std::vector<std::string>& tokens) {
   while (raw(s)) {
     size_t a = s.find_first_not_of(" \t\r");
     if (a == std::string::npos) continue;
-    if (s[a] == '#') {
-      std::string k, v;
-      if (parse_header_item(s.substr(a), k, v)) header_[k] = v;
-      continue;
-    }
+    if (s[a] == '#') continue;
     tokens = split(s);
     return true;
   }

@@ -50,9 +50,9 @@ class LineReader {
   explicit LineReader(const std::string& path);  // throws InputError if unreadable
 
   // Next line that is neither blank nor a comment, split on whitespace; false at end of file.
-  // '#' lines passed on the way are collected in header() ("# key = value" only).
   bool next(std::vector<std::string>& tokens);
   // Next line, whatever it is (for strict structural lines); false at end of file.
+  // Both collect the "# key = value" lines they pass in header().
   bool raw(std::string& line);
 
   const std::map<std::string, std::string>& header() const { return header_; }

@@ -40,6 +40,8 @@ int main(int argc, char** argv) {
     const Network rve = prestretch_and_clip(raw, p, tol, &r);
     const Eigen::Matrix3d omega = orientation_tensor(rve);
     Header h = tool.header("network", vm);
+    h.add("seed", raw.meta_or("param.seed", "-"));
+    h.add("seed_density", raw.meta_or("param.density", "-"));
     h.add("prestretch", p);
     for (int i = 0; i < 3; ++i)
       for (int j = 0; j < 3; ++j) h.add("omega_" + std::to_string(i + 1) + std::to_string(j + 1), omega(i, j));

@@ -91,6 +91,10 @@ int main(int argc, char** argv) {
     Solution s;
     s.add("label", vm["label"].as<std::string>());
     s.add("network", vm["network"].as<std::string>());
+    s.add("seed", net.meta_or("seed", "-"));
+    s.add("seed_density", net.meta_or("seed_density", "-"));
+    s.add("prestretch", net.meta_or("prestretch", "-"));
+    s.add("omega_11", net.meta_or("omega_11", "-"));
     s.add("fibres", net.size());
     s.add("nodes", net.nodes());
     s.add("dofs", rve.dofs());

@@ -2,6 +2,9 @@
 // corrected post hoc t-tests (the paper's method); and the paired alternative, since the same
 // networks appear in every group (MODEL.md 7).
 #include <algorithm>
+#include <cmath>
+#include <gsl/gsl_cdf.h>
+#include <limits>
 #include <map>
 
 #include "cli.hpp"
@@ -23,6 +26,39 @@ std::vector<std::string> csv(const std::string& s) {
   }
   return out;
 }
+// The grid mode: rows grouped by the values of two numeric columns, in numeric order.
+void write_grid(const Table& t, const po::variables_map& vm, Header h) {
+  const auto ab = csv(vm["grid"].as<std::string>());
+  if (ab.size() != 2) throw InputError("--grid: give two columns, A,B");
+  const auto A = t.numbers(ab[0]), B = t.numbers(ab[1]);
+  const auto columns = csv(vm["columns"].as<std::string>());
+  std::vector<std::vector<double>> values;
+  for (const auto& c : columns) values.push_back(t.numbers(c));
+  std::map<std::pair<double, double>, std::vector<size_t>> cells;
+  for (size_t r = 0; r < t.rows.size(); ++r) cells[{A[r], B[r]}].push_back(r);
+  h.add("cells", std::to_string(cells.size()));
+  AtomicFile out(vm["output"].as<std::string>());
+  h.write(out);
+  std::string cols = ab[0] + " " + ab[1] + " n";
+  for (const auto& c : columns) cols += " mean_" + c + " sd_" + c + " ci95_half_" + c;
+  out.printf("# columns = %s\n", cols.c_str());
+  double last = std::numeric_limits<double>::quiet_NaN();
+  for (const auto& [key, rows] : cells) {
+    if (!std::isnan(last) && key.first != last) out.printf("\n");
+    last = key.first;
+    out.printf("%s %s %zu", fmt(key.first).c_str(), fmt(key.second).c_str(), rows.size());
+    for (const auto& v : values) {
+      std::vector<double> x;
+      for (size_t r : rows) x.push_back(v[r]);
+      const Describe d = describe(x);
+      out.printf(" %s %s %s", fmt(d.mean).c_str(), fmt(d.sd).c_str(), fmt(d.ci_half).c_str());
+    }
+    out.printf("\n");
+  }
+  out.printf("# end\n");
+  out.commit();
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -35,16 +71,21 @@ int main(int argc, char** argv) {
       ("input,i", po::value<std::string>()->required(), "summary table (fn-summarize)")
       ("output,o", po::value<std::string>()->required(), "output: the statistics")
       ("group-by", po::value<std::string>()->default_value("label"), "column that names the group")
-      ("pair-by", po::value<std::string>()->default_value("network"), "column that names the subject")
+      ("pair-by", po::value<std::string>()->default_value("network"), "column that names the subject, or 'none'")
       ("test", po::value<std::string>()->default_value("mean_fibre_stretch"), "column compared across groups")
       ("columns", po::value<std::string>()->default_value(
           "poisson,J,sigma_col_11_Pa,sigma_nfm_11_Pa,sigma_tot_11_Pa,nfm_share,mean_fibre_stretch"),
-          "comma-separated columns to describe per group");
+          "comma-separated columns to describe per group")
+      ("correlate", po::value<std::string>(), "X,Y: also Pearson's r of two columns over all rows")
+      ("grid", po::value<std::string>(), "A,B: instead, a table over the grid of two numeric columns "
+          "(a row per (A, B) with n and mean, SD, CI half-width of each column; a blank line after each A, for gnuplot)");
   return tool.main(argc, argv, [&](const po::variables_map& vm) {
     const Table t = read_table(vm["input"].as<std::string>());
     if (t.rows.empty()) throw InputError(t.source + ": the table has no rows");
+    if (vm.count("grid")) return write_grid(t, vm, tool.header("stats", vm));
     const int gcol = t.column(vm["group-by"].as<std::string>());
-    const int pcol = t.column(vm["pair-by"].as<std::string>());
+    const bool pairing = vm["pair-by"].as<std::string>() != "none";
+    const int pcol = pairing ? t.column(vm["pair-by"].as<std::string>()) : gcol;
     // Groups in order of first appearance; subjects likewise.
     std::vector<std::string> groups, subjects;
     for (const auto& row : t.rows) {
@@ -92,11 +133,11 @@ int main(int argc, char** argv) {
       }
     }
     const std::string test = vm["test"].as<std::string>();
-    out.printf("\n\n# block 1: ANOVA of %s across groups (oneway: the paper's; repeated: paired by %s)\n", test.c_str(), t.columns[pcol].c_str());
+    out.printf("\n\n# block 1: ANOVA of %s across groups (oneway: the paper's; repeated: paired by %s)\n", test.c_str(), pairing ? t.columns[pcol].c_str() : "none");
     out.printf("# columns = test variable F df1 df2 p\n");
     const FTest a = anova_oneway(by_group(test));
     out.printf("oneway %s %s %s %s %s\n", test.c_str(), fmt(a.F).c_str(), fmt(a.df1).c_str(), fmt(a.df2).c_str(), fmt(a.p).c_str());
-    const auto pg = groups.size() > 1 && subjects.size() > 1 ? paired(test) : std::vector<std::vector<double>>{};
+    const auto pg = pairing && groups.size() > 1 && subjects.size() > 1 ? paired(test) : std::vector<std::vector<double>>{};
     if (!pg.empty()) {
       const FTest rm = anova_repeated(pg);
       out.printf("repeated %s %s %s %s %s\n", test.c_str(), fmt(rm.F).c_str(), fmt(rm.df1).c_str(), fmt(rm.df2).c_str(), fmt(rm.p).c_str());
@@ -115,6 +156,17 @@ int main(int argc, char** argv) {
         out.printf("paired %s %s %s %s %s %s %s %s\n", test.c_str(), groups[i].c_str(), groups[j].c_str(), fmt(s.diff).c_str(),
                    fmt(s.t).c_str(), fmt(s.df).c_str(), fmt(s.p).c_str(), fmt(bonferroni(s.p, m)).c_str());
       }
+    if (vm.count("correlate")) {
+      const auto xy = csv(vm["correlate"].as<std::string>());
+      if (xy.size() != 2) throw InputError("--correlate: give two columns, X,Y");
+      const auto x = t.numbers(xy[0]), y = t.numbers(xy[1]);
+      const double r = correlation(x, y), n = static_cast<double>(x.size());
+      const double tr = r * std::sqrt((n - 2) / std::max(1e-300, 1 - r * r));
+      out.printf("\n\n# block 3: Pearson correlation over all %zu rows; p from t = r sqrt((n-2)/(1-r^2)), n-2 dof\n", x.size());
+      out.printf("# columns = test x y n r p\n");
+      out.printf("pearson %s %s %zu %s %s\n", xy[0].c_str(), xy[1].c_str(), x.size(), fmt(r).c_str(),
+                 fmt(n > 2 ? 2 * gsl_cdf_tdist_Q(std::abs(tr), n - 2) : 1.0).c_str());
+    }
     out.printf("# end\n");
     out.commit();
   });

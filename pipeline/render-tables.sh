@@ -1,0 +1,41 @@
+#!/bin/bash
+# render-tables.sh KIND FILE: a fibnet statistics file as a Markdown table for the README.
+#   groups FILE   per group: mean +- 95% CI half-width of each variable (fn-stats block 0)
+#   stats FILE    the ANOVA and the post hoc tests (fn-stats blocks 1 and 2)
+#   sweep FILE    the (G, nu_m) grid: mean and SD over the networks (fn-stats --grid)
+set -eu
+kind=$1 file=$2
+case $kind in
+groups)
+  awk '
+  /^# block 0/ { b = 0 } /^# block 1/ { b = 1 }
+  !/^#/ && NF && b == 0 { v[$1, $2] = sprintf(fmt($1), $4, $8); if (!($2 in seen)) { seen[$2] = 1; g[++ng] = $2 }; n[$2] = $3 }
+  function fmt(var) { return var == "nfm_share" ? "%.4f ± %.4f" : var ~ /Pa$/ ? "%.1f ± %.1f" : "%.4f ± %.4f" }
+  END {
+    print "| group | n | Poisson'"'"'s ratio | σ11 col [Pa] | σ11 nfm [Pa] | σ11 tot [Pa] | NFM share | mean fibre stretch | J |"
+    print "|---|---|---|---|---|---|---|---|---|"
+    for (i = 1; i <= ng; i++) { k = g[i]
+      printf "| %s | %s | %s | %s | %s | %s | %s | %s | %s |\n", k, n[k], v["poisson", k], v["sigma_col_11_Pa", k],
+        v["sigma_nfm_11_Pa", k], v["sigma_tot_11_Pa", k], v["nfm_share", k], v["mean_fibre_stretch", k], v["J", k] }
+  }' "$file" ;;
+stats)
+  awk '
+  /^# block 1/ { b = 1 } /^# block 2/ { b = 2 } /^# block 3/ { b = 3 }
+  !/^#/ && NF && b == 1 { a[++na] = sprintf("| %s ANOVA | %s | F(%g, %g) = %.4g | %.3g |", $1 == "oneway" ? "one-way (paper)" : "repeated-measures (paired)", $2, $4, $5, $3, $6) }
+  !/^#/ && NF && b == 2 { t[++nt] = sprintf("| %s t-test | %s vs %s | t(%g) = %.4g, diff = %.5f | %.3g |", $1 == "two_sample" ? "two-sample (paper)" : "paired", $4, $3, $7, $6, $5, $9) }
+  END {
+    print "| test | on | statistic | p (Bonferroni x3 for t-tests) |"
+    print "|---|---|---|---|"
+    for (i = 1; i <= na; i++) print a[i]
+    for (i = 1; i <= nt; i++) print t[i]
+  }' "$file" ;;
+sweep)
+  awk '
+  /^# columns = / { for (i = 4; i <= NF; i++) c[$i] = i - 3 }
+  function ms(name) { return sprintf("%.4g ± %.2g", $(c["mean_" name]), $(c["sd_" name])) }
+  !/^#/ && NF {
+    if (!h++) { print "| G [Pa] | ν_m | n | σ11 nfm [Pa] | σ11 col [Pa] | σ11 tot [Pa] | Poisson'"'"'s ratio | mean fibre stretch | J |"; print "|---|---|---|---|---|---|---|---|---|" }
+    printf "| %g | %g | %d | %s | %s | %s | %s | %s | %s |\n", $1, $2, $3, ms("sigma_nfm_11_Pa"), ms("sigma_col_11_Pa"),
+      ms("sigma_tot_11_Pa"), ms("poisson"), ms("mean_fibre_stretch"), ms("J") }' "$file" ;;
+*) echo "render-tables.sh: unknown kind '$kind'" >&2; exit 2 ;;
+esac
