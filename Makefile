@@ -65,7 +65,7 @@ col = $$(pipeline/column.sh $(1) $(2))
 TOOLS := $(addprefix $(BIN)/,fn-generate fn-prestretch fn-solve fn-summarize fn-stats)
 SOURCES := CMakeLists.txt $(wildcard src/*.hpp src/*.cpp src/tools/*.cpp)
 
-.PHONY: all tools deps test clean clean-figures groups sweep figures tables calibrate readme
+.PHONY: all tools deps test clean clean-figures groups sweep figures tables calibrate readme reference
 
 # ---- build ------------------------------------------------------------------------------------
 deps: $(BUILD)/deps.stamp
@@ -91,12 +91,12 @@ $(OUT)/rve/%.net: $(OUT)/raw/$$(word 1,$$(subst _p, ,$$*)).net $(BIN)/fn-prestre
 	$(BIN)/fn-prestretch --input $< --stretch $(call field,p,$*) --output $@
 
 # ---- solves: out/sol without, out/fib with per-fibre output -----------------------------------
-$(OUT)/sol/%.sol: $$(call rve_of,$$*) $(BIN)/fn-solve
+$(OUT)/sol/%.sol: $$(call rve_of,$$*) $(BIN)/fn-solve data/model.txt data/groups.txt
 	@mkdir -p $(@D)
 	$(solve) --output $@
 	@echo "solves: $$(ls $(@D) | grep -c '\.sol$$') done in $(@D)" >&2
 
-$(OUT)/fib/%.sol $(OUT)/fib/%.fib &: $$(call rve_of,$$*) $(BIN)/fn-solve
+$(OUT)/fib/%.sol $(OUT)/fib/%.fib &: $$(call rve_of,$$*) $(BIN)/fn-solve data/model.txt data/groups.txt
 	@mkdir -p $(@D)
 	$(solve) --output $(OUT)/fib/$*.sol --fibres $(OUT)/fib/$*.fib
 
@@ -165,7 +165,7 @@ $(TAB)/groups.md: pipeline/render-tables.sh $(TAB)/groups-stats.txt
 $(TAB)/stats.md: pipeline/render-tables.sh $(TAB)/groups-stats.txt
 	pipeline/render-tables.sh stats $(TAB)/groups-stats.txt >$@.tmp && mv $@.tmp $@
 $(TAB)/sweep.md: pipeline/render-tables.sh $(TAB)/sweep-grid.txt
-	pipeline/render-tables.sh sweep $< >$@.tmp && mv $@.tmp $@
+	pipeline/render-tables.sh sweep $(TAB)/sweep-grid.txt >$@.tmp && mv $@.tmp $@
 $(TAB)/comparison.md: pipeline/compare.sh data/paper.txt $(TAB)/groups.tsv $(TAB)/groups-stats.txt $(TAB)/sweep-grid.txt $(TAB)/sweep-stats.txt
 	pipeline/compare.sh data/paper.txt $(TAB) >$@.tmp && mv $@.tmp $@
 
@@ -187,7 +187,7 @@ $(OUT)/calibrate/grid.txt: $(OUT)/calibrate/runs.tsv $(BIN)/fn-stats
 	$(BIN)/fn-stats --input $< --output $@ --grid seed_density,prestretch --columns fibres,poisson,side_um,omega_11
 $(OUT)/calibrate/verdict.txt: $(OUT)/calibrate/grid.txt pipeline/calibrate-verdict.sh data/calibration.txt
 	pipeline/calibrate-verdict.sh $< data/calibration.txt >$@.tmp && mv $@.tmp $@
-$(FIG)/calibration.png $(FIG)/calibration.svg &: figures/calibration.gp figures/common.gp $(OUT)/calibrate/grid.txt
+$(FIG)/calibration.png $(FIG)/calibration.svg &: figures/calibration.gp figures/common.gp $(OUT)/calibrate/grid.txt data/calibration.txt
 	$(call plot,calibration,calibration,grid='$(OUT)/calibrate/grid.txt'; density=$(DENSITY); prestretch=$(PRESTRETCH); densities='$(CAL_D)')
 
 # ---- tests ------------------------------------------------------------------------------------
@@ -195,6 +195,13 @@ test: $(TOOLS)
 	cmake --build $(BUILD) -j$(JOBS)
 	cd $(BUILD) && ctest --output-on-failure -j$(JOBS)
 	@echo "make test: unit and pipeline tests passed"
+
+# The reduced study's key numbers, which make test checks: update them only on purpose.
+reference: $(TOOLS)
+	rm -rf $(OUT)/reduced
+	$(MAKE) -s OUT=$(OUT)/reduced FIG=$(OUT)/reduced/figures SEEDS="1 2" SWEEP_G="1 110 1310" SWEEP_NU="0 0.25 0.49" groups sweep tables
+	@mkdir -p tests/reference
+	pipeline/key-numbers.sh $(OUT)/reduced/tables >tests/reference/reduced.txt
 
 clean:
 	rm -rf $(OUT) $(BUILD)

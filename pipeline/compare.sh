@@ -10,7 +10,7 @@ col() { "$(dirname "$0")/column.sh" "$1" "$2"; }
 stat() { awk -v v="$1" -v g="$2" -v f="$3" '/^# block 1/ { exit } !/^#/ && $1 == v && $2 == g { print $f }' "$T/groups-stats.txt"; }
 G=$T/groups.tsv S=$T/sweep-grid.txt
 row() { printf '| %s | %s | %s | %s | %s |\n' "$1" "$2" "$3" "$4" "$5"; }
-yes() { awk -v c="$1" 'BEGIN { print (c ? "yes" : "no") }'; }
+yes() { if awk "BEGIN { exit !($1) }"; then echo yes; else echo no; fi; }
 
 echo "| claim | paper | this reproduction | holds | note |"
 echo "|---|---|---|---|---|"
@@ -59,10 +59,13 @@ row "sigma_11^nfm over (G, nu_m)" "negative at low G and moderate nu_m; a zero c
 
 # monotone COL DIR: the fraction of rows (fixed nu_m) along which COL rises (DIR 1) with G
 mono_G() { awk -v c="$1" -v d="$2" '!/^#/ && NF { k = $2; if (k in last) { t[k]++; if ((d > 0 && $c > last[k]) || (d < 0 && $c < last[k])) ok[k]++ } last[k] = $c }
-  END { for (k in t) { n++; if (ok[k] == t[k]) m++ } printf "%d/%d", m, n }' "$S"; }
-mc=$(mono_G "$ccol" 1) mt=$(mono_G "$ctot" 1)
-row "sigma^col, sigma^tot vs G (sweep)" "increase with G" "monotone in G at $mc (col) and $mt (tot) of the nu_m values" \
-  "$(yes "\"$mc\" == \"${mc#*/}/${mc#*/}\" && \"$mt\" == \"${mt#*/}/${mt#*/}\"" 2>/dev/null || echo no)" "Fig. 6b, c"
+  END { for (k in t) { n++; if (ok[k] == t[k]) m++ } printf "%d %d", m, n }' "$S"; }
+read -r mc nc <<<"$(mono_G "$ccol" 1)"
+read -r mt nt <<<"$(mono_G "$ctot" 1)"
+low=$(awk -v c="$ccol" '!/^#/ && NF { if (!($2 in f)) f[$2] = $c; l[$2] = $c } END { for (k in f) { n++; if (l[k] > f[k]) m++ } printf "%d/%d", m, n }' "$S")
+row "sigma^col, sigma^tot vs G (sweep)" "increase with G" \
+  "sigma^tot monotone in G at $mt/$nt nu_m values; sigma^col at $mc/$nc (higher at the largest G than the smallest at $low)" \
+  "$(yes "$mc == $nc && $mt == $nt")" "Fig. 6b, c; groups: sigma_11^tot $(printf '%.0f, %.0f, %.0f' "$(stat sigma_tot_11_Pa NoAg 4)" "$(stat sigma_tot_11_Pa LoAg 4)" "$(stat sigma_tot_11_Pa HiAg 4)") Pa. Here sigma^col falls as G first grows (the matrix holds the sides out, so the network reorients less) and rises only at large G; the paper's E_f was set to match experimental stresses that are not in its text"
 
 # spread over nu_m of a column at fixed G, for the highest and lowest G
 spread() { awk -v c="$1" -v G="$2" '!/^#/ && NF && $1 == G { if (n == 0 || $c < mn) mn = $c; if (n == 0 || $c > mx) mx = $c; n++ } END { printf "%.4g", mx - mn }' "$S"; }
@@ -73,11 +76,14 @@ a=$(spread "$cnu" "$Glo") b=$(spread "$cnu" "$Gmid") c=$(spread "$cfs" "$Glo") d
 row "Poisson's ratio, fibre stretch vs nu_m" "insensitive above G ~ 300-400 Pa" \
   "range over nu_m: nu $b at G = $Gmid vs $a at G = $Glo; mean lambda_f $d vs $c" \
   "$(yes "$b < 0.25 * $a && $d < 0.25 * $c")" "Fig. 7a, b"
-mono_nu() { awk -v c="$1" -v d="$2" '!/^#/ && NF { k = $1; if (k in last) { t[k]++; if ((d > 0 && $c > last[k]) || (d < 0 && $c < last[k])) ok[k]++ } last[k] = $c }
-  END { for (k in t) { n++; if (ok[k] == t[k]) m++ } printf "%d/%d", m, n }' "$S"; }
-mn=$(mono_nu "$cnu" -1) mf=$(mono_nu "$cfs" 1)
-row "Poisson's ratio, fibre stretch vs nu_m" "nu decreases, lambda_f increases with nu_m" "monotone in nu_m at $mn (nu) and $mf (lambda_f) of the G values" \
-  "$(yes "\"$mn\" == \"${mn#*/}/${mn#*/}\" && \"$mf\" == \"${mf#*/}/${mf#*/}\"")" "Fig. 7a, b"
+# mono_nu COL DIR: the G values along whose rows (fixed G) COL falls (DIR -1) or rises with nu_m
+mono_nu() { awk -v c="$1" -v d="$2" '!/^#/ && NF { k = $1; if (!(k in t)) order[++no] = k; if (k in last) { t[k]++; if ((d > 0 && $c > last[k]) || (d < 0 && $c < last[k])) ok[k]++ } else t[k] += 0; last[k] = $c }
+  END { for (i = 1; i <= no; i++) { k = order[i]; if (ok[k] == t[k]) s = s (s == "" ? "" : ",") k } print (s == "" ? "none" : s) }' "$S"; }
+gn=$(mono_nu "$cnu" -1) gf=$(mono_nu "$cfs" 1) nG=$(awk '!/^#/ && NF { g[$1] } END { print length(g) }' "$S")
+row "Poisson's ratio, fibre stretch vs nu_m" "nu decreases, lambda_f increases with nu_m" \
+  "nu falls with nu_m at G = $gn Pa; lambda_f rises at G = $gf Pa (of $nG G values)" \
+  "$(yes "$(echo "$gn" | tr ',' ' ' | wc -w) == $nG && $(echo "$gf" | tr ',' ' ' | wc -w) == $nG")" \
+  "Fig. 7a, b. Holds where the network dominates (low G). Where the matrix dominates, nu_RVE rises with nu_m towards nu_m itself, the matrix-only limit lambda_2 = lambda_1^(-nu_m): a trend the paper's text does not mention"
 
 r=$(awk '$1 == "pearson" { print $5 }' "$T/sweep-stats.txt") rn=$(awk '$1 == "pearson" { print $4 }' "$T/sweep-stats.txt")
 row "Poisson's ratio vs mean fibre stretch" "strong inverse correlation" "Pearson r = $(printf '%.3f' "$r") over $rn runs" "$(yes "$r < -0.7")" "Fig. 7c"

@@ -104,10 +104,20 @@ class Iteration {
         if (opt_.verbose)
           std::fprintf(stderr, "newton: lambda1 %.6f it %3d E %.17g residual %.3e mu %.1e rho %.3g%s\n", l1, it, E,
                        res_.residual, mu_, rho, accept ? "" : " (rejected)");
+        if (!accept && std::isfinite(Et)) {
+          // Before a new factorisation, try shorter steps along d (Armijo on E): cheaper, and
+          // the direction is usually good where the model's step is too long.
+          for (double alpha = 0.5; alpha >= 0.125 && !accept; alpha *= 0.5) {
+            trial_ = q + alpha * d_;
+            accept = rve_.energy(trial_, l1) <= E + kEta * alpha * gd;
+          }
+          if (accept) mu_ = std::max(2 * mu_, kMuMin);
+        }
         if (!accept) {
           if ((mu_ = std::max(kUp * mu_, kMuMin)) > kMuMax) return why = "no step decreases E (residual " + fmt(res_.residual) + ")", false;
           continue;
         }
+        if (rho < kEta) break;  // a shortened step: mu already raised
         if (rho > 0.75) mu_ = mu_ / kDown < kMuMin ? 0 : mu_ / kDown;
         else if (rho < 0.25) mu_ = std::max(2 * mu_, kMuMin);
         break;

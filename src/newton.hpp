@@ -4,9 +4,10 @@
 // A step is d = -(H + mu S)^-1 g, S = mean|H_ii| I, factorised with Eigen's sparse LDL^T (AMD
 // ordering, symbolic analysis once per solve). mu is first raised until every pivot is
 // positive, so that d descends; then the step is judged by rho = (E - E(q + d)) / m, with m
-// the reduction the quadratic model predicts: rejected if rho < 1e-4 (mu x 4), accepted
-// otherwise (mu / 10 if rho > 0.75, mu x 2 if rho < 0.25; mu -> 0 gives Newton's quadratic
-// convergence). Near convergence E changes by less than its rounding error, so there a step
+// the reduction the quadratic model predicts: accepted if rho >= 1e-4 (then mu / 10 if
+// rho > 0.75, mu x 2 if rho < 0.25; mu -> 0 gives Newton's quadratic convergence); otherwise
+// the step is shortened to d/2, d/4, d/8 under Armijo's condition before mu is raised (x 4)
+// and the matrix factorised again. Near convergence E changes by less than its rounding error, so there a step
 // is accepted if it shrinks the residual. Convergence: the residual (Rve::residual, natural
 // units: interior forces and the lateral stresses) below tol. A failed load step is halved.
 // The certificate (Inertia, below) says whether the equilibrium is stable. A converged saddle
@@ -22,7 +23,7 @@ namespace fibnet {
 
 struct NewtonOptions {
   double tol = 1e-10;       // on the residual, natural units
-  int max_iterations = 100; // per load step
+  int max_iterations = 500; // per load step
   int load_steps = 1;       // initial number of equal steps from lambda_1 = 1
   int max_halvings = 12;    // of a failed load step
   int max_escapes = 20;     // from saddles

@@ -56,7 +56,7 @@ int main(int argc, char** argv) {
       ("B", po::value<double>()->default_value(3.8), "fibre nonlinearity B (>= 0)")
       ("tol", po::value<double>()->default_value(1e-10), "residual tolerance [natural units]")
       ("load-steps", po::value<int>()->default_value(1), "initial number of load steps")
-      ("max-iterations", po::value<int>()->default_value(100), "Newton iterations per load step")
+      ("max-iterations", po::value<int>()->default_value(500), "Newton iterations per load step")
       ("verbose,v", "print one line per Newton iteration on stderr");
   add_physical_options(tool.options, true);
   return tool.main(argc, argv, [&](const po::variables_map& vm) {

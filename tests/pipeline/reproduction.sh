@@ -1,0 +1,47 @@
+#!/bin/bash
+# A reduced reproduction of the paper (2 networks, a 3 x 3 sweep, every figure and table), run
+# twice through the Makefile:
+#  1. the rerun is byte-identical, file by file (solution files and tables without their
+#     wall-clock "time_" fields, and the comparison table without its run-time row: the
+#     measurements, the one thing that differs between runs);
+#  2. its key numbers match tests/reference/reduced.txt to a relative 1e-6 (absolute 1e-9), so
+#     a change that moves a result fails until the reference is updated on purpose
+#     (make reference).
+# Usage: reproduction.sh REPO_ROOT
+set -eu
+ROOT=$1
+W=$(mktemp -d)
+trap 'rm -rf "$W"' EXIT
+ARGS=(SEEDS="1 2" SWEEP_G="1 110 1310" SWEEP_NU="0 0.25 0.49")
+run() { make -s -C "$ROOT" OUT="$W/run" FIG="$W/run/figures" "${ARGS[@]}" groups sweep figures tables 2>"$W/make.log" >/dev/null ||
+  { cat "$W/make.log"; exit 1; }; }
+run && mv "$W/run" "$W/first"
+run
+status=0 n=0
+strip_time() {
+  case ${1##*/} in
+    *.sol) grep -v '^time_' "$1" ;;
+    *.tsv) awk '/^# columns = / { for (i = 4; i <= NF; i++) if ($i ~ /^time_/) skip[i - 3] = 1 }
+             /^#/ { print; next } { s = ""; for (i = 1; i <= NF; i++) if (!skip[i]) s = s " " $i; print s }' "$1" ;;
+    comparison.md) grep -v '^| run time' "$1" ;;  # its median solve time is a measurement
+    *) cat "$1" ;;
+  esac
+}
+while IFS= read -r f; do
+  rel=${f#"$W/first/"}
+  n=$((n + 1))
+  if ! cmp -s <(strip_time "$f") <(strip_time "$W/run/$rel"); then echo "FAIL: rerun differs: $rel"; status=1; fi
+done < <(find "$W/first" -type f | sort)
+echo "reproduction: $n files compared between two runs"
+[ "$(find "$W/run" -type f | wc -l)" -eq "$n" ] || { echo "FAIL: the runs made different sets of files"; status=1; }
+"$ROOT/pipeline/key-numbers.sh" "$W/run/tables" >"$W/numbers.txt"
+if ! awk 'NR == FNR { ref[$1] = $2; next }
+  { if (!($1 in ref)) { print "FAIL: " $1 " is not in the reference"; bad = 1; next }
+    d = $2 - ref[$1]; if (d < 0) d = -d; m = ref[$1] < 0 ? -ref[$1] : ref[$1]
+    if (d > 1e-6 * m + 1e-9) { printf "FAIL: %s = %.12g, reference %.12g\n", $1, $2, ref[$1]; bad = 1 }; seen[$1] = 1 }
+  END { for (k in ref) if (!(k in seen)) { print "FAIL: " k " missing"; bad = 1 } exit bad }' "$ROOT/tests/reference/reduced.txt" "$W/numbers.txt"; then
+  status=1
+fi
+echo "reproduction: $(wc -l <"$W/numbers.txt") key numbers checked against tests/reference/reduced.txt"
+[ $status -eq 0 ] && echo "reproduction: 2 passed, 0 failed"
+exit $status
