@@ -47,8 +47,7 @@ SWEEP_NU ?= $(call row,sweep.txt,nu_m)
 NET := d$(DENSITY)_p$(PRESTRETCH)
 FIRST := $(firstword $(SEEDS))
 
-SOLVE_FLAGS := --lambda1 $(call param,lambda1) --B $(call param,fibre_B) \
-  --fibre-modulus $(call param,fibre_modulus) --fibre-radius $(call param,fibre_radius) \
+SOLVE_FLAGS := --fibre-modulus $(call param,fibre_modulus) --fibre-radius $(call param,fibre_radius) \
   --concentration $(call param,concentration) --collagen-density $(call param,collagen_density) \
   --tol $(call param,tolerance)
 
@@ -56,16 +55,21 @@ SOLVE_FLAGS := --lambda1 $(call param,lambda1) --B $(call param,fibre_B) \
 field = $(patsubst $(1)%,%,$(filter $(1)%,$(subst _, ,$(2))))
 # The RVE network a run's stem names.
 rve_of = $(OUT)/rve/$(subst $(eval) ,_,$(filter s% d% p%,$(subst _, ,$(1)))).net
+# The stem of a run of network S of the study with the given G and nu_m.
+run_stem = s$(1)_$(NET)_G$(2)_nu$(3)
 # The label a solution carries: its group's name if (G, nu_m) is a group's, else "-".
 label_of = $(or $(shell awk '!/^#/ && $$2 == "$(1)" && $$3 == "$(2)" { print $$1 }' data/groups.txt),-)
-solve = $(RUN) $(BIN)/fn-solve --network $< $(SOLVE_FLAGS) --G $(call field,G,$*) \
-  --nu-m $(call field,nu,$*) --label $(call label_of,$(call field,G,$*),$(call field,nu,$*))
+# A solve of the run named by the stem $*; fields B (fibre B) and L (lambda_1) are optional.
+solve_args = --network $< $(SOLVE_FLAGS) --G $(call field,G,$*) --nu-m $(call field,nu,$*) \
+  --lambda1 $(or $(call field,L,$*),$(call param,lambda1)) --B $(or $(call field,B,$*),$(call param,fibre_B)) \
+  --label $(call label_of,$(call field,G,$*),$(call field,nu,$*))
+solve = $(RUN) $(BIN)/fn-solve $(solve_args)
 col = $$(pipeline/column.sh $(1) $(2))
 
 TOOLS := $(addprefix $(BIN)/,fn-generate fn-prestretch fn-solve fn-summarize fn-stats)
 SOURCES := CMakeLists.txt $(wildcard src/*.hpp src/*.cpp src/tools/*.cpp)
 
-.PHONY: all tools deps test clean clean-figures groups sweep figures tables calibrate readme reference
+.PHONY: all tools deps test clean clean-figures groups sweep figures tables calibrate readme reference stability accuracy bench
 
 # ---- build ------------------------------------------------------------------------------------
 deps: $(BUILD)/deps.stamp
@@ -189,6 +193,27 @@ $(OUT)/calibrate/verdict.txt: $(OUT)/calibrate/grid.txt pipeline/calibrate-verdi
 	pipeline/calibrate-verdict.sh $< data/calibration.txt >$@.tmp && mv $@.tmp $@
 $(FIG)/calibration.png $(FIG)/calibration.svg &: figures/calibration.gp figures/common.gp $(OUT)/calibrate/grid.txt data/calibration.txt
 	$(call plot,calibration,calibration,grid='$(OUT)/calibrate/grid.txt'; density=$(DENSITY); prestretch=$(PRESTRETCH); densities='$(CAL_D)')
+
+# ---- stability (make stability): stiff and extreme cases, each converged or failed with why ---------
+STAB_B ?= 0 0.01 3.8 10 30
+STAB_L ?= 1.001 1.1 1.5 2.0 0.9
+STAB_NU ?= 0 0.1 0.45 0.49 0.499
+STAB_G ?= 0 1 110 1310 1e4 1e5
+STAB_SEEDS ?= $(SEEDS)
+# nu_m is irrelevant without a matrix: G = 0 is run once per (B, lambda_1), with nu_m = 0.1.
+STAB_CASES := $(foreach s,$(STAB_SEEDS),$(foreach B,$(STAB_B),$(foreach L,$(STAB_L),$(foreach G,$(STAB_G),\
+  $(foreach nu,$(if $(filter 0,$(G)),0.1,$(STAB_NU)),$(OUT)/stability/s$(s)_$(NET)_B$(B)_L$(L)_G$(G)_nu$(nu).case)))))
+stability: $(TAB)/stability.tsv $(TAB)/stability.md
+	@awk '!/^#/ { n[$$6]++ } END { for (k in n) printf "stability: %d %s\n", n[k], k }' $(TAB)/stability.tsv
+$(OUT)/stability/%.case: $$(call rve_of,$$*) $(BIN)/fn-solve pipeline/case.sh data/model.txt
+	@mkdir -p $(@D)
+	pipeline/case.sh $@ -- $(RUN) $(BIN)/fn-solve $(solve_args)
+	@echo "stability: $$(ls $(@D) | grep -c '\.case$$')/$(words $(STAB_CASES)) cases done" >&2
+$(TAB)/stability.tsv: $(STAB_CASES) pipeline/stability-table.sh
+	@mkdir -p $(@D)
+	pipeline/stability-table.sh $(STAB_CASES) >$@.tmp && mv $@.tmp $@
+$(TAB)/stability.md: $(TAB)/stability.tsv pipeline/render-tables.sh
+	pipeline/render-tables.sh stability $< >$@.tmp && mv $@.tmp $@
 
 # ---- tests ------------------------------------------------------------------------------------
 test: $(TOOLS)

@@ -37,5 +37,18 @@ sweep)
     if (!h++) { print "| G [Pa] | ν_m | n | σ11 nfm [Pa] | σ11 col [Pa] | σ11 tot [Pa] | Poisson'"'"'s ratio | mean fibre stretch | J |"; print "|---|---|---|---|---|---|---|---|---|" }
     printf "| %g | %g | %d | %s | %s | %s | %s | %s | %s |\n", $1, $2, $3, ms("sigma_nfm_11_Pa"), ms("sigma_col_11_Pa"),
       ms("sigma_tot_11_Pa"), ms("poisson"), ms("mean_fibre_stretch"), ms("J") }' "$file" ;;
+stability)
+  # the failures and the hardest converged cases in full; then counts
+  awk '
+  !/^#/ { n++; st[$6]++; if ($6 != "converged") { f[++nf] = $0 } else { it = $7 + 0; if (it > maxit) maxit = it; t = $11 + 0; if (t > maxt) { maxt = t; slow = $0 } } }
+  END {
+    printf "%d cases: ", n; for (k in st) printf "%d %s; ", st[k], k; printf "most iterations %d; slowest %.3f s.\n\n", maxit, maxt
+    print "| network | B | λ1 | G [Pa] | ν_m | status | iterations | load steps | halvings | residual | time [s] | λ_min | reason |"
+    print "|---|---|---|---|---|---|---|---|---|---|---|---|---|"
+    for (i = 1; i <= nf; i++) row(f[i])
+    if (slow != "") row(slow)
+  }
+  function row(line,   a, r, i) { split(line, a, " "); r = ""; for (i = 16; i <= length(a); i++) r = r (i > 16 ? " " : "") a[i]
+    printf "| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |\n", a[1], a[2], a[3], a[4], a[5], a[6], a[7], a[8], a[9], a[10], a[11], a[12], r }' "$file" ;;
 *) echo "render-tables.sh: unknown kind '$kind'" >&2; exit 2 ;;
 esac

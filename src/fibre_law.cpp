@@ -1,5 +1,6 @@
 #include "fibre_law.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <gsl/gsl_sf_dawson.h>
 
@@ -31,6 +32,21 @@ double FibreLaw::stiffness(double lambda) const {
 double FibreLaw::energy(double lambda) const {
   const double w = (lambda - 1) * (lambda + 1);
   return std::abs(0.5 * B * w) <= kSwitch ? energy_series(lambda) : energy_closed(lambda);
+}
+
+namespace {
+// 5-point Gauss-Legendre on [-1, 1]: exact for polynomials of degree 9.
+constexpr double kGLx[5] = {-0.9061798459386640, -0.5384693101056831, 0.0, 0.5384693101056831, 0.9061798459386640};
+constexpr double kGLw[5] = {0.2369268850561891, 0.4786286704993665, 0.5688888888888889, 0.4786286704993665, 0.2369268850561891};
+}  // namespace
+
+double FibreLaw::energy_difference(double a, double b) const {
+  const double h = b - a, m = 0.5 * (a + b);
+  // F is entire; on an interval of length h its Taylor terms fall like (h B lambda)^k / k!.
+  if (std::abs(h) * (1 + B * std::max(std::abs(a), std::abs(b))) > 0.05) return energy(b) - energy(a);
+  double sum = 0;
+  for (int i = 0; i < 5; ++i) sum += kGLw[i] * force(m + 0.5 * h * kGLx[i]);
+  return 0.5 * h * sum;
 }
 
 double FibreLaw::energy_closed(double lambda) const {

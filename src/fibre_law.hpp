@@ -24,6 +24,10 @@ struct FibreLaw {
   double force(double lambda) const;      // F / (E_f A)
   double stiffness(double lambda) const;  // dF/dlambda = exp(B eps) lambda
   double energy(double lambda) const;     // u = U / (E_f A l0)
+  // u(b) - u(a), accurate relative to itself however close b is to a: for a short interval
+  // int_a^b F by 5-point Gauss-Legendre, else the difference of energies. Near convergence
+  // E changes by far less than E's rounding error; these differences resolve that change.
+  double energy_difference(double a, double b) const;
   // The two branches of energy(), exposed so that tests can check that they agree.
   double energy_series(double lambda) const;
   double energy_closed(double lambda) const;

@@ -17,17 +17,20 @@ MatrixLaw::MatrixLaw(double G_, double nu_) : G(G_), nu(nu_), beta(nu_ / (1 - 2 
 double MatrixLaw::energy(const Eigen::Vector3d& l) const {
   const double J = l.prod();
   if (!(J > 0) || l.minCoeff() <= 0) return std::numeric_limits<double>::infinity();
+  if (G == 0) return 0;  // no matrix (and no 0 * inf where J^(-2 beta) overflows)
   const double lnJ = std::log(J);
   const double vol = beta == 0 ? -lnJ : std::expm1(-2 * beta * lnJ) / (2 * beta);
   return G * (0.5 * (l.squaredNorm() - 3) + vol);
 }
 
 Eigen::Vector3d MatrixLaw::gradient(const Eigen::Vector3d& l) const {
+  if (G == 0) return Eigen::Vector3d::Zero();
   const double Jb = std::pow(l.prod(), -2 * beta);
   return G * (l - Jb * l.cwiseInverse());
 }
 
 Eigen::Matrix3d MatrixLaw::hessian(const Eigen::Vector3d& l) const {
+  if (G == 0) return Eigen::Matrix3d::Zero();
   const double Jb = std::pow(l.prod(), -2 * beta);
   const Eigen::Vector3d inv = l.cwiseInverse();
   Eigen::Matrix3d H = 2 * beta * Jb * inv * inv.transpose();
@@ -36,6 +39,7 @@ Eigen::Matrix3d MatrixLaw::hessian(const Eigen::Vector3d& l) const {
 }
 
 Eigen::Vector3d MatrixLaw::cauchy(const Eigen::Vector3d& l) const {
+  if (G == 0) return Eigen::Vector3d::Zero();
   const double J = l.prod();
   return G * (l.cwiseAbs2() / J - std::pow(J, -2 * beta - 1) * Eigen::Vector3d::Ones());
 }

@@ -19,7 +19,7 @@ constexpr double kUp = 4, kDown = 10;            // shift update on a rejected /
 constexpr double kMu0 = 0.1;                      // first shift: the reference state is singular
 constexpr double kEta = 1e-4;                     // accept a step if rho = actual / predicted >= eta
 constexpr double kMuMin = 1e-8, kMuMax = 1e12;     // range of the shift
-constexpr double kNoise = 256 * 2.220446049250313e-16;  // rounding error of E, relative
+constexpr double kNoise = 1e-15;  // |E'- E| / |E| below which even the differences are noise
 constexpr double kCertificateShift = 1e-9;  // sigma, relative to max |H_ii|
 
 using LDLT = Eigen::SimplicialLDLT<SparseMatrix, Eigen::Lower>;
@@ -44,7 +44,7 @@ Inertia certify(LDLT& ldlt, const SparseMatrix& H, const std::vector<int>& diag_
     // Inverse iteration: the Rayleigh quotient of H is an upper bound on lambda_min(H), and
     // positive definiteness of H + sigma I the lower bound -sigma.
     Eigen::VectorXd y = Eigen::VectorXd::Ones(H.rows()).normalized(), z;
-    for (int k = 0; k < 40; ++k) {
+    for (int k = 0; k < 12; ++k) {
       z = ldlt.solve(y);
       y = z.normalized();
     }
@@ -63,10 +63,11 @@ class Iteration {
 
   bool run(Eigen::VectorXd& q, double l1, std::string& why) {
     double E = assemble(q, l1);
+    mu_ = kMu0;  // a new load step (or a retry of a failed one) starts afresh
     for (int it = 0;; ++it) {
       if (!std::isfinite(E)) return why = "non-finite energy", false;
       res_.residual = rve_.residual(q, l1, g_);
-      if (res_.residual < opt_.tol) {
+      if (res_.residual < tolerance(q, l1)) {
         // Converged: certify, and leave a saddle if it is one.
         res_.inertia = certify(ldlt_, H_, rve_.diagonal_slots());
         if (res_.inertia.negative == 0) return res_.energy = E, true;
@@ -93,23 +94,24 @@ class Iteration {
         double predicted = -(gd + 0.5 * dHd);
         if (!(predicted > 0)) predicted = -0.5 * gd;
         trial_ = q + d_;
-        const double Et = rve_.energy(trial_, l1);
-        const double rho = (E - Et) / predicted;
-        bool accept = std::isfinite(Et) && rho >= kEta;
-        if (!accept && std::isfinite(Et) && Et - E <= kNoise * std::abs(E)) {
-          // E's change is within its rounding error: judge the step by the residual instead.
+        const double dE = rve_.energy_change(q, trial_, l1);
+        const double rho = -dE / predicted;
+        bool accept = std::isfinite(dE) && rho >= kEta;
+        if (!accept && std::isfinite(dE) && dE <= kNoise * std::abs(E)) {
+          // The change is below what even the differences resolve: judge by the residual.
           rve_.evaluate(trial_, l1, &gt_, nullptr);
           accept = rve_.residual(trial_, l1, gt_) < res_.residual;
         }
         if (opt_.verbose)
           std::fprintf(stderr, "newton: lambda1 %.6f it %3d E %.17g residual %.3e mu %.1e rho %.3g%s\n", l1, it, E,
                        res_.residual, mu_, rho, accept ? "" : " (rejected)");
-        if (!accept && std::isfinite(Et)) {
+        if (!accept && std::isfinite(dE)) {
           // Before a new factorisation, try shorter steps along d (Armijo on E): cheaper, and
           // the direction is usually good where the model's step is too long.
           for (double alpha = 0.5; alpha >= 0.125 && !accept; alpha *= 0.5) {
             trial_ = q + alpha * d_;
-            accept = rve_.energy(trial_, l1) <= E + kEta * alpha * gd;
+            const double dEa = rve_.energy_change(q, trial_, l1);
+            accept = dEa < 0 && dEa <= kEta * alpha * gd;
           }
           if (accept) mu_ = std::max(2 * mu_, kMuMin);
         }
@@ -128,6 +130,14 @@ class Iteration {
   }
 
  private:
+  // tol, relative to the largest fibre force where that exceeds E_f A: forces of hundreds
+  // (large stretch, large B) cannot balance to 1e-10 absolute in double precision.
+  double tolerance(const Eigen::VectorXd& q, double l1) const {
+    double fmax = 1;
+    for (const auto& f : rve_.fibres(q, l1)) fmax = std::max(fmax, std::abs(f.force));
+    return opt_.tol * fmax;
+  }
+
   double assemble(const Eigen::VectorXd& q, double l1) {
     auto t = Clock::now();
     double E = rve_.evaluate(q, l1, &g_, &H_);

@@ -9,7 +9,8 @@
 // the step is shortened to d/2, d/4, d/8 under Armijo's condition before mu is raised (x 4)
 // and the matrix factorised again. Near convergence E changes by less than its rounding error, so there a step
 // is accepted if it shrinks the residual. Convergence: the residual (Rve::residual, natural
-// units: interior forces and the lateral stresses) below tol. A failed load step is halved.
+// units: interior forces and the lateral stresses) below tol, times the largest fibre force
+// where that exceeds 1 (E_f A). A failed load step is halved, and starts with mu afresh.
 // The certificate (Inertia, below) says whether the equilibrium is stable. A converged saddle
 // is left along its direction of negative curvature and the iteration goes on; a saddle is
 // never reported as an equilibrium.
@@ -22,7 +23,7 @@
 namespace fibnet {
 
 struct NewtonOptions {
-  double tol = 1e-10;       // on the residual, natural units
+  double tol = 1e-10;       // on the residual, natural units (relative to max |F| if > 1)
   int max_iterations = 500; // per load step
   int load_steps = 1;       // initial number of equal steps from lambda_1 = 1
   int max_halvings = 12;    // of a failed load step

@@ -141,6 +141,26 @@ double Rve::evaluate(const Eigen::VectorXd& q, double l1, Eigen::VectorXd* grad,
   return E;
 }
 
+double Rve::energy_change(const Eigen::VectorXd& q, const Eigen::VectorXd& q2, double l1) const {
+  const Eigen::Vector3d la = stretches(q, l1), lb = stretches(q2, l1);
+  if (!std::isfinite(matrix_.energy(lb))) return std::numeric_limits<double>::infinity();
+  const auto xa = positions(q, l1), xb = positions(q2, l1);
+  double dE = 0;
+  for (int f = 0; f < net_.size(); ++f) {
+    const auto& fb = net_.fibres[f];
+    const double a = (xa[fb.b] - xa[fb.a]).norm() / l0_[f], b = (xb[fb.b] - xb[fb.a]).norm() / l0_[f];
+    dE += l0_[f] * fibre_.energy_difference(a, b);
+  }
+  // Psi(lb) - Psi(la) = int_0^1 grad Psi(la + t d) . d dt, by the 3-point Gauss rule when the
+  // step is short (Psi is smooth), else directly.
+  const Eigen::Vector3d d = lb - la;
+  if (d.cwiseAbs().maxCoeff() > 1e-3) return dE + matrix_.energy(lb) - matrix_.energy(la);
+  const double x[3] = {0.1127016653792583, 0.5, 0.8872983346207417}, w[3] = {5.0 / 18, 8.0 / 18, 5.0 / 18};
+  for (int i = 0; i < 3; ++i) dE += w[i] * matrix_.gradient(la + x[i] * d).dot(d);
+  if (!std::isfinite(dE)) return std::numeric_limits<double>::infinity();
+  return dE;
+}
+
 double Rve::residual(const Eigen::VectorXd& q, double l1, const Eigen::VectorXd& grad) const {
   double r = n_ > 2 ? grad.head(n_ - 2).cwiseAbs().maxCoeff() : 0.0;
   const Eigen::Vector3d l = stretches(q, l1);

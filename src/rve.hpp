@@ -62,6 +62,10 @@ class Rve {
   // state is inadmissible (lambda_2 or lambda_3 <= 0) or a fibre energy overflows.
   double evaluate(const Eigen::VectorXd& q, double l1, Eigen::VectorXd* grad, SparseMatrix* hess) const;
   double energy(const Eigen::VectorXd& q, double l1) const { return evaluate(q, l1, nullptr, nullptr); }
+  // E(q') - E(q), accurate relative to itself: a sum of per-fibre energy differences
+  // (FibreLaw::energy_difference) and the matrix's, integrated along the straight path in
+  // (lambda_2, lambda_3). +inf if q' is inadmissible.
+  double energy_change(const Eigen::VectorXd& q, const Eigen::VectorXd& q2, double l1) const;
 
   // The equilibrium residual in natural units: the largest interior force component and the
   // lateral stresses |sigma^tot_22|, |sigma^tot_33|.

@@ -1,5 +1,6 @@
 #include "textio.hpp"
 
+#include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <cstdarg>
@@ -62,9 +63,14 @@ void Header::write(AtomicFile& out) const {
 
 std::vector<std::string> split(const std::string& s) {
   std::vector<std::string> out;
-  std::istringstream in(s);
-  std::string t;
-  while (in >> t) out.push_back(t);
+  size_t i = 0, n = s.size();
+  while (i < n) {
+    while (i < n && std::isspace(static_cast<unsigned char>(s[i]))) ++i;
+    size_t j = i;
+    while (j < n && !std::isspace(static_cast<unsigned char>(s[j]))) ++j;
+    if (j > i) out.emplace_back(s, i, j - i);
+    i = j;
+  }
   return out;
 }
 

@@ -58,6 +58,16 @@ TEST(MatrixLaw, BetaToZeroLimitIsLogarithmic) {
   EXPECT_NEAR(MatrixLaw(1, 1e-9).cauchy(l)[0], MatrixLaw(1, 0).cauchy(l)[0], 1e-9);
 }
 
+TEST(MatrixLaw, NoMatrixIsZeroEvenWhereTheVolumetricTermOverflows) {
+  // beta = 249.5: J^(-2 beta) overflows for J < 0.24; without a matrix that must not be 0 * inf.
+  const MatrixLaw m(0, 0.499);
+  const Eigen::Vector3d l(1.5, 0.4, 0.4);
+  EXPECT_EQ(m.energy(l), 0.0);
+  EXPECT_EQ(m.gradient(l).norm(), 0.0);
+  EXPECT_EQ(m.hessian(l).norm(), 0.0);
+  EXPECT_EQ(MatrixLaw(1, 0.499).energy(l), INFINITY);  // with one, the state is inadmissible
+}
+
 TEST(MatrixLaw, RejectsIncompressibleAndNegativeModulus) {
   EXPECT_THROW(MatrixLaw(1, 0.5), InputError);
   EXPECT_THROW(MatrixLaw(1, 0.7), InputError);

@@ -1,0 +1,29 @@
+#!/bin/bash
+# case.sh OUT -- fn-solve ARGS...: one case of the stability grid. Runs the solver and writes
+# OUT, a "key value" record: status (converged, or failed with the solver's reason; a result
+# with a non-finite number is "nonfinite"), iterations, load steps, residual, time, the
+# certificate. Bad usage or input (exit 2) is an error of the grid itself and fails the case.
+set -u
+out=$1
+shift 2
+tmp=$out.tmp.$$
+"$@" --output "$tmp.sol" 2>"$tmp.err"
+code=$?
+{
+  echo "# fibnet case 1"
+  echo "# command = $*"
+  if [ $code -eq 0 ]; then
+    if grep -v '^#' "$tmp.sol" | awk '{ print $2 }' | grep -Eqi '^[-+]?(nan|inf)'; then echo "status nonfinite"; else echo "status converged"; fi
+    grep -E '^(iterations|load_steps|halvings|escapes|residual|time_solve_s|lambda_min|inertia_negative|poisson|sigma_tot_11_Pa|mean_fibre_stretch) ' "$tmp.sol"
+    echo "reason -"
+  elif [ $code -eq 1 ]; then
+    echo "status failed"
+    echo "reason $(sed 's/^fn-solve: numerical failure: //' "$tmp.err" | head -n 1)"
+  else
+    cat "$tmp.err" >&2
+    rm -f "$tmp.sol" "$tmp.err"
+    exit 2
+  fi
+} >"$tmp"
+rm -f "$tmp.sol" "$tmp.err"
+mv "$tmp" "$out"
