@@ -130,12 +130,15 @@ class Iteration {
   }
 
  private:
-  // tol, relative to the largest fibre force where that exceeds E_f A: forces of hundreds
-  // (large stretch, large B) cannot balance to 1e-10 absolute in double precision.
+  // tol, relative to the largest fibre force where that exceeds E_f A (forces of hundreds, at
+  // large stretch and B, cannot balance to 1e-10 absolute in double precision), and never below
+  // the rounding floor of the matrix stress, ~ eps G (1 + 2 beta) (a stiff, nearly
+  // incompressible matrix).
   double tolerance(const Eigen::VectorXd& q, double l1) const {
     double fmax = 1;
     for (const auto& f : rve_.fibres(q, l1)) fmax = std::max(fmax, std::abs(f.force));
-    return opt_.tol * fmax;
+    const MatrixLaw& m = rve_.matrix_law();
+    return std::max(opt_.tol * fmax, 100 * std::numeric_limits<double>::epsilon() * m.G * (1 + 2 * std::abs(m.beta)));
   }
 
   double assemble(const Eigen::VectorXd& q, double l1) {

@@ -10,7 +10,8 @@
 // and the matrix factorised again. Near convergence E changes by less than its rounding error, so there a step
 // is accepted if it shrinks the residual. Convergence: the residual (Rve::residual, natural
 // units: interior forces and the lateral stresses) below tol, times the largest fibre force
-// where that exceeds 1 (E_f A). A failed load step is halved, and starts with mu afresh.
+// where that exceeds 1 (E_f A), and not below the matrix stress's rounding floor,
+// 100 eps G (1 + 2 beta). A failed load step is halved, and starts with mu afresh.
 // The certificate (Inertia, below) says whether the equilibrium is stable. A converged saddle
 // is left along its direction of negative curvature and the iteration goes on; a saddle is
 // never reported as an equilibrium.
