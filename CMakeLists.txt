@@ -16,6 +16,9 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Qhull REQUIRED)
 find_package(GSL REQUIRED)
 find_package(Boost 1.70 REQUIRED COMPONENTS program_options)
+# CHOLMOD (SuiteSparse) has no CMake package on Debian 12: its header and library directly.
+find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
+find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
 
 add_library(fibnet STATIC
   src/textio.cpp
@@ -27,22 +30,29 @@ add_library(fibnet STATIC
   src/fibre_law.cpp
   src/matrix_law.cpp
   src/rve.cpp
+  src/factorisation.cpp
   src/newton.cpp
   src/stress.cpp
   src/solution.cpp
   src/table.cpp
   src/stats.cpp
   src/cli.cpp)
-target_include_directories(fibnet PUBLIC src)
+target_include_directories(fibnet PUBLIC src ${CHOLMOD_INCLUDE_DIR})
 target_compile_definitions(fibnet PUBLIC FIBNET_VERSION="${PROJECT_VERSION}")
 target_compile_options(fibnet PUBLIC -Wall -Wextra)
 # Boost.Graph is header-only; it comes with Boost's headers.
-target_link_libraries(fibnet PUBLIC Eigen3::Eigen Qhull::qhull_r GSL::gsl Boost::program_options)
+target_link_libraries(fibnet PUBLIC Eigen3::Eigen Qhull::qhull_r GSL::gsl Boost::program_options ${CHOLMOD_LIBRARY})
 
 foreach(tool fn-generate fn-prestretch fn-solve fn-summarize fn-stats)
   add_executable(${tool} src/tools/${tool}.cpp)
   target_link_libraries(${tool} PRIVATE fibnet)
 endforeach()
+
+option(FIBNET_FUZZ "build the libFuzzer target (clang; make fuzz)" OFF)
+if(FIBNET_FUZZ)
+  add_compile_options(-fsanitize=address -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address)
+endif()
 
 include(CTest)
 if(BUILD_TESTING)

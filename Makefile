@@ -48,8 +48,7 @@ NET := d$(DENSITY)_p$(PRESTRETCH)
 FIRST := $(firstword $(SEEDS))
 
 SOLVE_FLAGS := --fibre-modulus $(call param,fibre_modulus) --fibre-radius $(call param,fibre_radius) \
-  --concentration $(call param,concentration) --collagen-density $(call param,collagen_density) \
-  --tol $(call param,tolerance)
+  --concentration $(call param,concentration) --collagen-density $(call param,collagen_density)
 
 # Field f of a run's stem: $(call field,G,s1_d100_p2.5_G110_nu0.1) = 110.
 field = $(patsubst $(1)%,%,$(filter $(1)%,$(subst _, ,$(2))))
@@ -59,9 +58,11 @@ rve_of = $(OUT)/rve/$(subst $(eval) ,_,$(filter s% d% p%,$(subst _, ,$(1)))).net
 run_stem = s$(1)_$(NET)_G$(2)_nu$(3)
 # The label a solution carries: its group's name if (G, nu_m) is a group's, else "-".
 label_of = $(or $(shell awk '!/^#/ && $$2 == "$(1)" && $$3 == "$(2)" { print $$1 }' data/groups.txt),-)
-# A solve of the run named by the stem $*; fields B (fibre B) and L (lambda_1) are optional.
+# A solve of the run named by the stem $*; fields B (fibre B), L (lambda_1), t (tolerance) and
+# k (initial load steps) are optional, with data/model.txt's values (and 1 step) by default.
 solve_args = --network $< $(SOLVE_FLAGS) --G $(call field,G,$*) --nu-m $(call field,nu,$*) \
   --lambda1 $(or $(call field,L,$*),$(call param,lambda1)) --B $(or $(call field,B,$*),$(call param,fibre_B)) \
+  --tol $(or $(call field,t,$*),$(call param,tolerance)) --load-steps $(or $(call field,k,$*),1) \
   --label $(call label_of,$(call field,G,$*),$(call field,nu,$*))
 solve = $(RUN) $(BIN)/fn-solve $(solve_args)
 col = $$(pipeline/column.sh $(1) $(2))
@@ -69,7 +70,7 @@ col = $$(pipeline/column.sh $(1) $(2))
 TOOLS := $(addprefix $(BIN)/,fn-generate fn-prestretch fn-solve fn-summarize fn-stats)
 SOURCES := CMakeLists.txt $(wildcard src/*.hpp src/*.cpp src/tools/*.cpp)
 
-.PHONY: all tools deps test clean clean-figures groups sweep figures tables calibrate readme reference stability accuracy bench
+.PHONY: print-solve-flags print-net print-seeds print-prestretch fuzz all tools deps test clean clean-figures groups sweep figures tables calibrate readme reference stability accuracy bench
 
 # ---- build ------------------------------------------------------------------------------------
 deps: $(BUILD)/deps.stamp
@@ -214,6 +215,63 @@ $(TAB)/stability.tsv: $(STAB_CASES) pipeline/stability-table.sh
 	pipeline/stability-table.sh $(STAB_CASES) >$@.tmp && mv $@.tmp $@
 $(TAB)/stability.md: $(TAB)/stability.tsv pipeline/render-tables.sh
 	pipeline/render-tables.sh stability $< >$@.tmp && mv $@.tmp $@
+
+# ---- accuracy (make accuracy): error against run time -----------------------------------------
+# 1. solver tolerance: the groups at tolerances 1e-2 .. 1e-12 against a tight reference (1e-13);
+# 2. network size: ~100 to ~10,000 fibres, n networks each, NoAg and HiAg;
+# 3. load steps: 1, 2, 4, 8 for the groups.
+ACC_TOL ?= 1e-2 1e-3 1e-4 1e-5 1e-6 1e-7 1e-8 1e-9 1e-10 1e-11 1e-12
+ACC_REF := 1e-13
+ACC_D ?= 16 40 120 400 1700
+ACC_K ?= 1 2 4 8
+group_runs = $(foreach g,$(GROUPS),$(foreach s,$(SEEDS),$(call run_stem,$(s),$(call group_G,$(g)),$(NU_M))))
+ACC_TOL_SOLS := $(foreach t,$(ACC_TOL) $(ACC_REF),$(foreach r,$(group_runs),$(OUT)/sol/$(r)_t$(t).sol))
+ACC_SIZE_SOLS := $(foreach d,$(ACC_D),$(foreach s,$(SEEDS),$(foreach G,0 720,$(OUT)/sol/s$(s)_d$(d)_p$(PRESTRETCH)_G$(G)_nu$(NU_M).sol)))
+ACC_K_SOLS := $(foreach k,$(ACC_K),$(foreach r,$(group_runs),$(OUT)/sol/$(r)_k$(k).sol))
+ACC := $(OUT)/accuracy
+accuracy: $(ACC)/tolerance.txt $(ACC)/size.txt $(ACC)/load-steps.txt $(FIG)/accuracy.png
+	@cat $(ACC)/tolerance.txt $(ACC)/size.txt $(ACC)/load-steps.txt | grep -v '^# [a-z]* = '
+$(ACC)/tolerance.tsv: $(ACC_TOL_SOLS) $(BIN)/fn-summarize
+	@mkdir -p $(@D)
+	$(BIN)/fn-summarize --output $@ $(ACC_TOL_SOLS)
+$(ACC)/tolerance.txt: $(ACC)/tolerance.tsv pipeline/accuracy-table.sh
+	pipeline/accuracy-table.sh tolerance $< $(ACC_REF) >$@.tmp && mv $@.tmp $@
+$(ACC)/size.tsv: $(ACC_SIZE_SOLS) $(BIN)/fn-summarize
+	@mkdir -p $(@D)
+	$(BIN)/fn-summarize --output $@ $(ACC_SIZE_SOLS)
+$(ACC)/size.txt: $(ACC)/size.tsv $(BIN)/fn-stats
+	$(BIN)/fn-stats --input $< --output $@ --grid seed_density,G_Pa --columns fibres,poisson,sigma_tot_11_Pa,time_solve_s,iterations
+$(ACC)/load-steps.tsv: $(ACC_K_SOLS) $(BIN)/fn-summarize
+	@mkdir -p $(@D)
+	$(BIN)/fn-summarize --output $@ $(ACC_K_SOLS)
+$(ACC)/load-steps.txt: $(ACC)/load-steps.tsv pipeline/accuracy-table.sh
+	pipeline/accuracy-table.sh load-steps $< 1 >$@.tmp && mv $@.tmp $@
+$(FIG)/accuracy.png $(FIG)/accuracy.svg &: figures/accuracy.gp figures/common.gp $(ACC)/tolerance.txt $(ACC)/size.txt $(ACC)/load-steps.txt
+	$(call plot,accuracy,accuracy,tol='$(ACC)/tolerance.txt'; size='$(ACC)/size.txt'; steps='$(ACC)/load-steps.txt')
+
+# ---- bench (make bench): speed tables, README "Speed" ------------------------------------------
+BENCH_DENSITIES ?= 170 1700 17000
+bench: $(TOOLS) $(foreach s,$(SEEDS),$(OUT)/rve/s$(s)_$(NET).net) $(foreach d,$(BENCH_DENSITIES),$(OUT)/rve/s1_d$(d)_p$(PRESTRETCH).net)
+	BENCH_DENSITIES="$(BENCH_DENSITIES)" pipeline/bench.sh $(OUT)
+	mv $(OUT)/bench/bench.txt.tmp $(OUT)/bench/bench.txt
+print-solve-flags:
+	@echo $(SOLVE_FLAGS) --lambda1 $(call param,lambda1) --B $(call param,fibre_B) --tol $(call param,tolerance)
+print-net:
+	@echo $(NET)
+print-seeds:
+	@echo $(SEEDS)
+print-prestretch:
+	@echo $(PRESTRETCH)
+
+# ---- fuzzing (make fuzz): the network parser under libFuzzer, FUZZ_SECONDS long ----------------
+FUZZ_SECONDS ?= 300
+fuzz: $(BUILD)/deps.stamp
+	pipeline/install-deps.sh fuzz
+	CC=clang CXX=clang++ cmake -S . -B $(BUILD)-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DFIBNET_FUZZ=ON >/dev/null
+	cmake --build $(BUILD)-fuzz -j$(JOBS) --target fuzz_network
+	mkdir -p tests/fuzz/corpus tests/fuzz/crashers
+	$(BUILD)-fuzz/bin/fuzz_network -max_total_time=$(FUZZ_SECONDS) -max_len=4096 -artifact_prefix=tests/fuzz/crashers/ \
+	  tests/fuzz/corpus 2>&1 | tail -n 5
 
 # ---- tests ------------------------------------------------------------------------------------
 test: $(TOOLS)

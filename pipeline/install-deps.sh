@@ -3,7 +3,9 @@
 # Run by the Makefile before the first build; does nothing when everything is present.
 set -eu
 PACKAGES="cmake make g++ libeigen3-dev libqhull-dev libboost-dev libboost-program-options-dev \
-libgsl-dev libgtest-dev gnuplot-nox"
+libgsl-dev libgtest-dev gnuplot-nox libsuitesparse-dev libopenblas0-pthread time"
+# "install-deps.sh fuzz": also what make fuzz needs (clang and its libFuzzer runtime).
+[ "${1:-}" = fuzz ] && PACKAGES="$PACKAGES clang libclang-rt-14-dev"
 missing=""
 for p in $PACKAGES; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing="$missing $p"

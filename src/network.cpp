@@ -1,6 +1,7 @@
 #include "network.hpp"
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
 #include <numeric>
 #include <set>
@@ -19,8 +20,12 @@ long count_line(LineReader& in, const char* key) {
     if (s.find_first_not_of(" \t\r") == std::string::npos) continue;
     if (parse_header_item(s, k, v) && k == key) {
       char* end = nullptr;
+      errno = 0;
       long n = std::strtol(v.c_str(), &end, 10);
-      if (end == v.c_str() || *end != '\0' || n < 0) in.fail(std::string("bad count '") + v + "'");
+      if (end == v.c_str() || *end != '\0' || n < 0 || errno == ERANGE) in.fail(std::string("bad count '") + v + "'");
+      // Each entry is a line of its own: a count beyond the lines left is a truncated file.
+      if (static_cast<size_t>(n) > in.remaining())
+        in.fail(std::string("truncated: '# ") + key + " = " + v + "' but only " + std::to_string(in.remaining()) + " lines follow");
       return n;
     }
     if (s[0] != '#') in.fail(std::string("expected '# ") + key + " = <count>' before data");
@@ -63,8 +68,22 @@ int face_of(const Eigen::Vector3d& x, double tol) {
   return 0;
 }
 
+namespace {
+Network parse(LineReader& in, const std::string& path);
+}
+
 Network read_network(const std::string& path) {
   LineReader in(path);
+  return parse(in, path);
+}
+
+Network parse_network(const std::string& name, const std::string& text) {
+  LineReader in(name, text);
+  return parse(in, name);
+}
+
+namespace {
+Network parse(LineReader& in, const std::string& path) {
   Network net;
   net.source = path;
   std::string first;
@@ -111,6 +130,7 @@ Network read_network(const std::string& path) {
   net.meta = in.header();
   return net;
 }
+}  // namespace
 
 void write_network(const std::string& path, const Network& net, const Header& header) {
   AtomicFile out(path);

@@ -53,6 +53,7 @@ struct Network {
 // Reads and checks the format: structure, counts, finite coordinates, face codes, node ids,
 // no self-loops, no zero-length or duplicate fibres. Throws InputError("file:line: ...").
 Network read_network(const std::string& path);
+Network parse_network(const std::string& name, const std::string& text);  // the same, in memory
 void write_network(const std::string& path, const Network& net, const Header& header);
 
 // The RVE checks the solver needs (MODEL.md 2 and 6): every node inside the RVE, every boundary

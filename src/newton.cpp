@@ -1,11 +1,13 @@
 #include "newton.hpp"
 
+#include <Eigen/IterativeLinearSolvers>
 #include <Eigen/SparseCholesky>
 #include <chrono>
 #include <cstdio>
 #include <cmath>
 #include <limits>
 
+#include "factorisation.hpp"
 #include "textio.hpp"
 
 namespace fibnet {
@@ -22,34 +24,27 @@ constexpr double kMuMin = 1e-8, kMuMax = 1e12;     // range of the shift
 constexpr double kNoise = 1e-15;  // |E'- E| / |E| below which even the differences are noise
 constexpr double kCertificateShift = 1e-9;  // sigma, relative to max |H_ii|
 
-using LDLT = Eigen::SimplicialLDLT<SparseMatrix, Eigen::Lower>;
 
-// The certificate (see newton.hpp): the inertia of H + sigma I, and the smallest eigenvalue of
-// H by inverse iteration on that factorisation when it is positive definite.
-Inertia certify(LDLT& ldlt, const SparseMatrix& H, const std::vector<int>& diag_slots) {
+// The certificate (see newton.hpp): whether H + sigma I is positive definite (with its
+// inertia if not), and the smallest eigenvalue of H by inverse iteration when it is.
+Inertia certify(Factorisation& f, const SparseMatrix& H, const std::vector<int>& diag_slots) {
   Inertia in;
   double big = 0;
   for (int k : diag_slots) big = std::max(big, std::abs(H.valuePtr()[k]));
   in.shift = kCertificateShift * std::max(big, 1e-300);
   SparseMatrix A = H;
   for (int k : diag_slots) A.valuePtr()[k] += in.shift;
-  ldlt.factorize(A);
-  if (ldlt.info() != Eigen::Success) {
-    in.negative = -1;
+  if (!f.factorise(A)) {
+    in.negative = f.negative_pivots();
+    in.positive = in.negative < 0 ? 0 : static_cast<int>(H.rows()) - in.negative;
     return in;
   }
-  const Eigen::VectorXd& D = ldlt.vectorD();
-  for (Eigen::Index i = 0; i < D.size(); ++i) (D[i] > 0 ? in.positive : in.negative)++;
-  if (in.negative == 0) {
-    // Inverse iteration: the Rayleigh quotient of H is an upper bound on lambda_min(H), and
-    // positive definiteness of H + sigma I the lower bound -sigma.
-    Eigen::VectorXd y = Eigen::VectorXd::Ones(H.rows()).normalized(), z;
-    for (int k = 0; k < 12; ++k) {
-      z = ldlt.solve(y);
-      y = z.normalized();
-    }
-    in.lambda_min = y.dot(A.selfadjointView<Eigen::Lower>() * y) - in.shift;
-  }
+  in.positive = static_cast<int>(H.rows());
+  // Inverse iteration: the Rayleigh quotient of H is an upper bound on lambda_min(H), and
+  // positive definiteness of H + sigma I the lower bound -sigma.
+  Eigen::VectorXd y = Eigen::VectorXd::Ones(H.rows()).normalized();
+  for (int k = 0; k < 12; ++k) y = f.solve(y).normalized();
+  in.lambda_min = y.dot(A.selfadjointView<Eigen::Lower>() * y) - in.shift;
   return in;
 }
 
@@ -57,19 +52,18 @@ Inertia certify(LDLT& ldlt, const SparseMatrix& H, const std::vector<int>& diag_
 class Iteration {
  public:
   Iteration(const Rve& rve, const NewtonOptions& opt, NewtonResult& res)
-      : rve_(rve), opt_(opt), res_(res) {
-    ldlt_.analyzePattern(rve.pattern());  // the symbolic factorisation, once
-  }
+      : rve_(rve), opt_(opt), res_(res), factor_(opt.backend, rve.pattern()) {}  // analysed once
 
   bool run(Eigen::VectorXd& q, double l1, std::string& why) {
     double E = assemble(q, l1);
     mu_ = kMu0;  // a new load step (or a retry of a failed one) starts afresh
+    mu_not_pd_ = 0;
     for (int it = 0;; ++it) {
       if (!std::isfinite(E)) return why = "non-finite energy", false;
       res_.residual = rve_.residual(q, l1, g_);
       if (res_.residual < tolerance(q, l1)) {
         // Converged: certify, and leave a saddle if it is one.
-        res_.inertia = certify(ldlt_, H_, rve_.diagonal_slots());
+        res_.inertia = certify(factor_, H_, rve_.diagonal_slots());
         if (res_.inertia.negative == 0) return res_.energy = E, true;
         if (res_.inertia.negative > 0 && res_.escapes < opt_.max_escapes && escape(q, l1, E)) {
           ++res_.escapes;
@@ -84,12 +78,11 @@ class Iteration {
       // Step: d = -(H + mu S)^-1 g with mu large enough for a positive definite matrix, tried
       // as is; mu adapts to how well the quadratic model predicted the change in E.
       for (;;) {
-        factorise(mu_);
-        if (ldlt_.info() != Eigen::Success || ldlt_.vectorD().minCoeff() <= 0) {
+        if (!step_direction()) {
+          mu_not_pd_ = std::max(mu_not_pd_, mu_);
           if ((mu_ = std::max(4 * mu_, kMuMin)) > kMuMax) return why = "Hessian could not be made positive definite", false;
           continue;
         }
-        d_ = -ldlt_.solve(g_);
         const double gd = g_.dot(d_), dHd = d_.dot(H_.selfadjointView<Eigen::Lower>() * d_);
         double predicted = -(gd + 0.5 * dHd);
         if (!(predicted > 0)) predicted = -0.5 * gd;
@@ -119,9 +112,14 @@ class Iteration {
           if ((mu_ = std::max(kUp * mu_, kMuMin)) > kMuMax) return why = "no step decreases E (residual " + fmt(res_.residual) + ")", false;
           continue;
         }
-        if (rho < kEta) break;  // a shortened step: mu already raised
-        if (rho > 0.75) mu_ = mu_ / kDown < kMuMin ? 0 : mu_ / kDown;
-        else if (rho < 0.25) mu_ = std::max(2 * mu_, kMuMin);
+        if (rho >= kEta) {  // (a shortened step has had mu raised already)
+          if (rho > 0.75) mu_ = mu_ / kDown < kMuMin ? 0 : mu_ / kDown;
+          else if (rho < 0.25) mu_ = std::max(2 * mu_, kMuMin);
+        }
+        // Each failed positive-definiteness test costs a factorisation: do not fall back below
+        // the shift that recently failed one (a memory that halves every iteration).
+        if (mu_ > 0 && mu_ < 2 * mu_not_pd_) mu_ = 2 * mu_not_pd_;
+        mu_not_pd_ = mu_not_pd_ / 2 < kMuMin ? 0 : mu_not_pd_ / 2;
         break;
       }
       q = trial_;
@@ -148,8 +146,29 @@ class Iteration {
     return E;
   }
 
-  void factorise(double mu) {
+  // d = -(H + mu S)^-1 g; false if H + mu S is not (found) positive definite.
+  bool step_direction() {
+    if (opt_.linear_solver == LinearSolver::kLdlt) {
+      if (!factorise(mu_)) return false;
+      d_ = -factor_.solve(g_);
+      return true;
+    }
+    // The baseline: Jacobi-preconditioned conjugate gradients, which converge only on a
+    // positive definite matrix; failure to converge is taken as "not positive definite".
     auto t = Clock::now();
+    shifted(mu_);
+    Eigen::ConjugateGradient<SparseMatrix, Eigen::Lower, Eigen::DiagonalPreconditioner<double>> cg;
+    cg.setTolerance(opt_.cg_tolerance);
+    cg.setMaxIterations(std::max<Eigen::Index>(100, 2 * A_.rows()));
+    cg.compute(A_);
+    d_ = -cg.solve(g_);
+    res_.cg_iterations += cg.iterations();
+    res_.seconds_factorisation += since(t);
+    return cg.info() == Eigen::Success && g_.dot(d_) < 0;
+  }
+
+  // A_ = H + mu S.
+  void shifted(double mu) {
     A_ = H_;
     if (mu > 0) {
       // S = mean |H_ii| I: a Levenberg-Marquardt shift on the scale of the matrix.
@@ -160,18 +179,20 @@ class Iteration {
       mean = mean / ds.size() + 1e-300;
       for (int k : ds) v[k] += mu * mean;
     }
-    ldlt_.factorize(A_);
+  }
+
+  bool factorise(double mu) {
+    auto t = Clock::now();
+    shifted(mu);
+    const bool pd = factor_.factorise(A_);
     res_.seconds_factorisation += since(t);
+    return pd;
   }
 
   // Move along the direction of most negative curvature of the unshifted LDL^T: for the most
   // negative pivot d_i, y with L^T y = e_i gives d = P^-1 y with d^T H d = d_i < 0.
   bool escape(Eigen::VectorXd& q, double l1, double E) {
-    Eigen::Index i;
-    ldlt_.vectorD().minCoeff(&i);
-    Eigen::VectorXd y = Eigen::VectorXd::Unit(q.size(), i);
-    ldlt_.matrixU().solveInPlace(y);
-    Eigen::VectorXd d = ldlt_.permutationPinv() * y;
+    Eigen::VectorXd d = factor_.negative_curvature_direction();
     if (g_.dot(d) > 0) d = -d;
     d /= d.cwiseAbs().maxCoeff();
     const double noise = kNoise * std::abs(E);
@@ -186,9 +207,10 @@ class Iteration {
   const Rve& rve_;
   const NewtonOptions& opt_;
   NewtonResult& res_;
-  LDLT ldlt_;
+  Factorisation factor_;
   SparseMatrix H_, A_;
   Eigen::VectorXd g_, gt_, d_, trial_;
+  double mu_not_pd_ = 0;  // the largest recent shift at which H + mu S was not positive definite
   double mu_ = kMu0;  // the shift, carried from step to step and across load steps
 };
 
@@ -232,9 +254,8 @@ Inertia inertia(const Rve& rve, const Eigen::VectorXd& q, double lambda1) {
   SparseMatrix H;
   Eigen::VectorXd g;
   rve.evaluate(q, lambda1, &g, &H);
-  LDLT ldlt;
-  ldlt.analyzePattern(H);
-  return certify(ldlt, H, rve.diagonal_slots());
+  Factorisation f(Backend::kAuto, H);
+  return certify(f, H, rve.diagonal_slots());
 }
 
 }  // namespace fibnet

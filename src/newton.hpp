@@ -19,9 +19,14 @@
 #include <Eigen/Core>
 #include <string>
 
+#include "factorisation.hpp"
 #include "rve.hpp"
 
 namespace fibnet {
+
+// The linear solver of each Newton step: the sparse LDL^T (ours), or the baseline of the
+// Barocas lab's public RVE code, conjugate gradients with a diagonal (Jacobi) preconditioner.
+enum class LinearSolver { kLdlt, kPcg };
 
 struct NewtonOptions {
   double tol = 1e-10;       // on the residual, natural units (relative to max |F| if > 1)
@@ -30,6 +35,9 @@ struct NewtonOptions {
   int max_halvings = 12;    // of a failed load step
   int max_escapes = 20;     // from saddles
   bool verbose = false;     // one line per iteration on stderr
+  LinearSolver linear_solver = LinearSolver::kLdlt;
+  Backend backend = Backend::kAuto;  // of the factorisation (factorisation.hpp)
+  double cg_tolerance = 1e-10;  // relative residual of each PCG solve (baseline only)
 };
 
 // The stability certificate. A minimum of E may be degenerate: without the matrix (NoAg) parts
@@ -56,7 +64,8 @@ struct NewtonResult {
   int escapes = 0;          // saddle escapes
   double residual = 0, energy = 0;
   Inertia inertia;
-  double seconds = 0, seconds_assembly = 0, seconds_factorisation = 0;
+  double seconds = 0, seconds_assembly = 0, seconds_factorisation = 0;  // (PCG: time in CG)
+  long cg_iterations = 0;
 };
 
 NewtonResult solve(const Rve& rve, double lambda1, const NewtonOptions& opt);

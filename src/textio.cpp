@@ -99,6 +99,18 @@ LineReader::LineReader(const std::string& path) : path_(path) {
   if (in.bad()) throw InputError(path + ": read error");
 }
 
+LineReader::LineReader(const std::string& path, const std::string& text) : path_(path) {
+  size_t a = 0;
+  while (a < text.size()) {
+    size_t b = text.find('\n', a);
+    if (b == std::string::npos) b = text.size();
+    lines_.push_back(text.substr(a, b - a));
+    if (lines_.back().find('\0') != std::string::npos)
+      throw InputError(path + ":" + std::to_string(lines_.size()) + ": binary data (NUL byte)");
+    a = b + 1;
+  }
+}
+
 bool LineReader::raw(std::string& line) {
   if (pos_ >= lines_.size()) return false;
   line = lines_[pos_++];

@@ -48,6 +48,8 @@ struct Header {
 class LineReader {
  public:
   explicit LineReader(const std::string& path);  // throws InputError if unreadable
+  // The same over text in memory, named path in messages (for tests and the fuzzer).
+  LineReader(const std::string& path, const std::string& text);
 
   // Next line that is neither blank nor a comment, split on whitespace; false at end of file.
   bool next(std::vector<std::string>& tokens);
@@ -57,6 +59,7 @@ class LineReader {
 
   const std::map<std::string, std::string>& header() const { return header_; }
   int line_number() const { return line_no_; }
+  size_t remaining() const { return lines_.size() - pos_; }
   const std::string& path() const { return path_; }
   [[noreturn]] void fail(const std::string& what) const;   // at the current line
   [[noreturn]] void fail_at(int line, const std::string& what) const;

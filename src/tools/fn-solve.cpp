@@ -57,6 +57,10 @@ int main(int argc, char** argv) {
       ("tol", po::value<double>()->default_value(1e-10), "residual tolerance [natural units]")
       ("load-steps", po::value<int>()->default_value(1), "initial number of load steps")
       ("max-iterations", po::value<int>()->default_value(500), "Newton iterations per load step")
+      ("linear-solver", po::value<std::string>()->default_value("ldlt"),
+          "ldlt (sparse LDL^T), or pcg: the baseline, Jacobi-preconditioned conjugate gradients")
+      ("factorisation", po::value<std::string>()->default_value("auto"),
+          "ldlt (Eigen's simplicial LDL^T), cholmod (CHOLMOD's supernodal LL^T), or auto: by size")
       ("verbose,v", "print one line per Newton iteration on stderr");
   add_physical_options(tool.options, true);
   return tool.main(argc, argv, [&](const po::variables_map& vm) {
@@ -73,6 +77,12 @@ int main(int argc, char** argv) {
     opt.load_steps = vm["load-steps"].as<int>();
     opt.max_iterations = vm["max-iterations"].as<int>();
     opt.verbose = vm.count("verbose") > 0;
+    const std::string ls = vm["linear-solver"].as<std::string>();
+    require(ls == "ldlt" || ls == "pcg", "linear-solver", "must be ldlt or pcg");
+    opt.linear_solver = ls == "pcg" ? LinearSolver::kPcg : LinearSolver::kLdlt;
+    const std::string fa = vm["factorisation"].as<std::string>();
+    require(fa == "auto" || fa == "ldlt" || fa == "cholmod", "factorisation", "must be auto, ldlt or cholmod");
+    opt.backend = fa == "ldlt" ? Backend::kEigenLdlt : fa == "cholmod" ? Backend::kCholmod : Backend::kAuto;
     require(opt.tol > 0, "tol", "must be > 0");
     require(opt.load_steps >= 1, "load-steps", "must be >= 1");
     require(opt.max_iterations >= 1, "max-iterations", "must be >= 1");
@@ -133,6 +143,7 @@ int main(int argc, char** argv) {
     s.add("time_solve_s", r.seconds);
     s.add("time_assembly_s", r.seconds_assembly);
     s.add("time_factorisation_s", r.seconds_factorisation);
+    s.add("cg_iterations", r.cg_iterations);
     const Header h = tool.header("solution", vm);
     if (vm.count("fibres")) {
       Header hf = tool.header("fibres", vm);

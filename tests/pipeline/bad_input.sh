@@ -42,7 +42,7 @@ expect 2 "unrecognised option|unrecognized option" "$O" -- "$BIN/fn-generate" --
 
 # fn-prestretch
 printf '# fibnet network 1\n# nodes = 2\n0 0 0 0 0\n' >"$W/trunc.net"
-expect 2 "trunc.net:3: truncated: node block has 1 of 2" "$O" -- "$BIN/fn-prestretch" --input "$W/trunc.net" --stretch 1.5 --output "$O"
+expect 2 "trunc.net:2: truncated: .# nodes = 2. but only 1 lines follow" "$O" -- "$BIN/fn-prestretch" --input "$W/trunc.net" --stretch 1.5 --output "$O"
 expect 2 "--stretch: must be in \[1, 100\]" "$O" -- "$BIN/fn-prestretch" --input "$W/raw.net" --stretch 0.5 --output "$O"
 expect 2 "--stretch: must be in \[1, 100\]" "$O" -- "$BIN/fn-prestretch" --input "$W/raw.net" --stretch -1 --output "$O"
 expect 2 "--omega11: must be in \(0, 1\)" "$O" -- "$BIN/fn-prestretch" --input "$W/raw.net" --omega11 1.5 --output "$O"
@@ -60,7 +60,7 @@ expect 2 "nan.net:$line: x is not finite" "$O" -- "$BIN/fn-solve" --network "$W/
 first_node "$W/rve.net" 1.0.0 >"$W/garbage.net"
 expect 2 "garbage.net:$line: x is not a number" "$O" -- "$BIN/fn-solve" --network "$W/garbage.net" --output "$O"
 head -n 40 "$W/rve.net" >"$W/cut.net"
-expect 2 "cut.net:40: truncated" "$O" -- "$BIN/fn-solve" --network "$W/cut.net" --output "$O"
+expect 2 "cut.net:[0-9]+: truncated" "$O" -- "$BIN/fn-solve" --network "$W/cut.net" --output "$O"
 printf '# fibnet network 1\n# nodes = 0\n# fibres = 0\n# end\n' >"$W/none.net"
 expect 2 "none.net: empty network: no fibres" "$O" -- "$BIN/fn-solve" --network "$W/none.net" --output "$O"
 awk '/^# nodes/ {n=1} n && !/^#/ && NF==5 && $5 != 0 && !done { $(2 + int(($5 - 1) / 2)) = 0.25; done=1 } { print }' "$W/rve.net" >"$W/offface.net"

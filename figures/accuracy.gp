@@ -1,0 +1,45 @@
+# make accuracy: (a) work-precision of the solver tolerance: largest error against a tight
+# reference (tol 1e-13) over the 15 group runs, against the median solve time; (b) network
+# size: between-network SD and 95% CI half-width of Poisson's ratio and sigma_11^tot against the
+# time per solve (NoAg, HiAg); (c) load steps: cost of 1, 2, 4, 8 steps (same answer).
+# Inputs: tol, steps = pipeline/accuracy-table.sh outputs (columns: setting runs err_sigma
+# err_nu err_stretch median_it median_steps median_time total_time); size = fn-stats --grid
+# seed_density,G_Pa (columns: 1 density 2 G 3 n, then mean/sd/ci of fibres 4, poisson 7,
+# sigma_tot_11 10, time 13, iterations 16).
+load 'figures/common.gp'
+set logscale xy
+set format y "10^{%T}"
+set key opaque box
+do for [t = 1:2] {
+  if (t == 1) { set terminal pngcairo size 1500,480 font "Sans,11" } else { set terminal svg size 1500,480 font "Sans,11" dynamic }
+  set output out.(t == 1 ? '.png' : '.svg')
+  set multiplot layout 1,3 title "Accuracy against run time (this machine)" font ",13"
+  set title "(a) solver tolerance: error vs median solve time"
+  set xlabel "median solve time [s]"
+  set ylabel "largest error over the runs"
+  set key bottom left
+  plot tol using 8:($3 > 0 ? $3 : 1e-17) with linespoints pt 7 lw 2 title "{/Symbol s}_{11}^{tot} (relative)", \
+       tol using 8:($4 > 0 ? $4 : 1e-17) with linespoints pt 5 lw 2 title "{/Symbol n}_{RVE} (absolute)", \
+       tol using 8:($5 > 0 ? $5 : 1e-17) with linespoints pt 9 lw 2 title "mean {/Symbol l}_f (absolute)", \
+       tol using 8:($3 > 0 ? $3 : 1e-17):1 with labels offset 0,1 font ",8" notitle
+  set title "(b) network size: spread between networks vs time per solve"
+  set xlabel "mean solve time [s]"
+  set ylabel "95% CI half-width / mean"
+  set key top right
+  plot size using ($2 == 0 ? $13 : NaN):($9 / $7) with linespoints pt 7 lw 2 title "{/Symbol n}, NoAg", \
+       size using ($2 == 0 ? $13 : NaN):($12 / $10) with linespoints pt 5 lw 2 title "{/Symbol s}_{11}, NoAg", \
+       size using ($2 > 0 ? $13 : NaN):($9 / $7) with linespoints pt 7 lw 2 dt 2 title "{/Symbol n}, HiAg", \
+       size using ($2 > 0 ? $13 : NaN):($12 / $10) with linespoints pt 5 lw 2 dt 2 title "{/Symbol s}_{11}, HiAg", \
+       size using ($2 == 0 ? $13 : NaN):($9 / $7):(sprintf("%.0f", $4)) with labels offset 0,1 font ",8" notitle
+  unset logscale y
+  set format y "%g"
+  set logscale x 2
+  set title "(c) load steps: total time of the 15 group solves"
+  set xlabel "load steps"
+  set ylabel "total solve time [s]"
+  set yrange [0:*]
+  unset key
+  plot steps using 1:9 with linespoints pt 7 lw 2
+  unset multiplot
+  unset output
+}

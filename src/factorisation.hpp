@@ -1,0 +1,48 @@
+// The sparse symmetric factorisation of the Newton matrix, chosen by measurement (make bench):
+//  - Eigen's SimplicialLDLT with AMD ordering, for small systems (the paper's ~700 fibres,
+//    ~1000 unknowns: 0.4 ms, where CHOLMOD's supernodal set-up costs 2 ms);
+//  - CHOLMOD's supernodal LL^T (SuiteSparse, through Eigen) for large ones: its fill-reducing
+//    ordering and dense (BLAS) kernels factorise a 1e5-fibre RVE in ~2 s where the simplicial
+//    LDL^T takes over a minute.
+// Both analyse the pattern once and refactorise many times. factorise() says whether the matrix
+// is positive definite. The pivots and a direction of negative curvature (for the stability
+// certificate and leaving a saddle) come from an LDL^T, made on demand for the CHOLMOD backend.
+#pragma once
+#include <Eigen/CholmodSupport>
+#include <Eigen/SparseCholesky>
+#include <memory>
+
+#include "rve.hpp"
+
+namespace fibnet {
+
+enum class Backend { kAuto, kEigenLdlt, kCholmod };
+
+class Factorisation {
+ public:
+  Factorisation(Backend backend, const SparseMatrix& pattern);
+  bool factorise(const SparseMatrix& A);  // true if A is positive definite
+  Eigen::VectorXd solve(const Eigen::VectorXd& b) const;
+  Backend backend() const { return backend_; }
+
+  // From an LDL^T of the last matrix given to factorise (made now if the backend is CHOLMOD):
+  // the number of negative pivots (-1 if the factorisation broke down), and for the most
+  // negative pivot d_i the direction y = P^-1 L^-T e_i, with y^T A y = d_i.
+  int negative_pivots();
+  Eigen::VectorXd negative_curvature_direction();
+
+ private:
+  using LDLT = Eigen::SimplicialLDLT<SparseMatrix, Eigen::Lower>;
+  using LLT = Eigen::CholmodSupernodalLLT<SparseMatrix, Eigen::Lower>;
+  const LDLT& ldlt();
+  Backend backend_;
+  LDLT ldlt_;
+  std::unique_ptr<LLT> llt_;
+  SparseMatrix last_;
+  bool ldlt_current_ = false;
+};
+
+// The backend kAuto picks for a system of n unknowns.
+Backend choose_backend(Backend requested, Eigen::Index n);
+
+}  // namespace fibnet
