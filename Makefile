@@ -174,7 +174,13 @@ $(TAB)/sweep.md: pipeline/render-tables.sh $(TAB)/sweep-grid.txt
 $(TAB)/comparison.md: pipeline/compare.sh data/paper.txt $(TAB)/groups.tsv $(TAB)/groups-stats.txt $(TAB)/sweep-grid.txt $(TAB)/sweep-stats.txt
 	pipeline/compare.sh data/paper.txt $(TAB) >$@.tmp && mv $@.tmp $@
 
+# The README's tables: the paper's always; accuracy, stability and bench where they were run.
 readme: $(TABLES)
+	if [ -f $(ACC)/tolerance.txt ]; then pipeline/render-tables.sh table $(ACC)/tolerance.txt >$(TAB)/accuracy-tolerance.md; fi
+	if [ -f $(ACC)/load-steps.txt ]; then pipeline/render-tables.sh table $(ACC)/load-steps.txt >$(TAB)/accuracy-load-steps.md; fi
+	if [ -f $(ACC)/size.txt ]; then pipeline/render-tables.sh size $(ACC)/size.txt >$(TAB)/accuracy-size.md; fi
+	if [ -f $(TAB)/stability.tsv ]; then pipeline/render-tables.sh stability $(TAB)/stability.tsv >$(TAB)/stability.md; fi
+	if [ -f $(OUT)/bench/bench.txt ]; then pipeline/render-tables.sh text $(OUT)/bench/bench.txt >$(TAB)/bench.md; fi
 	pipeline/update-readme.sh README.md $(TAB)
 
 all: groups sweep figures tables
@@ -212,7 +218,8 @@ $(OUT)/stability/%.case: $$(call rve_of,$$*) $(BIN)/fn-solve pipeline/case.sh da
 	@echo "stability: $$(ls $(@D) | grep -c '\.case$$')/$(words $(STAB_CASES)) cases done" >&2
 $(TAB)/stability.tsv: $(STAB_CASES) pipeline/stability-table.sh
 	@mkdir -p $(@D)
-	pipeline/stability-table.sh $(STAB_CASES) >$@.tmp && mv $@.tmp $@
+	$(file >$@.list,$(STAB_CASES))
+	pipeline/stability-table.sh $@.list >$@.tmp && mv $@.tmp $@ && rm -f $@.list
 $(TAB)/stability.md: $(TAB)/stability.tsv pipeline/render-tables.sh
 	pipeline/render-tables.sh stability $< >$@.tmp && mv $@.tmp $@
 
@@ -254,6 +261,7 @@ BENCH_DENSITIES ?= 170 1700 17000
 bench: $(TOOLS) $(foreach s,$(SEEDS),$(OUT)/rve/s$(s)_$(NET).net) $(foreach d,$(BENCH_DENSITIES),$(OUT)/rve/s1_d$(d)_p$(PRESTRETCH).net)
 	BENCH_DENSITIES="$(BENCH_DENSITIES)" pipeline/bench.sh $(OUT)
 	mv $(OUT)/bench/bench.txt.tmp $(OUT)/bench/bench.txt
+	$(call plot,bench-scaling,bench-scaling,scaling='$(OUT)/bench/scaling.txt')
 print-solve-flags:
 	@echo $(SOLVE_FLAGS) --lambda1 $(call param,lambda1) --B $(call param,fibre_B) --tol $(call param,tolerance)
 print-net:
@@ -289,4 +297,4 @@ reference: $(TOOLS)
 clean:
 	rm -rf $(OUT) $(BUILD)
 clean-figures:
-	rm -f $(foreach f,$(FIGURES) calibration,$(FIG)/$(f).png $(FIG)/$(f).svg)
+	rm -f $(foreach f,$(FIGURES) calibration accuracy bench-scaling,$(FIG)/$(f).png $(FIG)/$(f).svg)

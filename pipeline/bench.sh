@@ -9,7 +9,7 @@
 # Usage: bench.sh OUT (run by make bench, which builds the tools and networks first).
 set -eu
 OUT=$1 BIN=build/bin
-R=${BENCH_REPS:-5} PCG_LIMIT=${BENCH_PCG_LIMIT:-600}
+R=${BENCH_REPS:-5} PCG_LIMIT=${BENCH_PCG_LIMIT:-120} LIMIT=${BENCH_LIMIT:-1200}
 W=$OUT/bench
 rm -rf "$W/solves" && mkdir -p "$W/solves"
 FLAGS=$(make -s print-solve-flags)
@@ -79,7 +79,11 @@ for d in ${BENCH_DENSITIES:-170 1700 17000}; do
   rve=$OUT/rve/s1_d${d}_p$(make -s print-prestretch).net
   for g in NoAg:0 HiAg:720; do
     sol=$W/solves/scale_d${d}_${g%:*}.sol
-    mem=$( { /usr/bin/time -f "%M" $BIN/fn-solve --network "$rve" $FLAGS --G "${g#*:}" --nu-m 0.1 --output "$sol" >/dev/null; } 2>&1 | tail -n 1)
+    mem=$( { /usr/bin/time -f "%M" timeout "$LIMIT" $BIN/fn-solve --network "$rve" $FLAGS --G "${g#*:}" --nu-m 0.1 --output "$sol" >/dev/null; } 2>&1 | tail -n 1)
+    if [ ! -f "$sol" ]; then
+      printf "%7s %6s %6s %-5s %9s\n" "$d" "$(grep '^# fibre_count' "$rve" | awk '{ print $4 }')" - "${g%:*}" ">$LIMIT (not finished)"
+      continue
+    fi
     fib=$(awk '$1 == "fibres" { print $2 }' "$sol") dofs=$(awk '$1 == "dofs" { print $2 }' "$sol")
     t=$(awk '$1 == "time_solve_s" { print $2 }' "$sol") it=$(awk '$1 == "iterations" { print $2 }' "$sol")
     pt=-

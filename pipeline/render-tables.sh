@@ -48,7 +48,19 @@ stability)
     for (i = 1; i <= nf; i++) row(f[i])
     if (slow != "") row(slow)
   }
-  function row(line,   a, r, i) { split(line, a, " "); r = ""; for (i = 16; i <= length(a); i++) r = r (i > 16 ? " " : "") a[i]
+  function row(line,   a, r, i) { split(line, a, " "); r = ""; for (i = 15; i <= length(a); i++) r = r (i > 15 ? " " : "") a[i]
     printf "| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |\n", a[1], a[2], a[3], a[4], a[5], a[6], a[7], a[8], a[9], a[10], a[11], a[12], r }' "$file" ;;
+table)
+  # any fibnet table: its "# columns" as the header, its rows as they are
+  awk '/^# columns = / { n = NF - 3; h = "|"; r = "|"; for (i = 4; i <= NF; i++) { h = h " " $i " |"; r = r "---|" } print h; print r; next }
+    !/^#/ && NF { s = "|"; for (i = 1; i <= NF; i++) s = s " " $i " |"; print s }' "$file" ;;
+size)
+  # fn-stats --grid seed_density,G_Pa of fibres, poisson, sigma_tot_11_Pa, time_solve_s, iterations
+  awk 'BEGIN { print "| seed density | group | n | fibres | Poisson'"'"'s ratio (mean, SD, 95% CI half-width) | σ11 tot [Pa] (mean, SD, CI) | time per solve [s] | iterations |"; print "|---|---|---|---|---|---|---|---|" }
+    !/^#/ && NF { printf "| %s | %s | %d | %.0f | %.3f, %.3f, %.3f | %.1f, %.1f, %.1f | %.3f | %.0f |\n", $1, $2 == 0 ? "NoAg" : "HiAg", $3, $4, $7, $8, $9, $10, $11, $12, $13, $16 }' "$file" ;;
+text)
+  echo '```'
+  grep -v '^# fibnet' "$file"
+  echo '```' ;;
 *) echo "render-tables.sh: unknown kind '$kind'" >&2; exit 2 ;;
 esac

@@ -12,6 +12,9 @@
 // The clipped geometry is the new stress-free reference.
 #pragma once
 #include <Eigen/Core>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "network.hpp"
 
@@ -27,6 +30,16 @@ struct ClipReport {
   int component_nodes = 0, component_fibres = 0;  // removed outside the largest component
   int pruned_nodes = 0, pruned_fibres = 0;        // removed as dangling parts
   int nodes = 0, fibres = 0, boundary_nodes = 0;  // what is left
+
+  // Every count by the name it has in a network file's header, in order.
+  std::vector<std::pair<std::string, int>> counts() const {
+    return {{"raw_nodes", raw_nodes}, {"raw_fibres", raw_fibres}, {"clipped_fibres", clipped_fibres},
+            {"merged_nodes", merged_nodes}, {"dropped_zero_length_fibres", zero_length_fibres},
+            {"dropped_duplicate_fibres", duplicate_fibres}, {"removed_component_nodes", component_nodes},
+            {"removed_component_fibres", component_fibres}, {"pruned_nodes", pruned_nodes},
+            {"pruned_fibres", pruned_fibres}, {"fibre_count", fibres}, {"node_count", nodes},
+            {"boundary_node_count", boundary_nodes}};
+  }
 };
 
 // Throws InputError if p < 1 or nothing of the network is left inside the RVE.

@@ -45,19 +45,7 @@ int main(int argc, char** argv) {
     h.add("prestretch", p);
     for (int i = 0; i < 3; ++i)
       for (int j = 0; j < 3; ++j) h.add("omega_" + std::to_string(i + 1) + std::to_string(j + 1), omega(i, j));
-    h.add("raw_nodes", std::to_string(r.raw_nodes));
-    h.add("raw_fibres", std::to_string(r.raw_fibres));
-    h.add("clipped_fibres", std::to_string(r.clipped_fibres));
-    h.add("merged_nodes", std::to_string(r.merged_nodes));
-    h.add("dropped_zero_length_fibres", std::to_string(r.zero_length_fibres));
-    h.add("dropped_duplicate_fibres", std::to_string(r.duplicate_fibres));
-    h.add("removed_component_nodes", std::to_string(r.component_nodes));
-    h.add("removed_component_fibres", std::to_string(r.component_fibres));
-    h.add("pruned_nodes", std::to_string(r.pruned_nodes));
-    h.add("pruned_fibres", std::to_string(r.pruned_fibres));
-    h.add("fibre_count", std::to_string(r.fibres));
-    h.add("node_count", std::to_string(r.nodes));
-    h.add("boundary_node_count", std::to_string(r.boundary_nodes));
+    for (const auto& [name, count] : r.counts()) h.add(name, std::to_string(count));
     h.add("total_length", rve.total_length());
     h.add("side_um", phys.side(rve.total_length()) * 1e6);
     write_network(vm["output"].as<std::string>(), rve, h);
