@@ -224,13 +224,14 @@ $(TAB)/stability.md: $(TAB)/stability.tsv pipeline/render-tables.sh
 	pipeline/render-tables.sh stability $< >$@.tmp && mv $@.tmp $@
 
 # ---- accuracy (make accuracy): error against run time -----------------------------------------
-# 1. solver tolerance: the groups at tolerances 1e-2 .. 1e-12 against a tight reference (1e-13);
+# 1. solver tolerance: the groups at tolerances 1e-2 .. 1e-11 against a tight reference (5e-12,
+#    near the floor that double precision allows for these networks);
 # 2. network size: ~100 to ~10,000 fibres, n networks each, NoAg and HiAg;
-# 3. load steps: 1, 2, 4, 8 for the groups.
-ACC_TOL ?= 1e-2 1e-3 1e-4 1e-5 1e-6 1e-7 1e-8 1e-9 1e-10 1e-11 1e-12
-ACC_REF := 1e-13
+# 3. load steps: 1, 2, 4 for the groups (with 8, NoAg network 2 fails: README, "Accuracy").
+ACC_TOL ?= 1e-2 1e-3 1e-4 1e-5 1e-6 1e-7 1e-8 1e-9 1e-10 1e-11
+ACC_REF := 5e-12
 ACC_D ?= 16 40 120 400 1700
-ACC_K ?= 1 2 4 8
+ACC_K ?= 1 2 4
 group_runs = $(foreach g,$(GROUPS),$(foreach s,$(SEEDS),$(call run_stem,$(s),$(call group_G,$(g)),$(NU_M))))
 ACC_TOL_SOLS := $(foreach t,$(ACC_TOL) $(ACC_REF),$(foreach r,$(group_runs),$(OUT)/sol/$(r)_t$(t).sol))
 ACC_SIZE_SOLS := $(foreach d,$(ACC_D),$(foreach s,$(SEEDS),$(foreach G,0 720,$(OUT)/sol/s$(s)_d$(d)_p$(PRESTRETCH)_G$(G)_nu$(NU_M).sol)))

@@ -1,5 +1,5 @@
 # make accuracy: (a) work-precision of the solver tolerance: largest error against a tight
-# reference (tol 1e-13) over the 15 group runs, against the median solve time; (b) network
+# reference (tol 5e-12) over the 15 group runs, against the median solve time; (b) network
 # size: between-network SD and 95% CI half-width of Poisson's ratio and sigma_11^tot against the
 # time per solve (NoAg, HiAg); (c) load steps: cost of 1, 2, 4, 8 steps (same answer).
 # Inputs: tol, steps = pipeline/accuracy-table.sh outputs (columns: setting runs err_sigma
@@ -14,27 +14,33 @@ do for [t = 1:2] {
   if (t == 1) { set terminal pngcairo size 1500,480 font "Sans,11" } else { set terminal svg size 1500,480 font "Sans,11" dynamic }
   set output out.(t == 1 ? '.png' : '.svg')
   set multiplot layout 1,3 title "Accuracy against run time (this machine)" font ",13"
-  set title "(a) solver tolerance: error vs median solve time"
-  set xlabel "median solve time [s]"
-  set ylabel "largest error over the runs"
-  set key bottom left
-  plot tol using 8:($3 > 0 ? $3 : 1e-17) with linespoints pt 7 lw 2 title "{/Symbol s}_{11}^{tot} (relative)", \
-       tol using 8:($4 > 0 ? $4 : 1e-17) with linespoints pt 5 lw 2 title "{/Symbol n}_{RVE} (absolute)", \
-       tol using 8:($5 > 0 ? $5 : 1e-17) with linespoints pt 9 lw 2 title "mean {/Symbol l}_f (absolute)", \
-       tol using 8:($3 > 0 ? $3 : 1e-17):1 with labels offset 0,1 font ",8" notitle
+  # The solve time hardly changes with the tolerance (Newton's last steps are quadratic), so the
+  # work is shown as Newton iterations, each point labelled with its tolerance.
+  unset logscale x
+  set title "(a) solver tolerance: error vs work"
+  set xlabel "median Newton iterations (labels: tolerance)"
+  set ylabel "largest error over the 15 runs"
+  set key top right
+  set xrange [*:*]
+  plot tol using 6:($3 > 0 ? $3 : NaN) with points pt 7 ps 1.5 title "{/Symbol s}_{11}^{tot} (relative)", \
+       tol using 6:($4 > 0 ? $4 : NaN) with points pt 5 ps 1.2 title "{/Symbol n}_{RVE} (absolute)", \
+       tol using 6:($5 > 0 ? $5 : NaN) with points pt 9 ps 1.2 title "mean {/Symbol l}_f (absolute)", \
+       tol using 6:($3 > 0 ? $3 : NaN):1 with labels offset 3,0 font ",8" notitle
+  set logscale x
   set title "(b) network size: spread between networks vs time per solve"
   set xlabel "mean solve time [s]"
   set ylabel "95% CI half-width / mean"
   set key top right
-  plot size using ($2 == 0 ? $13 : NaN):($9 / $7) with linespoints pt 7 lw 2 title "{/Symbol n}, NoAg", \
-       size using ($2 == 0 ? $13 : NaN):($12 / $10) with linespoints pt 5 lw 2 title "{/Symbol s}_{11}, NoAg", \
-       size using ($2 > 0 ? $13 : NaN):($9 / $7) with linespoints pt 7 lw 2 dt 2 title "{/Symbol n}, HiAg", \
-       size using ($2 > 0 ? $13 : NaN):($12 / $10) with linespoints pt 5 lw 2 dt 2 title "{/Symbol s}_{11}, HiAg", \
+  plot size using ($2 == 0 ? $13 : NaN):($9 / $7) with points pt 7 ps 1.3 title "{/Symbol n}, NoAg", \
+       size using ($2 == 0 ? $13 : NaN):($12 / $10) with points pt 5 ps 1.3 title "{/Symbol s}_{11}, NoAg", \
+       size using ($2 > 0 ? $13 : NaN):($9 / $7) with points pt 6 ps 1.3 title "{/Symbol n}, HiAg", \
+       size using ($2 > 0 ? $13 : NaN):($12 / $10) with points pt 4 ps 1.3 title "{/Symbol s}_{11}, HiAg", \
        size using ($2 == 0 ? $13 : NaN):($9 / $7):(sprintf("%.0f", $4)) with labels offset 0,1 font ",8" notitle
   unset logscale y
   set format y "%g"
   set logscale x 2
   set title "(c) load steps: total time of the 15 group solves"
+  set xrange [0.8:5]
   set xlabel "load steps"
   set ylabel "total solve time [s]"
   set yrange [0:*]
