@@ -218,8 +218,8 @@ $(OUT)/stability/%.case: $$(call rve_of,$$*) $(BIN)/fn-solve pipeline/case.sh da
 	@echo "stability: $$(ls $(@D) | grep -c '\.case$$')/$(words $(STAB_CASES)) cases done" >&2
 $(TAB)/stability.tsv: $(STAB_CASES) pipeline/stability-table.sh
 	@mkdir -p $(@D)
-	$(file >$@.list,$(STAB_CASES))
-	pipeline/stability-table.sh $@.list >$@.tmp && mv $@.tmp $@ && rm -f $@.list
+	$(file >$(OUT)/stability/cases.list,$(STAB_CASES))
+	pipeline/stability-table.sh $(OUT)/stability/cases.list >$@.tmp && mv $@.tmp $@
 $(TAB)/stability.md: $(TAB)/stability.tsv pipeline/render-tables.sh
 	pipeline/render-tables.sh stability $< >$@.tmp && mv $@.tmp $@
 
