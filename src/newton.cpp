@@ -250,12 +250,4 @@ NewtonResult solve(const Rve& rve, double lambda1, const NewtonOptions& opt) {
   return res;
 }
 
-Inertia inertia(const Rve& rve, const Eigen::VectorXd& q, double lambda1) {
-  SparseMatrix H;
-  Eigen::VectorXd g;
-  rve.evaluate(q, lambda1, &g, &H);
-  Factorisation f(Backend::kAuto, H);
-  return certify(f, H, rve.diagonal_slots());
-}
-
 }  // namespace fibnet

@@ -70,7 +70,5 @@ struct NewtonResult {
 
 NewtonResult solve(const Rve& rve, double lambda1, const NewtonOptions& opt);
 
-// The certificate at any q (a factorisation of its own; for tests and tools).
-Inertia inertia(const Rve& rve, const Eigen::VectorXd& q, double lambda1);
 
 }  // namespace fibnet
