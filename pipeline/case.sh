@@ -1,8 +1,12 @@
 #!/bin/bash
 # case.sh OUT -- fn-solve ARGS...: one case of the stability grid. Runs the solver and writes
-# OUT, a "key value" record: status (converged, or failed with the solver's reason; a result
-# with a non-finite number is "nonfinite"), iterations, load steps, residual, time, the
-# certificate. Bad usage or input (exit 2) is an error of the grid itself and fails the case.
+# OUT, a "key value" record: status, iterations, load steps, residual, time, the certificate.
+# The status is converged (a certified minimum); or, with the solver's reason, one of the two
+# answers the model itself gives where no minimum is to be reported: undetermined (a lateral
+# stretch is free: the network deforms at zero energy) and collapsed (without matrix, the free
+# faces close with E still decreasing); or failed (the solver did not find the answer); a
+# result with a non-finite number is "nonfinite". Bad usage or input (exit 2) is an error of
+# the grid itself and fails the case.
 set -u
 out=$1
 shift 2
@@ -17,8 +21,13 @@ code=$?
     grep -E '^(iterations|load_steps|halvings|escapes|residual|time_solve_s|lambda_min|inertia_negative|poisson|sigma_tot_11_Pa|mean_fibre_stretch) ' "$tmp.sol"
     echo "reason -"
   elif [ $code -eq 1 ]; then
-    echo "status failed"
-    echo "reason $(sed 's/^fn-solve: numerical failure: //' "$tmp.err" | head -n 1)"
+    reason=$(sed 's/^fn-solve: numerical failure: //' "$tmp.err" | head -n 1)
+    case $reason in
+      "lambda_2 or lambda_3 is undetermined"*) echo "status undetermined" ;;
+      "lateral collapse"*) echo "status collapsed" ;;
+      *) echo "status failed" ;;
+    esac
+    echo "reason $reason"
   else
     cat "$tmp.err" >&2
     rm -f "$tmp.sol" "$tmp.err"

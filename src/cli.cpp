@@ -1,7 +1,10 @@
 #include "cli.hpp"
 
+#include <charconv>
 #include <cmath>
+#include <filesystem>
 #include <iostream>
+#include <unistd.h>
 
 #include "error.hpp"
 
@@ -68,18 +71,91 @@ void require(bool ok, const std::string& option, const std::string& what) {
   if (!ok) throw InputError("--" + option + ": " + what);
 }
 
+namespace {
+std::string shortest(double x) {  // the shortest text that reads back to x
+  char buf[40];
+  return std::string(buf, std::to_chars(buf, buf + sizeof buf, x).ptr);
+}
+}  // namespace
+
+std::string Range::text() const {
+  return (lo_open ? "(" : "[") + shortest(lo) + ", " + shortest(hi) + (hi_open ? ")" : "]");
+}
+
+po::typed_value<double>* real(const std::string& name, const Range& r) {
+  return po::value<double>()->notifier([name, r](double x) {
+    require(r.contains(x), name, "must be in " + r.text() + ", got " + shortest(x) + (r.why.empty() ? "" : " (" + r.why + ")"));
+  });
+}
+
+po::typed_value<double>* real(const std::string& name, double default_value, const Range& r) {
+  return real(name, r)->default_value(default_value, shortest(default_value));
+}
+
+po::typed_value<int>* integer(const std::string& name, int default_value, int lo, int hi) {
+  return po::value<int>()->default_value(default_value)->notifier([name, lo, hi](int x) {
+    require(x >= lo && x <= hi, name, "must be an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got " + std::to_string(x));
+  });
+}
+
+bool valid_label(const std::string& s) {
+  if (s.empty() || s.size() > 64) return false;
+  for (unsigned char c : s)
+    if (!(std::isalnum(c) || c == '.' || c == '_' || c == '+' || c == '-')) return false;
+  return true;
+}
+
+po::typed_value<std::string>* label_option(const std::string& name, const std::string& default_value) {
+  return po::value<std::string>()->default_value(default_value)->notifier([name](const std::string& s) {
+    require(valid_label(s), name, "must be 1 to 64 characters from A-Z a-z 0-9 . _ + - (one token in every file), got '" + encode_token(s) + "'");
+  });
+}
+
+void check_run_files(const std::vector<RunFile>& inputs, const std::vector<RunFile>& outputs) {
+  namespace fs = std::filesystem;
+  auto resolved = [](const std::string& p) {
+    std::error_code ec;
+    fs::path r = fs::weakly_canonical(fs::absolute(p), ec);
+    return ec ? fs::absolute(p).lexically_normal() : r;
+  };
+  auto same = [&](const std::string& a, const std::string& b) {
+    std::error_code ec;
+    if (resolved(a) == resolved(b)) return true;
+    return fs::exists(a, ec) && fs::exists(b, ec) && fs::equivalent(a, b, ec);
+  };
+  for (size_t i = 0; i < outputs.size(); ++i) {
+    const RunFile& o = outputs[i];
+    for (const RunFile& in : inputs)
+      if (same(o.path, in.path))
+        throw InputError("--" + o.option + ": '" + o.path + "' is the input --" + in.option + "; an output never overwrites an input");
+    for (size_t j = 0; j < i; ++j)
+      if (same(o.path, outputs[j].path))
+        throw InputError("--" + o.option + ": '" + o.path + "' is also the output --" + outputs[j].option);
+    std::error_code ec;
+    const fs::path p = resolved(o.path);
+    if (fs::is_directory(p, ec)) throw InputError("--" + o.option + ": '" + o.path + "' is a directory");
+    const fs::path dir = p.parent_path();
+    if (!fs::is_directory(dir, ec))
+      throw InputError("--" + o.option + ": '" + o.path + "': directory '" + dir.string() + "' does not exist");
+    if (::access(dir.c_str(), W_OK | X_OK) != 0)
+      throw InputError("--" + o.option + ": '" + o.path + "': directory '" + dir.string() + "' is not writable");
+  }
+}
+
 }  // namespace fibnet
 
 namespace fibnet {
 
 void add_physical_options(po::options_description& o, bool with_modulus) {
   Physical d;
+  // Ranges: physically meaningful, and far enough from overflow that the stress unit
+  // E_f A / s^2 and the side s stay normal doubles.
   o.add_options()
-      ("fibre-radius", po::value<double>()->default_value(d.fibre_radius * 1e9), "fibre radius r [nm]")
-      ("concentration", po::value<double>()->default_value(d.concentration), "collagen concentration c [mg/mL]")
-      ("collagen-density", po::value<double>()->default_value(d.collagen_density * 1e-3), "collagen density rho [g/mL]");
+      ("fibre-radius", real("fibre-radius", d.fibre_radius * 1e9, {0, 1e4, true}), "fibre radius r [nm], in (0, 1e4]")
+      ("concentration", real("concentration", d.concentration, {0, 1e3, true}), "collagen concentration c [mg/mL], in (0, 1000]")
+      ("collagen-density", real("collagen-density", d.collagen_density * 1e-3, {0, 100, true}), "collagen density rho [g/mL], in (0, 100]");
   if (with_modulus)
-    o.add_options()("fibre-modulus", po::value<double>()->default_value(d.fibre_modulus), "fibre modulus E_f [Pa]");
+    o.add_options()("fibre-modulus", real("fibre-modulus", d.fibre_modulus, {0, 1e15, true}), "fibre modulus E_f [Pa], in (0, 1e15]");
 }
 
 Physical physical_options(const po::variables_map& vm, bool with_modulus) {
@@ -87,13 +163,8 @@ Physical physical_options(const po::variables_map& vm, bool with_modulus) {
   p.fibre_radius = vm["fibre-radius"].as<double>() * 1e-9;
   p.concentration = vm["concentration"].as<double>();
   p.collagen_density = vm["collagen-density"].as<double>() * 1e3;
-  require(p.fibre_radius > 0, "fibre-radius", "must be > 0");
-  require(p.concentration > 0, "concentration", "must be > 0");
-  require(p.collagen_density > 0, "collagen-density", "must be > 0");
-  if (with_modulus) {
-    p.fibre_modulus = vm["fibre-modulus"].as<double>();
-    require(p.fibre_modulus > 0 && std::isfinite(p.fibre_modulus), "fibre-modulus", "must be finite and > 0");
-  }
+  require(p.volume_fraction() < 1, "concentration", "must be below the collagen density (volume fraction c / rho < 1)");
+  if (with_modulus) p.fibre_modulus = vm["fibre-modulus"].as<double>();
   return p;
 }
 

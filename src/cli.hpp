@@ -31,12 +31,43 @@ class Tool {
 // Checks for options: throw InputError("--name: ...") unless the condition holds.
 void require(bool ok, const std::string& option, const std::string& what);
 
+// An admissible interval for a numeric option; a value outside it (or NaN) is refused.
+struct Range {
+  Range(double lo_, double hi_, bool lo_open_ = false, bool hi_open_ = false, std::string why_ = "")
+      : lo(lo_), hi(hi_), lo_open(lo_open_), hi_open(hi_open_), why(std::move(why_)) {}
+  double lo, hi;
+  bool lo_open, hi_open;  // (lo, ...] or [..., hi)
+  std::string why;        // appended to the message, if not empty
+  bool contains(double x) const { return (lo_open ? x > lo : x >= lo) && (hi_open ? x < hi : x <= hi); }
+  std::string text() const;                 // "(0, 10]"
+};
+// Option values checked where they are declared: po::notify runs the check, and a value out
+// of range is "--name: must be in [lo, hi], got x" (exit 2), naming the flag that was given.
+po::typed_value<double>* real(const std::string& name, const Range& r);
+po::typed_value<double>* real(const std::string& name, double default_value, const Range& r);
+po::typed_value<int>* integer(const std::string& name, int default_value, int lo, int hi);
+
+// A run label (fn-solve --label): 1 to 64 characters from [A-Za-z0-9._+-], so that it is one
+// token in every file the pipeline writes. "-" means no label.
+po::typed_value<std::string>* label_option(const std::string& name, const std::string& default_value);
+bool valid_label(const std::string& s);
+
+// The files of one run, checked before anything is read or written: an output that names an
+// input or another output (the same file after resolving links, '.' and '..'; hard links by
+// identity) is refused, and so is an output that is a directory or whose directory does not
+// exist or cannot be written. Throws InputError naming the option (exit 2).
+struct RunFile {
+  std::string option, path;
+};
+void check_run_files(const std::vector<RunFile>& inputs, const std::vector<RunFile>& outputs);
+
 }  // namespace fibnet
 
 #include "units.hpp"
 namespace fibnet {
 // --fibre-radius, --concentration, --collagen-density (and --fibre-modulus when with_modulus):
-// the physical constants of MODEL.md 3, paper values as defaults, in the units people quote.
+// the physical constants of doc/model.md section 3, paper values as defaults, in the units
+// people quote, each with its admissible range.
 void add_physical_options(po::options_description& o, bool with_modulus);
 Physical physical_options(const po::variables_map& vm, bool with_modulus);
 }  // namespace fibnet

@@ -10,8 +10,8 @@ namespace fibnet {
 
 MatrixLaw::MatrixLaw(double G_, double nu_) : G(G_), nu(nu_), beta(nu_ / (1 - 2 * nu_)) {
   if (!(G >= 0) || !std::isfinite(G)) throw InputError("matrix shear modulus G must be finite and >= 0 (got " + fmt(G) + ")");
-  if (!(nu > -1 && nu < 0.5))
-    throw InputError("matrix Poisson's ratio nu_m must lie in (-1, 0.5) (got " + fmt(nu) + "; 0.5 is incompressible and outside this law)");
+  if (!(nu > -1 && nu <= kMaxNuM))
+    throw InputError("matrix Poisson's ratio nu_m must lie in (-1, " + fmt(kMaxNuM) + "] (got " + fmt(nu) + ")");
 }
 
 double MatrixLaw::energy(const Eigen::Vector3d& l) const {

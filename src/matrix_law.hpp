@@ -12,8 +12,15 @@
 
 namespace fibnet {
 
+// The largest nu_m accepted (beta = 2499.5). Nearer 0.5 the volumetric stiffness G beta makes
+// the matrix stress's rounding error, ~ eps G (1 + 2 beta), exceed what an equilibrium can be
+// resolved to (at nu_m = 0.5 - 6e-17 it is larger than the starting guess's residual), and the
+// law tends to incompressibility, which it does not model. Checked: make stability runs 0.499
+// and the matrix-only closed form is met to 1e-10 at 0.4999 (tests/test_mechanics.cpp).
+constexpr double kMaxNuM = 0.4999;
+
 struct MatrixLaw {
-  MatrixLaw(double G, double nu);  // throws InputError unless G >= 0 and -1 < nu < 0.5
+  MatrixLaw(double G, double nu);  // throws InputError unless G >= 0 and -1 < nu <= kMaxNuM
   double G, nu, beta;
 
   double energy(const Eigen::Vector3d& l) const;            // Psi; +inf if J <= 0

@@ -1,10 +1,12 @@
 #include "newton.hpp"
 
+#include <Eigen/Eigenvalues>
 #include <Eigen/IterativeLinearSolvers>
 #include <Eigen/SparseCholesky>
 #include <chrono>
 #include <cstdio>
 #include <cmath>
+#include <cstdlib>
 #include <limits>
 
 #include "factorisation.hpp"
@@ -22,29 +24,64 @@ constexpr double kMu0 = 0.1;                      // first shift: the reference 
 constexpr double kEta = 1e-4;                     // accept a step if rho = actual / predicted >= eta
 constexpr double kMuMin = 1e-8, kMuMax = 1e12;     // range of the shift
 constexpr double kNoise = 1e-15;  // |E'- E| / |E| below which even the differences are noise
-constexpr double kCertificateShift = 1e-9;  // sigma, relative to max |H_ii|
+constexpr double kCertificateShift = 1e-9;  // sigma, in units of the Jacobi-scaled Hessian
+constexpr double kDiagonalFloor = 1e-12;     // d0 / max |H_ii|: where a diagonal is zero
+constexpr int kInverseIterations = 12;       // for the estimate of lambda_min(Hs)
+// Without the matrix (G = 0), a lateral stretch below this ends the solve: the RVE's free sides
+// have closed to a thousandth of their width and still E decreases. Under a stretch large
+// enough for the fibres' exponential stiffness to dominate the compressed fibres' bounded
+// resistance (|F| < 1/B), shortening the sides shortens every fibre, and the network's energy,
+// bounded at J = 0, falls all the way there: there is no equilibrium with free faces to report.
+// (With a matrix, J -> 0 costs infinite energy and an equilibrium exists; for the stiff cases of
+// make stability it has lambda_2 ~ G^0.4 -> 0 as G -> 0, the evidence that G = 0 collapses.)
+constexpr double kCollapse = 1e-3;
 
 
-// The certificate (see newton.hpp): whether H + sigma I is positive definite (with its
-// inertia if not), and the smallest eigenvalue of H by inverse iteration when it is.
+// The certificate (see newton.hpp): the inertia of H + sigma D, and when it is positive
+// definite, the smallest eigenvalue of Hs and the lateral stiffness at sigma and 100 sigma.
 Inertia certify(Factorisation& f, const SparseMatrix& H, const std::vector<int>& diag_slots) {
   Inertia in;
+  const Eigen::Index n = H.rows();
   double big = 0;
   for (int k : diag_slots) big = std::max(big, std::abs(H.valuePtr()[k]));
-  in.shift = kCertificateShift * std::max(big, 1e-300);
-  SparseMatrix A = H;
-  for (int k : diag_slots) A.valuePtr()[k] += in.shift;
+  const double d0 = big > 0 ? kDiagonalFloor * big : 1;  // (H = 0: any scale will do)
+  Eigen::VectorXd D(n);
+  for (Eigen::Index i = 0; i < n; ++i) D[i] = std::max(std::abs(H.valuePtr()[diag_slots[i]]), d0);
+  in.shift = kCertificateShift;
+  auto shifted = [&](double sigma) {
+    SparseMatrix A = H;
+    for (Eigen::Index i = 0; i < n; ++i) A.valuePtr()[diag_slots[i]] += sigma * D[i];
+    return A;
+  };
+  // The smallest eigenvalue of the scaled Schur complement of A on the last two unknowns:
+  // S^-1 is the trailing 2x2 block of A^-1.
+  auto lateral = [&]() {
+    Eigen::Matrix2d M;
+    for (int c = 0; c < 2; ++c) {
+      const Eigen::VectorXd x = f.solve(Eigen::VectorXd::Unit(n, n - 2 + c));
+      M.col(c) = x.tail(2);
+    }
+    const Eigen::Vector2d s = D.tail(2).cwiseSqrt();
+    const Eigen::Matrix2d Ms = s.asDiagonal() * (0.5 * (M + M.transpose())) * s.asDiagonal();  // = Ss^-1
+    return 1 / Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(Ms, Eigen::EigenvaluesOnly).eigenvalues()[1];
+  };
+  const SparseMatrix A = shifted(in.shift);
   if (!f.factorise(A)) {
     in.negative = f.negative_pivots();
-    in.positive = in.negative < 0 ? 0 : static_cast<int>(H.rows()) - in.negative;
+    in.positive = in.negative < 0 ? 0 : static_cast<int>(n) - in.negative;
     return in;
   }
-  in.positive = static_cast<int>(H.rows());
-  // Inverse iteration: the Rayleigh quotient of H is an upper bound on lambda_min(H), and
-  // positive definiteness of H + sigma I the lower bound -sigma.
-  Eigen::VectorXd y = Eigen::VectorXd::Ones(H.rows()).normalized();
-  for (int k = 0; k < 12; ++k) y = f.solve(y).normalized();
-  in.lambda_min = y.dot(A.selfadjointView<Eigen::Lower>() * y) - in.shift;
+  in.positive = static_cast<int>(n);
+  // Inverse iteration on Hs + sigma I = D^-1/2 A D^-1/2: its Rayleigh quotient, less sigma,
+  // bounds lambda_min(Hs) from above; positive definiteness bounds it below by -sigma.
+  const Eigen::VectorXd s = D.cwiseSqrt();
+  Eigen::VectorXd y = Eigen::VectorXd::Ones(n).normalized();
+  for (int k = 0; k < kInverseIterations; ++k) y = s.cwiseProduct(f.solve(s.cwiseProduct(y))).normalized();
+  const Eigen::VectorXd z = y.cwiseQuotient(s);
+  in.lambda_min = z.dot(A.selfadjointView<Eigen::Lower>() * z) - in.shift;
+  in.lateral = lateral();
+  if (f.factorise(shifted(100 * in.shift))) in.lateral_ratio = in.lateral / lateral();
+  f.factorise(A);  // leave the certified matrix factorised
   return in;
 }
 
@@ -90,21 +127,22 @@ class Iteration {
         const double dE = rve_.energy_change(q, trial_, l1);
         const double rho = -dE / predicted;
         bool accept = std::isfinite(dE) && rho >= kEta;
-        if (!accept && std::isfinite(dE) && dE <= kNoise * std::abs(E)) {
+        if (!accept && std::isfinite(dE) && dE <= std::max(kNoise * std::abs(E), energy_noise_)) {
           // The change is below what even the differences resolve: judge by the residual.
           rve_.evaluate(trial_, l1, &gt_, nullptr);
           accept = rve_.residual(trial_, l1, gt_) < res_.residual;
         }
         if (opt_.verbose)
-          std::fprintf(stderr, "newton: lambda1 %.6f it %3d E %.17g residual %.3e mu %.1e rho %.3g%s\n", l1, it, E,
-                       res_.residual, mu_, rho, accept ? "" : " (rejected)");
-        if (!accept && std::isfinite(dE)) {
+          std::fprintf(stderr, "newton: lambda1 %.6f it %3d E %.17g residual %.3e (bound %.3e) mu %.1e rho %.3g%s\n", l1, it, E,
+                       res_.residual, res_.tolerance, mu_, rho, accept ? "" : " (rejected)");
+        if (!accept) {
           // Before a new factorisation, try shorter steps along d (Armijo on E): cheaper, and
-          // the direction is usually good where the model's step is too long.
-          for (double alpha = 0.5; alpha >= 0.125 && !accept; alpha *= 0.5) {
+          // the direction is usually good where the model's step is too long, or leaves the
+          // admissible set (a lateral stretch through 0, an overflowing fibre energy).
+          for (double alpha = 0.5; alpha >= (std::isfinite(dE) ? 0.125 : 1.0 / 1024) && !accept; alpha *= 0.5) {
             trial_ = q + alpha * d_;
             const double dEa = rve_.energy_change(q, trial_, l1);
-            accept = dEa < 0 && dEa <= kEta * alpha * gd;
+            accept = std::isfinite(dEa) && dEa < 0 && dEa <= kEta * alpha * gd;
           }
           if (accept) mu_ = std::max(2 * mu_, kMuMin);
         }
@@ -124,19 +162,28 @@ class Iteration {
       }
       q = trial_;
       E = assemble(q, l1);
+      const Eigen::Vector3d l = rve_.stretches(q, l1);
+      if (rve_.matrix_law().G == 0 && std::min(l[rve_.free_axis(0)], l[rve_.free_axis(1)]) < kCollapse) {
+        collapsed_ = true;
+        return why = "lateral collapse: the free faces close (lambda_" + std::to_string(rve_.free_axis(0) + 1) + " = " +
+                     fmt(l[rve_.free_axis(0)]) + ", lambda_" + std::to_string(rve_.free_axis(1) + 1) + " = " +
+                     fmt(l[rve_.free_axis(1)]) + ") with E still decreasing: no equilibrium at lambda_1 = " + fmt(l1),
+               false;
+      }
     }
   }
+
+  bool collapsed() const { return collapsed_; }
 
  private:
   // tol, relative to the largest fibre force where that exceeds E_f A (forces of hundreds, at
   // large stretch and B, cannot balance to 1e-10 absolute in double precision), and never below
-  // the rounding floor of the matrix stress, ~ eps G (1 + 2 beta) (a stiff, nearly
-  // incompressible matrix).
-  double tolerance(const Eigen::VectorXd& q, double l1) const {
-    double fmax = 1;
-    for (const auto& f : rve_.fibres(q, l1)) fmax = std::max(fmax, std::abs(f.force));
-    const MatrixLaw& m = rve_.matrix_law();
-    return std::max(opt_.tol * fmax, 100 * std::numeric_limits<double>::epsilon() * m.G * (1 + 2 * std::abs(m.beta)));
+  // what the residual resolves (Rve::residual_scale).
+  double tolerance(const Eigen::VectorXd& q, double l1) {
+    const Rve::ResidualScale rs = rve_.residual_scale(q, l1);
+    res_.floor = rs.floor;
+    energy_noise_ = rs.energy_noise;
+    return res_.tolerance = std::max(opt_.tol * std::max(1.0, rs.max_force), rs.floor);
   }
 
   double assemble(const Eigen::VectorXd& q, double l1) {
@@ -171,9 +218,9 @@ class Iteration {
   void shifted(double mu) {
     A_ = H_;
     if (mu > 0) {
-      // S = mean |H_ii| I: a Levenberg-Marquardt shift on the scale of the matrix.
       double* v = A_.valuePtr();
       const auto& ds = rve_.diagonal_slots();
+      // S = mean |H_ii| I: a Levenberg-Marquardt shift on the scale of the matrix.
       double mean = 0;
       for (int k : ds) mean += std::abs(v[k]);
       mean = mean / ds.size() + 1e-300;
@@ -199,6 +246,7 @@ class Iteration {
     for (double alpha = 0.05; alpha > 1e-8; alpha *= 0.5) {
       Eigen::VectorXd trial = q + alpha * d;
       const double Et = rve_.energy(trial, l1);
+      if (opt_.verbose) std::fprintf(stderr, "escape: alpha %g E %.17g -> %.17g\n", alpha, E, Et);
       if (std::isfinite(Et) && Et < E - noise) return q = trial, true;
     }
     return false;
@@ -210,11 +258,21 @@ class Iteration {
   Factorisation factor_;
   SparseMatrix H_, A_;
   Eigen::VectorXd g_, gt_, d_, trial_;
+  bool collapsed_ = false;   // a lateral stretch fell below kCollapse
+  double energy_noise_ = 0;  // what energy_change() resolves at the current state
   double mu_not_pd_ = 0;  // the largest recent shift at which H + mu S was not positive definite
   double mu_ = kMu0;  // the shift, carried from step to step and across load steps
 };
 
 }  // namespace
+
+Inertia certify(const Rve& rve, const Eigen::VectorXd& q, double lambda1, Backend backend) {
+  SparseMatrix H = rve.pattern();
+  Eigen::VectorXd g;
+  rve.evaluate(q, lambda1, &g, &H);
+  Factorisation f(backend, rve.pattern());
+  return certify(f, H, rve.diagonal_slots());
+}
 
 NewtonResult solve(const Rve& rve, double lambda1, const NewtonOptions& opt) {
   const auto start = Clock::now();

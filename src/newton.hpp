@@ -10,8 +10,10 @@
 // and the matrix factorised again. Near convergence E changes by less than its rounding error, so there a step
 // is accepted if it shrinks the residual. Convergence: the residual (Rve::residual, natural
 // units: interior forces and the lateral stresses) below tol, times the largest fibre force
-// where that exceeds 1 (E_f A), and not below the matrix stress's rounding floor,
-// 100 eps G (1 + 2 beta). A failed load step is halved, and starts with mu afresh.
+// where that exceeds 1 (E_f A), and not below what the residual can resolve at all
+// (Rve::residual_scale: the rounding floor of the forces and of the matrix stress); a trial
+// step whose energy is not finite is shortened, like one that does not descend. A failed load
+// step is halved, and starts with mu afresh.
 // The certificate (Inertia, below) says whether the equilibrium is stable. A converged saddle
 // is left along its direction of negative curvature and the iteration goes on; a saddle is
 // never reported as an equilibrium.
@@ -40,17 +42,31 @@ struct NewtonOptions {
   double cg_tolerance = 1e-10;  // relative residual of each PCG solve (baseline only)
 };
 
-// The stability certificate. A minimum of E may be degenerate: without the matrix (NoAg) parts
-// of the network go slack and their mechanisms make H exactly singular, and the LDL^T of a
-// singular matrix, unpivoted, gives no reliable inertia. So the certificate is the inertia of
-// H + sigma I, sigma = 1e-9 max|H_ii|: all pivots positive proves lambda_min(H) > -sigma (the
-// LDL^T of a positive definite matrix is backward stable). lambda_min is then estimated from
-// above by inverse iteration.
+// The stability certificate, in the units of the problem itself. Fibre rest lengths span
+// decades (7.5e4 on the paper's networks, more at scale), so H's diagonal does too, and a shift
+// relative to its largest entry proves nothing about the soft degrees of freedom. The test is
+// therefore made on the Jacobi-scaled Hessian  Hs = D^-1/2 H D^-1/2,  D = diag(max(|H_ii|, d0)),
+// d0 = 1e-12 max|H_ii| (a zero diagonal stays a zero row, as it is in a PSD matrix):
+//   LDL^T of H + sigma D with every pivot positive  <=>  Hs + sigma I positive definite
+//   <=>  x^T H x > -sigma x^T D x for every x,
+// i.e. no direction has negative curvature beyond sigma = 1e-9 of its own stiffness. A
+// minimum may be degenerate (NoAg: slack parts are exact mechanisms, Hs singular); sigma
+// separates those zero eigenvalues, which rounding blurs to ~n eps, from a saddle. The
+// smallest eigenvalue of Hs is then estimated from above by inverse iteration.
+// The reported unknowns lambda_2, lambda_3 must also be determined: with G = 0 a network may
+// leave a lateral stretch free (a lone fibre along axis 1). Their stiffness is the Schur
+// complement S of H on (lambda_2, lambda_3), interior nodes relaxed; computed from the
+// factorisation of H + sigma D (two solves), scaled by D, at two shifts sigma and 100 sigma: a
+// free stretch (a null vector of H reaching the lateral unknowns) has S proportional to the
+// shift, a determined one has S independent of it.
 struct Inertia {
-  int positive = 0, negative = 0;  // pivots of H + sigma I; negative = -1: factorisation failed
-  double shift = 0;                // sigma
-  double lambda_min = 0;           // estimate of the smallest eigenvalue of H (natural units)
+  int positive = 0, negative = 0;  // pivots of H + sigma D; negative = -1: factorisation failed
+  double shift = 0;                // sigma, in units of Hs (relative to each dof's stiffness)
+  double lambda_min = 0;           // estimate of the smallest eigenvalue of Hs
+  double lateral = 0;              // smallest eigenvalue of the scaled Schur complement, at sigma
+  double lateral_ratio = 1;        // that eigenvalue at sigma over that at 100 sigma
   bool stable() const { return negative == 0; }
+  bool determined() const { return lateral_ratio > 0.1; }
 };
 
 struct NewtonResult {
@@ -63,12 +79,17 @@ struct NewtonResult {
   int halvings = 0;
   int escapes = 0;          // saddle escapes
   double residual = 0, energy = 0;
+  double tolerance = 0;     // the residual bound that was met: max(tol max(1, |F|), floor)
+  double floor = 0;         // the residual's rounding floor at the solution
   Inertia inertia;
   double seconds = 0, seconds_assembly = 0, seconds_factorisation = 0;  // (PCG: time in CG)
   long cg_iterations = 0;
 };
 
 NewtonResult solve(const Rve& rve, double lambda1, const NewtonOptions& opt);
+
+// The certificate of the state q at lambda1, as solve() makes it at convergence.
+Inertia certify(const Rve& rve, const Eigen::VectorXd& q, double lambda1, Backend backend = Backend::kAuto);
 
 
 }  // namespace fibnet

@@ -170,4 +170,34 @@ double Rve::residual(const Eigen::VectorXd& q, double l1, const Eigen::VectorXd&
   return r;
 }
 
+Rve::ResidualScale Rve::residual_scale(const Eigen::VectorXd& q, double l1) const {
+  constexpr double eps = std::numeric_limits<double>::epsilon();
+  const auto x = positions(q, l1);
+  const Eigen::Vector3d l = stretches(q, l1);
+  // A fibre's force error, e_f = eps (|x_a| + |x_b|) k_f, adds up at each of its nodes, and
+  // over the boundary fibres in the lateral stresses (lever arm |X| <= 1/2, times lambda / J).
+  std::vector<double> node(net_.nodes(), 0.0);
+  double lateral = 0;
+  ResidualScale r;
+  for (int f = 0; f < net_.size(); ++f) {
+    const int ia = net_.fibres[f].a, ib = net_.fibres[f].b;
+    const Eigen::Vector3d &a = x[ia], &b = x[ib];
+    const double lambda = (b - a).norm() / l0_[f];
+    const double F = std::abs(fibre_.force(lambda)), xab = a.cwiseAbs().maxCoeff() + b.cwiseAbs().maxCoeff();
+    const double e = eps * (xab * fibre_.stiffness(lambda) / l0_[f] + F);
+    r.max_force = std::max(r.max_force, F);
+    node[ia] += e, node[ib] += e;
+    if (net_.boundary(ia) || net_.boundary(ib)) lateral += e;
+    r.energy_noise += F * xab;
+  }
+  double worst = 0;
+  for (int i = 0; i < net_.nodes(); ++i)
+    if (!net_.boundary(i)) worst = std::max(worst, node[i]);
+  worst = std::max(worst, 0.5 * lateral * l.maxCoeff() / l.prod());
+  r.floor = 2 * worst + 100 * eps * matrix_.G * (1 + 2 * std::abs(matrix_.beta));
+  const double psi = matrix_.energy(l);
+  r.energy_noise = 2 * eps * r.energy_noise + 4 * eps * (std::isfinite(psi) ? std::abs(psi) : 0.0);
+  return r;
+}
+
 }  // namespace fibnet

@@ -71,6 +71,23 @@ class Rve {
   // lateral stresses |sigma^tot_22|, |sigma^tot_33|.
   double residual(const Eigen::VectorXd& q, double l1, const Eigen::VectorXd& grad) const;
 
+  // What residual() can resolve at q. A node's position is known only to eps |x|, so a fibre
+  // a-b of rest length l0 and stiffness k = F'(lambda) / l0 carries a force error of up to
+  //   e_f = eps ((|x_a| + |x_b|) k_f + |F_f|),
+  // these add up at a node (and over the boundary fibres in the lateral stresses), and the
+  // matrix stress errs by ~ eps G (1 + 2 beta): no state has a residual reliably below
+  //   floor = 2 max(max_node sum_{f at node} e_f, lateral sum) + 100 eps G (1 + 2 beta).
+  // A network whose fibre lengths span 1e8 (a fibre of 1e-9 next to ones of 0.1) has a floor
+  // near 1e-7, far above the default tolerance. Also the largest fibre force, to which the
+  // tolerance is relative when it exceeds E_f A.
+  // The same position errors make energy_change() uncertain by up to
+  //   energy_noise = 2 eps sum_f |F_f| (|x_a| + |x_b|) + 4 eps |Psi|,
+  // below which a change in E says nothing about whether a step descends.
+  struct ResidualScale {
+    double max_force = 0, floor = 0, energy_noise = 0;
+  };
+  ResidualScale residual_scale(const Eigen::VectorXd& q, double l1) const;
+
   const SparseMatrix& pattern() const { return pattern_; }
   const std::vector<int>& diagonal_slots() const { return diag_slot_; }
 

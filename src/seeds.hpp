@@ -25,6 +25,13 @@ using Points = std::vector<Eigen::Vector3d>;
 
 // Seed-point count in the parent box for a density given per unit RVE volume.
 long seed_count(double density);
+
+// The seeds that name distinct networks: 1 .. 2^32 - 1. GSL's mt19937 keeps the low 32 bits of
+// its seed and replaces 0 by its default 4357, so 0 would repeat seed 4357, s + 2^32 would
+// repeat s, and "-1" would wrap to 2^64 - 1. parse_seed accepts decimal digits only, in range,
+// and throws InputError (naming --seed) otherwise.
+constexpr unsigned long kMaxSeed = 4294967295UL;
+unsigned long parse_seed(const std::string& text);
 Points draw_seed_points(unsigned long seed, long count);
 
 void write_points(const std::string& path, const Points& p, const Header& header);

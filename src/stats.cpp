@@ -4,6 +4,7 @@
 #include <cmath>
 #include <gsl/gsl_cdf.h>
 #include <gsl/gsl_statistics_double.h>
+#include <limits>
 #include <numeric>
 
 #include "error.hpp"
@@ -11,9 +12,18 @@
 namespace fibnet {
 
 namespace {
-double two_sided_p(double t, double df) {
-  if (std::isnan(t)) return 1;
-  return 2 * gsl_cdf_tdist_Q(std::abs(t), df);
+double two_sided_p(double t, double df) { return 2 * gsl_cdf_tdist_Q(std::abs(t), df); }
+
+// Whether a sum of squares ss over n values no larger than scale in magnitude is rounding.
+bool negligible(double ss, size_t n, double scale) {
+  const double e = 8 * std::numeric_limits<double>::epsilon() * scale;
+  return ss <= n * e * e;
+}
+
+double largest(const std::vector<std::vector<double>>& groups) {
+  double m = 0;
+  for (const auto& g : groups) for (double x : g) m = std::max(m, std::abs(x));
+  return m;
 }
 }  // namespace
 
@@ -44,8 +54,12 @@ FTest anova_oneway(const std::vector<std::vector<double>>& groups) {
   }
   FTest r;
   r.df1 = k - 1, r.df2 = N - k;
+  if (negligible(ssw, N, largest(groups))) {
+    r.defined = false, r.why = "zero variance within every group";
+    return r;
+  }
   r.F = (ssb / r.df1) / (ssw / r.df2);
-  r.p = std::isfinite(r.F) ? gsl_cdf_fdist_Q(r.F, r.df1, r.df2) : 0.0;
+  r.p = gsl_cdf_fdist_Q(r.F, r.df1, r.df2);
   return r;
 }
 
@@ -74,8 +88,13 @@ FTest anova_repeated(const std::vector<std::vector<double>>& groups) {
   const double ss_error = std::max(ss_total - ss_groups - ss_subjects, 0.0);
   FTest r;
   r.df1 = k - 1, r.df2 = (k - 1) * (n - 1.0);
+  // ss_error is a difference of sums: its rounding is relative to ss_total.
+  if (negligible(ss_error, k * n, largest(groups)) || ss_error <= 1e-13 * ss_total) {
+    r.defined = false, r.why = "zero residual variance (group differences identical for every subject)";
+    return r;
+  }
   r.F = (ss_groups / r.df1) / (ss_error / r.df2);
-  r.p = std::isfinite(r.F) ? gsl_cdf_fdist_Q(r.F, r.df1, r.df2) : 0.0;
+  r.p = gsl_cdf_fdist_Q(r.F, r.df1, r.df2);
   return r;
 }
 
@@ -86,9 +105,12 @@ TTest ttest_two_sample(const std::vector<double>& a, const std::vector<double>& 
   r.diff = da.mean - db.mean;
   r.df = da.n + db.n - 2.0;
   const double pooled = ((da.n - 1) * da.sd * da.sd + (db.n - 1) * db.sd * db.sd) / r.df;
+  if (negligible(pooled * r.df, a.size() + b.size(), largest({a, b}))) {
+    r.defined = false, r.why = "zero variance in both groups";
+    return r;
+  }
   r.t = r.diff / std::sqrt(pooled * (1.0 / da.n + 1.0 / db.n));
   r.p = two_sided_p(r.t, r.df);
-  if (std::isinf(r.t)) r.p = 0;
   return r;
 }
 
@@ -100,8 +122,12 @@ TTest ttest_paired(const std::vector<double>& a, const std::vector<double>& b) {
   TTest r;
   r.diff = dd.mean;
   r.df = dd.n - 1.0;
+  if (negligible(dd.sd * dd.sd * r.df, d.size(), largest({a, b}))) {
+    r.defined = false, r.why = "zero variance of the paired differences";
+    return r;
+  }
   r.t = dd.mean / (dd.sd / std::sqrt(dd.n));
-  r.p = std::isinf(r.t) ? 0.0 : two_sided_p(r.t, r.df);
+  r.p = two_sided_p(r.t, r.df);
   return r;
 }
 
@@ -110,6 +136,25 @@ double bonferroni(double p, int comparisons) { return std::min(1.0, p * comparis
 double correlation(const std::vector<double>& x, const std::vector<double>& y) {
   if (x.size() != y.size() || x.size() < 2) throw InputError("correlation needs two equal samples of at least 2");
   return gsl_stats_correlation(x.data(), 1, y.data(), 1, x.size());
+}
+
+Correlation pearson(const std::vector<double>& x, const std::vector<double>& y) {
+  Correlation c;
+  const Describe dx = describe(x), dy = describe(y);
+  if (negligible(dx.sd * dx.sd * (dx.n - 1), x.size(), largest({x})) ||
+      negligible(dy.sd * dy.sd * (dy.n - 1), y.size(), largest({y}))) {
+    c.defined = false, c.why = "a constant column has no correlation";
+    return c;
+  }
+  c.r = correlation(x, y);
+  const double n = static_cast<double>(x.size());
+  if (n <= 2) {
+    c.p = 1;  // two points always lie on a line: no evidence either way
+    return c;
+  }
+  const double t = c.r * std::sqrt((n - 2) / std::max(1e-300, 1 - c.r * c.r));
+  c.p = two_sided_p(t, n - 2);
+  return c;
 }
 
 }  // namespace fibnet

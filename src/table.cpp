@@ -19,8 +19,9 @@ std::vector<double> Table::numbers(const std::string& name) const {
   for (size_t r = 0; r < rows.size(); ++r) {
     char* end = nullptr;
     double x = std::strtod(rows[r][c].c_str(), &end);
-    if (end == rows[r][c].c_str() || *end != '\0')
-      throw InputError(source + ":" + std::to_string(row_line.empty() ? 0 : row_line[r]) + ": column '" + name + "' is not a number: '" + rows[r][c] + "'");
+    const std::string where = source + ":" + std::to_string(row_line.empty() ? 0 : row_line[r]) + ": column '" + name + "' ";
+    if (end == rows[r][c].c_str() || *end != '\0') throw InputError(where + "is not a number: '" + rows[r][c] + "'");
+    if (!std::isfinite(x)) throw InputError(where + "is not finite: '" + rows[r][c] + "'");
     out.push_back(x);
   }
   return out;

@@ -21,7 +21,7 @@ struct Table {
   std::string source;
 
   int column(const std::string& name) const;  // throws InputError if absent
-  std::vector<double> numbers(const std::string& name) const;  // throws if not numeric
+  std::vector<double> numbers(const std::string& name) const;  // throws unless numeric and finite
 };
 
 void write_table(const std::string& path, const Table& t, const Header& header);

@@ -7,6 +7,8 @@
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <csignal>
+#include <mutex>
 #include <sstream>
 #include <unistd.h>
 
@@ -20,17 +22,88 @@ std::string fmt(double x) {
   return buf;
 }
 
+std::string encode_token(const std::string& s) {
+  std::string out;
+  for (unsigned char c : s) {
+    if (c == '%' || c <= ' ' || c == 0x7f) {
+      char buf[4];
+      std::snprintf(buf, sizeof buf, "%%%02X", c);
+      out += buf;
+    } else {
+      out += static_cast<char>(c);
+    }
+  }
+  return out;
+}
+
+std::string decode_token(const std::string& s) {
+  std::string out;
+  for (size_t i = 0; i < s.size(); ++i) {
+    if (s[i] == '%' && i + 2 < s.size() && std::isxdigit(static_cast<unsigned char>(s[i + 1])) &&
+        std::isxdigit(static_cast<unsigned char>(s[i + 2]))) {
+      out += static_cast<char>(std::stoi(s.substr(i + 1, 2), nullptr, 16));
+      i += 2;
+    } else {
+      out += s[i];
+    }
+  }
+  return out;
+}
+
+namespace {
+// The live temporaries, for the signal handler: a fixed table of strdup'd paths, so that the
+// handler only reads memory and calls unlink (both async-signal-safe).
+constexpr int kMaxTemporaries = 16;
+char* volatile g_temporaries[kMaxTemporaries];
+std::mutex g_temporaries_mutex;
+
+extern "C" void remove_temporaries_and_die(int sig) {
+  for (int i = 0; i < kMaxTemporaries; ++i)
+    if (char* p = g_temporaries[i]) ::unlink(p);
+  std::signal(sig, SIG_DFL);
+  std::raise(sig);
+}
+
+void register_temporary(const std::string& tmp) {
+  static std::once_flag installed;
+  std::call_once(installed, [] {
+    for (int sig : {SIGINT, SIGTERM, SIGHUP}) std::signal(sig, remove_temporaries_and_die);
+  });
+  std::lock_guard<std::mutex> lock(g_temporaries_mutex);
+  for (int i = 0; i < kMaxTemporaries; ++i)
+    if (!g_temporaries[i]) {
+      g_temporaries[i] = ::strdup(tmp.c_str());
+      return;
+    }
+}
+
+void unregister_temporary(const std::string& tmp) {
+  std::lock_guard<std::mutex> lock(g_temporaries_mutex);
+  for (int i = 0; i < kMaxTemporaries; ++i)
+    if (char* p = g_temporaries[i]; p && tmp == p) {
+      g_temporaries[i] = nullptr;
+      std::free(p);
+      return;
+    }
+}
+}  // namespace
+
 AtomicFile::AtomicFile(std::string path) : path_(std::move(path)) {
   // The temporary lives beside the target (same file system, so rename is atomic) and carries
   // the pid, so that concurrent make -j jobs never share one.
   tmp_ = path_ + ".tmp." + std::to_string(::getpid());
+  register_temporary(tmp_);
   f_ = std::fopen(tmp_.c_str(), "w");
-  if (!f_) throw InputError(path_ + ": cannot write: " + std::strerror(errno));
+  if (!f_) {
+    unregister_temporary(tmp_);
+    throw InputError(path_ + ": cannot write: " + std::strerror(errno));
+  }
 }
 
 AtomicFile::~AtomicFile() {
   if (f_) std::fclose(f_);
   if (!done_) std::remove(tmp_.c_str());
+  unregister_temporary(tmp_);
 }
 
 void AtomicFile::printf(const char* format, ...) {
@@ -58,7 +131,9 @@ void AtomicFile::commit() {
 void Header::write(AtomicFile& out) const {
   out.printf("# fibnet %s 1\n", kind.c_str());
   out.printf("# tool = %s %s\n", tool.c_str(), FIBNET_VERSION);
-  for (const auto& [k, v] : items) out.printf("# %s = %s\n", k.c_str(), v.c_str());
+  // A value is the rest of its line: encode_token keeps a newline in a path from starting a
+  // new (forged) header line.
+  for (const auto& [k, v] : items) out.printf("# %s = %s\n", k.c_str(), encode_token(v).c_str());
 }
 
 std::vector<std::string> split(const std::string& s) {
@@ -83,7 +158,7 @@ bool parse_header_item(const std::string& line, std::string& key, std::string& v
     return a == std::string::npos ? std::string() : s.substr(a, b - a + 1);
   };
   key = trim(line.substr(0, eq));
-  value = trim(line.substr(eq + 3));
+  value = decode_token(trim(line.substr(eq + 3)));
   return !key.empty();
 }
 
@@ -91,12 +166,16 @@ LineReader::LineReader(const std::string& path) : path_(path) {
   std::ifstream in(path);
   if (!in) throw InputError(path + ": cannot open: " + std::strerror(errno));
   std::string s;
-  while (std::getline(in, s)) {
-    if (s.find('\0') != std::string::npos)
-      throw InputError(path + ":" + std::to_string(lines_.size() + 1) + ": binary data (NUL byte)");
-    lines_.push_back(std::move(s));
-  }
+  while (std::getline(in, s)) add(std::move(s));
   if (in.bad()) throw InputError(path + ": read error");
+}
+
+void LineReader::add(std::string s) {
+  if (lines_.empty() && s.rfind("\xEF\xBB\xBF", 0) == 0) s.erase(0, 3);  // UTF-8 byte-order mark
+  if (!s.empty() && s.back() == '\r') s.pop_back();                      // CRLF line end
+  if (s.find('\0') != std::string::npos)
+    throw InputError(path_ + ":" + std::to_string(lines_.size() + 1) + ": binary data (NUL byte)");
+  lines_.push_back(std::move(s));
 }
 
 LineReader::LineReader(const std::string& path, const std::string& text) : path_(path) {
@@ -104,9 +183,7 @@ LineReader::LineReader(const std::string& path, const std::string& text) : path_
   while (a < text.size()) {
     size_t b = text.find('\n', a);
     if (b == std::string::npos) b = text.size();
-    lines_.push_back(text.substr(a, b - a));
-    if (lines_.back().find('\0') != std::string::npos)
-      throw InputError(path + ":" + std::to_string(lines_.size()) + ": binary data (NUL byte)");
+    add(text.substr(a, b - a));
     a = b + 1;
   }
 }

@@ -15,7 +15,16 @@ namespace fibnet {
 // %.17g: the shortest printf format that round-trips every double.
 std::string fmt(double x);
 
-// An output file that appears under its name only when commit() succeeds.
+// Values that are one whitespace-separated token in a file (a solution's network path, a
+// summary's run name): '%', whitespace and control characters are written %XX (two hex
+// digits), so that a path with a space or a newline stays one token and cannot inject a line.
+// Header values (the rest of a '# key = value' line) are written the same way.
+std::string encode_token(const std::string& s);
+std::string decode_token(const std::string& s);
+
+// An output file that appears under its name only when commit() succeeds. Its temporary is
+// removed when the object dies, and also on SIGINT, SIGTERM or SIGHUP (a handler installed
+// with the first AtomicFile unlinks every live temporary, then lets the signal kill the process).
 class AtomicFile {
  public:
   explicit AtomicFile(std::string path);
@@ -44,7 +53,9 @@ struct Header {
   void write(AtomicFile& out) const;
 };
 
-// Line-by-line reader that knows where it is, for error messages "file:line: what".
+// Line-by-line reader that knows where it is, for error messages "file:line: what". Lines may
+// end in LF or CRLF (the CR is dropped), and a UTF-8 byte-order mark before the first line is
+// skipped: files edited on Windows read as the same file.
 class LineReader {
  public:
   explicit LineReader(const std::string& path);  // throws InputError if unreadable
@@ -68,6 +79,7 @@ class LineReader {
   long to_long(const std::string& token, const char* what) const;
 
  private:
+  void add(std::string line);  // one line as read: BOM, CR and NUL handled here
   std::string path_;
   std::vector<std::string> lines_;
   size_t pos_ = 0;

@@ -1,6 +1,6 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
-foreach(t fibre_law matrix_law voronoi clip rve mechanics network_io stats fuzz_corpus)
+foreach(t fibre_law matrix_law voronoi clip rve mechanics newton network_io stats fuzz_corpus)
   add_executable(test_${t} test_${t}.cpp)
   target_link_libraries(test_${t} PRIVATE fibnet GTest::gtest_main)
   gtest_discover_tests(test_${t} DISCOVERY_TIMEOUT 60)

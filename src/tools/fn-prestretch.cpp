@@ -16,26 +16,18 @@ int main(int argc, char** argv) {
             "clipped network's length-weighted orientation tensor has Omega_11 = W.");
   tool.options.add_options()
       ("input,i", po::value<std::string>()->required(), "the raw network (fn-generate)")
-      ("stretch", po::value<double>(), "prestretch p >= 1 along the 1-axis")
-      ("omega11", po::value<double>(), "target Omega_11 in (1/3, 1): find p")
-      ("merge-tol", po::value<double>()->default_value(1e-9), "merge nodes closer than this [RVE side]")
+      ("stretch", real("stretch", {1, 100}), "prestretch p along the 1-axis, in [1, 100]")
+      ("omega11", real("omega11", {0, 1, true, true}), "target Omega_11, in (0, 1) (reachable: (1/3, 1)): find p")
+      ("merge-tol", real("merge-tol", 1e-9, {0, 0.01, false, true}), "merge nodes closer than this [RVE side], in [0, 0.01)")
       ("output,o", po::value<std::string>()->required(), "output: the RVE network");
   add_physical_options(tool.options, false);
   return tool.main(argc, argv, [&](const po::variables_map& vm) {
     require(vm.count("stretch") + vm.count("omega11") == 1, "stretch", "give exactly one of --stretch and --omega11");
     const Physical phys = physical_options(vm, false);
     const double tol = vm["merge-tol"].as<double>();
-    require(tol >= 0 && tol < 0.01, "merge-tol", "must be in [0, 0.01)");
+    check_run_files({{"input", vm["input"].as<std::string>()}}, {{"output", vm["output"].as<std::string>()}});
     const Network raw = read_network(vm["input"].as<std::string>());
-    double p;
-    if (vm.count("stretch")) {
-      p = vm["stretch"].as<double>();
-      require(p >= 1 && p <= 100, "stretch", "must be in [1, 100]");
-    } else {
-      const double w = vm["omega11"].as<double>();
-      require(w > 0 && w < 1, "omega11", "must be in (0, 1)");
-      p = stretch_for_alignment(raw, w, tol);
-    }
+    const double p = vm.count("stretch") ? vm["stretch"].as<double>() : stretch_for_alignment(raw, vm["omega11"].as<double>(), tol);
     ClipReport r;
     const Network rve = prestretch_and_clip(raw, p, tol, &r);
     const Eigen::Matrix3d omega = orientation_tensor(rve);

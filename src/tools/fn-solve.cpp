@@ -3,6 +3,8 @@
 // statistics, and how the solve went (iterations, residual, time, stability certificate).
 #include <chrono>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <iostream>
 
 #include "cli.hpp"
@@ -48,15 +50,17 @@ int main(int argc, char** argv) {
       ("network,n", po::value<std::string>()->required(), "the RVE network (fn-prestretch)")
       ("output,o", po::value<std::string>()->required(), "output: the solution")
       ("fibres", po::value<std::string>(), "output: per-fibre stretch and deformed coordinates")
-      ("label", po::value<std::string>()->default_value("-"), "a name for the run (e.g. its group)")
-      ("lambda1", po::value<double>()->default_value(1.1), "applied stretch lambda_1 (> 0)")
-      ("axis", po::value<int>()->default_value(1), "the loaded axis, 1, 2 or 3 (the paper's: 1); the other two are free")
-      ("G", po::value<double>()->default_value(0.0), "matrix shear modulus G [Pa]")
-      ("nu-m", po::value<double>()->default_value(0.1), "matrix Poisson's ratio nu_m, in (-1, 0.5)")
-      ("B", po::value<double>()->default_value(3.8), "fibre nonlinearity B (>= 0)")
-      ("tol", po::value<double>()->default_value(1e-10), "residual tolerance [natural units]")
-      ("load-steps", po::value<int>()->default_value(1), "initial number of load steps")
-      ("max-iterations", po::value<int>()->default_value(500), "Newton iterations per load step")
+      ("label", label_option("label", "-"), "a name for the run (e.g. its group): 1-64 of A-Z a-z 0-9 . _ + -")
+      ("lambda1", real("lambda1", 1.1, {0, 10, true}), "applied stretch lambda_1, in (0, 10]")
+      ("axis", integer("axis", 1, 1, 3), "the loaded axis, 1, 2 or 3 (the paper's: 1); the other two are free")
+      ("G", real("G", 0.0, {0, 1e10}), "matrix shear modulus G [Pa], in [0, 1e10]")
+      ("nu-m", real("nu-m", 0.1, {-1, kMaxNuM, true, false, "the law needs nu_m < 0.5; nearer 0.5 its volumetric stiffness hides equilibrium below rounding"}),
+          "matrix Poisson's ratio nu_m, in (-1, 0.4999]")
+      ("B", real("B", 3.8, {0, 200}), "fibre nonlinearity B, in [0, 200]")
+      ("tol", real("tol", 1e-10, {0, 1e-2, true, false, "a looser tolerance would accept the starting guess"}),
+          "residual tolerance [natural units], in (0, 1e-2]; never below the rounding floor")
+      ("load-steps", integer("load-steps", 1, 1, 100000), "initial number of load steps")
+      ("max-iterations", integer("max-iterations", 500, 1, 10000000), "Newton iterations per load step")
       ("linear-solver", po::value<std::string>()->default_value("ldlt"),
           "ldlt (sparse LDL^T), or pcg: the baseline, Jacobi-preconditioned conjugate gradients")
       ("factorisation", po::value<std::string>()->default_value("auto"),
@@ -66,12 +70,12 @@ int main(int argc, char** argv) {
   return tool.main(argc, argv, [&](const po::variables_map& vm) {
     const double l1 = vm["lambda1"].as<double>(), G = vm["G"].as<double>(), nu = vm["nu-m"].as<double>();
     const double B = vm["B"].as<double>();
-    require(l1 > 0 && l1 <= 10, "lambda1", "must be in (0, 10]");
-    require(G >= 0 && std::isfinite(G), "G", "must be finite and >= 0");
-    require(nu > -1 && nu < 0.5, "nu-m", "must lie in (-1, 0.5); 0.5 is incompressible and outside this law");
-    require(B >= 0 && B <= 200, "B", "must be in [0, 200]");
     const int axis = vm["axis"].as<int>() - 1;
-    require(axis >= 0 && axis <= 2, "axis", "must be 1, 2 or 3");
+    const std::string network = vm["network"].as<std::string>(), output = vm["output"].as<std::string>();
+    const std::string fibres = vm.count("fibres") ? vm["fibres"].as<std::string>() : "";
+    std::vector<RunFile> outputs{{"output", output}};
+    if (!fibres.empty()) outputs.push_back({"fibres", fibres});
+    check_run_files({{"network", network}}, outputs);
     NewtonOptions opt;
     opt.tol = vm["tol"].as<double>();
     opt.load_steps = vm["load-steps"].as<int>();
@@ -83,24 +87,27 @@ int main(int argc, char** argv) {
     const std::string fa = vm["factorisation"].as<std::string>();
     require(fa == "auto" || fa == "ldlt" || fa == "cholmod", "factorisation", "must be auto, ldlt or cholmod");
     opt.backend = fa == "ldlt" ? Backend::kEigenLdlt : fa == "cholmod" ? Backend::kCholmod : Backend::kAuto;
-    require(opt.tol > 0, "tol", "must be > 0");
-    require(opt.load_steps >= 1, "load-steps", "must be >= 1");
-    require(opt.max_iterations >= 1, "max-iterations", "must be >= 1");
     const Physical phys = physical_options(vm, true);
 
-    const Network net = read_network(vm["network"].as<std::string>());
+    const Network net = read_network(network);
     validate_rve(net);
     const double side = phys.side(net.total_length());
     const double unit = phys.stress_unit(side);  // Pa per natural stress unit
     const Rve rve(net, FibreLaw{B}, MatrixLaw(G / unit, nu), axis);
     const NewtonResult r = solve(rve, l1, opt);
+    if (opt.verbose)
+      std::fprintf(stderr, "certificate: pivots %d+ %d-, shift %g, lambda_min %.6g, lateral stiffness %.6g (ratio to 100x shift %.6g)\n",
+                   r.inertia.positive, r.inertia.negative, r.inertia.shift, r.inertia.lambda_min, r.inertia.lateral, r.inertia.lateral_ratio);
     if (!r.converged) throw NumericalError(r.reason);
     if (r.inertia.negative > 0) throw NumericalError("the equilibrium found is unstable");
+    if (!r.inertia.determined())
+      throw NumericalError("lambda_2 or lambda_3 is undetermined: the lateral stiffness vanishes (scaled Schur complement " +
+                           fmt(r.inertia.lateral) + ", proportional to the certificate's shift), so J and Poisson's ratio are not defined");
     const Measures m = measure(rve, r.q, l1);
 
     Solution s;
     s.add("label", vm["label"].as<std::string>());
-    s.add("network", vm["network"].as<std::string>());
+    s.add("network", encode_token(network));
     s.add("seed", net.meta_or("seed", "-"));
     s.add("seed_density", net.meta_or("seed_density", "-"));
     s.add("prestretch", net.meta_or("prestretch", "-"));
@@ -135,20 +142,31 @@ int main(int argc, char** argv) {
     s.add("halvings", r.halvings);
     s.add("escapes", r.escapes);
     s.add("residual", r.residual);
+    s.add("residual_bound", r.tolerance);
+    s.add("residual_floor", r.floor);
     s.add("stable", r.inertia.stable() ? 1 : 0);
     s.add("inertia_positive", r.inertia.positive);
     s.add("inertia_negative", r.inertia.negative);
     s.add("certificate_shift", r.inertia.shift);
     s.add("lambda_min", r.inertia.lambda_min);
+    s.add("lateral_stiffness", r.inertia.lateral);
     s.add("time_solve_s", r.seconds);
     s.add("time_assembly_s", r.seconds_assembly);
     s.add("time_factorisation_s", r.seconds_factorisation);
     s.add("cg_iterations", r.cg_iterations);
-    const Header h = tool.header("solution", vm);
-    if (vm.count("fibres")) {
-      Header hf = tool.header("fibres", vm);
-      write_fibres(vm["fibres"].as<std::string>(), rve, r.q, l1, hf, phys.fibre_modulus * phys.area());
+    // A number this tool prints is the answer: a NaN or infinity anywhere is a failure.
+    for (const auto& [key, value] : s.fields) {
+      const double x = std::strtod(value.c_str(), nullptr);
+      if (value != "-" && (std::isnan(x) || std::isinf(x)))
+        throw NumericalError("the result '" + key + "' is not finite (" + value + ")");
     }
-    write_solution(vm["output"].as<std::string>(), s, h);
+    const Header h = tool.header("solution", vm);
+    if (!fibres.empty()) write_fibres(fibres, rve, r.q, l1, tool.header("fibres", vm), phys.fibre_modulus * phys.area());
+    try {
+      write_solution(output, s, h);
+    } catch (...) {
+      if (!fibres.empty()) std::remove(fibres.c_str());  // the two outputs stand or fall together
+      throw;
+    }
   });
 }

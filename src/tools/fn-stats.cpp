@@ -3,7 +3,6 @@
 // networks appear in every group (MODEL.md 7).
 #include <algorithm>
 #include <cmath>
-#include <gsl/gsl_cdf.h>
 #include <limits>
 #include <map>
 
@@ -15,6 +14,13 @@
 using namespace fibnet;
 
 namespace {
+// A statistic the data cannot define is written "-" (gnuplot skips it), with the reason in a
+// '# undefined:' line just above.
+std::string num(double x, bool defined) { return defined ? fmt(x) : "-"; }
+void why_undefined(AtomicFile& out, bool defined, const std::string& what, const std::string& why) {
+  if (!defined) out.printf("# undefined: %s: %s\n", what.c_str(), why.c_str());
+}
+
 std::vector<std::string> csv(const std::string& s) {
   std::vector<std::string> out;
   size_t a = 0;
@@ -80,6 +86,7 @@ int main(int argc, char** argv) {
       ("grid", po::value<std::string>(), "A,B: instead, a table over the grid of two numeric columns "
           "(a row per (A, B) with n and mean, SD, CI half-width of each column; a blank line after each A, for gnuplot)");
   return tool.main(argc, argv, [&](const po::variables_map& vm) {
+    check_run_files({{"input", vm["input"].as<std::string>()}}, {{"output", vm["output"].as<std::string>()}});
     const Table t = read_table(vm["input"].as<std::string>());
     if (t.rows.empty()) throw InputError(t.source + ": the table has no rows");
     if (vm.count("grid")) return write_grid(t, vm, tool.header("stats", vm));
@@ -136,11 +143,13 @@ int main(int argc, char** argv) {
     out.printf("\n\n# block 1: ANOVA of %s across groups (oneway: the paper's; repeated: paired by %s)\n", test.c_str(), pairing ? t.columns[pcol].c_str() : "none");
     out.printf("# columns = test variable F df1 df2 p\n");
     const FTest a = anova_oneway(by_group(test));
-    out.printf("oneway %s %s %s %s %s\n", test.c_str(), fmt(a.F).c_str(), fmt(a.df1).c_str(), fmt(a.df2).c_str(), fmt(a.p).c_str());
+    why_undefined(out, a.defined, "oneway " + test, a.why);
+    out.printf("oneway %s %s %s %s %s\n", test.c_str(), num(a.F, a.defined).c_str(), fmt(a.df1).c_str(), fmt(a.df2).c_str(), num(a.p, a.defined).c_str());
     const auto pg = pairing && groups.size() > 1 && subjects.size() > 1 ? paired(test) : std::vector<std::vector<double>>{};
     if (!pg.empty()) {
       const FTest rm = anova_repeated(pg);
-      out.printf("repeated %s %s %s %s %s\n", test.c_str(), fmt(rm.F).c_str(), fmt(rm.df1).c_str(), fmt(rm.df2).c_str(), fmt(rm.p).c_str());
+      why_undefined(out, rm.defined, "repeated " + test, rm.why);
+      out.printf("repeated %s %s %s %s %s\n", test.c_str(), num(rm.F, rm.defined).c_str(), fmt(rm.df1).c_str(), fmt(rm.df2).c_str(), num(rm.p, rm.defined).c_str());
     }
     out.printf("\n\n# block 2: post hoc t-tests of %s, two-sided; p_bonferroni = min(1, p x %zu pairs)\n", test.c_str(), groups.size() * (groups.size() - 1) / 2);
     out.printf("# columns = test variable group_a group_b diff t df p p_bonferroni\n");
@@ -149,23 +158,24 @@ int main(int argc, char** argv) {
     for (size_t i = 0; i < groups.size(); ++i)
       for (size_t j = i + 1; j < groups.size(); ++j) {
         const TTest r = ttest_two_sample(g[j], g[i]);
+        why_undefined(out, r.defined, "two_sample " + groups[i] + " " + groups[j], r.why);
         out.printf("two_sample %s %s %s %s %s %s %s %s\n", test.c_str(), groups[i].c_str(), groups[j].c_str(), fmt(r.diff).c_str(),
-                   fmt(r.t).c_str(), fmt(r.df).c_str(), fmt(r.p).c_str(), fmt(bonferroni(r.p, m)).c_str());
+                   num(r.t, r.defined).c_str(), fmt(r.df).c_str(), num(r.p, r.defined).c_str(), num(bonferroni(r.p, m), r.defined).c_str());
         if (pg.empty()) continue;
         const TTest s = ttest_paired(pg[j], pg[i]);
+        why_undefined(out, s.defined, "paired " + groups[i] + " " + groups[j], s.why);
         out.printf("paired %s %s %s %s %s %s %s %s\n", test.c_str(), groups[i].c_str(), groups[j].c_str(), fmt(s.diff).c_str(),
-                   fmt(s.t).c_str(), fmt(s.df).c_str(), fmt(s.p).c_str(), fmt(bonferroni(s.p, m)).c_str());
+                   num(s.t, s.defined).c_str(), fmt(s.df).c_str(), num(s.p, s.defined).c_str(), num(bonferroni(s.p, m), s.defined).c_str());
       }
     if (vm.count("correlate")) {
       const auto xy = csv(vm["correlate"].as<std::string>());
       if (xy.size() != 2) throw InputError("--correlate: give two columns, X,Y");
       const auto x = t.numbers(xy[0]), y = t.numbers(xy[1]);
-      const double r = correlation(x, y), n = static_cast<double>(x.size());
-      const double tr = r * std::sqrt((n - 2) / std::max(1e-300, 1 - r * r));
+      const Correlation c = pearson(x, y);
       out.printf("\n\n# block 3: Pearson correlation over all %zu rows; p from t = r sqrt((n-2)/(1-r^2)), n-2 dof\n", x.size());
       out.printf("# columns = test x y n r p\n");
-      out.printf("pearson %s %s %zu %s %s\n", xy[0].c_str(), xy[1].c_str(), x.size(), fmt(r).c_str(),
-                 fmt(n > 2 ? 2 * gsl_cdf_tdist_Q(std::abs(tr), n - 2) : 1.0).c_str());
+      why_undefined(out, c.defined, "pearson " + xy[0] + " " + xy[1], c.why);
+      out.printf("pearson %s %s %zu %s %s\n", xy[0].c_str(), xy[1].c_str(), x.size(), num(c.r, c.defined).c_str(), num(c.p, c.defined).c_str());
     }
     out.printf("# end\n");
     out.commit();

@@ -19,6 +19,9 @@ int main(int argc, char** argv) {
   tool.positional.add("inputs", -1);
   return tool.main(argc, argv, [&](const po::variables_map& vm) {
     const auto& inputs = vm["inputs"].as<std::vector<std::string>>();
+    std::vector<RunFile> in;
+    for (const auto& path : inputs) in.push_back({"inputs", path});
+    check_run_files(in, {{"output", vm["output"].as<std::string>()}});
     Table t;
     for (const auto& path : inputs) {
       const Solution s = read_solution(path);
@@ -27,7 +30,7 @@ int main(int argc, char** argv) {
         for (const auto& f : s.fields) t.columns.push_back(f.first);
       }
       if (s.fields.size() + 1 != t.columns.size()) throw InputError(path + ": has " + std::to_string(s.fields.size()) + " fields, the first file has " + std::to_string(t.columns.size() - 1));
-      std::vector<std::string> row{std::filesystem::path(path).stem().string()};
+      std::vector<std::string> row{encode_token(std::filesystem::path(path).stem().string())};
       for (size_t i = 0; i < s.fields.size(); ++i) {
         if (s.fields[i].first != t.columns[i + 1]) throw InputError(path + ": field " + std::to_string(i + 1) + " is '" + s.fields[i].first + "', expected '" + t.columns[i + 1] + "'");
         row.push_back(s.fields[i].second);

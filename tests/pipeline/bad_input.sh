@@ -34,8 +34,8 @@ expect() {
 O="$W/out"
 
 # fn-generate
-expect 2 "--density: must be finite and > 0" "$O" -- "$BIN/fn-generate" --seed 1 --density 0 --points "$O" --output "$O.net"
-expect 2 "--density: must be finite and > 0" "$O" -- "$BIN/fn-generate" --seed 1 --density -3 --points "$O" --output "$O.net"
+expect 2 "--density: must be in \(0, 6250000\], got 0" "$O" -- "$BIN/fn-generate" --seed 1 --density 0 --points "$O" --output "$O.net"
+expect 2 "--density: must be in \(0, 6250000\], got -3" "$O" -- "$BIN/fn-generate" --seed 1 --density -3 --points "$O" --output "$O.net"
 expect 2 "density" "$O" -- "$BIN/fn-generate" --seed 1 --density nan --points "$O" --output "$O.net"
 expect 2 "seed" "$O" -- "$BIN/fn-generate" --density 10 --points "$O" --output "$O.net"
 expect 2 "unrecognised option|unrecognized option" "$O" -- "$BIN/fn-generate" --seed 1 --density 10 --points "$O" --output "$O.net" --bogus
@@ -71,16 +71,16 @@ printf '# fibnet network 1\n# nodes = 3\n0 -0.5 0 0 1\n1 0 0 0 0\n2 0.5 0 0 2\n#
 expect 2 "dup.net:9: duplicate fibre" "$O" -- "$BIN/fn-solve" --network "$W/dup.net" --output "$O"
 printf '# fibnet network 1\n# nodes = 3\n0 -0.5 0 0 1\n1 -0.5 0 0 0\n2 0.5 0 0 2\n# fibres = 2\n0 0 1\n1 1 2\n# end\n' >"$W/zero.net"
 expect 2 "zero.net:7: zero-length fibre" "$O" -- "$BIN/fn-solve" --network "$W/zero.net" --output "$O"
-expect 2 "--nu-m: must lie in \(-1, 0.5\)" "$O" -- "$BIN/fn-solve" --network "$W/rve.net" --output "$O" --nu-m 0.5
-expect 2 "--nu-m: must lie in \(-1, 0.5\)" "$O" -- "$BIN/fn-solve" --network "$W/rve.net" --output "$O" --nu-m 0.7
-expect 2 "--G: must be finite and >= 0" "$O" -- "$BIN/fn-solve" --network "$W/rve.net" --output "$O" --G -1
+expect 2 "--nu-m: must be in \(-1, 0.4999\], got 0.5" "$O" -- "$BIN/fn-solve" --network "$W/rve.net" --output "$O" --nu-m 0.5
+expect 2 "--nu-m: must be in \(-1, 0.4999\], got 0.7" "$O" -- "$BIN/fn-solve" --network "$W/rve.net" --output "$O" --nu-m 0.7
+expect 2 "--G: must be in \[0, 1e\+10\], got -1" "$O" -- "$BIN/fn-solve" --network "$W/rve.net" --output "$O" --G -1
 expect 2 "--lambda1: must be in \(0, 10\]" "$O" -- "$BIN/fn-solve" --network "$W/rve.net" --output "$O" --lambda1 0
 expect 2 "--lambda1: must be in \(0, 10\]" "$O" -- "$BIN/fn-solve" --network "$W/rve.net" --output "$O" --lambda1 -1.1
-expect 2 "--fibre-radius: must be > 0" "$O" -- "$BIN/fn-solve" --network "$W/rve.net" --output "$O" --fibre-radius -35
-expect 2 "--fibre-modulus: must be finite and > 0" "$O" -- "$BIN/fn-solve" --network "$W/rve.net" --output "$O" --fibre-modulus 0
+expect 2 "--fibre-radius: must be in \(0, 10000\], got -35" "$O" -- "$BIN/fn-solve" --network "$W/rve.net" --output "$O" --fibre-radius -35
+expect 2 "--fibre-modulus: must be in \(0, 1e\+15\], got 0" "$O" -- "$BIN/fn-solve" --network "$W/rve.net" --output "$O" --fibre-modulus 0
 expect 2 "--B: must be in \[0, 200\]" "$O" -- "$BIN/fn-solve" --network "$W/rve.net" --output "$O" --B -1
 expect 2 "not a fibnet network file" "$O" -- "$BIN/fn-solve" --network "$W/p.pts" --output "$O"
-expect 2 "cannot write" "$W/nodir/x.sol" -- "$BIN/fn-solve" --network "$W/rve.net" --output "$W/nodir/x.sol"
+expect 2 "--output: .*directory .*nodir. does not exist" "$W/nodir/x.sol" -- "$BIN/fn-solve" --network "$W/rve.net" --output "$W/nodir/x.sol"
 
 # fn-summarize
 head -n 20 "$W/a.sol" >"$W/cut.sol"

@@ -1,8 +1,9 @@
 #!/bin/bash
 # A reduced make stability (network 1; B in {0, 30}; lambda_1 in {1.001, 1.5, 0.9};
 # G in {0, 1e5} Pa; nu_m in {0, 0.499}): every case converges to a certified equilibrium or
-# fails with a reason, and no result holds NaN or infinity. These cases all converge today, so
-# a failure among them is a regression.
+# ends in one of the model's own answers (undetermined, collapsed), none fails, and no result
+# holds NaN or infinity. Without matrix, lambda_1 = 1.001 is taken up by floppy modes at zero
+# energy (undetermined) and B = 30 at lambda_1 = 1.5 closes the sides (collapsed).
 # Usage: stability.sh REPO_ROOT
 set -eu
 ROOT=$1
@@ -14,8 +15,11 @@ T=$W/out/tables/stability.tsv
 cases=$(grep -vc '^#' "$T")
 status=0
 [ "$cases" -eq 18 ] || { echo "FAIL: $cases cases, expected 18"; status=1; }
-awk '!/^#/ && $6 != "converged" { print "FAIL: " $0; bad = 1 } END { exit bad }' "$T" || status=1
+awk '!/^#/ && $6 != "converged" && $6 != "undetermined" && $6 != "collapsed" { print "FAIL: " $0; bad = 1 } END { exit bad }' "$T" || status=1
+# The two model answers where they are expected, and only there.
+awk '!/^#/ { want = $4 != 0 ? "converged" : $3 == 1.001 ? "undetermined" : ($2 == 30 && $3 == 1.5) ? "collapsed" : "converged"
+  if ($6 != want) { print "FAIL: expected " want ": " $0; bad = 1 } } END { exit bad }' "$T" || status=1
 if grep -v '^#' "$T" | grep -Eqi '(^| )[-+]?(nan|inf)( |$)'; then echo "FAIL: a non-finite number in the table"; status=1; fi
 awk '!/^#/ && $6 == "converged" && $12 != "-" && $12 + 0 < -1e-6 { print "FAIL: negative lambda_min: " $0; bad = 1 } END { exit bad }' "$T" || status=1
-[ $status -eq 0 ] && echo "stability: $cases cases converged and certified; 1 passed, 0 failed"
+[ $status -eq 0 ] && echo "stability: $cases cases, each converged and certified or the expected model answer; 1 passed, 0 failed"
 exit $status

@@ -1,0 +1,137 @@
+// The Newton solver's guarantees (newton.hpp): what it reports as an equilibrium is one. A saddle
+// is never certified, however the stiffnesses are scaled; a lateral stretch left free is
+// reported as undetermined; a network whose fibre lengths span 1e8 converges at the default
+// tolerance, to the same answer as the network without its tiny fibre.
+#include <gtest/gtest.h>
+
+#include "fixtures.hpp"
+#include "newton.hpp"
+#include "stress.hpp"
+
+using namespace fibnet;
+
+namespace {
+
+// A network from nodes (x, y, z, face) and fibres (a, b).
+Network make(const std::vector<std::array<double, 4>>& nodes, const std::vector<std::pair<int, int>>& fibres) {
+  Network net;
+  for (const auto& n : nodes) {
+    net.X.emplace_back(n[0], n[1], n[2]);
+    net.face.push_back(static_cast<int>(n[3]));
+  }
+  for (const auto& [a, b] : fibres) net.fibres.push_back({a, b});
+  validate_rve(net);
+  return net;
+}
+
+// Two fibres in a straight line along axis 1, compressed when lambda_1 < 1, their middle node
+// held sideways along axis 2 by two fibres to the faces but free along axis 3: a saddle, from
+// which the node buckles to a stable state. Beside it, a chain along axis 3 (in tension: the
+// matrix widens the sides) that holds a fibre of length 1e-11, whose axial stiffness (~1e11)
+// dominates H's diagonal: a shift of 1e-9 max|H_ii| (~100) would hide the negative curvature
+// (~ -0.3) of the compressed pair.
+Network saddle() {
+  return make({{-0.5, 0.0, 0.0, 1}, {0.0, 0.0, 0.0, 0}, {0.5, 0.0, 0.0, 2}, {0.0, -0.5, 0.0, 3}, {0.0, 0.5, 0.0, 4},
+               {0.3, 0.3, -0.5, 5}, {0.3, 0.3, 0.0, 0}, {0.3, 0.3, 1e-11, 0}, {0.3, 0.3, 0.5, 6}},
+              {{0, 1}, {1, 2}, {3, 1}, {1, 4}, {5, 6}, {6, 7}, {7, 8}});
+}
+
+TEST(Certificate, ASaddleHiddenByAStiffFibreIsNeverCertified) {
+  const Network net = saddle();
+  const Rve rve(net, FibreLaw{3.8}, MatrixLaw(1.0, 0.1));
+  // The premise: the straight state is an equilibrium at which the old shift hides the saddle.
+  const Eigen::VectorXd straight = rve.affine_state(0.9, 1, 1);
+  SparseMatrix H = rve.pattern();
+  Eigen::VectorXd g;
+  rve.evaluate(straight, 0.9, &g, &H);
+  double big = 0;
+  for (int k : rve.diagonal_slots()) big = std::max(big, std::abs(H.valuePtr()[k]));
+  ASSERT_GT(1e-9 * big, 10.0);
+  // The scaled certificate sees the negative curvature at the straight state ...
+  const Inertia at_straight = certify(rve, straight, 0.9);
+  EXPECT_GT(at_straight.negative, 0);
+  EXPECT_FALSE(at_straight.stable());
+  // ... and the solver does not stop there: it leaves the saddle for the buckled minimum.
+  const NewtonResult r = solve(rve, 0.9, NewtonOptions{});
+  ASSERT_TRUE(r.converged) << r.reason;
+  EXPECT_TRUE(r.inertia.stable());
+  EXPECT_GT(r.escapes, 0);
+  EXPECT_GE(r.inertia.lambda_min, -r.inertia.shift);
+  const auto x = rve.positions(r.q, 0.9);
+  EXPECT_GT(std::abs(x[1][2]), 0.01) << "the compressed pair did not buckle";
+  const Inertia again = certify(rve, r.q, 0.9);
+  EXPECT_TRUE(again.stable());
+}
+
+TEST(Certificate, BoundIsStatedInScaledUnits) {
+  const Network net = fixtures::rve_network(3, 60, 2.0);
+  const Rve rve(net, FibreLaw{3.8}, MatrixLaw(1.8, 0.1));
+  const NewtonResult r = solve(rve, 1.1, NewtonOptions{});
+  ASSERT_TRUE(r.converged) << r.reason;
+  EXPECT_EQ(r.inertia.shift, 1e-9);
+  EXPECT_GT(r.inertia.lambda_min, -r.inertia.shift);
+  EXPECT_LT(r.inertia.lambda_min, 1.0);  // an upper bound on the smallest eigenvalue of Hs (unit diagonal)
+  EXPECT_TRUE(r.inertia.determined());
+  EXPECT_GT(r.inertia.lateral, 1e-6);
+}
+
+// One fibre along axis 1 through an interior node: without a matrix nothing holds the sides.
+Network lone_fibre() {
+  return make({{-0.5, 0.1, 0.2, 1}, {0.0, 0.1, 0.2, 0}, {0.5, 0.1, 0.2, 2}}, {{0, 1}, {1, 2}});
+}
+
+TEST(Undetermined, ALateralStretchThatNothingHoldsIsReported) {
+  const Rve rve(lone_fibre(), FibreLaw{3.8}, MatrixLaw(0.0, 0.1));
+  const NewtonResult r = solve(rve, 1.1, NewtonOptions{});
+  ASSERT_TRUE(r.converged) << r.reason;
+  EXPECT_FALSE(r.inertia.determined());
+  EXPECT_LT(r.inertia.lateral_ratio, 0.1);
+}
+
+TEST(Undetermined, TheMatrixDeterminesIt) {
+  const Rve rve(lone_fibre(), FibreLaw{3.8}, MatrixLaw(1.0, 0.1));
+  const NewtonResult r = solve(rve, 1.1, NewtonOptions{});
+  ASSERT_TRUE(r.converged) << r.reason;
+  EXPECT_TRUE(r.inertia.determined());
+  EXPECT_GT(r.inertia.lateral_ratio, 0.9);
+}
+
+// Fibre f split at a fraction t of its length by a new interior node.
+Network split(const Network& net, int f, double t) {
+  Network out = net;
+  const auto [a, b] = net.fibres[f];
+  out.X.push_back(net.X[a] + t * (net.X[b] - net.X[a]));
+  out.face.push_back(0);
+  const int c = out.nodes() - 1;
+  out.fibres[f] = {a, c};
+  out.fibres.push_back({c, b});
+  return out;
+}
+
+TEST(RoundingFloor, FibreLengthsSpanning1e8ConvergeToTheUnsplitAnswer) {
+  const Network net = fixtures::rve_network(3, 60, 2.0);
+  const Rve plain(net, FibreLaw{3.8}, MatrixLaw(1.8, 0.1));
+  const NewtonResult r0 = solve(plain, 1.1, NewtonOptions{});
+  ASSERT_TRUE(r0.converged) << r0.reason;
+  // The fibre in the most tension: split at 1e-8 of its length, two fibres in series carry the
+  // same force at the same stretch, so the network's answer is unchanged.
+  const auto fs = plain.fibres(r0.q, 1.1);
+  int f = 0;
+  for (int k = 0; k < net.size(); ++k)
+    if (fs[k].force > fs[f].force) f = k;
+  const Network tiny = split(net, f, 1e-8);
+  double lmin = 1, lmax = 0;
+  for (int k = 0; k < tiny.size(); ++k) lmin = std::min(lmin, tiny.rest_length(k)), lmax = std::max(lmax, tiny.rest_length(k));
+  ASSERT_GE(lmax / lmin, 1e8);
+  const Rve rve(tiny, FibreLaw{3.8}, MatrixLaw(1.8, 0.1));
+  const NewtonResult r = solve(rve, 1.1, NewtonOptions{});
+  ASSERT_TRUE(r.converged) << r.reason;
+  EXPECT_TRUE(r.inertia.stable());
+  EXPECT_GT(r.floor, NewtonOptions{}.tol);  // the floor is what made it converge
+  EXPECT_LE(r.residual, r.tolerance);
+  const Measures m0 = measure(plain, r0.q, 1.1), m = measure(rve, r.q, 1.1);
+  EXPECT_NEAR(m.poisson, m0.poisson, 1e-6 * std::abs(m0.poisson));
+  EXPECT_NEAR(m.sigma_tot(0, 0), m0.sigma_tot(0, 0), 1e-6 * std::abs(m0.sigma_tot(0, 0)));
+}
+
+}  // namespace
