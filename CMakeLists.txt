@@ -12,6 +12,14 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
+# make fuzz: every target, the library (its readers) first of all, is built with AddressSanitizer
+# and libFuzzer's coverage instrumentation; the fuzz targets add libFuzzer's main (tests/).
+option(FIBNET_FUZZ "build the libFuzzer targets (clang; make fuzz)" OFF)
+if(FIBNET_FUZZ)
+  add_compile_options(-fsanitize=address,fuzzer-no-link -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address)
+endif()
+
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Qhull REQUIRED)
 find_package(GSL REQUIRED)
@@ -48,11 +56,6 @@ foreach(tool fn-generate fn-prestretch fn-solve fn-summarize fn-stats)
   target_link_libraries(${tool} PRIVATE fibnet)
 endforeach()
 
-option(FIBNET_FUZZ "build the libFuzzer target (clang; make fuzz)" OFF)
-if(FIBNET_FUZZ)
-  add_compile_options(-fsanitize=address -fno-omit-frame-pointer)
-  add_link_options(-fsanitize=address)
-endif()
 
 include(CTest)
 if(BUILD_TESTING)

@@ -134,9 +134,10 @@ $(TAB)/sweep-stats.txt: $(TAB)/sweep.tsv $(BIN)/fn-stats
 # ---- figures (gnuplot; PNG for the README, SVG as the vector format) ---------------------------
 FIGURES := fig1b fig3 fig4 fig5 fig6 fig7
 figures: $(foreach f,$(FIGURES),$(FIG)/$(f).png)
-# plot SCRIPT, NAME, VARIABLES: run gnuplot to temporary names, then rename both outputs.
-plot = mkdir -p $(FIG) && $(GNUPLOT) -e "out='$(FIG)/.$(2).tmp'; $(3)" figures/$(1).gp && \
-  mv $(FIG)/.$(2).tmp.png $(FIG)/$(2).png && mv $(FIG)/.$(2).tmp.svg $(FIG)/$(2).svg
+# plot SCRIPT, NAME, VARIABLES: run gnuplot to temporary names, then rename both outputs. The
+# temporaries carry the shell's pid ($$$$), so that two makes into one FIG never share one.
+plot = mkdir -p $(FIG) && t=$(FIG)/.$(2).tmp.$$$$ && $(GNUPLOT) -e "out='$$t'; $(3)" figures/$(1).gp && \
+  mv $$t.png $(FIG)/$(2).png && mv $$t.svg $(FIG)/$(2).svg
 
 $(FIG)/fig1b.png $(FIG)/fig1b.svg &: figures/fig1b.gp figures/common.gp $(OUT)/rve/s$(FIRST)_$(NET).net $$(word 1,$$(FIG4_FIBS))
 	$(call plot,fig1b,fig1b,net='$(OUT)/rve/s$(FIRST)_$(NET).net'; fib='$(word 1,$(FIG4_FIBS))')
@@ -166,13 +167,13 @@ $(FIG)/fig7.png $(FIG)/fig7.svg &: figures/fig7.gp figures/common.gp $(TAB)/swee
 TABLES := $(TAB)/groups.md $(TAB)/stats.md $(TAB)/sweep.md $(TAB)/comparison.md
 tables: $(TABLES)
 $(TAB)/groups.md: pipeline/render-tables.sh $(TAB)/groups-stats.txt
-	pipeline/render-tables.sh groups $(TAB)/groups-stats.txt >$@.tmp && mv $@.tmp $@
+	pipeline/render-tables.sh groups $(TAB)/groups-stats.txt >$@.tmp.$$$$ && mv $@.tmp.$$$$ $@
 $(TAB)/stats.md: pipeline/render-tables.sh $(TAB)/groups-stats.txt
-	pipeline/render-tables.sh stats $(TAB)/groups-stats.txt >$@.tmp && mv $@.tmp $@
+	pipeline/render-tables.sh stats $(TAB)/groups-stats.txt >$@.tmp.$$$$ && mv $@.tmp.$$$$ $@
 $(TAB)/sweep.md: pipeline/render-tables.sh $(TAB)/sweep-grid.txt
-	pipeline/render-tables.sh sweep $(TAB)/sweep-grid.txt >$@.tmp && mv $@.tmp $@
+	pipeline/render-tables.sh sweep $(TAB)/sweep-grid.txt >$@.tmp.$$$$ && mv $@.tmp.$$$$ $@
 $(TAB)/comparison.md: pipeline/compare.sh data/paper.txt $(TAB)/groups.tsv $(TAB)/groups-stats.txt $(TAB)/sweep-grid.txt $(TAB)/sweep-stats.txt
-	pipeline/compare.sh data/paper.txt $(TAB) >$@.tmp && mv $@.tmp $@
+	pipeline/compare.sh data/paper.txt $(TAB) >$@.tmp.$$$$ && mv $@.tmp.$$$$ $@
 
 # The README's tables: the paper's always; accuracy, stability and bench where they were run.
 readme: $(TABLES)
@@ -180,6 +181,7 @@ readme: $(TABLES)
 	if [ -f $(ACC)/load-steps.txt ]; then pipeline/render-tables.sh table $(ACC)/load-steps.txt >$(TAB)/accuracy-load-steps.md; fi
 	if [ -f $(ACC)/size.txt ]; then pipeline/render-tables.sh size $(ACC)/size.txt >$(TAB)/accuracy-size.md; fi
 	if [ -f $(TAB)/stability.tsv ]; then pipeline/render-tables.sh stability $(TAB)/stability.tsv >$(TAB)/stability.md; fi
+	if [ -f $(TAB)/stability-collapse.tsv ]; then pipeline/render-tables.sh table $(TAB)/stability-collapse.tsv >$(TAB)/stability-collapse.md; fi
 	if [ -f $(OUT)/bench/bench.txt ]; then pipeline/render-tables.sh text $(OUT)/bench/bench.txt >$(TAB)/bench.md; fi
 	pipeline/update-readme.sh README.md $(TAB)
 
@@ -197,7 +199,7 @@ $(OUT)/calibrate/runs.tsv: $(CAL_SOLS) $(BIN)/fn-summarize
 $(OUT)/calibrate/grid.txt: $(OUT)/calibrate/runs.tsv $(BIN)/fn-stats
 	$(BIN)/fn-stats --input $< --output $@ --grid seed_density,prestretch --columns fibres,poisson,side_um,omega_11
 $(OUT)/calibrate/verdict.txt: $(OUT)/calibrate/grid.txt pipeline/calibrate-verdict.sh data/calibration.txt
-	pipeline/calibrate-verdict.sh $< data/calibration.txt >$@.tmp && mv $@.tmp $@
+	pipeline/calibrate-verdict.sh $< data/calibration.txt >$@.tmp.$$$$ && mv $@.tmp.$$$$ $@
 $(FIG)/calibration.png $(FIG)/calibration.svg &: figures/calibration.gp figures/common.gp $(OUT)/calibrate/grid.txt data/calibration.txt
 	$(call plot,calibration,calibration,grid='$(OUT)/calibrate/grid.txt'; density=$(DENSITY); prestretch=$(PRESTRETCH); densities='$(CAL_D)')
 
@@ -210,7 +212,7 @@ STAB_SEEDS ?= $(SEEDS)
 # nu_m is irrelevant without a matrix: G = 0 is run once per (B, lambda_1), with nu_m = 0.1.
 STAB_CASES := $(foreach s,$(STAB_SEEDS),$(foreach B,$(STAB_B),$(foreach L,$(STAB_L),$(foreach G,$(STAB_G),\
   $(foreach nu,$(if $(filter 0,$(G)),0.1,$(STAB_NU)),$(OUT)/stability/s$(s)_$(NET)_B$(B)_L$(L)_G$(G)_nu$(nu).case)))))
-stability: $(TAB)/stability.tsv $(TAB)/stability.md
+stability: $(TAB)/stability.tsv $(TAB)/stability.md $(TAB)/stability-collapse.md
 	@awk '!/^#/ { n[$$6]++ } END { for (k in n) printf "stability: %d %s\n", n[k], k }' $(TAB)/stability.tsv
 $(OUT)/stability/%.case: $$(call rve_of,$$*) $(BIN)/fn-solve pipeline/case.sh data/model.txt
 	@mkdir -p $(@D)
@@ -219,9 +221,14 @@ $(OUT)/stability/%.case: $$(call rve_of,$$*) $(BIN)/fn-solve pipeline/case.sh da
 $(TAB)/stability.tsv: $(STAB_CASES) pipeline/stability-table.sh
 	@mkdir -p $(@D)
 	$(file >$(OUT)/stability/cases.list,$(STAB_CASES))
-	pipeline/stability-table.sh $(OUT)/stability/cases.list >$@.tmp && mv $@.tmp $@
+	pipeline/stability-table.sh $(OUT)/stability/cases.list >$@.tmp.$$$$ && mv $@.tmp.$$$$ $@
 $(TAB)/stability.md: $(TAB)/stability.tsv pipeline/render-tables.sh
-	pipeline/render-tables.sh stability $< >$@.tmp && mv $@.tmp $@
+	pipeline/render-tables.sh stability $< >$@.tmp.$$$$ && mv $@.tmp.$$$$ $@
+# The cases that collapsed without matrix, again with a weak one (G = 100, 10, 1 Pa).
+$(TAB)/stability-collapse.tsv: $(TAB)/stability.tsv pipeline/collapse-evidence.sh $(BIN)/fn-solve
+	pipeline/collapse-evidence.sh $< $(OUT)/rve $(NET) -- $(RUN) $(BIN)/fn-solve $(SOLVE_FLAGS) --nu-m $(NU_M) >$@.tmp.$$$$ && mv $@.tmp.$$$$ $@
+$(TAB)/stability-collapse.md: $(TAB)/stability-collapse.tsv pipeline/render-tables.sh
+	pipeline/render-tables.sh table $< >$@.tmp.$$$$ && mv $@.tmp.$$$$ $@
 
 # ---- accuracy (make accuracy): error against run time -----------------------------------------
 # 1. solver tolerance: the groups at tolerances 1e-2 .. 1e-11 against a tight reference (5e-12,
@@ -243,7 +250,7 @@ $(ACC)/tolerance.tsv: $(ACC_TOL_SOLS) $(BIN)/fn-summarize
 	@mkdir -p $(@D)
 	$(BIN)/fn-summarize --output $@ $(ACC_TOL_SOLS)
 $(ACC)/tolerance.txt: $(ACC)/tolerance.tsv pipeline/accuracy-table.sh
-	pipeline/accuracy-table.sh tolerance $< $(ACC_REF) >$@.tmp && mv $@.tmp $@
+	pipeline/accuracy-table.sh tolerance $< $(ACC_REF) >$@.tmp.$$$$ && mv $@.tmp.$$$$ $@
 $(ACC)/size.tsv: $(ACC_SIZE_SOLS) $(BIN)/fn-summarize
 	@mkdir -p $(@D)
 	$(BIN)/fn-summarize --output $@ $(ACC_SIZE_SOLS)
@@ -253,7 +260,7 @@ $(ACC)/load-steps.tsv: $(ACC_K_SOLS) $(BIN)/fn-summarize
 	@mkdir -p $(@D)
 	$(BIN)/fn-summarize --output $@ $(ACC_K_SOLS)
 $(ACC)/load-steps.txt: $(ACC)/load-steps.tsv pipeline/accuracy-table.sh
-	pipeline/accuracy-table.sh load-steps $< 1 >$@.tmp && mv $@.tmp $@
+	pipeline/accuracy-table.sh load-steps $< 1 >$@.tmp.$$$$ && mv $@.tmp.$$$$ $@
 $(FIG)/accuracy.png $(FIG)/accuracy.svg &: figures/accuracy.gp figures/common.gp $(ACC)/tolerance.txt $(ACC)/size.txt $(ACC)/load-steps.txt
 	$(call plot,accuracy,accuracy,tol='$(ACC)/tolerance.txt'; size='$(ACC)/size.txt'; steps='$(ACC)/load-steps.txt')
 
@@ -272,15 +279,22 @@ print-seeds:
 print-prestretch:
 	@echo $(PRESTRETCH)
 
-# ---- fuzzing (make fuzz): the network parser under libFuzzer, FUZZ_SECONDS long ----------------
-FUZZ_SECONDS ?= 300
+# ---- fuzzing (make fuzz): every reader under libFuzzer + AddressSanitizer, FUZZ_SECONDS each ----
+# The library itself is instrumented (CMakeLists.txt), so the edges counted are the readers'.
+# Grown corpora land in tests/fuzz/<reader>/corpus (replayed by make test), crashes in crashers/.
+FUZZ_SECONDS ?= 60
+FUZZ_READERS := points network solution summary stats
 fuzz: $(BUILD)/deps.stamp
 	pipeline/install-deps.sh fuzz
 	CC=clang CXX=clang++ cmake -S . -B $(BUILD)-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DFIBNET_FUZZ=ON >/dev/null
-	cmake --build $(BUILD)-fuzz -j$(JOBS) --target fuzz_network
-	mkdir -p tests/fuzz/corpus tests/fuzz/crashers
-	$(BUILD)-fuzz/bin/fuzz_network -max_total_time=$(FUZZ_SECONDS) -max_len=4096 -artifact_prefix=tests/fuzz/crashers/ \
-	  tests/fuzz/corpus 2>&1 | tail -n 5
+	cmake --build $(BUILD)-fuzz -j$(JOBS) $(foreach r,$(FUZZ_READERS),--target fuzz_$(r))
+	@mkdir -p $(OUT)/fuzz
+	for r in $(FUZZ_READERS); do \
+	  mkdir -p tests/fuzz/$$r/corpus tests/fuzz/$$r/crashers && \
+	  $(BUILD)-fuzz/bin/fuzz_$$r -max_total_time=$(FUZZ_SECONDS) -max_len=4096 -print_final_stats=1 \
+	    -artifact_prefix=tests/fuzz/$$r/crashers/ tests/fuzz/$$r/corpus >$(OUT)/fuzz/$$r.log 2>&1 || exit 1; \
+	  printf '%-9s %s\n' $$r "$$(grep -E '^#[0-9]+.*(DONE|pulse)' $(OUT)/fuzz/$$r.log | tail -n 1)"; \
+	done | tee $(OUT)/fuzz/summary.txt
 
 # ---- tests ------------------------------------------------------------------------------------
 test: $(TOOLS)

@@ -38,11 +38,16 @@ sweep)
     printf "| %g | %g | %d | %s | %s | %s | %s | %s | %s |\n", $1, $2, $3, ms("sigma_nfm_11_Pa"), ms("sigma_col_11_Pa"),
       ms("sigma_tot_11_Pa"), ms("poisson"), ms("mean_fibre_stretch"), ms("J") }' "$file" ;;
 stability)
-  # the failures and the hardest converged cases in full; then counts
+  # counts; the undetermined cases by where they lie; the others that did not converge, and the
+  # hardest converged case, in full
   awk '
-  !/^#/ { n++; st[$6]++; if ($6 != "converged") { f[++nf] = $0 } else { it = $7 + 0; if (it > maxit) maxit = it; t = $11 + 0; if (t > maxt) { maxt = t; slow = $0 } } }
+  !/^#/ { n++; st[$6]++
+    if ($6 == "undetermined") { u[$3 " and G = " $4 " Pa"]++ }
+    else if ($6 != "converged") { f[++nf] = $0 }
+    else { it = $7 + 0; if (it > maxit) maxit = it; t = $11 + 0; if (t > maxt) { maxt = t; slow = $0 } } }
   END {
     printf "%d cases: ", n; for (k in st) printf "%d %s; ", st[k], k; printf "most iterations %d; slowest %.3f s.\n\n", maxit, maxt
+    for (k in u) printf "Undetermined: %d cases at lambda_1 = %s (every network and B).\n\n", u[k], k
     print "| network | B | λ1 | G [Pa] | ν_m | status | iterations | load steps | halvings | residual | time [s] | λ_min | reason |"
     print "|---|---|---|---|---|---|---|---|---|---|---|---|---|"
     for (i = 1; i <= nf; i++) row(f[i])

@@ -39,8 +39,8 @@ void write_points(const std::string& path, const Points& p, const Header& header
   out.commit();
 }
 
-Points read_points(const std::string& path) {
-  LineReader in(path);
+namespace {
+Points parse(LineReader& in) {
   std::string first;
   if (!in.raw(first)) in.fail("empty file (expected '# fibnet points 1')");
   if (first != "# fibnet points 1") in.fail("not a fibnet points file, format 1");
@@ -55,6 +55,17 @@ Points read_points(const std::string& path) {
   if (std::to_string(p.size()) != it->second)
     in.fail("truncated: " + std::to_string(p.size()) + " points, header says " + it->second);
   return p;
+}
+}  // namespace
+
+Points read_points(const std::string& path) {
+  LineReader in(path);
+  return parse(in);
+}
+
+Points parse_points(const std::string& name, const std::string& text) {
+  LineReader in(name, text);
+  return parse(in);
 }
 
 }  // namespace fibnet

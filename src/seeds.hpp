@@ -36,5 +36,6 @@ Points draw_seed_points(unsigned long seed, long count);
 
 void write_points(const std::string& path, const Points& p, const Header& header);
 Points read_points(const std::string& path);
+Points parse_points(const std::string& name, const std::string& text);  // the same, in memory
 
 }  // namespace fibnet

@@ -13,8 +13,8 @@ void write_solution(const std::string& path, const Solution& s, const Header& he
   out.commit();
 }
 
-Solution read_solution(const std::string& path) {
-  LineReader in(path);
+namespace {
+Solution parse(LineReader& in) {
   std::string first;
   if (!in.raw(first)) in.fail("empty file (expected '# fibnet solution 1')");
   if (first != "# fibnet solution 1") in.fail("not a fibnet solution file, format 1");
@@ -34,6 +34,17 @@ Solution read_solution(const std::string& path) {
   }
   if (!ended) in.fail("truncated: missing '# end'");
   return s;
+}
+}  // namespace
+
+Solution read_solution(const std::string& path) {
+  LineReader in(path);
+  return parse(in);
+}
+
+Solution parse_solution(const std::string& name, const std::string& text) {
+  LineReader in(name, text);
+  return parse(in);
 }
 
 }  // namespace fibnet

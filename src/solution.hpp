@@ -26,5 +26,6 @@ struct Solution {
 
 void write_solution(const std::string& path, const Solution& s, const Header& header);
 Solution read_solution(const std::string& path);
+Solution parse_solution(const std::string& name, const std::string& text);  // the same, in memory
 
 }  // namespace fibnet

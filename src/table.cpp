@@ -42,8 +42,8 @@ void write_table(const std::string& path, const Table& t, const Header& header) 
   out.commit();
 }
 
-Table read_table(const std::string& path, const std::string& kind) {
-  LineReader in(path);
+namespace {
+Table parse(LineReader& in, const std::string& path, const std::string& kind) {
   Table t;
   t.source = path;
   std::string first;
@@ -68,6 +68,17 @@ Table read_table(const std::string& path, const std::string& kind) {
   }
   if (!ended) in.fail("truncated: missing '# end'");
   return t;
+}
+}  // namespace
+
+Table read_table(const std::string& path, const std::string& kind) {
+  LineReader in(path);
+  return parse(in, path, kind);
+}
+
+Table parse_table(const std::string& name, const std::string& text, const std::string& kind) {
+  LineReader in(name, text);
+  return parse(in, name, kind);
 }
 
 }  // namespace fibnet

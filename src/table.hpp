@@ -26,5 +26,6 @@ struct Table {
 
 void write_table(const std::string& path, const Table& t, const Header& header);
 Table read_table(const std::string& path, const std::string& kind = "summary");
+Table parse_table(const std::string& name, const std::string& text, const std::string& kind = "summary");  // in memory
 
 }  // namespace fibnet

@@ -22,10 +22,11 @@ std::string fmt(double x) {
   return buf;
 }
 
-std::string encode_token(const std::string& s) {
+namespace {
+std::string percent_encode(const std::string& s, bool spaces) {
   std::string out;
   for (unsigned char c : s) {
-    if (c == '%' || c <= ' ' || c == 0x7f) {
+    if (c == '%' || c < ' ' || (spaces && c == ' ') || c == 0x7f) {
       char buf[4];
       std::snprintf(buf, sizeof buf, "%%%02X", c);
       out += buf;
@@ -35,6 +36,10 @@ std::string encode_token(const std::string& s) {
   }
   return out;
 }
+}  // namespace
+
+std::string encode_token(const std::string& s) { return percent_encode(s, true); }
+std::string encode_value(const std::string& s) { return percent_encode(s, false); }
 
 std::string decode_token(const std::string& s) {
   std::string out;
@@ -67,7 +72,10 @@ extern "C" void remove_temporaries_and_die(int sig) {
 void register_temporary(const std::string& tmp) {
   static std::once_flag installed;
   std::call_once(installed, [] {
-    for (int sig : {SIGINT, SIGTERM, SIGHUP}) std::signal(sig, remove_temporaries_and_die);
+    // A signal that was ignored when the process started (SIGINT in a background job, SIGHUP
+    // under nohup) stays ignored.
+    for (int sig : {SIGINT, SIGTERM, SIGHUP})
+      if (std::signal(sig, remove_temporaries_and_die) == SIG_IGN) std::signal(sig, SIG_IGN);
   });
   std::lock_guard<std::mutex> lock(g_temporaries_mutex);
   for (int i = 0; i < kMaxTemporaries; ++i)
@@ -131,9 +139,9 @@ void AtomicFile::commit() {
 void Header::write(AtomicFile& out) const {
   out.printf("# fibnet %s 1\n", kind.c_str());
   out.printf("# tool = %s %s\n", tool.c_str(), FIBNET_VERSION);
-  // A value is the rest of its line: encode_token keeps a newline in a path from starting a
+  // A value is the rest of its line: encode_value keeps a newline in a path from starting a
   // new (forged) header line.
-  for (const auto& [k, v] : items) out.printf("# %s = %s\n", k.c_str(), encode_token(v).c_str());
+  for (const auto& [k, v] : items) out.printf("# %s = %s\n", k.c_str(), encode_value(v).c_str());
 }
 
 std::vector<std::string> split(const std::string& s) {

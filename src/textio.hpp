@@ -18,8 +18,11 @@ std::string fmt(double x);
 // Values that are one whitespace-separated token in a file (a solution's network path, a
 // summary's run name): '%', whitespace and control characters are written %XX (two hex
 // digits), so that a path with a space or a newline stays one token and cannot inject a line.
-// Header values (the rest of a '# key = value' line) are written the same way.
+// Header values (the rest of a '# key = value' line) keep their spaces: encode_value writes
+// only '%' and control characters (a newline would start a forged header line) as %XX.
+// decode_token undoes either.
 std::string encode_token(const std::string& s);
+std::string encode_value(const std::string& s);
 std::string decode_token(const std::string& s);
 
 // An output file that appears under its name only when commit() succeeds. Its temporary is

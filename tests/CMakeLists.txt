@@ -7,7 +7,7 @@ foreach(t fibre_law matrix_law voronoi clip rve mechanics newton network_io stat
 endforeach()
 
 # Pipeline checks: the tools as a user runs them.
-foreach(t bad_input determinism)
+foreach(t bad_input guards determinism)
   add_test(NAME pipeline.${t} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/pipeline/${t}.sh ${CMAKE_BINARY_DIR}/bin)
 endforeach()
 add_test(NAME pipeline.dispatch COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/pipeline/dispatch.sh ${PROJECT_SOURCE_DIR})
@@ -17,10 +17,12 @@ add_test(NAME pipeline.reproduction COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/pip
 set_tests_properties(pipeline.reproduction PROPERTIES TIMEOUT 1200)
 target_compile_definitions(test_fuzz_corpus PRIVATE FIBNET_FUZZ_DIR="${CMAKE_CURRENT_SOURCE_DIR}/fuzz")
 
-# make fuzz: the libFuzzer target (clang only)
+# make fuzz: a libFuzzer target per reader (clang only; fuzz_readers.hpp)
 if(FIBNET_FUZZ)
-  add_executable(fuzz_network fuzz_network.cpp)
-  target_link_libraries(fuzz_network PRIVATE fibnet)
-  target_compile_options(fuzz_network PRIVATE -fsanitize=fuzzer,address)
-  target_link_options(fuzz_network PRIVATE -fsanitize=fuzzer,address)
+  foreach(reader points network solution summary stats)
+    add_executable(fuzz_${reader} fuzz_main.cpp)
+    target_compile_definitions(fuzz_${reader} PRIVATE FIBNET_FUZZ_READER=${reader})
+    target_link_libraries(fuzz_${reader} PRIVATE fibnet)
+    target_link_options(fuzz_${reader} PRIVATE -fsanitize=fuzzer)
+  endforeach()
 endif()

@@ -43,5 +43,14 @@ if ! awk 'NR == FNR { ref[$1] = $2; next }
   status=1
 fi
 echo "reproduction: $(wc -l <"$W/numbers.txt") key numbers checked against tests/reference/reduced.txt"
-[ $status -eq 0 ] && echo "reproduction: 2 passed, 0 failed"
+# Two makes at once into one out/ (say, two make all) rebuild the same figure without colliding.
+for i in 1 2; do
+  make -s -C "$ROOT" OUT="$W/run" FIG="$W/run/figures" "${ARGS[@]}" -W figures/fig3.gp -W figures/fig6.gp \
+    "$W/run/figures/fig3.png" "$W/run/figures/fig6.png" >"$W/concurrent$i.log" 2>&1 &
+  pids[i]=$!
+done
+for i in 1 2; do wait "${pids[i]}" || { echo "FAIL: concurrent make $i: $(head -c 400 "$W/concurrent$i.log")"; status=1; }; done
+if compgen -G "$W/run/figures/.*" >/dev/null; then echo "FAIL: temporaries left in figures/"; status=1; fi
+[ -s "$W/run/figures/fig3.png" ] && [ -s "$W/run/figures/fig6.svg" ] || { echo "FAIL: the figures are missing"; status=1; }
+[ $status -eq 0 ] && echo "reproduction: 3 passed, 0 failed"
 exit $status

@@ -1,0 +1,72 @@
+// The readers of every file kind the tools take, as the fuzzer and the corpus replay drive them.
+// On any input each must return or throw InputError (bad input, exit 2); anything else (a crash,
+// another exception, a sanitizer report) is a bug.
+//   points    fn-generate's seed points          solution  fn-solve's result (fn-summarize)
+//   network   fn-prestretch's / fn-solve's input  summary   fn-summarize's table (fn-stats)
+//   stats     fn-stats' input as fn-stats uses it: every column as numbers, grouped by the
+//             column 'label' (or the first), then the statistics of each group and between groups
+#pragma once
+#include <algorithm>
+#include <string>
+#include <vector>
+
+#include "error.hpp"
+#include "network.hpp"
+#include "seeds.hpp"
+#include "solution.hpp"
+#include "stats.hpp"
+#include "table.hpp"
+
+namespace fibnet::fuzz {
+
+inline void points(const std::string& name, const std::string& text) { parse_points(name, text); }
+
+inline void network(const std::string& name, const std::string& text) { validate_rve(parse_network(name, text)); }
+
+inline void solution(const std::string& name, const std::string& text) { parse_solution(name, text); }
+
+inline void summary(const std::string& name, const std::string& text) { parse_table(name, text); }
+
+inline void stats(const std::string& name, const std::string& text) {
+  const Table t = parse_table(name, text);
+  if (t.columns.size() < 2 || t.rows.empty()) return;
+  const auto label = std::find(t.columns.begin(), t.columns.end(), "label");
+  const size_t gc = label == t.columns.end() ? 0 : label - t.columns.begin();
+  std::vector<std::string> groups;
+  for (const auto& row : t.rows)
+    if (std::find(groups.begin(), groups.end(), row[gc]) == groups.end()) groups.push_back(row[gc]);
+  for (size_t c = 0; c < t.columns.size(); ++c) {
+    if (c == gc) continue;
+    std::vector<double> x;
+    try {
+      x = t.numbers(t.columns[c]);
+    } catch (const InputError&) {
+      continue;  // fn-stats refuses a column that is not numeric; the others are still read
+    }
+    std::vector<std::vector<double>> g(groups.size());
+    for (size_t r = 0; r < x.size(); ++r) g[std::find(groups.begin(), groups.end(), t.rows[r][gc]) - groups.begin()].push_back(x[r]);
+    for (const auto& v : g) describe(v);
+    try {
+      anova_oneway(g);
+      for (size_t i = 0; i + 1 < g.size(); ++i) ttest_two_sample(g[i], g[i + 1]);
+      if (g.size() > 1 && g[0].size() == g[1].size()) {
+        ttest_paired(g[0], g[1]);
+        anova_repeated({g[0], g[1]});
+      }
+      if (x.size() > 1) pearson(x, x);
+    } catch (const InputError&) {
+    }
+  }
+}
+
+struct Reader {
+  const char* name;
+  void (*read)(const std::string&, const std::string&);
+};
+inline const std::vector<Reader>& readers() {
+  static const std::vector<Reader> all{{"points", points}, {"network", network}, {"solution", solution},
+                                       {"summary", summary}, {"stats", stats}};
+  return all;
+}
+
+}  // namespace fibnet::fuzz
