@@ -58,4 +58,29 @@ TEST(Stats, Correlation) {
   EXPECT_NEAR(correlation({1, 2, 3, 4}, {8, 6, 4, 2}), -1.0, 1e-15);
 }
 
+// Degenerate data: the statistics are undefined, never p = 0 (or 1) by arithmetic accident.
+TEST(Stats, ZeroVarianceIsUndefined) {
+  // Constant within groups (x / 0) and everywhere (0 / 0); values whose mean is inexact (0.1).
+  for (const auto& g : {std::vector<std::vector<double>>{{0.1, 0.1, 0.1}, {0.3, 0.3, 0.3}},
+                        std::vector<std::vector<double>>{{0.1, 0.1, 0.1}, {0.1, 0.1, 0.1}}}) {
+    const FTest a = anova_oneway(g);
+    EXPECT_FALSE(a.defined);
+    EXPECT_FALSE(a.why.empty());
+    EXPECT_FALSE(anova_repeated(g).defined);
+    EXPECT_FALSE(ttest_two_sample(g[0], g[1]).defined);
+    EXPECT_FALSE(ttest_paired(g[0], g[1]).defined);
+  }
+  // Paired differences all equal (a shift): the paired test is undefined, the two-sample one is not.
+  const std::vector<double> a = {1, 2, 4}, b = {2, 3, 5};
+  EXPECT_FALSE(ttest_paired(b, a).defined);
+  EXPECT_TRUE(ttest_two_sample(b, a).defined);
+  EXPECT_FALSE(anova_repeated({a, b}).defined);
+  // A constant column has no correlation; a varying one has.
+  EXPECT_FALSE(pearson({1, 1, 1, 1}, {1, 2, 3, 4}).defined);
+  const Correlation c = pearson({1, 2, 3, 4}, {1, 3, 2, 5});
+  EXPECT_TRUE(c.defined);
+  EXPECT_GT(c.p, 0);
+  EXPECT_LT(c.p, 1);
+}
+
 }  // namespace
