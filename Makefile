@@ -70,7 +70,7 @@ col = $$(pipeline/column.sh $(1) $(2))
 TOOLS := $(addprefix $(BIN)/,fn-generate fn-prestretch fn-solve fn-summarize fn-stats)
 SOURCES := CMakeLists.txt $(wildcard src/*.hpp src/*.cpp src/tools/*.cpp)
 
-.PHONY: print-solve-flags print-net print-seeds print-prestretch fuzz all tools deps test clean clean-figures groups sweep figures tables calibrate readme reference stability accuracy bench
+.PHONY: print-solve-flags print-net print-seeds print-prestretch fuzz solves array test-slurm all tools deps test clean clean-figures groups sweep figures tables calibrate readme reference stability accuracy bench
 
 # ---- build ------------------------------------------------------------------------------------
 deps: $(BUILD)/deps.stamp
@@ -295,6 +295,31 @@ fuzz: $(BUILD)/deps.stamp
 	    -artifact_prefix=tests/fuzz/$$r/crashers/ tests/fuzz/$$r/corpus >$(OUT)/fuzz/$$r.log 2>&1 || exit 1; \
 	  printf '%-9s %s\n' $$r "$$(grep -E '^#[0-9]+.*(DONE|pulse)' $(OUT)/fuzz/$$r.log | tail -n 1)"; \
 	done | tee $(OUT)/fuzz/summary.txt
+
+# ---- on a Slurm cluster (README, "On a cluster") -----------------------------------------------
+# make -j64 RUN='srun -N1 -n1 -c1' all: every solve an srun step (large solves, few of them).
+# make array: the study's solves collected (enqueue.sh as RUN) and run as one Slurm job array of
+# ARRAY_CHUNK solves per task (slurm-array.sh, sbatch --wait), then the tables and figures
+# locally: for many small solves, where an srun step costs more than the solve.
+SOLVES := $(GROUP_SOLS) $(SWEEP_SOLS)
+solves: $(SOLVES)
+ARRAY_CHUNK ?= 50
+SBATCH_OPTIONS ?=
+array: $(TOOLS)
+	@mkdir -p $(OUT)
+	rm -f $(OUT)/queue.txt
+	$(MAKE) RUN='$(CURDIR)/pipeline/enqueue.sh $(abspath $(OUT))/queue.txt' solves
+	pipeline/slurm-array.sh $(OUT)/queue.txt $(ARRAY_CHUNK) $(SBATCH_OPTIONS)
+	$(MAKE) groups sweep figures tables
+
+# make test-slurm: a one-host Slurm cluster started for the test (pipeline/slurm-cluster.sh),
+# the reduced reproduction through it in both modes, compared with a local run; stops what it
+# started.
+test-slurm: $(TOOLS)
+	pipeline/install-deps.sh slurm
+	@mkdir -p $(TAB)
+	set -o pipefail; tests/slurm/test-slurm.sh $(CURDIR) | tee $(TAB)/slurm.txt.tmp.$$$$ && \
+	  { echo '```'; cat $(TAB)/slurm.txt.tmp.$$$$; echo '```'; } >$(TAB)/slurm.md && rm $(TAB)/slurm.txt.tmp.$$$$
 
 # ---- tests ------------------------------------------------------------------------------------
 test: $(TOOLS)

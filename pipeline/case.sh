@@ -1,6 +1,7 @@
 #!/bin/bash
 # case.sh OUT -- fn-solve ARGS...: one case of the stability grid. Runs the solver and writes
-# OUT, a "key value" record: status, iterations, load steps, residual, time, the certificate.
+# OUT, a "key value" record: status, iterations, load steps, residual, time (of a case that did
+# not converge: the process's wall time), the certificate.
 # The status is converged (a certified minimum); or, with the solver's reason, one of the two
 # answers the model itself gives where no minimum is to be reported: undetermined (a lateral
 # stretch is free: the network deforms at zero energy) and collapsed (without matrix, the free
@@ -11,8 +12,10 @@ set -u
 out=$1
 shift 2
 tmp=$out.tmp.$$
+start=$(date +%s.%N)
 "$@" --output "$tmp.sol" 2>"$tmp.err"
 code=$?
+wall=$(awk -v a="$start" -v b="$(date +%s.%N)" 'BEGIN { printf "%.3f", b - a }')
 {
   echo "# fibnet case 1"
   echo "# command = $*"
@@ -27,6 +30,8 @@ code=$?
       "lateral collapse"*) echo "status collapsed" ;;
       *) echo "status failed" ;;
     esac
+    echo "iterations $(sed -n 's/.* \([0-9]*\) iterations$/\1/p' <<<"$reason")"
+    echo "time_solve_s $wall"
     echo "reason $reason"
   else
     cat "$tmp.err" >&2

@@ -6,6 +6,9 @@ PACKAGES="cmake make g++ libeigen3-dev libqhull-dev libboost-dev libboost-progra
 libgsl-dev libgtest-dev gnuplot-nox libsuitesparse-dev libopenblas0-pthread time"
 # "install-deps.sh fuzz": also what make fuzz needs (clang and its libFuzzer runtime).
 [ "${1:-}" = fuzz ] && PACKAGES="$PACKAGES clang libclang-rt-14-dev"
+# "install-deps.sh slurm": also what make test-slurm needs (Slurm 22.05 and munge; installing
+# them starts no daemon).
+[ "${1:-}" = slurm ] && PACKAGES="$PACKAGES slurmctld slurmd slurm-client munge python3"
 missing=""
 for p in $PACKAGES; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing="$missing $p"

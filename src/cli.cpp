@@ -1,6 +1,7 @@
 #include "cli.hpp"
 
 #include <charconv>
+#include <cstdlib>
 #include <cmath>
 #include <filesystem>
 #include <iostream>
@@ -63,6 +64,14 @@ Header Tool::header(const std::string& kind, const po::variables_map& vm) const 
       for (const auto& x : *p) s += (s.empty() ? "" : " ") + x;
     } else s = "(set)";
     h.add("param." + key, s);
+  }
+  // Under Slurm, the job (and step, or array task) that ran the tool: the record that a file
+  // was made on the cluster (make test-slurm checks it). Absent elsewhere.
+  if (const char* job = std::getenv("SLURM_JOB_ID")) {
+    std::string id = job;
+    if (const char* task = std::getenv("SLURM_ARRAY_TASK_ID")) id += std::string("_") + task;
+    if (const char* step = std::getenv("SLURM_STEP_ID")) id += std::string(".") + step;
+    h.add("slurm_job", id);
   }
   return h;
 }

@@ -302,7 +302,7 @@ NewtonResult solve(const Rve& rve, double lambda1, const NewtonOptions& opt) {
   }
   if (!res.converged)
     res.reason = why + "; " + std::to_string(res.load_steps) + " load steps done, " +
-                 std::to_string(res.halvings) + " halvings";
+                 std::to_string(res.halvings) + " halvings, " + std::to_string(res.iterations) + " iterations";
   res.q = q;
   res.seconds = since(start);
   return res;
