@@ -1,5 +1,5 @@
 #!/bin/bash
-# compare.sh PAPER TABLES: every claim of MODEL.md 8, the paper's value, ours, and whether it
+# compare.sh PAPER TABLES: every claim of doc/model.md 8, the paper's value, ours, and whether it
 # holds, as a Markdown table. PAPER = data/paper.txt; TABLES = the directory with groups.tsv,
 # groups-stats.txt, sweep-grid.txt and sweep-stats.txt.
 set -eu
@@ -22,7 +22,7 @@ pf=$(pv fibres_per_network)
 row "fibres per network" "~$pf" "$fmean (range $fmin-$fmax)" "$(yes "$fmean >= 0.7 * $pf && $fmean <= 1.3 * $pf")" "seed density and prestretch from \`make calibrate\`"
 row "networks per group" "n = $(pv networks_per_group)" "n = $n" "$(yes "$n == $(pv networks_per_group)")" "the same networks in every group and in the sweep"
 read -r side vol <<<"$(awk -v c="$cs" -v l="$cl" '!/^#/ && $l == "NoAg" { s += $c; v += $c ^ 3; n++ } END { printf "%.2f %.0f", s / n, v / n }' "$G")"
-row "RVE side / volume" "~$(pv rve_side_um) um / ~$(pv rve_volume_um3) um^3" "$side um / $vol um^3" "$(yes "$side >= 16 && $side <= 24")" "s = sqrt(A L / phi), MODEL.md 3"
+row "RVE side / volume" "~$(pv rve_side_um) um / ~$(pv rve_volume_um3) um^3" "$side um / $vol um^3" "$(yes "$side >= 16 && $side <= 24")" "s = sqrt(A L / phi), doc/model.md 3"
 
 nu=$(stat poisson NoAg 4) nuh=$(stat poisson NoAg 8)
 row "NoAg RVE Poisson's ratio" "~$(pv noag_poisson)" "$(printf '%.2f ± %.2f' "$nu" "$nuh")" "$(yes "($nu - 3) ^ 2 <= 0.09")" "the calibration's target"

@@ -1,4 +1,4 @@
-// From the raw Voronoi network of the parent box to the RVE network (MODEL.md 2).
+// From the raw Voronoi network of the parent box to the RVE network (doc/model.md 2).
 //
 //  1. Prestretch: x' = diag(p, 1, 1) x aligns the isotropic network along the 1-axis.
 //  2. Clip to the RVE [-1/2, 1/2]^3 (Liang-Barsky): an edge crossing the surface is cut at the
@@ -45,7 +45,7 @@ struct ClipReport {
 // Throws InputError if p < 1 or nothing of the network is left inside the RVE.
 Network prestretch_and_clip(const Network& raw, double p, double merge_tol, ClipReport* report);
 
-// Length-weighted orientation tensor Omega = sum_f l_f n_f n_f^T / sum_f l_f (MODEL.md 2).
+// Length-weighted orientation tensor Omega = sum_f l_f n_f n_f^T / sum_f l_f (doc/model.md 2).
 Eigen::Matrix3d orientation_tensor(const Network& net);
 
 // The prestretch p in [1, p_max] whose clipped network has Omega_11 = target, by bisection.

@@ -1,4 +1,4 @@
-// The fibre law (Eq. 1, MODEL.md 4), in natural units (force E_f A, length l0).
+// The fibre law (Eq. 1, doc/model.md 4), in natural units (force E_f A, length l0).
 //
 //   F(lambda) = (exp(B eps) - 1) / B,   eps = (lambda^2 - 1) / 2,   lambda = l / l0,
 // the same law in compression (F -> -1/B as lambda -> 0). B -> 0 is the linear law F = eps.

@@ -1,4 +1,4 @@
-// The non-fibrillar matrix: compressible neo-Hookean, homogeneous, no shear (Eq. 3, MODEL.md 5).
+// The non-fibrillar matrix: compressible neo-Hookean, homogeneous, no shear (Eq. 3, doc/model.md 5).
 //
 // For the diagonal stretch lambda = (l1, l2, l3), J = l1 l2 l3, beta = nu_m / (1 - 2 nu_m),
 // the energy per reference volume is

@@ -3,7 +3,7 @@
 // Nodes carry a reference position X (in units of the RVE side; the RVE is [-1/2, 1/2]^3) and a
 // face: 0 for an interior node, 1..6 for a boundary node on the face -x, +x, -y, +y, -z, +z.
 // Fibres join two distinct nodes; a fibre's rest length is its reference length |X_b - X_a|
-// (the clipped geometry is the stress-free reference, MODEL.md 2).
+// (the clipped geometry is the stress-free reference, doc/model.md 2).
 //
 //   # fibnet network 1
 //   # tool = fn-prestretch 1.0.0
@@ -56,7 +56,7 @@ Network read_network(const std::string& path);
 Network parse_network(const std::string& name, const std::string& text);  // the same, in memory
 void write_network(const std::string& path, const Network& net, const Header& header);
 
-// The RVE checks the solver needs (MODEL.md 2 and 6): every node inside the RVE, every boundary
+// The RVE checks the solver needs (doc/model.md 2 and 6): every node inside the RVE, every boundary
 // node on the face its code names, at least one fibre, and every node connected to the boundary
 // (a part that is not is a rigid-body mode and makes the Newton matrix singular).
 void validate_rve(const Network& net);

@@ -1,4 +1,4 @@
-// The equilibrium solver (MODEL.md 6): Newton's method on E(q) with a Levenberg-Marquardt
+// The equilibrium solver (doc/model.md 6): Newton's method on E(q) with a Levenberg-Marquardt
 // trust region, so that every accepted step descends on E.
 //
 // A step is d = -(H + mu S)^-1 g, S = mean|H_ii| I, factorised with Eigen's sparse LDL^T (AMD

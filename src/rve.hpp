@@ -1,9 +1,9 @@
-// The RVE problem (MODEL.md 6, Fig. 2): energy, gradient and exact sparse Hessian.
+// The RVE problem (doc/model.md 6, Fig. 2): energy, gradient and exact sparse Hessian.
 //
 // Unknowns q = (x of every interior node, lambda_2, lambda_3); lambda_1 is applied. (The loaded
 // axis may be any of the three, the other two then being free; the paper's is axis 1.) Boundary
 // nodes move affinely with the faces, x = diag(lambda_1, lambda_2, lambda_3) X, so every node
-// coordinate is linear in q: x = P q + c. The energy, in natural units (MODEL.md 3, V0 = 1), is
+// coordinate is linear in q: x = P q + c. The energy, in natural units (doc/model.md 3, V0 = 1), is
 //   E(q) = sum_f l0_f u(l_f / l0_f) + Psi(lambda_1, lambda_2, lambda_3)
 // and, because x is linear in q, its Hessian is P^T K P with K the fibres' Hessians in node
 // coordinates, K_f = [[Kb, -Kb], [-Kb, Kb]],

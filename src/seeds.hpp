@@ -1,4 +1,4 @@
-// Seed points of the Voronoi tessellation (MODEL.md 1) and their text format.
+// Seed points of the Voronoi tessellation (doc/model.md 1) and their text format.
 //
 // The points are uniform in the parent box [-1, 1]^3 (twice the RVE, so that cells cut by the
 // parent's boundary never reach the clipped RVE). The draw is portable: GSL's gsl_rng_mt19937

@@ -1,4 +1,4 @@
-// Statistics of the paper's Statistical Analysis (MODEL.md 7), with GSL's distributions.
+// Statistics of the paper's Statistical Analysis (doc/model.md 7), with GSL's distributions.
 //
 //  - per group: mean, SD (n - 1), 95% CI = mean -+ t_{0.975, n-1} SD / sqrt(n);
 //  - one-way ANOVA: F = [SS_between / (k - 1)] / [SS_within / (N - k)], p = Q_F(F; k-1, N-k);

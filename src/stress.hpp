@@ -1,4 +1,4 @@
-// What a solved RVE reports (MODEL.md 6), in natural units (stress E_f A / s^2).
+// What a solved RVE reports (doc/model.md 6), in natural units (stress E_f A / s^2).
 //
 // Network stress, Eq. 2: sigma^col_ij = (1/V) sum over boundary nodes of x_i f_j, with f = dU/dx
 // the force the boundary applies to the node and V = J V0 (V0 = 1). At equilibrium it equals

@@ -1,4 +1,4 @@
-// Units and scale (MODEL.md 3).
+// Units and scale (doc/model.md 3).
 //
 // The network lives in the dimensionless RVE of side 1. Its physical side s follows from the
 // collagen volume fraction phi = c / rho and the fibre cross-section A = pi r^2: the fibres

@@ -1,4 +1,4 @@
-// The Voronoi tessellation of the seed points, with Qhull (MODEL.md 1).
+// The Voronoi tessellation of the seed points, with Qhull (doc/model.md 1).
 //
 // Qhull's "v Qbb" lifts the points to the paraboloid and computes the lower convex hull, whose
 // facets are the Delaunay cells. Each lower facet's circumcentre is a Voronoi vertex (a network

@@ -1,4 +1,4 @@
-// Prestretch, clipping and pruning (MODEL.md 2) on small networks built by hand, and the
+// Prestretch, clipping and pruning (doc/model.md 2) on small networks built by hand, and the
 // orientation tensor.
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-// The fibre law (Eq. 1, MODEL.md 4) against its definition and its limits.
+// The fibre law (Eq. 1, doc/model.md 4) against its definition and its limits.
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -1,4 +1,4 @@
-// The neo-Hookean matrix (Eq. 3, MODEL.md 5): stress from energy, limits, and the exact
+// The neo-Hookean matrix (Eq. 3, doc/model.md 5): stress from energy, limits, and the exact
 // uniaxial solution of the matrix-only RVE.
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-// The solved RVE (MODEL.md 6) against the invariants of the mechanics: rest, free faces,
+// The solved RVE (doc/model.md 6) against the invariants of the mechanics: rest, free faces,
 // symmetry of the network stress, and invariance under a rotation of the network.
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-// Statistics (MODEL.md 7) against values worked out by hand.
+// Statistics (doc/model.md 7) against values worked out by hand.
 #include <gtest/gtest.h>
 
 #include <cmath>

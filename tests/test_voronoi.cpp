@@ -1,4 +1,4 @@
-// The Voronoi network (MODEL.md 1) and the RVE made from it (MODEL.md 2): geometric invariants.
+// The Voronoi network (doc/model.md 1) and the RVE made from it (doc/model.md 2): geometric invariants.
 #include <gtest/gtest.h>
 
 #include "clip.hpp"

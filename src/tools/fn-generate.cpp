@@ -1,5 +1,5 @@
 // fn-generate: RNG seed and seed-point density -> seed points and the raw Voronoi network of
-// the parent box [-1, 1]^3 (MODEL.md 1).
+// the parent box [-1, 1]^3 (doc/model.md 1).
 #include <cstdio>
 
 #include "cli.hpp"

@@ -1,5 +1,5 @@
 // fn-prestretch: raw network and a prestretch p (or a target Omega_11) -> the clipped RVE
-// network (MODEL.md 2), recording its orientation tensor, what was removed, and its side s.
+// network (doc/model.md 2), recording its orientation tensor, what was removed, and its side s.
 #include <cmath>
 
 #include "clip.hpp"

@@ -1,5 +1,5 @@
 // fn-solve: an RVE network, lambda_1 and the material parameters -> the solved RVE
-// (MODEL.md 4-6): stretches, Poisson's ratio, the stress tensors in Pa, fibre-stretch
+// (doc/model.md 4-6): stretches, Poisson's ratio, the stress tensors in Pa, fibre-stretch
 // statistics, and how the solve went (iterations, residual, time, stability certificate).
 #include <chrono>
 #include <cmath>

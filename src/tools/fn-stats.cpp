@@ -1,6 +1,6 @@
 // fn-stats: a summary table -> per-group mean, SD and 95% CI; one-way ANOVA with Bonferroni-
 // corrected post hoc t-tests (the paper's method); and the paired alternative, since the same
-// networks appear in every group (MODEL.md 7).
+// networks appear in every group (doc/model.md 7).
 #include <algorithm>
 #include <cmath>
 #include <limits>
