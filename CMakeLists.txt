@@ -42,6 +42,7 @@ add_library(fibnet STATIC
   src/newton.cpp
   src/stress.cpp
   src/solution.cpp
+  src/state.cpp
   src/table.cpp
   src/stats.cpp
   src/cli.cpp)

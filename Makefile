@@ -283,7 +283,7 @@ print-prestretch:
 # The library itself is instrumented (CMakeLists.txt), so the edges counted are the readers'.
 # Grown corpora land in tests/fuzz/<reader>/corpus (replayed by make test), crashes in crashers/.
 FUZZ_SECONDS ?= 60
-FUZZ_READERS := points network solution summary stats
+FUZZ_READERS := points network solution state summary stats
 fuzz: $(BUILD)/deps.stamp
 	pipeline/install-deps.sh fuzz
 	CC=clang CXX=clang++ cmake -S . -B $(BUILD)-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DFIBNET_FUZZ=ON >/dev/null

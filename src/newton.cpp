@@ -91,9 +91,11 @@ class Iteration {
   Iteration(const Rve& rve, const NewtonOptions& opt, NewtonResult& res)
       : rve_(rve), opt_(opt), res_(res), factor_(opt.backend, rve.pattern()) {}  // analysed once
 
-  bool run(Eigen::VectorXd& q, double l1, std::string& why) {
+  // mu0: the first shift; kMu0 from the reference state (singular), kMuMin from a warm start
+  // (near an equilibrium, where Newton's own step is the one to take).
+  bool run(Eigen::VectorXd& q, double l1, std::string& why, double mu0 = kMu0) {
     double E = assemble(q, l1);
-    mu_ = kMu0;  // a new load step (or a retry of a failed one) starts afresh
+    mu_ = mu0;  // a new load step (or a retry of a failed one) starts afresh
     mu_not_pd_ = 0;
     for (int it = 0;; ++it) {
       if (!std::isfinite(E)) return why = "non-finite energy", false;
@@ -274,23 +276,24 @@ Inertia certify(const Rve& rve, const Eigen::VectorXd& q, double lambda1, Backen
   return certify(f, H, rve.diagonal_slots());
 }
 
-NewtonResult solve(const Rve& rve, double lambda1, const NewtonOptions& opt) {
+NewtonResult solve(const Rve& rve, double lambda1, const NewtonOptions& opt, const Start* from) {
   const auto start = Clock::now();
   NewtonResult res;
   res.lambda1 = lambda1;
   Iteration newton(rve, opt, res);
-  Eigen::VectorXd q = rve.affine_state(1, 1, 1);  // lambda_1 = 1: the stress-free reference
-  double at = 1;
-  double step = (lambda1 - 1) / std::max(opt.load_steps, 1);
+  // By default lambda_1 = 1, the stress-free reference.
+  Eigen::VectorXd q = from ? from->q : rve.affine_state(1, 1, 1);
+  double at = from ? from->lambda1 : 1;
+  double step = (lambda1 - at) / std::max(opt.load_steps, 1);
   std::string why;
-  if (lambda1 == 1) {
-    res.converged = newton.run(q, 1, why);
+  if (lambda1 == at) {
+    res.converged = newton.run(q, at, why, from ? kMuMin : kMu0);
   } else {
     while (at != lambda1) {
       double next = std::abs(lambda1 - at) <= std::abs(step) * (1 + 1e-12) ? lambda1 : at + step;
       Eigen::VectorXd trial = q;
       rve.rescale(trial, at, next);
-      if (newton.run(trial, next, why)) {
+      if (newton.run(trial, next, why, from && res.load_steps == 0 && res.halvings == 0 ? kMuMin : kMu0)) {
         q = trial, at = next;
         ++res.load_steps;
         continue;

@@ -86,7 +86,15 @@ struct NewtonResult {
   long cg_iterations = 0;
 };
 
-NewtonResult solve(const Rve& rve, double lambda1, const NewtonOptions& opt);
+// Where a solve starts: by default the stress-free reference (lambda_1 = 1, every node affine);
+// or a state q at lambda_1 = lambda1 (a warm start: Rve::state of a State file), from which the
+// load steps go on to the lambda_1 asked for.
+struct Start {
+  Eigen::VectorXd q;
+  double lambda1 = 1;
+};
+
+NewtonResult solve(const Rve& rve, double lambda1, const NewtonOptions& opt, const Start* start = nullptr);
 
 // The certificate of the state q at lambda1, as solve() makes it at convergence.
 Inertia certify(const Rve& rve, const Eigen::VectorXd& q, double lambda1, Backend backend = Backend::kAuto);

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "error.hpp"
+
 namespace fibnet {
 
 Rve::Rve(const Network& net, const FibreLaw& fibre, const MatrixLaw& matrix, int axis)
@@ -64,6 +66,22 @@ Eigen::VectorXd Rve::affine_state(double l1, double l2, double l3) const {
     if (!net_.boundary(i))
       for (int c = 0; c < 3; ++c) q[coord_[i][c].dof] = l[c] * net_.X[i][c];
   q[n_ - 2] = l2, q[n_ - 1] = l3;
+  return q;
+}
+
+Eigen::VectorXd Rve::state(const std::vector<Eigen::Vector3d>& x, const Eigen::Vector3d& lambda, const std::string& source) const {
+  if (static_cast<int>(x.size()) != net_.nodes())
+    throw InputError(source + ": has " + std::to_string(x.size()) + " nodes, the network " + std::to_string(net_.nodes()));
+  Eigen::VectorXd q(n_);
+  for (int i = 0; i < net_.nodes(); ++i)
+    for (int c = 0; c < 3; ++c) {
+      if (coord_[i][c].dof >= 0 && !net_.boundary(i)) {
+        q[coord_[i][c].dof] = x[i][c];
+      } else if (std::abs(x[i][c] - lambda[c] * net_.X[i][c]) > 1e-9 * (1 + std::abs(x[i][c]))) {
+        throw InputError(source + ": node " + std::to_string(i) + " is a boundary node of the network, and not where its stretches put it: not a state of this network");
+      }
+    }
+  q[n_ - 2] = lambda[free_axis(0)], q[n_ - 1] = lambda[free_axis(1)];
   return q;
 }
 

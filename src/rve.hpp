@@ -15,6 +15,7 @@
 #include <Eigen/Core>
 #include <Eigen/SparseCore>
 #include <array>
+#include <string>
 #include <vector>
 
 #include "fibre_law.hpp"
@@ -52,6 +53,11 @@ class Rve {
     l[axis_] = l1, l[free_axis(0)] = q[n_ - 2], l[free_axis(1)] = q[n_ - 1];
     return l;
   }
+  // The unknowns of a state given by every node's position and the stretches of the RVE's
+  // axes (a State file of this network, doc/model.md 6); throws InputError (naming source) if
+  // the positions are not this network's: a count that differs, or boundary nodes off the
+  // faces those stretches place (relative 1e-9).
+  Eigen::VectorXd state(const std::vector<Eigen::Vector3d>& x, const Eigen::Vector3d& lambda, const std::string& source) const;
   // Map a state at l1 = from to l1 = to, moving interior nodes affinely along the loaded axis.
   void rescale(Eigen::VectorXd& q, double from, double to) const;
 

@@ -2,6 +2,7 @@
 // On any input each must return or throw InputError (bad input, exit 2); anything else (a crash,
 // another exception, a sanitizer report) is a bug.
 //   points    fn-generate's seed points          solution  fn-solve's result (fn-summarize)
+//   state     fn-solve --state, read by --initial
 //   network   fn-prestretch's / fn-solve's input  summary   fn-summarize's table (fn-stats)
 //   stats     fn-stats' input as fn-stats uses it: every column as numbers, grouped by the
 //             column 'label' (or the first), then the statistics of each group and between groups
@@ -14,6 +15,7 @@
 #include "network.hpp"
 #include "seeds.hpp"
 #include "solution.hpp"
+#include "state.hpp"
 #include "stats.hpp"
 #include "table.hpp"
 
@@ -24,6 +26,8 @@ inline void points(const std::string& name, const std::string& text) { parse_poi
 inline void network(const std::string& name, const std::string& text) { validate_rve(parse_network(name, text)); }
 
 inline void solution(const std::string& name, const std::string& text) { parse_solution(name, text); }
+
+inline void state(const std::string& name, const std::string& text) { parse_state(name, text); }
 
 inline void summary(const std::string& name, const std::string& text) { parse_table(name, text); }
 
@@ -64,7 +68,7 @@ struct Reader {
   void (*read)(const std::string&, const std::string&);
 };
 inline const std::vector<Reader>& readers() {
-  static const std::vector<Reader> all{{"points", points}, {"network", network}, {"solution", solution},
+  static const std::vector<Reader> all{{"points", points}, {"network", network}, {"solution", solution}, {"state", state},
                                        {"summary", summary}, {"stats", stats}};
   return all;
 }

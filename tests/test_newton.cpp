@@ -6,6 +6,7 @@
 
 #include "fixtures.hpp"
 #include "newton.hpp"
+#include "error.hpp"
 #include "stress.hpp"
 
 using namespace fibnet;
@@ -132,6 +133,54 @@ TEST(RoundingFloor, FibreLengthsSpanning1e8ConvergeToTheUnsplitAnswer) {
   const Measures m0 = measure(plain, r0.q, 1.1), m = measure(rve, r.q, 1.1);
   EXPECT_NEAR(m.poisson, m0.poisson, 1e-6 * std::abs(m0.poisson));
   EXPECT_NEAR(m.sigma_tot(0, 0), m0.sigma_tot(0, 0), 1e-6 * std::abs(m0.sigma_tot(0, 0)));
+}
+
+}  // namespace
+
+namespace {
+
+// For G > 0 the minimum is unique: a warm start from a neighbour's equilibrium (nu_m 0.1 ->
+// 0.15, or lambda_1 1.05 -> 1.1) must reach the cold start's answer, in fewer iterations.
+TEST(WarmStart, ReproducesTheColdAnswerInFewerIterations) {
+  const Network net = fixtures::rve_network(3, 60, 2.0);
+  const Rve near(net, FibreLaw{3.8}, MatrixLaw(1.8, 0.1)), rve(net, FibreLaw{3.8}, MatrixLaw(1.8, 0.15));
+  const NewtonResult neighbour = solve(near, 1.1, NewtonOptions{});
+  ASSERT_TRUE(neighbour.converged) << neighbour.reason;
+  const NewtonResult cold = solve(rve, 1.1, NewtonOptions{});
+  ASSERT_TRUE(cold.converged) << cold.reason;
+  for (double from : {1.1, 1.05}) {
+    Start start{neighbour.q, 1.1};
+    if (from != 1.1) {
+      const NewtonResult r = solve(rve, from, NewtonOptions{});
+      ASSERT_TRUE(r.converged) << r.reason;
+      start = Start{r.q, from};
+    }
+    const NewtonResult warm = solve(rve, 1.1, NewtonOptions{}, &start);
+    ASSERT_TRUE(warm.converged) << warm.reason;
+    EXPECT_TRUE(warm.inertia.stable());
+    EXPECT_LT(warm.iterations, cold.iterations);
+    const Measures a = measure(rve, cold.q, 1.1), b = measure(rve, warm.q, 1.1);
+    EXPECT_NEAR(b.poisson, a.poisson, 1e-8 * std::abs(a.poisson)) << "from lambda_1 = " << from;
+    EXPECT_NEAR(b.sigma_tot(0, 0), a.sigma_tot(0, 0), 1e-8 * std::abs(a.sigma_tot(0, 0)));
+    EXPECT_NEAR(b.mean_stretch, a.mean_stretch, 1e-10);
+  }
+}
+
+// A state file's positions become the unknowns again, and a state of another network is refused.
+TEST(WarmStart, StateRoundTripsAndChecksItsNetwork) {
+  const Network net = fixtures::rve_network(3, 60, 2.0);
+  const Rve rve(net, FibreLaw{3.8}, MatrixLaw(1.8, 0.1));
+  const NewtonResult r = solve(rve, 1.1, NewtonOptions{});
+  ASSERT_TRUE(r.converged) << r.reason;
+  const Eigen::Vector3d l = rve.stretches(r.q, 1.1);
+  EXPECT_EQ(rve.state(rve.positions(r.q, 1.1), l, "s"), r.q);
+  const Network other = fixtures::rve_network(4, 60, 2.0);
+  const Rve wrong(other, FibreLaw{3.8}, MatrixLaw(1.8, 0.1));
+  EXPECT_THROW(wrong.state(rve.positions(r.q, 1.1), l, "s"), InputError);
+  auto x = rve.positions(r.q, 1.1);
+  for (int i = 0; i < net.nodes(); ++i)
+    if (net.boundary(i)) { x[i][0] += 1e-3; break; }
+  EXPECT_THROW(rve.state(x, l, "s"), InputError);
 }
 
 }  // namespace

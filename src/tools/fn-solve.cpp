@@ -11,6 +11,7 @@
 #include "error.hpp"
 #include "newton.hpp"
 #include "solution.hpp"
+#include "state.hpp"
 #include "stress.hpp"
 
 using namespace fibnet;
@@ -50,6 +51,9 @@ int main(int argc, char** argv) {
       ("network,n", po::value<std::string>()->required(), "the RVE network (fn-prestretch)")
       ("output,o", po::value<std::string>()->required(), "output: the solution")
       ("fibres", po::value<std::string>(), "output: per-fibre stretch and deformed coordinates")
+      ("state", po::value<std::string>(), "output: the equilibrium state (every node's position, the stretches), for --initial")
+      ("initial", po::value<std::string>(), "start from this state (fn-solve --state of the same network and axis, at any lambda_1) "
+          "instead of the stress-free reference: a warm start, or the next step of a strain path")
       ("label", label_option("label", "-"), "a name for the run (e.g. its group): 1-64 of A-Z a-z 0-9 . _ + -")
       ("lambda1", real("lambda1", 1.1, {0, 10, true}), "applied stretch lambda_1, in (0, 10]")
       ("axis", integer("axis", 1, 1, 3), "the loaded axis, 1, 2 or 3 (the paper's: 1); the other two are free")
@@ -73,9 +77,13 @@ int main(int argc, char** argv) {
     const int axis = vm["axis"].as<int>() - 1;
     const std::string network = vm["network"].as<std::string>(), output = vm["output"].as<std::string>();
     const std::string fibres = vm.count("fibres") ? vm["fibres"].as<std::string>() : "";
-    std::vector<RunFile> outputs{{"output", output}};
+    const std::string state = vm.count("state") ? vm["state"].as<std::string>() : "";
+    const std::string initial = vm.count("initial") ? vm["initial"].as<std::string>() : "";
+    std::vector<RunFile> inputs{{"network", network}}, outputs{{"output", output}};
     if (!fibres.empty()) outputs.push_back({"fibres", fibres});
-    check_run_files({{"network", network}}, outputs);
+    if (!state.empty()) outputs.push_back({"state", state});
+    if (!initial.empty()) inputs.push_back({"initial", initial});
+    check_run_files(inputs, outputs);
     NewtonOptions opt;
     opt.tol = vm["tol"].as<double>();
     opt.load_steps = vm["load-steps"].as<int>();
@@ -94,7 +102,14 @@ int main(int argc, char** argv) {
     const double side = phys.side(net.total_length());
     const double unit = phys.stress_unit(side);  // Pa per natural stress unit
     const Rve rve(net, FibreLaw{B}, MatrixLaw(G / unit, nu), axis);
-    const NewtonResult r = solve(rve, l1, opt);
+    Start start;
+    if (!initial.empty()) {
+      const State st = read_state(initial);
+      if (st.axis != axis) throw InputError(initial + ": a state loaded along axis " + std::to_string(st.axis + 1) + ", not --axis " + std::to_string(axis + 1));
+      start.q = rve.state(st.x, st.lambda, initial);
+      start.lambda1 = st.lambda[axis];
+    }
+    const NewtonResult r = solve(rve, l1, opt, initial.empty() ? nullptr : &start);
     if (opt.verbose)
       std::fprintf(stderr, "certificate: pivots %d+ %d-, shift %g, lambda_min %.6g, lateral stiffness %.6g (ratio to 100x shift %.6g)\n",
                    r.inertia.positive, r.inertia.negative, r.inertia.shift, r.inertia.lambda_min, r.inertia.lateral, r.inertia.lateral_ratio);
@@ -161,11 +176,20 @@ int main(int argc, char** argv) {
         throw NumericalError("the result '" + key + "' is not finite (" + value + ")");
     }
     const Header h = tool.header("solution", vm);
-    if (!fibres.empty()) write_fibres(fibres, rve, r.q, l1, tool.header("fibres", vm), phys.fibre_modulus * phys.area());
+    // The outputs stand or fall together: the solution last, and the others removed if it fails.
+    std::vector<std::string> written;
     try {
+      if (!fibres.empty()) {
+        write_fibres(fibres, rve, r.q, l1, tool.header("fibres", vm), phys.fibre_modulus * phys.area());
+        written.push_back(fibres);
+      }
+      if (!state.empty()) {
+        write_state(state, State{axis, m.lambda, rve.positions(r.q, l1)}, tool.header("state", vm));
+        written.push_back(state);
+      }
       write_solution(output, s, h);
     } catch (...) {
-      if (!fibres.empty()) std::remove(fibres.c_str());  // the two outputs stand or fall together
+      for (const auto& f : written) std::remove(f.c_str());
       throw;
     }
   });

@@ -1,0 +1,43 @@
+#!/bin/bash
+# fn-solve --initial on every group network of the study (seeds of data/seeds.txt, density and
+# prestretch of data/calibration.txt): with a matrix (G = 110, 720 Pa) the minimum is unique,
+# so a warm start from the nu_m = 0.1 equilibrium reproduces the cold solve at nu_m = 0.15 to
+# 1e-8 (Poisson's ratio, sigma_11^tot and ^col, mean fibre stretch), in fewer iterations. A
+# state of another network, or of another axis, is refused with exit 2.
+# Usage: warm_start.sh REPO_ROOT
+set -eu
+ROOT=$1
+BIN=$ROOT/build/bin
+W=$(mktemp -d)
+trap 'rm -rf "$W"' EXIT
+value() { awk -v k="$1" '$1 == k { print $2 }' "$ROOT/data/calibration.txt"; }
+density=$(value seed_density) p=$(value prestretch)
+status=0 n=0 cold_it=0 warm_it=0
+for s in $(awk '!/^#/ && NF { print $1 }' "$ROOT/data/seeds.txt"); do
+  "$BIN/fn-generate" --seed "$s" --density "$density" --points "$W/p$s.pts" --output "$W/raw$s.net"
+  "$BIN/fn-prestretch" --input "$W/raw$s.net" --stretch "$p" --output "$W/rve$s.net"
+  for G in 110 720; do
+    "$BIN/fn-solve" --network "$W/rve$s.net" --output "$W/a.sol" --G "$G" --nu-m 0.1 --state "$W/a.state"
+    "$BIN/fn-solve" --network "$W/rve$s.net" --output "$W/cold.sol" --G "$G" --nu-m 0.15
+    "$BIN/fn-solve" --network "$W/rve$s.net" --output "$W/warm.sol" --G "$G" --nu-m 0.15 --initial "$W/a.state"
+    if ! awk 'FNR == NR { a[$1] = $2; next }
+      $1 ~ /^(poisson|sigma_tot_11_Pa|sigma_col_11_Pa|mean_fibre_stretch)$/ {
+        d = $2 - a[$1]; if (d < 0) d = -d; m = a[$1] < 0 ? -a[$1] : a[$1]
+        if (d > 1e-8 * m + 1e-12) { printf "FAIL: %s: warm %.17g, cold %.17g\n", $1, $2, a[$1]; bad = 1 } }
+      END { exit bad }' "$W/cold.sol" "$W/warm.sol"; then echo "  (network $s, G = $G Pa)"; status=1; fi
+    c=$(awk '$1 == "iterations" { print $2 }' "$W/cold.sol") w=$(awk '$1 == "iterations" { print $2 }' "$W/warm.sol")
+    [ "$w" -lt "$c" ] || { echo "FAIL: network $s, G = $G Pa: warm start took $w iterations, cold $c"; status=1; }
+    n=$((n + 1)) cold_it=$((cold_it + c)) warm_it=$((warm_it + w))
+  done
+done
+# A state of another network (network 1's, given to network 2), or along another axis.
+if "$BIN/fn-solve" --network "$W/rve2.net" --output "$W/x.sol" --G 110 --initial "$W/a.state" 2>"$W/err"; then
+  echo "FAIL: a state of another network was accepted"; status=1; fi
+grep -q "not a state of this network\|nodes, the network" "$W/err" || { echo "FAIL: message: $(cat "$W/err")"; status=1; }
+"$BIN/fn-solve" --network "$W/rve1.net" --output "$W/b.sol" --G 110 --axis 2 --state "$W/b.state"
+if "$BIN/fn-solve" --network "$W/rve1.net" --output "$W/x.sol" --G 110 --initial "$W/b.state" 2>"$W/err"; then
+  echo "FAIL: a state of axis 2 was accepted for axis 1"; status=1; fi
+[ ! -e "$W/x.sol" ] || { echo "FAIL: a refused warm start left its output"; status=1; }
+echo "warm_start: $n network x G pairs; iterations cold $cold_it, warm $warm_it in all"
+[ $status -eq 0 ] && echo "warm_start: 3 passed, 0 failed"
+exit $status
