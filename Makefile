@@ -70,7 +70,7 @@ col = $$(pipeline/column.sh $(1) $(2))
 TOOLS := $(addprefix $(BIN)/,fn-generate fn-prestretch fn-solve fn-summarize fn-stats)
 SOURCES := CMakeLists.txt $(wildcard src/*.hpp src/*.cpp src/tools/*.cpp)
 
-.PHONY: print-solve-flags print-net print-seeds print-prestretch fuzz solves array test-slurm all tools deps test clean clean-figures groups sweep figures tables calibrate readme reference stability accuracy bench
+.PHONY: print-solve-flags print-net print-seeds print-prestretch fuzz solves array test-slurm strain-path all tools deps test clean clean-figures groups sweep figures tables calibrate readme reference stability accuracy bench
 
 # ---- build ------------------------------------------------------------------------------------
 deps: $(BUILD)/deps.stamp
@@ -180,6 +180,7 @@ readme: $(TABLES)
 	if [ -f $(ACC)/tolerance.txt ]; then pipeline/render-tables.sh table $(ACC)/tolerance.txt >$(TAB)/accuracy-tolerance.md; fi
 	if [ -f $(ACC)/load-steps.txt ]; then pipeline/render-tables.sh table $(ACC)/load-steps.txt >$(TAB)/accuracy-load-steps.md; fi
 	if [ -f $(ACC)/size.txt ]; then pipeline/render-tables.sh size $(ACC)/size.txt >$(TAB)/accuracy-size.md; fi
+	if [ -f $(TAB)/strain-path-grid.txt ]; then pipeline/render-tables.sh path $(TAB)/strain-path-grid.txt >$(TAB)/strain-path.md; fi
 	if [ -f $(TAB)/stability.tsv ]; then pipeline/render-tables.sh stability $(TAB)/stability.tsv >$(TAB)/stability.md; fi
 	if [ -f $(TAB)/stability-collapse.tsv ]; then pipeline/render-tables.sh table $(TAB)/stability-collapse.tsv >$(TAB)/stability-collapse.md; fi
 	if [ -f $(OUT)/bench/bench.txt ]; then pipeline/render-tables.sh text $(OUT)/bench/bench.txt >$(TAB)/bench.md; fi
@@ -295,6 +296,34 @@ fuzz: $(BUILD)/deps.stamp
 	    -artifact_prefix=tests/fuzz/$$r/crashers/ tests/fuzz/$$r/corpus >$(OUT)/fuzz/$$r.log 2>&1 || exit 1; \
 	  printf '%-9s %s\n' $$r "$$(grep -E '^#[0-9]+.*(DONE|pulse)' $(OUT)/fuzz/$$r.log | tail -n 1)"; \
 	done | tee $(OUT)/fuzz/summary.txt
+
+# ---- the strain path (make strain-path): the experiment's four steps, quasi-statically -----
+# Every group network through lambda_1 = 1.025, 1.05, 1.075, 1.1, each step started from the
+# previous step's equilibrium (fn-solve --initial), as a slow test loads the co-gel; then the
+# final state against the one-step solve of the group runs (out/fib).
+PATH_L ?= 1.025 1.05 1.075 1.1
+PATH_PREV := - $(wordlist 1,$(words $(wordlist 2,$(words $(PATH_L)),$(PATH_L))),$(PATH_L))
+$(foreach pair,$(join $(PATH_L),$(addprefix =,$(PATH_PREV))),$(eval path_prev.$(pair)))
+# The state the step of stem $(1) starts from (none for the first step).
+path_from = $(if $(filter-out -,$(path_prev.$(call field,L,$(1)))),$(OUT)/path/$(subst _L$(call field,L,$(1)),_L$(path_prev.$(call field,L,$(1))),$(1)).state)
+PATH_SOLS := $(foreach g,$(GROUPS),$(foreach s,$(SEEDS),$(foreach l,$(PATH_L),$(OUT)/path/$(call group_stem,$(g),$(s))_L$(l).sol)))
+strain-path: $(TAB)/strain-path.md $(TAB)/strain-path-final.md $(FIG)/strain-path.png
+$(OUT)/path/%.sol $(OUT)/path/%.state &: $$(call rve_of,$$*) $$(call path_from,$$*) $(BIN)/fn-solve data/model.txt data/groups.txt
+	@mkdir -p $(@D)
+	$(solve) $(if $(call path_from,$*),--initial $(call path_from,$*)) --output $(OUT)/path/$*.sol --state $(OUT)/path/$*.state
+$(TAB)/strain-path.tsv: $(PATH_SOLS) $(BIN)/fn-summarize
+	@mkdir -p $(@D)
+	$(BIN)/fn-summarize --output $@ $(PATH_SOLS)
+$(TAB)/strain-path-grid.txt: $(TAB)/strain-path.tsv $(BIN)/fn-stats
+	$(BIN)/fn-stats --input $< --output $@ --grid G_Pa,lambda1 --columns poisson,sigma_tot_11_Pa,sigma_col_11_Pa,sigma_nfm_11_Pa,mean_fibre_stretch
+$(TAB)/strain-path-final.tsv: $(TAB)/strain-path.tsv $(TAB)/groups.tsv pipeline/path-vs-one-step.sh
+	pipeline/path-vs-one-step.sh $(TAB)/strain-path.tsv $(TAB)/groups.tsv >$@.tmp.$$$$ && mv $@.tmp.$$$$ $@
+$(TAB)/strain-path.md: $(TAB)/strain-path-grid.txt pipeline/render-tables.sh
+	pipeline/render-tables.sh path $< >$@.tmp.$$$$ && mv $@.tmp.$$$$ $@
+$(TAB)/strain-path-final.md: $(TAB)/strain-path-final.tsv pipeline/render-tables.sh
+	pipeline/render-tables.sh table $< >$@.tmp.$$$$ && mv $@.tmp.$$$$ $@
+$(FIG)/strain-path.png $(FIG)/strain-path.svg &: figures/strain-path.gp figures/common.gp $(TAB)/strain-path-grid.txt
+	$(call plot,strain-path,strain-path,grid='$(TAB)/strain-path-grid.txt')
 
 # ---- on a Slurm cluster (README, "On a cluster") -----------------------------------------------
 # make -j64 RUN='srun -N1 -n1 -c1' all: every solve an srun step (large solves, few of them).

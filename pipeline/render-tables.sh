@@ -55,6 +55,17 @@ stability)
   }
   function row(line,   a, r, i) { split(line, a, " "); r = ""; for (i = 15; i <= length(a); i++) r = r (i > 15 ? " " : "") a[i]
     printf "| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |\n", a[1], a[2], a[3], a[4], a[5], a[6], a[7], a[8], a[9], a[10], a[11], a[12], r }' "$file" ;;
+path)
+  # fn-stats --grid G_Pa,lambda1 of poisson, sigma_tot_11_Pa, sigma_col_11_Pa, sigma_nfm_11_Pa,
+  # mean_fibre_stretch: a row per group and step, mean +- 95% CI half-width
+  awk '
+  /^# columns = / { for (i = 4; i <= NF; i++) c[$i] = i - 3 }
+  function mc(name, f) { return sprintf(f " ± " f, $(c["mean_" name]), $(c["ci95_half_" name])) }
+  !/^#/ && NF {
+    if (!h++) { print "| group | λ1 | n | Poisson'"'"'s ratio | σ11 tot [Pa] | σ11 col [Pa] | σ11 nfm [Pa] | mean fibre stretch |"; print "|---|---|---|---|---|---|---|---|" }
+    g = $1 == 0 ? "NoAg" : $1 == 110 ? "LoAg" : $1 == 720 ? "HiAg" : "G = " $1
+    printf "| %s | %.4g | %d | %s | %s | %s | %s | %s |\n", g, $2, $3, mc("poisson", "%.4f"), mc("sigma_tot_11_Pa", "%.1f"),
+      mc("sigma_col_11_Pa", "%.1f"), mc("sigma_nfm_11_Pa", "%.1f"), mc("mean_fibre_stretch", "%.4f") }' "$file" ;;
 table)
   # any fibnet table: its "# columns" as the header, its rows as they are
   awk '/^# columns = / { n = NF - 3; h = "|"; r = "|"; for (i = 4; i <= NF; i++) { h = h " " $i " |"; r = r "---|" } print h; print r; next }
