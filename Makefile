@@ -59,18 +59,20 @@ run_stem = s$(1)_$(NET)_G$(2)_nu$(3)
 # The label a solution carries: its group's name if (G, nu_m) is a group's, else "-".
 label_of = $(or $(shell awk '!/^#/ && $$2 == "$(1)" && $$3 == "$(2)" { print $$1 }' data/groups.txt),-)
 # A solve of the run named by the stem $*; fields B (fibre B), L (lambda_1), t (tolerance) and
-# k (initial load steps) are optional, with data/model.txt's values (and 1 step) by default.
+# k (initial load steps) are optional, with data/model.txt's values (and 1 step) by default;
+# r, if given, perturbs the start with that seed (fn-solve --perturb, make minima).
 solve_args = --network $< $(SOLVE_FLAGS) --G $(call field,G,$*) --nu-m $(call field,nu,$*) \
   --lambda1 $(or $(call field,L,$*),$(call param,lambda1)) --B $(or $(call field,B,$*),$(call param,fibre_B)) \
   --tol $(or $(call field,t,$*),$(call param,tolerance)) --load-steps $(or $(call field,k,$*),1) \
-  --label $(call label_of,$(call field,G,$*),$(call field,nu,$*))
+  --label $(call label_of,$(call field,G,$*),$(call field,nu,$*)) \
+  $(if $(call field,r,$*),--perturb $(MINIMA_PERTURB) --perturb-seed $(call field,r,$*))
 solve = $(RUN) $(BIN)/fn-solve $(solve_args)
 col = $$(pipeline/column.sh $(1) $(2))
 
 TOOLS := $(addprefix $(BIN)/,fn-generate fn-prestretch fn-solve fn-summarize fn-stats)
 SOURCES := CMakeLists.txt $(wildcard src/*.hpp src/*.cpp src/tools/*.cpp)
 
-.PHONY: print-solve-flags print-net print-seeds print-prestretch fuzz solves array test-slurm strain-path all tools deps test clean clean-figures groups sweep figures tables calibrate readme reference stability accuracy bench
+.PHONY: print-solve-flags print-net print-seeds print-prestretch fuzz solves array test-slurm strain-path minima all tools deps test clean clean-figures groups sweep figures tables calibrate readme reference stability accuracy bench
 
 # ---- build ------------------------------------------------------------------------------------
 deps: $(BUILD)/deps.stamp
@@ -324,6 +326,36 @@ $(TAB)/strain-path-final.md: $(TAB)/strain-path-final.tsv pipeline/render-tables
 	pipeline/render-tables.sh table $< >$@.tmp.$$$$ && mv $@.tmp.$$$$ $@
 $(FIG)/strain-path.png $(FIG)/strain-path.svg &: figures/strain-path.gp figures/common.gp $(TAB)/strain-path-grid.txt
 	$(call plot,strain-path,strain-path,grid='$(TAB)/strain-path-grid.txt')
+
+# ---- how unique is a NoAg answer (make minima): the same network from several starts -----------
+# Per network, NoAg at lambda_1 = 1.1, from: the one-step cold start (the paper's tables), 2 and 4
+# load steps, the strain path, MINIMA_SEEDS random perturbations of the reference state (each
+# interior node by up to MINIMA_PERTURB of its shortest fibre), and a continuation in G
+# (CONT_G, each solve started from the previous one's state, down to G = 0). Every certified
+# minimum is kept; the table gives per network their spread and the lowest energy.
+MINIMA_PERTURB ?= 0.2
+MINIMA_SEEDS ?= 1 2 3
+CONT_G ?= 10 1 0.1 0
+CONT_PREV := - $(wordlist 1,$(words $(wordlist 2,$(words $(CONT_G)),$(CONT_G))),$(CONT_G))
+$(foreach pair,$(join $(CONT_G),$(addprefix =,$(CONT_PREV))),$(eval cont_prev.$(pair)))
+cont_from = $(if $(filter-out -,$(cont_prev.$(call field,G,$(1)))),$(OUT)/cont/$(subst _G$(call field,G,$(1))_,_G$(cont_prev.$(call field,G,$(1)))_,$(1)).state)
+# (continuation runs are named <stem>_cont)
+$(OUT)/cont/%.sol $(OUT)/cont/%.state &: $$(call rve_of,$$*) $$(call cont_from,$$*) $(BIN)/fn-solve data/model.txt data/groups.txt
+	@mkdir -p $(@D)
+	$(solve) $(if $(call cont_from,$*),--initial $(call cont_from,$*)) --output $(OUT)/cont/$*.sol --state $(OUT)/cont/$*.state
+noag_stem = $(call group_stem,NoAg,$(1))
+MINIMA_SOLS := $(foreach s,$(SEEDS),$(OUT)/fib/$(call noag_stem,$(s)).sol $(foreach k,2 4,$(OUT)/sol/$(call noag_stem,$(s))_k$(k).sol) \
+  $(OUT)/path/$(call noag_stem,$(s))_L1.1.sol $(foreach r,$(MINIMA_SEEDS),$(OUT)/sol/$(call noag_stem,$(s))_r$(r).sol) \
+  $(OUT)/cont/s$(s)_$(NET)_G0_nu$(NU_M)_cont.sol)
+minima: $(TAB)/minima.md
+	@cat $<
+# The continuation's steps, named first so that make builds each from its predecessor.
+CONT_CHAIN := $(foreach s,$(SEEDS),$(foreach G,$(CONT_G),$(OUT)/cont/s$(s)_$(NET)_G$(G)_nu$(NU_M)_cont.sol))
+$(TAB)/minima.tsv: $(CONT_CHAIN) $(MINIMA_SOLS) $(BIN)/fn-summarize
+	@mkdir -p $(@D)
+	$(BIN)/fn-summarize --output $@ $(MINIMA_SOLS)
+$(TAB)/minima.md: $(TAB)/minima.tsv $(TAB)/groups-stats.txt pipeline/minima-table.sh
+	pipeline/minima-table.sh $(TAB)/minima.tsv $(TAB)/groups-stats.txt >$@.tmp.$$$$ && mv $@.tmp.$$$$ $@
 
 # ---- on a Slurm cluster (README, "On a cluster") -----------------------------------------------
 # make -j64 RUN='srun -N1 -n1 -c1' all: every solve an srun step (large solves, few of them).

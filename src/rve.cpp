@@ -85,6 +85,16 @@ Eigen::VectorXd Rve::state(const std::vector<Eigen::Vector3d>& x, const Eigen::V
   return q;
 }
 
+Eigen::VectorXd Rve::length_scale() const {
+  Eigen::VectorXd h = Eigen::VectorXd::Constant(n_, std::numeric_limits<double>::infinity());
+  for (int f = 0; f < net_.size(); ++f)
+    for (int end : {net_.fibres[f].a, net_.fibres[f].b})
+      if (!net_.boundary(end))
+        for (int c = 0; c < 3; ++c) h[coord_[end][c].dof] = std::min(h[coord_[end][c].dof], l0_[f]);
+  h[n_ - 2] = h[n_ - 1] = 0;
+  return h;
+}
+
 void Rve::rescale(Eigen::VectorXd& q, double from, double to) const {
   for (int i = 0; i < net_.nodes(); ++i)
     if (!net_.boundary(i)) q[coord_[i][axis_].dof] *= to / from;

@@ -58,6 +58,10 @@ class Rve {
   // the positions are not this network's: a count that differs, or boundary nodes off the
   // faces those stretches place (relative 1e-9).
   Eigen::VectorXd state(const std::vector<Eigen::Vector3d>& x, const Eigen::Vector3d& lambda, const std::string& source) const;
+  // Per unknown, the length over which it may move without turning a fibre inside out: for an
+  // interior node's coordinates the shortest rest length of its fibres, for the lateral
+  // stretches 0 (fn-solve --perturb scales its random displacements by it).
+  Eigen::VectorXd length_scale() const;
   // Map a state at l1 = from to l1 = to, moving interior nodes affinely along the loaded axis.
   void rescale(Eigen::VectorXd& q, double from, double to) const;
 

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <gsl/gsl_rng.h>
+#include <memory>
 #include <iostream>
 
 #include "cli.hpp"
@@ -39,6 +41,15 @@ void write_fibres(const std::string& path, const Rve& rve, const Eigen::VectorXd
   out.commit();
 }
 
+// q's interior coordinates displaced by fraction h (2u - 1), h the unknown's length scale
+// (Rve::length_scale), u uniform from GSL's mt19937 with this seed, in the order of the unknowns.
+void perturb_interior(const Rve& rve, Eigen::VectorXd& q, double fraction, int seed) {
+  std::unique_ptr<gsl_rng, void (*)(gsl_rng*)> rng(gsl_rng_alloc(gsl_rng_mt19937), gsl_rng_free);
+  gsl_rng_set(rng.get(), static_cast<unsigned long>(seed));
+  const Eigen::VectorXd h = rve.length_scale();
+  for (Eigen::Index i = 0; i + 2 < q.size(); ++i) q[i] += fraction * h[i] * (2 * gsl_rng_uniform(rng.get()) - 1);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -54,6 +65,9 @@ int main(int argc, char** argv) {
       ("state", po::value<std::string>(), "output: the equilibrium state (every node's position, the stretches), for --initial")
       ("initial", po::value<std::string>(), "start from this state (fn-solve --state of the same network and axis, at any lambda_1) "
           "instead of the stress-free reference: a warm start, or the next step of a strain path")
+      ("perturb", real("perturb", 0.0, {0, 0.5}), "displace every interior node of the start (the reference, or --initial) by a "
+          "uniform random amount, along each axis up to this fraction of its shortest fibre, in [0, 0.5]: another start, to find other minima")
+      ("perturb-seed", integer("perturb-seed", 1, 1, 2147483647), "RNG seed of --perturb (gsl_rng_mt19937)")
       ("label", label_option("label", "-"), "a name for the run (e.g. its group): 1-64 of A-Z a-z 0-9 . _ + -")
       ("lambda1", real("lambda1", 1.1, {0, 10, true}), "applied stretch lambda_1, in (0, 10]")
       ("axis", integer("axis", 1, 1, 3), "the loaded axis, 1, 2 or 3 (the paper's: 1); the other two are free")
@@ -109,7 +123,11 @@ int main(int argc, char** argv) {
       start.q = rve.state(st.x, st.lambda, initial);
       start.lambda1 = st.lambda[axis];
     }
-    const NewtonResult r = solve(rve, l1, opt, initial.empty() ? nullptr : &start);
+    const double perturb = vm["perturb"].as<double>();
+    if (initial.empty() && perturb > 0) start.q = rve.affine_state(1, 1, 1);
+    if (perturb > 0) perturb_interior(rve, start.q, perturb, vm["perturb-seed"].as<int>());
+    const bool from = !initial.empty() || perturb > 0;
+    const NewtonResult r = solve(rve, l1, opt, from ? &start : nullptr);
     if (opt.verbose)
       std::fprintf(stderr, "certificate: pivots %d+ %d-, shift %g, lambda_min %.6g, lateral stiffness %.6g (ratio to 100x shift %.6g)\n",
                    r.inertia.positive, r.inertia.negative, r.inertia.shift, r.inertia.lambda_min, r.inertia.lateral, r.inertia.lateral_ratio);

@@ -1,7 +1,8 @@
 #!/bin/bash
-# make strain-path, reduced (network 1): run twice, the tables are identical (time_ columns
-# aside), every step converged, and with a matrix (LoAg, HiAg: a unique minimum) the path ends
-# where the one-step solve does (sigma_11^tot and Poisson's ratio to 1e-8).
+# make strain-path and make minima, reduced (networks 1 and 2; one perturbation): run twice, the
+# tables are identical (time_ columns aside), every step converged, with a matrix (LoAg, HiAg:
+# a unique minimum) the path ends where the one-step solve does (sigma_11^tot and Poisson's
+# ratio to 1e-8), and every NoAg start ends in a certified minimum.
 # Usage: strain_path.sh REPO_ROOT
 set -eu
 ROOT=$1
@@ -9,21 +10,23 @@ W=$(mktemp -d)
 trap '[ -n "${KEEP:-}" ] || rm -rf "$W"' EXIT
 # Both runs in the same folder (paths are recorded in the headers): the first is moved aside.
 for run in a b; do
-  make -s -C "$ROOT" OUT="$W/run" FIG="$W/run/figures" SEEDS=1 strain-path >"$W/$run.log" 2>&1 || { cat "$W/$run.log"; exit 1; }
+  make -s -C "$ROOT" OUT="$W/run" FIG="$W/run/figures" SEEDS="1 2" MINIMA_SEEDS=1 strain-path minima >"$W/$run.log" 2>&1 || { cat "$W/$run.log"; exit 1; }
   mv "$W/run" "$W/$run"
 done
 status=0
 notime() { awk '/^# columns = / { for (i = 4; i <= NF; i++) if ($i ~ /^time_/) skip[i - 3] = 1 }
   /^#/ { print; next } { s = ""; for (i = 1; i <= NF; i++) if (!skip[i]) s = s " " $i; print s }' "$1"; }
-for f in strain-path.tsv strain-path-grid.txt strain-path-final.tsv strain-path.md; do
+for f in strain-path.tsv strain-path-grid.txt strain-path-final.tsv strain-path.md minima.tsv minima.md; do
   cmp -s <(notime "$W/a/tables/$f") <(notime "$W/b/tables/$f") || { echo "FAIL: $f differs between two runs"; status=1; }
 done
 steps=$(grep -vc '^#' "$W/a/tables/strain-path.tsv")
-[ "$steps" -eq 12 ] || { echo "FAIL: $steps path solves, expected 12 (3 groups x 4 steps)"; status=1; }
+[ "$steps" -eq 24 ] || { echo "FAIL: $steps path solves, expected 24 (2 networks x 3 groups x 4 steps)"; status=1; }
 awk '/^# columns = / { for (i = 4; i <= NF; i++) c[$i] = i - 3; next } /^#/ { next }
   $(c["group"]) != "NoAg" { ds = $(c["d_sigma_rel"]); dp = $(c["d_poisson"]); if (ds < 0) ds = -ds; if (dp < 0) dp = -dp
     if (ds > 1e-8 || dp > 1e-8) { print "FAIL: " $(c["group"]) ": the path ends elsewhere than the one-step solve: " $0; bad = 1 } }
   END { exit bad }' "$W/a/tables/strain-path-final.tsv" || status=1
 [ -s "$W/a/figures/strain-path.png" ] || { echo "FAIL: no figure"; status=1; }
-[ $status -eq 0 ] && echo "strain_path: 3 passed, 0 failed"
+starts=$(grep -c '^| s1 | ' "$W/a/tables/minima.md")
+[ "$starts" -eq 7 ] || { echo "FAIL: $starts NoAg starts of network 1 in minima.md, expected 6 and the summary row"; status=1; }
+[ $status -eq 0 ] && echo "strain_path: 4 passed, 0 failed"
 exit $status
