@@ -36,34 +36,56 @@ GNUPLOT ?= gnuplot
 # ---- parameters from data/ ------------------------------------------------------------------
 param = $(shell awk '$$1 == "$(1)" { print $$2 }' data/model.txt data/calibration.txt)
 row = $(shell awk '$$1 == "$(2)" { $$1 = ""; print }' data/$(1))
+paper = $(shell awk '$$1 == "$(1)" { print $$2 }' data/paper.txt)
 DENSITY ?= $(call param,seed_density)
 PRESTRETCH ?= $(call param,prestretch)
+DENSITY := $(DENSITY)
+PRESTRETCH := $(PRESTRETCH)
 NU_M := $(call param,nu_m)
+# Read once (each $(call param) is an awk process): the defaults of a solve.
+E_F := $(call param,fibre_modulus)
+LAMBDA1 := $(call param,lambda1)
+FIBRE_B := $(call param,fibre_B)
+TOLERANCE := $(call param,tolerance)
 SEEDS ?= $(shell awk '!/^#/ && NF { print $$1 }' data/seeds.txt)
 GROUPS := $(shell awk '!/^#/ && NF { print $$1 }' data/groups.txt)
-group_G = $(shell awk '$$1 == "$(1)" { print $$2 }' data/groups.txt)
+$(foreach d,$(shell awk '!/^#/ && NF { print "group_G." $$1 "=" $$2 }' data/groups.txt),$(eval $(d)))
+group_G = $(group_G.$(1))
 SWEEP_G ?= $(call row,sweep.txt,G)
 SWEEP_NU ?= $(call row,sweep.txt,nu_m)
 NET := d$(DENSITY)_p$(PRESTRETCH)
 FIRST := $(firstword $(SEEDS))
 
-SOLVE_FLAGS := --fibre-modulus $(call param,fibre_modulus) --fibre-radius $(call param,fibre_radius) \
-  --concentration $(call param,concentration) --collagen-density $(call param,collagen_density)
+# (recursive: in a solve's recipe, a field E of its stem overrides E_f; make sensitivity)
+SOLVE_FLAGS = --fibre-modulus $(or $(call field,E,$*),$(E_F)) $(SOLVE_PHYSICAL)
+SOLVE_PHYSICAL := --fibre-radius $(call param,fibre_radius) --concentration $(call param,concentration) \
+  --collagen-density $(call param,collagen_density)
 
 # Field f of a run's stem: $(call field,G,s1_d100_p2.5_G110_nu0.1) = 110.
 field = $(patsubst $(1)%,%,$(filter $(1)%,$(subst _, ,$(2))))
 # The RVE network a run's stem names.
 rve_of = $(OUT)/rve/$(subst $(eval) ,_,$(filter s% d% p%,$(subst _, ,$(1)))).net
+# $(call inputs,NAME,FILES): a manifest, $(OUT)/manifests/NAME, holding the list FILES and
+# rewritten (when the makefile is read) only when that list changes. A table or figure made
+# from a set of runs depends on its manifest, so that it is remade, and its missing runs made,
+# when the set changes (more seeds, another sweep value). .SECONDARY below makes every target
+# an intermediate, and make does not remake a missing intermediate for a target that is
+# otherwise up to date: without the manifest such a table would silently stay stale.
+$(shell mkdir -p $(OUT)/manifests)
+manifest_write = $(if $(filter-out $(2),$(3))$(filter-out $(3),$(2)),$(file >$(1),$(2)))
+inputs = $(call manifest_write,$(OUT)/manifests/$(1),$(strip $(2)),$(strip $(file <$(OUT)/manifests/$(1))))$(OUT)/manifests/$(1)
 # The stem of a run of network S of the study with the given G and nu_m.
 run_stem = s$(1)_$(NET)_G$(2)_nu$(3)
 # The label a solution carries: its group's name if (G, nu_m) is a group's, else "-".
-label_of = $(or $(shell awk '!/^#/ && $$2 == "$(1)" && $$3 == "$(2)" { print $$1 }' data/groups.txt),-)
+$(foreach d,$(shell awk '!/^#/ && NF { print "label." $$2 "." $$3 "=" $$1 }' data/groups.txt),$(eval $(d)))
+label_of = $(or $(label.$(1).$(2)),-)
 # A solve of the run named by the stem $*; fields B (fibre B), L (lambda_1), t (tolerance) and
-# k (initial load steps) are optional, with data/model.txt's values (and 1 step) by default;
+# k (initial load steps) are optional, with data/model.txt's values (and 1 step) by default, and
+# so is E (E_f, in SOLVE_FLAGS);
 # r, if given, perturbs the start with that seed (fn-solve --perturb, make minima).
 solve_args = --network $< $(SOLVE_FLAGS) --G $(call field,G,$*) --nu-m $(call field,nu,$*) \
-  --lambda1 $(or $(call field,L,$*),$(call param,lambda1)) --B $(or $(call field,B,$*),$(call param,fibre_B)) \
-  --tol $(or $(call field,t,$*),$(call param,tolerance)) --load-steps $(or $(call field,k,$*),1) \
+  --lambda1 $(or $(call field,L,$*),$(LAMBDA1)) --B $(or $(call field,B,$*),$(FIBRE_B)) \
+  --tol $(or $(call field,t,$*),$(TOLERANCE)) --load-steps $(or $(call field,k,$*),1) \
   --label $(call label_of,$(call field,G,$*),$(call field,nu,$*)) \
   $(if $(call field,r,$*),--perturb $(MINIMA_PERTURB) --perturb-seed $(call field,r,$*))
 solve = $(RUN) $(BIN)/fn-solve $(solve_args)
@@ -72,7 +94,7 @@ col = $$(pipeline/column.sh $(1) $(2))
 TOOLS := $(addprefix $(BIN)/,fn-generate fn-prestretch fn-solve fn-summarize fn-stats)
 SOURCES := CMakeLists.txt $(wildcard src/*.hpp src/*.cpp src/tools/*.cpp)
 
-.PHONY: print-solve-flags print-net print-seeds print-prestretch fuzz solves array test-slurm strain-path minima all tools deps test clean clean-figures groups sweep figures tables calibrate readme reference stability accuracy bench
+.PHONY: print-solve-flags print-net print-seeds print-prestretch fuzz solves array test-slurm strain-path minima sensitivity all tools deps test clean clean-figures groups sweep figures tables calibrate readme reference stability accuracy bench
 
 # ---- build ------------------------------------------------------------------------------------
 deps: $(BUILD)/deps.stamp
@@ -113,7 +135,7 @@ GROUP_SOLS := $(foreach g,$(GROUPS),$(foreach s,$(SEEDS),$(OUT)/fib/$(call group
 GROUP_FIBS := $(GROUP_SOLS:.sol=.fib)
 groups: $(TAB)/groups.tsv $(TAB)/groups-stats.txt
 
-$(TAB)/groups.tsv: $(GROUP_SOLS) $(BIN)/fn-summarize
+$(TAB)/groups.tsv: $(GROUP_SOLS) $(call inputs,groups,$(GROUP_SOLS)) $(BIN)/fn-summarize
 	@mkdir -p $(@D)
 	$(BIN)/fn-summarize --output $@ $(GROUP_SOLS)
 $(TAB)/groups-stats.txt: $(TAB)/groups.tsv $(BIN)/fn-stats
@@ -124,7 +146,7 @@ SWEEP_SOLS := $(foreach s,$(SEEDS),$(foreach G,$(SWEEP_G),$(foreach nu,$(SWEEP_N
 SWEEP_COLUMNS := sigma_nfm_11_Pa,sigma_col_11_Pa,sigma_tot_11_Pa,poisson,mean_fibre_stretch,J
 sweep: $(TAB)/sweep.tsv $(TAB)/sweep-grid.txt $(TAB)/sweep-stats.txt
 
-$(TAB)/sweep.tsv: $(SWEEP_SOLS) $(BIN)/fn-summarize
+$(TAB)/sweep.tsv: $(SWEEP_SOLS) $(call inputs,sweep,$(SWEEP_SOLS)) $(BIN)/fn-summarize
 	@mkdir -p $(@D)
 	$(BIN)/fn-summarize --output $@ $(SWEEP_SOLS)
 $(TAB)/sweep-grid.txt: $(TAB)/sweep.tsv $(BIN)/fn-stats
@@ -141,19 +163,19 @@ figures: $(foreach f,$(FIGURES),$(FIG)/$(f).png)
 plot = mkdir -p $(FIG) && t=$(FIG)/.$(2).tmp.$$$$ && $(GNUPLOT) -e "out='$$t'; $(3)" figures/$(1).gp && \
   mv $$t.png $(FIG)/$(2).png && mv $$t.svg $(FIG)/$(2).svg
 
-$(FIG)/fig1b.png $(FIG)/fig1b.svg &: figures/fig1b.gp figures/common.gp $(OUT)/rve/s$(FIRST)_$(NET).net $$(word 1,$$(FIG4_FIBS))
+$(FIG)/fig1b.png $(FIG)/fig1b.svg &: figures/fig1b.gp figures/common.gp $(OUT)/rve/s$(FIRST)_$(NET).net $$(word 1,$$(FIG4_FIBS)) $$(call inputs,fig1b,$(OUT)/rve/s$(FIRST)_$(NET).net $$(word 1,$$(FIG4_FIBS)))
 	$(call plot,fig1b,fig1b,net='$(OUT)/rve/s$(FIRST)_$(NET).net'; fib='$(word 1,$(FIG4_FIBS))')
 
 $(FIG)/fig3.png $(FIG)/fig3.svg &: figures/fig3.gp figures/common.gp $(TAB)/groups-stats.txt
 	$(call plot,fig3,fig3,stats='$(TAB)/groups-stats.txt')
 
 FIG4_FIBS := $(foreach g,$(GROUPS),$(OUT)/fib/$(call group_stem,$(g),$(FIRST)).fib)
-$(FIG)/fig4.png $(FIG)/fig4.svg &: figures/fig4.gp figures/common.gp $(FIG4_FIBS)
+$(FIG)/fig4.png $(FIG)/fig4.svg &: figures/fig4.gp figures/common.gp $(FIG4_FIBS) $(call inputs,fig4,$(FIG4_FIBS))
 	$(call plot,fig4,fig4,f1='$(word 1,$(FIG4_FIBS))'; f2='$(word 2,$(FIG4_FIBS))'; f3='$(word 3,$(FIG4_FIBS))'; seed='$(FIRST)')
 
 fibs_of = $(foreach s,$(SEEDS),$(OUT)/fib/$(call group_stem,$(1),$(s)).fib)
 pvalue = $$(awk '$$1 == "two_sample" && $$3 == "$(2)" && $$4 == "$(3)" { print $$9 }' $(1))
-$(FIG)/fig5.png $(FIG)/fig5.svg &: figures/fig5.gp figures/common.gp $(GROUP_FIBS) $(TAB)/groups-stats.txt
+$(FIG)/fig5.png $(FIG)/fig5.svg &: figures/fig5.gp figures/common.gp $(GROUP_FIBS) $(call inputs,fig5,$(GROUP_FIBS)) $(TAB)/groups-stats.txt
 	$(call plot,fig5,fig5,stats='$(TAB)/groups-stats.txt'; noag='$(call fibs_of,NoAg)'; loag='$(call fibs_of,LoAg)'; hiag='$(call fibs_of,HiAg)'; \
 	  p01=$(call pvalue,$(TAB)/groups-stats.txt,NoAg,LoAg); p02=$(call pvalue,$(TAB)/groups-stats.txt,NoAg,HiAg); p12=$(call pvalue,$(TAB)/groups-stats.txt,LoAg,HiAg))
 
@@ -182,6 +204,7 @@ readme: $(TABLES)
 	if [ -f $(ACC)/tolerance.txt ]; then pipeline/render-tables.sh table $(ACC)/tolerance.txt >$(TAB)/accuracy-tolerance.md; fi
 	if [ -f $(ACC)/load-steps.txt ]; then pipeline/render-tables.sh table $(ACC)/load-steps.txt >$(TAB)/accuracy-load-steps.md; fi
 	if [ -f $(ACC)/size.txt ]; then pipeline/render-tables.sh size $(ACC)/size.txt >$(TAB)/accuracy-size.md; fi
+	if [ -f $(TAB)/sens-E-grid.txt ]; then pipeline/sensitivity-table.sh data/paper.txt $(foreach p,$(SENS_PARAMS),$(TAB)/sens-$(p)-grid.txt) >$(TAB)/sensitivity.md; fi
 	if [ -f $(TAB)/strain-path-grid.txt ]; then pipeline/render-tables.sh path $(TAB)/strain-path-grid.txt >$(TAB)/strain-path.md; fi
 	if [ -f $(TAB)/stability.tsv ]; then pipeline/render-tables.sh stability $(TAB)/stability.tsv >$(TAB)/stability.md; fi
 	if [ -f $(TAB)/stability-collapse.tsv ]; then pipeline/render-tables.sh table $(TAB)/stability-collapse.tsv >$(TAB)/stability-collapse.md; fi
@@ -196,7 +219,7 @@ CAL_P ?= 1.5 2 2.5 3
 CAL_SOLS := $(foreach d,$(CAL_D),$(foreach p,$(CAL_P),$(foreach s,$(SEEDS),$(OUT)/sol/s$(s)_d$(d)_p$(p)_G0_nu$(NU_M).sol)))
 calibrate: $(OUT)/calibrate/verdict.txt $(FIG)/calibration.png
 	@cat $<
-$(OUT)/calibrate/runs.tsv: $(CAL_SOLS) $(BIN)/fn-summarize
+$(OUT)/calibrate/runs.tsv: $(CAL_SOLS) $(call inputs,calibrate,$(CAL_SOLS)) $(BIN)/fn-summarize
 	@mkdir -p $(@D)
 	$(BIN)/fn-summarize --output $@ $(CAL_SOLS)
 $(OUT)/calibrate/grid.txt: $(OUT)/calibrate/runs.tsv $(BIN)/fn-stats
@@ -221,7 +244,7 @@ $(OUT)/stability/%.case: $$(call rve_of,$$*) $(BIN)/fn-solve pipeline/case.sh da
 	@mkdir -p $(@D)
 	pipeline/case.sh $@ -- $(RUN) $(BIN)/fn-solve $(solve_args)
 	@echo "stability: $$(ls $(@D) | grep -c '\.case$$')/$(words $(STAB_CASES)) cases done" >&2
-$(TAB)/stability.tsv: $(STAB_CASES) pipeline/stability-table.sh
+$(TAB)/stability.tsv: $(STAB_CASES) $(call inputs,stability,$(STAB_CASES)) pipeline/stability-table.sh
 	@mkdir -p $(@D)
 	$(file >$(OUT)/stability/cases.list,$(STAB_CASES))
 	pipeline/stability-table.sh $(OUT)/stability/cases.list >$@.tmp.$$$$ && mv $@.tmp.$$$$ $@
@@ -249,17 +272,17 @@ ACC_K_SOLS := $(foreach k,$(ACC_K),$(foreach r,$(group_runs),$(OUT)/sol/$(r)_k$(
 ACC := $(OUT)/accuracy
 accuracy: $(ACC)/tolerance.txt $(ACC)/size.txt $(ACC)/load-steps.txt $(FIG)/accuracy.png
 	@cat $(ACC)/tolerance.txt $(ACC)/size.txt $(ACC)/load-steps.txt | grep -v '^# [a-z]* = '
-$(ACC)/tolerance.tsv: $(ACC_TOL_SOLS) $(BIN)/fn-summarize
+$(ACC)/tolerance.tsv: $(ACC_TOL_SOLS) $(call inputs,accuracy-tolerance,$(ACC_TOL_SOLS)) $(BIN)/fn-summarize
 	@mkdir -p $(@D)
 	$(BIN)/fn-summarize --output $@ $(ACC_TOL_SOLS)
 $(ACC)/tolerance.txt: $(ACC)/tolerance.tsv pipeline/accuracy-table.sh
 	pipeline/accuracy-table.sh tolerance $< $(ACC_REF) >$@.tmp.$$$$ && mv $@.tmp.$$$$ $@
-$(ACC)/size.tsv: $(ACC_SIZE_SOLS) $(BIN)/fn-summarize
+$(ACC)/size.tsv: $(ACC_SIZE_SOLS) $(call inputs,accuracy-size,$(ACC_SIZE_SOLS)) $(BIN)/fn-summarize
 	@mkdir -p $(@D)
 	$(BIN)/fn-summarize --output $@ $(ACC_SIZE_SOLS)
 $(ACC)/size.txt: $(ACC)/size.tsv $(BIN)/fn-stats
 	$(BIN)/fn-stats --input $< --output $@ --grid seed_density,G_Pa --columns fibres,poisson,sigma_tot_11_Pa,time_solve_s,iterations
-$(ACC)/load-steps.tsv: $(ACC_K_SOLS) $(BIN)/fn-summarize
+$(ACC)/load-steps.tsv: $(ACC_K_SOLS) $(call inputs,accuracy-load-steps,$(ACC_K_SOLS)) $(BIN)/fn-summarize
 	@mkdir -p $(@D)
 	$(BIN)/fn-summarize --output $@ $(ACC_K_SOLS)
 $(ACC)/load-steps.txt: $(ACC)/load-steps.tsv pipeline/accuracy-table.sh
@@ -274,7 +297,7 @@ bench: $(TOOLS) $(foreach s,$(SEEDS),$(OUT)/rve/s$(s)_$(NET).net) $(foreach d,$(
 	mv $(OUT)/bench/bench.txt.tmp $(OUT)/bench/bench.txt
 	$(call plot,bench-scaling,bench-scaling,scaling='$(OUT)/bench/scaling.txt')
 print-solve-flags:
-	@echo $(SOLVE_FLAGS) --lambda1 $(call param,lambda1) --B $(call param,fibre_B) --tol $(call param,tolerance)
+	@echo $(SOLVE_FLAGS) --lambda1 $(LAMBDA1) --B $(FIBRE_B) --tol $(TOLERANCE)
 print-net:
 	@echo $(NET)
 print-seeds:
@@ -313,7 +336,7 @@ strain-path: $(TAB)/strain-path.md $(TAB)/strain-path-final.md $(FIG)/strain-pat
 $(OUT)/path/%.sol $(OUT)/path/%.state &: $$(call rve_of,$$*) $$(call path_from,$$*) $(BIN)/fn-solve data/model.txt data/groups.txt
 	@mkdir -p $(@D)
 	$(solve) $(if $(call path_from,$*),--initial $(call path_from,$*)) --output $(OUT)/path/$*.sol --state $(OUT)/path/$*.state
-$(TAB)/strain-path.tsv: $(PATH_SOLS) $(BIN)/fn-summarize
+$(TAB)/strain-path.tsv: $(PATH_SOLS) $(call inputs,strain-path,$(PATH_SOLS)) $(BIN)/fn-summarize
 	@mkdir -p $(@D)
 	$(BIN)/fn-summarize --output $@ $(PATH_SOLS)
 $(TAB)/strain-path-grid.txt: $(TAB)/strain-path.tsv $(BIN)/fn-stats
@@ -351,11 +374,45 @@ minima: $(TAB)/minima.md
 	@cat $<
 # The continuation's steps, named first so that make builds each from its predecessor.
 CONT_CHAIN := $(foreach s,$(SEEDS),$(foreach G,$(CONT_G),$(OUT)/cont/s$(s)_$(NET)_G$(G)_nu$(NU_M)_cont.sol))
-$(TAB)/minima.tsv: $(CONT_CHAIN) $(MINIMA_SOLS) $(BIN)/fn-summarize
+$(TAB)/minima.tsv: $(CONT_CHAIN) $(MINIMA_SOLS) $(call inputs,minima,$(CONT_CHAIN) $(MINIMA_SOLS)) $(BIN)/fn-summarize
 	@mkdir -p $(@D)
 	$(BIN)/fn-summarize --output $@ $(MINIMA_SOLS)
 $(TAB)/minima.md: $(TAB)/minima.tsv $(TAB)/groups-stats.txt pipeline/minima-table.sh
 	pipeline/minima-table.sh $(TAB)/minima.tsv $(TAB)/groups-stats.txt >$@.tmp.$$$$ && mv $@.tmp.$$$$ $@
+
+# ---- which single change reconciles the paper (make sensitivity) -----------------------------
+# One input at a time, the three groups on every network: E_f, B, the prestretch p and the seed
+# density. For each value, the NoAg Poisson's ratio and the matrix's share of sigma_11 in LoAg
+# and HiAg, against the paper's 3, 3.8 % and 18.6 % (data/paper.txt). The default study is
+# untouched: these are runs of their own (fields E, B of the stem; other networks for p and d).
+SENS_E ?= 3.25e6 6.5e6 9.75e6 13e6 14e6 15e6 16e6 17e6 19.5e6
+SENS_B ?= 1 2 3.8 6 10
+SENS_P ?= 1.5 2 2.5 3
+SENS_D ?= 60 90 120 150
+group_runs_at = $(foreach g,$(GROUPS),$(foreach s,$(SEEDS),$(OUT)/sol/s$(s)_$(1)_G$(call group_G,$(g))_nu$(NU_M)$(2).sol))
+SENS_E_SOLS := $(foreach v,$(SENS_E),$(call group_runs_at,$(NET),_E$(v)))
+SENS_B_SOLS := $(foreach v,$(SENS_B),$(call group_runs_at,$(NET),_B$(v)))
+SENS_P_SOLS := $(foreach v,$(SENS_P),$(call group_runs_at,d$(DENSITY)_p$(v),))
+SENS_D_SOLS := $(foreach v,$(SENS_D),$(call group_runs_at,d$(v)_p$(PRESTRETCH),))
+SENS_COLUMN_E := E_f_Pa
+SENS_COLUMN_B := B
+SENS_COLUMN_P := prestretch
+SENS_COLUMN_D := seed_density
+SENS_PARAMS := E B P D
+sensitivity: $(TAB)/sensitivity.md $(FIG)/sensitivity.png
+	@cat $<
+# (each scan's inputs named here with its manifest)
+$(foreach p,$(SENS_PARAMS),$(eval $(TAB)/sens-$(p).tsv: $(SENS_$(p)_SOLS) $(call inputs,sens-$(p),$(SENS_$(p)_SOLS))))
+$(TAB)/sens-%.tsv: $$(SENS_$$*_SOLS) $(BIN)/fn-summarize
+	@mkdir -p $(@D)
+	$(BIN)/fn-summarize --output $@ $(SENS_$*_SOLS)
+$(TAB)/sens-%-grid.txt: $(TAB)/sens-%.tsv $(BIN)/fn-stats
+	$(BIN)/fn-stats --input $< --output $@ --grid $(SENS_COLUMN_$*),G_Pa --columns poisson,nfm_share,sigma_col_11_Pa
+$(TAB)/sensitivity.md: $(foreach p,$(SENS_PARAMS),$(TAB)/sens-$(p)-grid.txt) data/paper.txt pipeline/sensitivity-table.sh
+	pipeline/sensitivity-table.sh data/paper.txt $(foreach p,$(SENS_PARAMS),$(TAB)/sens-$(p)-grid.txt) >$@.tmp.$$$$ && mv $@.tmp.$$$$ $@
+$(FIG)/sensitivity.png $(FIG)/sensitivity.svg &: figures/sensitivity.gp figures/common.gp $(foreach p,$(SENS_PARAMS),$(TAB)/sens-$(p)-grid.txt) data/paper.txt
+	$(call plot,sensitivity,sensitivity,e='$(TAB)/sens-E-grid.txt'; b='$(TAB)/sens-B-grid.txt'; p='$(TAB)/sens-P-grid.txt'; d='$(TAB)/sens-D-grid.txt'; \
+	  lo=$(call paper,nfm_share_loag_pct); hi=$(call paper,nfm_share_hiag_pct); nu=$(call paper,noag_poisson))
 
 # ---- on a Slurm cluster (README, "On a cluster") -----------------------------------------------
 # make -j64 RUN='srun -N1 -n1 -c1' all: every solve an srun step (large solves, few of them).

@@ -1,22 +1,25 @@
 #!/bin/bash
-# make strain-path and make minima, reduced (networks 1 and 2; one perturbation): run twice, the
+# make strain-path, make minima and make sensitivity, reduced (networks 1 and 2; one
+# perturbation; two values per scan): run twice, the
 # tables are identical (time_ columns aside), every step converged, with a matrix (LoAg, HiAg:
 # a unique minimum) the path ends where the one-step solve does (sigma_11^tot and Poisson's
 # ratio to 1e-8), and every NoAg start ends in a certified minimum.
-# Usage: strain_path.sh REPO_ROOT
+# Usage: studies.sh REPO_ROOT
 set -eu
 ROOT=$1
 W=$(mktemp -d)
 trap '[ -n "${KEEP:-}" ] || rm -rf "$W"' EXIT
 # Both runs in the same folder (paths are recorded in the headers): the first is moved aside.
 for run in a b; do
-  make -s -C "$ROOT" OUT="$W/run" FIG="$W/run/figures" SEEDS="1 2" MINIMA_SEEDS=1 strain-path minima >"$W/$run.log" 2>&1 || { cat "$W/$run.log"; exit 1; }
+  make -s -C "$ROOT" OUT="$W/run" FIG="$W/run/figures" SEEDS="1 2" MINIMA_SEEDS=1 SENS_E="6.5e6 13e6" SENS_B="3.8 6" SENS_P="2.5 3" SENS_D="120 150" \
+    strain-path minima sensitivity >"$W/$run.log" 2>&1 || { cat "$W/$run.log"; exit 1; }
   mv "$W/run" "$W/$run"
 done
 status=0
 notime() { awk '/^# columns = / { for (i = 4; i <= NF; i++) if ($i ~ /^time_/) skip[i - 3] = 1 }
   /^#/ { print; next } { s = ""; for (i = 1; i <= NF; i++) if (!skip[i]) s = s " " $i; print s }' "$1"; }
-for f in strain-path.tsv strain-path-grid.txt strain-path-final.tsv strain-path.md minima.tsv minima.md; do
+for f in strain-path.tsv strain-path-grid.txt strain-path-final.tsv strain-path.md minima.tsv minima.md \
+  sens-E.tsv sens-B-grid.txt sens-P-grid.txt sens-D-grid.txt sensitivity.md; do
   cmp -s <(notime "$W/a/tables/$f") <(notime "$W/b/tables/$f") || { echo "FAIL: $f differs between two runs"; status=1; }
 done
 steps=$(grep -vc '^#' "$W/a/tables/strain-path.tsv")
@@ -28,5 +31,7 @@ awk '/^# columns = / { for (i = 4; i <= NF; i++) c[$i] = i - 3; next } /^#/ { ne
 [ -s "$W/a/figures/strain-path.png" ] || { echo "FAIL: no figure"; status=1; }
 starts=$(grep -c '^| s1 | ' "$W/a/tables/minima.md")
 [ "$starts" -eq 7 ] || { echo "FAIL: $starts NoAg starts of network 1 in minima.md, expected 6 and the summary row"; status=1; }
-[ $status -eq 0 ] && echo "strain_path: 4 passed, 0 failed"
+grep -q '^| 13 | ' "$W/a/tables/sensitivity.md" || { echo "FAIL: the E_f scan has no 13 MPa row"; status=1; }
+[ -s "$W/a/figures/sensitivity.png" ] || { echo "FAIL: no sensitivity figure"; status=1; }
+[ $status -eq 0 ] && echo "studies: 6 passed, 0 failed"
 exit $status
