@@ -370,8 +370,11 @@ noag_stem = $(call group_stem,NoAg,$(1))
 MINIMA_SOLS := $(foreach s,$(SEEDS),$(OUT)/fib/$(call noag_stem,$(s)).sol $(foreach k,2 4,$(OUT)/sol/$(call noag_stem,$(s))_k$(k).sol) \
   $(OUT)/path/$(call noag_stem,$(s))_L1.1.sol $(foreach r,$(MINIMA_SEEDS),$(OUT)/sol/$(call noag_stem,$(s))_r$(r).sol) \
   $(OUT)/cont/s$(s)_$(NET)_G0_nu$(NU_M)_cont.sol)
-minima: $(TAB)/minima.md
+minima: $(TAB)/minima.md $(FIG)/minima.png
 	@cat $<
+$(FIG)/minima.png $(FIG)/minima.svg &: figures/minima.gp figures/common.gp $(TAB)/minima.tsv $(TAB)/groups-stats.txt
+	$(call plot,minima,minima,runs='$(TAB)/minima.tsv'; stats='$(TAB)/groups-stats.txt'; \
+	  cseed=$(call col,$(TAB)/minima.tsv,seed); cnu=$(call col,$(TAB)/minima.tsv,poisson); csig=$(call col,$(TAB)/minima.tsv,sigma_tot_11_Pa))
 # The continuation's steps, named first so that make builds each from its predecessor.
 CONT_CHAIN := $(foreach s,$(SEEDS),$(foreach G,$(CONT_G),$(OUT)/cont/s$(s)_$(NET)_G$(G)_nu$(NU_M)_cont.sol))
 $(TAB)/minima.tsv: $(CONT_CHAIN) $(MINIMA_SOLS) $(call inputs,minima,$(CONT_CHAIN) $(MINIMA_SOLS)) $(BIN)/fn-summarize

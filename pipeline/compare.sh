@@ -25,7 +25,7 @@ read -r side vol <<<"$(awk -v c="$cs" -v l="$cl" '!/^#/ && $l == "NoAg" { s += $
 row "RVE side / volume" "~$(pv rve_side_um) um / ~$(pv rve_volume_um3) um^3" "$side um / $vol um^3" "$(yes "$side >= 16 && $side <= 24")" "s = sqrt(A L / phi), doc/model.md 3"
 
 nu=$(stat poisson NoAg 4) nuh=$(stat poisson NoAg 8)
-row "NoAg RVE Poisson's ratio" "~$(pv noag_poisson)" "$(printf '%.2f ± %.2f' "$nu" "$nuh")" "$(yes "($nu - 3) ^ 2 <= 0.09")" "the calibration's target"
+row "NoAg RVE Poisson's ratio" "~$(pv noag_poisson)" "$(printf '%.2f ± %.2f' "$nu" "$nuh")" "$(yes "($nu - 3) ^ 2 <= 0.09")" "the calibration's target; at the last of the four steps (make strain-path: higher at smaller strain); the spread among a network's minima is far inside the CI (make minima)"
 
 for g in LoAg HiAg; do
   key=nfm_share_$(echo "$g" | tr 'A-Z' 'a-z')_pct
@@ -33,7 +33,7 @@ for g in LoAg HiAg; do
   col11=$(stat sigma_col_11_Pa "$g" 4) nfm11=$(stat sigma_nfm_11_Pa "$g" 4)
   implied=$(awk -v n="$nfm11" -v s="$ps" 'BEGIN { printf "%.0f", n * (100 / s - 1) }')
   ok=$(yes "($ours * 100 - $ps) ^ 2 <= (0.25 * $ps) ^ 2")
-  note="sigma_11^nfm = $(printf '%.1f' "$nfm11") Pa is fixed by lambda and G; the paper's share implies sigma_11^col ~ $implied Pa where ours is $(printf '%.0f' "$col11") Pa"
+  note="sigma_11^nfm = $(printf '%.1f' "$nfm11") Pa is fixed by lambda and G; the paper's share implies sigma_11^col ~ $implied Pa where ours is $(printf '%.0f' "$col11") Pa; make sensitivity: only E_f moves both shares to the paper's, at about 2.3 times its value"
   row "NFM share of sigma_11, $g" "$ps %" "$(awk -v m="$ours" -v h="$h" 'BEGIN { printf "%.1f ± %.1f %%", 100 * m, 100 * h }')" "$ok" "$note"
 done
 

@@ -32,6 +32,6 @@ awk '/^# columns = / { for (i = 4; i <= NF; i++) c[$i] = i - 3; next } /^#/ { ne
 starts=$(grep -c '^| s1 | ' "$W/a/tables/minima.md")
 [ "$starts" -eq 7 ] || { echo "FAIL: $starts NoAg starts of network 1 in minima.md, expected 6 and the summary row"; status=1; }
 grep -q '^| 13 | ' "$W/a/tables/sensitivity.md" || { echo "FAIL: the E_f scan has no 13 MPa row"; status=1; }
-[ -s "$W/a/figures/sensitivity.png" ] || { echo "FAIL: no sensitivity figure"; status=1; }
+for f in sensitivity minima strain-path; do [ -s "$W/a/figures/$f.png" ] && [ -s "$W/a/figures/$f.svg" ] || { echo "FAIL: no $f figure"; status=1; }; done
 [ $status -eq 0 ] && echo "studies: 6 passed, 0 failed"
 exit $status
