@@ -94,7 +94,20 @@ col = $$(pipeline/column.sh $(1) $(2))
 TOOLS := $(addprefix $(BIN)/,fn-generate fn-prestretch fn-solve fn-summarize fn-stats)
 SOURCES := CMakeLists.txt $(wildcard src/*.hpp src/*.cpp src/tools/*.cpp)
 
-.PHONY: print-solve-flags print-net print-seeds print-prestretch fuzz solves array test-slurm strain-path minima sensitivity all tools deps test clean clean-figures groups sweep figures tables calibrate readme reference stability accuracy bench
+.PHONY: help print-solve-flags print-net print-seeds print-prestretch fuzz solves array test-slurm strain-path minima sensitivity all tools deps test clean clean-figures groups sweep figures tables calibrate readme reference stability accuracy bench
+
+# ---- make help: the targets and the variables a user may set ---------------------------------
+help:
+	@echo 'make all            every figure and table of the paper (groups, sweep, figures, tables)'
+	@echo 'make test           unit tests, pipeline checks and a reduced reproduction (CTest)'
+	@echo 'make groups | sweep the 15 group solves | the 330 sweep solves, with their tables'
+	@echo 'make figures/NAME.png   one figure, computing only what it needs'
+	@echo 'make calibrate | accuracy | stability | bench | fuzz'
+	@echo 'make sensitivity | strain-path | minima    the studies behind the paper'"'"'s numbers'
+	@echo 'make array | test-slurm                    on a Slurm cluster (README, "On a cluster")'
+	@echo 'make readme | reference | clean | clean-figures'
+	@echo 'variables: OUT=$(OUT) FIG=$(FIG) SEEDS="$(SEEDS)" SWEEP_G="$(SWEEP_G)"'
+	@echo '           SWEEP_NU="$(SWEEP_NU)" RUN="$(RUN)" JOBS=$(JOBS) ARRAY_CHUNK=$(ARRAY_CHUNK)'
 
 # ---- build ------------------------------------------------------------------------------------
 deps: $(BUILD)/deps.stamp
