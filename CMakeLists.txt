@@ -10,7 +10,9 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
-set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+# Built into build/stage; the Makefile installs each tool into build/bin only when its bytes
+# change, so that a comment edited in the library reruns no solve.
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/stage)
 
 # make fuzz: every target, the library (its readers) first of all, is built with AddressSanitizer
 # and libFuzzer's coverage instrumentation; the fuzz targets add libFuzzer's main (tests/).

@@ -91,7 +91,8 @@ solve_args = --network $< $(SOLVE_FLAGS) --G $(call field,G,$*) --nu-m $(call fi
 solve = $(RUN) $(BIN)/fn-solve $(solve_args)
 col = $$(pipeline/column.sh $(1) $(2))
 
-TOOLS := $(addprefix $(BIN)/,fn-generate fn-prestretch fn-solve fn-summarize fn-stats)
+TOOL_NAMES := fn-generate fn-prestretch fn-solve fn-summarize fn-stats
+TOOLS := $(addprefix $(BIN)/,$(TOOL_NAMES))
 SOURCES := CMakeLists.txt $(wildcard src/*.hpp src/*.cpp src/tools/*.cpp)
 
 .PHONY: help print-solve-flags print-net print-seeds print-prestretch fuzz solves array test-slurm strain-path minima sensitivity all tools deps test clean clean-figures groups sweep figures tables calibrate readme reference stability accuracy bench
@@ -116,11 +117,19 @@ $(BUILD)/deps.stamp: pipeline/install-deps.sh
 	pipeline/install-deps.sh
 	@touch $@
 
+# CMake builds into $(BUILD)/stage; each tool is installed into $(BIN) only when its bytes
+# change, so that a solution is remade only when the solver that made it changed (a comment
+# edited in the library rebuilds it, and reruns nothing; make -n, which cannot run the tools'
+# empty recipe, still lists the solves it would then find up to date).
 tools: $(TOOLS)
-$(TOOLS) &: $(SOURCES) tests/CMakeLists.txt $(BUILD)/deps.stamp
+$(if $(filter-out $(wildcard $(TOOLS)),$(TOOLS)),$(shell rm -f $(BUILD)/tools.stamp))
+$(TOOLS): $(BUILD)/tools.stamp ;
+$(BUILD)/tools.stamp: $(SOURCES) tests/CMakeLists.txt $(BUILD)/deps.stamp
 	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release >/dev/null
 	cmake --build $(BUILD) -j$(JOBS)
-	@touch $(TOOLS)
+	@mkdir -p $(BIN)
+	@for t in $(TOOL_NAMES); do cmp -s $(BUILD)/stage/$$t $(BIN)/$$t || { cp $(BUILD)/stage/$$t $(BIN)/$$t.tmp && mv $(BIN)/$$t.tmp $(BIN)/$$t && echo "installed $(BIN)/$$t"; }; done
+	@touch $@
 
 # ---- networks: seed -> points -> raw Voronoi network -> RVE -------------------------------------
 $(OUT)/points/%.pts $(OUT)/raw/%.net &: $(BIN)/fn-generate
@@ -330,7 +339,7 @@ fuzz: $(BUILD)/deps.stamp
 	@mkdir -p $(OUT)/fuzz
 	for r in $(FUZZ_READERS); do \
 	  mkdir -p tests/fuzz/$$r/corpus tests/fuzz/$$r/crashers && \
-	  $(BUILD)-fuzz/bin/fuzz_$$r -max_total_time=$(FUZZ_SECONDS) -max_len=4096 -print_final_stats=1 \
+	  $(BUILD)-fuzz/stage/fuzz_$$r -max_total_time=$(FUZZ_SECONDS) -max_len=4096 -print_final_stats=1 \
 	    -artifact_prefix=tests/fuzz/$$r/crashers/ tests/fuzz/$$r/corpus >$(OUT)/fuzz/$$r.log 2>&1 || exit 1; \
 	  printf '%-9s %s\n' $$r "$$(grep -E '^#[0-9]+.*(DONE|pulse)' $(OUT)/fuzz/$$r.log | tail -n 1)"; \
 	done | tee $(OUT)/fuzz/summary.txt

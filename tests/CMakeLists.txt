@@ -8,11 +8,14 @@ endforeach()
 
 # Pipeline checks: the tools as a user runs them.
 foreach(t bad_input guards determinism)
-  add_test(NAME pipeline.${t} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/pipeline/${t}.sh ${CMAKE_BINARY_DIR}/bin)
+  add_test(NAME pipeline.${t} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/pipeline/${t}.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY})
 endforeach()
 add_test(NAME pipeline.warm_start COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/pipeline/warm_start.sh ${PROJECT_SOURCE_DIR})
 add_test(NAME pipeline.studies COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/pipeline/studies.sh ${PROJECT_SOURCE_DIR})
 add_test(NAME pipeline.rebuild COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/pipeline/rebuild.sh ${PROJECT_SOURCE_DIR})
+# It touches a library source and rebuilds: alone, so that no other test's make builds at once.
+add_test(NAME pipeline.incremental COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/pipeline/incremental.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(pipeline.incremental PROPERTIES RUN_SERIAL TRUE TIMEOUT 1200)
 add_test(NAME pipeline.dispatch COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/pipeline/dispatch.sh ${PROJECT_SOURCE_DIR})
 add_test(NAME pipeline.stability COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/pipeline/stability.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(pipeline.stability PROPERTIES TIMEOUT 1200)
