@@ -27,6 +27,7 @@ constexpr double kNoise = 1e-15;  // |E'- E| / |E| below which even the differen
 constexpr double kCertificateShift = 1e-9;  // sigma, in units of the Jacobi-scaled Hessian
 constexpr double kDiagonalFloor = 1e-12;     // d0 / max |H_ii|: where a diagonal is zero
 constexpr int kInverseIterations = 12;       // for the estimate of lambda_min(Hs)
+constexpr double kDeterminedLateral = 1e-4;  // scaled lateral stiffness that needs no second shift
 // Without the matrix (G = 0), a lateral stretch below this ends the solve: the RVE's free sides
 // have closed to a thousandth of their width and still E decreases. Under a stretch large
 // enough for the fibres' exponential stiffness to dominate the compressed fibres' bounded
@@ -80,9 +81,10 @@ Inertia certify(Factorisation& f, const SparseMatrix& H, const std::vector<int>&
   const Eigen::VectorXd z = y.cwiseQuotient(s);
   in.lambda_min = z.dot(A.selfadjointView<Eigen::Lower>() * z) - in.shift;
   in.lateral = lateral();
-  if (f.factorise(shifted(100 * in.shift))) in.lateral_ratio = in.lateral / lateral();
-  f.factorise(A);  // leave the certified matrix factorised
-  return in;
+  // A free stretch has lateral ~ K sigma with K = O(1) (the stiffness-weighted share of the
+  // interior in its null vector); far above that it is determined without the second shift.
+  if (in.lateral < kDeterminedLateral && f.factorise(shifted(100 * in.shift))) in.lateral_ratio = in.lateral / lateral();
+  return in;  // (the factorisation is no longer needed: the solve ends here)
 }
 
 // One Newton solve at a fixed lambda_1, from q. Mutates q and counters in res.
