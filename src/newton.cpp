@@ -6,7 +6,6 @@
 #include <chrono>
 #include <cstdio>
 #include <cmath>
-#include <cstdlib>
 #include <limits>
 
 #include "factorisation.hpp"
@@ -168,7 +167,6 @@ class Iteration {
       E = assemble(q, l1);
       const Eigen::Vector3d l = rve_.stretches(q, l1);
       if (rve_.matrix_law().G == 0 && std::min(l[rve_.free_axis(0)], l[rve_.free_axis(1)]) < kCollapse) {
-        collapsed_ = true;
         return why = "lateral collapse: the free faces close (lambda_" + std::to_string(rve_.free_axis(0) + 1) + " = " +
                      fmt(l[rve_.free_axis(0)]) + ", lambda_" + std::to_string(rve_.free_axis(1) + 1) + " = " +
                      fmt(l[rve_.free_axis(1)]) + ") with E still decreasing: no equilibrium at lambda_1 = " + fmt(l1),
@@ -176,8 +174,6 @@ class Iteration {
       }
     }
   }
-
-  bool collapsed() const { return collapsed_; }
 
  private:
   // tol, relative to the largest fibre force where that exceeds E_f A (forces of hundreds, at
@@ -222,9 +218,9 @@ class Iteration {
   void shifted(double mu) {
     A_ = H_;
     if (mu > 0) {
+      // S = mean |H_ii| I: a Levenberg-Marquardt shift on the scale of the matrix.
       double* v = A_.valuePtr();
       const auto& ds = rve_.diagonal_slots();
-      // S = mean |H_ii| I: a Levenberg-Marquardt shift on the scale of the matrix.
       double mean = 0;
       for (int k : ds) mean += std::abs(v[k]);
       mean = mean / ds.size() + 1e-300;
@@ -262,7 +258,6 @@ class Iteration {
   Factorisation factor_;
   SparseMatrix H_, A_;
   Eigen::VectorXd g_, gt_, d_, trial_;
-  bool collapsed_ = false;   // a lateral stretch fell below kCollapse
   double energy_noise_ = 0;  // what energy_change() resolves at the current state
   double mu_not_pd_ = 0;  // the largest recent shift at which H + mu S was not positive definite
   double mu_ = kMu0;  // the shift, carried from step to step and across load steps

@@ -57,6 +57,8 @@ expect 2 "--output: 'rve.net' is the input --network" -- "$BIN/fn-solve" --netwo
 expect 2 "--output: 'hard.net' is the input --network" -- "$BIN/fn-solve" --network rve.net --output hard.net
 expect 2 "--fibres: 'rve.net' is the input --network" -- "$BIN/fn-solve" --network rve.net --output x.sol --fibres rve.net
 expect 2 "--fibres: 'x.sol' is also the output --output" -- "$BIN/fn-solve" --network rve.net --output x.sol --fibres x.sol
+expect 2 "--state: 'rve.net' is the input --network" -- "$BIN/fn-solve" --network rve.net --output x.sol --state rve.net
+expect 2 "--state: 'a.sol' is the input --initial" -- "$BIN/fn-solve" --network rve.net --output x.sol --initial a.sol --state a.sol
 expect 2 "--output: 'raw.net' is the input --input" -- "$BIN/fn-prestretch" --input raw.net --stretch 1.5 --output raw.net
 expect 2 "--output: 'a.sol' is the input --inputs" -- "$BIN/fn-summarize" --output a.sol b.sol a.sol
 expect 2 "--output: 'sum.tsv' is the input --input" -- "$BIN/fn-stats" --input sum.tsv --output sum.tsv --test poisson --pair-by none
