@@ -47,15 +47,19 @@ add_library(fibnet STATIC
   src/state.cpp
   src/table.cpp
   src/stats.cpp
+  src/report.cpp
+  src/claims.cpp
   src/cli.cpp)
 target_include_directories(fibnet PUBLIC src ${CHOLMOD_INCLUDE_DIR})
 target_compile_definitions(fibnet PUBLIC FIBNET_VERSION="${PROJECT_VERSION}")
-target_compile_options(fibnet PUBLIC -Wall -Wextra)
+# Warnings are the project's own concern, not its users': PRIVATE to each target.
+target_compile_options(fibnet PRIVATE -Wall -Wextra)
 # Boost.Graph is header-only; it comes with Boost's headers.
 target_link_libraries(fibnet PUBLIC Eigen3::Eigen Qhull::qhull_r GSL::gsl Boost::program_options ${CHOLMOD_LIBRARY})
 
-foreach(tool fn-generate fn-prestretch fn-solve fn-summarize fn-stats)
+foreach(tool fn-generate fn-prestretch fn-solve fn-summarize fn-stats fn-report)
   add_executable(${tool} src/tools/${tool}.cpp)
+  target_compile_options(${tool} PRIVATE -Wall -Wextra)
   target_link_libraries(${tool} PRIVATE fibnet)
 endforeach()
 

@@ -89,9 +89,9 @@ solve_args = --network $< $(SOLVE_FLAGS) --G $(call field,G,$*) --nu-m $(call fi
   --label $(call label_of,$(call field,G,$*),$(call field,nu,$*)) \
   $(if $(call field,r,$*),--perturb $(MINIMA_PERTURB) --perturb-seed $(call field,r,$*))
 solve = $(RUN) $(BIN)/fn-solve $(solve_args)
-col = $$(pipeline/column.sh $(1) $(2))
+REPORT = $(BIN)/fn-report
 
-TOOL_NAMES := fn-generate fn-prestretch fn-solve fn-summarize fn-stats
+TOOL_NAMES := fn-generate fn-prestretch fn-solve fn-summarize fn-stats fn-report
 TOOLS := $(addprefix $(BIN)/,$(TOOL_NAMES))
 SOURCES := CMakeLists.txt $(wildcard src/*.hpp src/*.cpp src/tools/*.cpp)
 
@@ -185,8 +185,8 @@ figures: $(foreach f,$(FIGURES),$(FIG)/$(f).png)
 plot = mkdir -p $(FIG) && t=$(FIG)/.$(2).tmp.$$$$ && $(GNUPLOT) -e "out='$$t'; $(3)" figures/$(1).gp && \
   mv $$t.png $(FIG)/$(2).png && mv $$t.svg $(FIG)/$(2).svg
 
-$(FIG)/fig1b.png $(FIG)/fig1b.svg &: figures/fig1b.gp figures/common.gp $(OUT)/rve/s$(FIRST)_$(NET).net $$(word 1,$$(FIG4_FIBS)) $$(call inputs,fig1b,$(OUT)/rve/s$(FIRST)_$(NET).net $$(word 1,$$(FIG4_FIBS)))
-	$(call plot,fig1b,fig1b,net='$(OUT)/rve/s$(FIRST)_$(NET).net'; fib='$(word 1,$(FIG4_FIBS))')
+$(FIG)/fig1b.png $(FIG)/fig1b.svg &: figures/fig1b.gp figures/common.gp $$(word 1,$$(FIG4_FIBS)) $$(call inputs,fig1b,$$(word 1,$$(FIG4_FIBS)))
+	$(call plot,fig1b,fig1b,fib='$(word 1,$(FIG4_FIBS))')
 
 $(FIG)/fig3.png $(FIG)/fig3.svg &: figures/fig3.gp figures/common.gp $(TAB)/groups-stats.txt
 	$(call plot,fig3,fig3,stats='$(TAB)/groups-stats.txt')
@@ -196,41 +196,37 @@ $(FIG)/fig4.png $(FIG)/fig4.svg &: figures/fig4.gp figures/common.gp $(FIG4_FIBS
 	$(call plot,fig4,fig4,f1='$(word 1,$(FIG4_FIBS))'; f2='$(word 2,$(FIG4_FIBS))'; f3='$(word 3,$(FIG4_FIBS))'; seed='$(FIRST)')
 
 fibs_of = $(foreach s,$(SEEDS),$(OUT)/fib/$(call group_stem,$(1),$(s)).fib)
-pvalue = $$(awk '$$1 == "two_sample" && $$3 == "$(2)" && $$4 == "$(3)" { print $$9 }' $(1))
 $(FIG)/fig5.png $(FIG)/fig5.svg &: figures/fig5.gp figures/common.gp $(GROUP_FIBS) $(call inputs,fig5,$(GROUP_FIBS)) $(TAB)/groups-stats.txt
-	$(call plot,fig5,fig5,stats='$(TAB)/groups-stats.txt'; noag='$(call fibs_of,NoAg)'; loag='$(call fibs_of,LoAg)'; hiag='$(call fibs_of,HiAg)'; \
-	  p01=$(call pvalue,$(TAB)/groups-stats.txt,NoAg,LoAg); p02=$(call pvalue,$(TAB)/groups-stats.txt,NoAg,HiAg); p12=$(call pvalue,$(TAB)/groups-stats.txt,LoAg,HiAg))
+	$(call plot,fig5,fig5,stats='$(TAB)/groups-stats.txt'; noag='$(call fibs_of,NoAg)'; loag='$(call fibs_of,LoAg)'; hiag='$(call fibs_of,HiAg)')
 
 $(FIG)/fig6.png $(FIG)/fig6.svg &: figures/fig6.gp figures/common.gp $(TAB)/sweep-grid.txt
 	$(call plot,fig6,fig6,grid='$(TAB)/sweep-grid.txt'; zoom=110)
 
 $(FIG)/fig7.png $(FIG)/fig7.svg &: figures/fig7.gp figures/common.gp $(TAB)/sweep-grid.txt $(TAB)/sweep.tsv $(TAB)/sweep-stats.txt
-	$(call plot,fig7,fig7,grid='$(TAB)/sweep-grid.txt'; zoom=110; runs='$(TAB)/sweep.tsv'; \
-	  cnu=$(call col,$(TAB)/sweep.tsv,poisson); cfs=$(call col,$(TAB)/sweep.tsv,mean_fibre_stretch); \
-	  r=$$(awk '$$1 == "pearson" { print $$5 }' $(TAB)/sweep-stats.txt))
+	$(call plot,fig7,fig7,grid='$(TAB)/sweep-grid.txt'; zoom=110; runs='$(TAB)/sweep.tsv'; sstats='$(TAB)/sweep-stats.txt')
 
 # ---- tables for the README ---------------------------------------------------------------------
 TABLES := $(TAB)/groups.md $(TAB)/stats.md $(TAB)/sweep.md $(TAB)/comparison.md
 tables: $(TABLES)
-$(TAB)/groups.md: pipeline/render-tables.sh $(TAB)/groups-stats.txt
-	pipeline/render-tables.sh groups $(TAB)/groups-stats.txt >$@.tmp.$$$$ && mv $@.tmp.$$$$ $@
-$(TAB)/stats.md: pipeline/render-tables.sh $(TAB)/groups-stats.txt
-	pipeline/render-tables.sh stats $(TAB)/groups-stats.txt >$@.tmp.$$$$ && mv $@.tmp.$$$$ $@
-$(TAB)/sweep.md: pipeline/render-tables.sh $(TAB)/sweep-grid.txt
-	pipeline/render-tables.sh sweep $(TAB)/sweep-grid.txt >$@.tmp.$$$$ && mv $@.tmp.$$$$ $@
-$(TAB)/comparison.md: pipeline/compare.sh data/paper.txt $(TAB)/groups.tsv $(TAB)/groups-stats.txt $(TAB)/sweep-grid.txt $(TAB)/sweep-stats.txt
-	pipeline/compare.sh data/paper.txt $(TAB) >$@.tmp.$$$$ && mv $@.tmp.$$$$ $@
+$(TAB)/groups.md: $(TAB)/groups-stats.txt $(BIN)/fn-report
+	$(REPORT) groups $< --output $@
+$(TAB)/stats.md: $(TAB)/groups-stats.txt $(BIN)/fn-report
+	$(REPORT) tests $< --output $@
+$(TAB)/sweep.md: $(TAB)/sweep-grid.txt $(BIN)/fn-report
+	$(REPORT) sweep $< --output $@
+$(TAB)/comparison.md: $(TAB)/groups.tsv $(TAB)/groups-stats.txt $(TAB)/sweep-grid.txt $(TAB)/sweep-stats.txt data/paper.txt $(BIN)/fn-report
+	$(REPORT) compare $(wordlist 1,4,$^) --paper data/paper.txt --output $@
 
 # The README's tables: the paper's always; accuracy, stability and bench where they were run.
 readme: $(TABLES)
-	if [ -f $(ACC)/tolerance.txt ]; then pipeline/render-tables.sh table $(ACC)/tolerance.txt >$(TAB)/accuracy-tolerance.md; fi
-	if [ -f $(ACC)/load-steps.txt ]; then pipeline/render-tables.sh table $(ACC)/load-steps.txt >$(TAB)/accuracy-load-steps.md; fi
-	if [ -f $(ACC)/size.txt ]; then pipeline/render-tables.sh size $(ACC)/size.txt >$(TAB)/accuracy-size.md; fi
-	if [ -f $(TAB)/sens-E-grid.txt ]; then pipeline/sensitivity-table.sh data/paper.txt $(foreach p,$(SENS_PARAMS),$(TAB)/sens-$(p)-grid.txt) >$(TAB)/sensitivity.md; fi
-	if [ -f $(TAB)/strain-path-grid.txt ]; then pipeline/render-tables.sh path $(TAB)/strain-path-grid.txt >$(TAB)/strain-path.md; fi
-	if [ -f $(TAB)/stability.tsv ]; then pipeline/render-tables.sh stability $(TAB)/stability.tsv >$(TAB)/stability.md; fi
-	if [ -f $(TAB)/stability-collapse.tsv ]; then pipeline/render-tables.sh table $(TAB)/stability-collapse.tsv >$(TAB)/stability-collapse.md; fi
-	if [ -f $(OUT)/bench/bench.txt ]; then pipeline/render-tables.sh text $(OUT)/bench/bench.txt >$(TAB)/bench.md; fi
+	if [ -f $(ACC)/tolerance.txt ]; then $(REPORT) table $(ACC)/tolerance.txt --output $(TAB)/accuracy-tolerance.md; fi
+	if [ -f $(ACC)/load-steps.txt ]; then $(REPORT) table $(ACC)/load-steps.txt --output $(TAB)/accuracy-load-steps.md; fi
+	if [ -f $(ACC)/size.txt ]; then $(REPORT) size $(ACC)/size.txt --output $(TAB)/accuracy-size.md; fi
+	if [ -f $(TAB)/sens-E-grid.txt ]; then $(REPORT) sensitivity $(foreach p,$(SENS_PARAMS),$(TAB)/sens-$(p)-grid.txt) --output $(TAB)/sensitivity.md; fi
+	if [ -f $(TAB)/strain-path-grid.txt ]; then $(REPORT) path $(TAB)/strain-path-grid.txt --output $(TAB)/strain-path.md; fi
+	if [ -f $(TAB)/stability.tsv ]; then $(REPORT) stability $(TAB)/stability.tsv --output $(TAB)/stability.md; fi
+	if [ -f $(TAB)/stability-collapse.tsv ]; then $(REPORT) table $(TAB)/stability-collapse.tsv --output $(TAB)/stability-collapse.md; fi
+	if [ -f $(OUT)/bench/bench.txt ]; then $(REPORT) text $(OUT)/bench/bench.txt --output $(TAB)/bench.md; fi
 	pipeline/update-readme.sh README.md $(TAB)
 
 all: groups sweep figures tables
@@ -246,10 +242,11 @@ $(OUT)/calibrate/runs.tsv: $(CAL_SOLS) $(call inputs,calibrate,$(CAL_SOLS)) $(BI
 	$(BIN)/fn-summarize --output $@ $(CAL_SOLS)
 $(OUT)/calibrate/grid.txt: $(OUT)/calibrate/runs.tsv $(BIN)/fn-stats
 	$(BIN)/fn-stats --input $< --output $@ --grid seed_density,prestretch --columns fibres,poisson,side_um,omega_11
-$(OUT)/calibrate/verdict.txt: $(OUT)/calibrate/grid.txt pipeline/calibrate-verdict.sh data/calibration.txt
-	pipeline/calibrate-verdict.sh $< data/calibration.txt >$@.tmp.$$$$ && mv $@.tmp.$$$$ $@
+$(OUT)/calibrate/verdict.txt: $(OUT)/calibrate/grid.txt data/calibration.txt $(BIN)/fn-report
+	$(REPORT) calibration $< --recorded data/calibration.txt --output $@
 $(FIG)/calibration.png $(FIG)/calibration.svg &: figures/calibration.gp figures/common.gp $(OUT)/calibrate/grid.txt data/calibration.txt
-	$(call plot,calibration,calibration,grid='$(OUT)/calibrate/grid.txt'; density=$(DENSITY); prestretch=$(PRESTRETCH); densities='$(CAL_D)')
+	$(call plot,calibration,calibration,grid='$(OUT)/calibrate/grid.txt'; density=$(DENSITY); prestretch=$(PRESTRETCH); densities='$(CAL_D)'; \
+	  fibres=$(call paper,fibres_per_network); nu=$(call paper,noag_poisson))
 
 # ---- stability (make stability): stiff and extreme cases, each converged or failed with why ---------
 STAB_B ?= 0 0.01 3.8 10 30
@@ -261,22 +258,21 @@ STAB_SEEDS ?= $(SEEDS)
 STAB_CASES := $(foreach s,$(STAB_SEEDS),$(foreach B,$(STAB_B),$(foreach L,$(STAB_L),$(foreach G,$(STAB_G),\
   $(foreach nu,$(if $(filter 0,$(G)),0.1,$(STAB_NU)),$(OUT)/stability/s$(s)_$(NET)_B$(B)_L$(L)_G$(G)_nu$(nu).case)))))
 stability: $(TAB)/stability.tsv $(TAB)/stability.md $(TAB)/stability-collapse.md
-	@awk '!/^#/ { n[$$6]++ } END { for (k in n) printf "stability: %d %s\n", n[k], k }' $(TAB)/stability.tsv
+	@head -n 1 $(TAB)/stability.md
 $(OUT)/stability/%.case: $$(call rve_of,$$*) $(BIN)/fn-solve pipeline/case.sh data/model.txt
 	@mkdir -p $(@D)
 	pipeline/case.sh $@ -- $(RUN) $(BIN)/fn-solve $(solve_args)
 	@echo "stability: $$(ls $(@D) | grep -c '\.case$$')/$(words $(STAB_CASES)) cases done" >&2
-$(TAB)/stability.tsv: $(STAB_CASES) $(call inputs,stability,$(STAB_CASES)) pipeline/stability-table.sh
+$(TAB)/stability.tsv: $(STAB_CASES) $(call inputs,stability,$(STAB_CASES)) $(BIN)/fn-report
 	@mkdir -p $(@D)
-	$(file >$(OUT)/stability/cases.list,$(STAB_CASES))
-	pipeline/stability-table.sh $(OUT)/stability/cases.list >$@.tmp.$$$$ && mv $@.tmp.$$$$ $@
-$(TAB)/stability.md: $(TAB)/stability.tsv pipeline/render-tables.sh
-	pipeline/render-tables.sh stability $< >$@.tmp.$$$$ && mv $@.tmp.$$$$ $@
+	$(REPORT) cases $(STAB_CASES) --output $@
+$(TAB)/stability.md: $(TAB)/stability.tsv $(BIN)/fn-report
+	$(REPORT) stability $< --output $@
 # The cases that collapsed without matrix, again with a weak one (G = 100, 10, 1 Pa).
 $(TAB)/stability-collapse.tsv: $(TAB)/stability.tsv pipeline/collapse-evidence.sh $(BIN)/fn-solve
 	pipeline/collapse-evidence.sh $< $(OUT)/rve $(NET) -- $(RUN) $(BIN)/fn-solve $(SOLVE_FLAGS) --nu-m $(NU_M) >$@.tmp.$$$$ && mv $@.tmp.$$$$ $@
-$(TAB)/stability-collapse.md: $(TAB)/stability-collapse.tsv pipeline/render-tables.sh
-	pipeline/render-tables.sh table $< >$@.tmp.$$$$ && mv $@.tmp.$$$$ $@
+$(TAB)/stability-collapse.md: $(TAB)/stability-collapse.tsv $(BIN)/fn-report
+	$(REPORT) table $< --output $@
 
 # ---- accuracy (make accuracy): error against run time -----------------------------------------
 # 1. solver tolerance: the groups at tolerances 1e-2 .. 1e-11 against a tight reference (5e-12,
@@ -297,8 +293,8 @@ accuracy: $(ACC)/tolerance.txt $(ACC)/size.txt $(ACC)/load-steps.txt $(FIG)/accu
 $(ACC)/tolerance.tsv: $(ACC_TOL_SOLS) $(call inputs,accuracy-tolerance,$(ACC_TOL_SOLS)) $(BIN)/fn-summarize
 	@mkdir -p $(@D)
 	$(BIN)/fn-summarize --output $@ $(ACC_TOL_SOLS)
-$(ACC)/tolerance.txt: $(ACC)/tolerance.tsv pipeline/accuracy-table.sh
-	pipeline/accuracy-table.sh tolerance $< $(ACC_REF) >$@.tmp.$$$$ && mv $@.tmp.$$$$ $@
+$(ACC)/tolerance.txt: $(ACC)/tolerance.tsv $(BIN)/fn-report
+	$(REPORT) accuracy $< --reference $(ACC_REF) --output $@
 $(ACC)/size.tsv: $(ACC_SIZE_SOLS) $(call inputs,accuracy-size,$(ACC_SIZE_SOLS)) $(BIN)/fn-summarize
 	@mkdir -p $(@D)
 	$(BIN)/fn-summarize --output $@ $(ACC_SIZE_SOLS)
@@ -307,8 +303,8 @@ $(ACC)/size.txt: $(ACC)/size.tsv $(BIN)/fn-stats
 $(ACC)/load-steps.tsv: $(ACC_K_SOLS) $(call inputs,accuracy-load-steps,$(ACC_K_SOLS)) $(BIN)/fn-summarize
 	@mkdir -p $(@D)
 	$(BIN)/fn-summarize --output $@ $(ACC_K_SOLS)
-$(ACC)/load-steps.txt: $(ACC)/load-steps.tsv pipeline/accuracy-table.sh
-	pipeline/accuracy-table.sh load-steps $< 1 >$@.tmp.$$$$ && mv $@.tmp.$$$$ $@
+$(ACC)/load-steps.txt: $(ACC)/load-steps.tsv $(BIN)/fn-report
+	$(REPORT) accuracy $< --reference 1 --output $@
 $(FIG)/accuracy.png $(FIG)/accuracy.svg &: figures/accuracy.gp figures/common.gp $(ACC)/tolerance.txt $(ACC)/size.txt $(ACC)/load-steps.txt
 	$(call plot,accuracy,accuracy,tol='$(ACC)/tolerance.txt'; size='$(ACC)/size.txt'; steps='$(ACC)/load-steps.txt')
 
@@ -331,7 +327,7 @@ print-prestretch:
 # The library itself is instrumented (CMakeLists.txt), so the edges counted are the readers'.
 # Grown corpora land in tests/fuzz/<reader>/corpus (replayed by make test), crashes in crashers/.
 FUZZ_SECONDS ?= 60
-FUZZ_READERS := points network solution state summary stats
+FUZZ_READERS := points network solution state summary stats report
 fuzz: $(BUILD)/deps.stamp
 	pipeline/install-deps.sh fuzz
 	CC=clang CXX=clang++ cmake -S . -B $(BUILD)-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DFIBNET_FUZZ=ON >/dev/null
@@ -363,14 +359,14 @@ $(TAB)/strain-path.tsv: $(PATH_SOLS) $(call inputs,strain-path,$(PATH_SOLS)) $(B
 	$(BIN)/fn-summarize --output $@ $(PATH_SOLS)
 $(TAB)/strain-path-grid.txt: $(TAB)/strain-path.tsv $(BIN)/fn-stats
 	$(BIN)/fn-stats --input $< --output $@ --grid G_Pa,lambda1 --columns poisson,sigma_tot_11_Pa,sigma_col_11_Pa,sigma_nfm_11_Pa,mean_fibre_stretch
-$(TAB)/strain-path-final.tsv: $(TAB)/strain-path.tsv $(TAB)/groups.tsv pipeline/path-vs-one-step.sh
-	pipeline/path-vs-one-step.sh $(TAB)/strain-path.tsv $(TAB)/groups.tsv >$@.tmp.$$$$ && mv $@.tmp.$$$$ $@
-$(TAB)/strain-path.md: $(TAB)/strain-path-grid.txt pipeline/render-tables.sh
-	pipeline/render-tables.sh path $< >$@.tmp.$$$$ && mv $@.tmp.$$$$ $@
-$(TAB)/strain-path-final.md: $(TAB)/strain-path-final.tsv pipeline/render-tables.sh
-	pipeline/render-tables.sh table $< >$@.tmp.$$$$ && mv $@.tmp.$$$$ $@
+$(TAB)/strain-path-final.tsv: $(TAB)/strain-path.tsv $(TAB)/groups.tsv $(BIN)/fn-report
+	$(REPORT) path-vs-one-step $(TAB)/strain-path.tsv $(TAB)/groups.tsv --lambda1 $(lastword $(PATH_L)) --output $@
+$(TAB)/strain-path.md: $(TAB)/strain-path-grid.txt data/groups.txt $(BIN)/fn-report
+	$(REPORT) path $< --groups data/groups.txt --output $@
+$(TAB)/strain-path-final.md: $(TAB)/strain-path-final.tsv $(BIN)/fn-report
+	$(REPORT) table $< --output $@
 $(FIG)/strain-path.png $(FIG)/strain-path.svg &: figures/strain-path.gp figures/common.gp $(TAB)/strain-path-grid.txt
-	$(call plot,strain-path,strain-path,grid='$(TAB)/strain-path-grid.txt')
+	$(call plot,strain-path,strain-path,grid='$(TAB)/strain-path-grid.txt'; groups='$(foreach g,$(GROUPS),$(g)=$(group_G.$(g)))')
 
 # ---- how unique is a NoAg answer (make minima): the same network from several starts -----------
 # Per network, NoAg at lambda_1 = 1.1, from: the one-step cold start (the paper's tables), 2 and 4
@@ -395,15 +391,14 @@ MINIMA_SOLS := $(foreach s,$(SEEDS),$(OUT)/fib/$(call noag_stem,$(s)).sol $(fore
 minima: $(TAB)/minima.md $(FIG)/minima.png
 	@cat $<
 $(FIG)/minima.png $(FIG)/minima.svg &: figures/minima.gp figures/common.gp $(TAB)/minima.tsv $(TAB)/groups-stats.txt
-	$(call plot,minima,minima,runs='$(TAB)/minima.tsv'; stats='$(TAB)/groups-stats.txt'; \
-	  cseed=$(call col,$(TAB)/minima.tsv,seed); cnu=$(call col,$(TAB)/minima.tsv,poisson); csig=$(call col,$(TAB)/minima.tsv,sigma_tot_11_Pa))
+	$(call plot,minima,minima,runs='$(TAB)/minima.tsv'; stats='$(TAB)/groups-stats.txt')
 # The continuation's steps, named first so that make builds each from its predecessor.
 CONT_CHAIN := $(foreach s,$(SEEDS),$(foreach G,$(CONT_G),$(OUT)/cont/s$(s)_$(NET)_G$(G)_nu$(NU_M)_cont.sol))
 $(TAB)/minima.tsv: $(CONT_CHAIN) $(MINIMA_SOLS) $(call inputs,minima,$(CONT_CHAIN) $(MINIMA_SOLS)) $(BIN)/fn-summarize
 	@mkdir -p $(@D)
 	$(BIN)/fn-summarize --output $@ $(MINIMA_SOLS)
-$(TAB)/minima.md: $(TAB)/minima.tsv $(TAB)/groups-stats.txt pipeline/minima-table.sh
-	pipeline/minima-table.sh $(TAB)/minima.tsv $(TAB)/groups-stats.txt >$@.tmp.$$$$ && mv $@.tmp.$$$$ $@
+$(TAB)/minima.md: $(TAB)/minima.tsv $(TAB)/groups-stats.txt $(BIN)/fn-report
+	$(REPORT) minima $(TAB)/minima.tsv $(TAB)/groups-stats.txt --output $@
 
 # ---- which single change reconciles the paper (make sensitivity) -----------------------------
 # One input at a time, the three groups on every network: E_f, B, the prestretch p and the seed
@@ -432,12 +427,13 @@ $(TAB)/sens-%.tsv: $$(SENS_$$*_SOLS) $(BIN)/fn-summarize
 	@mkdir -p $(@D)
 	$(BIN)/fn-summarize --output $@ $(SENS_$*_SOLS)
 $(TAB)/sens-%-grid.txt: $(TAB)/sens-%.tsv $(BIN)/fn-stats
-	$(BIN)/fn-stats --input $< --output $@ --grid $(SENS_COLUMN_$*),G_Pa --columns poisson,nfm_share,sigma_col_11_Pa
-$(TAB)/sensitivity.md: $(foreach p,$(SENS_PARAMS),$(TAB)/sens-$(p)-grid.txt) data/paper.txt pipeline/sensitivity-table.sh
-	pipeline/sensitivity-table.sh data/paper.txt $(foreach p,$(SENS_PARAMS),$(TAB)/sens-$(p)-grid.txt) >$@.tmp.$$$$ && mv $@.tmp.$$$$ $@
+	$(BIN)/fn-stats --input $< --output $@ --grid G_Pa,$(SENS_COLUMN_$*) --columns poisson,nfm_share,sigma_col_11_Pa
+$(TAB)/sensitivity.md: $(foreach p,$(SENS_PARAMS),$(TAB)/sens-$(p)-grid.txt) data/paper.txt data/groups.txt $(BIN)/fn-report
+	$(REPORT) sensitivity $(foreach p,$(SENS_PARAMS),$(TAB)/sens-$(p)-grid.txt) --paper data/paper.txt --groups data/groups.txt --output $@
 $(FIG)/sensitivity.png $(FIG)/sensitivity.svg &: figures/sensitivity.gp figures/common.gp $(foreach p,$(SENS_PARAMS),$(TAB)/sens-$(p)-grid.txt) data/paper.txt
 	$(call plot,sensitivity,sensitivity,e='$(TAB)/sens-E-grid.txt'; b='$(TAB)/sens-B-grid.txt'; p='$(TAB)/sens-P-grid.txt'; d='$(TAB)/sens-D-grid.txt'; \
-	  lo=$(call paper,nfm_share_loag_pct); hi=$(call paper,nfm_share_hiag_pct); nu=$(call paper,noag_poisson))
+	  lo=$(call paper,nfm_share_loag_pct); hi=$(call paper,nfm_share_hiag_pct); nu=$(call paper,noag_poisson); \
+	  G_lo=$(group_G.LoAg); G_hi=$(group_G.HiAg); params='$(foreach p,$(SENS_PARAMS),$(SENS_COLUMN_$(p)))')
 
 # ---- on a Slurm cluster (README, "On a cluster") -----------------------------------------------
 # make -j64 RUN='srun -N1 -n1 -c1' all: every solve an srun step (large solves, few of them).
@@ -475,7 +471,7 @@ reference: $(TOOLS)
 	rm -rf $(OUT)/reduced
 	$(MAKE) -s OUT=$(OUT)/reduced FIG=$(OUT)/reduced/figures SEEDS="1 2" SWEEP_G="1 110 1310" SWEEP_NU="0 0.25 0.49" groups sweep tables
 	@mkdir -p tests/reference
-	pipeline/key-numbers.sh $(OUT)/reduced/tables >tests/reference/reduced.txt
+	$(REPORT) key-numbers $(addprefix $(OUT)/reduced/tables/,groups-stats.txt sweep-grid.txt sweep-stats.txt) --output tests/reference/reduced.txt
 
 clean:
 	rm -rf $(OUT) $(BUILD)

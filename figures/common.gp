@@ -1,11 +1,25 @@
-# Shared style for fibnet's figures. Each script loops over the two outputs: t = 1 PNG (README),
-# t = 2 SVG (vector), calling  terminal(t, width, height)  first.
+# Shared by fibnet's figures. Every data file is a fibnet table (README, "File formats"): tab-
+# separated with a header row, so that every column is found by its name, column("poisson"),
+# and a reordered or extended table plots the same.
+set datafile separator "\t"
+set datafile columnheaders
 set encoding utf8
 set style fill solid 0.85 border -1
 set grid back lc rgb "#dddddd"
 set key noautotitle
+# Each script draws its figure twice, t = 1 the PNG (README) and t = 2 the SVG (vector), into
+# out.png and out.svg:  do for [t = 1:2] { eval terminal(t, width, height, font size) ... }
+terminal(t, w, h, fs) = t == 1 ? sprintf("set terminal pngcairo size %d,%d font 'Sans,%d'; set output '%s.png'", w, h, fs, out) \
+                               : sprintf("set terminal svg size %d,%d font 'Sans,%d' dynamic; set output '%s.svg'", w, h, fs, out)
 group_colour(i) = i == 0 ? 0x7f7f7f : i == 1 ? 0x4c9ed9 : 0x1f4e9c
+group_rgb(i) = sprintf("#%06x", group_colour(i))
 group_index(g) = g eq "NoAg" ? 0 : g eq "LoAg" ? 1 : g eq "HiAg" ? 2 : NaN
 stars(p) = p < 0.001 ? "***" : p < 0.01 ? "**" : p < 0.05 ? "*" : "n.s."
+# A filter: column c of the rows whose (string) column k is v, NaN elsewhere.
+where(k, v, c) = strcol(k) eq v ? column(c) : NaN
+# eval describe(STATS, VARIABLE, GROUP, FIELD) sets VALUE to fn-stats' per-group statistic.
+describe(f, v, g, c) = sprintf("stats [*:*][*:*] '%s' index 'block describe' using (strcol('variable') eq '%s' && strcol('group') eq '%s' ? column('%s') : NaN) nooutput; VALUE = STATS_max", f, v, g, c)
+# eval span(FILE, COLUMN) sets LO and HI to the column's range: axis ranges come from the data.
+span(f, c) = sprintf("stats [*:*][*:*] '%s' using (column('%s')) nooutput; LO = STATS_min; HI = STATS_max", f, c)
 # Fibre stretch: blue in compression, grey unstretched, red in tension.
 set palette defined (0 "#1f3fbf", 0.5 "#b0b0b0", 1 "#d01010")

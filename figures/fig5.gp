@@ -1,36 +1,55 @@
 # Fig. 5: (a) fibre-stretch frequency distributions per group (all fibres of the n networks);
 # (b) mean fibre stretch per group, mean +- 95% CI, with the significance of the Bonferroni-
-# corrected post hoc t-tests (fn-stats; *** p < 0.001, ** p < 0.01, * p < 0.05).
-# Input: noag, loag, hiag = lists of per-fibre files; stats = fn-stats output; p01, p02, p12 =
-# corrected p of NoAg-LoAg, NoAg-HiAg, LoAg-HiAg.
+# corrected post hoc t-tests (*** p < 0.001, ** p < 0.01, * p < 0.05).
+# Input: noag, loag, hiag = lists of per-fibre files (fn-solve --fibres); stats = fn-stats output
+# of the groups (blocks describe and posthoc).
 load 'figures/common.gp'
+# (a) is a histogram of every fibre of a group's n networks, in bins of w, counted here.
 w = 0.005
-bin(x) = w * floor(x / w) + w / 2
-stats '< cat '.noag using 16 nooutput
-n0 = STATS_records
-stats '< cat '.loag using 16 nooutput
-n1 = STATS_records
-stats '< cat '.hiag using 16 nooutput
-n2 = STATS_records
-sel(v, col) = strcol(1) eq v ? column(col) : NaN
-stats stats index 0 using (strcol(1) eq "mean_fibre_stretch" ? $7 : NaN) nooutput
+array n[3]
+lo = 1; hi = 1
+do for [i = 1:3] {
+  n[i] = 0
+  eval "list = ".word("noag loag hiag", i)
+  do for [f in list] {
+    stats f using "stretch" nooutput
+    n[i] = n[i] + STATS_records
+    lo = STATS_min < lo ? STATS_min : lo
+    hi = STATS_max > hi ? STATS_max : hi
+  }
+}
+b0 = floor(lo / w)
+nb = floor(hi / w) - b0 + 1
+array h[3 * nb]
+do for [k = 1:3 * nb] { h[k] = 0 }
+do for [i = 1:3] {
+  eval "list = ".word("noag loag hiag", i)
+  do for [f in list] {
+    stats f using (k = (i - 1) * nb + floor(column("stretch") / w) - b0 + 1, h[k] = h[k] + 1) nooutput
+  }
+}
+centre(j) = (b0 + j - 0.5) * w
+# The corrected p of a pair of groups (block posthoc, two-sample tests).
+p(a, b) = sprintf("stats stats index 'block posthoc' using (strcol('test') eq 'two_sample' && strcol('group_a') eq '%s' && strcol('group_b') eq '%s' ? column('p_bonferroni') : NaN) nooutput; P = STATS_max", a, b)
+eval p("NoAg", "LoAg"); p01 = P
+eval p("NoAg", "HiAg"); p02 = P
+eval p("LoAg", "HiAg"); p12 = P
+stats stats index "block describe" using (where("variable", "mean_fibre_stretch", "ci95_high")) nooutput
 top = STATS_max
-stats stats index 0 using (strcol(1) eq "mean_fibre_stretch" ? $6 : NaN) nooutput
+stats stats index "block describe" using (where("variable", "mean_fibre_stretch", "ci95_low")) nooutput
 bottom = STATS_min
 span = top - bottom
 do for [t = 1:2] {
-  if (t == 1) { set terminal pngcairo size 1300,500 font "Sans,12" } else { set terminal svg size 1300,500 font "Sans,12" dynamic }
-  set output out.(t == 1 ? '.png' : '.svg')
+  eval terminal(t, 1300, 500, 12)
   set multiplot layout 1,2 title "Fig. 5" font ",13"
   set title "(a) fibre-stretch distribution (bins of ".sprintf("%g", w).")"
   set xlabel "fibre stretch {/Symbol l}_f"
   set ylabel "frequency"
   set key top right
-  set xrange [0.85:1.25]
+  set xrange [lo - w:hi + w]
   set yrange [0:*]
-  plot '< cat '.noag using (bin($16)):(1.0 / n0) smooth frequency with lines lw 2 lc rgb "#7f7f7f" title "NoAg", \
-       '< cat '.loag using (bin($16)):(1.0 / n1) smooth frequency with lines lw 2 lc rgb "#4c9ed9" title "LoAg", \
-       '< cat '.hiag using (bin($16)):(1.0 / n2) smooth frequency with lines lw 2 lc rgb "#1f4e9c" title "HiAg"
+  plot for [i = 1:3] [j = 1:nb:1] '+' using (centre(j)):(h[(i - 1) * nb + j] / (1.0 * n[i])) with lines lw 2 lc rgb group_rgb(i - 1) \
+       title word("NoAg LoAg HiAg", i)
   unset key
   set title "(b) mean fibre stretch"
   set xlabel ""
@@ -47,7 +66,7 @@ do for [t = 1:2] {
   set label 2 stars(p12) at 1.5, y2 + 0.03 * span center
   set arrow 3 from 0, y3 to 2, y3 nohead
   set label 3 stars(p02) at 1, y3 + 0.03 * span center
-  plot stats index 0 using (group_index(strcol(2))):(sel("mean_fibre_stretch", 4)):(sel("mean_fibre_stretch", 8)):(group_colour(group_index(strcol(2)))) \
+  plot stats index "block describe" using (group_index(strcol("group"))):(where("variable", "mean_fibre_stretch", "mean")):(where("variable", "mean_fibre_stretch", "ci95_half")):(group_colour(group_index(strcol("group")))) \
        with yerrorbars pt 7 ps 1.5 lw 2 lc rgb variable
   unset arrow; unset label
   unset multiplot

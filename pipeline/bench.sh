@@ -15,7 +15,8 @@ rm -rf "$W/solves" && mkdir -p "$W/solves"
 FLAGS=$(make -s print-solve-flags)
 NET=$(make -s print-net)
 SEEDS=$(make -s print-seeds)
-col() { pipeline/column.sh "$1" "$2"; }
+# The index of the column named $2 in the table $1's header row (tab-separated, README "File formats").
+col() { awk -F'\t' -v n="$2" '!/^#/ { for (i = 1; i <= NF; i++) if ($i == n) { print i; exit } print "no column " n > "/dev/stderr"; exit 1 }' "$1"; }
 exec > >(tee "$W/bench.txt.tmp")
 
 echo "# fibnet bench 1"
@@ -38,11 +39,11 @@ for solver in ldlt pcg; do
 done
 summary() {  # TABLE: per group median/min/max time, median iterations, assembly and factorisation shares
   local t=$1
-  awk -v cl="$(col "$t" label)" -v ct="$(col "$t" time_solve_s)" -v ca="$(col "$t" time_assembly_s)" \
+  awk -F'\t' -v cl="$(col "$t" label)" -v ct="$(col "$t" time_solve_s)" -v ca="$(col "$t" time_assembly_s)" \
       -v cf="$(col "$t" time_factorisation_s)" -v ci="$(col "$t" iterations)" -v cn="$(col "$t" fibres)" '
     function med(a, n,   i, j, x) { for (i = 1; i <= n; i++) for (j = i + 1; j <= n; j++) if (a[j] < a[i]) { x = a[i]; a[i] = a[j]; a[j] = x }
       return n % 2 ? a[(n + 1) / 2] : (a[n / 2] + a[n / 2 + 1]) / 2 }
-    !/^#/ { g = $cl; n[g]++; T[g, n[g]] = $ct; I[g, n[g]] = $ci; A[g] += $ca; F[g] += $cf; S[g] += $ct; N[g] += $cn }
+    !/^#/ && h++ { g = $cl; n[g]++; T[g, n[g]] = $ct; I[g, n[g]] = $ci; A[g] += $ca; F[g] += $cf; S[g] += $ct; N[g] += $cn }
     END { for (k = 1; k <= 3; k++) { g = k == 1 ? "NoAg" : k == 2 ? "LoAg" : "HiAg"; m = n[g]
       for (i = 1; i <= m; i++) { t[i] = T[g, i]; it[i] = I[g, i] }
       mn = t[1]; mx = t[1]; for (i = 1; i <= m; i++) { if (t[i] < mn) mn = t[i]; if (t[i] > mx) mx = t[i] }
@@ -74,7 +75,7 @@ echo
 # ---- 3. scaling -----------------------------------------------------------------------------
 echo "## 3. scaling (network 1, prestretch $(make -s print-prestretch)): time and peak memory per solve"
 echo "density fibres   dofs group    time_s  iters  peak_MiB  pcg_time_s"
-: >"$W/scaling.txt"
+printf '# fibnet scaling 2\nfibres\ttime_s\tpeak_MiB\tgroup\n' >"$W/scaling.txt"
 for d in ${BENCH_DENSITIES:-170 1700 17000}; do
   rve=$OUT/rve/s1_d${d}_p$(make -s print-prestretch).net
   for g in NoAg:0 HiAg:720; do
@@ -92,11 +93,12 @@ for d in ${BENCH_DENSITIES:-170 1700 17000}; do
         pt=$(awk '$1 == "time_solve_s" { printf "%.3f", $2 }' "$sol.pcg"); else pt=">$PCG_LIMIT"; fi
     fi
     printf "%7s %6s %6s %-5s %9.3f %6s %9.0f %11s\n" "$d" "$fib" "$dofs" "${g%:*}" "$t" "$it" "$((mem / 1024))" "$pt"
-    echo "$fib $t $((mem / 1024)) ${g%:*}" >>"$W/scaling.txt"
+    printf '%s\t%s\t%s\t%s\n' "$fib" "$t" "$((mem / 1024))" "${g%:*}" >>"$W/scaling.txt"
   done
 done
 for g in NoAg HiAg; do
-  awk -v g="$g" '$4 == g { x = log($1); y = log($2); n++; sx += x; sy += y; sxx += x * x; sxy += x * y }
+  awk -F'\t' -v g="$g" '$4 == g { x = log($1); y = log($2); n++; sx += x; sy += y; sxx += x * x; sxy += x * y }
     END { b = (n * sxy - sx * sy) / (n * sxx - sx * sx); printf "fitted exponent, %s: time ~ fibres^%.2f\n", g, b }' "$W/scaling.txt"
 done
+echo '# end' >>"$W/scaling.txt"
 exec >&- 2>&-

@@ -7,9 +7,9 @@
 set -eu
 table=$1 rves=$2 net=$3
 shift 4
-echo "# fibnet collapse 1"
-echo "# columns = network B lambda1 lat_G100 lat_G10 lat_G1 exponent"
-awk '!/^#/ && $6 == "collapsed" { print $1, $2, $3 }' "$table" | while read -r s B L; do
+printf '# fibnet collapse 2\nnetwork\tB\tlambda1\tlat_G100\tlat_G10\tlat_G1\texponent\n'
+awk -F'\t' '/^#/ { next } !h++ { for (i = 1; i <= NF; i++) c[$i] = i; next }
+  $c["status"] == "collapsed" { print $c["network"], $c["B"], $c["lambda1"] }' "$table" | while read -r s B L; do
   row="$s $B $L"
   for G in 100 10 1; do
     sol=$(mktemp)
@@ -17,6 +17,6 @@ awk '!/^#/ && $6 == "collapsed" { print $1, $2, $3 }' "$table" | while read -r s
     row="$row $(awk '$1 == "lambda2" { a = $2 } $1 == "lambda3" { b = $2 } END { print (a < b ? a : b) }' "$sol")"
     rm -f "$sol"
   done
-  echo "$row" | awk '{ printf "%s %s %s %.4g %.4g %.4g %.3f\n", $1, $2, $3, $4, $5, $6, log($4 / $6) / log(100) }'
+  echo "$row" | awk '{ printf "%s\t%s\t%s\t%.4g\t%.4g\t%.4g\t%.3f\n", $1, $2, $3, $4, $5, $6, log($4 / $6) / log(100) }'
 done
 echo "# end"

@@ -137,7 +137,7 @@ void AtomicFile::commit() {
 }
 
 void Header::write(AtomicFile& out) const {
-  out.printf("# fibnet %s 1\n", kind.c_str());
+  out.printf("# fibnet %s %d\n", kind.c_str(), version);
   out.printf("# tool = %s %s\n", tool.c_str(), FIBNET_VERSION);
   // A value is the rest of its line: encode_value keeps a newline in a path from starting a
   // new (forged) header line.

@@ -50,6 +50,7 @@ class AtomicFile {
 struct Header {
   std::string kind;     // "network", "points", "solution", ...
   std::string tool;     // "fn-solve"
+  int version = 1;      // of the format (tables: 2)
   std::vector<std::pair<std::string, std::string>> items;  // parameters and metadata, in order
   void add(const std::string& key, const std::string& value) { items.emplace_back(key, value); }
   void add(const std::string& key, double value) { items.emplace_back(key, fmt(value)); }

@@ -6,6 +6,8 @@
 //   network   fn-prestretch's / fn-solve's input  summary   fn-summarize's table (fn-stats)
 //   stats     fn-stats' input as fn-stats uses it: every column as numbers, grouped by the
 //             column 'label' (or the first), then the statistics of each group and between groups
+//   report    fn-report's inputs: a table file of blocks (fn-stats' output) rendered by each
+//             report that takes one, and the claims judged on it
 #pragma once
 #include <algorithm>
 #include <string>
@@ -17,6 +19,8 @@
 #include "solution.hpp"
 #include "state.hpp"
 #include "stats.hpp"
+#include "claims.hpp"
+#include "report.hpp"
 #include "table.hpp"
 
 namespace fibnet::fuzz {
@@ -63,13 +67,40 @@ inline void stats(const std::string& name, const std::string& text) {
   }
 }
 
+inline void report(const std::string& name, const std::string& text) {
+  const Tables t = parse_tables(name, text, "stats");
+  auto quietly = [](auto&& f) {
+    try {
+      f();
+    } catch (const InputError&) {  // a report that needs what the file lacks refuses it
+    }
+  };
+  quietly([&] { groups_markdown(t); });
+  quietly([&] { tests_markdown(t); });
+  quietly([&] { table_markdown(t); });
+  for (const auto& b : t.blocks) {
+    quietly([&] { sweep_markdown(b); });
+    quietly([&] { size_markdown(b); });
+    quietly([&] { path_markdown(b, {{0, "NoAg"}}); });
+    quietly([&] { stability_markdown(b); });
+    quietly([&] { accuracy_table(b, "1"); });
+    quietly([&] { minima_markdown(b, t); });
+  }
+  Evidence e;
+  e.group_stats = t;
+  e.sweep_stats = t;
+  if (!t.blocks.empty()) e.sweep_grid = t.blocks.front(), e.groups = t.blocks.front();
+  const Values paper = parse_values("paper", "noag_poisson 3\nclaim.noag_poisson.abs_tol 0.3\n");
+  compare(paper, e);  // never throws: what is missing is a verdict
+}
+
 struct Reader {
   const char* name;
   void (*read)(const std::string&, const std::string&);
 };
 inline const std::vector<Reader>& readers() {
   static const std::vector<Reader> all{{"points", points}, {"network", network}, {"solution", solution}, {"state", state},
-                                       {"summary", summary}, {"stats", stats}};
+                                       {"summary", summary}, {"stats", stats}, {"report", report}};
   return all;
 }
 

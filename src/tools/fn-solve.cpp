@@ -15,6 +15,7 @@
 #include "solution.hpp"
 #include "state.hpp"
 #include "stress.hpp"
+#include "table.hpp"
 
 using namespace fibnet;
 
@@ -25,19 +26,20 @@ void write_fibres(const std::string& path, const Rve& rve, const Eigen::VectorXd
   const Network& net = rve.network();
   const auto x = rve.positions(q, l1);
   const auto fs = rve.fibres(q, l1);
-  AtomicFile out(path);
-  header.write(out);
-  out.printf("# fibres = %d\n", net.size());
-  out.printf("# columns = id a b Xa Ya Za Xb Yb Zb xa ya za xb yb zb stretch force_N\n");
-  out.printf("# (X: reference, x: deformed, both in RVE-side units; stretch = l / l0)\n");
+  TableWriter out(path, header);
+  out.comment("fibres = " + std::to_string(net.size()));
+  out.comment("X: reference, x: deformed, both in RVE-side units; stretch = l / l0; face_a, face_b:");
+  out.comment("the face each end node lies on (0 interior, 1..6 the face -x, +x, -y, +y, -z, +z)");
+  out.block("", "", {"id", "a", "b", "face_a", "face_b", "Xa", "Ya", "Za", "Xb", "Yb", "Zb", "xa", "ya", "za", "xb", "yb", "zb", "stretch", "force_N"});
   for (int f = 0; f < net.size(); ++f) {
     const int a = net.fibres[f].a, b = net.fibres[f].b;
-    out.printf("%d %d %d", f, a, b);
+    std::vector<std::string> row{std::to_string(f), std::to_string(a), std::to_string(b), std::to_string(net.face[a]), std::to_string(net.face[b])};
     for (const auto* v : {&net.X[a], &net.X[b], &x[a], &x[b]})
-      out.printf(" %.17g %.17g %.17g", (*v)[0], (*v)[1], (*v)[2]);
-    out.printf(" %.17g %.17g\n", fs[f].stretch, fs[f].force * force_unit);
+      for (int k = 0; k < 3; ++k) row.push_back(fmt((*v)[k]));
+    row.push_back(fmt(fs[f].stretch));
+    row.push_back(fmt(fs[f].force * force_unit));
+    out.row(row);
   }
-  out.printf("# end\n");
   out.commit();
 }
 

@@ -17,8 +17,8 @@ namespace {
 // A statistic the data cannot define is written "-" (gnuplot skips it), with the reason in a
 // '# undefined:' line just above.
 std::string num(double x, bool defined) { return defined ? fmt(x) : "-"; }
-void why_undefined(AtomicFile& out, bool defined, const std::string& what, const std::string& why) {
-  if (!defined) out.printf("# undefined: %s: %s\n", what.c_str(), why.c_str());
+void why_undefined(TableWriter& out, bool defined, const std::string& what, const std::string& why) {
+  if (!defined) out.comment("undefined: " + what + ": " + why);
 }
 
 std::vector<std::string> csv(const std::string& s) {
@@ -43,25 +43,24 @@ void write_grid(const Table& t, const po::variables_map& vm, Header h) {
   std::map<std::pair<double, double>, std::vector<size_t>> cells;
   for (size_t r = 0; r < t.rows.size(); ++r) cells[{A[r], B[r]}].push_back(r);
   h.add("cells", std::to_string(cells.size()));
-  AtomicFile out(vm["output"].as<std::string>());
-  h.write(out);
-  std::string cols = ab[0] + " " + ab[1] + " n";
-  for (const auto& c : columns) cols += " mean_" + c + " sd_" + c + " ci95_half_" + c;
-  out.printf("# columns = %s\n", cols.c_str());
+  TableWriter out(vm["output"].as<std::string>(), h);
+  std::vector<std::string> cols{ab[0], ab[1], "n"};
+  for (const auto& c : columns)
+    for (const char* s : {"mean_", "sd_", "ci95_half_"}) cols.push_back(s + c);
+  out.block("", "", cols);
   double last = std::numeric_limits<double>::quiet_NaN();
   for (const auto& [key, rows] : cells) {
-    if (!std::isnan(last) && key.first != last) out.printf("\n");
+    if (!std::isnan(last) && key.first != last) out.gap();
     last = key.first;
-    out.printf("%s %s %zu", fmt(key.first).c_str(), fmt(key.second).c_str(), rows.size());
+    std::vector<std::string> row{fmt(key.first), fmt(key.second), std::to_string(rows.size())};
     for (const auto& v : values) {
       std::vector<double> x;
       for (size_t r : rows) x.push_back(v[r]);
       const Describe d = describe(x);
-      out.printf(" %s %s %s", fmt(d.mean).c_str(), fmt(d.sd).c_str(), fmt(d.ci_half).c_str());
+      for (double y : {d.mean, d.sd, d.ci_half}) row.push_back(fmt(y));
     }
-    out.printf("\n");
+    out.row(row);
   }
-  out.printf("# end\n");
   out.commit();
 }
 
@@ -70,9 +69,10 @@ void write_grid(const Table& t, const po::variables_map& vm, Header h) {
 int main(int argc, char** argv) {
   Tool tool("fn-stats", "--input TABLE --output STATS [options]",
             "Groups the rows of a summary table by one column and pairs them across groups by\n"
-            "another. Writes three blocks: per-group statistics of the chosen columns; the one-way\n"
-            "and repeated-measures ANOVA of the test column; and the post hoc t-tests, two-sample\n"
-            "and paired, with Bonferroni correction over all pairs of groups.");
+            "another. Writes the blocks 'describe' (per-group statistics of the chosen columns),\n"
+            "'anova' (one-way and repeated-measures ANOVA of the test column), 'posthoc' (the t-tests,\n"
+            "two-sample and paired, Bonferroni-corrected over all pairs of groups) and, with\n"
+            "--correlate, 'pearson'.");
   tool.options.add_options()
       ("input,i", po::value<std::string>()->required(), "summary table (fn-summarize)")
       ("output,o", po::value<std::string>()->required(), "output: the statistics")
@@ -127,57 +127,52 @@ int main(int argc, char** argv) {
     Header h = tool.header("stats", vm);
     h.add("groups", std::to_string(groups.size()));
     h.add("subjects", std::to_string(subjects.size()));
-    AtomicFile out(vm["output"].as<std::string>());
-    h.write(out);
-    out.printf("# block 0: per-group statistics (95%% CI: Student t, n - 1 dof)\n");
-    out.printf("# columns = variable group n mean sd ci95_low ci95_high ci95_half\n");
+    TableWriter out(vm["output"].as<std::string>(), h);
+    out.block("describe", "per-group statistics (95% CI: Student t, n - 1 dof)",
+              {"variable", "group", "n", "mean", "sd", "ci95_low", "ci95_high", "ci95_half"});
     for (const auto& column : csv(vm["columns"].as<std::string>())) {
       const auto g = by_group(column);
       for (size_t i = 0; i < groups.size(); ++i) {
         const Describe d = describe(g[i]);
-        out.printf("%s %s %d %s %s %s %s %s\n", column.c_str(), groups[i].c_str(), d.n, fmt(d.mean).c_str(),
-                   fmt(d.sd).c_str(), fmt(d.mean - d.ci_half).c_str(), fmt(d.mean + d.ci_half).c_str(), fmt(d.ci_half).c_str());
+        out.row({column, groups[i], std::to_string(d.n), fmt(d.mean), fmt(d.sd), fmt(d.mean - d.ci_half), fmt(d.mean + d.ci_half), fmt(d.ci_half)});
       }
     }
     const std::string test = vm["test"].as<std::string>();
-    out.printf("\n\n# block 1: ANOVA of %s across groups (oneway: the paper's; repeated: paired by %s)\n", test.c_str(), pairing ? t.columns[pcol].c_str() : "none");
-    out.printf("# columns = test variable F df1 df2 p\n");
+    out.block("anova", "ANOVA of " + test + " across groups (oneway: the paper's; repeated: paired by " + (pairing ? t.columns[pcol] : "none") + ")",
+              {"test", "variable", "F", "df1", "df2", "p"});
     const FTest a = anova_oneway(by_group(test));
     why_undefined(out, a.defined, "oneway " + test, a.why);
-    out.printf("oneway %s %s %s %s %s\n", test.c_str(), num(a.F, a.defined).c_str(), fmt(a.df1).c_str(), fmt(a.df2).c_str(), num(a.p, a.defined).c_str());
+    out.row({"oneway", test, num(a.F, a.defined), fmt(a.df1), fmt(a.df2), num(a.p, a.defined)});
     const auto pg = pairing && groups.size() > 1 && subjects.size() > 1 ? paired(test) : std::vector<std::vector<double>>{};
     if (!pg.empty()) {
       const FTest rm = anova_repeated(pg);
       why_undefined(out, rm.defined, "repeated " + test, rm.why);
-      out.printf("repeated %s %s %s %s %s\n", test.c_str(), num(rm.F, rm.defined).c_str(), fmt(rm.df1).c_str(), fmt(rm.df2).c_str(), num(rm.p, rm.defined).c_str());
+      out.row({"repeated", test, num(rm.F, rm.defined), fmt(rm.df1), fmt(rm.df2), num(rm.p, rm.defined)});
     }
-    out.printf("\n\n# block 2: post hoc t-tests of %s, two-sided; p_bonferroni = min(1, p x %zu pairs)\n", test.c_str(), groups.size() * (groups.size() - 1) / 2);
-    out.printf("# columns = test variable group_a group_b diff t df p p_bonferroni\n");
     const int m = static_cast<int>(groups.size() * (groups.size() - 1) / 2);
+    out.block("posthoc", "post hoc t-tests of " + test + ", two-sided; p_bonferroni = min(1, p x " + std::to_string(m) + " pairs)",
+              {"test", "variable", "group_a", "group_b", "diff", "t", "df", "p", "p_bonferroni"});
     const auto g = by_group(test);
     for (size_t i = 0; i < groups.size(); ++i)
       for (size_t j = i + 1; j < groups.size(); ++j) {
         const TTest r = ttest_two_sample(g[j], g[i]);
         why_undefined(out, r.defined, "two_sample " + groups[i] + " " + groups[j], r.why);
-        out.printf("two_sample %s %s %s %s %s %s %s %s\n", test.c_str(), groups[i].c_str(), groups[j].c_str(), fmt(r.diff).c_str(),
-                   num(r.t, r.defined).c_str(), fmt(r.df).c_str(), num(r.p, r.defined).c_str(), num(bonferroni(r.p, m), r.defined).c_str());
+        out.row({"two_sample", test, groups[i], groups[j], fmt(r.diff), num(r.t, r.defined), fmt(r.df), num(r.p, r.defined), num(bonferroni(r.p, m), r.defined)});
         if (pg.empty()) continue;
         const TTest s = ttest_paired(pg[j], pg[i]);
         why_undefined(out, s.defined, "paired " + groups[i] + " " + groups[j], s.why);
-        out.printf("paired %s %s %s %s %s %s %s %s\n", test.c_str(), groups[i].c_str(), groups[j].c_str(), fmt(s.diff).c_str(),
-                   num(s.t, s.defined).c_str(), fmt(s.df).c_str(), num(s.p, s.defined).c_str(), num(bonferroni(s.p, m), s.defined).c_str());
+        out.row({"paired", test, groups[i], groups[j], fmt(s.diff), num(s.t, s.defined), fmt(s.df), num(s.p, s.defined), num(bonferroni(s.p, m), s.defined)});
       }
     if (vm.count("correlate")) {
       const auto xy = csv(vm["correlate"].as<std::string>());
       if (xy.size() != 2) throw InputError("--correlate: give two columns, X,Y");
       const auto x = t.numbers(xy[0]), y = t.numbers(xy[1]);
       const Correlation c = pearson(x, y);
-      out.printf("\n\n# block 3: Pearson correlation over all %zu rows; p from t = r sqrt((n-2)/(1-r^2)), n-2 dof\n", x.size());
-      out.printf("# columns = test x y n r p\n");
+      out.block("pearson", "Pearson correlation over all " + std::to_string(x.size()) + " rows; p from t = r sqrt((n-2)/(1-r^2)), n-2 dof",
+                {"test", "x", "y", "n", "r", "p"});
       why_undefined(out, c.defined, "pearson " + xy[0] + " " + xy[1], c.why);
-      out.printf("pearson %s %s %zu %s %s\n", xy[0].c_str(), xy[1].c_str(), x.size(), num(c.r, c.defined).c_str(), num(c.p, c.defined).c_str());
+      out.row({"pearson", xy[0], xy[1], std::to_string(x.size()), num(c.r, c.defined), num(c.p, c.defined)});
     }
-    out.printf("# end\n");
     out.commit();
   });
 }

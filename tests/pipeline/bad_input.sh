@@ -92,7 +92,7 @@ expect 2 "not a fibnet solution file" "$O" -- "$BIN/fn-summarize" --output "$O" 
 expect 2 "sum.tsv: no column 'bogus'" "$O" -- "$BIN/fn-stats" --input "$W/sum.tsv" --output "$O" --test bogus
 sed '$d' "$W/sum.tsv" >"$W/cut.tsv"
 expect 2 "cut.tsv:[0-9]+: truncated" "$O" -- "$BIN/fn-stats" --input "$W/cut.tsv" --output "$O"
-awk '!/^#/ { $3 = "x" } { print }' "$W/sum.tsv" >"$W/word.tsv"
+awk -F'\t' -v OFS='\t' '!/^#/ && h++ { $3 = "x" } { print }' "$W/sum.tsv" >"$W/word.tsv"
 expect 2 "word.tsv:[0-9]+: column 'network' is not a number|is not a number" "$O" -- "$BIN/fn-stats" --input "$W/word.tsv" --output "$O" --test network
 
 # every tool: --help and --version exit 0

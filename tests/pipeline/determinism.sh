@@ -19,8 +19,7 @@ for run in a b; do
   "$BIN/fn-stats" --input sum.tsv --output stats.txt --columns poisson,J --test poisson --pair-by network
   grep -v '^time_' s.sol >s.notime
   # the summary without its time_ columns
-  awk '/^# columns = / { for (i = 4; i <= NF; i++) if ($i ~ /^time_/) skip[i - 3] = 1 }
-       /^#/ { print; next } { s = ""; for (i = 1; i <= NF; i++) if (!skip[i]) s = s " " $i; print s }' sum.tsv >sum.notime
+  "$BIN/fn-report" mask sum.tsv --output sum.notime
   cd - >/dev/null
 done
 status=0

@@ -92,11 +92,12 @@ expect 2 "^fn-solve: --axis: must be an integer in \[1, 3\], got 4" -- "$BIN/fn-
 absent x.sol x.net
 
 # ---- 6. statistics that cannot be computed say so ----
-table() { printf '# fibnet summary 1\n# columns = run label network x\n'; printf '%s\n' "$@"; echo '# end'; }
+# A summary table of the rows given (values separated by spaces here, by tabs in the file).
+table() { printf '# fibnet summary 2\nrun\tlabel\tnetwork\tx\n'; printf '%s\n' "$@" | tr ' ' '\t'; echo '# end'; }
 table "r1 A n1 1" "r2 A n2 1" "r3 B n1 1" "r4 B n2 1" >const.tsv
 expect 0 "" -- "$BIN/fn-stats" --input const.tsv --output const.txt --test x --columns x
-if grep -q '^oneway x - 1 2 -$' const.txt && grep -q '^# undefined: oneway x: zero variance within every group' const.txt &&
-   grep -q '^two_sample x A B 0 - 2 - -$' const.txt && ! grep -Eq ' 0$| p = 0' <(grep -E '^(oneway|repeated|two_sample|paired)' const.txt); then pass
+if grep -q $'^oneway\tx\t-\t1\t2\t-$' const.txt && grep -q '^# undefined: oneway x: zero variance within every group' const.txt &&
+   grep -q $'^two_sample\tx\tA\tB\t0\t-\t2\t-\t-$' const.txt && ! grep -Eq $'\t0$| p = 0' <(grep -E '^(oneway|repeated|two_sample|paired)' const.txt); then pass
 else fail "a constant column: $(grep -v '^# [a-z_.]* = ' const.txt | head -c 600)"; fi
 table "r1 A n1 1" "r2 A n2 nan" "r3 B n1 2" "r4 B n2 3" >nan.tsv
 expect 2 "nan.tsv:4: column 'x' is not finite: 'nan'" -- "$BIN/fn-stats" --input nan.tsv --output nan.txt --test x --columns x
@@ -123,8 +124,8 @@ for G in 110 120; do expect 0 "" -- "$BIN/fn-solve" --network "my dir/rve 1.net"
 for G in 720 730; do expect 0 "" -- "$BIN/fn-solve" --network $'my dir/line\nbreak.net' --output "my dir/run B $G.sol" --G $G --label B; done
 expect 0 "" -- "$BIN/fn-summarize" --output "my dir/all runs.tsv" "my dir/run A 110.sol" "my dir/run A 120.sol" "my dir/run B 720.sol" "my dir/run B 730.sol"
 expect 0 "" -- "$BIN/fn-stats" --input "my dir/all runs.tsv" --output "my dir/stats.txt" --pair-by none --test poisson --columns poisson
-if grep -q '^run%20A%20110 ' "my dir/all runs.tsv" && grep -q ' my%20dir/line%0Abreak.net ' "my dir/all runs.tsv" &&
-   grep -q '^# param.network = my dir/line%0Abreak.net$' "my dir/run B 720.sol" && grep -q '^two_sample poisson A B ' "my dir/stats.txt"; then pass
+if grep -q $'^run%20A%20110\t' "my dir/all runs.tsv" && grep -q $'\tmy%20dir/line%0Abreak.net\t' "my dir/all runs.tsv" &&
+   grep -q '^# param.network = my dir/line%0Abreak.net$' "my dir/run B 720.sol" && grep -q $'^two_sample\tpoisson\tA\tB\t' "my dir/stats.txt"; then pass
 else fail "paths with a space or a newline: $(grep -v '^#' "my dir/all runs.tsv" | cut -c1-200)"; fi
 
 # ---- 9. a failed run leaves nothing; nor does a killed one ----

@@ -11,9 +11,9 @@ status=0
 for nu in "0.1" "0.1 0.3" "0.3"; do
   make -s -C "$ROOT" OUT="$W/out" FIG="$W/fig" SEEDS=1 SWEEP_G=110 SWEEP_NU="$nu" "$W/out/tables/sweep.tsv" >"$W/log" 2>&1 || { cat "$W/log"; exit 1; }
   want=$(wc -w <<<"$nu")
-  got=$(grep -vc '^#' "$W/out/tables/sweep.tsv")
+  got=$(($(grep -vc '^#' "$W/out/tables/sweep.tsv") - 1))  # (less the header row)
   [ "$got" -eq "$want" ] || { echo "FAIL: SWEEP_NU='$nu': the sweep table has $got rows, not $want"; status=1; }
-  for v in $nu; do grep -q "_nu${v} " "$W/out/tables/sweep.tsv" || { echo "FAIL: SWEEP_NU='$nu': no row for nu_m = $v"; status=1; }; done
+  for v in $nu; do grep -q "_nu${v}"$'\t' "$W/out/tables/sweep.tsv" || { echo "FAIL: SWEEP_NU='$nu': no row for nu_m = $v"; status=1; }; done
 done
 [ $status -eq 0 ] && echo "rebuild: 1 passed, 0 failed"
 exit $status

@@ -20,11 +20,9 @@ run
 status=0 n=0
 strip_time() {
   case ${1##*/} in
-    *.sol) grep -v '^time_' "$1" ;;
-    *.tsv) awk '/^# columns = / { for (i = 4; i <= NF; i++) if ($i ~ /^time_/) skip[i - 3] = 1 }
-             /^#/ { print; next } { s = ""; for (i = 1; i <= NF; i++) if (!skip[i]) s = s " " $i; print s }' "$1" ;;
     comparison.md) grep -v '^| run time' "$1" ;;  # its median solve time is a measurement
-    *) cat "$1" ;;
+    *.md | *.png | *.svg) cat "$1" ;;
+    *) "$ROOT/build/bin/fn-report" mask "$1" --output - ;;  # time_ fields masked
   esac
 }
 while IFS= read -r f; do
@@ -34,7 +32,7 @@ while IFS= read -r f; do
 done < <(find "$W/first" -type f | sort)
 echo "reproduction: $n files compared between two runs"
 [ "$(find "$W/run" -type f | wc -l)" -eq "$n" ] || { echo "FAIL: the runs made different sets of files"; status=1; }
-"$ROOT/pipeline/key-numbers.sh" "$W/run/tables" >"$W/numbers.txt"
+"$ROOT/build/bin/fn-report" key-numbers "$W/run/tables/"{groups-stats.txt,sweep-grid.txt,sweep-stats.txt} --output "$W/numbers.txt"
 if ! awk 'NR == FNR { ref[$1] = $2; next }
   { if (!($1 in ref)) { print "FAIL: " $1 " is not in the reference"; bad = 1; next }
     d = $2 - ref[$1]; if (d < 0) d = -d; m = ref[$1] < 0 ? -ref[$1] : ref[$1]

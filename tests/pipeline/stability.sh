@@ -12,14 +12,16 @@ trap 'rm -rf "$W"' EXIT
 make -s -C "$ROOT" -j2 OUT="$W/out" SEEDS=1 STAB_SEEDS=1 STAB_B="0 30" STAB_L="1.001 1.5 0.9" STAB_G="0 1e5" \
   STAB_NU="0 0.499" stability >"$W/log" 2>&1 || { cat "$W/log"; exit 1; }
 T=$W/out/tables/stability.tsv
-cases=$(grep -vc '^#' "$T")
+# The table's rows, each field by its column name (c["status"]).
+byname() { awk -F'\t' '/^#/ { next } !h++ { for (i = 1; i <= NF; i++) c[$i] = i; next } '"$1" "$T"; }
+cases=$(byname '{ n++ } END { print n + 0 }')
 status=0
 [ "$cases" -eq 18 ] || { echo "FAIL: $cases cases, expected 18"; status=1; }
-awk '!/^#/ && $6 != "converged" && $6 != "undetermined" && $6 != "collapsed" { print "FAIL: " $0; bad = 1 } END { exit bad }' "$T" || status=1
+byname '{ s = $c["status"] } s != "converged" && s != "undetermined" && s != "collapsed" { print "FAIL: " $0; bad = 1 } END { exit bad }' || status=1
 # The two model answers where they are expected, and only there.
-awk '!/^#/ { want = $4 != 0 ? "converged" : $3 == 1.001 ? "undetermined" : ($2 == 30 && $3 == 1.5) ? "collapsed" : "converged"
-  if ($6 != want) { print "FAIL: expected " want ": " $0; bad = 1 } } END { exit bad }' "$T" || status=1
-if grep -v '^#' "$T" | grep -Eqi '(^| )[-+]?(nan|inf)( |$)'; then echo "FAIL: a non-finite number in the table"; status=1; fi
-awk '!/^#/ && $6 == "converged" && $12 != "-" && $12 + 0 < -1e-6 { print "FAIL: negative lambda_min: " $0; bad = 1 } END { exit bad }' "$T" || status=1
+byname '{ want = $c["G_Pa"] != 0 ? "converged" : $c["lambda1"] == 1.001 ? "undetermined" : ($c["B"] == 30 && $c["lambda1"] == 1.5) ? "collapsed" : "converged"
+  if ($c["status"] != want) { print "FAIL: expected " want ": " $0; bad = 1 } } END { exit bad }' || status=1
+if grep -v '^#' "$T" | grep -Eqi $'(^|\t)[-+]?(nan|inf)(\t|$)'; then echo "FAIL: a non-finite number in the table"; status=1; fi
+byname '$c["status"] == "converged" && $c["lambda_min"] != "-" && $c["lambda_min"] + 0 < -1e-6 { print "FAIL: negative lambda_min: " $0; bad = 1 } END { exit bad }' || status=1
 [ $status -eq 0 ] && echo "stability: $cases cases, each converged and certified or the expected model answer; 1 passed, 0 failed"
 exit $status

@@ -16,15 +16,14 @@ for run in a b; do
   mv "$W/run" "$W/$run"
 done
 status=0
-notime() { awk '/^# columns = / { for (i = 4; i <= NF; i++) if ($i ~ /^time_/) skip[i - 3] = 1 }
-  /^#/ { print; next } { s = ""; for (i = 1; i <= NF; i++) if (!skip[i]) s = s " " $i; print s }' "$1"; }
+notime() { case $1 in *.md) cat "$1" ;; *) "$ROOT/build/bin/fn-report" mask "$1" --output - ;; esac; }
 for f in strain-path.tsv strain-path-grid.txt strain-path-final.tsv strain-path.md minima.tsv minima.md \
   sens-E.tsv sens-B-grid.txt sens-P-grid.txt sens-D-grid.txt sensitivity.md; do
   cmp -s <(notime "$W/a/tables/$f") <(notime "$W/b/tables/$f") || { echo "FAIL: $f differs between two runs"; status=1; }
 done
-steps=$(grep -vc '^#' "$W/a/tables/strain-path.tsv")
+steps=$(($(grep -vc '^#' "$W/a/tables/strain-path.tsv") - 1))  # (less the header row)
 [ "$steps" -eq 24 ] || { echo "FAIL: $steps path solves, expected 24 (2 networks x 3 groups x 4 steps)"; status=1; }
-awk '/^# columns = / { for (i = 4; i <= NF; i++) c[$i] = i - 3; next } /^#/ { next }
+awk -F'\t' '/^#/ { next } !h++ { for (i = 1; i <= NF; i++) c[$i] = i; next }
   $(c["group"]) != "NoAg" { ds = $(c["d_sigma_rel"]); dp = $(c["d_poisson"]); if (ds < 0) ds = -ds; if (dp < 0) dp = -dp
     if (ds > 1e-8 || dp > 1e-8) { print "FAIL: " $(c["group"]) ": the path ends elsewhere than the one-step solve: " $0; bad = 1 } }
   END { exit bad }' "$W/a/tables/strain-path-final.tsv" || status=1

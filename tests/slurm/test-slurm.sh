@@ -54,12 +54,9 @@ a=$(now); for _ in $(seq 10); do srun -N1 -n1 -c1 --quiet true; done; step=$(awk
 strip() {
   case ${1##*/} in
     *.png) cat "$1"; return ;;
-    *.sol) grep -Ev '^(time_|# slurm_job = )' "$1" ;;
-    *.fib) grep -v '^# slurm_job = ' "$1" ;;
-    *.tsv) awk '/^# columns = / { for (i = 4; i <= NF; i++) if ($i ~ /^time_/) skip[i - 3] = 1 }
-             /^#/ { print; next } { s = ""; for (i = 1; i <= NF; i++) if (!skip[i]) s = s " " $i; print s }' "$1" ;;
     comparison.md) grep -v '^| run time' "$1" ;;
-    *) cat "$1" ;;
+    *.md | *.svg) cat "$1" ;;
+    *) "$ROOT/build/bin/fn-report" mask "$1" --output - ;;  # time_ fields, the tool version, the Slurm job
   esac | sed "s|$W/[a-z0-9]*/|OUT/|g"
 }
 for mode in srun array array12; do

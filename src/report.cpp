@@ -1,0 +1,515 @@
+#include "report.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdarg>
+#include <set>
+
+#include "error.hpp"
+#include "stats.hpp"
+
+namespace fibnet {
+
+std::string strf(const char* format, ...) {
+  va_list ap;
+  va_start(ap, format);
+  char buf[512];
+  std::vsnprintf(buf, sizeof buf, format, ap);
+  va_end(ap);
+  return buf;
+}
+
+std::string Markdown::str() const {
+  auto line = [](const std::vector<std::string>& cells) {
+    std::string s = "|";
+    for (const auto& c : cells) s += " " + c + " |";
+    return s + "\n";
+  };
+  std::string s = line(header) + "|";
+  for (size_t i = 0; i < header.size(); ++i) s += "---|";
+  s += "\n";
+  for (const auto& r : rows) s += line(r);
+  return s;
+}
+
+// ---- values ------------------------------------------------------------------------------------
+double Values::get(const std::string& name) const {
+  auto it = v.find(name);
+  if (it == v.end()) throw InputError(source + ": no value '" + name + "'");
+  return it->second;
+}
+
+namespace {
+Values parse_values(LineReader& in) {
+  Values out;
+  out.source = in.path();
+  std::vector<std::string> t;
+  while (in.next(t)) {
+    if (t.size() < 2 || (t.size() > 2 && t[2][0] != '#')) in.fail("expected 'name value', optionally followed by a '#' comment");
+    if (out.v.count(t[0])) in.fail("'" + t[0] + "' given twice");
+    out.v[t[0]] = in.to_double(t[1], t[0].c_str());
+  }
+  return out;
+}
+}  // namespace
+
+Values read_values(const std::string& path) {
+  LineReader in(path);
+  return parse_values(in);
+}
+Values parse_values(const std::string& name, const std::string& text) {
+  LineReader in(name, text);
+  return parse_values(in);
+}
+
+std::vector<Group> read_groups(const std::string& path) {
+  LineReader in(path);
+  std::vector<Group> out;
+  std::vector<std::string> t;
+  while (in.next(t)) {
+    if (t.size() < 3) in.fail("expected 'name G_Pa nu_m ...'");
+    out.push_back({t[0], in.to_double(t[1], "G_Pa"), in.to_double(t[2], "nu_m")});
+  }
+  return out;
+}
+
+// ---- statistics files ----------------------------------------------------------------------------
+double group_stat(const Tables& stats, const std::string& variable, const std::string& group, const std::string& field) {
+  const Table& d = stats.block("describe");
+  for (size_t r = 0; r < d.rows.size(); ++r)
+    if (d.at(r, "variable") == variable && d.at(r, "group") == group) return d.number(r, field);
+  throw InputError(stats.source + ": no statistics of '" + variable + "' in group '" + group + "'");
+}
+
+std::vector<std::string> stat_groups(const Tables& stats) {
+  const Table& d = stats.block("describe");
+  std::vector<std::string> g;
+  for (size_t r = 0; r < d.rows.size(); ++r)
+    if (std::find(g.begin(), g.end(), d.at(r, "group")) == g.end()) g.push_back(d.at(r, "group"));
+  return g;
+}
+
+namespace {
+std::string pm(double m, double h, const char* f) { return strf(f, m) + " ± " + strf(f, h); }
+}  // namespace
+
+std::string groups_markdown(const Tables& stats) {
+  Markdown md;
+  md.header = {"group", "n", "Poisson's ratio", "σ11 col [Pa]", "σ11 nfm [Pa]", "σ11 tot [Pa]", "NFM share", "mean fibre stretch", "J"};
+  const std::vector<std::string> vars = {"poisson", "sigma_col_11_Pa", "sigma_nfm_11_Pa", "sigma_tot_11_Pa", "nfm_share", "mean_fibre_stretch", "J"};
+  for (const auto& g : stat_groups(stats)) {
+    std::vector<std::string> row{g, strf("%.0f", group_stat(stats, "poisson", g, "n"))};
+    for (const auto& v : vars) {
+      const char* f = v.size() > 3 && v.compare(v.size() - 3, 3, "_Pa") == 0 ? "%.1f" : "%.4f";
+      row.push_back(pm(group_stat(stats, v, g, "mean"), group_stat(stats, v, g, "ci95_half"), f));
+    }
+    md.rows.push_back(row);
+  }
+  return md.str();
+}
+
+std::string tests_markdown(const Tables& stats) {
+  Markdown md;
+  md.header = {"test", "on", "statistic", "p (Bonferroni-corrected for the t-tests)"};
+  const Table& a = stats.block("anova");
+  for (size_t r = 0; r < a.rows.size(); ++r)
+    md.rows.push_back({a.at(r, "test") == "oneway" ? "one-way ANOVA (paper)" : "repeated-measures ANOVA (paired)", a.at(r, "variable"),
+                       "F(" + a.at(r, "df1") + ", " + a.at(r, "df2") + ") = " + (a.at(r, "F") == "-" ? "-" : strf("%.4g", a.number(r, "F"))),
+                       a.at(r, "p") == "-" ? "-" : strf("%.3g", a.number(r, "p"))});
+  const Table& t = stats.block("posthoc");
+  for (size_t r = 0; r < t.rows.size(); ++r)
+    md.rows.push_back({t.at(r, "test") == "two_sample" ? "two-sample t-test (paper)" : "paired t-test", t.at(r, "group_b") + " vs " + t.at(r, "group_a"),
+                       "t(" + t.at(r, "df") + ") = " + (t.at(r, "t") == "-" ? "-" : strf("%.4g", t.number(r, "t"))) + strf(", diff = %.5f", t.number(r, "diff")),
+                       t.at(r, "p_bonferroni") == "-" ? "-" : strf("%.3g", t.number(r, "p_bonferroni"))});
+  return md.str();
+}
+
+std::string sweep_markdown(const Table& grid) {
+  Markdown md;
+  md.header = {"G [Pa]", "ν_m", "n", "σ11 nfm [Pa]", "σ11 col [Pa]", "σ11 tot [Pa]", "Poisson's ratio", "mean fibre stretch", "J"};
+  for (size_t r = 0; r < grid.rows.size(); ++r) {
+    std::vector<std::string> row{strf("%g", grid.number(r, "G_Pa")), strf("%g", grid.number(r, "nu_m")), grid.at(r, "n")};
+    for (const char* v : {"sigma_nfm_11_Pa", "sigma_col_11_Pa", "sigma_tot_11_Pa", "poisson", "mean_fibre_stretch", "J"})
+      row.push_back(strf("%.4g", grid.number(r, std::string("mean_") + v)) + " ± " + strf("%.2g", grid.number(r, std::string("sd_") + v)));
+    md.rows.push_back(row);
+  }
+  return md.str();
+}
+
+std::string size_markdown(const Table& grid) {
+  Markdown md;
+  md.header = {"seed density", "group", "n", "fibres", "Poisson's ratio (mean, SD, 95% CI half-width)", "σ11 tot [Pa] (mean, SD, CI)", "time per solve [s]", "iterations"};
+  for (size_t r = 0; r < grid.rows.size(); ++r)
+    md.rows.push_back({grid.at(r, "seed_density"), grid.number(r, "G_Pa") == 0 ? "NoAg" : "G = " + grid.at(r, "G_Pa") + " Pa", grid.at(r, "n"),
+                       strf("%.0f", grid.number(r, "mean_fibres")),
+                       strf("%.3f, %.3f, %.3f", grid.number(r, "mean_poisson"), grid.number(r, "sd_poisson"), grid.number(r, "ci95_half_poisson")),
+                       strf("%.1f, %.1f, %.1f", grid.number(r, "mean_sigma_tot_11_Pa"), grid.number(r, "sd_sigma_tot_11_Pa"), grid.number(r, "ci95_half_sigma_tot_11_Pa")),
+                       strf("%.3f", grid.number(r, "mean_time_solve_s")), strf("%.0f", grid.number(r, "mean_iterations"))});
+  return md.str();
+}
+
+std::string path_markdown(const Table& grid, const std::map<double, std::string>& group_names) {
+  Markdown md;
+  md.header = {"group", "λ1", "n", "Poisson's ratio", "σ11 tot [Pa]", "σ11 col [Pa]", "σ11 nfm [Pa]", "mean fibre stretch"};
+  for (size_t r = 0; r < grid.rows.size(); ++r) {
+    const double G = grid.number(r, "G_Pa");
+    auto it = group_names.find(G);
+    std::vector<std::string> row{it == group_names.end() ? strf("G = %g", G) : it->second, strf("%.4g", grid.number(r, "lambda1")), grid.at(r, "n")};
+    for (auto [v, f] : std::vector<std::pair<std::string, const char*>>{{"poisson", "%.4f"}, {"sigma_tot_11_Pa", "%.1f"}, {"sigma_col_11_Pa", "%.1f"},
+                                                                        {"sigma_nfm_11_Pa", "%.1f"}, {"mean_fibre_stretch", "%.4f"}})
+      row.push_back(pm(grid.number(r, "mean_" + v), grid.number(r, "ci95_half_" + v), f));
+    md.rows.push_back(row);
+  }
+  return md.str();
+}
+
+std::string table_markdown(const Tables& t) {
+  std::string s;
+  for (const auto& b : t.blocks) {
+    if (!s.empty()) s += "\n";
+    if (!b.title.empty()) s += "*" + b.title + "*\n\n";
+    Markdown md;
+    md.header = b.columns;
+    md.rows = b.rows;
+    s += md.str();
+  }
+  return s;
+}
+
+std::string stability_markdown(const Table& c) {
+  std::map<std::string, int> status;
+  std::map<std::string, int> undetermined;  // by lambda_1 and G
+  std::vector<size_t> others;
+  int most_iterations = 0;
+  double slowest = -1;
+  size_t slow = 0;
+  for (size_t r = 0; r < c.rows.size(); ++r) {
+    const std::string& s = c.at(r, "status");
+    ++status[s];
+    if (s == "undetermined") ++undetermined["lambda_1 = " + c.at(r, "lambda1") + " and G = " + c.at(r, "G_Pa") + " Pa"];
+    else if (s != "converged") others.push_back(r);
+    else {
+      most_iterations = std::max(most_iterations, static_cast<int>(c.number(r, "iterations")));
+      if (c.number(r, "time_solve_s") > slowest) slowest = c.number(r, "time_solve_s"), slow = r;
+    }
+  }
+  std::string out = std::to_string(c.rows.size()) + " cases: ";
+  for (const auto& [k, n] : status) out += std::to_string(n) + " " + k + "; ";
+  out += strf("most iterations %d; slowest %.3f s.\n\n", most_iterations, slowest);
+  for (const auto& [k, n] : undetermined) out += strf("Undetermined: %d cases at %s (every network and B).\n\n", n, k.c_str());
+  if (slowest >= 0) others.push_back(slow);
+  Markdown md;
+  md.header = {"network", "B", "λ1", "G [Pa]", "ν_m", "status", "iterations", "load steps", "halvings", "residual", "time [s]", "λ_min", "reason"};
+  for (size_t r : others) {
+    std::vector<std::string> row;
+    for (const char* k : {"network", "B", "lambda1", "G_Pa", "nu_m", "status", "iterations", "load_steps", "halvings", "residual", "time_solve_s", "lambda_min"})
+      row.push_back(c.at(r, k));
+    row.push_back(decode_token(c.at(r, "reason")));
+    md.rows.push_back(row);
+  }
+  return out + md.str();
+}
+
+// ---- key numbers -------------------------------------------------------------------------------
+std::string key_numbers(const Tables& gs, const Table& grid, const Tables& ss) {
+  std::string out;
+  const Table& d = gs.block("describe");
+  for (size_t r = 0; r < d.rows.size(); ++r) out += "group." + d.at(r, "group") + "." + d.at(r, "variable") + " " + d.at(r, "mean") + "\n";
+  for (size_t r = 0; r < grid.rows.size(); ++r)
+    for (const auto& c : grid.columns)
+      if (c.rfind("mean_", 0) == 0)
+        out += strf("sweep.G%g.nu%g.", grid.number(r, "G_Pa"), grid.number(r, "nu_m")) + c.substr(5) + " " + grid.at(r, c) + "\n";
+  const Table& p = ss.block("pearson");
+  out += "sweep.pearson_r " + p.at(0, "r") + "\n";
+  return out;
+}
+
+// ---- accuracy ----------------------------------------------------------------------------------
+namespace {
+// "s1_d120_p2.5_G0_nu0.1_t1e-6" -> ("s1_d120_p2.5_G0_nu0.1", "1e-6")
+std::pair<std::string, std::string> split_setting(const std::string& run, const std::string& where) {
+  const size_t u = run.rfind('_');
+  if (u == std::string::npos || u + 2 > run.size()) throw InputError(where + ": run '" + run + "' has no setting field (\"..._t1e-6\")");
+  return {run.substr(0, u), run.substr(u + 2)};
+}
+double median(std::vector<double> x) {
+  std::sort(x.begin(), x.end());
+  const size_t n = x.size();
+  return n == 0 ? NAN : n % 2 ? x[n / 2] : 0.5 * (x[n / 2 - 1] + x[n / 2]);
+}
+}  // namespace
+
+Table accuracy_table(const Table& s, const std::string& reference) {
+  std::map<std::pair<std::string, std::string>, size_t> at;  // (base, setting) -> row
+  std::vector<std::string> settings;
+  for (size_t r = 0; r < s.rows.size(); ++r) {
+    const auto [base, set] = split_setting(decode_token(s.at(r, "run")), s.source + ":" + std::to_string(s.row_line.empty() ? 0 : s.row_line[r]));
+    at[{base, set}] = r;
+    if (std::find(settings.begin(), settings.end(), set) == settings.end()) settings.push_back(set);
+  }
+  Table t;
+  t.columns = {"setting", "runs", "max_rel_err_sigma_tot11", "max_abs_err_poisson", "max_abs_err_mean_stretch", "median_iterations",
+               "median_load_steps", "median_time_s", "total_time_s"};
+  for (const auto& set : settings) {
+    double es = 0, en = 0, ef = 0, total = 0;
+    std::vector<double> it, ks, ts;
+    for (const auto& [key, r] : at) {
+      if (key.second != set) continue;
+      auto ref = at.find({key.first, reference});
+      if (ref == at.end()) continue;
+      const size_t q = ref->second;
+      es = std::max(es, std::abs((s.number(r, "sigma_tot_11_Pa") - s.number(q, "sigma_tot_11_Pa")) / s.number(q, "sigma_tot_11_Pa")));
+      en = std::max(en, std::abs(s.number(r, "poisson") - s.number(q, "poisson")));
+      ef = std::max(ef, std::abs(s.number(r, "mean_fibre_stretch") - s.number(q, "mean_fibre_stretch")));
+      it.push_back(s.number(r, "iterations"));
+      ks.push_back(s.number(r, "load_steps"));
+      ts.push_back(s.number(r, "time_solve_s"));
+      total += ts.back();
+    }
+    if (it.empty()) throw InputError(s.source + ": no run at setting '" + set + "' has a reference run at '" + reference + "'");
+    t.rows.push_back({set, std::to_string(it.size()), strf("%.3e", es), strf("%.3e", en), strf("%.3e", ef), strf("%g", median(it)),
+                      strf("%g", median(ks)), strf("%.5f", median(ts)), strf("%.4f", total)});
+  }
+  return t;
+}
+
+// ---- stability cases ---------------------------------------------------------------------------
+Table cases_table(const std::vector<std::string>& files) {
+  Table t;
+  t.columns = {"network", "B", "lambda1", "G_Pa", "nu_m", "status", "iterations", "load_steps", "halvings", "residual", "time_solve_s", "lambda_min",
+               "poisson", "sigma_tot_11_Pa", "reason"};
+  for (const auto& path : files) {
+    LineReader in(path);
+    std::string line;
+    if (!in.raw(line) || line != "# fibnet case 1") in.fail("not a fibnet case file, format 1");
+    std::map<std::string, std::string> v;
+    while (in.raw(line)) {
+      if (line.empty() || line[0] == '#') continue;
+      const size_t sp = line.find(' ');
+      if (sp == std::string::npos) in.fail("expected 'key value'");
+      v[line.substr(0, sp)] = line.substr(sp + 1);
+    }
+    if (!v.count("status")) in.fail("no status");
+    // The case's parameters are the fields of its name: s1_d120_p2.5_B3.8_L1.1_G0_nu0.1.case
+    std::string stem = path.substr(path.find_last_of('/') + 1);
+    stem = stem.substr(0, stem.rfind('.'));
+    std::map<std::string, std::string> f;
+    size_t a = 0;
+    while (a <= stem.size()) {
+      size_t b = stem.find('_', a);
+      if (b == std::string::npos) b = stem.size();
+      const std::string p = stem.substr(a, b - a);
+      if (p.rfind("nu", 0) == 0) f["nu"] = p.substr(2);
+      else if (!p.empty()) f[p.substr(0, 1)] = p.substr(1);
+      a = b + 1;
+    }
+    auto get = [](const std::map<std::string, std::string>& m, const std::string& k) {
+      auto it = m.find(k);
+      return it == m.end() || it->second.empty() ? std::string("-") : it->second;
+    };
+    t.rows.push_back({"s" + get(f, "s"), get(f, "B"), get(f, "L"), get(f, "G"), get(f, "nu"), get(v, "status"), get(v, "iterations"),
+                      get(v, "load_steps"), get(v, "halvings"), get(v, "residual"), get(v, "time_solve_s"), get(v, "lambda_min"),
+                      get(v, "poisson"), get(v, "sigma_tot_11_Pa"), encode_token(get(v, "reason"))});
+  }
+  return t;
+}
+
+// ---- the strain path's end against the one-step solve ---------------------------------------------
+Table path_vs_one_step(const Table& path, const Table& one, double lambda1) {
+  std::map<std::pair<std::string, double>, size_t> one_at;
+  for (size_t r = 0; r < one.rows.size(); ++r) one_at[{one.at(r, "network"), one.number(r, "G_Pa")}] = r;
+  Table t;
+  t.columns = {"network", "group", "poisson_path", "poisson_one_step", "d_poisson", "sigma_tot_11_path_Pa", "sigma_tot_11_one_step_Pa",
+               "d_sigma_rel", "mean_stretch_path", "mean_stretch_one_step", "energy_path", "energy_one_step", "d_energy_rel"};
+  for (size_t r = 0; r < path.rows.size(); ++r) {
+    if (std::abs(path.number(r, "lambda1") - lambda1) > 1e-12) continue;
+    auto it = one_at.find({path.at(r, "network"), path.number(r, "G_Pa")});
+    if (it == one_at.end()) throw InputError(one.source + ": no one-step solve of " + path.at(r, "network") + " at G = " + path.at(r, "G_Pa"));
+    const size_t q = it->second;
+    auto v = [&](const Table& x, size_t i, const char* k) { return x.number(i, k); };
+    t.rows.push_back({"s" + path.at(r, "seed"), path.at(r, "label"), strf("%.6g", v(path, r, "poisson")), strf("%.6g", v(one, q, "poisson")),
+                      strf("%.3g", v(path, r, "poisson") - v(one, q, "poisson")), strf("%.6g", v(path, r, "sigma_tot_11_Pa")),
+                      strf("%.6g", v(one, q, "sigma_tot_11_Pa")),
+                      strf("%.3g", (v(path, r, "sigma_tot_11_Pa") - v(one, q, "sigma_tot_11_Pa")) / v(one, q, "sigma_tot_11_Pa")),
+                      strf("%.6g", v(path, r, "mean_fibre_stretch")), strf("%.6g", v(one, q, "mean_fibre_stretch")),
+                      strf("%.10g", v(path, r, "energy")), strf("%.10g", v(one, q, "energy")),
+                      strf("%.3g", (v(path, r, "energy") - v(one, q, "energy")) / v(one, q, "energy"))});
+  }
+  return t;
+}
+
+// ---- the NoAg minima (make minima) ---------------------------------------------------------------
+namespace {
+std::string start_of(const std::string& run) {
+  auto ends = [&](const std::string& s) { return run.size() >= s.size() && run.compare(run.size() - s.size(), s.size(), s) == 0; };
+  const size_t u = run.rfind('_');
+  const std::string last = u == std::string::npos ? "" : run.substr(u + 1);
+  if (ends("_cont")) return "continuation in G";
+  if (ends("_L1.1")) return "strain path";
+  if (last.size() > 1 && last[0] == 'k' && std::isdigit(static_cast<unsigned char>(last[1]))) return last.substr(1) + " load steps";
+  if (last.size() > 1 && last[0] == 'r' && std::isdigit(static_cast<unsigned char>(last[1]))) return "perturbed, seed " + last.substr(1);
+  return "one step (the tables)";
+}
+}  // namespace
+
+std::string minima_markdown(const Table& m, const Tables& gs) {
+  struct Run { std::string start; double E, nu, sigma, stretch; };
+  std::vector<std::string> nets;
+  std::map<std::string, std::vector<Run>> by;
+  for (size_t r = 0; r < m.rows.size(); ++r) {
+    if (m.number(r, "stable") != 1) throw InputError(m.source + ":" + std::to_string(m.row_line[r]) + ": an unstable state among the minima");
+    const std::string net = "s" + m.at(r, "seed");
+    if (!by.count(net)) nets.push_back(net);
+    by[net].push_back({start_of(decode_token(m.at(r, "run"))), m.number(r, "energy"), m.number(r, "poisson"), m.number(r, "sigma_tot_11_Pa"),
+                       m.number(r, "mean_fibre_stretch")});
+  }
+  Markdown all, spread;
+  all.header = {"network", "start", "energy", "Poisson's ratio", "σ11 tot [Pa]", "mean fibre stretch"};
+  spread.header = {"network", "distinct minima", "Poisson's ratio range", "σ11 tot range [Pa]", "mean stretch range", "lowest energy from", "one step above it"};
+  double pm_ = 0, tm = 0, lm = 0;
+  for (const auto& net : nets) {
+    const auto& v = by[net];
+    for (const auto& x : v) all.rows.push_back({net, x.start, strf("%.10f", x.E), strf("%.4f", x.nu), strf("%.2f", x.sigma), strf("%.5f", x.stretch)});
+    size_t lo = 0, one = 0;
+    int distinct = 0;
+    for (size_t k = 0; k < v.size(); ++k) {
+      if (v[k].E < v[lo].E - 1e-9 * std::abs(v[lo].E)) lo = k;
+      if (v[k].start.rfind("one step", 0) == 0) one = k;
+      bool fresh = true;
+      for (size_t j = 0; j < k; ++j) fresh &= std::abs(v[k].E - v[j].E) > 1e-9 * std::abs(v[j].E);
+      distinct += fresh;
+    }
+    auto range = [&](double Run::*f) {
+      double a = v[0].*f, b = a;
+      for (const auto& x : v) a = std::min(a, x.*f), b = std::max(b, x.*f);
+      return b - a;
+    };
+    const double pr = range(&Run::nu), tr = range(&Run::sigma), lr = range(&Run::stretch);
+    pm_ = std::max(pm_, pr), tm = std::max(tm, tr), lm = std::max(lm, lr);
+    spread.rows.push_back({net, strf("%d of %zu starts", distinct, v.size()), strf("%.4f", pr), strf("%.2f", tr), strf("%.5f", lr), v[lo].start,
+                           strf("%.2g %%", 100 * (v[one].E - v[lo].E) / v[lo].E)});
+  }
+  spread.rows.push_back({"largest spread", "", strf("%.4f", pm_), strf("%.2f", tm), strf("%.5f", lm),
+                         strf("between networks, 95 %% CI: ± %.4f, ± %.1f Pa, ± %.5f", group_stat(gs, "poisson", "NoAg", "ci95_half"),
+                              group_stat(gs, "sigma_tot_11_Pa", "NoAg", "ci95_half"), group_stat(gs, "mean_fibre_stretch", "NoAg", "ci95_half")),
+                         ""});
+  return all.str() + "\n" + spread.str();
+}
+
+// ---- sensitivity (make sensitivity) --------------------------------------------------------------
+std::string sensitivity_markdown(const Values& paper, const std::map<std::string, double>& group_G,
+                                 const std::vector<std::pair<std::string, Table>>& scans) {
+  const double lo = paper.get("nfm_share_loag_pct"), hi = paper.get("nfm_share_hiag_pct"), nu = paper.get("noag_poisson");
+  const double share_tol = paper.get("sensitivity.share_points"), nu_tol = paper.get("sensitivity.poisson_abs");
+  auto G_of = [&](const char* g) {
+    auto it = group_G.find(g);
+    if (it == group_G.end()) throw InputError(std::string("no group ") + g + " (data/groups.txt)");
+    return it->second;
+  };
+  const double G_lo = G_of("LoAg"), G_hi = G_of("HiAg");
+  std::string out;
+  for (const auto& [column, g] : scans) {
+    // The scanned parameter is the grid's first column; E_f is shown in MPa.
+    const double scale = column == "E_f_Pa" ? 1e-6 : 1;
+    const std::string name = column == "E_f_Pa" ? "E_f [MPa]" : column == "seed_density" ? "seed density" : column == "prestretch" ? "prestretch p" : column;
+    std::vector<double> values;
+    std::map<double, double> P, L, H;
+    for (size_t r = 0; r < g.rows.size(); ++r) {
+      const double v = g.number(r, column), G = g.number(r, "G_Pa");
+      if (std::find(values.begin(), values.end(), v) == values.end()) values.push_back(v);
+      if (G == 0) P[v] = g.number(r, "mean_poisson");
+      else if (G == G_lo) L[v] = 100 * g.number(r, "mean_nfm_share");
+      else if (G == G_hi) H[v] = 100 * g.number(r, "mean_nfm_share");
+    }
+    out += strf("**%s** (paper: NoAg Poisson's ratio ~%g, shares %g %% and %g %%)\n\n", name.c_str(), nu, lo, hi);
+    Markdown md;
+    md.header = {name, "NoAg Poisson's ratio", "LoAg share [%]", "HiAg share [%]", "largest share miss [points]", "reconciles"};
+    for (double v : values) {
+      if (!P.count(v) || !L.count(v) || !H.count(v)) throw InputError(g.source + ": the value " + fmt(v) + " lacks one of the three groups");
+      const double d = std::max(std::abs(L[v] - lo), std::abs(H[v] - hi));
+      md.rows.push_back({strf("%g", v * scale), strf("%.3f", P[v]), strf("%.2f", L[v]), strf("%.2f", H[v]), strf("%.2f", d),
+                         d <= share_tol && std::abs(P[v] - nu) <= nu_tol ? "yes" : "no"});
+    }
+    // Where a curve crosses the paper's value, interpolated linearly between scanned values.
+    auto cross = [&](std::map<double, double>& A, double target) {
+      std::string s;
+      for (size_t k = 0; k + 1 < values.size(); ++k) {
+        const double a = values[k], b = values[k + 1];
+        if ((A[a] - target) * (A[b] - target) <= 0 && A[a] != A[b])
+          s += (s.empty() ? "" : ", ") + strf("%.3g", scale * (a + (target - A[a]) * (b - a) / (A[b] - A[a])));
+      }
+      return s.empty() ? std::string("no scanned value") : s;
+    };
+    out += md.str() + strf("\nLoAg share reaches %g %% at %s; HiAg reaches %g %% at %s; NoAg Poisson's ratio reaches %g at %s.\n\n", lo,
+                           cross(L, lo).c_str(), hi, cross(H, hi).c_str(), nu, cross(P, nu).c_str());
+  }
+  return out;
+}
+
+// ---- calibration (make calibrate) ----------------------------------------------------------------
+std::string calibration_verdict(const Table& g, const Values& rec, const std::string& grid_name) {
+  const double fmin = rec.get("calibration.fibres_min"), fmax = rec.get("calibration.fibres_max"), target = rec.get("calibration.poisson_target");
+  long best = -1;
+  for (size_t r = 0; r < g.rows.size(); ++r) {
+    const double f = g.number(r, "mean_fibres");
+    if (f < fmin || f > fmax) continue;
+    if (best < 0 || std::abs(g.number(r, "mean_poisson") - target) < std::abs(g.number(best, "mean_poisson") - target)) best = static_cast<long>(r);
+  }
+  std::string out = "# fibnet calibration verdict (from " + grid_name + ")\n" +
+                    strf("# rule: mean fibres in [%g, %g], mean NoAg Poisson's ratio nearest %g\n", fmin, fmax, target);
+  if (best < 0) return out + "no cell of the grid has its mean fibre count in the range\n";
+  const double d = g.number(best, "seed_density"), p = g.number(best, "prestretch");
+  out += strf("chosen seed_density %g prestretch %g: %.0f fibres, NoAg Poisson ratio %.3f\n", d, p, g.number(best, "mean_fibres"), g.number(best, "mean_poisson"));
+  const double rd = rec.get("seed_density"), rp = rec.get("prestretch");
+  return out + strf("recorded in %s: seed_density %g prestretch %g: %s\n", rec.source.c_str(), rd, rp, rd == d && rp == p ? "agrees" : "DIFFERS from the verdict");
+}
+
+// ---- masking -------------------------------------------------------------------------------------
+std::string masked(const std::string& path) {
+  LineReader in(path);
+  std::string line, out;
+  std::vector<bool> mask;  // the time_* columns of the current block
+  bool table = false, expect_header = true;
+  int blanks = 0;
+  auto provenance = [](const std::string& l) {
+    for (const char* p : {"# tool = ", "# param.output = ", "# slurm_job = "})
+      if (l.rfind(p, 0) == 0) return true;
+    return false;
+  };
+  while (in.raw(line)) {
+    if (in.line_number() == 1) table = line.rfind("# fibnet ", 0) == 0 && line.size() > 2 && line.compare(line.size() - 2, 2, " 2") == 0;
+    if (provenance(line)) { out += line.substr(0, line.find(" = ") + 3) + "*\n"; continue; }
+    if (!table) {  // "key value" records: a solution, a case
+      out += (line.rfind("time_", 0) == 0 ? line.substr(0, line.find(' ')) + " *" : line) + "\n";
+      continue;
+    }
+    if (line.empty()) {
+      if (++blanks == 2) expect_header = true;
+      out += "\n";
+      continue;
+    }
+    blanks = 0;
+    if (line[0] == '#') { out += line + "\n"; continue; }
+    std::vector<std::string> f;
+    for (size_t a = 0;;) {
+      const size_t b = line.find('\t', a);
+      f.push_back(line.substr(a, b == std::string::npos ? std::string::npos : b - a));
+      if (b == std::string::npos) break;
+      a = b + 1;
+    }
+    if (expect_header) {
+      mask.assign(f.size(), false);
+      for (size_t i = 0; i < f.size(); ++i) mask[i] = f[i].rfind("time_", 0) == 0 || f[i].find("_time_") != std::string::npos;
+      expect_header = false;
+    } else {
+      for (size_t i = 0; i < f.size() && i < mask.size(); ++i)
+        if (mask[i]) f[i] = "*";
+    }
+    std::string s;
+    for (const auto& x : f) s += (s.empty() ? "" : "\t") + x;
+    out += s + "\n";
+  }
+  return out;
+}
+
+}  // namespace fibnet

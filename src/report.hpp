@@ -1,0 +1,74 @@
+// Reports: the tables the README shows, made from the pipeline's table files by column name
+// (fn-report). Markdown for people; the derived tables (accuracy, stability cases, the strain
+// path's end against the one-step solve) in the table format (table.hpp) for gnuplot.
+#pragma once
+#include <map>
+#include <string>
+#include <vector>
+
+#include "table.hpp"
+
+namespace fibnet {
+
+std::string strf(const char* format, ...) __attribute__((format(printf, 1, 2)));
+
+// A Markdown table.
+struct Markdown {
+  std::vector<std::string> header;
+  std::vector<std::vector<std::string>> rows;
+  std::string str() const;
+};
+
+// "name value" lines (data/paper.txt, data/calibration.txt): the values a report compares with.
+struct Values {
+  std::string source;
+  std::map<std::string, double> v;
+  double get(const std::string& name) const;  // throws InputError if absent
+  bool has(const std::string& name) const { return v.count(name) > 0; }
+};
+Values read_values(const std::string& path);
+Values parse_values(const std::string& name, const std::string& text);
+
+// data/groups.txt: "name G_Pa nu_m" per line, the simulation groups.
+struct Group {
+  std::string name;
+  double G, nu;
+};
+std::vector<Group> read_groups(const std::string& path);
+
+// The per-group statistic FIELD (mean, sd, ci95_half ...) of VARIABLE in GROUP: fn-stats'
+// block 'describe'.
+double group_stat(const Tables& stats, const std::string& variable, const std::string& group, const std::string& field);
+std::vector<std::string> stat_groups(const Tables& stats);  // in the order of the file
+
+// The README's tables.
+std::string groups_markdown(const Tables& stats);
+std::string tests_markdown(const Tables& stats);
+std::string sweep_markdown(const Table& grid);
+std::string size_markdown(const Table& grid);
+std::string path_markdown(const Table& grid, const std::map<double, std::string>& group_names);
+std::string table_markdown(const Tables& t);  // any table file, every block as it is
+std::string stability_markdown(const Table& cases);
+std::string minima_markdown(const Table& minima, const Tables& group_stats);
+std::string sensitivity_markdown(const Values& paper, const std::map<std::string, double>& group_G,
+                                 const std::vector<std::pair<std::string, Table>>& scans);
+std::string calibration_verdict(const Table& grid, const Values& recorded, const std::string& grid_name);
+
+// The numbers a reproduction is judged by, one "key value" per line: per-group means, per-cell
+// sweep means and Pearson's r (make test compares them with tests/reference/reduced.txt).
+std::string key_numbers(const Tables& group_stats, const Table& sweep_grid, const Tables& sweep_stats);
+
+// Derived tables.
+// Runs that differ only in one solver setting (the stem's last field, "_t1e-6", "_k4") against
+// the runs at setting REF: per setting the largest errors, median iterations and times.
+Table accuracy_table(const Table& summary, const std::string& reference);
+// The stability grid's case records ("key value" files, pipeline/case.sh), a row per case.
+Table cases_table(const std::vector<std::string>& case_files);
+// Each network's state at the end of the strain path against its one-step solve.
+Table path_vs_one_step(const Table& path, const Table& one_step, double lambda1);
+
+// The file with what differs between two runs of the same study masked: time_* columns, the
+// "# tool = " version line and "# param.output" / "# slurm_job" lines (make verify, the tests).
+std::string masked(const std::string& path);
+
+}  // namespace fibnet

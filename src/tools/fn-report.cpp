@@ -1,0 +1,180 @@
+// fn-report: the pipeline's tables -> the README's tables and the paper-vs-reproduction
+// comparison, every column found by name (report.hpp, claims.hpp). One command per report.
+#include <algorithm>
+#include <cstdio>
+#include <map>
+
+#include "claims.hpp"
+#include "cli.hpp"
+#include "error.hpp"
+#include "report.hpp"
+
+using namespace fibnet;
+
+namespace {
+
+struct Command {
+  const char* name;
+  const char* inputs;  // for --help and the arity check: the inputs, in order ("..." many)
+  const char* what;
+};
+
+const Command kCommands[] = {
+    {"groups", "GROUP_STATS", "per group: mean ± 95% CI of each variable (Markdown)"},
+    {"tests", "GROUP_STATS", "the ANOVA and the post hoc t-tests (Markdown)"},
+    {"sweep", "SWEEP_GRID", "the (G, nu_m) grid: mean ± SD over the networks (Markdown)"},
+    {"size", "SIZE_GRID", "the RVE-size study (Markdown)"},
+    {"path", "PATH_GRID", "the strain path: a row per group and step (Markdown; --groups)"},
+    {"table", "TABLE", "any table file, every block as it is (Markdown)"},
+    {"text", "FILE", "a text file as a code block (Markdown)"},
+    {"stability", "CASES_TABLE", "the stability grid: counts, and every case that did not converge (Markdown)"},
+    {"minima", "MINIMA_SUMMARY GROUP_STATS", "the NoAg minima per network and their spread (Markdown)"},
+    {"sensitivity", "GRID...", "the one-at-a-time scans against the paper (Markdown; --paper, --groups)"},
+    {"compare", "GROUPS_SUMMARY GROUP_STATS SWEEP_GRID SWEEP_STATS", "the paper's claims against ours (Markdown; --paper); a '-' input is absent"},
+    {"calibration", "CALIBRATION_GRID", "the calibration's verdict (text; --recorded)"},
+    {"key-numbers", "GROUP_STATS SWEEP_GRID SWEEP_STATS", "the numbers make test compares ('key value' lines)"},
+    {"accuracy", "SUMMARY", "errors per solver setting against the runs at --reference (table)"},
+    {"cases", "CASE...", "the stability grid's case records as one table (table)"},
+    {"path-vs-one-step", "PATH_SUMMARY GROUPS_SUMMARY", "the strain path's end against the one-step solves (table; --lambda1)"},
+    {"mask", "FILE", "the file with run times and tool versions masked, for comparing two runs (text)"},
+};
+
+const Command& find_command(const std::string& name) {
+  for (const auto& c : kCommands)
+    if (name == c.name) return c;
+  throw InputError("unknown command '" + name + "' (see --help)");
+}
+
+size_t arity(const Command& c) {
+  const std::string s = c.inputs;
+  if (s.find("...") != std::string::npos) return 0;
+  return static_cast<size_t>(std::count(s.begin(), s.end(), ' ') + 1);
+}
+
+std::string help_text() {
+  std::string s =
+      "Renders the pipeline's tables for people (Markdown for the README), derives the tables that\n"
+      "are computed from other tables, and judges the paper's claims (data/paper.txt: each claim's\n"
+      "value and threshold). Every column is found by its name. Commands:\n";
+  for (const auto& c : kCommands) s += strf("  %-17s %s\n  %-17s   %s\n", c.name, c.inputs, "", c.what);
+  return s;
+}
+
+std::map<std::string, double> group_G(const std::string& path) {
+  std::map<std::string, double> m;
+  for (const auto& g : read_groups(path)) m[g.name] = g.G;
+  return m;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Tool tool("fn-report", "COMMAND INPUT... --output FILE [options]", help_text());
+  tool.options.add_options()
+      ("command", po::value<std::string>()->required(), "what to make (above)")
+      ("inputs", po::value<std::vector<std::string>>()->default_value({}, ""), "input files")
+      ("output,o", po::value<std::string>()->required(), "output file ('-': standard output)")
+      ("paper", po::value<std::string>()->default_value("data/paper.txt"), "the paper's values and the claims' thresholds")
+      ("groups", po::value<std::string>()->default_value("data/groups.txt"), "the simulation groups (name G_Pa nu_m)")
+      ("recorded", po::value<std::string>()->default_value("data/calibration.txt"), "the recorded calibration")
+      ("reference", po::value<std::string>(), "accuracy: the setting the others are compared with")
+      ("lambda1", real("lambda1", 1.1, Range(0, 10, true)), "path-vs-one-step: the strain path's last lambda_1");
+  tool.positional.add("command", 1).add("inputs", -1);
+  return tool.main(argc, argv, [&](const po::variables_map& vm) {
+    const std::string cmd = vm["command"].as<std::string>();
+    const Command& c = find_command(cmd);
+    const auto& in = vm["inputs"].as<std::vector<std::string>>();
+    const size_t n = arity(c);
+    if ((n && in.size() != n) || (!n && in.empty()))
+      throw InputError(cmd + ": expected " + c.inputs + ", got " + std::to_string(in.size()) + " input(s)");
+    const std::string output = vm["output"].as<std::string>();
+    std::vector<RunFile> inputs;
+    for (const auto& p : in)
+      if (p != "-") inputs.push_back({"inputs", p});
+    for (const char* opt : {"paper", "groups", "recorded"})
+      if (!vm[opt].defaulted()) inputs.push_back({opt, vm[opt].as<std::string>()});
+    check_run_files(inputs, output == "-" ? std::vector<RunFile>{} : std::vector<RunFile>{{"output", output}});
+    auto tables = [](const std::string& p, const char* kind) { return read_tables(p, kind); };
+    auto table = [](const std::string& p, const char* kind) { return read_table(p, kind); };
+
+    std::string text;  // a Markdown or text output, or:
+    Table derived;     // a table output
+    bool is_table = false;
+    if (cmd == "groups") text = groups_markdown(tables(in[0], "stats"));
+    else if (cmd == "tests") text = tests_markdown(tables(in[0], "stats"));
+    else if (cmd == "sweep") text = sweep_markdown(table(in[0], "stats"));
+    else if (cmd == "size") text = size_markdown(table(in[0], "stats"));
+    else if (cmd == "path") {
+      std::map<double, std::string> names;
+      for (const auto& g : read_groups(vm["groups"].as<std::string>())) names[g.G] = g.name;
+      text = path_markdown(table(in[0], "stats"), names);
+    } else if (cmd == "table") {
+      LineReader first(in[0]);
+      std::string line;
+      first.raw(line);
+      const std::string kind = line.rfind("# fibnet ", 0) == 0 ? line.substr(9, line.rfind(' ') - 9) : "?";
+      text = table_markdown(tables(in[0], kind.c_str()));
+    } else if (cmd == "text") {
+      LineReader r(in[0]);
+      std::string line;
+      text = "```\n";
+      while (r.raw(line))
+        if (line.rfind("# fibnet ", 0) != 0) text += line + "\n";
+      text += "```\n";
+    } else if (cmd == "stability") text = stability_markdown(table(in[0], "stability"));
+    else if (cmd == "minima") text = minima_markdown(table(in[0], "summary"), tables(in[1], "stats"));
+    else if (cmd == "sensitivity") {
+      std::vector<std::pair<std::string, Table>> scans;
+      for (const auto& p : in) {
+        Table g = table(p, "stats");
+        // fn-stats --grid G_Pa,PARAM: the scanned parameter is the grid's other key.
+        if (g.columns.size() < 2 || g.columns[0] != "G_Pa") throw InputError(p + ": not a grid over G_Pa and a parameter");
+        const std::string column = g.columns[1];
+        scans.emplace_back(column, std::move(g));
+      }
+      text = sensitivity_markdown(read_values(vm["paper"].as<std::string>()), group_G(vm["groups"].as<std::string>()), scans);
+    } else if (cmd == "compare") {
+      Evidence e;
+      if (in[0] != "-") e.groups = table(in[0], "summary");
+      if (in[1] != "-") e.group_stats = tables(in[1], "stats");
+      if (in[2] != "-") e.sweep_grid = table(in[2], "stats");
+      if (in[3] != "-") e.sweep_stats = tables(in[3], "stats");
+      text = claims_markdown(compare(read_values(vm["paper"].as<std::string>()), e));
+    } else if (cmd == "calibration") {
+      text = calibration_verdict(table(in[0], "stats"), read_values(vm["recorded"].as<std::string>()), in[0]);
+    } else if (cmd == "key-numbers") {
+      text = key_numbers(tables(in[0], "stats"), table(in[1], "stats"), tables(in[2], "stats"));
+    } else if (cmd == "mask") {
+      text = masked(in[0]);
+    } else if (cmd == "accuracy") {
+      if (!vm.count("reference")) throw InputError("accuracy: --reference SETTING is required");
+      derived = accuracy_table(table(in[0], "summary"), vm["reference"].as<std::string>());
+      is_table = true;
+    } else if (cmd == "cases") {
+      derived = cases_table(in);
+      is_table = true;
+    } else if (cmd == "path-vs-one-step") {
+      derived = path_vs_one_step(table(in[0], "summary"), table(in[1], "summary"), vm["lambda1"].as<double>());
+      is_table = true;
+    }
+    if (is_table && output == "-") throw InputError(cmd + ": writes a table file: give --output FILE");
+    if (is_table) {
+      const char* kind = cmd == "cases" ? "stability" : cmd == "accuracy" ? "accuracy" : "path-vs-one-step";
+      Header h = tool.header(kind, vm);
+      if (cmd == "cases") {  // thousands of paths: the count instead
+        h.items.erase(std::remove_if(h.items.begin(), h.items.end(), [](const auto& kv) { return kv.first == "param.inputs"; }), h.items.end());
+        h.add("cases", std::to_string(in.size()));
+      }
+      write_table(output, derived, h);
+      return;
+    }
+    if (output == "-") {
+      std::fputs(text.c_str(), stdout);
+      if (std::fflush(stdout) != 0) throw InputError("standard output: write failed");
+      return;
+    }
+    AtomicFile out(output);
+    out.printf("%s", text.c_str());
+    out.commit();
+  });
+}

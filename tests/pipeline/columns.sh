@@ -1,0 +1,44 @@
+#!/bin/bash
+# Columns are found by name, end to end: a reduced study is made; then the columns of every
+# summary table and per-fibre file are put in reverse order, and everything made from them is
+# made again: the statistics and grids the figures plot, the figures (SVG) and the README's
+# tables are byte-identical. A script that took a column by its position would plot another
+# quantity, or fail.
+# Usage: columns.sh REPO_ROOT
+set -eu
+ROOT=$1
+W=$(mktemp -d)
+trap 'rm -rf "$W"' EXIT
+ARGS=(OUT="$W/out" FIG="$W/out/figures" SEEDS="1 2" SWEEP_G="1 110 1310" SWEEP_NU="0 0.25 0.49")
+mk() { make -s -C "$ROOT" "${ARGS[@]}" groups sweep figures tables >"$W/log" 2>&1 || { cat "$W/log"; exit 1; }; }
+mk
+mkdir "$W/first"
+cp -r "$W/out/tables" "$W/out/figures" "$W/first/"
+# Reverse the columns of each table (its header row and every row; '#' lines and blank lines
+# as they are), and date it after everything made from it.
+reverse() {
+  awk -F'\t' -v OFS='\t' '/^#/ || !NF { print; next }
+    { s = $NF; for (i = NF - 1; i >= 1; i--) s = s OFS $i; print s }' "$1" >"$1.rev" && mv "$1.rev" "$1"
+}
+n=0
+for f in "$W/out/tables/groups.tsv" "$W/out/tables/sweep.tsv" "$W/out/fib/"*.fib; do
+  reverse "$f"
+  n=$((n + 1))
+done
+sleep 1
+touch "$W/out/tables/groups.tsv" "$W/out/tables/sweep.tsv" "$W/out/fib/"*.fib
+touch "$W/stamp"
+head -n 20 "$W/out/tables/groups.tsv" | grep -q $'^cg_iterations\ttime_factorisation_s\t' || { echo "FAIL: the summary was not reversed"; exit 1; }
+mk
+status=0 compared=0
+for f in tables/groups-stats.txt tables/sweep-grid.txt tables/sweep-stats.txt tables/groups.md tables/stats.md tables/sweep.md \
+  figures/fig1b.svg figures/fig3.svg figures/fig4.svg figures/fig5.svg figures/fig6.svg figures/fig7.svg; do
+  compared=$((compared + 1))
+  [ "$W/out/$f" -nt "$W/stamp" ] || { echo "FAIL: $f was not made again"; status=1; }
+  cmp -s "$W/first/$f" "$W/out/$f" || { echo "FAIL: $f differs after the columns were reordered"; status=1; }
+done
+# (the comparison reads the run times too: only its rows without them)
+cmp -s <(grep -v '^| run time' "$W/first/tables/comparison.md") <(grep -v '^| run time' "$W/out/tables/comparison.md") ||
+  { echo "FAIL: comparison.md differs after the columns were reordered"; status=1; }
+[ $status -eq 0 ] && echo "columns: $n tables reversed, $((compared + 1)) outputs identical; 1 passed, 0 failed"
+exit $status
