@@ -18,36 +18,26 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
-constexpr double kUp = 4, kDown = 10;            // shift update on a rejected / a very good step
-constexpr double kMu0 = 0.1;                      // first shift: the reference state is singular
-constexpr double kEta = 1e-4;                     // accept a step if rho = actual / predicted >= eta
-constexpr double kMuMin = 1e-8, kMuMax = 1e12;     // range of the shift
-constexpr double kNoise = 1e-15;  // |E'- E| / |E| below which even the differences are noise
-constexpr double kCertificateShift = 1e-9;  // sigma, in units of the Jacobi-scaled Hessian
-constexpr double kDiagonalFloor = 1e-12;     // d0 / max |H_ii|: where a diagonal is zero
-constexpr int kInverseIterations = 12;       // for the estimate of lambda_min(Hs)
-constexpr double kDeterminedLateral = 1e-4;  // scaled lateral stiffness that needs no second shift
-// Without the matrix (G = 0), a lateral stretch below this ends the solve: the RVE's free sides
-// have closed to a thousandth of their width and still E decreases. Under a stretch large
-// enough for the fibres' exponential stiffness to dominate the compressed fibres' bounded
-// resistance (|F| < 1/B), shortening the sides shortens every fibre, and the network's energy,
-// bounded at J = 0, falls all the way there: there is no equilibrium with free faces to report.
-// (With a matrix, J -> 0 costs infinite energy and an equilibrium exists; for the stiff cases of
-// make stability it has lambda_2 ~ G^0.4 -> 0 as G -> 0, the evidence that G = 0 collapses.)
-constexpr double kCollapse = 1e-3;
-
+// Without the matrix (G = 0), a lateral stretch below SolverConstants::collapse ends the solve:
+// the RVE's free sides have closed to a thousandth of their width and still E decreases. Under
+// a stretch large enough for the fibres' exponential stiffness to dominate the compressed
+// fibres' bounded resistance (|F| < 1/B), shortening the sides shortens every fibre, and the
+// network's energy, bounded at J = 0, falls all the way there: there is no equilibrium with free
+// faces to report. (With a matrix, J -> 0 costs infinite energy and an equilibrium exists; for
+// the stiff cases of make stability it has lambda_2 ~ G^0.4 -> 0 as G -> 0, the evidence that
+// G = 0 collapses.)
 
 // The certificate (see newton.hpp): the inertia of H + sigma D, and when it is positive
 // definite, the smallest eigenvalue of Hs and the lateral stiffness at sigma and 100 sigma.
-Inertia certify(Factorisation& f, const SparseMatrix& H, const std::vector<int>& diag_slots) {
+Inertia certify(Factorisation& f, const SparseMatrix& H, const std::vector<int>& diag_slots, const SolverConstants& c) {
   Inertia in;
   const Eigen::Index n = H.rows();
   double big = 0;
   for (int k : diag_slots) big = std::max(big, std::abs(H.valuePtr()[k]));
-  const double d0 = big > 0 ? kDiagonalFloor * big : 1;  // (H = 0: any scale will do)
+  const double d0 = big > 0 ? c.diagonal_floor * big : 1;  // (H = 0: any scale will do)
   Eigen::VectorXd D(n);
   for (Eigen::Index i = 0; i < n; ++i) D[i] = std::max(std::abs(H.valuePtr()[diag_slots[i]]), d0);
-  in.shift = kCertificateShift;
+  in.shift = c.certificate_shift;
   auto shifted = [&](double sigma) {
     SparseMatrix A = H;
     for (Eigen::Index i = 0; i < n; ++i) A.valuePtr()[diag_slots[i]] += sigma * D[i];
@@ -76,13 +66,13 @@ Inertia certify(Factorisation& f, const SparseMatrix& H, const std::vector<int>&
   // bounds lambda_min(Hs) from above; positive definiteness bounds it below by -sigma.
   const Eigen::VectorXd s = D.cwiseSqrt();
   Eigen::VectorXd y = Eigen::VectorXd::Ones(n).normalized();
-  for (int k = 0; k < kInverseIterations; ++k) y = s.cwiseProduct(f.solve(s.cwiseProduct(y))).normalized();
+  for (int k = 0; k < c.inverse_iterations; ++k) y = s.cwiseProduct(f.solve(s.cwiseProduct(y))).normalized();
   const Eigen::VectorXd z = y.cwiseQuotient(s);
   in.lambda_min = z.dot(A.selfadjointView<Eigen::Lower>() * z) - in.shift;
   in.lateral = lateral();
   // A free stretch has lateral ~ K sigma with K = O(1) (the stiffness-weighted share of the
   // interior in its null vector); far above that it is determined without the second shift.
-  if (in.lateral < kDeterminedLateral && f.factorise(shifted(100 * in.shift))) in.lateral_ratio = in.lateral / lateral();
+  if (in.lateral < c.determined_lateral && f.factorise(shifted(c.second_shift * in.shift))) in.lateral_ratio = in.lateral / lateral();
   return in;  // (the factorisation is no longer needed: the solve ends here)
 }
 
@@ -90,92 +80,122 @@ Inertia certify(Factorisation& f, const SparseMatrix& H, const std::vector<int>&
 class Iteration {
  public:
   Iteration(const Rve& rve, const NewtonOptions& opt, NewtonResult& res)
-      : rve_(rve), opt_(opt), res_(res), factor_(opt.backend, rve.pattern()) {}  // analysed once
+      : rve_(rve), opt_(opt), c_(opt.c), res_(res), factor_(opt.backend, rve.pattern()) {}  // analysed once
 
-  // mu0: the first shift; kMu0 from the reference state (singular), kMuMin from a warm start
+  // mu0: the first shift; c.mu0 from the reference state (singular), c.mu_min from a warm start
   // (near an equilibrium, where Newton's own step is the one to take).
-  bool run(Eigen::VectorXd& q, double l1, std::string& why, double mu0 = kMu0) {
+  Status run(Eigen::VectorXd& q, double l1, std::string& why, double mu0) {
     double E = assemble(q, l1);
     mu_ = mu0;  // a new load step (or a retry of a failed one) starts afresh
     mu_not_pd_ = 0;
     for (int it = 0;; ++it) {
-      if (!std::isfinite(E)) return why = "non-finite energy", false;
+      if (!std::isfinite(E)) return why = "non-finite energy", Status::kNonFinite;
       res_.residual = rve_.residual(q, l1, g_);
       if (res_.residual < tolerance(q, l1)) {
         // Converged: certify, and leave a saddle if it is one.
-        res_.inertia = certify(factor_, H_, rve_.diagonal_slots());
-        if (res_.inertia.negative == 0) return res_.energy = E, true;
+        res_.inertia = certify(factor_, H_, rve_.diagonal_slots(), c_);
+        if (res_.inertia.negative == 0) return res_.energy = E, Status::kConverged;
         if (res_.inertia.negative > 0 && res_.escapes < opt_.max_escapes && escape(q, l1, E)) {
           ++res_.escapes;
           E = assemble(q, l1);
           continue;
         }
-        return why = "converged to a saddle (" + std::to_string(res_.inertia.negative) + " eigenvalues below -" + fmt(res_.inertia.shift) + ") and could not leave it", false;
+        why = "converged to a saddle (" + std::to_string(res_.inertia.negative) + " eigenvalues below -" + fmt(res_.inertia.shift) + ") and could not leave it";
+        return Status::kSaddle;
       }
-      if (it >= opt_.max_iterations)
-        return why = "no convergence in " + std::to_string(opt_.max_iterations) + " iterations (residual " + fmt(res_.residual) + ")", false;
+      if (it >= opt_.max_iterations) {
+        why = "no convergence in " + std::to_string(opt_.max_iterations) + " iterations (residual " + fmt(res_.residual) + ")";
+        return Status::kMaxIterations;
+      }
       ++res_.iterations;
-      // Step: d = -(H + mu S)^-1 g with mu large enough for a positive definite matrix, tried
-      // as is; mu adapts to how well the quadratic model predicted the change in E.
-      for (;;) {
-        if (!step_direction()) {
-          mu_not_pd_ = std::max(mu_not_pd_, mu_);
-          if ((mu_ = std::max(4 * mu_, kMuMin)) > kMuMax) return why = "Hessian could not be made positive definite", false;
-          continue;
-        }
-        const double gd = g_.dot(d_), dHd = d_.dot(H_.selfadjointView<Eigen::Lower>() * d_);
-        double predicted = -(gd + 0.5 * dHd);
-        if (!(predicted > 0)) predicted = -0.5 * gd;
-        trial_ = q + d_;
-        const double dE = rve_.energy_change(q, trial_, l1);
-        const double rho = -dE / predicted;
-        bool accept = std::isfinite(dE) && rho >= kEta;
-        if (!accept && std::isfinite(dE) && dE <= std::max(kNoise * std::abs(E), energy_noise_)) {
-          // The change is below what even the differences resolve: judge by the residual.
-          rve_.evaluate(trial_, l1, &gt_, nullptr);
-          accept = rve_.residual(trial_, l1, gt_) < res_.residual;
-        }
-        if (opt_.verbose)
-          std::fprintf(stderr, "newton: lambda1 %.6f it %3d E %.17g residual %.3e (bound %.3e) mu %.1e rho %.3g%s\n", l1, it, E,
-                       res_.residual, res_.tolerance, mu_, rho, accept ? "" : " (rejected)");
-        if (!accept) {
-          // Before a new factorisation, try shorter steps along d (Armijo on E): cheaper, and
-          // the direction is usually good where the model's step is too long, or leaves the
-          // admissible set (a lateral stretch through 0, an overflowing fibre energy).
-          for (double alpha = 0.5; alpha >= (std::isfinite(dE) ? 0.125 : 1.0 / 1024) && !accept; alpha *= 0.5) {
-            trial_ = q + alpha * d_;
-            const double dEa = rve_.energy_change(q, trial_, l1);
-            accept = std::isfinite(dEa) && dEa < 0 && dEa <= kEta * alpha * gd;
-          }
-          if (accept) mu_ = std::max(2 * mu_, kMuMin);
-        }
-        if (!accept) {
-          if ((mu_ = std::max(kUp * mu_, kMuMin)) > kMuMax) return why = "no step decreases E (residual " + fmt(res_.residual) + ")", false;
-          continue;
-        }
-        if (rho >= kEta) {  // (a shortened step has had mu raised already)
-          if (rho > 0.75) mu_ = mu_ / kDown < kMuMin ? 0 : mu_ / kDown;
-          else if (rho < 0.25) mu_ = std::max(2 * mu_, kMuMin);
-        }
-        // Each failed positive-definiteness test costs a factorisation: do not fall back below
-        // the shift that recently failed one (a memory that halves every iteration).
-        if (mu_ > 0 && mu_ < 2 * mu_not_pd_) mu_ = 2 * mu_not_pd_;
-        mu_not_pd_ = mu_not_pd_ / 2 < kMuMin ? 0 : mu_not_pd_ / 2;
-        break;
-      }
+      const Status s = step(q, l1, E, it, why);  // trial_: the accepted step
+      if (s != Status::kConverged) return s;
       q = trial_;
       E = assemble(q, l1);
       const Eigen::Vector3d l = rve_.stretches(q, l1);
-      if (rve_.matrix_law().G == 0 && std::min(l[rve_.free_axis(0)], l[rve_.free_axis(1)]) < kCollapse) {
-        return why = "lateral collapse: the free faces close (lambda_" + std::to_string(rve_.free_axis(0) + 1) + " = " +
-                     fmt(l[rve_.free_axis(0)]) + ", lambda_" + std::to_string(rve_.free_axis(1) + 1) + " = " +
-                     fmt(l[rve_.free_axis(1)]) + ") with E still decreasing: no equilibrium at lambda_1 = " + fmt(l1),
-               false;
+      if (rve_.matrix_law().G == 0 && std::min(l[rve_.free_axis(0)], l[rve_.free_axis(1)]) < c_.collapse) {
+        why = "lateral collapse: the free faces close (lambda_" + std::to_string(rve_.free_axis(0) + 1) + " = " +
+              fmt(l[rve_.free_axis(0)]) + ", lambda_" + std::to_string(rve_.free_axis(1) + 1) + " = " +
+              fmt(l[rve_.free_axis(1)]) + ") with E still decreasing: no equilibrium at lambda_1 = " + fmt(l1);
+        return Status::kCollapsed;
       }
     }
   }
 
  private:
+  // One accepted step into trial_: the direction d = -(H + mu S)^-1 g with mu large enough for a
+  // positive definite matrix, judged against the quadratic model, shortened if need be, and
+  // the shift adapted to how well the model predicted the change in E. kConverged: a step was
+  // accepted (the iteration goes on); otherwise why none can be.
+  Status step(const Eigen::VectorXd& q, double l1, double E, int it, std::string& why) {
+    for (;;) {
+      if (!step_direction()) {
+        mu_not_pd_ = std::max(mu_not_pd_, mu_);
+        if ((mu_ = std::max(c_.up * mu_, c_.mu_min)) > c_.mu_max) return why = "Hessian could not be made positive definite", Status::kNotPositiveDefinite;
+        continue;
+      }
+      const double gd = g_.dot(d_);
+      const Trial t = judge(q, l1, E, gd);
+      if (opt_.verbose)
+        std::fprintf(stderr, "newton: lambda1 %.6f it %3d E %.17g residual %.3e (bound %.3e) mu %.1e rho %.3g%s\n", l1, it, E,
+                     res_.residual, res_.tolerance, mu_, t.rho, t.accept ? "" : " (rejected)");
+      bool accept = t.accept;
+      if (!accept && (accept = shorten(q, l1, gd, std::isfinite(t.dE)))) mu_ = std::max(c_.grow * mu_, c_.mu_min);
+      if (!accept) {
+        if ((mu_ = std::max(c_.up * mu_, c_.mu_min)) > c_.mu_max) return why = "no step decreases E (residual " + fmt(res_.residual) + ")", Status::kNoDescent;
+        continue;
+      }
+      update_shift(t.rho);
+      return Status::kConverged;
+    }
+  }
+
+  // The full step q + d: accepted if E falls by at least eta of what the model predicts, or,
+  // where the change is below what even the differences resolve, if the residual shrinks.
+  struct Trial {
+    double dE, rho;
+    bool accept;
+  };
+  Trial judge(const Eigen::VectorXd& q, double l1, double E, double gd) {
+    const double dHd = d_.dot(H_.selfadjointView<Eigen::Lower>() * d_);
+    double predicted = -(gd + 0.5 * dHd);
+    if (!(predicted > 0)) predicted = -0.5 * gd;
+    trial_ = q + d_;
+    const double dE = rve_.energy_change(q, trial_, l1);
+    const double rho = -dE / predicted;
+    bool accept = std::isfinite(dE) && rho >= c_.eta;
+    if (!accept && std::isfinite(dE) && dE <= std::max(c_.noise * std::abs(E), energy_noise_)) {
+      rve_.evaluate(trial_, l1, &gt_, nullptr);
+      accept = rve_.residual(trial_, l1, gt_) < res_.residual;
+    }
+    return {dE, rho, accept};
+  }
+
+  // Before a new factorisation, shorter steps along d (Armijo on E): cheaper, and the direction
+  // is usually good where the model's step is too long, or leaves the admissible set (a lateral
+  // stretch through 0, an overflowing fibre energy).
+  bool shorten(const Eigen::VectorXd& q, double l1, double gd, bool finite) {
+    for (double alpha = 0.5; alpha >= (finite ? c_.armijo_min : c_.armijo_min_nonfinite); alpha *= 0.5) {
+      trial_ = q + alpha * d_;
+      const double dEa = rve_.energy_change(q, trial_, l1);
+      if (std::isfinite(dEa) && dEa < 0 && dEa <= c_.eta * alpha * gd) return true;
+    }
+    return false;
+  }
+
+  // The trust in the quadratic model after an accepted step, judged by rho where the full step
+  // passed the test (rho >= eta): mu -> 0 where it predicts well (Newton's quadratic
+  // convergence), more shift where it does not.
+  void update_shift(double rho) {
+    if (!(rho >= c_.eta)) {
+    } else if (rho > c_.rho_good) mu_ = mu_ / c_.down < c_.mu_min ? 0 : mu_ / c_.down;
+    else if (rho < c_.rho_poor) mu_ = std::max(c_.grow * mu_, c_.mu_min);
+    // Each failed positive-definiteness test costs a factorisation: do not fall back below
+    // the shift that recently failed one (a memory that halves every iteration).
+    if (mu_ > 0 && mu_ < c_.pd_memory * mu_not_pd_) mu_ = c_.pd_memory * mu_not_pd_;
+    mu_not_pd_ = mu_not_pd_ / 2 < c_.mu_min ? 0 : mu_not_pd_ / 2;
+  }
+
   // tol, relative to the largest fibre force where that exceeds E_f A (forces of hundreds, at
   // large stretch and B, cannot balance to 1e-10 absolute in double precision), and never below
   // what the residual resolves (Rve::residual_scale).
@@ -242,8 +262,8 @@ class Iteration {
     Eigen::VectorXd d = factor_.negative_curvature_direction();
     if (g_.dot(d) > 0) d = -d;
     d /= d.cwiseAbs().maxCoeff();
-    const double noise = kNoise * std::abs(E);
-    for (double alpha = 0.05; alpha > 1e-8; alpha *= 0.5) {
+    const double noise = c_.noise * std::abs(E);
+    for (double alpha = c_.escape_first; alpha > c_.escape_last; alpha *= 0.5) {
       Eigen::VectorXd trial = q + alpha * d;
       const double Et = rve_.energy(trial, l1);
       if (opt_.verbose) std::fprintf(stderr, "escape: alpha %g E %.17g -> %.17g\n", alpha, E, Et);
@@ -254,23 +274,38 @@ class Iteration {
 
   const Rve& rve_;
   const NewtonOptions& opt_;
+  const SolverConstants& c_;
   NewtonResult& res_;
   Factorisation factor_;
   SparseMatrix H_, A_;
   Eigen::VectorXd g_, gt_, d_, trial_;
   double energy_noise_ = 0;  // what energy_change() resolves at the current state
   double mu_not_pd_ = 0;  // the largest recent shift at which H + mu S was not positive definite
-  double mu_ = kMu0;  // the shift, carried from step to step and across load steps
+  double mu_ = 0;  // the shift, carried from step to step and across load steps
 };
 
 }  // namespace
 
-Inertia certify(const Rve& rve, const Eigen::VectorXd& q, double lambda1, Backend backend) {
+const char* status_name(Status s) {
+  switch (s) {
+    case Status::kConverged: return "converged";
+    case Status::kMaxIterations: return "max_iterations";
+    case Status::kNoDescent: return "no_descent";
+    case Status::kNotPositiveDefinite: return "not_positive_definite";
+    case Status::kSaddle: return "saddle";
+    case Status::kNonFinite: return "nonfinite";
+    case Status::kCollapsed: return "collapsed";
+    case Status::kUndetermined: return "undetermined";
+  }
+  return "?";
+}
+
+Inertia certify(const Rve& rve, const Eigen::VectorXd& q, double lambda1, Backend backend, const SolverConstants& c) {
   SparseMatrix H = rve.pattern();
   Eigen::VectorXd g;
   rve.evaluate(q, lambda1, &g, &H);
   Factorisation f(backend, rve.pattern());
-  return certify(f, H, rve.diagonal_slots());
+  return certify(f, H, rve.diagonal_slots(), c);
 }
 
 NewtonResult solve(const Rve& rve, double lambda1, const NewtonOptions& opt, const Start* from) {
@@ -283,26 +318,36 @@ NewtonResult solve(const Rve& rve, double lambda1, const NewtonOptions& opt, con
   double at = from ? from->lambda1 : 1;
   double step = (lambda1 - at) / std::max(opt.load_steps, 1);
   std::string why;
+  // The first shift: a warm start is near an equilibrium, where Newton's own step is the one.
+  auto mu0 = [&] { return from && res.load_steps == 0 && res.halvings == 0 ? opt.c.mu_min : opt.c.mu0; };
   if (lambda1 == at) {
-    res.converged = newton.run(q, at, why, from ? kMuMin : kMu0);
+    res.status = newton.run(q, at, why, mu0());
   } else {
     while (at != lambda1) {
       double next = std::abs(lambda1 - at) <= std::abs(step) * (1 + 1e-12) ? lambda1 : at + step;
       Eigen::VectorXd trial = q;
       rve.rescale(trial, at, next);
-      if (newton.run(trial, next, why, from && res.load_steps == 0 && res.halvings == 0 ? kMuMin : kMu0)) {
+      const Status s = newton.run(trial, next, why, mu0());
+      if (s == Status::kConverged) {
         q = trial, at = next;
         ++res.load_steps;
         continue;
       }
+      res.status = s;  // the last failure is the one reported
       if (++res.halvings > opt.max_halvings) break;
       step *= 0.5;
     }
-    res.converged = at == lambda1;
+    if (at == lambda1) res.status = Status::kConverged;
   }
-  if (!res.converged)
+  if (res.converged() && !res.inertia.determined(opt.c)) {
+    res.status = Status::kUndetermined;
+    why = "lambda_2 or lambda_3 is undetermined: the lateral stiffness vanishes (scaled Schur complement " + fmt(res.inertia.lateral) +
+          ", proportional to the certificate's shift), so J and Poisson's ratio are not defined";
+    res.reason = why;
+  } else if (!res.converged()) {
     res.reason = why + "; " + std::to_string(res.load_steps) + " load steps done, " +
                  std::to_string(res.halvings) + " halvings, " + std::to_string(res.iterations) + " iterations";
+  }
   res.q = q;
   res.seconds = since(start);
   return res;

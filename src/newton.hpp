@@ -30,6 +30,36 @@ namespace fibnet {
 // Barocas lab's public RVE code, conjugate gradients with a diagonal (Jacobi) preconditioner.
 enum class LinearSolver { kLdlt, kPcg };
 
+// The solver's constants, each with its reason; the defaults made every result of the project.
+struct SolverConstants {
+  // The Levenberg-Marquardt shift mu (of S = mean|H_ii| I).
+  double mu0 = 0.1;          // first shift from the reference state, which is singular (slack fibres)
+  double mu_min = 1e-8;      // below it the shift is 0: Newton's own step, quadratic convergence
+  double mu_max = 1e12;      // above it the step is a vanishing gradient step: give up
+  double up = 4;             // mu x up after a rejected step or a failed positive-definiteness test
+  double down = 10;          // mu / down after a very good step ...
+  double grow = 2;           // ... and mu x grow after a poor or a shortened one
+  double pd_memory = 2;      // never back below pd_memory x the recent shift that was not positive definite
+  // Accepting a step: rho = actual / predicted decrease of E.
+  double eta = 1e-4;         // accepted if rho >= eta (a descent, not merely a non-increase)
+  double rho_good = 0.75;    // the model predicted well: trust it more (mu / down)
+  double rho_poor = 0.25;    // poorly: trust it less (mu x grow)
+  double armijo_min = 0.125; // a rejected step is shortened to 1/2, 1/4, 1/8 (Armijo) before a new factorisation
+  double armijo_min_nonfinite = 1.0 / 1024;  // further when it left the admissible set (E infinite)
+  double noise = 1e-15;      // |dE| / |E| below which energy differences are rounding: judge by the residual
+  // Leaving a saddle: steps along the direction of most negative curvature, halved from the first.
+  double escape_first = 0.05, escape_last = 1e-8;  // (of the direction scaled to max |d_i| = 1)
+  // G = 0: a lateral stretch below this ends the solve as a collapse (see newton.cpp).
+  double collapse = 1e-3;
+  // The certificate (Inertia, below).
+  double certificate_shift = 1e-9;   // sigma, in units of the Jacobi-scaled Hessian
+  double diagonal_floor = 1e-12;     // d0 / max |H_ii|: where a diagonal entry is zero
+  int inverse_iterations = 12;       // for the estimate of lambda_min(Hs)
+  double determined_lateral = 1e-4;  // a scaled lateral stiffness above it needs no second shift
+  double second_shift = 100;         // the second shift, in units of sigma
+  double determined_ratio = 0.1;     // lateral(sigma) / lateral(100 sigma) above it: determined
+};
+
 struct NewtonOptions {
   double tol = 1e-10;       // on the residual, natural units (relative to max |F| if > 1)
   int max_iterations = 500; // per load step
@@ -40,7 +70,22 @@ struct NewtonOptions {
   LinearSolver linear_solver = LinearSolver::kLdlt;
   Backend backend = Backend::kAuto;  // of the factorisation (factorisation.hpp)
   double cg_tolerance = 1e-10;  // relative residual of each PCG solve (baseline only)
+  SolverConstants c;
 };
+
+// How a solve ended: the solution's `status` field (and fn-solve --outcome's). Only kConverged
+// is an answer: a certified minimum with lambda_2 and lambda_3 determined.
+enum class Status {
+  kConverged,            // "converged"
+  kMaxIterations,        // "max_iterations": no convergence in the iterations allowed
+  kNoDescent,            // "no_descent": no step decreases E (the shift reached mu_max)
+  kNotPositiveDefinite,  // "not_positive_definite": no shift made H + mu S positive definite
+  kSaddle,               // "saddle": converged to a saddle and could not leave it
+  kNonFinite,            // "nonfinite": E, or a number of the result, is not finite
+  kCollapsed,            // "collapsed": without matrix, the free faces close with E decreasing
+  kUndetermined,         // "undetermined": a lateral stretch costs no energy (J, nu undefined)
+};
+const char* status_name(Status s);
 
 // The stability certificate, in the units of the problem itself. Fibre rest lengths span
 // decades (7.5e4 on the paper's networks, more at scale), so H's diagonal does too, and a shift
@@ -66,14 +111,15 @@ struct Inertia {
   double lateral = 0;              // smallest eigenvalue of the scaled Schur complement, at sigma
   double lateral_ratio = 1;        // that eigenvalue at sigma over that at 100 sigma
   bool stable() const { return negative == 0; }
-  bool determined() const { return lateral_ratio > 0.1; }
+  bool determined(const SolverConstants& c = {}) const { return lateral_ratio > c.determined_ratio; }
 };
 
 struct NewtonResult {
   Eigen::VectorXd q;
   double lambda1 = 1;
-  bool converged = false;
-  std::string reason;       // why not, if not
+  Status status = Status::kMaxIterations;
+  std::string reason;       // why not, if not converged
+  bool converged() const { return status == Status::kConverged; }
   int iterations = 0;       // Newton iterations, all load steps and retries
   int load_steps = 0;       // load steps completed
   int halvings = 0;
@@ -97,7 +143,8 @@ struct Start {
 NewtonResult solve(const Rve& rve, double lambda1, const NewtonOptions& opt, const Start* start = nullptr);
 
 // The certificate of the state q at lambda1, as solve() makes it at convergence.
-Inertia certify(const Rve& rve, const Eigen::VectorXd& q, double lambda1, Backend backend = Backend::kAuto);
+Inertia certify(const Rve& rve, const Eigen::VectorXd& q, double lambda1, Backend backend = Backend::kAuto,
+                const SolverConstants& c = {});
 
 
 }  // namespace fibnet

@@ -309,7 +309,7 @@ Table cases_table(const std::vector<std::string>& files) {
     };
     t.rows.push_back({"s" + get(f, "s"), get(f, "B"), get(f, "L"), get(f, "G"), get(f, "nu"), get(v, "status"), get(v, "iterations"),
                       get(v, "load_steps"), get(v, "halvings"), get(v, "residual"), get(v, "time_solve_s"), get(v, "lambda_min"),
-                      get(v, "poisson"), get(v, "sigma_tot_11_Pa"), encode_token(get(v, "reason"))});
+                      get(v, "poisson"), get(v, "sigma_tot_11_Pa"), encode_token(decode_token(get(v, "reason")))});
   }
   return t;
 }

@@ -90,7 +90,7 @@ TEST(MatrixOnlyRve, UniaxialStretchGivesPowerLaw) {
       NewtonOptions opt;
       opt.tol = 1e-13;
       const NewtonResult r = solve(rve, l1, opt);
-      ASSERT_TRUE(r.converged) << r.reason;
+      ASSERT_TRUE(r.converged()) << r.reason;
       const Eigen::Vector3d l = rve.stretches(r.q, l1);
       EXPECT_NEAR(l[1], std::pow(l1, -nu), 1e-10) << "nu " << nu << " l1 " << l1;
       EXPECT_NEAR(l[2], std::pow(l1, -nu), 1e-10) << "nu " << nu << " l1 " << l1;

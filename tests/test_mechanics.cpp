@@ -18,7 +18,7 @@ Network paper_like() { return fixtures::rve_network(3, 60, 2.0); }
 TEST(Mechanics, ZeroStressAtRest) {
   const Rve rve(paper_like(), FibreLaw{3.8}, MatrixLaw(1.8, 0.1));
   const NewtonResult r = solve(rve, 1.0, NewtonOptions{});
-  ASSERT_TRUE(r.converged) << r.reason;
+  ASSERT_TRUE(r.converged()) << r.reason;
   const Measures m = measure(rve, r.q, 1.0);
   EXPECT_EQ(m.sigma_col.norm(), 0.0);
   EXPECT_EQ(m.sigma_tot.norm(), 0.0);
@@ -33,7 +33,7 @@ TEST_P(Equilibrium, FreeFacesSymmetricStressAndStableMinimum) {
   const Rve rve(net, FibreLaw{3.8}, MatrixLaw(GetParam(), 0.1));
   NewtonOptions opt;
   const NewtonResult r = solve(rve, 1.1, opt);
-  ASSERT_TRUE(r.converged) << r.reason;
+  ASSERT_TRUE(r.converged()) << r.reason;
   EXPECT_LT(r.residual, opt.tol);
   EXPECT_TRUE(r.inertia.stable());
   EXPECT_GT(r.inertia.lambda_min, -r.inertia.shift);
@@ -60,7 +60,7 @@ TEST(Mechanics, MatrixReducesLateralContractionAndRaisesFibreStretch) {
   for (double G : kG) {
     const Rve rve(net, FibreLaw{3.8}, MatrixLaw(G, 0.1));
     const NewtonResult r = solve(rve, 1.1, NewtonOptions{});
-    ASSERT_TRUE(r.converged) << r.reason;
+    ASSERT_TRUE(r.converged()) << r.reason;
     const Measures m = measure(rve, r.q, 1.1);
     EXPECT_LT(m.poisson, last_nu);
     EXPECT_GT(m.mean_stretch, last_stretch);
@@ -91,7 +91,7 @@ TEST(Mechanics, RotatedNetworkStretchedAlongOneEqualsOriginalAlongTwo) {
     NewtonOptions opt;
     opt.tol = 1e-12;
     const NewtonResult ra = solve(a, 1.1, opt), rb = solve(b, 1.1, opt);
-    ASSERT_TRUE(ra.converged && rb.converged) << ra.reason << rb.reason;
+    ASSERT_TRUE(ra.converged() && rb.converged()) << ra.reason << rb.reason;
     const Measures ma = measure(a, ra.q, 1.1), mb = measure(b, rb.q, 1.1);
     // Floppy (G = 0) minima are degenerate in node positions but not in stretch and stress.
     const double tol = G > 0 ? 1e-9 : 1e-6;

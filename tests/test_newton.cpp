@@ -54,7 +54,7 @@ TEST(Certificate, ASaddleHiddenByAStiffFibreIsNeverCertified) {
   EXPECT_FALSE(at_straight.stable());
   // ... and the solver does not stop there: it leaves the saddle for the buckled minimum.
   const NewtonResult r = solve(rve, 0.9, NewtonOptions{});
-  ASSERT_TRUE(r.converged) << r.reason;
+  ASSERT_TRUE(r.converged()) << r.reason;
   EXPECT_TRUE(r.inertia.stable());
   EXPECT_GT(r.escapes, 0);
   EXPECT_GE(r.inertia.lambda_min, -r.inertia.shift);
@@ -68,7 +68,7 @@ TEST(Certificate, BoundIsStatedInScaledUnits) {
   const Network net = fixtures::rve_network(3, 60, 2.0);
   const Rve rve(net, FibreLaw{3.8}, MatrixLaw(1.8, 0.1));
   const NewtonResult r = solve(rve, 1.1, NewtonOptions{});
-  ASSERT_TRUE(r.converged) << r.reason;
+  ASSERT_TRUE(r.converged()) << r.reason;
   EXPECT_EQ(r.inertia.shift, 1e-9);
   EXPECT_GT(r.inertia.lambda_min, -r.inertia.shift);
   EXPECT_LT(r.inertia.lambda_min, 1.0);  // an upper bound on the smallest eigenvalue of Hs (unit diagonal)
@@ -84,7 +84,8 @@ Network lone_fibre() {
 TEST(Undetermined, ALateralStretchThatNothingHoldsIsReported) {
   const Rve rve(lone_fibre(), FibreLaw{3.8}, MatrixLaw(0.0, 0.1));
   const NewtonResult r = solve(rve, 1.1, NewtonOptions{});
-  ASSERT_TRUE(r.converged) << r.reason;
+  EXPECT_EQ(r.status, Status::kUndetermined) << r.reason;
+  EXPECT_STREQ(status_name(r.status), "undetermined");
   EXPECT_FALSE(r.inertia.determined());
   EXPECT_LT(r.inertia.lateral_ratio, 0.1);
 }
@@ -92,7 +93,7 @@ TEST(Undetermined, ALateralStretchThatNothingHoldsIsReported) {
 TEST(Undetermined, TheMatrixDeterminesIt) {
   const Rve rve(lone_fibre(), FibreLaw{3.8}, MatrixLaw(1.0, 0.1));
   const NewtonResult r = solve(rve, 1.1, NewtonOptions{});
-  ASSERT_TRUE(r.converged) << r.reason;
+  ASSERT_TRUE(r.converged()) << r.reason;
   EXPECT_TRUE(r.inertia.determined());
   EXPECT_GT(r.inertia.lateral_ratio, 0.9);
 }
@@ -113,7 +114,7 @@ TEST(RoundingFloor, FibreLengthsSpanning1e8ConvergeToTheUnsplitAnswer) {
   const Network net = fixtures::rve_network(3, 60, 2.0);
   const Rve plain(net, FibreLaw{3.8}, MatrixLaw(1.8, 0.1));
   const NewtonResult r0 = solve(plain, 1.1, NewtonOptions{});
-  ASSERT_TRUE(r0.converged) << r0.reason;
+  ASSERT_TRUE(r0.converged()) << r0.reason;
   // The fibre in the most tension: split at 1e-8 of its length, two fibres in series carry the
   // same force at the same stretch, so the network's answer is unchanged.
   const auto fs = plain.fibres(r0.q, 1.1);
@@ -126,7 +127,7 @@ TEST(RoundingFloor, FibreLengthsSpanning1e8ConvergeToTheUnsplitAnswer) {
   ASSERT_GE(lmax / lmin, 1e8);
   const Rve rve(tiny, FibreLaw{3.8}, MatrixLaw(1.8, 0.1));
   const NewtonResult r = solve(rve, 1.1, NewtonOptions{});
-  ASSERT_TRUE(r.converged) << r.reason;
+  ASSERT_TRUE(r.converged()) << r.reason;
   EXPECT_TRUE(r.inertia.stable());
   EXPECT_GT(r.floor, NewtonOptions{}.tol);  // the floor is what made it converge
   EXPECT_LE(r.residual, r.tolerance);
@@ -145,18 +146,18 @@ TEST(WarmStart, ReproducesTheColdAnswerInFewerIterations) {
   const Network net = fixtures::rve_network(3, 60, 2.0);
   const Rve near(net, FibreLaw{3.8}, MatrixLaw(1.8, 0.1)), rve(net, FibreLaw{3.8}, MatrixLaw(1.8, 0.15));
   const NewtonResult neighbour = solve(near, 1.1, NewtonOptions{});
-  ASSERT_TRUE(neighbour.converged) << neighbour.reason;
+  ASSERT_TRUE(neighbour.converged()) << neighbour.reason;
   const NewtonResult cold = solve(rve, 1.1, NewtonOptions{});
-  ASSERT_TRUE(cold.converged) << cold.reason;
+  ASSERT_TRUE(cold.converged()) << cold.reason;
   for (double from : {1.1, 1.05}) {
     Start start{neighbour.q, 1.1};
     if (from != 1.1) {
       const NewtonResult r = solve(rve, from, NewtonOptions{});
-      ASSERT_TRUE(r.converged) << r.reason;
+      ASSERT_TRUE(r.converged()) << r.reason;
       start = Start{r.q, from};
     }
     const NewtonResult warm = solve(rve, 1.1, NewtonOptions{}, &start);
-    ASSERT_TRUE(warm.converged) << warm.reason;
+    ASSERT_TRUE(warm.converged()) << warm.reason;
     EXPECT_TRUE(warm.inertia.stable());
     EXPECT_LT(warm.iterations, cold.iterations);
     const Measures a = measure(rve, cold.q, 1.1), b = measure(rve, warm.q, 1.1);
@@ -171,7 +172,7 @@ TEST(WarmStart, StateRoundTripsAndChecksItsNetwork) {
   const Network net = fixtures::rve_network(3, 60, 2.0);
   const Rve rve(net, FibreLaw{3.8}, MatrixLaw(1.8, 0.1));
   const NewtonResult r = solve(rve, 1.1, NewtonOptions{});
-  ASSERT_TRUE(r.converged) << r.reason;
+  ASSERT_TRUE(r.converged()) << r.reason;
   const Eigen::Vector3d l = rve.stretches(r.q, 1.1);
   EXPECT_EQ(rve.state(rve.positions(r.q, 1.1), l, "s"), r.q);
   const Network other = fixtures::rve_network(4, 60, 2.0);

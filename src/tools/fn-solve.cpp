@@ -65,6 +65,9 @@ int main(int argc, char** argv) {
       ("output,o", po::value<std::string>()->required(), "output: the solution")
       ("fibres", po::value<std::string>(), "output: per-fibre stretch and deformed coordinates")
       ("state", po::value<std::string>(), "output: the equilibrium state (every node's position, the stretches), for --initial")
+      ("outcome", po::value<std::string>(), "output: how the solve ended ('key value': status, reason, iterations, residual, time ...), "
+          "written also when it fails (exit 1): status converged, max_iterations, no_descent, not_positive_definite, saddle, "
+          "nonfinite, collapsed or undetermined")
       ("initial", po::value<std::string>(), "start from this state (fn-solve --state of the same network and axis, at any lambda_1) "
           "instead of the stress-free reference: a warm start, or the next step of a strain path")
       ("perturb", real("perturb", 0.0, {0, 0.5}), "displace every interior node of the start (the reference, or --initial) by a "
@@ -95,7 +98,9 @@ int main(int argc, char** argv) {
     const std::string fibres = vm.count("fibres") ? vm["fibres"].as<std::string>() : "";
     const std::string state = vm.count("state") ? vm["state"].as<std::string>() : "";
     const std::string initial = vm.count("initial") ? vm["initial"].as<std::string>() : "";
+    const std::string outcome = vm.count("outcome") ? vm["outcome"].as<std::string>() : "";
     std::vector<RunFile> inputs{{"network", network}}, outputs{{"output", output}};
+    if (!outcome.empty()) outputs.push_back({"outcome", outcome});
     if (!fibres.empty()) outputs.push_back({"fibres", fibres});
     if (!state.empty()) outputs.push_back({"state", state});
     if (!initial.empty()) inputs.push_back({"initial", initial});
@@ -130,14 +135,32 @@ int main(int argc, char** argv) {
     if (perturb > 0) perturb_interior(rve, start.q, perturb, vm["perturb-seed"].as<int>());
     const bool from = !initial.empty() || perturb > 0;
     const NewtonResult r = solve(rve, l1, opt, from ? &start : nullptr);
+    // The outcome as data (--outcome), whether or not the solve gave an answer; then exit 1
+    // with the reason where it did not.
+    auto record = [&](Status status, const std::string& reason) {
+      if (outcome.empty()) return;
+      Solution o;
+      o.add("status", status_name(status));
+      o.add("reason", encode_token(reason.empty() ? "-" : reason));
+      o.add("iterations", r.iterations);
+      o.add("load_steps", r.load_steps);
+      o.add("halvings", r.halvings);
+      o.add("escapes", r.escapes);
+      o.add("residual", r.residual);
+      o.add("residual_bound", r.tolerance);
+      o.add("inertia_negative", r.inertia.negative);
+      o.add("lambda_min", r.inertia.lambda_min);
+      o.add("time_solve_s", r.seconds);
+      write_solution(outcome, o, tool.header("outcome", vm));
+    };
+    auto fail = [&](Status status, const std::string& reason) {
+      record(status, reason);
+      throw NumericalError(reason);
+    };
     if (opt.verbose)
       std::fprintf(stderr, "certificate: pivots %d+ %d-, shift %g, lambda_min %.6g, lateral stiffness %.6g (ratio to 100x shift %.6g)\n",
                    r.inertia.positive, r.inertia.negative, r.inertia.shift, r.inertia.lambda_min, r.inertia.lateral, r.inertia.lateral_ratio);
-    if (!r.converged) throw NumericalError(r.reason);
-    if (r.inertia.negative > 0) throw NumericalError("the equilibrium found is unstable");
-    if (!r.inertia.determined())
-      throw NumericalError("lambda_2 or lambda_3 is undetermined: the lateral stiffness vanishes (scaled Schur complement " +
-                           fmt(r.inertia.lateral) + ", proportional to the certificate's shift), so J and Poisson's ratio are not defined");
+    if (!r.converged()) fail(r.status, r.reason);
     const Measures m = measure(rve, r.q, l1);
 
     Solution s;
@@ -171,7 +194,7 @@ int main(int argc, char** argv) {
     s.add("tension_fraction", m.tension);
     s.add("compression_fraction", m.compression);
     s.add("energy", r.energy);
-    s.add("converged", 1);
+    s.add("status", status_name(r.status));
     s.add("iterations", r.iterations);
     s.add("load_steps", r.load_steps);
     s.add("halvings", r.halvings);
@@ -193,7 +216,7 @@ int main(int argc, char** argv) {
     for (const auto& [key, value] : s.fields) {
       const double x = std::strtod(value.c_str(), nullptr);
       if (value != "-" && (std::isnan(x) || std::isinf(x)))
-        throw NumericalError("the result '" + key + "' is not finite (" + value + ")");
+        fail(Status::kNonFinite, "the result '" + key + "' is not finite (" + value + ")");
     }
     const Header h = tool.header("solution", vm);
     // The outputs stand or fall together: the solution last, and the others removed if it fails.
@@ -208,6 +231,8 @@ int main(int argc, char** argv) {
         written.push_back(state);
       }
       write_solution(output, s, h);
+      written.push_back(output);
+      record(r.status, "");
     } catch (...) {
       for (const auto& f : written) std::remove(f.c_str());
       throw;

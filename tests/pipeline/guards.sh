@@ -72,6 +72,15 @@ expect 1 "lambda_2 or lambda_3 is undetermined" -- "$BIN/fn-solve" --network lon
 absent lone.sol
 expect 0 "" -- "$BIN/fn-solve" --network lone.net --output lone.sol --G 110
 if grep -Eqi ' (-?nan|-?inf)$' lone.sol; then fail "a non-finite number in lone.sol"; else pass; fi
+rm lone.sol
+# The termination as data: --outcome is written whether or not the solve converged.
+expect 1 "lambda_2 or lambda_3 is undetermined" -- "$BIN/fn-solve" --network lone.net --output lone.sol --outcome lone.out --G 0
+if [ ! -e lone.sol ] && grep -q '^status undetermined$' lone.out && grep -q '^reason lambda_2%20or%20lambda_3%20is%20undetermined' lone.out; then pass
+else fail "the outcome of an undetermined solve: $(cat lone.out 2>&1 | head -c 300)"; fi
+expect 0 "" -- "$BIN/fn-solve" --network lone.net --output lone.sol --outcome lone.out --G 110
+if grep -q '^status converged$' lone.out && grep -q '^status converged$' lone.sol && grep -q '^reason -$' lone.out; then pass
+else fail "the outcome of a converged solve: $(head -c 300 lone.out)"; fi
+expect 2 "--outcome: .* is the input --network" -- "$BIN/fn-solve" --network lone.net --output x.sol --outcome lone.net
 
 # ---- 4. nu_m and tol at their limits: solved, or refused with the reason ----
 expect 2 "--nu-m: must be in \(-1, 0.4999\], got 0.49999999999999994 \(the law needs" -- "$BIN/fn-solve" --network rve.net --output x.sol --nu-m 0.49999999999999994
