@@ -8,6 +8,10 @@ load 'figures/common.gp'
 set logscale xy
 set format y "10^{%T}"
 set key opaque box
+positive(c) = column(c) > 0 ? column(c) : NaN
+solve_time(noag) = (column("G_Pa") == 0) == noag ? column("mean_time_solve_s") : NaN
+rel(v) = column("ci95_half_".v) / column("mean_".v)
+eval span(steps, "setting"); steps_lo = LO; steps_hi = HI
 do for [t = 1:2] {
   eval terminal(t, 1500, 480, 11)
   set multiplot layout 1,3 title "Accuracy against run time (this machine)" font ",13"
@@ -19,7 +23,6 @@ do for [t = 1:2] {
   set ylabel "largest error over the 15 runs"
   set key top right
   set xrange [*:*]
-  positive(c) = column(c) > 0 ? column(c) : NaN
   plot tol using "median_iterations":(positive("max_rel_err_sigma_tot11")) with points pt 7 ps 1.5 title "{/Symbol s}_{11}^{tot} (relative)", \
        tol using "median_iterations":(positive("max_abs_err_poisson")) with points pt 5 ps 1.2 title "{/Symbol n}_{RVE} (absolute)", \
        tol using "median_iterations":(positive("max_abs_err_mean_stretch")) with points pt 9 ps 1.2 title "mean {/Symbol l}_f (absolute)", \
@@ -29,19 +32,16 @@ do for [t = 1:2] {
   set xlabel "mean solve time [s]"
   set ylabel "95% CI half-width / mean"
   set key top right
-  time(noag) = (column("G_Pa") == 0) == noag ? column("mean_time_solve_s") : NaN
-  rel(v) = column("ci95_half_".v) / column("mean_".v)
-  plot size using (time(1)):(rel("poisson")) with points pt 7 ps 1.3 title "{/Symbol n}, NoAg", \
-       size using (time(1)):(rel("sigma_tot_11_Pa")) with points pt 5 ps 1.3 title "{/Symbol s}_{11}, NoAg", \
-       size using (time(0)):(rel("poisson")) with points pt 6 ps 1.3 title "{/Symbol n}, HiAg", \
-       size using (time(0)):(rel("sigma_tot_11_Pa")) with points pt 4 ps 1.3 title "{/Symbol s}_{11}, HiAg", \
-       size using (time(1)):(rel("poisson")):(sprintf("%.0f", column("mean_fibres"))) with labels offset 0,1 font ",8" notitle
+  plot size using (solve_time(1)):(rel("poisson")) with points pt 7 ps 1.3 title "{/Symbol n}, NoAg", \
+       size using (solve_time(1)):(rel("sigma_tot_11_Pa")) with points pt 5 ps 1.3 title "{/Symbol s}_{11}, NoAg", \
+       size using (solve_time(0)):(rel("poisson")) with points pt 6 ps 1.3 title "{/Symbol n}, HiAg", \
+       size using (solve_time(0)):(rel("sigma_tot_11_Pa")) with points pt 4 ps 1.3 title "{/Symbol s}_{11}, HiAg", \
+       size using (solve_time(1)):(rel("poisson")):(sprintf("%.0f", column("mean_fibres"))) with labels offset 0,1 font ",8" notitle
   unset logscale y
   set format y "%g"
   set logscale x 2
   set title "(c) load steps: total time of the 15 group solves"
-  eval span(steps, "setting")
-  set xrange [0.8 * LO:1.25 * HI]
+  set xrange [0.8 * steps_lo:1.25 * steps_hi]
   set xlabel "load steps"
   set ylabel "total solve time [s]"
   set yrange [0:*]
