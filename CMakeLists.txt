@@ -29,6 +29,9 @@ find_package(Boost 1.70 REQUIRED COMPONENTS program_options)
 # CHOLMOD (SuiteSparse) has no CMake package on Debian 12: its header and library directly.
 find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
 find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
+# nettle: SHA-256 of every input, recorded in every output (src/provenance.cpp).
+find_path(NETTLE_INCLUDE_DIR nettle/sha2.h REQUIRED)
+find_library(NETTLE_LIBRARY nettle REQUIRED)
 
 add_library(fibnet STATIC
   src/textio.cpp
@@ -49,13 +52,21 @@ add_library(fibnet STATIC
   src/stats.cpp
   src/report.cpp
   src/claims.cpp
+  src/provenance.cpp
   src/cli.cpp)
-target_include_directories(fibnet PUBLIC src ${CHOLMOD_INCLUDE_DIR})
+target_include_directories(fibnet PUBLIC src ${CHOLMOD_INCLUDE_DIR} ${NETTLE_INCLUDE_DIR})
 target_compile_definitions(fibnet PUBLIC FIBNET_VERSION="${PROJECT_VERSION}")
 # Warnings are the project's own concern, not its users': PRIVATE to each target.
 target_compile_options(fibnet PRIVATE -Wall -Wextra)
 # Boost.Graph is header-only; it comes with Boost's headers.
-target_link_libraries(fibnet PUBLIC Eigen3::Eigen Qhull::qhull_r GSL::gsl Boost::program_options ${CHOLMOD_LIBRARY})
+target_link_libraries(fibnet PUBLIC Eigen3::Eigen Qhull::qhull_r GSL::gsl Boost::program_options ${CHOLMOD_LIBRARY} ${NETTLE_LIBRARY})
+
+# The build record beside the tools: what the sources were (git describe), at every build.
+add_custom_target(build_record ALL
+  COMMAND ${CMAKE_COMMAND} -DSRC=${PROJECT_SOURCE_DIR} -DOUT=${CMAKE_RUNTIME_OUTPUT_DIRECTORY}/fibnet-build.txt
+          -DVERSION=${PROJECT_VERSION} -P ${PROJECT_SOURCE_DIR}/cmake/build-record.cmake
+  BYPRODUCTS ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}/fibnet-build.txt
+  COMMENT "build record (git describe)" VERBATIM)
 
 foreach(tool fn-generate fn-prestretch fn-solve fn-summarize fn-stats fn-report)
   add_executable(${tool} src/tools/${tool}.cpp)

@@ -93,7 +93,7 @@ REPORT = $(BIN)/fn-report
 
 TOOL_NAMES := fn-generate fn-prestretch fn-solve fn-summarize fn-stats fn-report
 TOOLS := $(addprefix $(BIN)/,$(TOOL_NAMES))
-SOURCES := CMakeLists.txt $(wildcard src/*.hpp src/*.cpp src/tools/*.cpp)
+SOURCES := CMakeLists.txt cmake/build-record.cmake $(wildcard src/*.hpp src/*.cpp src/tools/*.cpp)
 
 .PHONY: help print-solve-flags print-net print-seeds print-prestretch fuzz solves array test-slurm strain-path minima sensitivity all tools deps test clean clean-figures groups sweep figures tables calibrate readme reference stability accuracy bench
 
@@ -129,6 +129,7 @@ $(BUILD)/tools.stamp: $(SOURCES) tests/CMakeLists.txt $(BUILD)/deps.stamp
 	cmake --build $(BUILD) -j$(JOBS)
 	@mkdir -p $(BIN)
 	@for t in $(TOOL_NAMES); do cmp -s $(BUILD)/stage/$$t $(BIN)/$$t || { cp $(BUILD)/stage/$$t $(BIN)/$$t.tmp && mv $(BIN)/$$t.tmp $(BIN)/$$t && echo "installed $(BIN)/$$t"; }; done
+	@cp $(BUILD)/stage/fibnet-build.txt $(BIN)/fibnet-build.txt.tmp && mv $(BIN)/fibnet-build.txt.tmp $(BIN)/fibnet-build.txt
 	@touch $@
 
 # ---- networks: seed -> points -> raw Voronoi network -> RVE -------------------------------------

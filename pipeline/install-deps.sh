@@ -3,7 +3,7 @@
 # Run by the Makefile before the first build; does nothing when everything is present.
 set -eu
 PACKAGES="cmake make g++ libeigen3-dev libqhull-dev libboost-dev libboost-program-options-dev \
-libgsl-dev libgtest-dev gnuplot-nox libsuitesparse-dev libopenblas0-pthread time"
+libgsl-dev libgtest-dev gnuplot-nox libsuitesparse-dev libopenblas0-pthread nettle-dev git time"
 # "install-deps.sh fuzz": also what make fuzz needs (clang and its libFuzzer runtime).
 [ "${1:-}" = fuzz ] && PACKAGES="$PACKAGES clang libclang-rt-14-dev"
 # "install-deps.sh slurm": also what make test-slurm needs (Slurm 22.05 and munge; installing

@@ -1,5 +1,6 @@
 #include "cli.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cstdlib>
 #include <cmath>
@@ -8,6 +9,7 @@
 #include <unistd.h>
 
 #include "error.hpp"
+#include "provenance.hpp"
 
 namespace fibnet {
 
@@ -48,14 +50,25 @@ int Tool::main(int argc, char** argv, const std::function<void(const po::variabl
   }
 }
 
+void Tool::check_files(const std::vector<RunFile>& inputs, const std::vector<RunFile>& outputs) {
+  check_run_files(inputs, outputs);
+  for (const auto& f : inputs) {
+    auto it = std::find_if(inputs_.begin(), inputs_.end(), [&](const auto& x) { return x.first == f.option; });
+    if (it == inputs_.end()) inputs_.push_back({f.option, {f.path}});
+    else it->second.push_back(f.path);
+  }
+}
+
 Header Tool::header(const std::string& kind, const po::variables_map& vm) const {
   Header h;
   h.kind = kind;
   h.tool = name_;
+  h.add("build", build_description());
+  h.add("libraries", library_versions());
   for (const auto& [key, value] : vm) {
     const auto& v = value.value();
     std::string s;
-    if (auto p = boost::any_cast<double>(&v)) s = fmt(*p);
+    if (auto p = boost::any_cast<double>(&v)) s = shortest(*p);
     else if (auto p = boost::any_cast<std::string>(&v)) s = *p;
     else if (auto p = boost::any_cast<int>(&v)) s = std::to_string(*p);
     else if (auto p = boost::any_cast<long>(&v)) s = std::to_string(*p);
@@ -73,19 +86,18 @@ Header Tool::header(const std::string& kind, const po::variables_map& vm) const 
     if (const char* step = std::getenv("SLURM_STEP_ID")) id += std::string(".") + step;
     h.add("slurm_job", id);
   }
+  // The inputs' SHA-256 (of a list of files: of their sha256sum lines).
+  if (hashes_.empty())
+    for (const auto& [option, paths] : inputs_)
+      hashes_.emplace_back("input_sha256." + option, paths.size() == 1 ? sha256_file(paths[0])
+                                                                        : sha256_files(paths) + " (" + std::to_string(paths.size()) + " files)");
+  for (const auto& kv : hashes_) h.items.push_back(kv);
   return h;
 }
 
 void require(bool ok, const std::string& option, const std::string& what) {
   if (!ok) throw InputError("--" + option + ": " + what);
 }
-
-namespace {
-std::string shortest(double x) {  // the shortest text that reads back to x
-  char buf[40];
-  return std::string(buf, std::to_chars(buf, buf + sizeof buf, x).ptr);
-}
-}  // namespace
 
 std::string Range::text() const {
   return (lo_open ? "(" : "[") + shortest(lo) + ", " + shortest(hi) + (hi_open ? ")" : "]");

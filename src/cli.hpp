@@ -11,6 +11,11 @@ namespace fibnet {
 
 namespace po = boost::program_options;
 
+// An input or output file of a run, with the option that names it.
+struct RunFile {
+  std::string option, path;
+};
+
 class Tool {
  public:
   Tool(std::string name, std::string synopsis, std::string description);
@@ -20,12 +25,18 @@ class Tool {
   // Parses, then runs body; maps exceptions to exit codes with one line on stderr.
   int main(int argc, char** argv, const std::function<void(const po::variables_map&)>& body);
 
-  // A header naming this tool with every option that was given or defaulted.
+  // A header naming this tool with every option that was given or defaulted, the build and the
+  // libraries (provenance.hpp), and the SHA-256 of every input given to check_files.
   Header header(const std::string& kind, const po::variables_map& vm) const;
   const std::string& name() const { return name_; }
 
+  // check_run_files (below), remembering the inputs for header().
+  void check_files(const std::vector<RunFile>& inputs, const std::vector<RunFile>& outputs);
+
  private:
   std::string name_, synopsis_, description_;
+  std::vector<std::pair<std::string, std::vector<std::string>>> inputs_;  // by option
+  mutable std::vector<std::pair<std::string, std::string>> hashes_;      // computed once
 };
 
 // Checks for options: throw InputError("--name: ...") unless the condition holds.
@@ -56,9 +67,6 @@ bool valid_label(const std::string& s);
 // input or another output (the same file after resolving links, '.' and '..'; hard links by
 // identity) is refused, and so is an output that is a directory or whose directory does not
 // exist or cannot be written. Throws InputError naming the option (exit 2).
-struct RunFile {
-  std::string option, path;
-};
 void check_run_files(const std::vector<RunFile>& inputs, const std::vector<RunFile>& outputs);
 
 }  // namespace fibnet

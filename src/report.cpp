@@ -472,13 +472,13 @@ std::string masked(const std::string& path) {
   bool table = false, expect_header = true;
   int blanks = 0;
   auto provenance = [](const std::string& l) {
-    for (const char* p : {"# tool = ", "# param.output = ", "# slurm_job = "})
+    for (const char* p : {"# tool = ", "# build = ", "# param.output = ", "# slurm_job = ", "# input_sha256."})
       if (l.rfind(p, 0) == 0) return true;
     return false;
   };
   while (in.raw(line)) {
     if (in.line_number() == 1) table = line.rfind("# fibnet ", 0) == 0 && line.size() > 2 && line.compare(line.size() - 2, 2, " 2") == 0;
-    if (provenance(line)) { out += line.substr(0, line.find(" = ") + 3) + "*\n"; continue; }
+    if (provenance(line) && line.find(" = ") != std::string::npos) { out += line.substr(0, line.find(" = ") + 3) + "*\n"; continue; }
     if (!table) {  // "key value" records: a solution, a case
       out += (line.rfind("time_", 0) == 0 ? line.substr(0, line.find(' ')) + " *" : line) + "\n";
       continue;

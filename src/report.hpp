@@ -67,8 +67,9 @@ Table cases_table(const std::vector<std::string>& case_files);
 // Each network's state at the end of the strain path against its one-step solve.
 Table path_vs_one_step(const Table& path, const Table& one_step, double lambda1);
 
-// The file with what differs between two runs of the same study masked: time_* columns, the
-// "# tool = " version line and "# param.output" / "# slurm_job" lines (make verify, the tests).
+// The file with what differs between two runs of the same study masked: time_* columns and
+// fields, the tool's version and build, the inputs' SHA-256 (their headers hold the build), the
+// "# param.output" and "# slurm_job" lines (the tests' comparisons of two runs).
 std::string masked(const std::string& path);
 
 }  // namespace fibnet

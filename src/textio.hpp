@@ -12,8 +12,11 @@
 
 namespace fibnet {
 
-// %.17g: the shortest printf format that round-trips every double.
+// %.17g: the shortest printf format that round-trips every double (the data columns).
 std::string fmt(double x);
+// The shortest decimal that reads back to the same double (std::to_chars): header values,
+// where people read them (param.B = 3.8, not 3.7999999999999998).
+std::string shortest(double x);
 
 // Values that are one whitespace-separated token in a file (a solution's network path, a
 // summary's run name): '%', whitespace and control characters are written %XX (two hex
@@ -53,7 +56,7 @@ struct Header {
   int version = 1;      // of the format (tables: 2)
   std::vector<std::pair<std::string, std::string>> items;  // parameters and metadata, in order
   void add(const std::string& key, const std::string& value) { items.emplace_back(key, value); }
-  void add(const std::string& key, double value) { items.emplace_back(key, fmt(value)); }
+  void add(const std::string& key, double value) { items.emplace_back(key, shortest(value)); }
   void write(AtomicFile& out) const;
 };
 

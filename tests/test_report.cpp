@@ -166,9 +166,10 @@ TEST(Report, AccuracyAgainstTheReferenceSetting) {
 
 TEST(Report, MaskHidesTimesAndTheToolVersionOnly) {
   const std::string path = temp("mask.tsv");
-  std::ofstream(path) << "# fibnet summary 2\n# tool = fn-summarize 1.0.0\n# param.output = x\nrun\ttime_solve_s\tpoisson\n"
-                         "a\t0.25\t3\n# end\n";
-  EXPECT_EQ(masked(path), "# fibnet summary 2\n# tool = *\n# param.output = *\nrun\ttime_solve_s\tpoisson\na\t*\t3\n# end\n");
+  std::ofstream(path) << "# fibnet summary 2\n# tool = fn-summarize 1.0.0\n# build = git abc\n# param.B = 3.8\n# param.output = x\n"
+                         "# input_sha256.inputs = 00ff (2 files)\nrun\ttime_solve_s\tpoisson\na\t0.25\t3\n# end\n";
+  EXPECT_EQ(masked(path), "# fibnet summary 2\n# tool = *\n# build = *\n# param.B = 3.8\n# param.output = *\n# input_sha256.inputs = *\n"
+                          "run\ttime_solve_s\tpoisson\na\t*\t3\n# end\n");
   std::ofstream(path) << "# fibnet solution 1\npoisson 3\ntime_solve_s 0.25\n";
   EXPECT_EQ(masked(path), "# fibnet solution 1\npoisson 3\ntime_solve_s *\n");
   std::remove(path.c_str());

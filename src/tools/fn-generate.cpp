@@ -20,7 +20,7 @@ int main(int argc, char** argv) {
       ("output,o", po::value<std::string>()->required(), "output: the raw Voronoi network");
   return tool.main(argc, argv, [&](const po::variables_map& vm) {
     const std::string points = vm["points"].as<std::string>(), output = vm["output"].as<std::string>();
-    check_run_files({}, {{"points", points}, {"output", output}});
+    tool.check_files({}, {{"points", points}, {"output", output}});
     const unsigned long seed = parse_seed(vm["seed"].as<std::string>());
     const long n = seed_count(vm["density"].as<double>());
     require(n >= 5, "density", "gives " + std::to_string(n) + " seed points in the parent box; need at least 5");

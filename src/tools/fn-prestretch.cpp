@@ -25,7 +25,7 @@ int main(int argc, char** argv) {
     require(vm.count("stretch") + vm.count("omega11") == 1, "stretch", "give exactly one of --stretch and --omega11");
     const Physical phys = physical_options(vm, false);
     const double tol = vm["merge-tol"].as<double>();
-    check_run_files({{"input", vm["input"].as<std::string>()}}, {{"output", vm["output"].as<std::string>()}});
+    tool.check_files({{"input", vm["input"].as<std::string>()}}, {{"output", vm["output"].as<std::string>()}});
     const Network raw = read_network(vm["input"].as<std::string>());
     const double p = vm.count("stretch") ? vm["stretch"].as<double>() : stretch_for_alignment(raw, vm["omega11"].as<double>(), tol);
     ClipReport r;

@@ -93,7 +93,7 @@ int main(int argc, char** argv) {
       if (p != "-") inputs.push_back({"inputs", p});
     for (const char* opt : {"paper", "groups", "recorded"})
       if (!vm[opt].defaulted()) inputs.push_back({opt, vm[opt].as<std::string>()});
-    check_run_files(inputs, output == "-" ? std::vector<RunFile>{} : std::vector<RunFile>{{"output", output}});
+    tool.check_files(inputs, output == "-" ? std::vector<RunFile>{} : std::vector<RunFile>{{"output", output}});
     auto tables = [](const std::string& p, const char* kind) { return read_tables(p, kind); };
     auto table = [](const std::string& p, const char* kind) { return read_table(p, kind); };
 

@@ -104,7 +104,7 @@ int main(int argc, char** argv) {
     if (!fibres.empty()) outputs.push_back({"fibres", fibres});
     if (!state.empty()) outputs.push_back({"state", state});
     if (!initial.empty()) inputs.push_back({"initial", initial});
-    check_run_files(inputs, outputs);
+    tool.check_files(inputs, outputs);
     NewtonOptions opt;
     opt.tol = vm["tol"].as<double>();
     opt.load_steps = vm["load-steps"].as<int>();

@@ -86,7 +86,7 @@ int main(int argc, char** argv) {
       ("grid", po::value<std::string>(), "A,B: instead, a table over the grid of two numeric columns "
           "(a row per (A, B) with n and mean, SD, CI half-width of each column; a blank line after each A, for gnuplot)");
   return tool.main(argc, argv, [&](const po::variables_map& vm) {
-    check_run_files({{"input", vm["input"].as<std::string>()}}, {{"output", vm["output"].as<std::string>()}});
+    tool.check_files({{"input", vm["input"].as<std::string>()}}, {{"output", vm["output"].as<std::string>()}});
     const Table t = read_table(vm["input"].as<std::string>());
     if (t.rows.empty()) throw InputError(t.source + ": the table has no rows");
     if (vm.count("grid")) return write_grid(t, vm, tool.header("stats", vm));

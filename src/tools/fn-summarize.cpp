@@ -21,7 +21,7 @@ int main(int argc, char** argv) {
     const auto& inputs = vm["inputs"].as<std::vector<std::string>>();
     std::vector<RunFile> in;
     for (const auto& path : inputs) in.push_back({"inputs", path});
-    check_run_files(in, {{"output", vm["output"].as<std::string>()}});
+    tool.check_files(in, {{"output", vm["output"].as<std::string>()}});
     Table t;
     for (const auto& path : inputs) {
       const Solution s = read_solution(path);

@@ -35,7 +35,10 @@ for f in tables/groups-stats.txt tables/sweep-grid.txt tables/sweep-stats.txt ta
   figures/fig1b.svg figures/fig3.svg figures/fig4.svg figures/fig5.svg figures/fig6.svg figures/fig7.svg; do
   compared=$((compared + 1))
   [ "$W/out/$f" -nt "$W/stamp" ] || { echo "FAIL: $f was not made again"; status=1; }
-  cmp -s "$W/first/$f" "$W/out/$f" || { echo "FAIL: $f differs after the columns were reordered"; status=1; }
+  # (a table's header records its input's SHA-256, which the reordering changes: masked)
+  case $f in *.txt) same() { cmp -s <("$ROOT/build/bin/fn-report" mask "$1" --output -) <("$ROOT/build/bin/fn-report" mask "$2" --output -); } ;;
+    *) same() { cmp -s "$1" "$2"; } ;; esac
+  same "$W/first/$f" "$W/out/$f" || { echo "FAIL: $f differs after the columns were reordered"; status=1; }
 done
 # (the comparison reads the run times too: only its rows without them)
 cmp -s <(grep -v '^| run time' "$W/first/tables/comparison.md") <(grep -v '^| run time' "$W/out/tables/comparison.md") ||

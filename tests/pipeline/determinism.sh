@@ -17,13 +17,15 @@ for run in a b; do
   "$BIN/fn-solve" --network rve-omega.net --output t2.sol --G 720 --label B
   "$BIN/fn-summarize" --output sum.tsv s.sol s2.sol t.sol t2.sol
   "$BIN/fn-stats" --input sum.tsv --output stats.txt --columns poisson,J --test poisson --pair-by network
+  # (its input's SHA-256 is that of a table with run times: masked)
+  "$BIN/fn-report" mask stats.txt --output stats.masked
   grep -v '^time_' s.sol >s.notime
   # the summary without its time_ columns
   "$BIN/fn-report" mask sum.tsv --output sum.notime
   cd - >/dev/null
 done
 status=0
-for f in p.pts raw.net rve.net rve-omega.net s.fib s.notime sum.notime stats.txt; do
+for f in p.pts raw.net rve.net rve-omega.net s.fib s.notime sum.notime stats.masked; do
   if cmp -s "$W/a/$f" "$W/b/$f"; then echo "identical: $f"; else echo "FAIL: $f differs"; status=1; fi
 done
 # A different seed gives a different network.

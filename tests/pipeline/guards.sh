@@ -158,7 +158,7 @@ done
 # ---- 10. CRLF and a byte-order mark: the same network ----
 { printf '\xef\xbb\xbf'; sed 's/$/\r/' rve.net; } >crlf.net
 expect 0 "" -- "$BIN/fn-solve" --network crlf.net --output crlf.sol --G 110 --label A
-strip() { grep -Ev '^(time_|network |# param.network |# param.output )' "$1"; }
+strip() { grep -Ev '^(time_|network |# param.network |# param.output |# input_sha256.network )' "$1"; }
 if cmp -s <(strip a.sol) <(strip crlf.sol); then pass
 else fail "a CRLF network with a BOM solves differently: $(diff <(strip a.sol) <(strip crlf.sol) | head -5)"; fi
 sed 's/$/\r/' sum.tsv >crlf.tsv

@@ -1,0 +1,24 @@
+// Provenance: what an output records of how it was made (README, "File formats"), beside the
+// tool's parameters: the build (git describe of the sources, or the release version), the
+// libraries it was built with, and the SHA-256 of every input file.
+#pragma once
+#include <string>
+#include <vector>
+
+namespace fibnet {
+
+// "git describe --always --dirty" of the sources the tool was built from, read from the build
+// record beside the executable (fibnet-build.txt, written by every build); "release <version>"
+// when it was built from a tarball, or "unknown (no build record beside the tool)".
+std::string build_description();
+
+// "Eigen 3.4.0, Qhull 2020.2..., GSL 2.7.1, Boost 1.74, CHOLMOD 3.0.14, nettle 3.8": the
+// versions the tools were compiled against.
+std::string library_versions();
+
+// The SHA-256 of a file's bytes, in hex (nettle); throws InputError if it cannot be read.
+std::string sha256_file(const std::string& path);
+// The SHA-256 of a list of files: of their "<sha256>  <path>" lines (sha256sum's format).
+std::string sha256_files(const std::vector<std::string>& paths);
+
+}  // namespace fibnet
