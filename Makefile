@@ -266,7 +266,8 @@ $(OUT)/stability/%.case: $$(call rve_of,$$*) $(BIN)/fn-solve pipeline/case.sh da
 	@echo "stability: $$(ls $(@D) | grep -c '\.case$$')/$(words $(STAB_CASES)) cases done" >&2
 $(TAB)/stability.tsv: $(STAB_CASES) $(call inputs,stability,$(STAB_CASES)) $(BIN)/fn-report
 	@mkdir -p $(@D)
-	$(REPORT) cases $(STAB_CASES) --output $@
+	$(file >$(OUT)/stability/cases.list,$(STAB_CASES))
+	$(REPORT) cases --list $(OUT)/stability/cases.list --output $@
 $(TAB)/stability.md: $(TAB)/stability.tsv $(BIN)/fn-report
 	$(REPORT) stability $< --output $@
 # The cases that collapsed without matrix, again with a weak one (G = 100, 10, 1 Pa).

@@ -74,6 +74,7 @@ int main(int argc, char** argv) {
       ("command", po::value<std::string>()->required(), "what to make (above)")
       ("inputs", po::value<std::vector<std::string>>()->default_value({}, ""), "input files")
       ("output,o", po::value<std::string>()->required(), "output file ('-': standard output)")
+      ("list", po::value<std::string>(), "a file naming further inputs, separated by white space (more than a command line holds)")
       ("paper", po::value<std::string>()->default_value("data/paper.txt"), "the paper's values and the claims' thresholds")
       ("groups", po::value<std::string>()->default_value("data/groups.txt"), "the simulation groups (name G_Pa nu_m)")
       ("recorded", po::value<std::string>()->default_value("data/calibration.txt"), "the recorded calibration")
@@ -83,7 +84,12 @@ int main(int argc, char** argv) {
   return tool.main(argc, argv, [&](const po::variables_map& vm) {
     const std::string cmd = vm["command"].as<std::string>();
     const Command& c = find_command(cmd);
-    const auto& in = vm["inputs"].as<std::vector<std::string>>();
+    std::vector<std::string> in = vm["inputs"].as<std::vector<std::string>>();
+    if (vm.count("list")) {
+      LineReader list(vm["list"].as<std::string>());
+      std::vector<std::string> t;
+      while (list.next(t)) in.insert(in.end(), t.begin(), t.end());
+    }
     const size_t n = arity(c);
     if ((n && in.size() != n) || (!n && in.empty()))
       throw InputError(cmd + ": expected " + c.inputs + ", got " + std::to_string(in.size()) + " input(s)");
@@ -91,6 +97,7 @@ int main(int argc, char** argv) {
     std::vector<RunFile> inputs;
     for (const auto& p : in)
       if (p != "-") inputs.push_back({"inputs", p});
+    if (vm.count("list")) inputs.push_back({"list", vm["list"].as<std::string>()});
     for (const char* opt : {"paper", "groups", "recorded"})
       if (!vm[opt].defaulted()) inputs.push_back({opt, vm[opt].as<std::string>()});
     tool.check_files(inputs, output == "-" ? std::vector<RunFile>{} : std::vector<RunFile>{{"output", output}});
