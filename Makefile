@@ -95,7 +95,7 @@ TOOL_NAMES := fn-generate fn-prestretch fn-solve fn-summarize fn-stats fn-report
 TOOLS := $(addprefix $(BIN)/,$(TOOL_NAMES))
 SOURCES := CMakeLists.txt cmake/build-record.cmake $(wildcard src/*.hpp src/*.cpp src/tools/*.cpp)
 
-.PHONY: help print-solve-flags print-net print-seeds print-prestretch fuzz solves array test-slurm strain-path minima sensitivity all tools deps test clean clean-figures groups sweep figures tables calibrate readme reference stability accuracy bench
+.PHONY: verify help print-solve-flags print-net print-seeds print-prestretch fuzz solves array test-slurm strain-path minima sensitivity all tools deps test clean clean-figures groups sweep figures tables calibrate readme reference stability accuracy bench
 
 # ---- make help: the targets and the variables a user may set ---------------------------------
 help:
@@ -106,6 +106,7 @@ help:
 	@echo 'make calibrate | accuracy | stability | bench | fuzz'
 	@echo 'make sensitivity | strain-path | minima    the studies behind the paper'"'"'s numbers'
 	@echo 'make array | test-slurm                    on a Slurm cluster (README, "On a cluster")'
+	@echo 'make verify         regenerate make all into build/verify and compare with the committed figures and README tables'
 	@echo 'make readme | reference | clean | clean-figures'
 	@echo 'variables: OUT=$(OUT) FIG=$(FIG) SEEDS="$(SEEDS)" SWEEP_G="$(SWEEP_G)"'
 	@echo '           SWEEP_NU="$(SWEEP_NU)" RUN="$(RUN)" JOBS=$(JOBS) ARRAY_CHUNK=$(ARRAY_CHUNK)'
@@ -474,6 +475,12 @@ reference: $(TOOLS)
 	$(MAKE) -s OUT=$(OUT)/reduced FIG=$(OUT)/reduced/figures SEEDS="1 2" SWEEP_G="1 110 1310" SWEEP_NU="0 0.25 0.49" groups sweep tables
 	@mkdir -p tests/reference
 	$(REPORT) key-numbers $(addprefix $(OUT)/reduced/tables/,groups-stats.txt sweep-grid.txt sweep-stats.txt) --output tests/reference/reduced.txt
+
+# make verify: the whole study regenerated from raw seeds into a scratch folder and compared
+# with the committed figures and README tables (pipeline/verify.sh), as a user's CI runs it.
+VERIFY_DIR ?= $(BUILD)/verify
+verify: $(TOOLS)
+	pipeline/verify.sh $(VERIFY_DIR)
 
 clean:
 	rm -rf $(OUT) $(BUILD)
