@@ -40,6 +40,7 @@ add_library(fibnet STATIC
   src/voronoi.cpp
   src/clip.cpp
   src/units.cpp
+  src/parameters.cpp
   src/fibre_law.cpp
   src/matrix_law.cpp
   src/rve.cpp

@@ -34,32 +34,29 @@ JOBS ?= 2
 GNUPLOT ?= gnuplot
 
 # ---- parameters from data/ ------------------------------------------------------------------
-param = $(shell awk '$$1 == "$(1)" { print $$2 }' data/model.txt data/calibration.txt)
-row = $(shell awk '$$1 == "$(2)" { $$1 = ""; print }' data/$(1))
-paper = $(shell awk '$$1 == "$(1)" { print $$2 }' data/paper.txt)
-DENSITY ?= $(call param,seed_density)
-PRESTRETCH ?= $(call param,prestretch)
-DENSITY := $(DENSITY)
-PRESTRETCH := $(PRESTRETCH)
-NU_M := $(call param,nu_m)
-# Read once (each $(call param) is an awk process): the defaults of a solve.
-E_F := $(call param,fibre_modulus)
-LAMBDA1 := $(call param,lambda1)
-FIBRE_B := $(call param,fibre_B)
-TOLERANCE := $(call param,tolerance)
-SEEDS ?= $(shell awk '!/^#/ && NF { print $$1 }' data/seeds.txt)
-GROUPS := $(shell awk '!/^#/ && NF { print $$1 }' data/groups.txt)
-$(foreach d,$(shell awk '!/^#/ && NF { print "group_G." $$1 "=" $$2 }' data/groups.txt),$(eval $(d)))
+# The model parameters go to the tools as they are (--config data/model.txt, which the command
+# line overrides); what the Makefile itself needs from data/ is read once into one generated
+# makefile of ':=' definitions (pipeline/data-mk.sh), remade when a data file changes.
+DATA := data/calibration.txt data/seeds.txt data/groups.txt data/sweep.txt data/paper.txt
+include $(BUILD)/data.mk
+$(BUILD)/data.mk: $(DATA) pipeline/data-mk.sh
+	@mkdir -p $(@D)
+	pipeline/data-mk.sh >$@.tmp.$$$$ && mv $@.tmp.$$$$ $@
+MODEL := data/model.txt
+DENSITY ?= $(data.seed_density)
+PRESTRETCH ?= $(data.prestretch)
+SEEDS ?= $(data.seeds)
+GROUPS := $(data.groups)
+SWEEP_G ?= $(data.sweep_G)
+SWEEP_NU ?= $(data.sweep_nu_m)
 group_G = $(group_G.$(1))
-SWEEP_G ?= $(call row,sweep.txt,G)
-SWEEP_NU ?= $(call row,sweep.txt,nu_m)
+# The groups' matrix Poisson's ratio (data/groups.txt: the same in the three).
+NU_M := $(group_nu.NoAg)
 NET := d$(DENSITY)_p$(PRESTRETCH)
 FIRST := $(firstword $(SEEDS))
 
 # (recursive: in a solve's recipe, a field E of its stem overrides E_f; make sensitivity)
-SOLVE_FLAGS = --fibre-modulus $(or $(call field,E,$*),$(E_F)) $(SOLVE_PHYSICAL)
-SOLVE_PHYSICAL := --fibre-radius $(call param,fibre_radius) --concentration $(call param,concentration) \
-  --collagen-density $(call param,collagen_density)
+SOLVE_FLAGS = --config $(MODEL) $(if $(call field,E,$*),--fibre-modulus $(call field,E,$*))
 
 # Field f of a run's stem: $(call field,G,s1_d100_p2.5_G110_nu0.1) = 110.
 field = $(patsubst $(1)%,%,$(filter $(1)%,$(subst _, ,$(2))))
@@ -77,15 +74,14 @@ inputs = $(call manifest_write,$(OUT)/manifests/$(1),$(strip $(2)),$(strip $(fil
 # The stem of a run of network S of the study with the given G and nu_m.
 run_stem = s$(1)_$(NET)_G$(2)_nu$(3)
 # The label a solution carries: its group's name if (G, nu_m) is a group's, else "-".
-$(foreach d,$(shell awk '!/^#/ && NF { print "label." $$2 "." $$3 "=" $$1 }' data/groups.txt),$(eval $(d)))
 label_of = $(or $(label.$(1).$(2)),-)
 # A solve of the run named by the stem $*; fields B (fibre B), L (lambda_1), t (tolerance) and
-# k (initial load steps) are optional, with data/model.txt's values (and 1 step) by default, and
-# so is E (E_f, in SOLVE_FLAGS);
-# r, if given, perturbs the start with that seed (fn-solve --perturb, make minima).
+# k (initial load steps) are optional, with data/model.txt's values (and 1 step) otherwise, and
+# so is E (E_f, in SOLVE_FLAGS); r, if given, perturbs the start with that seed (fn-solve
+# --perturb, make minima).
+override_if = $(if $(call field,$(1),$*),--$(2) $(call field,$(1),$*))
 solve_args = --network $< $(SOLVE_FLAGS) --G $(call field,G,$*) --nu-m $(call field,nu,$*) \
-  --lambda1 $(or $(call field,L,$*),$(LAMBDA1)) --B $(or $(call field,B,$*),$(FIBRE_B)) \
-  --tol $(or $(call field,t,$*),$(TOLERANCE)) --load-steps $(or $(call field,k,$*),1) \
+  $(call override_if,L,lambda1) $(call override_if,B,B) $(call override_if,t,tol) --load-steps $(or $(call field,k,$*),1) \
   --label $(call label_of,$(call field,G,$*),$(call field,nu,$*)) \
   $(if $(call field,r,$*),--perturb $(MINIMA_PERTURB) --perturb-seed $(call field,r,$*))
 solve = $(RUN) $(BIN)/fn-solve $(solve_args)
@@ -139,9 +135,9 @@ $(OUT)/points/%.pts $(OUT)/raw/%.net &: $(BIN)/fn-generate
 	$(BIN)/fn-generate --seed $(call field,s,$*) --density $(call field,d,$*) \
 	  --points $(OUT)/points/$*.pts --output $(OUT)/raw/$*.net
 
-$(OUT)/rve/%.net: $(OUT)/raw/$$(word 1,$$(subst _p, ,$$*)).net $(BIN)/fn-prestretch
+$(OUT)/rve/%.net: $(OUT)/raw/$$(word 1,$$(subst _p, ,$$*)).net $(BIN)/fn-prestretch $(MODEL)
 	@mkdir -p $(@D)
-	$(BIN)/fn-prestretch --input $< --stretch $(call field,p,$*) --output $@
+	$(BIN)/fn-prestretch --input $< --stretch $(call field,p,$*) --config $(MODEL) --output $@
 
 # ---- solves: out/sol without, out/fib with per-fibre output -----------------------------------
 $(OUT)/sol/%.sol: $$(call rve_of,$$*) $(BIN)/fn-solve data/model.txt data/groups.txt
@@ -154,7 +150,7 @@ $(OUT)/fib/%.sol $(OUT)/fib/%.fib &: $$(call rve_of,$$*) $(BIN)/fn-solve data/mo
 	$(solve) --output $(OUT)/fib/$*.sol --fibres $(OUT)/fib/$*.fib
 
 # ---- the three groups (Figs. 3-5): n networks x NoAg/LoAg/HiAg -------------------------------
-group_stem = s$(2)_$(NET)_G$(call group_G,$(1))_nu$(NU_M)
+group_stem = s$(2)_$(NET)_G$(call group_G,$(1))_nu$(group_nu.$(1))
 GROUP_SOLS := $(foreach g,$(GROUPS),$(foreach s,$(SEEDS),$(OUT)/fib/$(call group_stem,$(g),$(s)).sol))
 GROUP_FIBS := $(GROUP_SOLS:.sol=.fib)
 groups: $(TAB)/groups.tsv $(TAB)/groups-stats.txt
@@ -248,7 +244,7 @@ $(OUT)/calibrate/verdict.txt: $(OUT)/calibrate/grid.txt data/calibration.txt $(B
 	$(REPORT) calibration $< --recorded data/calibration.txt --output $@
 $(FIG)/calibration.png $(FIG)/calibration.svg &: figures/calibration.gp figures/common.gp $(OUT)/calibrate/grid.txt data/calibration.txt
 	$(call plot,calibration,calibration,grid='$(OUT)/calibrate/grid.txt'; density=$(DENSITY); prestretch=$(PRESTRETCH); densities='$(CAL_D)'; \
-	  fibres=$(call paper,fibres_per_network); nu=$(call paper,noag_poisson))
+	  fibres=$(paper.fibres_per_network); nu=$(paper.noag_poisson))
 
 # ---- stability (make stability): stiff and extreme cases, each converged or failed with why ---------
 STAB_B ?= 0 0.01 3.8 10 30
@@ -318,7 +314,7 @@ bench: $(TOOLS) $(foreach s,$(SEEDS),$(OUT)/rve/s$(s)_$(NET).net) $(foreach d,$(
 	mv $(OUT)/bench/bench.txt.tmp $(OUT)/bench/bench.txt
 	$(call plot,bench-scaling,bench-scaling,scaling='$(OUT)/bench/scaling.txt')
 print-solve-flags:
-	@echo $(SOLVE_FLAGS) --lambda1 $(LAMBDA1) --B $(FIBRE_B) --tol $(TOLERANCE)
+	@echo $(SOLVE_FLAGS)
 print-net:
 	@echo $(NET)
 print-seeds:
@@ -435,7 +431,7 @@ $(TAB)/sensitivity.md: $(foreach p,$(SENS_PARAMS),$(TAB)/sens-$(p)-grid.txt) dat
 	$(REPORT) sensitivity $(foreach p,$(SENS_PARAMS),$(TAB)/sens-$(p)-grid.txt) --paper data/paper.txt --groups data/groups.txt --output $@
 $(FIG)/sensitivity.png $(FIG)/sensitivity.svg &: figures/sensitivity.gp figures/common.gp $(foreach p,$(SENS_PARAMS),$(TAB)/sens-$(p)-grid.txt) data/paper.txt
 	$(call plot,sensitivity,sensitivity,e='$(TAB)/sens-E-grid.txt'; b='$(TAB)/sens-B-grid.txt'; p='$(TAB)/sens-P-grid.txt'; d='$(TAB)/sens-D-grid.txt'; \
-	  lo=$(call paper,nfm_share_loag_pct); hi=$(call paper,nfm_share_hiag_pct); nu=$(call paper,noag_poisson); \
+	  lo=$(paper.nfm_share_loag_pct); hi=$(paper.nfm_share_hiag_pct); nu=$(paper.noag_poisson); \
 	  G_lo=$(group_G.LoAg); G_hi=$(group_G.HiAg); params='$(foreach p,$(SENS_PARAMS),$(SENS_COLUMN_$(p)))')
 
 # ---- on a Slurm cluster (README, "On a cluster") -----------------------------------------------

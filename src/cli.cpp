@@ -9,6 +9,7 @@
 #include <unistd.h>
 
 #include "error.hpp"
+#include "parameters.hpp"
 #include "provenance.hpp"
 
 namespace fibnet {
@@ -32,6 +33,7 @@ int Tool::main(int argc, char** argv, const std::function<void(const po::variabl
         std::cout << name_ << " " << FIBNET_VERSION << "\n";
         return 0;
       }
+      if (config_ && vm.count("config")) read_config(config_path_ = vm["config"].as<std::string>(), vm);
       po::notify(vm);
     } catch (const po::error& e) {
       throw InputError(std::string("usage: ") + e.what() + " (see --help)");
@@ -50,7 +52,45 @@ int Tool::main(int argc, char** argv, const std::function<void(const po::variabl
   }
 }
 
-void Tool::check_files(const std::vector<RunFile>& inputs, const std::vector<RunFile>& outputs) {
+void Tool::enable_config() {
+  config_ = true;
+  options.add_options()("config", po::value<std::string>(), "read model parameters from this file ('name = value' lines, e.g. "
+                                                            "data/model.txt); the command line overrides it");
+}
+
+void Tool::read_config(const std::string& path, po::variables_map& vm) const {
+  LineReader in(path);
+  std::string line;
+  auto trim = [](const std::string& x) {
+    const size_t a = x.find_first_not_of(" \t"), b = x.find_last_not_of(" \t");
+    return a == std::string::npos ? std::string() : x.substr(a, b - a + 1);
+  };
+  while (in.raw(line)) {
+    line = trim(line.substr(0, line.find('#')));
+    if (line.empty()) continue;
+    const size_t eq = line.find('=');
+    if (eq == std::string::npos) in.fail("expected 'name = value'");
+    const std::string key = trim(line.substr(0, eq)), value = trim(line.substr(eq + 1));
+    const Parameter* p = nullptr;
+    for (const auto& q : parameters())
+      if (key == q.name) p = &q;
+    if (!p) {
+      std::string names;
+      for (const auto& q : parameters()) names += (names.empty() ? "" : ", ") + std::string(q.name);
+      in.fail("unknown parameter '" + key + "' (parameters: " + names + ")");
+    }
+    const double x = in.to_double(value, key.c_str());
+    if (!p->range.contains(x)) in.fail(key + ": must be in " + p->range.text() + ", got " + value);
+    if (!options.find_nothrow(key, false)) continue;     // another tool's parameter
+    if (vm.count(key) && !vm[key].defaulted()) continue;  // given on the command line
+    vm.erase(key);
+    vm.insert({key, po::variable_value(boost::any(x), false)});
+  }
+}
+
+void Tool::check_files(const std::vector<RunFile>& given_inputs, const std::vector<RunFile>& outputs) {
+  std::vector<RunFile> inputs = given_inputs;
+  if (config_ && !config_path_.empty()) inputs.push_back({"config", config_path_});
   check_run_files(inputs, outputs);
   for (const auto& f : inputs) {
     auto it = std::find_if(inputs_.begin(), inputs_.end(), [&](const auto& x) { return x.first == f.option; });
@@ -161,32 +201,6 @@ void check_run_files(const std::vector<RunFile>& inputs, const std::vector<RunFi
     if (::access(dir.c_str(), W_OK | X_OK) != 0)
       throw InputError("--" + o.option + ": '" + o.path + "': directory '" + dir.string() + "' is not writable");
   }
-}
-
-}  // namespace fibnet
-
-namespace fibnet {
-
-void add_physical_options(po::options_description& o, bool with_modulus) {
-  Physical d;
-  // Ranges: physically meaningful, and far enough from overflow that the stress unit
-  // E_f A / s^2 and the side s stay normal doubles.
-  o.add_options()
-      ("fibre-radius", real("fibre-radius", d.fibre_radius * 1e9, {0, 1e4, true}), "fibre radius r [nm], in (0, 1e4]")
-      ("concentration", real("concentration", d.concentration, {0, 1e3, true}), "collagen concentration c [mg/mL], in (0, 1000]")
-      ("collagen-density", real("collagen-density", d.collagen_density * 1e-3, {0, 100, true}), "collagen density rho [g/mL], in (0, 100]");
-  if (with_modulus)
-    o.add_options()("fibre-modulus", real("fibre-modulus", d.fibre_modulus, {0, 1e15, true}), "fibre modulus E_f [Pa], in (0, 1e15]");
-}
-
-Physical physical_options(const po::variables_map& vm, bool with_modulus) {
-  Physical p;
-  p.fibre_radius = vm["fibre-radius"].as<double>() * 1e-9;
-  p.concentration = vm["concentration"].as<double>();
-  p.collagen_density = vm["collagen-density"].as<double>() * 1e3;
-  require(p.volume_fraction() < 1, "concentration", "must be below the collagen density (volume fraction c / rho < 1)");
-  if (with_modulus) p.fibre_modulus = vm["fibre-modulus"].as<double>();
-  return p;
 }
 
 }  // namespace fibnet

@@ -33,8 +33,16 @@ class Tool {
   // check_run_files (below), remembering the inputs for header().
   void check_files(const std::vector<RunFile>& inputs, const std::vector<RunFile>& outputs);
 
+  // Adds --config FILE: model parameters (parameters.hpp) from "name = value" lines, '#'
+  // comments; the command line overrides the file, and a parameter this tool does not take is
+  // skipped (one file serves every tool). Each error names the file and line.
+  void enable_config();
+
  private:
+  void read_config(const std::string& path, po::variables_map& vm) const;
   std::string name_, synopsis_, description_;
+  bool config_ = false;
+  std::string config_path_;
   std::vector<std::pair<std::string, std::vector<std::string>>> inputs_;  // by option
   mutable std::vector<std::pair<std::string, std::string>> hashes_;      // computed once
 };
@@ -69,13 +77,4 @@ bool valid_label(const std::string& s);
 // exist or cannot be written. Throws InputError naming the option (exit 2).
 void check_run_files(const std::vector<RunFile>& inputs, const std::vector<RunFile>& outputs);
 
-}  // namespace fibnet
-
-#include "units.hpp"
-namespace fibnet {
-// --fibre-radius, --concentration, --collagen-density (and --fibre-modulus when with_modulus):
-// the physical constants of doc/model.md section 3, paper values as defaults, in the units
-// people quote, each with its admissible range.
-void add_physical_options(po::options_description& o, bool with_modulus);
-Physical physical_options(const po::variables_map& vm, bool with_modulus);
 }  // namespace fibnet

@@ -2,7 +2,15 @@
 
 #include <cmath>
 
+#include "parameters.hpp"
+
 namespace fibnet {
+
+Physical::Physical()
+    : fibre_modulus(parameter("fibre-modulus").value),
+      fibre_radius(parameter("fibre-radius").value * 1e-9),
+      concentration(parameter("concentration").value),
+      collagen_density(parameter("collagen-density").value * 1e3) {}
 
 double Physical::area() const { return M_PI * fibre_radius * fibre_radius; }
 

@@ -9,11 +9,13 @@
 
 namespace fibnet {
 
+// In SI units; the defaults are the parameters' (parameters.cpp: the paper's values).
 struct Physical {
-  double fibre_modulus = 6.5e6;       // E_f [Pa], paper (Model Formulation)
-  double fibre_radius = 35e-9;        // r [m], paper (fibre diameter 70 nm)
-  double concentration = 1.0;         // c [kg/m^3] = 1.0 mg/mL, paper
-  double collagen_density = 1340.0;   // rho [kg/m^3] = 1.34 g/mL, paper
+  Physical();
+  double fibre_modulus;      // E_f [Pa]
+  double fibre_radius;       // r [m]
+  double concentration;      // c [kg/m^3] (= mg/mL)
+  double collagen_density;   // rho [kg/m^3]
 
   double area() const;                             // A [m^2]
   double volume_fraction() const { return concentration / collagen_density; }

@@ -4,6 +4,7 @@
 
 #include "clip.hpp"
 #include "cli.hpp"
+#include "parameters.hpp"
 #include "error.hpp"
 
 using namespace fibnet;
@@ -21,6 +22,7 @@ int main(int argc, char** argv) {
       ("merge-tol", real("merge-tol", 1e-9, {0, 0.01, false, true}), "merge nodes closer than this [RVE side], in [0, 0.01)")
       ("output,o", po::value<std::string>()->required(), "output: the RVE network");
   add_physical_options(tool.options, false);
+  tool.enable_config();
   return tool.main(argc, argv, [&](const po::variables_map& vm) {
     require(vm.count("stretch") + vm.count("omega11") == 1, "stretch", "give exactly one of --stretch and --omega11");
     const Physical phys = physical_options(vm, false);

@@ -10,6 +10,7 @@
 #include <iostream>
 
 #include "cli.hpp"
+#include "parameters.hpp"
 #include "error.hpp"
 #include "newton.hpp"
 #include "solution.hpp"
@@ -74,14 +75,7 @@ int main(int argc, char** argv) {
           "uniform random amount, along each axis up to this fraction of its shortest fibre, in [0, 0.5]: another start, to find other minima")
       ("perturb-seed", integer("perturb-seed", 1, 1, 2147483647), "RNG seed of --perturb (gsl_rng_mt19937)")
       ("label", label_option("label", "-"), "a name for the run (e.g. its group): 1-64 of A-Z a-z 0-9 . _ + -")
-      ("lambda1", real("lambda1", 1.1, {0, 10, true}), "applied stretch lambda_1, in (0, 10]")
       ("axis", integer("axis", 1, 1, 3), "the loaded axis, 1, 2 or 3 (the paper's: 1); the other two are free")
-      ("G", real("G", 0.0, {0, 1e10}), "matrix shear modulus G [Pa], in [0, 1e10]")
-      ("nu-m", real("nu-m", 0.1, {-1, kMaxNuM, true, false, "the law needs nu_m < 0.5; nearer 0.5 its volumetric stiffness hides equilibrium below rounding"}),
-          "matrix Poisson's ratio nu_m, in (-1, 0.4999]")
-      ("B", real("B", 3.8, {0, 200}), "fibre nonlinearity B, in [0, 200]")
-      ("tol", real("tol", 1e-10, {0, 1e-2, true, false, "a looser tolerance would accept the starting guess"}),
-          "residual tolerance [natural units], in (0, 1e-2]; never below the rounding floor")
       ("load-steps", integer("load-steps", 1, 1, 100000), "initial number of load steps")
       ("max-iterations", integer("max-iterations", 500, 1, 10000000), "Newton iterations per load step")
       ("linear-solver", po::value<std::string>()->default_value("ldlt"),
@@ -89,7 +83,9 @@ int main(int argc, char** argv) {
       ("factorisation", po::value<std::string>()->default_value("auto"),
           "ldlt (Eigen's simplicial LDL^T), cholmod (CHOLMOD's supernodal LL^T), or auto: by size")
       ("verbose,v", "print one line per Newton iteration on stderr");
+  add_parameters(tool.options, {"lambda1", "G", "nu-m", "B", "tol"});
   add_physical_options(tool.options, true);
+  tool.enable_config();
   return tool.main(argc, argv, [&](const po::variables_map& vm) {
     const double l1 = vm["lambda1"].as<double>(), G = vm["G"].as<double>(), nu = vm["nu-m"].as<double>();
     const double B = vm["B"].as<double>();

@@ -91,6 +91,20 @@ J=$(awk '$1 == "J" { print $2 }' nu.sol)
 if awk -v J="$J" 'BEGIN { exit !(J > 0.999 && J < 1.001) }'; then pass; else fail "nu_m = 0.4999 gives J = $J, not ~1"; fi
 absent x.sol
 
+# ---- 4b. --config: each parameter from the file, the command line first, every error with its line ----
+printf '# a study\nB = 5   # nonlinearity\n\nfibre-modulus = 1e7\n' >ok.cfg
+expect 0 "" -- "$BIN/fn-solve" --network rve.net --output cfg.sol --config ok.cfg --B 4 --G 110
+if grep -q '^# param.B = 4$' cfg.sol && grep -q '^# param.fibre-modulus = 1e+07$' cfg.sol && grep -q '^# input_sha256.config = ' cfg.sol; then pass
+else fail "config values and the command line: $(grep '^# param.B\|fibre-modulus\|config' cfg.sol)"; fi
+printf 'B = 3.8\nfibre-modulu = 1e7\n' >typo.cfg
+expect 2 "typo.cfg:2: unknown parameter 'fibre-modulu'" -- "$BIN/fn-solve" --network rve.net --output x.sol --config typo.cfg
+printf 'nu-m = 0.5\n' >nu.cfg
+expect 2 "nu.cfg:1: nu-m: must be in \(-1, 0.4999\]" -- "$BIN/fn-solve" --network rve.net --output x.sol --config nu.cfg
+printf 'B 3.8\n' >eq.cfg
+expect 2 "eq.cfg:1: expected 'name = value'" -- "$BIN/fn-prestretch" --input raw.net --stretch 2 --output x.net --config eq.cfg
+expect 2 "is the input --config" -- "$BIN/fn-solve" --network rve.net --output ok.cfg --config ok.cfg
+absent x.sol x.net
+
 # ---- 5. every range message names the flag that was given ----
 expect 2 "^fn-solve: --concentration: must be in \(0, 1000\], got inf" -- "$BIN/fn-solve" --network rve.net --output x.sol --concentration inf
 expect 2 "^fn-solve: --fibre-radius: must be in \(0, 10000\], got 1e\+300" -- "$BIN/fn-solve" --network rve.net --output x.sol --fibre-radius 1e300

@@ -1,0 +1,59 @@
+#include "parameters.hpp"
+
+#include <stdexcept>
+
+#include "matrix_law.hpp"
+
+namespace fibnet {
+
+const std::vector<Parameter>& parameters() {
+  // Ranges: physically meaningful, and far enough from overflow that the stress unit E_f A / s^2
+  // and the side s stay normal doubles.
+  static const std::vector<Parameter> table = {
+      {"fibre-modulus", "Pa", 6.5e6, {0, 1e15, true}, "fibre modulus E_f", "paper, Model Formulation: E_f = 6.5 MPa"},
+      {"fibre-radius", "nm", 35, {0, 1e4, true}, "fibre radius r", "paper: fibre diameter 70 nm"},
+      {"concentration", "mg/mL", 1.0, {0, 1e3, true}, "collagen concentration c", "paper: collagen concentration 1.0 mg/mL"},
+      {"collagen-density", "g/mL", 1.34, {0, 100, true}, "collagen density rho", "paper: collagen density 1.34 g/mL"},
+      {"B", "-", 3.8, {0, 200}, "fibre nonlinearity B (Eq. 1)", "paper, Model Formulation: B = 3.8 (from ref. 55)"},
+      {"lambda1", "-", 1.1, {0, 10, true}, "applied stretch lambda_1", "paper, Model Solution: 10% strain"},
+      {"G", "Pa", 0, {0, 1e10}, "matrix shear modulus G (Eq. 3)", "paper: 0, 110, 720 Pa for NoAg, LoAg, HiAg (data/groups.txt)"},
+      {"nu-m", "-", 0.1,
+       {-1, kMaxNuM, true, false, "the law needs nu_m < 0.5; nearer 0.5 its volumetric stiffness hides equilibrium below rounding"},
+       "matrix Poisson's ratio nu_m (Eq. 3)", "paper: nu_m = 0.1 for the three groups (ref. 45)"},
+      {"tol", "natural", 1e-10, {0, 1e-2, true, false, "a looser tolerance would accept the starting guess"},
+       "residual tolerance of the solve; never below the rounding floor", "this project (doc/model.md 6)"},
+  };
+  return table;
+}
+
+const Parameter& parameter(const std::string& name) {
+  for (const auto& p : parameters())
+    if (name == p.name) return p;
+  throw std::out_of_range("no parameter '" + name + "'");
+}
+
+void add_parameters(po::options_description& o, const std::vector<std::string>& names) {
+  for (const auto& n : names) {
+    const Parameter& p = parameter(n);
+    const std::string unit = std::string(p.unit) == "-" ? "" : std::string(" [") + p.unit + "]";
+    const std::string doc = std::string(p.doc) + unit + ", in " + p.range.text() + " (" + p.source + ")";
+    o.add_options()(p.name, real(p.name, p.value, p.range), doc.c_str());
+  }
+}
+
+void add_physical_options(po::options_description& o, bool with_modulus) {
+  add_parameters(o, {"fibre-radius", "concentration", "collagen-density"});
+  if (with_modulus) add_parameters(o, {"fibre-modulus"});
+}
+
+Physical physical_options(const po::variables_map& vm, bool with_modulus) {
+  Physical p;
+  p.fibre_radius = vm["fibre-radius"].as<double>() * 1e-9;
+  p.concentration = vm["concentration"].as<double>();
+  p.collagen_density = vm["collagen-density"].as<double>() * 1e3;
+  require(p.volume_fraction() < 1, "concentration", "must be below the collagen density (volume fraction c / rho < 1)");
+  if (with_modulus) p.fibre_modulus = vm["fibre-modulus"].as<double>();
+  return p;
+}
+
+}  // namespace fibnet
