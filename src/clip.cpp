@@ -55,16 +55,20 @@ struct UnionFind {
 
 }  // namespace
 
-Network prestretch_and_clip(const Network& raw, double p, double merge_tol, ClipReport* report) {
-  if (!(p >= 1.0)) throw InputError("prestretch p must be >= 1 (got " + fmt(p) + ")");
-  if (!(merge_tol >= 0)) throw InputError("merge tolerance must be >= 0");
-  ClipReport rep;
-  rep.stretch = p;
-  rep.raw_nodes = raw.nodes();
-  rep.raw_fibres = raw.size();
+namespace {
 
-  // 1-2. Stretch and clip. Interior nodes keep their raw order; each cut makes a boundary node.
-  Network net;
+// The network's nodes and fibres in the making: a fibre's ends index net's nodes.
+struct Draft {
+  Network net;                // nodes (X, face); its fibres are in `fibres`
+  std::vector<Fibre> fibres;
+  std::vector<char> alive;    // per node, once components are known
+};
+
+// 1-2. Stretch by diag(p, 1, 1) and clip to the RVE. Interior nodes keep their raw order; each
+//      cut makes a boundary node, placed exactly on its face.
+Draft stretch_and_clip(const Network& raw, double p, ClipReport& rep) {
+  Draft d;
+  Network& net = d.net;
   std::vector<int> interior_id(raw.nodes(), -1);
   auto node = [&](const Eigen::Vector3d& x, int face) {
     net.X.push_back(x);
@@ -76,7 +80,6 @@ Network prestretch_and_clip(const Network& raw, double p, double merge_tol, Clip
     Eigen::Vector3d x = raw.X[i].cwiseProduct(stretch);
     if (inside(x)) interior_id[i] = node(x, 0);
   }
-  std::vector<Fibre> fibres;
   for (const auto& f : raw.fibres) {
     const Eigen::Vector3d a = raw.X[f.a].cwiseProduct(stretch), b = raw.X[f.b].cwiseProduct(stretch);
     double t0, t1;
@@ -88,13 +91,18 @@ Network prestretch_and_clip(const Network& raw, double p, double merge_tol, Clip
       x[face_axis(face)] = face_coordinate(face);  // exactly on the face
       return node(x, face);
     };
-    fibres.push_back({end(f.a, t0, f0), end(f.b, t1, f1)});
+    d.fibres.push_back({end(f.a, t0, f0), end(f.b, t1, f1)});
   }
-  rep.clipped_fibres = static_cast<int>(fibres.size());
-  if (fibres.empty()) throw InputError("no fibre of the network reaches the RVE");
+  rep.clipped_fibres = static_cast<int>(d.fibres.size());
+  if (d.fibres.empty()) throw InputError("no fibre of the network reaches the RVE");
+  return d;
+}
 
-  // 3. Merge nodes closer than merge_tol (hash grid of cell merge_tol; the representative is a
-  //    boundary node if the group has one, so that the merged node stays on its face).
+// 3. Merge nodes closer than merge_tol (hash grid of cell merge_tol; the representative is a
+//    boundary node if the group has one, so that the merged node stays on its face), then drop
+//    the fibres that became zero-length or duplicates.
+void merge_close_nodes(Draft& d, double merge_tol, ClipReport& rep) {
+  const Network& net = d.net;
   UnionFind uf(net.nodes());
   if (merge_tol > 0) {
     std::map<std::array<long, 3>, std::vector<int>> grid;
@@ -126,81 +134,112 @@ Network prestretch_and_clip(const Network& raw, double p, double merge_tol, Clip
   }
   std::set<std::pair<int, int>> seen;
   std::vector<Fibre> kept;
-  for (auto f : fibres) {
+  for (auto f : d.fibres) {
     f.a = uf.find(f.a), f.b = uf.find(f.b);
     if (f.a == f.b) { ++rep.zero_length_fibres; continue; }
     if (!seen.insert({std::min(f.a, f.b), std::max(f.a, f.b)}).second) { ++rep.duplicate_fibres; continue; }
     kept.push_back(f);
   }
   for (int i = 0; i < net.nodes(); ++i) rep.merged_nodes += uf.find(i) != i;
+  d.fibres = std::move(kept);
+}
 
-  // 4. Largest connected component, among the nodes that still carry a fibre.
+// 4. The largest connected component, among the nodes that still carry a fibre.
+void keep_largest_component(Draft& d, ClipReport& rep) {
+  const int n = d.net.nodes();
   using Graph = boost::adjacency_list<boost::vecS, boost::vecS, boost::undirectedS>;
-  Graph g(net.nodes());
-  std::vector<int> degree(net.nodes(), 0);
-  for (const auto& f : kept) {
+  Graph g(n);
+  std::vector<int> degree(n, 0);
+  for (const auto& f : d.fibres) {
     boost::add_edge(f.a, f.b, g);
     ++degree[f.a], ++degree[f.b];
   }
-  std::vector<int> comp(net.nodes());
+  std::vector<int> comp(n);
   int ncomp = boost::connected_components(g, comp.data());
   std::vector<int> comp_size(ncomp, 0);
-  for (int i = 0; i < net.nodes(); ++i) comp_size[comp[i]] += degree[i] > 0;
+  for (int i = 0; i < n; ++i) comp_size[comp[i]] += degree[i] > 0;
   int giant = static_cast<int>(std::max_element(comp_size.begin(), comp_size.end()) - comp_size.begin());
-  std::vector<char> alive(net.nodes(), 0);
-  for (int i = 0; i < net.nodes(); ++i) {
-    alive[i] = degree[i] > 0 && comp[i] == giant;
-    rep.component_nodes += degree[i] > 0 && !alive[i];
+  d.alive.assign(n, 0);
+  for (int i = 0; i < n; ++i) {
+    d.alive[i] = degree[i] > 0 && comp[i] == giant;
+    rep.component_nodes += degree[i] > 0 && !d.alive[i];
   }
   std::vector<Fibre> giant_fibres;
-  for (const auto& f : kept)
-    if (alive[f.a]) giant_fibres.push_back(f);
+  for (const auto& f : d.fibres)
+    if (d.alive[f.a]) giant_fibres.push_back(f);
     else ++rep.component_fibres;
+  d.fibres = std::move(giant_fibres);
+}
 
-  // 5. Prune dangling parts. Boundary nodes move with the faces, so tie them all to one
-  //    virtual "ground" vertex: a part of the network that reaches the ground only through a
-  //    single node (an articulation point) can turn about that node at no cost and carries no
-  //    load. The load-bearing network is the union of the biconnected components that contain
-  //    the ground; everything else goes. A dangling end (an interior node of degree 1, and
-  //    repeatedly) is the simplest such part.
+// 5. Prune what carries no load. Boundary nodes move with the faces, so tie them all to one
+//    virtual "ground" vertex: a part of the network that reaches the ground only through a
+//    single node (an articulation point) can turn about that node at no cost and carries no
+//    load. The load-bearing network is the union of the biconnected components that contain
+//    the ground; everything else goes. A dangling end (an interior node of degree 1, and
+//    repeatedly) is the simplest such part.
+void prune_unloaded(Draft& d, ClipReport& rep) {
+  const Network& net = d.net;
   using EdgeProps = boost::property<boost::edge_index_t, std::size_t>;
   using BGraph = boost::adjacency_list<boost::vecS, boost::vecS, boost::undirectedS, boost::no_property, EdgeProps>;
   const int ground = net.nodes();
   BGraph bg(net.nodes() + 1);
   std::size_t edge_count = 0;
-  for (const auto& f : giant_fibres) boost::add_edge(f.a, f.b, edge_count++, bg);
+  for (const auto& f : d.fibres) boost::add_edge(f.a, f.b, edge_count++, bg);
   for (int i = 0; i < net.nodes(); ++i)
-    if (alive[i] && net.face[i] != 0) boost::add_edge(i, ground, edge_count++, bg);
+    if (d.alive[i] && net.face[i] != 0) boost::add_edge(i, ground, edge_count++, bg);
   std::vector<std::size_t> block(edge_count);
   boost::biconnected_components(bg, boost::make_iterator_property_map(block.begin(), boost::get(boost::edge_index, bg)));
   std::vector<char> grounded_block(edge_count, 0);
-  for (std::size_t e = giant_fibres.size(); e < edge_count; ++e) grounded_block[block[e]] = 1;
-  std::vector<char> fibre_alive(giant_fibres.size());
+  for (std::size_t e = d.fibres.size(); e < edge_count; ++e) grounded_block[block[e]] = 1;
   std::vector<char> used(net.nodes(), 0);
-  for (std::size_t k = 0; k < giant_fibres.size(); ++k) {
-    fibre_alive[k] = grounded_block[block[k]];
-    if (fibre_alive[k]) used[giant_fibres[k].a] = used[giant_fibres[k].b] = 1;
-    else ++rep.pruned_fibres;
+  std::vector<Fibre> loaded;
+  for (std::size_t k = 0; k < d.fibres.size(); ++k) {
+    if (grounded_block[block[k]]) {
+      loaded.push_back(d.fibres[k]);
+      used[d.fibres[k].a] = used[d.fibres[k].b] = 1;
+    } else {
+      ++rep.pruned_fibres;
+    }
   }
   for (int i = 0; i < net.nodes(); ++i) {
-    if (alive[i] && !used[i]) ++rep.pruned_nodes;
-    alive[i] = alive[i] && used[i];
+    if (d.alive[i] && !used[i]) ++rep.pruned_nodes;
+    d.alive[i] = d.alive[i] && used[i];
   }
+  d.fibres = std::move(loaded);
+}
 
-  // Compact, keeping the order.
+// The live nodes and fibres as a network, in their order.
+Network compact(const Draft& d, ClipReport& rep) {
+  const Network& net = d.net;
   Network out;
   std::vector<int> new_id(net.nodes(), -1);
   for (int i = 0; i < net.nodes(); ++i)
-    if (alive[i]) {
+    if (d.alive[i]) {
       new_id[i] = out.nodes();
       out.X.push_back(net.X[i]);
       out.face.push_back(net.face[i]);
       rep.boundary_nodes += net.face[i] != 0;
     }
-  for (size_t k = 0; k < giant_fibres.size(); ++k)
-    if (fibre_alive[k]) out.fibres.push_back({new_id[giant_fibres[k].a], new_id[giant_fibres[k].b]});
+  for (const auto& f : d.fibres) out.fibres.push_back({new_id[f.a], new_id[f.b]});
   rep.nodes = out.nodes();
   rep.fibres = out.size();
+  return out;
+}
+
+}  // namespace
+
+Network prestretch_and_clip(const Network& raw, double p, double merge_tol, ClipReport* report) {
+  if (!(p >= 1.0)) throw InputError("prestretch p must be >= 1 (got " + fmt(p) + ")");
+  if (!(merge_tol >= 0)) throw InputError("merge tolerance must be >= 0");
+  ClipReport rep;
+  rep.stretch = p;
+  rep.raw_nodes = raw.nodes();
+  rep.raw_fibres = raw.size();
+  Draft d = stretch_and_clip(raw, p, rep);
+  merge_close_nodes(d, merge_tol, rep);
+  keep_largest_component(d, rep);
+  prune_unloaded(d, rep);
+  const Network out = compact(d, rep);
   if (out.size() == 0 || rep.boundary_nodes == 0)
     throw InputError("nothing of the network is left in the RVE after clipping and pruning");
   if (report) *report = rep;

@@ -7,9 +7,9 @@
 // Both analyse the pattern once and refactorise many times. factorise() says whether the matrix
 // is positive definite. The pivots and a direction of negative curvature (for the stability
 // certificate and leaving a saddle) come from an LDL^T, made on demand for the CHOLMOD backend.
+// CHOLMOD stays out of this header (an Impl in factorisation.cpp): a user of the library does not
+// compile against SuiteSparse.
 #pragma once
-#include <Eigen/CholmodSupport>
-#include <Eigen/SparseCholesky>
 #include <memory>
 
 #include "rve.hpp"
@@ -21,6 +21,9 @@ enum class Backend { kAuto, kEigenLdlt, kCholmod };
 class Factorisation {
  public:
   Factorisation(Backend backend, const SparseMatrix& pattern);
+  ~Factorisation();
+  Factorisation(const Factorisation&) = delete;
+  Factorisation& operator=(const Factorisation&) = delete;
   bool factorise(const SparseMatrix& A);  // true if A is positive definite
   Eigen::VectorXd solve(const Eigen::VectorXd& b) const;
   Backend backend() const { return backend_; }
@@ -32,14 +35,9 @@ class Factorisation {
   Eigen::VectorXd negative_curvature_direction();
 
  private:
-  using LDLT = Eigen::SimplicialLDLT<SparseMatrix, Eigen::Lower>;
-  using LLT = Eigen::CholmodSupernodalLLT<SparseMatrix, Eigen::Lower>;
-  const LDLT& ldlt();
+  struct Impl;
   Backend backend_;
-  LDLT ldlt_;
-  std::unique_ptr<LLT> llt_;
-  SparseMatrix last_;
-  bool ldlt_current_ = false;
+  std::unique_ptr<Impl> impl_;
 };
 
 // The backend kAuto picks for a system of n unknowns.

@@ -18,8 +18,8 @@
 namespace fibnet {
 
 struct FibreLaw {
-  explicit FibreLaw(double B = 3.8);
-  double B;  // nonlinearity, paper (Model Formulation): 3.8
+  explicit FibreLaw(double B);
+  const double B;  // nonlinearity (the paper's 3.8: parameters.cpp); const: c_ below is made from it
 
   double force(double lambda) const;      // F / (E_f A)
   double stiffness(double lambda) const;  // dF/dlambda = exp(B eps) lambda

@@ -21,7 +21,7 @@ constexpr double kMaxNuM = 0.4999;
 
 struct MatrixLaw {
   MatrixLaw(double G, double nu);  // throws InputError unless G >= 0 and -1 < nu <= kMaxNuM
-  double G, nu, beta;
+  const double G, nu, beta;  // const: beta is made from nu
 
   double energy(const Eigen::Vector3d& l) const;            // Psi; +inf if J <= 0
   Eigen::Vector3d gradient(const Eigen::Vector3d& l) const;  // dPsi/dl_i

@@ -82,3 +82,19 @@ INSTANTIATE_TEST_SUITE_P(Prestretch, RveNetwork, ::testing::Values(1.0, 1.5, 2.5
                          [](const ::testing::TestParamInfo<double>& i) { return "p" + std::to_string(i.index); });
 
 }  // namespace
+
+// Qhull's own failure (here: coplanar seeds, no 3D tessellation) is a NumericalError that
+// carries qhull's message, and nothing is printed on stderr.
+TEST(Voronoi, QhullFailureIsAnErrorWithItsMessageAndNoOutput) {
+  Points flat;
+  for (int i = 0; i < 10; ++i) flat.push_back({0.1 * i, 0.05 * i * i, 0.0});
+  testing::internal::CaptureStderr();
+  try {
+    voronoi(flat);
+    ADD_FAILURE() << "coplanar seeds were tessellated";
+  } catch (const NumericalError& e) {
+    EXPECT_NE(std::string(e.what()).find("qhull failed with exit code"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("QH"), std::string::npos) << "qhull's message: " << e.what();
+  }
+  EXPECT_EQ(testing::internal::GetCapturedStderr(), "");
+}

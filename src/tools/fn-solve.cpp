@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <gsl/gsl_rng.h>
 #include <memory>
+#include <optional>
 #include <iostream>
 
 #include "cli.hpp"
@@ -53,6 +54,132 @@ void perturb_interior(const Rve& rve, Eigen::VectorXd& q, double fraction, int s
   for (Eigen::Index i = 0; i + 2 < q.size(); ++i) q[i] += fraction * h[i] * (2 * gsl_rng_uniform(rng.get()) - 1);
 }
 
+// The run's files, by option.
+struct Files {
+  std::string network, output, fibres, state, initial, outcome;
+  std::vector<RunFile> inputs() const {
+    std::vector<RunFile> in{{"network", network}};
+    if (!initial.empty()) in.push_back({"initial", initial});
+    return in;
+  }
+  std::vector<RunFile> outputs() const {
+    std::vector<RunFile> out{{"output", output}};
+    for (const auto& [option, path] : {std::pair<const char*, const std::string&>{"outcome", outcome}, {"fibres", fibres}, {"state", state}})
+      if (!path.empty()) out.push_back({option, path});
+    return out;
+  }
+};
+
+Files run_files(const po::variables_map& vm) {
+  auto opt = [&](const char* name) { return vm.count(name) ? vm[name].as<std::string>() : std::string(); };
+  return {opt("network"), opt("output"), opt("fibres"), opt("state"), opt("initial"), opt("outcome")};
+}
+
+NewtonOptions solver_options(const po::variables_map& vm) {
+  NewtonOptions opt;
+  opt.tol = vm["tol"].as<double>();
+  opt.load_steps = vm["load-steps"].as<int>();
+  opt.max_iterations = vm["max-iterations"].as<int>();
+  opt.verbose = vm.count("verbose") > 0;
+  const std::string ls = vm["linear-solver"].as<std::string>();
+  require(ls == "ldlt" || ls == "pcg", "linear-solver", "must be ldlt or pcg");
+  opt.linear_solver = ls == "pcg" ? LinearSolver::kPcg : LinearSolver::kLdlt;
+  const std::string fa = vm["factorisation"].as<std::string>();
+  require(fa == "auto" || fa == "ldlt" || fa == "cholmod", "factorisation", "must be auto, ldlt or cholmod");
+  opt.backend = fa == "ldlt" ? Backend::kEigenLdlt : fa == "cholmod" ? Backend::kCholmod : Backend::kAuto;
+  return opt;
+}
+
+// Where the solve starts: the reference (none), a state (--initial), either perturbed (--perturb).
+std::optional<Start> starting_state(const Rve& rve, const po::variables_map& vm, const std::string& initial, int axis) {
+  const double perturb = vm["perturb"].as<double>();
+  if (initial.empty() && perturb == 0) return std::nullopt;
+  Start start;
+  if (!initial.empty()) {
+    const State st = read_state(initial);
+    if (st.axis != axis) throw InputError(initial + ": a state loaded along axis " + std::to_string(st.axis + 1) + ", not --axis " + std::to_string(axis + 1));
+    start.q = rve.state(st.x, st.lambda, initial);
+    start.lambda1 = st.lambda[axis];
+  } else {
+    start.q = rve.affine_state(1, 1, 1);
+  }
+  if (perturb > 0) perturb_interior(rve, start.q, perturb, vm["perturb-seed"].as<int>());
+  return start;
+}
+
+// fn-solve --outcome: how the solve ended, as data.
+Solution outcome_record(const NewtonResult& r, Status status, const std::string& reason) {
+  Solution o;
+  o.add("status", status_name(status));
+  o.add("reason", encode_token(reason.empty() ? "-" : reason));
+  o.add("iterations", r.iterations);
+  o.add("load_steps", r.load_steps);
+  o.add("halvings", r.halvings);
+  o.add("escapes", r.escapes);
+  o.add("residual", r.residual);
+  o.add("residual_bound", r.tolerance);
+  o.add("inertia_negative", r.inertia.negative);
+  o.add("lambda_min", r.inertia.lambda_min);
+  o.add("time_solve_s", r.seconds);
+  return o;
+}
+
+// The solution's fields (README, "File formats"): the run, the answer in Pa, how it was found.
+Solution results(const po::variables_map& vm, const Files& files, const Network& net, const Rve& rve, const NewtonResult& r,
+                 const Measures& m, const Physical& phys, double side, double unit) {
+  const int axis = vm["axis"].as<int>() - 1;
+  Solution s;
+  s.add("label", vm["label"].as<std::string>());
+  s.add("network", encode_token(files.network));
+  s.add("seed", net.meta_or("seed", "-"));
+  s.add("seed_density", net.meta_or("seed_density", "-"));
+  s.add("prestretch", net.meta_or("prestretch", "-"));
+  s.add("omega_11", net.meta_or("omega_11", "-"));
+  s.add("fibres", net.size());
+  s.add("nodes", net.nodes());
+  s.add("dofs", rve.dofs());
+  s.add("side_um", side * 1e6);
+  s.add("G_Pa", vm["G"].as<double>());
+  s.add("nu_m", vm["nu-m"].as<double>());
+  s.add("B", vm["B"].as<double>());
+  s.add("E_f_Pa", phys.fibre_modulus);
+  s.add("lambda1", m.lambda[0]);
+  s.add("lambda2", m.lambda[1]);
+  s.add("lambda3", m.lambda[2]);
+  s.add("J", m.J);
+  s.add("poisson", m.poisson);
+  const char* names[] = {"col", "nfm", "tot"};
+  const Eigen::Matrix3d* tensors[] = {&m.sigma_col, &m.sigma_nfm, &m.sigma_tot};
+  for (int k = 0; k < 3; ++k)
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j)
+        s.add("sigma_" + std::string(names[k]) + "_" + std::to_string(i + 1) + std::to_string(j + 1) + "_Pa", (*tensors[k])(i, j) * unit);
+  s.add("nfm_share", m.sigma_tot(axis, axis) != 0 ? m.sigma_nfm(axis, axis) / m.sigma_tot(axis, axis) : 0.0);
+  s.add("mean_fibre_stretch", m.mean_stretch);
+  s.add("tension_fraction", m.tension);
+  s.add("compression_fraction", m.compression);
+  s.add("energy", r.energy);
+  s.add("status", status_name(r.status));
+  s.add("iterations", r.iterations);
+  s.add("load_steps", r.load_steps);
+  s.add("halvings", r.halvings);
+  s.add("escapes", r.escapes);
+  s.add("residual", r.residual);
+  s.add("residual_bound", r.tolerance);
+  s.add("residual_floor", r.floor);
+  s.add("stable", r.inertia.stable() ? 1 : 0);
+  s.add("inertia_positive", r.inertia.positive);
+  s.add("inertia_negative", r.inertia.negative);
+  s.add("certificate_shift", r.inertia.shift);
+  s.add("lambda_min", r.inertia.lambda_min);
+  s.add("lateral_stiffness", r.inertia.lateral);
+  s.add("time_solve_s", r.seconds);
+  s.add("time_assembly_s", r.seconds_assembly);
+  s.add("time_factorisation_s", r.seconds_factorisation);
+  s.add("cg_iterations", r.cg_iterations);
+  return s;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -87,148 +214,52 @@ int main(int argc, char** argv) {
   add_physical_options(tool.options, true);
   tool.enable_config();
   return tool.main(argc, argv, [&](const po::variables_map& vm) {
-    const double l1 = vm["lambda1"].as<double>(), G = vm["G"].as<double>(), nu = vm["nu-m"].as<double>();
-    const double B = vm["B"].as<double>();
-    const int axis = vm["axis"].as<int>() - 1;
-    const std::string network = vm["network"].as<std::string>(), output = vm["output"].as<std::string>();
-    const std::string fibres = vm.count("fibres") ? vm["fibres"].as<std::string>() : "";
-    const std::string state = vm.count("state") ? vm["state"].as<std::string>() : "";
-    const std::string initial = vm.count("initial") ? vm["initial"].as<std::string>() : "";
-    const std::string outcome = vm.count("outcome") ? vm["outcome"].as<std::string>() : "";
-    std::vector<RunFile> inputs{{"network", network}}, outputs{{"output", output}};
-    if (!outcome.empty()) outputs.push_back({"outcome", outcome});
-    if (!fibres.empty()) outputs.push_back({"fibres", fibres});
-    if (!state.empty()) outputs.push_back({"state", state});
-    if (!initial.empty()) inputs.push_back({"initial", initial});
-    tool.check_files(inputs, outputs);
-    NewtonOptions opt;
-    opt.tol = vm["tol"].as<double>();
-    opt.load_steps = vm["load-steps"].as<int>();
-    opt.max_iterations = vm["max-iterations"].as<int>();
-    opt.verbose = vm.count("verbose") > 0;
-    const std::string ls = vm["linear-solver"].as<std::string>();
-    require(ls == "ldlt" || ls == "pcg", "linear-solver", "must be ldlt or pcg");
-    opt.linear_solver = ls == "pcg" ? LinearSolver::kPcg : LinearSolver::kLdlt;
-    const std::string fa = vm["factorisation"].as<std::string>();
-    require(fa == "auto" || fa == "ldlt" || fa == "cholmod", "factorisation", "must be auto, ldlt or cholmod");
-    opt.backend = fa == "ldlt" ? Backend::kEigenLdlt : fa == "cholmod" ? Backend::kCholmod : Backend::kAuto;
+    const Files files = run_files(vm);
+    tool.check_files(files.inputs(), files.outputs());
+    const NewtonOptions opt = solver_options(vm);
     const Physical phys = physical_options(vm, true);
+    const double l1 = vm["lambda1"].as<double>();
+    const int axis = vm["axis"].as<int>() - 1;
 
-    const Network net = read_network(network);
+    const Network net = read_network(files.network);
     validate_rve(net);
     const double side = phys.side(net.total_length());
     const double unit = phys.stress_unit(side);  // Pa per natural stress unit
-    const Rve rve(net, FibreLaw{B}, MatrixLaw(G / unit, nu), axis);
-    Start start;
-    if (!initial.empty()) {
-      const State st = read_state(initial);
-      if (st.axis != axis) throw InputError(initial + ": a state loaded along axis " + std::to_string(st.axis + 1) + ", not --axis " + std::to_string(axis + 1));
-      start.q = rve.state(st.x, st.lambda, initial);
-      start.lambda1 = st.lambda[axis];
-    }
-    const double perturb = vm["perturb"].as<double>();
-    if (initial.empty() && perturb > 0) start.q = rve.affine_state(1, 1, 1);
-    if (perturb > 0) perturb_interior(rve, start.q, perturb, vm["perturb-seed"].as<int>());
-    const bool from = !initial.empty() || perturb > 0;
-    const NewtonResult r = solve(rve, l1, opt, from ? &start : nullptr);
-    // The outcome as data (--outcome), whether or not the solve gave an answer; then exit 1
-    // with the reason where it did not.
-    auto record = [&](Status status, const std::string& reason) {
-      if (outcome.empty()) return;
-      Solution o;
-      o.add("status", status_name(status));
-      o.add("reason", encode_token(reason.empty() ? "-" : reason));
-      o.add("iterations", r.iterations);
-      o.add("load_steps", r.load_steps);
-      o.add("halvings", r.halvings);
-      o.add("escapes", r.escapes);
-      o.add("residual", r.residual);
-      o.add("residual_bound", r.tolerance);
-      o.add("inertia_negative", r.inertia.negative);
-      o.add("lambda_min", r.inertia.lambda_min);
-      o.add("time_solve_s", r.seconds);
-      write_solution(outcome, o, tool.header("outcome", vm));
-    };
-    auto fail = [&](Status status, const std::string& reason) {
-      record(status, reason);
-      throw NumericalError(reason);
-    };
+    const Rve rve(net, FibreLaw{vm["B"].as<double>()}, MatrixLaw(vm["G"].as<double>() / unit, vm["nu-m"].as<double>()), axis);
+    const auto start = starting_state(rve, vm, files.initial, axis);
+    const NewtonResult r = solve(rve, l1, opt, start ? &*start : nullptr);
     if (opt.verbose)
       std::fprintf(stderr, "certificate: pivots %d+ %d-, shift %g, lambda_min %.6g, lateral stiffness %.6g (ratio to 100x shift %.6g)\n",
                    r.inertia.positive, r.inertia.negative, r.inertia.shift, r.inertia.lambda_min, r.inertia.lateral, r.inertia.lateral_ratio);
+    // The outcome as data (--outcome), whether or not the solve gave an answer; then exit 1
+    // with the reason where it did not.
+    auto fail = [&](Status status, const std::string& reason) {
+      if (!files.outcome.empty()) write_solution(files.outcome, outcome_record(r, status, reason), tool.header("outcome", vm));
+      throw NumericalError(reason);
+    };
     if (!r.converged()) fail(r.status, r.reason);
     const Measures m = measure(rve, r.q, l1);
-
-    Solution s;
-    s.add("label", vm["label"].as<std::string>());
-    s.add("network", encode_token(network));
-    s.add("seed", net.meta_or("seed", "-"));
-    s.add("seed_density", net.meta_or("seed_density", "-"));
-    s.add("prestretch", net.meta_or("prestretch", "-"));
-    s.add("omega_11", net.meta_or("omega_11", "-"));
-    s.add("fibres", net.size());
-    s.add("nodes", net.nodes());
-    s.add("dofs", rve.dofs());
-    s.add("side_um", side * 1e6);
-    s.add("G_Pa", G);
-    s.add("nu_m", nu);
-    s.add("B", B);
-    s.add("E_f_Pa", phys.fibre_modulus);
-    s.add("lambda1", m.lambda[0]);
-    s.add("lambda2", m.lambda[1]);
-    s.add("lambda3", m.lambda[2]);
-    s.add("J", m.J);
-    s.add("poisson", m.poisson);
-    const char* names[] = {"col", "nfm", "tot"};
-    const Eigen::Matrix3d* tensors[] = {&m.sigma_col, &m.sigma_nfm, &m.sigma_tot};
-    for (int k = 0; k < 3; ++k)
-      for (int i = 0; i < 3; ++i)
-        for (int j = 0; j < 3; ++j)
-          s.add("sigma_" + std::string(names[k]) + "_" + std::to_string(i + 1) + std::to_string(j + 1) + "_Pa", (*tensors[k])(i, j) * unit);
-    s.add("nfm_share", m.sigma_tot(axis, axis) != 0 ? m.sigma_nfm(axis, axis) / m.sigma_tot(axis, axis) : 0.0);
-    s.add("mean_fibre_stretch", m.mean_stretch);
-    s.add("tension_fraction", m.tension);
-    s.add("compression_fraction", m.compression);
-    s.add("energy", r.energy);
-    s.add("status", status_name(r.status));
-    s.add("iterations", r.iterations);
-    s.add("load_steps", r.load_steps);
-    s.add("halvings", r.halvings);
-    s.add("escapes", r.escapes);
-    s.add("residual", r.residual);
-    s.add("residual_bound", r.tolerance);
-    s.add("residual_floor", r.floor);
-    s.add("stable", r.inertia.stable() ? 1 : 0);
-    s.add("inertia_positive", r.inertia.positive);
-    s.add("inertia_negative", r.inertia.negative);
-    s.add("certificate_shift", r.inertia.shift);
-    s.add("lambda_min", r.inertia.lambda_min);
-    s.add("lateral_stiffness", r.inertia.lateral);
-    s.add("time_solve_s", r.seconds);
-    s.add("time_assembly_s", r.seconds_assembly);
-    s.add("time_factorisation_s", r.seconds_factorisation);
-    s.add("cg_iterations", r.cg_iterations);
+    const Solution s = results(vm, files, net, rve, r, m, phys, side, unit);
     // A number this tool prints is the answer: a NaN or infinity anywhere is a failure.
     for (const auto& [key, value] : s.fields) {
       const double x = std::strtod(value.c_str(), nullptr);
       if (value != "-" && (std::isnan(x) || std::isinf(x)))
         fail(Status::kNonFinite, "the result '" + key + "' is not finite (" + value + ")");
     }
-    const Header h = tool.header("solution", vm);
     // The outputs stand or fall together: the solution last, and the others removed if it fails.
     std::vector<std::string> written;
     try {
-      if (!fibres.empty()) {
-        write_fibres(fibres, rve, r.q, l1, tool.header("fibres", vm), phys.fibre_modulus * phys.area());
-        written.push_back(fibres);
+      if (!files.fibres.empty()) {
+        write_fibres(files.fibres, rve, r.q, l1, tool.header("fibres", vm), phys.fibre_modulus * phys.area());
+        written.push_back(files.fibres);
       }
-      if (!state.empty()) {
-        write_state(state, State{axis, m.lambda, rve.positions(r.q, l1)}, tool.header("state", vm));
-        written.push_back(state);
+      if (!files.state.empty()) {
+        write_state(files.state, State{axis, m.lambda, rve.positions(r.q, l1)}, tool.header("state", vm));
+        written.push_back(files.state);
       }
-      write_solution(output, s, h);
-      written.push_back(output);
-      record(r.status, "");
+      write_solution(files.output, s, tool.header("solution", vm));
+      written.push_back(files.output);
+      if (!files.outcome.empty()) write_solution(files.outcome, outcome_record(r, r.status, ""), tool.header("outcome", vm));
     } catch (...) {
       for (const auto& f : written) std::remove(f.c_str());
       throw;

@@ -64,6 +64,46 @@ void write_grid(const Table& t, const po::variables_map& vm, Header h) {
   out.commit();
 }
 
+// The design of the comparison: rows grouped by one column, and paired across groups by
+// another (the subject: the same network in every group), both in order of first appearance.
+struct Design {
+  const Table& t;
+  int gcol, pcol;
+  std::vector<std::string> groups, subjects;
+  Design(const Table& table, const std::string& group_by, const std::string& pair_by)
+      : t(table), gcol(table.column(group_by)), pcol(table.column(pair_by)) {
+    for (const auto& row : t.rows) {
+      if (std::find(groups.begin(), groups.end(), row[gcol]) == groups.end()) groups.push_back(row[gcol]);
+      if (std::find(subjects.begin(), subjects.end(), row[pcol]) == subjects.end()) subjects.push_back(row[pcol]);
+    }
+  }
+  size_t group_of(size_t r) const { return std::find(groups.begin(), groups.end(), t.rows[r][gcol]) - groups.begin(); }
+  size_t subject_of(size_t r) const { return std::find(subjects.begin(), subjects.end(), t.rows[r][pcol]) - subjects.begin(); }
+  // The column's values per group.
+  std::vector<std::vector<double>> by_group(const std::string& column) const {
+    const auto x = t.numbers(column);
+    std::vector<std::vector<double>> g(groups.size());
+    for (size_t r = 0; r < t.rows.size(); ++r) g[group_of(r)].push_back(x[r]);
+    return g;
+  }
+  // Paired values: [group][subject], requiring each subject once in each group.
+  std::vector<std::vector<double>> paired(const std::string& column) const {
+    const auto x = t.numbers(column);
+    std::vector<std::vector<double>> g(groups.size(), std::vector<double>(subjects.size()));
+    std::vector<std::vector<int>> count(groups.size(), std::vector<int>(subjects.size(), 0));
+    for (size_t r = 0; r < t.rows.size(); ++r) {
+      g[group_of(r)][subject_of(r)] = x[r];
+      ++count[group_of(r)][subject_of(r)];
+    }
+    for (size_t gi = 0; gi < groups.size(); ++gi)
+      for (size_t si = 0; si < subjects.size(); ++si)
+        if (count[gi][si] != 1)
+          throw InputError(t.source + ": subject '" + subjects[si] + "' appears " + std::to_string(count[gi][si]) + " times in group '" + groups[gi] +
+                           "'; pairing needs exactly once");
+    return g;
+  }
+};
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -90,39 +130,13 @@ int main(int argc, char** argv) {
     const Table t = read_table(vm["input"].as<std::string>());
     if (t.rows.empty()) throw InputError(t.source + ": the table has no rows");
     if (vm.count("grid")) return write_grid(t, vm, tool.header("stats", vm));
-    const int gcol = t.column(vm["group-by"].as<std::string>());
     const bool pairing = vm["pair-by"].as<std::string>() != "none";
-    const int pcol = pairing ? t.column(vm["pair-by"].as<std::string>()) : gcol;
-    // Groups in order of first appearance; subjects likewise.
-    std::vector<std::string> groups, subjects;
-    for (const auto& row : t.rows) {
-      if (std::find(groups.begin(), groups.end(), row[gcol]) == groups.end()) groups.push_back(row[gcol]);
-      if (std::find(subjects.begin(), subjects.end(), row[pcol]) == subjects.end()) subjects.push_back(row[pcol]);
-    }
-    auto by_group = [&](const std::string& column) {
-      const auto x = t.numbers(column);
-      std::vector<std::vector<double>> g(groups.size());
-      for (size_t r = 0; r < t.rows.size(); ++r)
-        g[std::find(groups.begin(), groups.end(), t.rows[r][gcol]) - groups.begin()].push_back(x[r]);
-      return g;
-    };
-    // Paired values: [group][subject], requiring each subject once in each group.
-    auto paired = [&](const std::string& column) {
-      const auto x = t.numbers(column);
-      std::vector<std::vector<double>> g(groups.size(), std::vector<double>(subjects.size()));
-      std::vector<std::vector<int>> count(groups.size(), std::vector<int>(subjects.size(), 0));
-      for (size_t r = 0; r < t.rows.size(); ++r) {
-        size_t gi = std::find(groups.begin(), groups.end(), t.rows[r][gcol]) - groups.begin();
-        size_t si = std::find(subjects.begin(), subjects.end(), t.rows[r][pcol]) - subjects.begin();
-        g[gi][si] = x[r];
-        ++count[gi][si];
-      }
-      for (size_t gi = 0; gi < groups.size(); ++gi)
-        for (size_t si = 0; si < subjects.size(); ++si)
-          if (count[gi][si] != 1)
-            throw InputError(t.source + ": subject '" + subjects[si] + "' appears " + std::to_string(count[gi][si]) + " times in group '" + groups[gi] + "'; pairing needs exactly once");
-      return g;
-    };
+    const Design d(t, vm["group-by"].as<std::string>(), pairing ? vm["pair-by"].as<std::string>() : vm["group-by"].as<std::string>());
+    const auto& groups = d.groups;
+    const auto& subjects = d.subjects;
+    auto by_group = [&](const std::string& column) { return d.by_group(column); };
+    auto paired = [&](const std::string& column) { return d.paired(column); };
+    const int pcol = d.pcol;
 
     Header h = tool.header("stats", vm);
     h.add("groups", std::to_string(groups.size()));
