@@ -136,15 +136,17 @@ std::string sweep_markdown(const Table& grid) {
   return md.str();
 }
 
-std::string size_markdown(const Table& grid) {
+std::string size_markdown(const Table& grid, const std::map<double, std::string>& group_names) {
   Markdown md;
   md.header = {"seed density", "group", "n", "fibres", "Poisson's ratio (mean, SD, 95% CI half-width)", "σ11 tot [Pa] (mean, SD, CI)", "time per solve [s]", "iterations"};
-  for (size_t r = 0; r < grid.rows.size(); ++r)
-    md.rows.push_back({grid.at(r, "seed_density"), grid.number(r, "G_Pa") == 0 ? "NoAg" : "G = " + grid.at(r, "G_Pa") + " Pa", grid.at(r, "n"),
+  for (size_t r = 0; r < grid.rows.size(); ++r) {
+    const auto g = group_names.find(grid.number(r, "G_Pa"));
+    md.rows.push_back({grid.at(r, "seed_density"), g != group_names.end() ? g->second : "G = " + grid.at(r, "G_Pa") + " Pa", grid.at(r, "n"),
                        strf("%.0f", grid.number(r, "mean_fibres")),
                        strf("%.3f, %.3f, %.3f", grid.number(r, "mean_poisson"), grid.number(r, "sd_poisson"), grid.number(r, "ci95_half_poisson")),
                        strf("%.1f, %.1f, %.1f", grid.number(r, "mean_sigma_tot_11_Pa"), grid.number(r, "sd_sigma_tot_11_Pa"), grid.number(r, "ci95_half_sigma_tot_11_Pa")),
                        strf("%.3f", grid.number(r, "mean_time_solve_s")), strf("%.0f", grid.number(r, "mean_iterations"))});
+  }
   return md.str();
 }
 

@@ -45,7 +45,7 @@ std::vector<std::string> stat_groups(const Tables& stats);  // in the order of t
 std::string groups_markdown(const Tables& stats);
 std::string tests_markdown(const Tables& stats);
 std::string sweep_markdown(const Table& grid);
-std::string size_markdown(const Table& grid);
+std::string size_markdown(const Table& grid, const std::map<double, std::string>& group_names);
 std::string path_markdown(const Table& grid, const std::map<double, std::string>& group_names);
 std::string table_markdown(const Tables& t);  // any table file, every block as it is
 std::string stability_markdown(const Table& cases);

@@ -80,7 +80,7 @@ inline void report(const std::string& name, const std::string& text) {
   quietly([&] { table_markdown(t); });
   for (const auto& b : t.blocks) {
     quietly([&] { sweep_markdown(b); });
-    quietly([&] { size_markdown(b); });
+    quietly([&] { size_markdown(b, {{0, "NoAg"}}); });
     quietly([&] { path_markdown(b, {{0, "NoAg"}}); });
     quietly([&] { stability_markdown(b); });
     quietly([&] { accuracy_table(b, "1"); });

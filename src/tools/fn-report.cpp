@@ -23,7 +23,7 @@ const Command kCommands[] = {
     {"groups", "GROUP_STATS", "per group: mean ± 95% CI of each variable (Markdown)"},
     {"tests", "GROUP_STATS", "the ANOVA and the post hoc t-tests (Markdown)"},
     {"sweep", "SWEEP_GRID", "the (G, nu_m) grid: mean ± SD over the networks (Markdown)"},
-    {"size", "SIZE_GRID", "the RVE-size study (Markdown)"},
+    {"size", "SIZE_GRID", "the RVE-size study (Markdown; --groups)"},
     {"path", "PATH_GRID", "the strain path: a row per group and step (Markdown; --groups)"},
     {"table", "TABLE", "any table file, every block as it is (Markdown)"},
     {"text", "FILE", "a text file as a code block (Markdown)"},
@@ -58,6 +58,12 @@ std::string help_text() {
       "value and threshold). Every column is found by its name. Commands:\n";
   for (const auto& c : kCommands) s += strf("  %-17s %s\n  %-17s   %s\n", c.name, c.inputs, "", c.what);
   return s;
+}
+
+std::map<double, std::string> group_names(const std::string& path) {
+  std::map<double, std::string> m;
+  for (const auto& g : read_groups(path)) m[g.G] = g.name;
+  return m;
 }
 
 std::map<std::string, double> group_G(const std::string& path) {
@@ -110,11 +116,9 @@ int main(int argc, char** argv) {
     if (cmd == "groups") text = groups_markdown(tables(in[0], "stats"));
     else if (cmd == "tests") text = tests_markdown(tables(in[0], "stats"));
     else if (cmd == "sweep") text = sweep_markdown(table(in[0], "stats"));
-    else if (cmd == "size") text = size_markdown(table(in[0], "stats"));
+    else if (cmd == "size") text = size_markdown(table(in[0], "stats"), group_names(vm["groups"].as<std::string>()));
     else if (cmd == "path") {
-      std::map<double, std::string> names;
-      for (const auto& g : read_groups(vm["groups"].as<std::string>())) names[g.G] = g.name;
-      text = path_markdown(table(in[0], "stats"), names);
+      text = path_markdown(table(in[0], "stats"), group_names(vm["groups"].as<std::string>()));
     } else if (cmd == "table") {
       LineReader first(in[0]);
       std::string line;
