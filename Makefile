@@ -268,8 +268,8 @@ $(TAB)/stability.tsv: $(STAB_CASES) $(call inputs,stability,$(STAB_CASES)) $(BIN
 $(TAB)/stability.md: $(TAB)/stability.tsv $(BIN)/fn-report
 	$(REPORT) stability $< --output $@
 # The cases that collapsed without matrix, again with a weak one (G = 100, 10, 1 Pa).
-$(TAB)/stability-collapse.tsv: $(TAB)/stability.tsv pipeline/collapse-evidence.sh $(BIN)/fn-solve
-	pipeline/collapse-evidence.sh $< $(OUT)/rve $(NET) -- $(RUN) $(BIN)/fn-solve $(SOLVE_FLAGS) --nu-m $(NU_M) >$@.tmp.$$$$ && mv $@.tmp.$$$$ $@
+$(TAB)/stability-collapse.tsv: $(TAB)/stability.tsv pipeline/collapse-evidence.sh $(BIN)/fn-solve $(BIN)/fn-summarize $(BIN)/fn-report
+	pipeline/collapse-evidence.sh $< $(OUT)/rve $(NET) $@ $(BIN) -- $(RUN) $(BIN)/fn-solve $(SOLVE_FLAGS) --nu-m $(NU_M)
 $(TAB)/stability-collapse.md: $(TAB)/stability-collapse.tsv $(BIN)/fn-report
 	$(REPORT) table $< --output $@
 

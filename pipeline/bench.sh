@@ -15,8 +15,6 @@ rm -rf "$W/solves" && mkdir -p "$W/solves"
 FLAGS=$(make -s print-solve-flags)
 NET=$(make -s print-net)
 SEEDS=$(make -s print-seeds)
-# The index of the column named $2 in the table $1's header row (tab-separated, README "File formats").
-col() { awk -F'\t' -v n="$2" '!/^#/ { for (i = 1; i <= NF; i++) if ($i == n) { print i; exit } print "no column " n > "/dev/stderr"; exit 1 }' "$1"; }
 exec > >(tee "$W/bench.txt.tmp")
 
 echo "# fibnet bench 1"
@@ -37,30 +35,10 @@ for solver in ldlt pcg; do
   done
   $BIN/fn-summarize --output "$W/$solver.tsv" "$W"/solves/"${solver}"_r*.sol
 done
-summary() {  # TABLE: per group median/min/max time, median iterations, assembly and factorisation shares
-  local t=$1
-  awk -F'\t' -v cl="$(col "$t" label)" -v ct="$(col "$t" time_solve_s)" -v ca="$(col "$t" time_assembly_s)" \
-      -v cf="$(col "$t" time_factorisation_s)" -v ci="$(col "$t" iterations)" -v cn="$(col "$t" fibres)" '
-    function med(a, n,   i, j, x) { for (i = 1; i <= n; i++) for (j = i + 1; j <= n; j++) if (a[j] < a[i]) { x = a[i]; a[i] = a[j]; a[j] = x }
-      return n % 2 ? a[(n + 1) / 2] : (a[n / 2] + a[n / 2 + 1]) / 2 }
-    !/^#/ && h++ { g = $cl; n[g]++; T[g, n[g]] = $ct; I[g, n[g]] = $ci; A[g] += $ca; F[g] += $cf; S[g] += $ct; N[g] += $cn }
-    END { for (k = 1; k <= 3; k++) { g = k == 1 ? "NoAg" : k == 2 ? "LoAg" : "HiAg"; m = n[g]
-      for (i = 1; i <= m; i++) { t[i] = T[g, i]; it[i] = I[g, i] }
-      mn = t[1]; mx = t[1]; for (i = 1; i <= m; i++) { if (t[i] < mn) mn = t[i]; if (t[i] > mx) mx = t[i] }
-      printf "%-5s %5d %6.0f %9.2f %9.2f %9.2f %6g %7.0f%% %7.0f%% %7.0f%%\n", g, m, N[g] / m, 1e3 * med(t, m), 1e3 * mn, 1e3 * mx,
-        med(it, m), 100 * A[g] / S[g], 100 * F[g] / S[g], 100 * (S[g] - A[g] - F[g]) / S[g] } }' "$t"
-}
 echo "## 1. per-solve wall time, the paper's networks ($R repetitions of the 15 group runs)"
 echo
-echo "### sparse LDL^T (ours)"
-echo "group  runs fibres median_ms    min_ms    max_ms  iters assembly factorise    rest"
-summary "$W/ldlt.tsv"
-echo
-echo "### baseline: Jacobi-preconditioned CG for each Newton step (fn-solve --linear-solver pcg)"
-echo "group  runs fibres median_ms    min_ms    max_ms  iters assembly   cg-solve    rest"
-summary "$W/pcg.tsv"
-echo
-paste <(summary "$W/ldlt.tsv") <(summary "$W/pcg.tsv") | awk '{ printf "ratio pcg / ldlt, %s median: %.1f\n", $1, $14 / $4 }'
+echo "sparse LDL^T (ours), then the baseline: Jacobi-preconditioned CG for each Newton step (fn-solve --linear-solver pcg)"
+$BIN/fn-report timing "$W/ldlt.tsv" "$W/pcg.tsv" --output -
 echo
 
 # ---- 2. the whole paper from clean ------------------------------------------------------------
@@ -96,9 +74,6 @@ for d in ${BENCH_DENSITIES:-170 1700 17000}; do
     printf '%s\t%s\t%s\t%s\n' "$fib" "$t" "$((mem / 1024))" "${g%:*}" >>"$W/scaling.txt"
   done
 done
-for g in NoAg HiAg; do
-  awk -F'\t' -v g="$g" '$4 == g { x = log($1); y = log($2); n++; sx += x; sy += y; sxx += x * x; sxy += x * y }
-    END { b = (n * sxy - sx * sy) / (n * sxx - sx * sx); printf "fitted exponent, %s: time ~ fibres^%.2f\n", g, b }' "$W/scaling.txt"
-done
 echo '# end' >>"$W/scaling.txt"
+$BIN/fn-report scaling "$W/scaling.txt" --output -
 exec >&- 2>&-

@@ -8,6 +8,8 @@
 #include "error.hpp"
 #include "stats.hpp"
 
+#include <gsl/gsl_fit.h>
+
 namespace fibnet {
 
 std::string strf(const char* format, ...) {
@@ -466,6 +468,107 @@ std::string calibration_verdict(const Table& g, const Values& rec, const std::st
   return out + strf("recorded in %s: seed_density %g prestretch %g: %s\n", rec.source.c_str(), rd, rp, rd == d && rp == p ? "agrees" : "DIFFERS from the verdict");
 }
 
+// ---- make bench ----------------------------------------------------------------------------------
+namespace {
+struct Timing {
+  std::string group;
+  int runs;
+  double fibres, median, lo, hi, iterations, assembly, factorise, rest;
+};
+std::vector<Timing> timings(const Table& t) {
+  std::vector<std::string> groups;
+  for (size_t r = 0; r < t.rows.size(); ++r)
+    if (std::find(groups.begin(), groups.end(), t.at(r, "label")) == groups.end()) groups.push_back(t.at(r, "label"));
+  std::vector<Timing> out;
+  for (const auto& g : groups) {
+    std::vector<double> time, it;
+    double fib = 0, asm_s = 0, fac_s = 0, total = 0;
+    for (size_t r = 0; r < t.rows.size(); ++r) {
+      if (t.at(r, "label") != g) continue;
+      time.push_back(t.number(r, "time_solve_s"));
+      it.push_back(t.number(r, "iterations"));
+      fib += t.number(r, "fibres"), asm_s += t.number(r, "time_assembly_s"), fac_s += t.number(r, "time_factorisation_s");
+      total += time.back();
+    }
+    const int n = static_cast<int>(time.size());
+    out.push_back({g, n, fib / n, median(time), *std::min_element(time.begin(), time.end()), *std::max_element(time.begin(), time.end()),
+                   median(it), 100 * asm_s / total, 100 * fac_s / total, 100 * (total - asm_s - fac_s) / total});
+  }
+  return out;
+}
+}  // namespace
+
+std::string timing_text(const Table& ours, const Table* baseline) {
+  auto table = [](const std::vector<Timing>& v) {
+    std::string s = "group  runs fibres median_ms    min_ms    max_ms  iters assembly factorise    rest\n";
+    for (const auto& x : v)
+      s += strf("%-5s %5d %6.0f %9.2f %9.2f %9.2f %6g %7.0f%% %7.0f%% %7.0f%%\n", x.group.c_str(), x.runs, x.fibres, 1e3 * x.median, 1e3 * x.lo,
+                1e3 * x.hi, x.iterations, x.assembly, x.factorise, x.rest);
+    return s;
+  };
+  const auto a = timings(ours);
+  std::string out = table(a);
+  if (baseline) {
+    const auto b = timings(*baseline);
+    out += "\n" + table(b) + "\n";
+    for (const auto& x : a)
+      for (const auto& y : b)
+        if (x.group == y.group) out += strf("ratio baseline / ours, %s median: %.1f\n", x.group.c_str(), y.median / x.median);
+  }
+  return out;
+}
+
+std::string scaling_fits(const Table& t) {
+  std::vector<std::string> groups;
+  for (size_t r = 0; r < t.rows.size(); ++r)
+    if (std::find(groups.begin(), groups.end(), t.at(r, "group")) == groups.end()) groups.push_back(t.at(r, "group"));
+  std::string out;
+  for (const auto& g : groups) {
+    std::vector<double> x, y;
+    for (size_t r = 0; r < t.rows.size(); ++r)
+      if (t.at(r, "group") == g) x.push_back(std::log(t.number(r, "fibres"))), y.push_back(std::log(t.number(r, "time_s")));
+    if (x.size() < 2) {
+      out += "fitted exponent, " + g + ": - (fewer than two sizes)\n";
+      continue;
+    }
+    double c0, c1, cov00, cov01, cov11, sumsq;
+    gsl_fit_linear(x.data(), 1, y.data(), 1, x.size(), &c0, &c1, &cov00, &cov01, &cov11, &sumsq);
+    out += strf("fitted exponent, %s: time ~ fibres^%.2f\n", g.c_str(), c1);
+  }
+  return out;
+}
+
+// ---- make stability: the collapsed cases with weak matrices --------------------------------------
+Table collapse_table(const Table& runs) {
+  std::map<std::string, std::map<double, double>> lat;  // case -> G -> smaller lateral stretch
+  std::vector<std::string> order;
+  for (size_t r = 0; r < runs.rows.size(); ++r) {
+    const std::string run = decode_token(runs.at(r, "run"));
+    const size_t u = run.rfind("_G");
+    if (u == std::string::npos) throw InputError(runs.source + ": run '" + run + "' is not named <case>_G<G>");
+    const std::string name = run.substr(0, u);
+    if (!lat.count(name)) order.push_back(name);
+    lat[name][runs.number(r, "G_Pa")] = std::min(runs.number(r, "lambda2"), runs.number(r, "lambda3"));
+  }
+  Table t;
+  std::vector<double> Gs;
+  for (const auto& [G, l] : lat[order.empty() ? "" : order[0]]) Gs.push_back(G);
+  std::sort(Gs.rbegin(), Gs.rend());
+  t.columns = {"case"};
+  for (double G : Gs) t.columns.push_back("lat_G" + strf("%g", G));
+  t.columns.push_back("exponent");
+  for (const auto& name : order) {
+    const auto& m = lat[name];
+    if (m.size() != Gs.size()) throw InputError(runs.source + ": case " + name + " lacks a G of the others");
+    std::vector<std::string> row{name};
+    for (double G : Gs) row.push_back(strf("%.4g", m.at(G)));
+    // lambda_lat ~ G^k between the largest and the smallest G
+    row.push_back(strf("%.3f", std::log(m.at(Gs.front()) / m.at(Gs.back())) / std::log(Gs.front() / Gs.back())));
+    t.rows.push_back(row);
+  }
+  return t;
+}
+
 // ---- masking -------------------------------------------------------------------------------------
 std::string masked(const std::string& path) {
   LineReader in(path);
@@ -474,12 +577,13 @@ std::string masked(const std::string& path) {
   bool table = false, expect_header = true;
   int blanks = 0;
   auto provenance = [](const std::string& l) {
-    for (const char* p : {"# tool = ", "# build = ", "# param.output = ", "# slurm_job = ", "# input_sha256."})
+    for (const char* p : {"# tool = ", "# build = ", "# param.output = ", "# input_sha256."})
       if (l.rfind(p, 0) == 0) return true;
     return false;
   };
   while (in.raw(line)) {
     if (in.line_number() == 1) table = line.rfind("# fibnet ", 0) == 0 && line.size() > 2 && line.compare(line.size() - 2, 2, " 2") == 0;
+    if (line.rfind("# slurm_job = ", 0) == 0) continue;  // present only where Slurm ran the tool
     if (provenance(line) && line.find(" = ") != std::string::npos) { out += line.substr(0, line.find(" = ") + 3) + "*\n"; continue; }
     if (!table) {  // "key value" records: a solution, a case
       out += (line.rfind("time_", 0) == 0 ? line.substr(0, line.find(' ')) + " *" : line) + "\n";

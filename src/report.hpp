@@ -67,9 +67,22 @@ Table cases_table(const std::vector<std::string>& case_files);
 // Each network's state at the end of the strain path against its one-step solve.
 Table path_vs_one_step(const Table& path, const Table& one_step, double lambda1);
 
+// make bench: per group of a summary (runs repeated), the median, smallest and largest solve
+// time, the median iterations and the shares of assembly and factorisation (text table); with a
+// baseline summary, the ratio of the medians.
+std::string timing_text(const Table& ours, const Table* baseline);
+// make bench: the power law time ~ fibres^b fitted per group (least squares on the logarithms,
+// gsl_fit_linear) to a scaling table (fibres time_s peak_MiB group).
+std::string scaling_fits(const Table& scaling);
+// make stability: for each collapsed case solved again with weak matrices (a summary of runs
+// named <case>_G<G>), the smaller lateral stretch at each G and the exponent k of
+// lambda_lat ~ G^k between the largest and smallest G.
+Table collapse_table(const Table& runs);
+
 // The file with what differs between two runs of the same study masked: time_* columns and
 // fields, the tool's version and build, the inputs' SHA-256 (their headers hold the build), the
-// "# param.output" and "# slurm_job" lines (the tests' comparisons of two runs).
+// "# param.output" line; the "# slurm_job" line (only where Slurm ran the tool) is dropped (the
+// tests' comparisons of two runs).
 std::string masked(const std::string& path);
 
 }  // namespace fibnet

@@ -3,6 +3,7 @@
 // from its threshold in the paper values, and a claim without its data says so.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -180,4 +181,21 @@ TEST(Report, KeyNumbersByName) {
   const Table grid = parse_table("grid", "# fibnet stats 2\nnu_m\tG_Pa\tn\tmean_poisson\tsd_poisson\n0.1\t110\t5\t0.8\t0.01\n# end\n", "stats");
   const Tables ss = parse_tables("s", "# fibnet stats 2\n# block pearson: r\ntest\tx\ty\tn\tr\tp\npearson\ta\tb\t9\t-0.99\t1e-9\n# end\n", "stats");
   EXPECT_EQ(key_numbers(gs, grid, ss), "group.NoAg.poisson 3.1000000000000001\nsweep.G110.nu0.1.poisson 0.8\nsweep.pearson_r -0.99\n");
+}
+
+TEST(Report, ScalingFitsTheExponentOfAnExactPowerLaw) {
+  const Table t = parse_table("scaling", "# fibnet scaling 2\nfibres\ttime_s\tpeak_MiB\tgroup\n100\t0.001\t9\tNoAg\n1000\t0.0316227766\t9\tNoAg\n"
+                                         "10000\t1\t9\tNoAg\n100\t2\t9\tHiAg\n# end\n", "scaling");
+  EXPECT_EQ(scaling_fits(t), "fitted exponent, NoAg: time ~ fibres^1.50\nfitted exponent, HiAg: - (fewer than two sizes)\n");
+}
+
+TEST(Report, CollapseExponentBetweenTheLargestAndSmallestModulus) {
+  // lambda_lat = 0.01 G^0.4: k = 0.4 whatever the order of the runs.
+  std::string text = "# fibnet summary 2\nrun\tG_Pa\tlambda2\tlambda3\n";
+  for (double G : {1.0, 100.0, 10.0}) text += "s1_B30_L1.5_G" + fmt(G) + "\t" + fmt(G) + "\t" + fmt(0.01 * std::pow(G, 0.4)) + "\t1\n";
+  const Table t = collapse_table(parse_table("runs", text + "# end\n"));
+  ASSERT_EQ(t.rows.size(), 1u);
+  EXPECT_EQ(t.columns, (std::vector<std::string>{"case", "lat_G100", "lat_G10", "lat_G1", "exponent"}));
+  EXPECT_EQ(t.at(0, "case"), "s1_B30_L1.5");
+  EXPECT_EQ(t.at(0, "exponent"), "0.400");
 }

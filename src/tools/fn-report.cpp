@@ -2,6 +2,7 @@
 // comparison, every column found by name (report.hpp, claims.hpp). One command per report.
 #include <algorithm>
 #include <cstdio>
+#include <optional>
 #include <map>
 
 #include "claims.hpp"
@@ -36,6 +37,9 @@ const Command kCommands[] = {
     {"accuracy", "SUMMARY", "errors per solver setting against the runs at --reference (table)"},
     {"cases", "CASE...", "the stability grid's case records as one table (table)"},
     {"path-vs-one-step", "PATH_SUMMARY GROUPS_SUMMARY", "the strain path's end against the one-step solves (table; --lambda1)"},
+    {"timing", "SUMMARY...", "make bench: per group the median, smallest, largest time, iterations, time shares; a second summary (the baseline): the ratio (text)"},
+    {"scaling", "SCALING_TABLE", "make bench: the power law time ~ fibres^b fitted per group (text)"},
+    {"collapse", "RUNS_SUMMARY", "make stability: the collapsed cases with weak matrices, lambda_lat ~ G^k (table)"},
     {"mask", "FILE", "the file with run times and tool versions masked, for comparing two runs (text)"},
 };
 
@@ -155,6 +159,16 @@ int main(int argc, char** argv) {
       text = calibration_verdict(table(in[0], "stats"), read_values(vm["recorded"].as<std::string>()), in[0]);
     } else if (cmd == "key-numbers") {
       text = key_numbers(tables(in[0], "stats"), table(in[1], "stats"), tables(in[2], "stats"));
+    } else if (cmd == "timing") {
+      if (in.size() > 2) throw InputError("timing: expected SUMMARY [BASELINE_SUMMARY], got " + std::to_string(in.size()) + " inputs");
+      const Table ours = table(in[0], "summary");
+      const std::optional<Table> base = in.size() > 1 ? std::optional<Table>(table(in[1], "summary")) : std::nullopt;
+      text = timing_text(ours, base ? &*base : nullptr);
+    } else if (cmd == "scaling") {
+      text = scaling_fits(table(in[0], "scaling"));
+    } else if (cmd == "collapse") {
+      derived = collapse_table(table(in[0], "summary"));
+      is_table = true;
     } else if (cmd == "mask") {
       text = masked(in[0]);
     } else if (cmd == "accuracy") {
@@ -170,7 +184,7 @@ int main(int argc, char** argv) {
     }
     if (is_table && output == "-") throw InputError(cmd + ": writes a table file: give --output FILE");
     if (is_table) {
-      const char* kind = cmd == "cases" ? "stability" : cmd == "accuracy" ? "accuracy" : "path-vs-one-step";
+      const char* kind = cmd == "cases" ? "stability" : cmd == "accuracy" ? "accuracy" : cmd == "collapse" ? "collapse" : "path-vs-one-step";
       Header h = tool.header(kind, vm);
       if (cmd == "cases") {  // thousands of paths: the count instead
         h.items.erase(std::remove_if(h.items.begin(), h.items.end(), [](const auto& kv) { return kv.first == "param.inputs"; }), h.items.end());
