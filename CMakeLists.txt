@@ -55,12 +55,20 @@ add_library(fibnet STATIC
   src/claims.cpp
   src/provenance.cpp
   src/cli.cpp)
-target_include_directories(fibnet PUBLIC src ${CHOLMOD_INCLUDE_DIR} ${NETTLE_INCLUDE_DIR})
+target_include_directories(fibnet PUBLIC src PRIVATE ${CHOLMOD_INCLUDE_DIR} ${NETTLE_INCLUDE_DIR})
 target_compile_definitions(fibnet PUBLIC FIBNET_VERSION="${PROJECT_VERSION}")
 # Warnings are the project's own concern, not its users': PRIVATE to each target.
 target_compile_options(fibnet PRIVATE -Wall -Wextra)
 # Boost.Graph is header-only; it comes with Boost's headers.
-target_link_libraries(fibnet PUBLIC Eigen3::Eigen Qhull::qhull_r GSL::gsl Boost::program_options ${CHOLMOD_LIBRARY} ${NETTLE_LIBRARY})
+target_link_libraries(fibnet PUBLIC Eigen3::Eigen Qhull::qhull_r GSL::gsl Boost::program_options ${NETTLE_LIBRARY} ${CMAKE_DL_LIBS})
+# CHOLMOD as a plugin beside the tools, loaded only for a large system (src/cholmod_backend.hpp):
+# a small solve does not load SuiteSparse's chain, and its OpenMP thread limit is set first.
+add_library(fibnet_cholmod MODULE src/cholmod_backend.cpp)
+set_target_properties(fibnet_cholmod PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_RUNTIME_OUTPUT_DIRECTORY})
+target_include_directories(fibnet_cholmod PRIVATE src ${CHOLMOD_INCLUDE_DIR})
+target_compile_options(fibnet_cholmod PRIVATE -Wall -Wextra)
+target_link_libraries(fibnet_cholmod PRIVATE Eigen3::Eigen ${CHOLMOD_LIBRARY})
+add_dependencies(fibnet fibnet_cholmod)
 
 # The build record beside the tools: what the sources were (git describe), at every build.
 add_custom_target(build_record ALL

@@ -89,6 +89,9 @@ REPORT = $(BIN)/fn-report
 
 TOOL_NAMES := fn-generate fn-prestretch fn-solve fn-summarize fn-stats fn-report
 TOOLS := $(addprefix $(BIN)/,$(TOOL_NAMES))
+# fn-solve's CHOLMOD backend, a plugin beside it (loaded for large systems only)
+PLUGIN := $(BIN)/libfibnet_cholmod.so
+SOLVER := $(BIN)/fn-solve $(PLUGIN)
 SOURCES := CMakeLists.txt cmake/build-record.cmake $(wildcard src/*.hpp src/*.cpp src/tools/*.cpp)
 
 .PHONY: verify help print-solve-flags print-net print-seeds print-prestretch fuzz solves array test-slurm strain-path minima sensitivity all tools deps test clean clean-figures groups sweep figures tables calibrate readme reference stability accuracy bench
@@ -118,14 +121,14 @@ $(BUILD)/deps.stamp: pipeline/install-deps.sh
 # change, so that a solution is remade only when the solver that made it changed (a comment
 # edited in the library rebuilds it, and reruns nothing; make -n, which cannot run the tools'
 # empty recipe, still lists the solves it would then find up to date).
-tools: $(TOOLS)
-$(if $(filter-out $(wildcard $(TOOLS)),$(TOOLS)),$(shell rm -f $(BUILD)/tools.stamp))
-$(TOOLS): $(BUILD)/tools.stamp ;
+tools: $(TOOLS) $(PLUGIN)
+$(if $(filter-out $(wildcard $(TOOLS) $(PLUGIN)),$(TOOLS) $(PLUGIN)),$(shell rm -f $(BUILD)/tools.stamp))
+$(TOOLS) $(PLUGIN): $(BUILD)/tools.stamp ;
 $(BUILD)/tools.stamp: $(SOURCES) tests/CMakeLists.txt $(BUILD)/deps.stamp
 	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release >/dev/null
 	cmake --build $(BUILD) -j$(JOBS)
 	@mkdir -p $(BIN)
-	@for t in $(TOOL_NAMES); do cmp -s $(BUILD)/stage/$$t $(BIN)/$$t || { cp $(BUILD)/stage/$$t $(BIN)/$$t.tmp && mv $(BIN)/$$t.tmp $(BIN)/$$t && echo "installed $(BIN)/$$t"; }; done
+	@for t in $(TOOL_NAMES) $(notdir $(PLUGIN)); do cmp -s $(BUILD)/stage/$$t $(BIN)/$$t || { cp $(BUILD)/stage/$$t $(BIN)/$$t.tmp && mv $(BIN)/$$t.tmp $(BIN)/$$t && echo "installed $(BIN)/$$t"; }; done
 	@cp $(BUILD)/stage/fibnet-build.txt $(BIN)/fibnet-build.txt.tmp && mv $(BIN)/fibnet-build.txt.tmp $(BIN)/fibnet-build.txt
 	@touch $@
 
@@ -140,12 +143,12 @@ $(OUT)/rve/%.net: $(OUT)/raw/$$(word 1,$$(subst _p, ,$$*)).net $(BIN)/fn-prestre
 	$(BIN)/fn-prestretch --input $< --stretch $(call field,p,$*) --config $(MODEL) --output $@
 
 # ---- solves: out/sol without, out/fib with per-fibre output -----------------------------------
-$(OUT)/sol/%.sol: $$(call rve_of,$$*) $(BIN)/fn-solve data/model.txt data/groups.txt
+$(OUT)/sol/%.sol: $$(call rve_of,$$*) $(SOLVER) data/model.txt data/groups.txt
 	@mkdir -p $(@D)
 	$(solve) --output $@
 	@echo "solves: $$(ls $(@D) | grep -c '\.sol$$') done in $(@D)" >&2
 
-$(OUT)/fib/%.sol $(OUT)/fib/%.fib &: $$(call rve_of,$$*) $(BIN)/fn-solve data/model.txt data/groups.txt
+$(OUT)/fib/%.sol $(OUT)/fib/%.fib &: $$(call rve_of,$$*) $(SOLVER) data/model.txt data/groups.txt
 	@mkdir -p $(@D)
 	$(solve) --output $(OUT)/fib/$*.sol --fibres $(OUT)/fib/$*.fib
 
@@ -257,7 +260,7 @@ STAB_CASES := $(foreach s,$(STAB_SEEDS),$(foreach B,$(STAB_B),$(foreach L,$(STAB
   $(foreach nu,$(if $(filter 0,$(G)),0.1,$(STAB_NU)),$(OUT)/stability/s$(s)_$(NET)_B$(B)_L$(L)_G$(G)_nu$(nu).case)))))
 stability: $(TAB)/stability.tsv $(TAB)/stability.md $(TAB)/stability-collapse.md
 	@head -n 1 $(TAB)/stability.md
-$(OUT)/stability/%.case: $$(call rve_of,$$*) $(BIN)/fn-solve pipeline/case.sh data/model.txt
+$(OUT)/stability/%.case: $$(call rve_of,$$*) $(SOLVER) pipeline/case.sh data/model.txt
 	@mkdir -p $(@D)
 	pipeline/case.sh $@ -- $(RUN) $(BIN)/fn-solve $(solve_args)
 	@echo "stability: $$(ls $(@D) | grep -c '\.case$$')/$(words $(STAB_CASES)) cases done" >&2
@@ -268,7 +271,7 @@ $(TAB)/stability.tsv: $(STAB_CASES) $(call inputs,stability,$(STAB_CASES)) $(BIN
 $(TAB)/stability.md: $(TAB)/stability.tsv $(BIN)/fn-report
 	$(REPORT) stability $< --output $@
 # The cases that collapsed without matrix, again with a weak one (G = 100, 10, 1 Pa).
-$(TAB)/stability-collapse.tsv: $(TAB)/stability.tsv pipeline/collapse-evidence.sh $(BIN)/fn-solve $(BIN)/fn-summarize $(BIN)/fn-report
+$(TAB)/stability-collapse.tsv: $(TAB)/stability.tsv pipeline/collapse-evidence.sh $(SOLVER) $(BIN)/fn-summarize $(BIN)/fn-report
 	pipeline/collapse-evidence.sh $< $(OUT)/rve $(NET) $@ $(BIN) -- $(RUN) $(BIN)/fn-solve $(SOLVE_FLAGS) --nu-m $(NU_M)
 $(TAB)/stability-collapse.md: $(TAB)/stability-collapse.tsv $(BIN)/fn-report
 	$(REPORT) table $< --output $@
@@ -309,7 +312,7 @@ $(FIG)/accuracy.png $(FIG)/accuracy.svg &: figures/accuracy.gp figures/common.gp
 
 # ---- bench (make bench): speed tables, README "Speed" ------------------------------------------
 BENCH_DENSITIES ?= 170 1700 17000
-bench: $(TOOLS) $(foreach s,$(SEEDS),$(OUT)/rve/s$(s)_$(NET).net) $(foreach d,$(BENCH_DENSITIES),$(OUT)/rve/s1_d$(d)_p$(PRESTRETCH).net)
+bench: $(TOOLS) $(PLUGIN) $(foreach s,$(SEEDS),$(OUT)/rve/s$(s)_$(NET).net) $(foreach d,$(BENCH_DENSITIES),$(OUT)/rve/s1_d$(d)_p$(PRESTRETCH).net)
 	BENCH_DENSITIES="$(BENCH_DENSITIES)" pipeline/bench.sh $(OUT)
 	mv $(OUT)/bench/bench.txt.tmp $(OUT)/bench/bench.txt
 	$(call plot,bench-scaling,bench-scaling,scaling='$(OUT)/bench/scaling.txt')
@@ -350,7 +353,7 @@ $(foreach pair,$(join $(PATH_L),$(addprefix =,$(PATH_PREV))),$(eval path_prev.$(
 path_from = $(if $(filter-out -,$(path_prev.$(call field,L,$(1)))),$(OUT)/path/$(subst _L$(call field,L,$(1)),_L$(path_prev.$(call field,L,$(1))),$(1)).state)
 PATH_SOLS := $(foreach g,$(GROUPS),$(foreach s,$(SEEDS),$(foreach l,$(PATH_L),$(OUT)/path/$(call group_stem,$(g),$(s))_L$(l).sol)))
 strain-path: $(TAB)/strain-path.md $(TAB)/strain-path-final.md $(FIG)/strain-path.png
-$(OUT)/path/%.sol $(OUT)/path/%.state &: $$(call rve_of,$$*) $$(call path_from,$$*) $(BIN)/fn-solve data/model.txt data/groups.txt
+$(OUT)/path/%.sol $(OUT)/path/%.state &: $$(call rve_of,$$*) $$(call path_from,$$*) $(SOLVER) data/model.txt data/groups.txt
 	@mkdir -p $(@D)
 	$(solve) $(if $(call path_from,$*),--initial $(call path_from,$*)) --output $(OUT)/path/$*.sol --state $(OUT)/path/$*.state
 $(TAB)/strain-path.tsv: $(PATH_SOLS) $(call inputs,strain-path,$(PATH_SOLS)) $(BIN)/fn-summarize
@@ -380,7 +383,7 @@ CONT_PREV := - $(wordlist 1,$(words $(wordlist 2,$(words $(CONT_G)),$(CONT_G))),
 $(foreach pair,$(join $(CONT_G),$(addprefix =,$(CONT_PREV))),$(eval cont_prev.$(pair)))
 cont_from = $(if $(filter-out -,$(cont_prev.$(call field,G,$(1)))),$(OUT)/cont/$(subst _G$(call field,G,$(1))_,_G$(cont_prev.$(call field,G,$(1)))_,$(1)).state)
 # (continuation runs are named <stem>_cont)
-$(OUT)/cont/%.sol $(OUT)/cont/%.state &: $$(call rve_of,$$*) $$(call cont_from,$$*) $(BIN)/fn-solve data/model.txt data/groups.txt
+$(OUT)/cont/%.sol $(OUT)/cont/%.state &: $$(call rve_of,$$*) $$(call cont_from,$$*) $(SOLVER) data/model.txt data/groups.txt
 	@mkdir -p $(@D)
 	$(solve) $(if $(call cont_from,$*),--initial $(call cont_from,$*)) --output $(OUT)/cont/$*.sol --state $(OUT)/cont/$*.state
 noag_stem = $(call group_stem,NoAg,$(1))

@@ -41,6 +41,30 @@ echo "sparse LDL^T (ours), then the baseline: Jacobi-preconditioned CG for each 
 $BIN/fn-report timing "$W/ldlt.tsv" "$W/pcg.tsv" --output -
 echo
 
+# ---- 1b. the whole process, as make runs it ------------------------------------------------------
+# Wall time of each fn-solve process (bash's EPOCHREALTIME: no process of its own), median over
+# the 15 group runs x R; side by side with CHOLMOD's chain preloaded (LD_PRELOAD), which is what
+# every process paid when the tools linked CHOLMOD directly.
+chain=$(ldconfig -p | awk '/libcholmod\.so\./ { print $NF; exit }')
+proc_median() {  # ENV...: the median whole-process time in ms
+  local t=()
+  for rep in $(seq 1 "$R"); do
+    for g in NoAg:0 LoAg:110 HiAg:720; do
+      for s in $SEEDS; do
+        a=$EPOCHREALTIME
+        env "$@" $BIN/fn-solve --network "$OUT/rve/s${s}_$NET.net" $FLAGS --G "${g#*:}" --nu-m 0.1 --output "$W/solves/proc.sol"
+        b=$EPOCHREALTIME
+        t+=("$(echo "$a $b" | awk '{ printf "%.3f", 1000 * ($2 - $1) }')")
+      done
+    done
+  done
+  printf '%s\n' "${t[@]}" | sort -g | awk '{ a[NR] = $1 } END { printf "%.1f", NR % 2 ? a[(NR + 1) / 2] : (a[NR / 2] + a[NR / 2 + 1]) / 2 }'
+}
+echo "## 1b. whole-process wall time per solve (15 group runs x $R, median)"
+echo "fn-solve (CHOLMOD a plugin, not loaded for these systems): $(proc_median) ms"
+[ -n "$chain" ] && echo "the same with CHOLMOD's chain loaded at start (LD_PRELOAD=$chain, as when linked): $(proc_median LD_PRELOAD="$chain") ms"
+echo
+
 # ---- 2. the whole paper from clean ------------------------------------------------------------
 rm -rf "$W/paper"
 start=$(date +%s.%N)

@@ -1,14 +1,54 @@
 #include "factorisation.hpp"
 
-#include <Eigen/CholmodSupport>
 #include <Eigen/SparseCholesky>
+#include <cstdlib>
+#include <dlfcn.h>
+#include <mutex>
+#include <stdexcept>
+#include <string>
+#include <thread>
+#include <unistd.h>
 
-// OpenBLAS, under CHOLMOD, would start a thread per core for every dense kernel; with make -j
-// running a solve per core that oversubscribes the machine (measured: minutes instead of
-// seconds for a 1e5-fibre RVE). Where OpenBLAS is the BLAS, keep it to one thread.
-extern "C" void openblas_set_num_threads(int) __attribute__((weak));
+#include "cholmod_backend.hpp"
 
 namespace fibnet {
+
+namespace {
+int g_threads = 0;  // set_factorisation_threads; 0: not chosen
+
+// The plugin, loaded once, on first use, from beside the executable. Before libgomp loads with
+// it, OMP_THREAD_LIMIT is set to the chosen thread count (unless the user set it); OpenBLAS is
+// given the same count. With make -j running a solve per core, more would oversubscribe the
+// machine (measured: minutes instead of seconds for a 1e5-fibre RVE with OpenBLAS unbounded).
+using Factory = SparseLLT* (*)(int);
+Factory cholmod_factory() {
+  static Factory factory = nullptr;
+  static std::once_flag once;
+  std::call_once(once, [] {
+    char exe[4096];
+    const ssize_t n = ::readlink("/proc/self/exe", exe, sizeof exe - 1);
+    std::string dir = n > 0 ? std::string(exe, static_cast<size_t>(n)) : std::string();
+    dir = dir.substr(0, dir.find_last_of('/') + 1);
+    const int threads = factorisation_threads();
+    if (!std::getenv("OMP_THREAD_LIMIT") || g_threads > 0) ::setenv("OMP_THREAD_LIMIT", std::to_string(threads).c_str(), 1);
+    void* h = ::dlopen((dir + "libfibnet_cholmod.so").c_str(), RTLD_NOW | RTLD_LOCAL);
+    if (!h) throw std::runtime_error(std::string("cannot load the CHOLMOD backend: ") + ::dlerror());
+    factory = reinterpret_cast<Factory>(::dlsym(h, "fibnet_cholmod_llt"));
+    if (!factory) throw std::runtime_error(std::string("the CHOLMOD backend has no entry point: ") + ::dlerror());
+  });
+  if (!factory) throw std::runtime_error("the CHOLMOD backend could not be loaded");
+  return factory;
+}
+}  // namespace
+
+void set_factorisation_threads(int threads) { g_threads = threads; }
+
+int factorisation_threads() {
+  if (g_threads > 0) return g_threads;
+  if (const char* limit = std::getenv("OMP_THREAD_LIMIT"))
+    if (const int t = std::atoi(limit); t > 0) return t;
+  return 1;
+}
 
 Backend choose_backend(Backend requested, Eigen::Index n) {
   if (requested != Backend::kAuto) return requested;
@@ -17,9 +57,8 @@ Backend choose_backend(Backend requested, Eigen::Index n) {
 
 struct Factorisation::Impl {
   using LDLT = Eigen::SimplicialLDLT<SparseMatrix, Eigen::Lower>;
-  using LLT = Eigen::CholmodSupernodalLLT<SparseMatrix, Eigen::Lower>;
   LDLT ldlt;
-  std::unique_ptr<LLT> llt;  // the CHOLMOD backend only
+  std::unique_ptr<SparseLLT> llt;  // the CHOLMOD backend only (the plugin)
   SparseMatrix last;         // (CHOLMOD: the matrix, for an LDL^T on demand)
   bool ldlt_current = false;
   // The LDL^T of the last matrix factorised.
@@ -35,10 +74,8 @@ struct Factorisation::Impl {
 Factorisation::Factorisation(Backend backend, const SparseMatrix& pattern)
     : backend_(choose_backend(backend, pattern.rows())), impl_(std::make_unique<Impl>()) {
   if (backend_ == Backend::kCholmod) {
-    if (openblas_set_num_threads) openblas_set_num_threads(1);
-    impl_->llt = std::make_unique<Impl::LLT>();
-    impl_->llt->cholmod().print = 0;  // "not positive definite" is an answer here, not a warning
-    impl_->llt->analyzePattern(pattern);
+    impl_->llt.reset(cholmod_factory()(factorisation_threads()));
+    impl_->llt->analyse(pattern);
   } else {
     impl_->ldlt.analyzePattern(pattern);
   }
@@ -46,13 +83,14 @@ Factorisation::Factorisation(Backend backend, const SparseMatrix& pattern)
 
 Factorisation::~Factorisation() = default;
 
+int Factorisation::thread_limit() const { return impl_->llt ? impl_->llt->thread_limit() : 1; }
+
 bool Factorisation::factorise(const SparseMatrix& A) {
   Impl& m = *impl_;
   if (backend_ == Backend::kCholmod) {
     m.last = A;
     m.ldlt_current = false;
-    m.llt->factorize(A);
-    return m.llt->info() == Eigen::Success;
+    return m.llt->factorise(A);
   }
   m.ldlt.factorize(A);
   m.ldlt_current = true;

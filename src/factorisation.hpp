@@ -7,8 +7,8 @@
 // Both analyse the pattern once and refactorise many times. factorise() says whether the matrix
 // is positive definite. The pivots and a direction of negative curvature (for the stability
 // certificate and leaving a saddle) come from an LDL^T, made on demand for the CHOLMOD backend.
-// CHOLMOD stays out of this header (an Impl in factorisation.cpp): a user of the library does not
-// compile against SuiteSparse.
+// CHOLMOD stays out of this header and out of the library: it is a plugin (cholmod_backend.hpp),
+// loaded only for a large system.
 #pragma once
 #include <memory>
 
@@ -27,6 +27,7 @@ class Factorisation {
   bool factorise(const SparseMatrix& A);  // true if A is positive definite
   Eigen::VectorXd solve(const Eigen::VectorXd& b) const;
   Backend backend() const { return backend_; }
+  int thread_limit() const;  // OpenMP's thread limit as the CHOLMOD backend sees it (1 otherwise)
 
   // From an LDL^T of the last matrix given to factorise (made now if the backend is CHOLMOD):
   // the number of negative pivots (-1 if the factorisation broke down), and for the most
@@ -42,5 +43,11 @@ class Factorisation {
 
 // The backend kAuto picks for a system of n unknowns.
 Backend choose_backend(Backend requested, Eigen::Index n);
+
+// The threads of the CHOLMOD backend (its OpenMP regions and OpenBLAS' kernels), to be chosen
+// before the first large factorisation: the value set, else OMP_THREAD_LIMIT, else 1. The
+// Eigen LDL^T of small systems is single-threaded.
+void set_factorisation_threads(int threads);
+int factorisation_threads();
 
 }  // namespace fibnet

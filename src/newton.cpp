@@ -272,6 +272,10 @@ class Iteration {
     return false;
   }
 
+ public:
+  const Factorisation& factorisation() const { return factor_; }
+
+ private:
   const Rve& rve_;
   const NewtonOptions& opt_;
   const SolverConstants& c_;
@@ -349,6 +353,8 @@ NewtonResult solve(const Rve& rve, double lambda1, const NewtonOptions& opt, con
                  std::to_string(res.halvings) + " halvings, " + std::to_string(res.iterations) + " iterations";
   }
   res.q = q;
+  res.backend = newton.factorisation().backend();
+  res.threads = newton.factorisation().thread_limit();
   res.seconds = since(start);
   return res;
 }

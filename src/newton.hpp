@@ -129,6 +129,8 @@ struct NewtonResult {
   double floor = 0;         // the residual's rounding floor at the solution
   Inertia inertia;
   double seconds = 0, seconds_assembly = 0, seconds_factorisation = 0;  // (PCG: time in CG)
+  Backend backend = Backend::kEigenLdlt;  // of the factorisation, as chosen by size
+  int threads = 1;                        // its OpenMP thread limit (CHOLMOD), else 1
   long cg_iterations = 0;
 };
 

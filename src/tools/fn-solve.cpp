@@ -8,6 +8,7 @@
 #include <gsl/gsl_rng.h>
 #include <memory>
 #include <optional>
+#include <thread>
 #include <iostream>
 
 #include "cli.hpp"
@@ -73,6 +74,24 @@ struct Files {
 Files run_files(const po::variables_map& vm) {
   auto opt = [&](const char* name) { return vm.count(name) ? vm[name].as<std::string>() : std::string(); };
   return {opt("network"), opt("output"), opt("fibres"), opt("state"), opt("initial"), opt("outcome")};
+}
+
+// --threads auto: what the situation calls for (see --help).
+int auto_threads() {
+  auto positive = [](const char* v) { return v ? std::max(0, std::atoi(v)) : 0; };
+  if (const int t = positive(std::getenv("SLURM_CPUS_PER_TASK"))) return t;
+  if (const char* mf = std::getenv("MAKEFLAGS"); mf && std::string(mf).find("jobserver") != std::string::npos) return 1;
+  if (const int t = positive(std::getenv("OMP_THREAD_LIMIT"))) return t;
+  return std::max(1u, std::thread::hardware_concurrency());
+}
+
+int threads_option(const po::variables_map& vm) {
+  const std::string t = vm["threads"].as<std::string>();
+  if (t == "auto") return auto_threads();
+  char* end = nullptr;
+  const long n = std::strtol(t.c_str(), &end, 10);
+  require(!t.empty() && *end == '\0' && n >= 1 && n <= 1024, "threads", "must be auto or an integer in [1, 1024], got '" + t + "'");
+  return static_cast<int>(n);
 }
 
 NewtonOptions solver_options(const po::variables_map& vm) {
@@ -209,6 +228,10 @@ int main(int argc, char** argv) {
           "ldlt (sparse LDL^T), or pcg: the baseline, Jacobi-preconditioned conjugate gradients")
       ("factorisation", po::value<std::string>()->default_value("auto"),
           "ldlt (Eigen's simplicial LDL^T), cholmod (CHOLMOD's supernodal LL^T), or auto: by size")
+      ("threads", po::value<std::string>()->default_value("auto"),
+          "threads of the CHOLMOD backend (systems above 6000 unknowns; the small ones are single-threaded): a number, "
+          "or auto: SLURM_CPUS_PER_TASK under Slurm, 1 under make -j (a solve per core), else OMP_THREAD_LIMIT if set, "
+          "else every core")
       ("verbose,v", "print one line per Newton iteration on stderr");
   add_parameters(tool.options, {"lambda1", "G", "nu-m", "B", "tol"});
   add_physical_options(tool.options, true);
@@ -217,6 +240,7 @@ int main(int argc, char** argv) {
     const Files files = run_files(vm);
     tool.check_files(files.inputs(), files.outputs());
     const NewtonOptions opt = solver_options(vm);
+    set_factorisation_threads(threads_option(vm));
     const Physical phys = physical_options(vm, true);
     const double l1 = vm["lambda1"].as<double>();
     const int axis = vm["axis"].as<int>() - 1;
@@ -228,6 +252,8 @@ int main(int argc, char** argv) {
     const Rve rve(net, FibreLaw{vm["B"].as<double>()}, MatrixLaw(vm["G"].as<double>() / unit, vm["nu-m"].as<double>()), axis);
     const auto start = starting_state(rve, vm, files.initial, axis);
     const NewtonResult r = solve(rve, l1, opt, start ? &*start : nullptr);
+    if (opt.verbose)
+      std::fprintf(stderr, "factorisation: %s, %d thread(s)\n", r.backend == Backend::kCholmod ? "CHOLMOD supernodal LL^T" : "Eigen simplicial LDL^T", r.threads);
     if (opt.verbose)
       std::fprintf(stderr, "certificate: pivots %d+ %d-, shift %g, lambda_min %.6g, lateral stiffness %.6g (ratio to 100x shift %.6g)\n",
                    r.inertia.positive, r.inertia.negative, r.inertia.shift, r.inertia.lambda_min, r.inertia.lateral, r.inertia.lateral_ratio);
@@ -257,7 +283,9 @@ int main(int argc, char** argv) {
         write_state(files.state, State{axis, m.lambda, rve.positions(r.q, l1)}, tool.header("state", vm));
         written.push_back(files.state);
       }
-      write_solution(files.output, s, tool.header("solution", vm));
+      Header h = tool.header("solution", vm);
+      h.add("factorisation", std::string(r.backend == Backend::kCholmod ? "cholmod" : "ldlt") + ", " + std::to_string(r.threads) + " thread(s)");
+      write_solution(files.output, s, h);
       written.push_back(files.output);
       if (!files.outcome.empty()) write_solution(files.outcome, outcome_record(r, r.status, ""), tool.header("outcome", vm));
     } catch (...) {

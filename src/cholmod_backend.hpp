@@ -1,0 +1,24 @@
+// The CHOLMOD backend of Factorisation, as a plugin: libfibnet_cholmod.so beside the tools,
+// loaded (dlopen) only when a solve is large enough to use it (factorisation.hpp). A small solve
+// then does not load SuiteSparse and its chain (OpenBLAS, LAPACK, gfortran, METIS, libgomp), and
+// the OpenMP thread limit is set before libgomp starts: CHOLMOD's parallel regions ask for a
+// number of threads compiled in (4 on Debian 12), which only OMP_THREAD_LIMIT, read when
+// libgomp loads, bounds.
+#pragma once
+#include "rve.hpp"
+
+namespace fibnet {
+
+// A supernodal LL^T: the pattern analysed once, then factorised many times.
+struct SparseLLT {
+  virtual ~SparseLLT() = default;
+  virtual void analyse(const SparseMatrix& pattern) = 0;
+  virtual bool factorise(const SparseMatrix& A) = 0;  // true if A is positive definite
+  virtual Eigen::VectorXd solve(const Eigen::VectorXd& b) const = 0;
+  virtual int thread_limit() const = 0;  // OpenMP's, as libgomp applies it
+};
+
+}  // namespace fibnet
+
+// The plugin's entry point: a new LL^T whose dense kernels (OpenBLAS) use `threads` threads.
+extern "C" fibnet::SparseLLT* fibnet_cholmod_llt(int threads);

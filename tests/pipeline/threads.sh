@@ -1,0 +1,49 @@
+#!/bin/bash
+# Thread control of the CHOLMOD backend (fn-solve --threads) and its loading on demand: a small
+# solve (Eigen's LDL^T) never loads CHOLMOD's chain; a CHOLMOD solve uses the threads chosen
+# (--threads N; auto: SLURM_CPUS_PER_TASK, 1 under make -j, else OMP_THREAD_LIMIT, else every
+# core), and the answer does not depend on them (to 1e-9).
+# Usage: threads.sh BIN_DIR
+set -u
+BIN=$1
+W=$(mktemp -d)
+trap 'rm -rf "$W"' EXIT
+pass=0 failed=0
+ok() { pass=$((pass + 1)); }
+fail() { echo "FAIL: $*"; failed=$((failed + 1)); }
+cd "$W"
+"$BIN/fn-generate" --seed 4 --density 60 --points p.pts --output raw.net && "$BIN/fn-prestretch" --input raw.net --stretch 2.5 --output rve.net || exit 1
+check() {  # WANT ENV... -- ARGS...
+  local want=$1; shift
+  local envs=() args=()
+  while [ "$1" != -- ]; do envs+=("$1"); shift; done; shift; args=("$@")
+  local got
+  got=$(env -u MAKEFLAGS -u SLURM_CPUS_PER_TASK -u OMP_THREAD_LIMIT "${envs[@]}" "$BIN/fn-solve" --network rve.net --G 110 --verbose \
+        --output "t$pass$failed.sol" "${args[@]}" 2>&1 >/dev/null | grep '^factorisation:')
+  if [ "$got" = "factorisation: $want" ]; then ok; else fail "${envs[*]} ${args[*]}: '$got', want '$want'"; fi
+}
+check "Eigen simplicial LDL^T, 1 thread(s)" -- --threads 2
+check "CHOLMOD supernodal LL^T, 1 thread(s)" -- --factorisation cholmod --threads 1
+check "CHOLMOD supernodal LL^T, 2 thread(s)" -- --factorisation cholmod --threads 2
+check "CHOLMOD supernodal LL^T, 3 thread(s)" OMP_THREAD_LIMIT=3 -- --factorisation cholmod
+check "CHOLMOD supernodal LL^T, 1 thread(s)" "MAKEFLAGS= -j2 --jobserver-auth=3,4" OMP_THREAD_LIMIT=3 -- --factorisation cholmod
+check "CHOLMOD supernodal LL^T, 2 thread(s)" SLURM_CPUS_PER_TASK=2 -- --factorisation cholmod
+check "CHOLMOD supernodal LL^T, 2 thread(s)" OMP_THREAD_LIMIT=3 -- --factorisation cholmod --threads 2
+# The answer is the same with 1 and 2 threads, and with the LDL^T.
+"$BIN/fn-solve" --network rve.net --G 110 --factorisation cholmod --threads 1 --output c1.sol &&
+"$BIN/fn-solve" --network rve.net --G 110 --factorisation cholmod --threads 2 --output c2.sol &&
+"$BIN/fn-solve" --network rve.net --G 110 --factorisation ldlt --output l.sol || fail "a solve failed"
+for f in c2.sol l.sol; do
+  if awk 'NR == FNR { if ($1 !~ /^#|^time_/) v[$1] = $2; next } $1 !~ /^#|^time_/ && ($2 + 0 == $2) {
+      d = $2 - v[$1]; if (d < 0) d = -d; m = v[$1] < 0 ? -v[$1] : v[$1]; if (d > 1e-9 * m + 1e-12) { print $1, v[$1], $2; bad = 1 } } END { exit bad }' c1.sol "$f"; then ok
+  else fail "c1.sol and $f differ beyond 1e-9"; fi
+done
+# Loaded on demand: a small solve maps no CHOLMOD library; a CHOLMOD solve does.
+n=$(LD_DEBUG=files "$BIN/fn-solve" --network rve.net --G 110 --output s.sol 2>&1 | grep -c 'file=.*cholmod')
+[ "$n" -eq 0 ] && ok || fail "a small solve loaded CHOLMOD ($n)"
+n=$(LD_DEBUG=files "$BIN/fn-solve" --network rve.net --G 110 --factorisation cholmod --output s.sol 2>&1 | grep -c 'file=.*libcholmod')
+[ "$n" -gt 0 ] && ok || fail "a CHOLMOD solve did not load libcholmod"
+check_bad() { "$BIN/fn-solve" --network rve.net --output x.sol --threads "$1" 2>&1 | grep -q -- "--threads: must be auto or an integer" && [ ! -e x.sol ] && ok || fail "--threads $1 accepted"; }
+check_bad 0; check_bad two; check_bad 2x
+echo "threads: $pass passed, $failed failed"
+[ $failed -eq 0 ]
