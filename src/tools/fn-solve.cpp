@@ -127,16 +127,21 @@ std::optional<Start> starting_state(const Rve& rve, const po::variables_map& vm,
 }
 
 // fn-solve --outcome: how the solve ended, as data.
+// How far the solve went: shared by the solution and the outcome.
+void add_progress(Solution& s, const NewtonResult& r) {
+  s.add("iterations", r.iterations);
+  s.add("load_steps", r.load_steps);
+  s.add("halvings", r.halvings);
+  s.add("escapes", r.escapes);
+  s.add("residual", r.residual);
+  s.add("residual_bound", r.tolerance);
+}
+
 Solution outcome_record(const NewtonResult& r, Status status, const std::string& reason) {
   Solution o;
   o.add("status", status_name(status));
   o.add("reason", encode_token(reason.empty() ? "-" : reason));
-  o.add("iterations", r.iterations);
-  o.add("load_steps", r.load_steps);
-  o.add("halvings", r.halvings);
-  o.add("escapes", r.escapes);
-  o.add("residual", r.residual);
-  o.add("residual_bound", r.tolerance);
+  add_progress(o, r);
   o.add("inertia_negative", r.inertia.negative);
   o.add("lambda_min", r.inertia.lambda_min);
   o.add("time_solve_s", r.seconds);
@@ -179,12 +184,7 @@ Solution results(const po::variables_map& vm, const Files& files, const Network&
   s.add("compression_fraction", m.compression);
   s.add("energy", r.energy);
   s.add("status", status_name(r.status));
-  s.add("iterations", r.iterations);
-  s.add("load_steps", r.load_steps);
-  s.add("halvings", r.halvings);
-  s.add("escapes", r.escapes);
-  s.add("residual", r.residual);
-  s.add("residual_bound", r.tolerance);
+  add_progress(s, r);
   s.add("residual_floor", r.floor);
   s.add("stable", r.inertia.stable() ? 1 : 0);
   s.add("inertia_positive", r.inertia.positive);
