@@ -165,7 +165,18 @@ $(TAB)/groups-stats.txt: $(TAB)/groups.tsv $(BIN)/fn-stats
 	$(BIN)/fn-stats --input $< --output $@ --group-by label --pair-by network --test mean_fibre_stretch
 
 # ---- the sweep (Figs. 6-7): every network x G x nu_m ---------------------------------------------
-SWEEP_SOLS := $(foreach s,$(SEEDS),$(foreach G,$(SWEEP_G),$(foreach nu,$(SWEEP_NU),$(OUT)/sol/s$(s)_$(NET)_G$(G)_nu$(nu).sol)))
+# SWEEP_CHAIN=1 chains the solves along nu_m: each (network, G) is solved at the first nu_m from
+# the stress-free reference, and at each next nu_m from the previous one's equilibrium (fn-solve
+# --initial; with G > 0 the minimum is unique, so the answer is the cold one to the tolerance).
+SWEEP_CHAIN ?= 0
+NU_PREV := - $(wordlist 1,$(words $(wordlist 2,$(words $(SWEEP_NU)),$(SWEEP_NU))),$(SWEEP_NU))
+$(foreach pair,$(join $(SWEEP_NU),$(addprefix =,$(NU_PREV))),$(eval nu_prev.$(pair)))
+chain_from = $(if $(filter-out -,$(nu_prev.$(call field,nu,$(1)))),$(OUT)/chain/$(patsubst %_nu$(call field,nu,$(1)),%_nu$(nu_prev.$(call field,nu,$(1))),$(1)).state)
+$(OUT)/chain/%.sol $(OUT)/chain/%.state &: $$(call rve_of,$$*) $$(call chain_from,$$*) $(SOLVER) data/model.txt data/groups.txt
+	@mkdir -p $(@D)
+	$(solve) $(if $(call chain_from,$*),--initial $(call chain_from,$*)) --output $(OUT)/chain/$*.sol --state $(OUT)/chain/$*.state
+SWEEP_DIR := $(if $(filter 1,$(SWEEP_CHAIN)),chain,sol)
+SWEEP_SOLS := $(foreach s,$(SEEDS),$(foreach G,$(SWEEP_G),$(foreach nu,$(SWEEP_NU),$(OUT)/$(SWEEP_DIR)/s$(s)_$(NET)_G$(G)_nu$(nu).sol)))
 SWEEP_COLUMNS := sigma_nfm_11_Pa,sigma_col_11_Pa,sigma_tot_11_Pa,poisson,mean_fibre_stretch,J
 sweep: $(TAB)/sweep.tsv $(TAB)/sweep-grid.txt $(TAB)/sweep-stats.txt
 

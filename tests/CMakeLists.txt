@@ -13,6 +13,7 @@ foreach(t bad_input guards determinism threads)
 endforeach()
 add_test(NAME pipeline.warm_start COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/pipeline/warm_start.sh ${PROJECT_SOURCE_DIR})
 add_test(NAME pipeline.studies COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/pipeline/studies.sh ${PROJECT_SOURCE_DIR})
+add_test(NAME pipeline.sweep_chain COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/pipeline/sweep_chain.sh ${PROJECT_SOURCE_DIR})
 add_test(NAME pipeline.columns COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/pipeline/columns.sh ${PROJECT_SOURCE_DIR})
 add_test(NAME pipeline.rebuild COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/pipeline/rebuild.sh ${PROJECT_SOURCE_DIR})
 # It touches a library source and rebuilds: alone, so that no other test's make builds at once.
