@@ -94,7 +94,7 @@ PLUGIN := $(BIN)/libfibnet_cholmod.so
 SOLVER := $(BIN)/fn-solve $(PLUGIN)
 SOURCES := CMakeLists.txt cmake/build-record.cmake $(wildcard src/*.hpp src/*.cpp src/tools/*.cpp)
 
-.PHONY: verify help print-solve-flags print-net print-seeds print-prestretch fuzz solves array test-slurm strain-path minima sensitivity all tools deps test clean clean-figures groups sweep figures tables calibrate readme reference stability accuracy bench
+.PHONY: bench-process verify help print-solve-flags print-net print-seeds print-prestretch fuzz solves array test-slurm strain-path minima sensitivity all tools deps test clean clean-figures groups sweep figures tables calibrate readme reference stability accuracy bench
 
 # ---- make help: the targets and the variables a user may set ---------------------------------
 help:
@@ -327,6 +327,11 @@ bench: $(TOOLS) $(PLUGIN) $(foreach s,$(SEEDS),$(OUT)/rve/s$(s)_$(NET).net) $(fo
 	BENCH_DENSITIES="$(BENCH_DENSITIES)" pipeline/bench.sh $(OUT)
 	mv $(OUT)/bench/bench.txt.tmp $(OUT)/bench/bench.txt
 	$(call plot,bench-scaling,bench-scaling,scaling='$(OUT)/bench/scaling.txt')
+# make bench-process: section 1b alone (the whole-process time of the group solves, with and
+# without CHOLMOD's chain), a minute.
+bench-process: $(TOOLS) $(PLUGIN) $(foreach s,$(SEEDS),$(OUT)/rve/s$(s)_$(NET).net)
+	@mkdir -p $(OUT)/bench/solves
+	pipeline/bench.sh $(OUT) process
 print-solve-flags:
 	@echo $(SOLVE_FLAGS)
 print-net:

@@ -6,7 +6,8 @@
 #  2. the whole paper reproduction from clean with make -j2 (tools built);
 #  3. scaling: ~1e3, 1e4, 1e5 fibres, NoAg and HiAg: time and peak memory per solve, the fitted
 #     exponent of time against fibres; the baseline where it finishes within BENCH_PCG_LIMIT s.
-# Usage: bench.sh OUT (run by make bench, which builds the tools and networks first).
+# Usage: bench.sh OUT [process] (run by make bench, which builds the tools and networks first;
+# "process": section 1b alone, make bench-process).
 set -eu
 OUT=$1 BIN=build/bin
 R=${BENCH_REPS:-5} PCG_LIMIT=${BENCH_PCG_LIMIT:-120} LIMIT=${BENCH_LIMIT:-1200}
@@ -15,6 +16,38 @@ rm -rf "$W/solves" && mkdir -p "$W/solves"
 FLAGS=$(make -s print-solve-flags)
 NET=$(make -s print-net)
 SEEDS=$(make -s print-seeds)
+# ---- 1b. the whole process, as make runs it ------------------------------------------------------
+# Wall time of each fn-solve process (bash's EPOCHREALTIME: no process of its own) over the 15
+# group runs x R, each run timed twice in turn: as it is, and with CHOLMOD's chain preloaded
+# (LD_PRELOAD), which is what every process paid when the tools linked CHOLMOD directly.
+# Interleaved, so that the machine's load falls on both alike; medians.
+process_times() {
+  local chain
+  chain=$(ldconfig -p | awk '/libcholmod\.so\./ { print $NF; exit }')
+  : >"$W/process.txt"
+  for rep in $(seq 1 "$R"); do
+    for g in NoAg:0 LoAg:110 HiAg:720; do
+      for s in $SEEDS; do
+        for mode in plugin linked; do
+          local pre=()
+          [ $mode = linked ] && pre=(LD_PRELOAD="$chain")
+          a=$EPOCHREALTIME
+          env "${pre[@]}" $BIN/fn-solve --network "$OUT/rve/s${s}_$NET.net" $FLAGS --G "${g#*:}" --nu-m 0.1 --output "$W/solves/proc.sol"
+          b=$EPOCHREALTIME
+          echo "$mode $a $b" >>"$W/process.txt"
+        done
+      done
+    done
+  done
+  echo "## 1b. whole-process wall time per solve (15 group runs x $R, interleaved, median)"
+  for mode in plugin linked; do
+    awk -v m=$mode '$1 == m { print 1000 * ($3 - $2) }' "$W/process.txt" | sort -g |
+      awk -v m=$mode -v c="$chain" '{ a[NR] = $1 } END { printf "%-7s %6.1f ms  %s\n", m, NR % 2 ? a[(NR + 1) / 2] : (a[NR / 2] + a[NR / 2 + 1]) / 2,
+        m == "plugin" ? "(CHOLMOD a plugin, not loaded for these systems)" : "(CHOLMOD'"'"'s chain loaded at start: LD_PRELOAD=" c ")" }'
+  done
+  echo
+}
+if [ "${2:-}" = process ]; then process_times; exit 0; fi  # make bench-process: this section alone
 exec > >(tee "$W/bench.txt.tmp")
 
 echo "# fibnet bench 1"
@@ -41,29 +74,7 @@ echo "sparse LDL^T (ours), then the baseline: Jacobi-preconditioned CG for each 
 $BIN/fn-report timing "$W/ldlt.tsv" "$W/pcg.tsv" --output -
 echo
 
-# ---- 1b. the whole process, as make runs it ------------------------------------------------------
-# Wall time of each fn-solve process (bash's EPOCHREALTIME: no process of its own), median over
-# the 15 group runs x R; side by side with CHOLMOD's chain preloaded (LD_PRELOAD), which is what
-# every process paid when the tools linked CHOLMOD directly.
-chain=$(ldconfig -p | awk '/libcholmod\.so\./ { print $NF; exit }')
-proc_median() {  # ENV...: the median whole-process time in ms
-  local t=()
-  for rep in $(seq 1 "$R"); do
-    for g in NoAg:0 LoAg:110 HiAg:720; do
-      for s in $SEEDS; do
-        a=$EPOCHREALTIME
-        env "$@" $BIN/fn-solve --network "$OUT/rve/s${s}_$NET.net" $FLAGS --G "${g#*:}" --nu-m 0.1 --output "$W/solves/proc.sol"
-        b=$EPOCHREALTIME
-        t+=("$(echo "$a $b" | awk '{ printf "%.3f", 1000 * ($2 - $1) }')")
-      done
-    done
-  done
-  printf '%s\n' "${t[@]}" | sort -g | awk '{ a[NR] = $1 } END { printf "%.1f", NR % 2 ? a[(NR + 1) / 2] : (a[NR / 2] + a[NR / 2 + 1]) / 2 }'
-}
-echo "## 1b. whole-process wall time per solve (15 group runs x $R, median)"
-echo "fn-solve (CHOLMOD a plugin, not loaded for these systems): $(proc_median) ms"
-[ -n "$chain" ] && echo "the same with CHOLMOD's chain loaded at start (LD_PRELOAD=$chain, as when linked): $(proc_median LD_PRELOAD="$chain") ms"
-echo
+process_times
 
 # ---- 2. the whole paper from clean ------------------------------------------------------------
 rm -rf "$W/paper"
