@@ -26,7 +26,11 @@ class CholmodLLT : public fibnet::SparseLLT {
 
 }  // namespace
 
-extern "C" fibnet::SparseLLT* fibnet_cholmod_llt(int threads) {
-  if (openblas_set_num_threads) openblas_set_num_threads(threads);
+// CHOLMOD's parallel regions (OpenMP, bounded by the thread limit set before libgomp loaded)
+// call the BLAS from each of their threads: a BLAS with threads of its own under them would
+// square the count (measured: a 1e4-fibre solve 7 times slower with 2 x 2 threads on 2 cores).
+// OpenBLAS is kept to one thread; the threads asked for are OpenMP's.
+extern "C" fibnet::SparseLLT* fibnet_cholmod_llt(int /*threads: OpenMP's, already set*/) {
+  if (openblas_set_num_threads) openblas_set_num_threads(1);
   return new CholmodLLT();
 }

@@ -20,5 +20,6 @@ struct SparseLLT {
 
 }  // namespace fibnet
 
-// The plugin's entry point: a new LL^T whose dense kernels (OpenBLAS) use `threads` threads.
+// The plugin's entry point: a new LL^T (its OpenMP thread limit set before the plugin loaded;
+// OpenBLAS under it single-threaded).
 extern "C" fibnet::SparseLLT* fibnet_cholmod_llt(int threads);
