@@ -165,9 +165,13 @@ $(TAB)/groups-stats.txt: $(TAB)/groups.tsv $(BIN)/fn-stats
 	$(BIN)/fn-stats --input $< --output $@ --group-by label --pair-by network --test mean_fibre_stretch
 
 # ---- the sweep (Figs. 6-7): every network x G x nu_m ---------------------------------------------
-# SWEEP_CHAIN=1 chains the solves along nu_m: each (network, G) is solved at the first nu_m from
-# the stress-free reference, and at each next nu_m from the previous one's equilibrium (fn-solve
-# --initial; with G > 0 the minimum is unique, so the answer is the cold one to the tolerance).
+# SWEEP_CHAIN=1 chains the sweep's solves along nu_m: each (network, G) is solved at the first
+# nu_m from the stress-free reference, and at each next nu_m from the previous one's equilibrium
+# (fn-solve --initial). Measured with make -j2 (README, "Speed"): 1883 Newton iterations instead
+# of 5512, the sweep in 8.4-10.1 s instead of 15.5-16.4 s; the same answer to 1e-10 at G >= 110
+# Pa, but at G = 1 and 10 Pa 7 of the 110 runs end in another minimum (sigma_11^tot up to
+# 1.4e-3 apart): with so weak a matrix the minimum is not unique. The default is therefore the
+# paper's, every point from the reference (tests/pipeline/sweep_chain.sh).
 SWEEP_CHAIN ?= 0
 NU_PREV := - $(wordlist 1,$(words $(wordlist 2,$(words $(SWEEP_NU)),$(SWEEP_NU))),$(SWEEP_NU))
 $(foreach pair,$(join $(SWEEP_NU),$(addprefix =,$(NU_PREV))),$(eval nu_prev.$(pair)))
@@ -457,7 +461,8 @@ $(FIG)/sensitivity.png $(FIG)/sensitivity.svg &: figures/sensitivity.gp figures/
 # make -j64 RUN='srun -N1 -n1 -c1' all: every solve an srun step (large solves, few of them).
 # make array: the study's solves collected (enqueue.sh as RUN) and run as one Slurm job array of
 # ARRAY_CHUNK solves per task (slurm-array.sh, sbatch --wait), then the tables and figures
-# locally: for many small solves, where an srun step costs more than the solve.
+# locally: for many small solves, where an srun step costs more than the solve. The array's
+# tasks run in no order, so its sweep is solved cold (SWEEP_CHAIN=0).
 SOLVES := $(GROUP_SOLS) $(SWEEP_SOLS)
 solves: $(SOLVES)
 ARRAY_CHUNK ?= 50
@@ -465,9 +470,9 @@ SBATCH_OPTIONS ?=
 array: $(TOOLS)
 	@mkdir -p $(OUT)
 	rm -f $(OUT)/queue.txt
-	$(MAKE) RUN='$(CURDIR)/pipeline/enqueue.sh $(abspath $(OUT))/queue.txt' solves
+	$(MAKE) RUN='$(CURDIR)/pipeline/enqueue.sh $(abspath $(OUT))/queue.txt' SWEEP_CHAIN=0 solves
 	pipeline/slurm-array.sh $(OUT)/queue.txt $(ARRAY_CHUNK) $(SBATCH_OPTIONS)
-	$(MAKE) groups sweep figures tables
+	$(MAKE) SWEEP_CHAIN=0 groups sweep figures tables
 
 # make test-slurm: a one-host Slurm cluster started for the test (pipeline/slurm-cluster.sh),
 # the reduced reproduction through it in both modes, compared with a local run; stops what it

@@ -15,13 +15,13 @@ exec "$@"
 WRAP
 chmod +x "$W/record.sh"
 make -s -C "$ROOT" -j4 OUT="$W/out" FIG="$W/fig" SEEDS=1 SWEEP_G=110 SWEEP_NU="0.1 0.3" RUN="$W/record.sh" "$W/out/tables/groups.tsv" "$W/out/tables/sweep.tsv" >"$W/make.log" 2>&1 || { cat "$W/make.log"; exit 1; }
-made=$(find "$W/out/sol" "$W/out/fib" -name '*.sol' | wc -l)
+made=$(find "$W/out" -name '*.sol' | wc -l)
 recorded=$(wc -l <"$W/invocations.log")
 status=0
 [ "$made" -eq 5 ] || { echo "FAIL: expected 5 solves, made $made"; status=1; }
 [ "$recorded" -eq "$made" ] || { echo "FAIL: $made solves, $recorded went through RUN"; status=1; }
 if grep -v '/fn-solve --network ' "$W/invocations.log"; then echo "FAIL: RUN ran something other than fn-solve"; status=1; fi
-for f in $(find "$W/out/sol" "$W/out/fib" -name '*.sol'); do
+for f in $(find "$W/out" -name '*.sol'); do
   grep -q -- "--output $f" "$W/invocations.log" || { echo "FAIL: $f was not made through RUN"; status=1; }
 done
 [ $status -eq 0 ] && echo "dispatch: $made solves, all through RUN; 1 passed, 0 failed"

@@ -1,8 +1,9 @@
 #!/bin/bash
 # make sweep SWEEP_CHAIN=1 (the solves chained along nu_m, each started from the previous
-# equilibrium) gives the cold sweep's answer: with G > 0 the minimum is unique, so every sweep
-# mean agrees to 1e-8 relative (reduced: 2 networks, 3 x 3 points), and the chained solves
-# needed fewer Newton iterations.
+# equilibrium) gives the cold sweep's answer where the matrix makes the minimum unique: every
+# sweep mean at G >= 110 Pa agrees to 1e-8 relative (reduced: 2 networks, 3 x 3 points), with
+# fewer Newton iterations. (At G = 1 and 10 Pa the full sweep has runs that end in another
+# minimum when chained: not checked here, and why the default stays cold; Makefile.)
 # Usage: sweep_chain.sh REPO_ROOT
 set -eu
 ROOT=$1
@@ -15,10 +16,10 @@ for chain in 0 1; do
 done
 status=0
 [ -n "$(ls "$W/1/chain"/*.state 2>/dev/null)" ] || { echo "FAIL: no chained solve"; status=1; }
-awk 'NR == FNR { v[$1] = $2; next } { d = $2 - v[$1]; if (d < 0) d = -d; m = v[$1] < 0 ? -v[$1] : v[$1]
+awk 'NR == FNR { v[$1] = $2; next } $1 ~ /^sweep\.G/ && substr($1, 8) + 0 < 110 { next } { d = $2 - v[$1]; if (d < 0) d = -d; m = v[$1] < 0 ? -v[$1] : v[$1]
   if (!($1 in v) || d > 1e-8 * m + 1e-12) { print "FAIL: " $1 " = " $2 " chained, " v[$1] " cold"; bad = 1 } } END { exit bad }' "$W/0.keys" "$W/1.keys" || status=1
 its() { awk -F'\t' '/^#/ { next } !h++ { for (i = 1; i <= NF; i++) if ($i == "iterations") c = i; next } { n += $c } END { print n }' "$1"; }
 cold=$(its "$W/0/tables/sweep.tsv") warm=$(its "$W/1/tables/sweep.tsv")
 [ "$warm" -lt "$cold" ] || { echo "FAIL: chained $warm Newton iterations, cold $cold"; status=1; }
-[ $status -eq 0 ] && echo "sweep_chain: $(wc -l <"$W/1.keys") key numbers equal to 1e-8; $warm Newton iterations chained, $cold cold; 1 passed, 0 failed"
+[ $status -eq 0 ] && echo "sweep_chain: the key numbers at G >= 110 Pa (and the groups) equal to 1e-8; $warm Newton iterations chained, $cold cold; 1 passed, 0 failed"
 exit $status

@@ -17,7 +17,8 @@ W=$(mktemp -d /tmp/fibnet-slurm.XXXXXX)
 chmod 755 "$W"  # munged's socket must be reachable through every folder above it
 C=$W/cluster
 trap '"$ROOT/pipeline/slurm-cluster.sh" stop "$C"; [ -n "${KEEP:-}" ] || rm -rf "$W"' EXIT
-ARGS=(SEEDS="1 2" SWEEP_G="1 110 1310" SWEEP_NU="0 0.25 0.49")
+# (SWEEP_CHAIN=0: make array solves the sweep cold, its tasks run in no order; all modes alike)
+ARGS=(SEEDS="1 2" SWEEP_G="1 110 1310" SWEEP_NU="0 0.25 0.49" SWEEP_CHAIN=0)
 status=0 checks=0
 fail() { echo "FAIL: $*"; status=1; }
 now() { date +%s.%N; }
