@@ -26,6 +26,7 @@ struct Grid {
   const Table& t;
   std::vector<double> G, nu;  // distinct, ascending
   explicit Grid(const Table& g) : t(g) {
+    if (t.rows.empty()) throw InputError(t.source + ": the grid has no rows");
     for (size_t r = 0; r < t.rows.size(); ++r) {
       G.push_back(t.number(r, "G_Pa"));
       nu.push_back(t.number(r, "nu_m"));
@@ -166,6 +167,7 @@ std::vector<Claim> compare(const Values& P, const Evidence& e) {
   });
   claim("sigma_11^nfm over (G, nu_m)", "negative at low G and moderate nu_m; a zero contour crosses the map", [&](Claim& c) {
     const Table& g = need(e.sweep_grid, "sweep grid");
+    if (g.rows.empty()) throw InputError(g.source + ": the grid has no rows");
     const double Gmax = P.get("claim.nfm_negative.G_max_Pa"), lo = P.get("claim.nfm_negative.nu_min"), hi = P.get("claim.nfm_negative.nu_max");
     int neg = 0, pos = 0, low = 0;
     for (size_t r = 0; r < g.rows.size(); ++r) {
@@ -232,6 +234,7 @@ std::vector<Claim> compare(const Values& P, const Evidence& e) {
   claim("run time per simulation", "a few minutes (Matlab)", [&](Claim& c) {
     const Table& t = need(e.groups, "group runs");
     auto x = t.numbers("time_solve_s");
+    if (x.empty()) throw InputError(t.source + ": no runs");
     std::sort(x.begin(), x.end());
     const size_t n = x.size();
     const double med = n % 2 ? x[n / 2] : 0.5 * (x[n / 2 - 1] + x[n / 2]);

@@ -262,7 +262,9 @@ Table accuracy_table(const Table& s, const std::string& reference) {
       auto ref = at.find({key.first, reference});
       if (ref == at.end()) continue;
       const size_t q = ref->second;
-      es = std::max(es, std::abs((s.number(r, "sigma_tot_11_Pa") - s.number(q, "sigma_tot_11_Pa")) / s.number(q, "sigma_tot_11_Pa")));
+      const double s_ref = s.number(q, "sigma_tot_11_Pa");
+      if (s_ref == 0) throw InputError(s.source + ": a reference run has sigma_tot_11_Pa = 0 (no relative error)");
+      es = std::max(es, std::abs((s.number(r, "sigma_tot_11_Pa") - s_ref) / s_ref));
       en = std::max(en, std::abs(s.number(r, "poisson") - s.number(q, "poisson")));
       ef = std::max(ef, std::abs(s.number(r, "mean_fibre_stretch") - s.number(q, "mean_fibre_stretch")));
       it.push_back(s.number(r, "iterations"));
@@ -331,13 +333,14 @@ Table path_vs_one_step(const Table& path, const Table& one, double lambda1) {
     if (it == one_at.end()) throw InputError(one.source + ": no one-step solve of " + path.at(r, "network") + " at G = " + path.at(r, "G_Pa"));
     const size_t q = it->second;
     auto v = [&](const Table& x, size_t i, const char* k) { return x.number(i, k); };
+    auto rel = [](double a, double b) { return b != 0 ? strf("%.3g", (a - b) / b) : std::string("-"); };
     t.rows.push_back({"s" + path.at(r, "seed"), path.at(r, "label"), strf("%.6g", v(path, r, "poisson")), strf("%.6g", v(one, q, "poisson")),
                       strf("%.3g", v(path, r, "poisson") - v(one, q, "poisson")), strf("%.6g", v(path, r, "sigma_tot_11_Pa")),
                       strf("%.6g", v(one, q, "sigma_tot_11_Pa")),
-                      strf("%.3g", (v(path, r, "sigma_tot_11_Pa") - v(one, q, "sigma_tot_11_Pa")) / v(one, q, "sigma_tot_11_Pa")),
+                      rel(v(path, r, "sigma_tot_11_Pa"), v(one, q, "sigma_tot_11_Pa")),
                       strf("%.6g", v(path, r, "mean_fibre_stretch")), strf("%.6g", v(one, q, "mean_fibre_stretch")),
                       strf("%.10g", v(path, r, "energy")), strf("%.10g", v(one, q, "energy")),
-                      strf("%.3g", (v(path, r, "energy") - v(one, q, "energy")) / v(one, q, "energy"))});
+                      rel(v(path, r, "energy"), v(one, q, "energy"))});
   }
   return t;
 }
@@ -391,7 +394,7 @@ std::string minima_markdown(const Table& m, const Tables& gs) {
     const double pr = range(&Run::nu), tr = range(&Run::sigma), lr = range(&Run::stretch);
     pm_ = std::max(pm_, pr), tm = std::max(tm, tr), lm = std::max(lm, lr);
     spread.rows.push_back({net, strf("%d of %zu starts", distinct, v.size()), strf("%.4f", pr), strf("%.2f", tr), strf("%.5f", lr), v[lo].start,
-                           strf("%.2g %%", 100 * (v[one].E - v[lo].E) / v[lo].E)});
+                           v[lo].E != 0 ? strf("%.2g %%", 100 * (v[one].E - v[lo].E) / v[lo].E) : "-"});
   }
   spread.rows.push_back({"largest spread", "", strf("%.4f", pm_), strf("%.2f", tm), strf("%.5f", lm),
                          strf("between networks, 95 %% CI: ± %.4f, ± %.1f Pa, ± %.5f", group_stat(gs, "poisson", "NoAg", "ci95_half"),
@@ -491,6 +494,7 @@ std::vector<Timing> timings(const Table& t) {
       total += time.back();
     }
     const int n = static_cast<int>(time.size());
+    if (!(total > 0)) throw InputError(t.source + ": group " + g + " has no solve time to share out");
     out.push_back({g, n, fib / n, median(time), *std::min_element(time.begin(), time.end()), *std::max_element(time.begin(), time.end()),
                    median(it), 100 * asm_s / total, 100 * fac_s / total, 100 * (total - asm_s - fac_s) / total});
   }
@@ -563,7 +567,8 @@ Table collapse_table(const Table& runs) {
     std::vector<std::string> row{name};
     for (double G : Gs) row.push_back(strf("%.4g", m.at(G)));
     // lambda_lat ~ G^k between the largest and the smallest G
-    row.push_back(strf("%.3f", std::log(m.at(Gs.front()) / m.at(Gs.back())) / std::log(Gs.front() / Gs.back())));
+    const double a = m.at(Gs.front()), b = m.at(Gs.back());
+    row.push_back(Gs.size() > 1 && Gs.back() > 0 && a > 0 && b > 0 ? strf("%.3f", std::log(a / b) / std::log(Gs.front() / Gs.back())) : "-");
     t.rows.push_back(row);
   }
   return t;
