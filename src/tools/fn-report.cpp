@@ -108,8 +108,11 @@ int main(int argc, char** argv) {
     for (const auto& p : in)
       if (p != "-") inputs.push_back({"inputs", p});
     if (vm.count("list")) inputs.push_back({"list", vm["list"].as<std::string>()});
-    for (const char* opt : {"paper", "groups", "recorded"})
-      if (!vm[opt].defaulted()) inputs.push_back({opt, vm[opt].as<std::string>()});
+    // The data files the command reads, given or defaulted: an output never overwrites one.
+    const std::map<std::string, std::vector<const char*>> reads = {
+        {"compare", {"paper"}}, {"sensitivity", {"paper", "groups"}}, {"path", {"groups"}}, {"size", {"groups"}}, {"calibration", {"recorded"}}};
+    if (auto it = reads.find(cmd); it != reads.end())
+      for (const char* opt : it->second) inputs.push_back({opt, vm[opt].as<std::string>()});
     tool.check_files(inputs, output == "-" ? std::vector<RunFile>{} : std::vector<RunFile>{{"output", output}});
     auto tables = [](const std::string& p, const char* kind) { return read_tables(p, kind); };
     auto table = [](const std::string& p, const char* kind) { return read_table(p, kind); };

@@ -105,6 +105,12 @@ expect 2 "eq.cfg:1: expected 'name = value'" -- "$BIN/fn-prestretch" --input raw
 expect 2 "is the input --config" -- "$BIN/fn-solve" --network rve.net --output ok.cfg --config ok.cfg
 absent x.sol x.net
 
+# fn-report: its output is never one of the data files it reads, given or by default.
+mkdir -p data && printf 'noag_poisson 3\n' >data/paper.txt && printf 'NoAg 0 0.1\n' >data/groups.txt
+expect 2 "is the input --paper" -- "$BIN/fn-report" compare - - - - --output data/paper.txt
+expect 2 "is the input --groups" -- "$BIN/fn-report" path x.tsv --output data/groups.txt
+if [ "$(cat data/paper.txt)" = "noag_poisson 3" ]; then pass; else fail "data/paper.txt was overwritten"; fi
+
 # ---- 5. every range message names the flag that was given ----
 expect 2 "^fn-solve: --concentration: must be in \(0, 1000\], got inf" -- "$BIN/fn-solve" --network rve.net --output x.sol --concentration inf
 expect 2 "^fn-solve: --fibre-radius: must be in \(0, 10000\], got 1e\+300" -- "$BIN/fn-solve" --network rve.net --output x.sol --fibre-radius 1e300
