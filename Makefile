@@ -94,7 +94,7 @@ PLUGIN := $(BIN)/libfibnet_cholmod.so
 SOLVER := $(BIN)/fn-solve $(PLUGIN)
 SOURCES := CMakeLists.txt cmake/build-record.cmake $(wildcard src/*.hpp src/*.cpp src/tools/*.cpp)
 
-.PHONY: bench-process verify help print-solve-flags print-net print-seeds print-prestretch fuzz solves array test-slurm strain-path minima sensitivity all tools deps test clean clean-figures groups sweep figures tables calibrate readme reference stability accuracy bench
+.PHONY: rve-size bench-process verify help print-solve-flags print-net print-seeds print-prestretch fuzz solves array test-slurm strain-path minima sensitivity all tools deps test clean clean-figures groups sweep figures tables calibrate readme reference stability accuracy bench
 
 # ---- make help: the targets and the variables a user may set ---------------------------------
 help:
@@ -103,7 +103,7 @@ help:
 	@echo 'make groups | sweep the 15 group solves | the 330 sweep solves, with their tables'
 	@echo 'make figures/NAME.png   one figure, computing only what it needs'
 	@echo 'make calibrate | accuracy | stability | bench | fuzz'
-	@echo 'make sensitivity | strain-path | minima    the studies behind the paper'"'"'s numbers'
+	@echo 'make sensitivity | strain-path | minima | rve-size   the studies behind the paper'"'"'s numbers'
 	@echo 'make array | test-slurm                    on a Slurm cluster (README, "On a cluster")'
 	@echo 'make verify         regenerate make all into build/verify and compare with the committed figures and README tables'
 	@echo 'make readme | reference | clean | clean-figures'
@@ -239,6 +239,9 @@ readme: $(TABLES)
 	if [ -f $(ACC)/load-steps.txt ]; then $(REPORT) table $(ACC)/load-steps.txt --output $(TAB)/accuracy-load-steps.md; fi
 	if [ -f $(ACC)/size.txt ]; then $(REPORT) size $(ACC)/size.txt --output $(TAB)/accuracy-size.md; fi
 	if [ -f $(TAB)/sens-E-grid.txt ]; then $(REPORT) sensitivity $(foreach p,$(SENS_PARAMS),$(TAB)/sens-$(p)-grid.txt) --output $(TAB)/sensitivity.md; fi
+	if [ -f $(TAB)/rve-size-grid.txt ]; then $(REPORT) size $(TAB)/rve-size-grid.txt --output $(TAB)/rve-size.md; fi
+	if [ -f $(TAB)/rve-size-fit.txt ]; then $(REPORT) size-trend $(TAB)/rve-size-fit.txt --output $(TAB)/rve-size-fit.md; fi
+	if [ -f $(TAB)/rve-size-cal-grid.txt ]; then $(REPORT) size-calibration $(TAB)/rve-size-cal-grid.txt --output $(TAB)/rve-size-calibration.md; fi
 	if [ -f $(TAB)/strain-path-grid.txt ]; then $(REPORT) path $(TAB)/strain-path-grid.txt --output $(TAB)/strain-path.md; fi
 	if [ -f $(TAB)/stability.tsv ]; then $(REPORT) stability $(TAB)/stability.tsv --output $(TAB)/stability.md; fi
 	if [ -f $(TAB)/stability-collapse.tsv ]; then $(REPORT) table $(TAB)/stability-collapse.tsv --output $(TAB)/stability-collapse.md; fi
@@ -331,6 +334,7 @@ bench: $(TOOLS) $(PLUGIN) $(foreach s,$(SEEDS),$(OUT)/rve/s$(s)_$(NET).net) $(fo
 	BENCH_DENSITIES="$(BENCH_DENSITIES)" pipeline/bench.sh $(OUT)
 	mv $(OUT)/bench/bench.txt.tmp $(OUT)/bench/bench.txt
 	$(call plot,bench-scaling,bench-scaling,scaling='$(OUT)/bench/scaling.txt')
+	$(call plot,work-precision,work-precision,wp='$(OUT)/bench/work-precision.txt')
 # make bench-process: section 1b alone (the whole-process time of the group solves, with and
 # without CHOLMOD's chain), a minute.
 bench-process: $(TOOLS) $(PLUGIN) $(foreach s,$(SEEDS),$(OUT)/rve/s$(s)_$(NET).net)
@@ -457,6 +461,48 @@ $(FIG)/sensitivity.png $(FIG)/sensitivity.svg &: figures/sensitivity.gp figures/
 	  lo=$(paper.nfm_share_loag_pct); hi=$(paper.nfm_share_hiag_pct); nu=$(paper.noag_poisson); \
 	  G_lo=$(group_G.LoAg); G_hi=$(group_G.HiAg); params='$(foreach p,$(SENS_PARAMS),$(SENS_COLUMN_$(p)))')
 
+# ---- is ~700 fibres enough (make rve-size) ---------------------------------------------------
+# In this model the seed density sets the size of the RVE, not the fineness of the network: the
+# physical side follows from the collagen volume fraction (doc/model.md 3), s ~ D^(1/3), so the
+# cells keep their physical size and a denser network is a larger piece of the same gel.
+# 1. The three groups on every network at each density of RVE_D (~120 to ~1e5 fibres), the trend
+#    in the fibre count fitted per group (fn-report size-fit: a limit a + b n^(-1/3), and a drift
+#    a + b ln n).
+# 2. The calibration redone at larger sizes (RVE_CAL_D): the three groups over the prestretches
+#    RVE_CAL_P, the prestretch at which the NoAg Poisson's ratio is ~3 there and the matrix
+#    groups' shares at it (fn-report size-calibration).
+# Not part of make all: the 1e5-fibre NoAg solves take minutes each (README, "Speed").
+RVE_D ?= 16 40 120 400 1700 5000 17000
+RVE_CAL_D ?= 120 1700 5000
+RVE_CAL_P ?= 1.5 1.75 2 2.25 2.5
+RVE_SIZE_SOLS := $(foreach d,$(RVE_D),$(call group_runs_at,d$(d)_p$(PRESTRETCH),))
+RVE_CAL_SOLS := $(foreach d,$(RVE_CAL_D),$(foreach p,$(RVE_CAL_P),$(call group_runs_at,d$(d)_p$(p),)))
+RVE_COLUMNS := fibres,poisson,sigma_tot_11_Pa,nfm_share,time_solve_s,iterations
+rve-size: $(TAB)/rve-size.md $(TAB)/rve-size-fit.md $(TAB)/rve-size-calibration.md $(FIG)/rve-size.png
+	@cat $(TAB)/rve-size-fit.md $(TAB)/rve-size-calibration.md
+$(TAB)/rve-size.tsv: $(RVE_SIZE_SOLS) $(call inputs,rve-size,$(RVE_SIZE_SOLS)) $(BIN)/fn-summarize
+	@mkdir -p $(@D)
+	$(BIN)/fn-summarize --output $@ $(RVE_SIZE_SOLS)
+$(TAB)/rve-size-grid.txt: $(TAB)/rve-size.tsv $(BIN)/fn-stats
+	$(BIN)/fn-stats --input $< --output $@ --grid seed_density,G_Pa --columns $(RVE_COLUMNS)
+$(TAB)/rve-size-fit.txt: $(TAB)/rve-size-grid.txt data/groups.txt $(BIN)/fn-report
+	$(REPORT) size-fit $< --groups data/groups.txt --output $@
+$(TAB)/rve-size.md: $(TAB)/rve-size-grid.txt data/groups.txt $(BIN)/fn-report
+	$(REPORT) size $< --groups data/groups.txt --output $@
+$(TAB)/rve-size-fit.md: $(TAB)/rve-size-fit.txt $(BIN)/fn-report
+	$(REPORT) size-trend $< --output $@
+$(TAB)/rve-size-cal.tsv: $(RVE_CAL_SOLS) $(call inputs,rve-size-cal,$(RVE_CAL_SOLS)) $(BIN)/fn-summarize
+	@mkdir -p $(@D)
+	$(BIN)/fn-summarize --output $@ $(RVE_CAL_SOLS)
+$(TAB)/rve-size-cal-grid.txt: $(TAB)/rve-size-cal.tsv $(BIN)/fn-stats
+	$(BIN)/fn-stats --input $< --output $@ --grid G_Pa,seed_density,prestretch --columns fibres,poisson,nfm_share
+$(TAB)/rve-size-calibration.md: $(TAB)/rve-size-cal-grid.txt data/groups.txt data/calibration.txt $(BIN)/fn-report
+	$(REPORT) size-calibration $< --groups data/groups.txt --recorded data/calibration.txt --output $@
+$(FIG)/rve-size.png $(FIG)/rve-size.svg &: figures/rve-size.gp figures/common.gp $(TAB)/rve-size-grid.txt $(TAB)/rve-size-fit.txt $(TAB)/rve-size-cal-grid.txt data/groups.txt
+	$(call plot,rve-size,rve-size,grid='$(TAB)/rve-size-grid.txt'; fits='$(TAB)/rve-size-fit.txt'; cal='$(TAB)/rve-size-cal-grid.txt'; densities='$(RVE_CAL_D)'; \
+	  G_lo=$(group_G.LoAg); G_hi=$(group_G.HiAg); nu=$(data.calibration.poisson_target); paper_fibres=$(paper.fibres_per_network); \
+	  lo=$(paper.nfm_share_loag_pct); hi=$(paper.nfm_share_hiag_pct))
+
 # ---- on a Slurm cluster (README, "On a cluster") -----------------------------------------------
 # make -j64 RUN='srun -N1 -n1 -c1' all: every solve an srun step (large solves, few of them).
 # make array: the study's solves collected (enqueue.sh as RUN) and run as one Slurm job array of
@@ -505,4 +551,4 @@ verify: $(TOOLS)
 clean:
 	rm -rf $(OUT) $(BUILD)
 clean-figures:
-	rm -f $(foreach f,$(FIGURES) calibration accuracy bench-scaling,$(FIG)/$(f).png $(FIG)/$(f).svg)
+	rm -f $(foreach f,$(FIGURES) calibration accuracy bench-scaling work-precision,$(FIG)/$(f).png $(FIG)/$(f).svg)

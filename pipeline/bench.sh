@@ -5,7 +5,12 @@
 #     the same solves with the baseline linear solver (Jacobi-PCG), and the ratio;
 #  2. the whole paper reproduction from clean with make -j2 (tools built);
 #  3. scaling: ~1e3, 1e4, 1e5 fibres, NoAg and HiAg: time and peak memory per solve, the fitted
-#     exponent of time against fibres; the baseline where it finishes within BENCH_PCG_LIMIT s.
+#     exponent of time against fibres; the baseline where it finishes within BENCH_PCG_LIMIT s;
+#  4. the CHOLMOD backend's orderings (AMD, METIS, CHOLMOD's nested dissection) side by side at
+#     1e4 fibres (NoAg, HiAg) and 1e5 (HiAg): time, factorisation time, fill, flops, memory;
+#  5. work-precision on measured seconds: the 15 group runs at each tolerance (cold) and the
+#     LoAg and HiAg runs started from their nu_m = 0.05 neighbour's equilibrium (warm), R
+#     repetitions; errors against the runs at 5e-12 (figures/work-precision.png).
 # Usage: bench.sh OUT [process] (run by make bench, which builds the tools and networks first;
 # "process": section 1b alone, make bench-process).
 set -eu
@@ -111,4 +116,53 @@ for d in ${BENCH_DENSITIES:-170 1700 17000}; do
 done
 echo '# end' >>"$W/scaling.txt"
 $BIN/fn-report scaling "$W/scaling.txt" --output -
+echo
+
+# ---- 4. orderings ---------------------------------------------------------------------------------
+field() { awk -v k="$1" '$1 == k { print $2 }' "$2"; }
+echo "## 4. the CHOLMOD backend's fill-reducing orderings, side by side (network 1, fn-solve --factorisation cholmod --ordering O)"
+echo "density fibres group ordering  time_s  factorise_s  iters  nnz(L)      flops/factorisation  peak_MiB"
+for run in ${BENCH_ORDERING_RUNS:-1700:NoAg:0 1700:HiAg:720 17000:HiAg:720}; do
+  d=${run%%:*} g=${run#*:}; G=${g#*:} g=${g%:*}
+  rve=$OUT/rve/s1_d${d}_p$(make -s print-prestretch).net
+  for o in amd metis nesdis; do
+    sol=$W/solves/order_d${d}_${g}_$o.sol
+    mem=$( { /usr/bin/time -f "%M" timeout "$LIMIT" $BIN/fn-solve --network "$rve" $FLAGS --G "$G" --nu-m 0.1 --factorisation cholmod --ordering $o \
+      --output "$sol" >/dev/null; } 2>&1 | tail -n 1)
+    [ -f "$sol" ] || { printf "%7s %6s %-5s %-8s  >%s (not finished)\n" "$d" - "$g" $o "$LIMIT"; continue; }
+    cost=$(grep '^# factorisation = ' "$sol")  # "..., N nonzeros in L, F flops per factorisation"
+    printf "%7s %6s %-5s %-8s %7.2f %11.2f %6s  %-10s  %-19s %9.0f\n" "$d" "$(field fibres "$sol")" "$g" $o "$(field time_solve_s "$sol")" \
+      "$(field time_factorisation_s "$sol")" "$(field iterations "$sol")" "$(echo "$cost" | sed 's/.*, \([^ ]*\) nonzeros.*/\1/')" \
+      "$(echo "$cost" | sed 's/.*L, \([^ ]*\) flops.*/\1/')" "$((mem / 1024))"
+  done
+done
+echo
+
+# ---- 5. work-precision on measured seconds --------------------------------------------------------
+TOLS=${BENCH_TOLS:-1e-2 1e-3 1e-4 1e-5 1e-6 1e-7 1e-8 1e-10}
+REF=5e-12
+mkdir -p "$W/wp"
+for g in LoAg:110 HiAg:720; do  # the warm starts' neighbours: nu_m = 0.05, solved once
+  for s in $SEEDS; do
+    $BIN/fn-solve --network "$OUT/rve/s${s}_$NET.net" $FLAGS --G "${g#*:}" --nu-m 0.05 --output "$W/wp/n_s${s}_${g%:*}.sol" --state "$W/wp/n_s${s}_${g%:*}.state"
+  done
+done
+for rep in $(seq 1 "$R"); do
+  rm -f "$W"/wp/r_*.sol
+  for t in $TOLS $REF; do
+    for g in NoAg:0 LoAg:110 HiAg:720; do
+      for s in $SEEDS; do
+        stem=s${s}_${NET}_G${g#*:}_nu0.1
+        $BIN/fn-solve --network "$OUT/rve/s${s}_$NET.net" $FLAGS --G "${g#*:}" --nu-m 0.1 --tol "$t" --output "$W/wp/r_${stem}_c$t.sol"
+        [ "${g%:*}" = NoAg ] || [ "$t" = $REF ] ||
+          $BIN/fn-solve --network "$OUT/rve/s${s}_$NET.net" $FLAGS --G "${g#*:}" --nu-m 0.1 --tol "$t" --initial "$W/wp/n_s${s}_${g%:*}.state" \
+            --output "$W/wp/r_${stem}_w$t.sol"
+      done
+    done
+  done
+  $BIN/fn-summarize --output "$W/wp/rep$rep.tsv" "$W"/wp/r_*.sol
+done
+$BIN/fn-report work-precision "$W"/wp/rep*.tsv --reference c$REF --output "$W/work-precision.txt"
+echo "## 5. work-precision: largest error over the runs against the solves at tol $REF, and the solve time (median of the runs, median over $R repetitions, [min, max])"
+$BIN/fn-report table "$W/work-precision.txt" --output -
 exec >&- 2>&-

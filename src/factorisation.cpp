@@ -15,12 +15,13 @@ namespace fibnet {
 
 namespace {
 int g_threads = 0;  // set_factorisation_threads; 0: not chosen
+Ordering g_ordering = Ordering::kAuto;
 
 // The plugin, loaded once, on first use, from beside the executable. Before libgomp loads with
 // it, OMP_THREAD_LIMIT is set to the chosen thread count (unless the user set it); OpenBLAS is
 // given the same count. With make -j running a solve per core, more would oversubscribe the
 // machine (measured: minutes instead of seconds for a 1e5-fibre RVE with OpenBLAS unbounded).
-using Factory = SparseLLT* (*)(int);
+using Factory = SparseLLT* (*)(int, const char*);
 Factory cholmod_factory() {
   static Factory factory = nullptr;
   static std::once_flag once;
@@ -42,6 +43,24 @@ Factory cholmod_factory() {
 }  // namespace
 
 void set_factorisation_threads(int threads) { g_threads = threads; }
+void set_factorisation_ordering(Ordering ordering) { g_ordering = ordering; }
+
+const char* ordering_name(Ordering o) {
+  switch (o) {
+    case Ordering::kAmd: return "amd";
+    case Ordering::kMetis: return "metis";
+    case Ordering::kNesdis: return "nesdis";
+    default: return "auto";
+  }
+}
+
+// Measured (make bench, "orderings"): METIS' nested dissection needs 1.7x fewer flops per
+// factorisation than AMD at 1e4 fibres (~1.5e4 unknowns), where its own cost (the ordering) about
+// cancels the gain, and 3x fewer at 1e5 fibres, with 40 % less memory.
+Ordering choose_ordering(Ordering requested, Eigen::Index n) {
+  if (requested != Ordering::kAuto) return requested;
+  return n > 30000 ? Ordering::kMetis : Ordering::kAmd;
+}
 
 int factorisation_threads() {
   if (g_threads > 0) return g_threads;
@@ -74,7 +93,9 @@ struct Factorisation::Impl {
 Factorisation::Factorisation(Backend backend, const SparseMatrix& pattern)
     : backend_(choose_backend(backend, pattern.rows())), impl_(std::make_unique<Impl>()) {
   if (backend_ == Backend::kCholmod) {
-    impl_->llt.reset(cholmod_factory()(factorisation_threads()));
+    ordering_ = choose_ordering(g_ordering, pattern.rows());
+    impl_->llt.reset(cholmod_factory()(factorisation_threads(), ordering_name(ordering_)));
+    if (!impl_->llt) throw std::runtime_error(std::string("the CHOLMOD backend has no ordering '") + ordering_name(ordering_) + "'");
     impl_->llt->analyse(pattern);
   } else {
     impl_->ldlt.analyzePattern(pattern);
@@ -84,6 +105,8 @@ Factorisation::Factorisation(Backend backend, const SparseMatrix& pattern)
 Factorisation::~Factorisation() = default;
 
 int Factorisation::thread_limit() const { return impl_->llt ? impl_->llt->thread_limit() : 1; }
+double Factorisation::flops() const { return impl_->llt ? impl_->llt->flops() : 0; }
+double Factorisation::factor_nonzeros() const { return impl_->llt ? impl_->llt->factor_nonzeros() : impl_->ldlt.matrixL().nestedExpression().nonZeros(); }
 
 bool Factorisation::factorise(const SparseMatrix& A) {
   Impl& m = *impl_;

@@ -355,6 +355,9 @@ NewtonResult solve(const Rve& rve, double lambda1, const NewtonOptions& opt, con
   res.q = q;
   res.backend = newton.factorisation().backend();
   res.threads = newton.factorisation().thread_limit();
+  res.ordering = newton.factorisation().ordering();
+  res.flops = newton.factorisation().flops();
+  res.factor_nonzeros = newton.factorisation().factor_nonzeros();
   res.seconds = since(start);
   return res;
 }

@@ -131,6 +131,9 @@ struct NewtonResult {
   double seconds = 0, seconds_assembly = 0, seconds_factorisation = 0;  // (PCG: time in CG)
   Backend backend = Backend::kEigenLdlt;  // of the factorisation, as chosen by size
   int threads = 1;                        // its OpenMP thread limit (CHOLMOD), else 1
+  Ordering ordering = Ordering::kAmd;     // its fill-reducing ordering
+  double flops = 0;                       // per factorisation (CHOLMOD's count; 0 for the LDL^T)
+  double factor_nonzeros = 0;             // in its factor
   long cg_iterations = 0;
 };
 

@@ -62,11 +62,33 @@ std::string key_numbers(const Tables& group_stats, const Table& sweep_grid, cons
 // Runs that differ only in one solver setting (the stem's last field, "_t1e-6", "_k4") against
 // the runs at setting REF: per setting the largest errors, median iterations and times.
 Table accuracy_table(const Table& summary, const std::string& reference);
+// make bench: the work-precision diagram on measured seconds. Each summary is one repetition of
+// the same runs (named <base>_<method letter><tolerance>: c cold, w warm); per setting the errors
+// against the reference setting (as accuracy_table; equal in every repetition, or refused), and
+// the median over the repetitions of the runs' median solve time, with its smallest and largest.
+Table work_precision_table(const std::vector<Table>& repetitions, const std::string& reference);
 // The stability grid's case records ("key value" files, pipeline/case.sh), a row per case.
 Table cases_table(const std::vector<std::string>& case_files);
 // Each network's state at the end of the strain path against its one-step solve.
 Table path_vs_one_step(const Table& path, const Table& one_step, double lambda1);
 
+// make rve-size: per group (G) and variable (poisson, sigma_tot_11_Pa, nfm_share) of a grid over
+// seed_density and G_Pa, the trend in the fibre count n fitted to the means, weighted by their
+// standard errors (gsl_fit_wlinear), in two forms: "limit", y = a + b n^(-1/3), the boundary
+// layer of an RVE whose surface-to-volume ratio falls as n^(-1/3), with a the large-RVE limit;
+// "log", y = a + b ln n, a drift that has no limit. Block "fits": the coefficients, their
+// standard errors, chi^2 per degree of freedom, and the change between the two largest sizes
+// with its 95% half-width (converged: the change within it). Block "curves": each fit sampled
+// over the sizes, for the figure.
+Tables size_fit_tables(const Table& grid, const std::map<double, std::string>& group_names);
+std::string size_fit_markdown(const Tables& fits);
+// A derived table file of several blocks (write_table's, block by block).
+void write_tables(const std::string& path, const Tables& t, const Header& header);  // the fits block, a row per group and variable
+// make rve-size: the calibration redone at each size of a grid over seed_density, prestretch
+// and G_Pa: per size and prestretch the NoAg Poisson's ratio and the matrix groups' shares of
+// sigma_11, the prestretch at which the NoAg ratio reaches `target` (linear between the
+// bracketing grid values) and the shares there (Markdown).
+std::string size_calibration_markdown(const Table& grid, const std::map<double, std::string>& group_names, double target);
 // make bench: per group of a summary (runs repeated), the median, smallest and largest solve
 // time, the median iterations and the shares of assembly and factorisation (text table); with a
 // baseline summary, the ratio of the medians.

@@ -199,3 +199,68 @@ TEST(Report, CollapseExponentBetweenTheLargestAndSmallestModulus) {
   EXPECT_EQ(t.at(0, "case"), "s1_B30_L1.5");
   EXPECT_EQ(t.at(0, "exponent"), "0.400");
 }
+
+// A size grid (fn-stats --grid seed_density,G_Pa) whose means follow y = a + b n^(-1/3) exactly.
+std::string size_grid(double a, double b, double sd) {
+  std::string s = "# fibnet stats 2\nseed_density\tG_Pa\tn\tmean_fibres\tmean_poisson\tsd_poisson\tci95_half_poisson\n";
+  for (double n : {125.0, 1000.0, 8000.0, 64000.0})
+    s += fmt(n / 6) + "\t0\t5\t" + fmt(n) + "\t" + fmt(a + b / std::cbrt(n)) + "\t" + fmt(sd) + "\t" + fmt(sd * 1.24) + "\n";
+  return s + "# end\n";
+}
+
+TEST(Report, SizeFitRecoversAnExactLimitAndJudgesTheLastChange) {
+  const std::map<double, std::string> names = {{0, "NoAg"}};
+  const Tables t = size_fit_tables(parse_table("g", size_grid(4, -10, 0.05), "stats"), names);
+  const Table& f = t.block("fits");
+  ASSERT_EQ(f.rows.size(), 2u);  // poisson: limit and log (the grid has no other variable)
+  EXPECT_EQ(f.at(0, "model"), "limit");
+  EXPECT_NEAR(f.number(0, "a"), 4, 1e-12);
+  EXPECT_NEAR(f.number(0, "b"), -10, 1e-11);
+  EXPECT_NEAR(f.number(0, "chi2_dof"), 0, 1e-12);
+  EXPECT_GT(f.number(1, "chi2_dof"), 1);  // a log-law does not fit a power law exactly
+  // The last change, 10 (1/20 - 1/40) = 0.25, against hypot(0.062, 0.062) = 0.088: not converged.
+  EXPECT_NEAR(f.number(0, "change_last"), 0.25, 1e-12);
+  EXPECT_EQ(f.at(0, "converged"), "no");
+  const Table& c = t.block("curves");
+  EXPECT_NEAR(c.number(0, "value"), 4 - 10 / 5.0, 1e-12);  // at the smallest size, n = 125
+  // A small spread: converged when the change is within it.
+  const Tables u = size_fit_tables(parse_table("g", size_grid(4, -10, 1), "stats"), names);
+  EXPECT_EQ(u.block("fits").at(0, "converged"), "yes");
+  EXPECT_NE(size_fit_markdown(u).find("| NoAg | poisson | 4 | 4.000 ± "), std::string::npos);
+  // No spread to weight by, or too few sizes: refused.
+  EXPECT_THROW(size_fit_tables(parse_table("g", size_grid(4, -10, 0), "stats"), names), InputError);
+}
+
+TEST(Report, SizeCalibrationInterpolatesThePrestretchOfTheTarget) {
+  // NoAg nu 2 at p = 1.5, 4 at p = 2.5: 3 at p = 2; the share 20 -> 10 % gives 15 % there.
+  const Table g = parse_table("cal",
+                              "# fibnet stats 2\nG_Pa\tseed_density\tprestretch\tn\tmean_fibres\tmean_poisson\tci95_half_poisson\tmean_nfm_share\tci95_half_nfm_share\n"
+                              "0\t400\t1.5\t5\t3000\t2\t0.1\t0\t0\n0\t400\t2.5\t5\t2000\t4\t0.1\t0\t0\n"
+                              "720\t400\t1.5\t5\t3000\t0.3\t0.01\t0.2\t0.01\n720\t400\t2.5\t5\t2000\t0.3\t0.01\t0.1\t0.01\n# end\n",
+                              "stats");
+  const std::string md = size_calibration_markdown(g, {{0, "NoAg"}, {720, "HiAg"}}, 3);
+  EXPECT_NE(md.find("NoAg Poisson's ratio 3 at prestretch 2 (2500 fibres); HiAg share 15.0 %"), std::string::npos) << md;
+  EXPECT_NE(size_calibration_markdown(g, {{0, "NoAg"}, {720, "HiAg"}}, 5).find("does not reach 5"), std::string::npos);
+}
+
+TEST(Report, WorkPrecisionTakesTheMedianTimeOverRepetitions) {
+  auto rep = [](double t) {
+    return parse_table("rep", "# fibnet summary 2\nrun\tsigma_tot_11_Pa\tpoisson\tmean_fibre_stretch\titerations\tload_steps\ttime_solve_s\n"
+                              "a_c1e-4\t101\t0.5\t1.01\t5\t1\t" + fmt(t) + "\na_w1e-4\t100.5\t0.6\t1.03\t2\t1\t" + fmt(t / 4) +
+                              "\na_c1e-9\t100\t0.6\t1.03\t9\t1\t0.2\n# end\n");
+  };
+  const Table t = work_precision_table({rep(0.1), rep(0.3), rep(0.2)}, "c1e-9");
+  ASSERT_EQ(t.rows.size(), 3u);
+  EXPECT_EQ(t.at(0, "method"), "cold");
+  EXPECT_EQ(t.at(1, "method"), "warm");
+  EXPECT_EQ(t.at(1, "tolerance"), "1e-4");
+  EXPECT_DOUBLE_EQ(t.number(0, "max_rel_err_sigma_tot11"), 0.01);
+  EXPECT_DOUBLE_EQ(t.number(0, "median_time_s"), 0.2);
+  EXPECT_DOUBLE_EQ(t.number(0, "min_time_s"), 0.1);
+  EXPECT_DOUBLE_EQ(t.number(0, "max_time_s"), 0.3);
+  EXPECT_DOUBLE_EQ(t.number(1, "median_time_s"), 0.05);
+  // Repetitions that disagree in their answers are not repetitions.
+  Table other = rep(0.1);
+  other.rows[0][1] = "102";
+  EXPECT_THROW(work_precision_table({rep(0.1), other}, "c1e-9"), InputError);
+}

@@ -25,6 +25,9 @@ const Command kCommands[] = {
     {"tests", "GROUP_STATS", "the ANOVA and the post hoc t-tests (Markdown)"},
     {"sweep", "SWEEP_GRID", "the (G, nu_m) grid: mean ± SD over the networks (Markdown)"},
     {"size", "SIZE_GRID", "the RVE-size study (Markdown; --groups)"},
+    {"size-fit", "SIZE_GRID", "make rve-size: the trend in the fibre count fitted per group and variable (table; --groups)"},
+    {"size-trend", "SIZE_FITS", "make rve-size: the fits, a row per group and variable (Markdown)"},
+    {"size-calibration", "CALIBRATION_GRID", "make rve-size: per size, the prestretch that gives the target NoAg Poisson's ratio (Markdown; --groups, --recorded)"},
     {"path", "PATH_GRID", "the strain path: a row per group and step (Markdown; --groups)"},
     {"table", "TABLE", "any table file, every block as it is (Markdown)"},
     {"text", "FILE", "a text file as a code block (Markdown)"},
@@ -35,6 +38,7 @@ const Command kCommands[] = {
     {"calibration", "CALIBRATION_GRID", "the calibration's verdict (text; --recorded)"},
     {"key-numbers", "GROUP_STATS SWEEP_GRID SWEEP_STATS", "the numbers make test compares ('key value' lines)"},
     {"accuracy", "SUMMARY", "errors per solver setting against the runs at --reference (table)"},
+    {"work-precision", "SUMMARY...", "make bench: each summary one repetition; errors against --reference and the median time with its spread (table)"},
     {"cases", "CASE...", "the stability grid's case records as one table (table)"},
     {"path-vs-one-step", "PATH_SUMMARY GROUPS_SUMMARY", "the strain path's end against the one-step solves (table; --lambda1)"},
     {"timing", "SUMMARY...", "make bench: per group the median, smallest, largest time, iterations, time shares; a second summary (the baseline): the ratio (text)"},
@@ -110,7 +114,8 @@ int main(int argc, char** argv) {
     if (vm.count("list")) inputs.push_back({"list", vm["list"].as<std::string>()});
     // The data files the command reads, given or defaulted: an output never overwrites one.
     const std::map<std::string, std::vector<const char*>> reads = {
-        {"compare", {"paper"}}, {"sensitivity", {"paper", "groups"}}, {"path", {"groups"}}, {"size", {"groups"}}, {"calibration", {"recorded"}}};
+        {"compare", {"paper"}}, {"sensitivity", {"paper", "groups"}}, {"path", {"groups"}}, {"size", {"groups"}}, {"calibration", {"recorded"}},
+        {"size-fit", {"groups"}}, {"size-calibration", {"groups", "recorded"}}};
     if (auto it = reads.find(cmd); it != reads.end())
       for (const char* opt : it->second) inputs.push_back({opt, vm[opt].as<std::string>()});
     tool.check_files(inputs, output == "-" ? std::vector<RunFile>{} : std::vector<RunFile>{{"output", output}});
@@ -118,13 +123,21 @@ int main(int argc, char** argv) {
     auto table = [](const std::string& p, const char* kind) { return read_table(p, kind); };
 
     std::string text;  // a Markdown or text output, or:
-    Table derived;     // a table output
+    Table derived;     // a table output (one block), or
+    Tables blocks;     // one of several blocks
     bool is_table = false;
     if (cmd == "groups") text = groups_markdown(tables(in[0], "stats"));
     else if (cmd == "tests") text = tests_markdown(tables(in[0], "stats"));
     else if (cmd == "sweep") text = sweep_markdown(table(in[0], "stats"));
     else if (cmd == "size") text = size_markdown(table(in[0], "stats"), group_names(vm["groups"].as<std::string>()));
-    else if (cmd == "path") {
+    else if (cmd == "size-fit") {
+      blocks = size_fit_tables(table(in[0], "stats"), group_names(vm["groups"].as<std::string>()));
+      is_table = true;
+    } else if (cmd == "size-trend") text = size_fit_markdown(tables(in[0], "size-fit"));
+    else if (cmd == "size-calibration") {
+      text = size_calibration_markdown(table(in[0], "stats"), group_names(vm["groups"].as<std::string>()),
+                                       read_values(vm["recorded"].as<std::string>()).get("calibration.poisson_target"));
+    } else if (cmd == "path") {
       text = path_markdown(table(in[0], "stats"), group_names(vm["groups"].as<std::string>()));
     } else if (cmd == "table") {
       LineReader first(in[0]);
@@ -178,6 +191,12 @@ int main(int argc, char** argv) {
       if (!vm.count("reference")) throw InputError("accuracy: --reference SETTING is required");
       derived = accuracy_table(table(in[0], "summary"), vm["reference"].as<std::string>());
       is_table = true;
+    } else if (cmd == "work-precision") {
+      if (!vm.count("reference")) throw InputError("work-precision: --reference SETTING is required");
+      std::vector<Table> reps;
+      for (const auto& p : in) reps.push_back(table(p, "summary"));
+      derived = work_precision_table(reps, vm["reference"].as<std::string>());
+      is_table = true;
     } else if (cmd == "cases") {
       derived = cases_table(in);
       is_table = true;
@@ -187,13 +206,14 @@ int main(int argc, char** argv) {
     }
     if (is_table && output == "-") throw InputError(cmd + ": writes a table file: give --output FILE");
     if (is_table) {
-      const char* kind = cmd == "cases" ? "stability" : cmd == "accuracy" ? "accuracy" : cmd == "collapse" ? "collapse" : "path-vs-one-step";
+      const char* kind = cmd == "cases" ? "stability" : cmd == "accuracy" ? "accuracy" : cmd == "collapse" ? "collapse" : cmd == "size-fit" ? "size-fit" : cmd == "work-precision" ? "work-precision" : "path-vs-one-step";
       Header h = tool.header(kind, vm);
       if (cmd == "cases") {  // thousands of paths: the count instead
         h.items.erase(std::remove_if(h.items.begin(), h.items.end(), [](const auto& kv) { return kv.first == "param.inputs"; }), h.items.end());
         h.add("cases", std::to_string(in.size()));
       }
-      write_table(output, derived, h);
+      if (blocks.blocks.empty()) write_table(output, derived, h);
+      else write_tables(output, blocks, h);
       return;
     }
     if (output == "-") {

@@ -109,6 +109,14 @@ NewtonOptions solver_options(const po::variables_map& vm) {
   return opt;
 }
 
+Ordering ordering_option(const po::variables_map& vm) {
+  const std::string o = vm["ordering"].as<std::string>();
+  for (Ordering k : {Ordering::kAuto, Ordering::kAmd, Ordering::kMetis, Ordering::kNesdis})
+    if (o == ordering_name(k)) return k;
+  require(false, "ordering", "must be auto, amd, metis or nesdis, got '" + o + "'");
+  return Ordering::kAuto;
+}
+
 // Where the solve starts: the reference (none), a state (--initial), either perturbed (--perturb).
 std::optional<Start> starting_state(const Rve& rve, const po::variables_map& vm, const std::string& initial, int axis) {
   const double perturb = vm["perturb"].as<double>();
@@ -228,6 +236,9 @@ int main(int argc, char** argv) {
           "ldlt (sparse LDL^T), or pcg: the baseline, Jacobi-preconditioned conjugate gradients")
       ("factorisation", po::value<std::string>()->default_value("auto"),
           "ldlt (Eigen's simplicial LDL^T), cholmod (CHOLMOD's supernodal LL^T), or auto: by size")
+      ("ordering", po::value<std::string>()->default_value("auto"),
+          "fill-reducing ordering of the CHOLMOD backend: amd (approximate minimum degree), metis (METIS' nested dissection), "
+          "nesdis (CHOLMOD's nested dissection), or auto: by size, as measured (make bench)")
       ("threads", po::value<std::string>()->default_value("auto"),
           "threads of the CHOLMOD backend (systems above 6000 unknowns; the small ones are single-threaded): a number, "
           "or auto: SLURM_CPUS_PER_TASK under Slurm, 1 under make -j (a solve per core), else OMP_THREAD_LIMIT if set, "
@@ -241,6 +252,7 @@ int main(int argc, char** argv) {
     tool.check_files(files.inputs(), files.outputs());
     const NewtonOptions opt = solver_options(vm);
     set_factorisation_threads(threads_option(vm));
+    set_factorisation_ordering(ordering_option(vm));
     const Physical phys = physical_options(vm, true);
     const double l1 = vm["lambda1"].as<double>();
     const int axis = vm["axis"].as<int>() - 1;
@@ -253,7 +265,9 @@ int main(int argc, char** argv) {
     const auto start = starting_state(rve, vm, files.initial, axis);
     const NewtonResult r = solve(rve, l1, opt, start ? &*start : nullptr);
     if (opt.verbose)
-      std::fprintf(stderr, "factorisation: %s, %d thread(s)\n", r.backend == Backend::kCholmod ? "CHOLMOD supernodal LL^T" : "Eigen simplicial LDL^T", r.threads);
+      std::fprintf(stderr, "factorisation: %s, %d thread(s), ordering %s, %.4g nonzeros in the factor, %.4g flops\n",
+                   r.backend == Backend::kCholmod ? "CHOLMOD supernodal LL^T" : "Eigen simplicial LDL^T", r.threads, ordering_name(r.ordering),
+                   r.factor_nonzeros, r.flops);
     if (opt.verbose)
       std::fprintf(stderr, "certificate: pivots %d+ %d-, shift %g, lambda_min %.6g, lateral stiffness %.6g (ratio to 100x shift %.6g)\n",
                    r.inertia.positive, r.inertia.negative, r.inertia.shift, r.inertia.lambda_min, r.inertia.lateral, r.inertia.lateral_ratio);
@@ -284,7 +298,11 @@ int main(int argc, char** argv) {
         written.push_back(files.state);
       }
       Header h = tool.header("solution", vm);
-      h.add("factorisation", std::string(r.backend == Backend::kCholmod ? "cholmod" : "ldlt") + ", " + std::to_string(r.threads) + " thread(s)");
+      char cost[128];
+      std::snprintf(cost, sizeof cost, ", %.6g nonzeros in L, %.6g flops per factorisation", r.factor_nonzeros, r.flops);
+      h.add("factorisation", r.backend == Backend::kCholmod
+                                 ? "cholmod, " + std::to_string(r.threads) + " thread(s), ordering " + ordering_name(r.ordering) + cost
+                                 : std::string("ldlt, 1 thread(s)"));
       write_solution(files.output, s, h);
       written.push_back(files.output);
       if (!files.outcome.empty()) write_solution(files.outcome, outcome_record(r, r.status, ""), tool.header("outcome", vm));

@@ -32,27 +32,36 @@ std::vector<std::string> csv(const std::string& s) {
   }
   return out;
 }
-// The grid mode: rows grouped by the values of two numeric columns, in numeric order.
+// The grid mode: rows grouped by the values of two or more numeric columns, in numeric order
+// (a blank line where the first changes, so that gnuplot sees one block per first value).
 void write_grid(const Table& t, const po::variables_map& vm, Header h) {
-  const auto ab = csv(vm["grid"].as<std::string>());
-  if (ab.size() != 2) throw InputError("--grid: give two columns, A,B");
-  const auto A = t.numbers(ab[0]), B = t.numbers(ab[1]);
+  const auto keys = csv(vm["grid"].as<std::string>());
+  if (keys.size() < 2) throw InputError("--grid: give two or more columns, A,B[,C...]");
+  std::vector<std::vector<double>> key_values;
+  for (const auto& k : keys) key_values.push_back(t.numbers(k));
   const auto columns = csv(vm["columns"].as<std::string>());
   std::vector<std::vector<double>> values;
   for (const auto& c : columns) values.push_back(t.numbers(c));
-  std::map<std::pair<double, double>, std::vector<size_t>> cells;
-  for (size_t r = 0; r < t.rows.size(); ++r) cells[{A[r], B[r]}].push_back(r);
+  std::map<std::vector<double>, std::vector<size_t>> cells;
+  for (size_t r = 0; r < t.rows.size(); ++r) {
+    std::vector<double> key;
+    for (const auto& k : key_values) key.push_back(k[r]);
+    cells[key].push_back(r);
+  }
   h.add("cells", std::to_string(cells.size()));
   TableWriter out(vm["output"].as<std::string>(), h);
-  std::vector<std::string> cols{ab[0], ab[1], "n"};
+  std::vector<std::string> cols = keys;
+  cols.push_back("n");
   for (const auto& c : columns)
     for (const char* s : {"mean_", "sd_", "ci95_half_"}) cols.push_back(s + c);
   out.block("", "", cols);
   double last = std::numeric_limits<double>::quiet_NaN();
   for (const auto& [key, rows] : cells) {
-    if (!std::isnan(last) && key.first != last) out.gap();
-    last = key.first;
-    std::vector<std::string> row{fmt(key.first), fmt(key.second), std::to_string(rows.size())};
+    if (!std::isnan(last) && key.front() != last) out.gap();
+    last = key.front();
+    std::vector<std::string> row;
+    for (double k : key) row.push_back(fmt(k));
+    row.push_back(std::to_string(rows.size()));
     for (const auto& v : values) {
       std::vector<double> x;
       for (size_t r : rows) x.push_back(v[r]);
@@ -123,7 +132,7 @@ int main(int argc, char** argv) {
           "poisson,J,sigma_col_11_Pa,sigma_nfm_11_Pa,sigma_tot_11_Pa,nfm_share,mean_fibre_stretch"),
           "comma-separated columns to describe per group")
       ("correlate", po::value<std::string>(), "X,Y: also Pearson's r of two columns over all rows")
-      ("grid", po::value<std::string>(), "A,B: instead, a table over the grid of two numeric columns "
+      ("grid", po::value<std::string>(), "A,B[,C...]: instead, a table over the grid of two or more numeric columns "
           "(a row per (A, B) with n and mean, SD, CI half-width of each column; a blank line after each A, for gnuplot)");
   return tool.main(argc, argv, [&](const po::variables_map& vm) {
     tool.check_files({{"input", vm["input"].as<std::string>()}}, {{"output", vm["output"].as<std::string>()}});

@@ -1,7 +1,8 @@
 #!/bin/bash
-# make strain-path, make minima and make sensitivity, reduced (networks 1 and 2; one
-# perturbation; two values per scan): run twice, the
-# tables are identical (time_ columns aside), every step converged, with a matrix (LoAg, HiAg:
+# make strain-path, make minima, make sensitivity and make rve-size, reduced (networks 1 and 2;
+# one perturbation; two values per scan; three sizes, one size recalibrated): run twice, the
+# tables are identical (time_ columns aside; rve-size.md, which shows times, is made from
+# rve-size-grid.txt), every step converged, with a matrix (LoAg, HiAg:
 # a unique minimum) the path ends where the one-step solve does (sigma_11^tot and Poisson's
 # ratio to 1e-8), and every NoAg start ends in a certified minimum.
 # Usage: studies.sh REPO_ROOT
@@ -12,13 +13,14 @@ trap '[ -n "${KEEP:-}" ] || rm -rf "$W"' EXIT
 # Both runs in the same folder (paths are recorded in the headers): the first is moved aside.
 for run in a b; do
   make -s -C "$ROOT" OUT="$W/run" FIG="$W/run/figures" SEEDS="1 2" MINIMA_SEEDS=1 SENS_E="6.5e6 13e6" SENS_B="3.8 6" SENS_P="2.5 3" SENS_D="120 150" \
-    strain-path minima sensitivity >"$W/$run.log" 2>&1 || { cat "$W/$run.log"; exit 1; }
+    RVE_D="16 40 120" RVE_CAL_D=40 RVE_CAL_P="2 2.5" strain-path minima sensitivity rve-size >"$W/$run.log" 2>&1 || { cat "$W/$run.log"; exit 1; }
   mv "$W/run" "$W/$run"
 done
 status=0
 notime() { case $1 in *.md) cat "$1" ;; *) "$ROOT/build/bin/fn-report" mask "$1" --output - ;; esac; }
 for f in strain-path.tsv strain-path-grid.txt strain-path-final.tsv strain-path.md minima.tsv minima.md \
-  sens-E.tsv sens-B-grid.txt sens-P-grid.txt sens-D-grid.txt sensitivity.md; do
+  sens-E.tsv sens-B-grid.txt sens-P-grid.txt sens-D-grid.txt sensitivity.md rve-size-grid.txt rve-size-fit.txt rve-size-fit.md \
+  rve-size-cal-grid.txt rve-size-calibration.md; do
   cmp -s <(notime "$W/a/tables/$f") <(notime "$W/b/tables/$f") || { echo "FAIL: $f differs between two runs"; status=1; }
 done
 steps=$(($(grep -vc '^#' "$W/a/tables/strain-path.tsv") - 1))  # (less the header row)
@@ -31,6 +33,9 @@ awk -F'\t' '/^#/ { next } !h++ { for (i = 1; i <= NF; i++) c[$i] = i; next }
 starts=$(grep -c '^| s1 | ' "$W/a/tables/minima.md")
 [ "$starts" -eq 7 ] || { echo "FAIL: $starts NoAg starts of network 1 in minima.md, expected 6 and the summary row"; status=1; }
 grep -q '^| 13 | ' "$W/a/tables/sensitivity.md" || { echo "FAIL: the E_f scan has no 13 MPa row"; status=1; }
-for f in sensitivity minima strain-path; do [ -s "$W/a/figures/$f.png" ] && [ -s "$W/a/figures/$f.svg" ] || { echo "FAIL: no $f figure"; status=1; }; done
-[ $status -eq 0 ] && echo "studies: 6 passed, 0 failed"
+rows=$(grep -c '^| [a-zA-Z]*Ag | ' "$W/a/tables/rve-size-fit.md")
+[ "$rows" -eq 8 ] || { echo "FAIL: $rows rows in rve-size-fit.md, expected 8 (NoAg 2 variables, LoAg and HiAg 3)"; status=1; }
+grep -q '^\*seed density 40\*' "$W/a/tables/rve-size-calibration.md" || { echo "FAIL: no recalibration at seed density 40"; status=1; }
+for f in sensitivity minima strain-path rve-size; do [ -s "$W/a/figures/$f.png" ] && [ -s "$W/a/figures/$f.svg" ] || { echo "FAIL: no $f figure"; status=1; }; done
+[ $status -eq 0 ] && echo "studies: 8 passed, 0 failed"
 exit $status

@@ -1,8 +1,9 @@
 #!/bin/bash
-# Thread control of the CHOLMOD backend (fn-solve --threads) and its loading on demand: a small
+# Thread and ordering control of the CHOLMOD backend (fn-solve --threads, --ordering) and its
+# loading on demand: a small
 # solve (Eigen's LDL^T) never loads CHOLMOD's chain; a CHOLMOD solve uses the threads chosen
 # (--threads N; auto: SLURM_CPUS_PER_TASK, 1 under make -j, else OMP_THREAD_LIMIT, else every
-# core), and the answer does not depend on them (to 1e-9).
+# core), and the answer depends neither on them nor on the ordering (to 1e-9).
 # Usage: threads.sh BIN_DIR
 set -u
 BIN=$1
@@ -19,7 +20,7 @@ check() {  # WANT ENV... -- ARGS...
   while [ "$1" != -- ]; do envs+=("$1"); shift; done; shift; args=("$@")
   local got
   got=$(env -u MAKEFLAGS -u SLURM_CPUS_PER_TASK -u OMP_THREAD_LIMIT "${envs[@]}" "$BIN/fn-solve" --network rve.net --G 110 --verbose \
-        --output "t$pass$failed.sol" "${args[@]}" 2>&1 >/dev/null | grep '^factorisation:')
+        --output "t$pass$failed.sol" "${args[@]}" 2>&1 >/dev/null | grep '^factorisation:' | sed 's/\(thread(s)\).*/\1/')
   if [ "$got" = "factorisation: $want" ]; then ok; else fail "${envs[*]} ${args[*]}: '$got', want '$want'"; fi
 }
 check "Eigen simplicial LDL^T, 1 thread(s)" -- --threads 2
@@ -33,7 +34,9 @@ check "CHOLMOD supernodal LL^T, 2 thread(s)" OMP_THREAD_LIMIT=3 -- --factorisati
 "$BIN/fn-solve" --network rve.net --G 110 --factorisation cholmod --threads 1 --output c1.sol &&
 "$BIN/fn-solve" --network rve.net --G 110 --factorisation cholmod --threads 2 --output c2.sol &&
 "$BIN/fn-solve" --network rve.net --G 110 --factorisation ldlt --output l.sol || fail "a solve failed"
-for f in c2.sol l.sol; do
+"$BIN/fn-solve" --network rve.net --G 110 --factorisation cholmod --ordering metis --output m.sol &&
+"$BIN/fn-solve" --network rve.net --G 110 --factorisation cholmod --ordering nesdis --output n.sol || fail "a solve failed"
+for f in c2.sol l.sol m.sol n.sol; do
   if awk 'NR == FNR { if ($1 !~ /^#|^time_/) v[$1] = $2; next } $1 !~ /^#|^time_/ && ($2 + 0 == $2) {
       d = $2 - v[$1]; if (d < 0) d = -d; m = v[$1] < 0 ? -v[$1] : v[$1]; if (d > 1e-9 * m + 1e-12) { print $1, v[$1], $2; bad = 1 } } END { exit bad }' c1.sol "$f"; then ok
   else fail "c1.sol and $f differ beyond 1e-9"; fi
@@ -45,5 +48,10 @@ n=$(LD_DEBUG=files "$BIN/fn-solve" --network rve.net --G 110 --factorisation cho
 [ "$n" -gt 0 ] && ok || fail "a CHOLMOD solve did not load libcholmod"
 check_bad() { "$BIN/fn-solve" --network rve.net --output x.sol --threads "$1" 2>&1 | grep -q -- "--threads: must be auto or an integer" && [ ! -e x.sol ] && ok || fail "--threads $1 accepted"; }
 check_bad 0; check_bad two; check_bad 2x
+# The ordering: AMD for this small system under auto, the one asked for otherwise, in the header.
+grep -q '^# factorisation = cholmod, 1 thread(s), ordering amd, ' c1.sol && ok || fail "c1.sol: no AMD ordering in the header"
+grep -q '^# factorisation = cholmod, [0-9]* thread(s), ordering metis, ' m.sol && ok || fail "m.sol: no METIS ordering in the header"
+"$BIN/fn-solve" --network rve.net --output x.sol --factorisation cholmod --ordering colamd 2>&1 | grep -q -- "--ordering: must be auto, amd, metis or nesdis" &&
+  [ ! -e x.sol ] && ok || fail "--ordering colamd accepted"
 echo "threads: $pass passed, $failed failed"
 [ $failed -eq 0 ]
