@@ -474,7 +474,7 @@ $(FIG)/sensitivity.png $(FIG)/sensitivity.svg &: figures/sensitivity.gp figures/
 # Not part of make all: the 1e5-fibre NoAg solves take minutes each (README, "Speed").
 RVE_D ?= 16 40 120 400 1700 5000 17000
 RVE_CAL_D ?= 120 1700 5000
-RVE_CAL_P ?= 1.5 1.75 2 2.25 2.5
+RVE_CAL_P ?= 1.75 2 2.25 2.5
 RVE_SIZE_SOLS := $(foreach d,$(RVE_D),$(call group_runs_at,d$(d)_p$(PRESTRETCH),))
 RVE_CAL_SOLS := $(foreach d,$(RVE_CAL_D),$(foreach p,$(RVE_CAL_P),$(call group_runs_at,d$(d)_p$(p),)))
 RVE_COLUMNS := fibres,poisson,sigma_tot_11_Pa,nfm_share,time_solve_s,iterations

@@ -14,6 +14,8 @@ at(G, c) = column("G_Pa") == G ? column(c) : NaN
 curve(g, v, m) = strcol("group") eq g && strcol("variable") eq v && strcol("model") eq m ? column("value") : NaN
 cal_at(G, d, c) = column("G_Pa") == G && column("seed_density") == d ? column(c) : NaN
 eval span(grid, "mean_fibres"); f_lo = LO; f_hi = HI
+eval span(cal, "prestretch"); p_lo = LO; p_hi = HI
+eval span(cal, "mean_nfm_share"); share_hi = 100 * HI
 array shade[4] = ["#b0b0b0", "#6f9fd8", "#1f4e9c", "#000000"]
 do for [t = 1:2] {
   eval terminal(t, 1400, 1000, 12)
@@ -40,7 +42,7 @@ do for [t = 1:2] {
        hi with lines dt 2 lc rgb group_rgb(2) title sprintf("paper %.1f %%", hi)
   unset arrow 1
   unset logscale x
-  set xrange [*:*]
+  set xrange [p_lo - 0.05 * (p_hi - p_lo):p_hi + 0.05 * (p_hi - p_lo)]
   set xlabel "prestretch p"
   set title "(c) the calibration at other sizes: NoAg Poisson's ratio"
   set ylabel "NoAg Poisson's ratio (mean ± 95% CI)"
@@ -49,6 +51,8 @@ do for [t = 1:2] {
        nu with lines dt 3 lw 2 lc rgb "#7f7f7f" title sprintf("target ~%g", nu)
   set title "(d) the calibration at other sizes: the matrix's share of {/Symbol s}_{11}"
   set ylabel "share [%] (mean)"
+  set key top right
+  set yrange [0:1.4 * share_hi]
   plot for [k = 1:words(densities)] cal using "prestretch":(100 * cal_at(G_lo, word(densities, k) + 0, "mean_nfm_share")) \
          with linespoints pt 7 lw 2 dt 2 lc rgb shade[(k - 1) % 4 + 1] title sprintf("LoAg, density %s", word(densities, k)), \
        for [k = 1:words(densities)] cal using "prestretch":(100 * cal_at(G_hi, word(densities, k) + 0, "mean_nfm_share")) \

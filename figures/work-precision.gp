@@ -7,7 +7,11 @@
 load 'figures/common.gp'
 set logscale xy
 set format y "10^{%T}"
-set key bottom left opaque box
+set key top right opaque box font ",10"
+eval span(wp, "min_time_s"); t_lo = 1e3 * LO
+eval span(wp, "max_time_s"); t_hi = 1e3 * HI
+set xrange [0.8 * t_lo:2.5 * t_hi]
+set xtics (1, 2, 3, 5, 7, 10, 15, 20, 30, 50, 70, 100, 200, 500)
 positive(c) = column(c) > 0 ? column(c) : NaN
 only(m, c) = strcol("method") eq m ? positive(c) : NaN
 ms(c) = 1e3 * column(c)

@@ -127,7 +127,7 @@ std::vector<Claim> compare(const Values& P, const Evidence& e) {
     c.ours = strf("%.2f ± %.2f", nu, h);
     c.verdict = verdict(std::abs(nu - P.get("noag_poisson")) <= P.get("claim.noag_poisson.abs_tol"));
     c.note = "the calibration's target; at the last of the four steps (make strain-path: higher at smaller strain); the spread among a "
-             "network's minima is far inside the CI (make minima)";
+             "network's minima is far inside the CI (make minima); it grows with the RVE's size, so ~3 holds at ~700 fibres only (make rve-size)";
   });
   for (const char* g : {"LoAg", "HiAg"}) {
     const std::string key = std::string("nfm_share_") + (g[0] == 'L' ? "loag" : "hiag") + "_pct";
@@ -137,7 +137,8 @@ std::vector<Claim> compare(const Values& P, const Evidence& e) {
       c.ours = strf("%.1f ± %.1f %%", 100 * ours, 100 * h);
       c.verdict = verdict(std::abs(100 * ours - ps) <= P.get("claim.nfm_share.rel_tol") * ps);
       c.note = strf("sigma_11^nfm = %.1f Pa is fixed by lambda and G; the paper's share implies sigma_11^col ~ %.0f Pa where ours is %.0f Pa; "
-                    "make sensitivity: of the inputs scanned, only E_f moves both shares to the paper's",
+                    "make sensitivity: of the inputs scanned, only E_f moves both shares to the paper's; make rve-size: the share has "
+                    "converged at ~700 fibres, and recalibrated at larger RVEs it rises",
                     nfm, nfm * (100 / ps - 1), col);
     });
   }

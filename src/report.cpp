@@ -571,15 +571,6 @@ Tables size_fit_tables(const Table& g, const std::map<double, std::string>& name
   return out;
 }
 
-void write_tables(const std::string& path, const Tables& t, const Header& header) {
-  TableWriter w(path, header);
-  for (const auto& b : t.blocks) {
-    w.block(b.name, b.title, b.columns);
-    for (const auto& r : b.rows) w.row(r);
-  }
-  w.commit();
-}
-
 std::string size_fit_markdown(const Tables& t) {
   const Table& f = t.block("fits");
   Markdown md;

@@ -81,9 +81,7 @@ Table path_vs_one_step(const Table& path, const Table& one_step, double lambda1)
 // with its 95% half-width (converged: the change within it). Block "curves": each fit sampled
 // over the sizes, for the figure.
 Tables size_fit_tables(const Table& grid, const std::map<double, std::string>& group_names);
-std::string size_fit_markdown(const Tables& fits);
-// A derived table file of several blocks (write_table's, block by block).
-void write_tables(const std::string& path, const Tables& t, const Header& header);  // the fits block, a row per group and variable
+std::string size_fit_markdown(const Tables& fits);  // the fits block, a row per group and variable
 // make rve-size: the calibration redone at each size of a grid over seed_density, prestretch
 // and G_Pa: per size and prestretch the NoAg Poisson's ratio and the matrix groups' shares of
 // sigma_11, the prestretch at which the NoAg ratio reaches `target` (linear between the

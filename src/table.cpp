@@ -177,9 +177,17 @@ void TableWriter::commit() {
 }
 
 void write_table(const std::string& path, const Table& t, const Header& header) {
+  Tables one;
+  one.blocks = {t};
+  write_tables(path, one, header);
+}
+
+void write_tables(const std::string& path, const Tables& t, const Header& header) {
   TableWriter w(path, header);
-  w.block(t.name, t.title, t.columns);
-  for (const auto& r : t.rows) w.row(r);
+  for (const auto& b : t.blocks) {
+    w.block(b.name, b.title, b.columns);
+    for (const auto& r : b.rows) w.row(r);
+  }
   w.commit();
 }
 

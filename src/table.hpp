@@ -68,5 +68,6 @@ class TableWriter {
 };
 
 void write_table(const std::string& path, const Table& t, const Header& header);
+void write_tables(const std::string& path, const Tables& t, const Header& header);  // every block, in order
 
 }  // namespace fibnet

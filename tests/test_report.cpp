@@ -86,7 +86,15 @@ TEST(TableFormat, WrittenBlocksReadBackByName) {
   EXPECT_THROW(t.block("third"), InputError);
   EXPECT_THROW(t.block("first").column("z"), InputError);
   EXPECT_THROW(read_table(path, "stats"), InputError);  // two blocks where one table is expected
+  // What is read writes back as it was (write_tables), blocks and rows in order.
+  const std::string again = temp("blocks2.tsv");
+  write_tables(again, t, h);
+  const Tables u = read_tables(again, "stats");
+  ASSERT_EQ(u.blocks.size(), 2u);
+  EXPECT_EQ(u.block("first").rows, t.block("first").rows);
+  EXPECT_EQ(u.block("second").columns, t.block("second").columns);
   std::remove(path.c_str());
+  std::remove(again.c_str());
 }
 
 TEST(TableFormat, MalformedTablesAreRefusedWithTheirLine) {
