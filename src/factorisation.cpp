@@ -54,9 +54,9 @@ const char* ordering_name(Ordering o) {
   }
 }
 
-// Measured (make bench, "orderings"): METIS' nested dissection needs 1.7x fewer flops per
-// factorisation than AMD at 1e4 fibres (~1.5e4 unknowns), where its own cost (the ordering) about
-// cancels the gain, and 3x fewer at 1e5 fibres, with 40 % less memory.
+// Measured (make bench, "orderings"): at 1e4 fibres (~1.5e4 unknowns) METIS' nested dissection
+// needs 1.7x fewer flops per factorisation than AMD but solves within 8 % of it (its own cost,
+// the ordering, about cancels the gain); at 1e5 fibres it is 2.3x faster with 36 % less memory.
 Ordering choose_ordering(Ordering requested, Eigen::Index n) {
   if (requested != Ordering::kAuto) return requested;
   return n > 30000 ? Ordering::kMetis : Ordering::kAmd;

@@ -206,8 +206,8 @@ int main(int argc, char** argv) {
     }
     if (is_table && output == "-") throw InputError(cmd + ": writes a table file: give --output FILE");
     if (is_table) {
-      const char* kind = cmd == "cases" ? "stability" : cmd == "accuracy" ? "accuracy" : cmd == "collapse" ? "collapse" : cmd == "size-fit" ? "size-fit" : cmd == "work-precision" ? "work-precision" : "path-vs-one-step";
-      Header h = tool.header(kind, vm);
+      // A derived table's file kind is its command's name (the stability grid's cases: "stability").
+      Header h = tool.header(cmd == "cases" ? std::string("stability") : cmd, vm);
       if (cmd == "cases") {  // thousands of paths: the count instead
         h.items.erase(std::remove_if(h.items.begin(), h.items.end(), [](const auto& kv) { return kv.first == "param.inputs"; }), h.items.end());
         h.add("cases", std::to_string(in.size()));
