@@ -22,16 +22,36 @@ if(FIBNET_FUZZ)
   add_link_options(-fsanitize=address)
 endif()
 
+# Each tool is a short process, run hundreds of times by make all (a ~700-fibre solve takes
+# ~10 ms), so its start-up counts: the dynamic linker resolving shared libraries took several
+# milliseconds of each process (make bench, section 1b). The libraries the library itself uses
+# (Qhull, GSL, Boost.ProgramOptions, nettle) are linked from their static archives, which
+# Debian's -dev packages ship, and the tools link libstdc++ statically as well. CHOLMOD stays a
+# plugin (below).
+option(FIBNET_STATIC_LIBS "link Qhull, GSL, Boost.ProgramOptions and nettle statically, and libstdc++ into the tools" ON)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Qhull REQUIRED)
 find_package(GSL REQUIRED)
+if(FIBNET_STATIC_LIBS)
+  set(Boost_USE_STATIC_LIBS ON)
+endif()
 find_package(Boost 1.70 REQUIRED COMPONENTS program_options)
 # CHOLMOD (SuiteSparse) has no CMake package on Debian 12: its header and library directly.
 find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
 find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
 # nettle: SHA-256 of every input, recorded in every output (src/provenance.cpp).
 find_path(NETTLE_INCLUDE_DIR nettle/sha2.h REQUIRED)
-find_library(NETTLE_LIBRARY nettle REQUIRED)
+if(FIBNET_STATIC_LIBS)
+  find_library(NETTLE_LIBRARY NAMES libnettle.a REQUIRED)
+  find_library(GSL_STATIC NAMES libgsl.a REQUIRED)
+  find_library(GSLCBLAS_STATIC NAMES libgslcblas.a REQUIRED)
+  set(FIBNET_QHULL Qhull::qhullstatic_r)
+  set(FIBNET_GSL ${GSL_STATIC} ${GSLCBLAS_STATIC} m)
+else()
+  find_library(NETTLE_LIBRARY nettle REQUIRED)
+  set(FIBNET_QHULL Qhull::qhull_r)
+  set(FIBNET_GSL GSL::gsl)
+endif()
 
 add_library(fibnet STATIC
   src/textio.cpp
@@ -60,7 +80,8 @@ target_compile_definitions(fibnet PUBLIC FIBNET_VERSION="${PROJECT_VERSION}")
 # Warnings are the project's own concern, not its users': PRIVATE to each target.
 target_compile_options(fibnet PRIVATE -Wall -Wextra)
 # Boost.Graph is header-only; it comes with Boost's headers.
-target_link_libraries(fibnet PUBLIC Eigen3::Eigen Qhull::qhull_r GSL::gsl Boost::program_options ${NETTLE_LIBRARY} ${CMAKE_DL_LIBS})
+target_include_directories(fibnet SYSTEM PUBLIC ${GSL_INCLUDE_DIRS})
+target_link_libraries(fibnet PUBLIC Eigen3::Eigen ${FIBNET_QHULL} ${FIBNET_GSL} Boost::program_options ${NETTLE_LIBRARY} ${CMAKE_DL_LIBS})
 # CHOLMOD as a plugin beside the tools, loaded only for a large system (src/cholmod_backend.hpp):
 # a small solve does not load SuiteSparse's chain, and its OpenMP thread limit is set first.
 add_library(fibnet_cholmod MODULE src/cholmod_backend.cpp)
@@ -81,6 +102,9 @@ foreach(tool fn-generate fn-prestretch fn-solve fn-summarize fn-stats fn-report)
   add_executable(${tool} src/tools/${tool}.cpp)
   target_compile_options(${tool} PRIVATE -Wall -Wextra)
   target_link_libraries(${tool} PRIVATE fibnet)
+  if(FIBNET_STATIC_LIBS AND NOT FIBNET_FUZZ)  # (AddressSanitizer wants the shared libstdc++)
+    target_link_options(${tool} PRIVATE -static-libstdc++ -static-libgcc)
+  endif()
 endforeach()
 
 

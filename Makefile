@@ -102,7 +102,7 @@ help:
 	@echo 'make test           unit tests, pipeline checks and a reduced reproduction (CTest)'
 	@echo 'make groups | sweep the 15 group solves | the 330 sweep solves, with their tables'
 	@echo 'make figures/NAME.png   one figure, computing only what it needs'
-	@echo 'make calibrate | accuracy | stability | bench | fuzz'
+	@echo 'make calibrate | accuracy | stability | bench [BENCH_BASE=REV] | fuzz'
 	@echo 'make sensitivity | strain-path | minima | rve-size   the studies behind the paper'"'"'s numbers'
 	@echo 'make array | test-slurm                    on a Slurm cluster (README, "On a cluster")'
 	@echo 'make verify         regenerate make all into build/verify and compare with the committed figures and README tables'
@@ -329,9 +329,10 @@ $(FIG)/accuracy.png $(FIG)/accuracy.svg &: figures/accuracy.gp figures/common.gp
 	$(call plot,accuracy,accuracy,tol='$(ACC)/tolerance.txt'; size='$(ACC)/size.txt'; steps='$(ACC)/load-steps.txt')
 
 # ---- bench (make bench): speed tables, README "Speed" ------------------------------------------
+# BENCH_BASE=REV: that git revision's fn-solve is built and timed beside this one (before/after).
 BENCH_DENSITIES ?= 170 1700 17000
 bench: $(TOOLS) $(PLUGIN) $(foreach s,$(SEEDS),$(OUT)/rve/s$(s)_$(NET).net) $(foreach d,$(BENCH_DENSITIES),$(OUT)/rve/s1_d$(d)_p$(PRESTRETCH).net)
-	BENCH_DENSITIES="$(BENCH_DENSITIES)" pipeline/bench.sh $(OUT)
+	BENCH_DENSITIES="$(BENCH_DENSITIES)" BENCH_BASE="$(BENCH_BASE)" pipeline/bench.sh $(OUT)
 	mv $(OUT)/bench/bench.txt.tmp $(OUT)/bench/bench.txt
 	$(call plot,bench-scaling,bench-scaling,scaling='$(OUT)/bench/scaling.txt')
 	$(call plot,work-precision,work-precision,wp='$(OUT)/bench/work-precision.txt')

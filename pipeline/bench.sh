@@ -11,6 +11,9 @@
 #  5. work-precision on measured seconds: the 15 group runs at each tolerance (cold) and the
 #     LoAg and HiAg runs started from their nu_m = 0.05 neighbour's equilibrium (warm), R
 #     repetitions; errors against the runs at 5e-12 (figures/work-precision.png).
+# With BENCH_BASE=REV (a git revision), that revision's fn-solve is built into OUT/bench/base and
+# timed beside the current one, interleaved, in sections 1, 1b and 3 (up to 1e4 fibres): the
+# before/after pairs of one run.
 # Usage: bench.sh OUT [process] (run by make bench, which builds the tools and networks first;
 # "process": section 1b alone, make bench-process).
 set -eu
@@ -18,6 +21,19 @@ OUT=$1 BIN=build/bin
 R=${BENCH_REPS:-5} PCG_LIMIT=${BENCH_PCG_LIMIT:-120} LIMIT=${BENCH_LIMIT:-1200}
 W=$OUT/bench
 rm -rf "$W/solves" && mkdir -p "$W/solves"
+# The revision to compare with, built once per revision (its sources from git, not the work tree).
+BASE=${BENCH_BASE:-}
+if [ -n "$BASE" ]; then
+  rev=$(git rev-parse --short "$BASE^{commit}") || { echo "bench: BENCH_BASE=$BASE: not a revision" >&2; exit 2; }
+  if [ ! -x "$W/base/$rev/stage/fn-solve" ]; then
+    echo "bench: building fn-solve at $rev (BENCH_BASE) into $W/base/$rev" >&2
+    rm -rf "$W/base/$rev" && mkdir -p "$W/base/$rev/src"
+    git archive "$rev" | tar -x -C "$W/base/$rev/src"
+    cmake -S "$W/base/$rev/src" -B "$W/base/$rev" -DBUILD_TESTING=OFF >/dev/null
+    cmake --build "$W/base/$rev" -j"$(nproc)" --target fn-solve >/dev/null
+  fi
+  BASE_BIN=$W/base/$rev/stage/fn-solve
+fi
 FLAGS=$(make -s print-solve-flags)
 NET=$(make -s print-net)
 SEEDS=$(make -s print-seeds)
@@ -33,11 +49,12 @@ process_times() {
   for rep in $(seq 1 "$R"); do
     for g in NoAg:0 LoAg:110 HiAg:720; do
       for s in $SEEDS; do
-        for mode in plugin linked; do
-          local pre=()
+        for mode in plugin linked ${BASE:+before}; do
+          local pre=() solver=$BIN/fn-solve
           [ $mode = linked ] && pre=(LD_PRELOAD="$chain")
+          [ $mode = before ] && solver=$BASE_BIN
           a=$EPOCHREALTIME
-          env "${pre[@]}" $BIN/fn-solve --network "$OUT/rve/s${s}_$NET.net" $FLAGS --G "${g#*:}" --nu-m 0.1 --output "$W/solves/proc.sol"
+          env "${pre[@]}" "$solver" --network "$OUT/rve/s${s}_$NET.net" $FLAGS --G "${g#*:}" --nu-m 0.1 --output "$W/solves/proc.sol"
           b=$EPOCHREALTIME
           echo "$mode $a $b" >>"$W/process.txt"
         done
@@ -45,10 +62,13 @@ process_times() {
     done
   done
   echo "## 1b. whole-process wall time per solve (15 group runs x $R, interleaved, median)"
-  for mode in plugin linked; do
+  for mode in plugin linked ${BASE:+before}; do
     awk -v m=$mode '$1 == m { print 1000 * ($3 - $2) }' "$W/process.txt" | sort -g |
-      awk -v m=$mode -v c="$chain" '{ a[NR] = $1 } END { printf "%-7s %6.1f ms  %s\n", m, NR % 2 ? a[(NR + 1) / 2] : (a[NR / 2] + a[NR / 2 + 1]) / 2,
-        m == "plugin" ? "(CHOLMOD a plugin, not loaded for these systems)" : "(CHOLMOD'"'"'s chain loaded at start: LD_PRELOAD=" c ")" }'
+      awk -v m=$mode -v c="$chain" -v b="$BASE" '{ a[NR] = $1 } END {
+        what["plugin"] = "(as built now; CHOLMOD a plugin, not loaded for these systems)"
+        what["linked"] = "(as built now, with CHOLMOD'"'"'s chain loaded at start: LD_PRELOAD=" c ")"
+        what["before"] = "(fn-solve at " b ", BENCH_BASE)"
+        printf "%-7s %6.1f ms  %s\n", m, NR % 2 ? a[(NR + 1) / 2] : (a[NR / 2] + a[NR / 2 + 1]) / 2, what[m] }'
   done
   echo
 }
@@ -62,21 +82,36 @@ echo "# version = $($BIN/fn-solve --version)"
 echo
 
 # ---- 1. the paper's group runs ---------------------------------------------------------------
-for solver in ldlt pcg; do
-  for rep in $(seq 1 "$R"); do
-    for g in NoAg:0 LoAg:110 HiAg:720; do
-      for s in $SEEDS; do
-        $BIN/fn-solve --network "$OUT/rve/s${s}_$NET.net" $FLAGS --G "${g#*:}" --nu-m 0.1 --label "${g%:*}" \
-          --linear-solver "$solver" --output "$W/solves/${solver}_r${rep}_s${s}_${g%:*}.sol"
+# Each run with each solver in turn (interleaved, so that the machine's load falls on all alike):
+# ours, the PCG baseline, and with BENCH_BASE the same LDL^T solves by that revision's fn-solve.
+SOLVERS="ldlt pcg${BASE:+ before}"
+for rep in $(seq 1 "$R"); do
+  for g in NoAg:0 LoAg:110 HiAg:720; do
+    for s in $SEEDS; do
+      for solver in $SOLVERS; do
+        bin=$BIN/fn-solve ls=$solver
+        [ $solver = before ] && bin=$BASE_BIN ls=ldlt
+        $bin --network "$OUT/rve/s${s}_$NET.net" $FLAGS --G "${g#*:}" --nu-m 0.1 --label "${g%:*}" \
+          --linear-solver "$ls" --output "$W/solves/${solver}_r${rep}_s${s}_${g%:*}.sol"
       done
     done
   done
-  $BIN/fn-summarize --output "$W/$solver.tsv" "$W"/solves/"${solver}"_r*.sol
 done
+for solver in $SOLVERS; do $BIN/fn-summarize --output "$W/$solver.tsv" "$W"/solves/"${solver}"_r*.sol; done
 echo "## 1. per-solve wall time, the paper's networks ($R repetitions of the 15 group runs)"
 echo
 echo "sparse LDL^T (ours), then the baseline: Jacobi-preconditioned CG for each Newton step (fn-solve --linear-solver pcg)"
 $BIN/fn-report timing "$W/ldlt.tsv" "$W/pcg.tsv" --output -
+if [ -n "$BASE" ]; then
+  # The answers first: the same solves must give the same numbers (times and headers aside).
+  for f in "$W"/solves/ldlt_r1_*.sol; do
+    cmp -s <(grep -v -e '^#' -e '^time_' "$f") <(grep -v -e '^#' -e '^time_' "${f/ldlt_/before_}") ||
+      echo "bench: ${f##*/}: the answer differs from fn-solve at $rev's" >&2
+  done
+  echo
+  echo "before: the same LDL^T solves by fn-solve at $rev (BENCH_BASE), interleaved with ours"
+  $BIN/fn-report timing "$W/ldlt.tsv" "$W/before.tsv" --output - | awk 'p; /^$/ { p = 1 }' | sed 's/ratio baseline \/ ours/ratio before \/ now/'
+fi
 echo
 
 process_times
@@ -90,9 +125,10 @@ solves=$(find "$W/paper/sol" "$W/paper/fib" -name '*.sol' | wc -l)
 echo "## 2. the whole paper from clean, make -j2 (tools built): $(awk -v a="$start" -v b="$end" 'BEGIN { printf "%.1f", b - a }') s for $solves solves, every figure and table"
 echo
 
+field() { awk -v k="$1" '$1 == k { print $2 }' "$2"; }
 # ---- 3. scaling -----------------------------------------------------------------------------
 echo "## 3. scaling (network 1, prestretch $(make -s print-prestretch)): time and peak memory per solve"
-echo "density fibres   dofs group    time_s  iters  peak_MiB  pcg_time_s"
+echo "density fibres   dofs group    time_s  iters  factorisations (not PD)  peak_MiB  pcg_time_s${BASE:+  before_s (at $rev)}"
 printf '# fibnet scaling 2\nfibres\ttime_s\tpeak_MiB\tgroup\n' >"$W/scaling.txt"
 for d in ${BENCH_DENSITIES:-170 1700 17000}; do
   rve=$OUT/rve/s1_d${d}_p$(make -s print-prestretch).net
@@ -110,7 +146,13 @@ for d in ${BENCH_DENSITIES:-170 1700 17000}; do
       if timeout "$PCG_LIMIT" $BIN/fn-solve --network "$rve" $FLAGS --G "${g#*:}" --nu-m 0.1 --linear-solver pcg --output "$sol.pcg" 2>/dev/null; then
         pt=$(awk '$1 == "time_solve_s" { printf "%.3f", $2 }' "$sol.pcg"); else pt=">$PCG_LIMIT"; fi
     fi
-    printf "%7s %6s %6s %-5s %9.3f %6s %9.0f %11s\n" "$d" "$fib" "$dofs" "${g%:*}" "$t" "$it" "$((mem / 1024))" "$pt"
+    bt=
+    if [ -n "$BASE" ] && [ "$d" -le "${BENCH_BASE_MAX_DENSITY:-1700}" ]; then
+      $BASE_BIN --network "$rve" $FLAGS --G "${g#*:}" --nu-m 0.1 --output "$sol.before" >/dev/null
+      bt=$(printf "%.3f" "$(field time_solve_s "$sol.before")")
+    elif [ -n "$BASE" ]; then bt=-; fi
+    nf=$(sed -n 's/^# factorisations = \([0-9]*\) (\([0-9]*\) not.*/\1 (\2)/p' "$sol")
+    printf "%7s %6s %6s %-5s %9.3f %6s  %-22s %9.0f %11s %11s\n" "$d" "$fib" "$dofs" "${g%:*}" "$t" "$it" "$nf" "$((mem / 1024))" "$pt" "$bt"
     printf '%s\t%s\t%s\t%s\n' "$fib" "$t" "$((mem / 1024))" "${g%:*}" >>"$W/scaling.txt"
   done
 done
@@ -119,7 +161,6 @@ $BIN/fn-report scaling "$W/scaling.txt" --output -
 echo
 
 # ---- 4. orderings ---------------------------------------------------------------------------------
-field() { awk -v k="$1" '$1 == k { print $2 }' "$2"; }
 echo "## 4. the CHOLMOD backend's fill-reducing orderings, side by side (network 1, fn-solve --factorisation cholmod --ordering O)"
 echo "density fibres group ordering  time_s  factorise_s  iters  nnz(L)      flops/factorisation  peak_MiB"
 for run in ${BENCH_ORDERING_RUNS:-1700:NoAg:0 1700:HiAg:720 17000:HiAg:720}; do

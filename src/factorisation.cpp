@@ -3,6 +3,7 @@
 #include <Eigen/SparseCholesky>
 #include <cstdlib>
 #include <dlfcn.h>
+#include <malloc.h>
 #include <mutex>
 #include <stdexcept>
 #include <string>
@@ -30,6 +31,14 @@ Factory cholmod_factory() {
     const ssize_t n = ::readlink("/proc/self/exe", exe, sizeof exe - 1);
     std::string dir = n > 0 ? std::string(exe, static_cast<size_t>(n)) : std::string();
     dir = dir.substr(0, dir.find_last_of('/') + 1);
+    // CHOLMOD allocates its update workspace afresh at every factorisation (and each solve its
+    // result): with glibc's default thresholds, blocks of that size are mapped and unmapped each
+    // time and their pages faulted in again, which cost 15-20 % of the factorisation time at 1e4
+    // fibres, depending on which blocks happened to raise glibc's adaptive threshold before.
+    // Large solves keep their freed memory in the heap instead (32 MiB is glibc's largest mmap
+    // threshold; the factor itself, far larger at 1e5 fibres, is allocated once per solve).
+    ::mallopt(M_MMAP_THRESHOLD, 32 << 20);
+    ::mallopt(M_TRIM_THRESHOLD, 512 << 20);
     const int threads = factorisation_threads();
     if (!std::getenv("OMP_THREAD_LIMIT") || g_threads > 0) ::setenv("OMP_THREAD_LIMIT", std::to_string(threads).c_str(), 1);
     void* h = ::dlopen((dir + "libfibnet_cholmod.so").c_str(), RTLD_NOW | RTLD_LOCAL);

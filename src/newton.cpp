@@ -56,6 +56,7 @@ Inertia certify(Factorisation& f, const SparseMatrix& H, const std::vector<int>&
     return 1 / Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(Ms, Eigen::EigenvaluesOnly).eigenvalues()[1];
   };
   const SparseMatrix A = shifted(in.shift);
+  ++in.factorisations;
   if (!f.factorise(A)) {
     in.negative = f.negative_pivots();
     in.positive = in.negative < 0 ? 0 : static_cast<int>(n) - in.negative;
@@ -72,7 +73,8 @@ Inertia certify(Factorisation& f, const SparseMatrix& H, const std::vector<int>&
   in.lateral = lateral();
   // A free stretch has lateral ~ K sigma with K = O(1) (the stiffness-weighted share of the
   // interior in its null vector); far above that it is determined without the second shift.
-  if (in.lateral < c.determined_lateral && f.factorise(shifted(c.second_shift * in.shift))) in.lateral_ratio = in.lateral / lateral();
+  if (in.lateral < c.determined_lateral && (++in.factorisations, f.factorise(shifted(c.second_shift * in.shift))))
+    in.lateral_ratio = in.lateral / lateral();
   return in;  // (the factorisation is no longer needed: the solve ends here)
 }
 
@@ -94,6 +96,7 @@ class Iteration {
       if (res_.residual < tolerance(q, l1)) {
         // Converged: certify, and leave a saddle if it is one.
         res_.inertia = certify(factor_, H_, rve_.diagonal_slots(), c_);
+        res_.factorisations += res_.inertia.factorisations;
         if (res_.inertia.negative == 0) return res_.energy = E, Status::kConverged;
         if (res_.inertia.negative > 0 && res_.escapes < opt_.max_escapes && escape(q, l1, E)) {
           ++res_.escapes;
@@ -253,6 +256,8 @@ class Iteration {
     shifted(mu);
     const bool pd = factor_.factorise(A_);
     res_.seconds_factorisation += since(t);
+    ++res_.factorisations;
+    res_.not_positive_definite += !pd;
     return pd;
   }
 

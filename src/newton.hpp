@@ -110,6 +110,7 @@ struct Inertia {
   double lambda_min = 0;           // estimate of the smallest eigenvalue of Hs
   double lateral = 0;              // smallest eigenvalue of the scaled Schur complement, at sigma
   double lateral_ratio = 1;        // that eigenvalue at sigma over that at 100 sigma
+  int factorisations = 0;          // made for it: 1, or 2 with the second shift
   bool stable() const { return negative == 0; }
   bool determined(const SolverConstants& c = {}) const { return lateral_ratio > c.determined_ratio; }
 };
@@ -124,6 +125,8 @@ struct NewtonResult {
   int load_steps = 0;       // load steps completed
   int halvings = 0;
   int escapes = 0;          // saddle escapes
+  int factorisations = 0;   // of H + mu S (Newton steps, retries and the certificate's) ...
+  int not_positive_definite = 0;  // ... of which found not positive definite (a retry with a larger shift)
   double residual = 0, energy = 0;
   double tolerance = 0;     // the residual bound that was met: max(tol max(1, |F|), floor)
   double floor = 0;         // the residual's rounding floor at the solution

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <limits>
 
 #include "error.hpp"
@@ -27,18 +28,32 @@ Rve::Rve(const Network& net, const FibreLaw& fibre, const MatrixLaw& matrix, int
       coord_[i][free_axis(1)] = {l3, net.X[i][free_axis(1)]};
     }
 
-  // The pattern: every (dof_r, dof_s) a fibre couples, Psi's block, and the whole diagonal.
-  std::vector<Eigen::Triplet<double>> t;
+  // The pattern: every (dof_r, dof_s) a fibre couples, Psi's block, and the whole diagonal,
+  // built column by column (compressed, rows sorted; no triplets: at the paper's size the
+  // memory they take costs more than the rest of the set-up).
   auto dof = [&](int f, int r) { const auto& fb = net.fibres[f]; return coord_[r < 3 ? fb.a : fb.b][r % 3].dof; };
-  for (int f = 0; f < net.size(); ++f)
-    for (int r = 0; r < 6; ++r)
-      for (int s = 0; s < 6; ++s)
-        if (dof(f, r) >= 0 && dof(f, s) >= 0 && dof(f, r) >= dof(f, s)) t.emplace_back(dof(f, r), dof(f, s), 0.0);
-  for (int i = 0; i < n_; ++i) t.emplace_back(i, i, 0.0);
-  t.emplace_back(l3, l2, 0.0);
-  pattern_.resize(n_, n_);
-  pattern_.setFromTriplets(t.begin(), t.end());
-  pattern_.makeCompressed();
+  auto for_each_pair = [&](auto&& visit) {  // every (row, col) of the lower triangle, with repeats
+    for (int f = 0; f < net.size(); ++f)
+      for (int r = 0; r < 6; ++r)
+        for (int s = 0; s < 6; ++s)
+          if (dof(f, r) >= 0 && dof(f, s) >= 0 && dof(f, r) >= dof(f, s)) visit(dof(f, r), dof(f, s));
+    for (int i = 0; i < n_; ++i) visit(i, i);
+    visit(l3, l2);
+  };
+  std::vector<int> start(n_ + 1, 0);
+  for_each_pair([&](int, int col) { ++start[col + 1]; });
+  for (int j = 0; j < n_; ++j) start[j + 1] += start[j];
+  std::vector<int> rows(start[n_]), fill(start.begin(), start.end() - 1);
+  for_each_pair([&](int row, int col) { rows[fill[col]++] = row; });
+  std::vector<int> outer(n_ + 1, 0), inner;
+  inner.reserve(rows.size());
+  for (int j = 0; j < n_; ++j) {
+    std::sort(rows.begin() + start[j], rows.begin() + start[j + 1]);
+    std::unique_copy(rows.begin() + start[j], rows.begin() + start[j + 1], std::back_inserter(inner));
+    outer[j + 1] = static_cast<int>(inner.size());
+  }
+  std::vector<double> zeros(inner.size(), 0.0);
+  pattern_ = Eigen::Map<const SparseMatrix>(n_, n_, static_cast<Eigen::Index>(inner.size()), outer.data(), inner.data(), zeros.data());
 
   auto slot = [&](int row, int col) {
     const int* begin = pattern_.innerIndexPtr() + pattern_.outerIndexPtr()[col];

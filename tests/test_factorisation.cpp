@@ -1,0 +1,69 @@
+// The factorisation of the Newton matrix (factorisation.hpp): the two backends (Eigen's LDL^T for
+// small systems, CHOLMOD's supernodal LL^T for large ones) solve the same systems; the pivots'
+// signs count the negative eigenvalues (Sylvester's law of inertia), whichever backend found the
+// matrix indefinite, and the direction of negative curvature has negative curvature.
+#include <gtest/gtest.h>
+
+#include <Eigen/Eigenvalues>
+
+#include "factorisation.hpp"
+#include "fixtures.hpp"
+
+using namespace fibnet;
+
+namespace {
+
+// The Hessian of a clipped RVE under stretch (G > 0), and its pattern.
+struct Problem {
+  Network net = fixtures::rve_network(11, 20, 1.5);
+  Rve rve{net, FibreLaw{3.8}, MatrixLaw(0.01, 0.1), 0};
+  SparseMatrix H;
+  Problem() {
+    H = rve.pattern();
+    Eigen::VectorXd q = rve.affine_state(1.08, 0.97, 0.98), g;
+    rve.evaluate(q, 1.08, &g, &H);
+  }
+  // H + shift * mean|H_ii| on the diagonal.
+  SparseMatrix shifted(double shift) const {
+    SparseMatrix A = H;
+    double mean = 0;
+    for (int k : rve.diagonal_slots()) mean += std::abs(A.valuePtr()[k]);
+    mean /= rve.diagonal_slots().size();
+    for (int k : rve.diagonal_slots()) A.valuePtr()[k] += shift * mean;
+    return A;
+  }
+};
+
+TEST(Factorisation, CholmodSolvesTheSameSystems) {
+  const Problem p;
+  const SparseMatrix A = p.shifted(0.3);  // positive definite (the compressed fibres' negative stiffness shifted away)
+  Factorisation small(Backend::kEigenLdlt, p.rve.pattern()), large(Backend::kCholmod, p.rve.pattern());
+  ASSERT_TRUE(small.factorise(A));
+  ASSERT_TRUE(large.factorise(A));
+  const Eigen::VectorXd b = Eigen::VectorXd::Ones(A.rows());
+  const Eigen::VectorXd x = small.solve(b), y = large.solve(b);
+  EXPECT_LT((x - y).norm(), 1e-9 * x.norm());
+  EXPECT_LT((A.selfadjointView<Eigen::Lower>() * y - b).norm(), 1e-9 * b.norm());
+}
+
+TEST(Factorisation, PivotsCountTheNegativeEigenvalues) {
+  const Problem p;
+  // Shifted down by a fraction of the diagonal's mean: indefinite, with a known inertia.
+  const SparseMatrix A = p.shifted(-0.05);
+  SparseMatrix full;
+  full = A.selfadjointView<Eigen::Lower>();
+  const Eigen::MatrixXd dense(full);
+  const Eigen::VectorXd ev = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(dense, Eigen::EigenvaluesOnly).eigenvalues();
+  const int negative = static_cast<int>((ev.array() < 0).count());
+  ASSERT_GT(negative, 0);
+  ASSERT_GT(ev.cwiseAbs().minCoeff(), 1e-8 * ev.cwiseAbs().maxCoeff());  // no eigenvalue near 0: the count is robust
+  for (Backend backend : {Backend::kEigenLdlt, Backend::kCholmod}) {
+    Factorisation f(backend, p.rve.pattern());
+    EXPECT_FALSE(f.factorise(A));
+    EXPECT_EQ(f.negative_pivots(), negative);
+    const Eigen::VectorXd d = f.negative_curvature_direction();
+    EXPECT_LT(d.dot(A.selfadjointView<Eigen::Lower>() * d), 0);
+  }
+}
+
+}  // namespace
