@@ -29,8 +29,9 @@ Rve::Rve(const Network& net, const FibreLaw& fibre, const MatrixLaw& matrix, int
     }
 
   // The pattern: every (dof_r, dof_s) a fibre couples, Psi's block, and the whole diagonal,
-  // built column by column (compressed, rows sorted; no triplets: at the paper's size the
-  // memory they take costs more than the rest of the set-up).
+  // counted, filled and sorted column by column into compressed storage: a list of triplets
+  // would take several times the memory, and a one-solve process pays for fresh memory in page
+  // faults.
   auto dof = [&](int f, int r) { const auto& fb = net.fibres[f]; return coord_[r < 3 ? fb.a : fb.b][r % 3].dof; };
   auto for_each_pair = [&](auto&& visit) {  // every (row, col) of the lower triangle, with repeats
     for (int f = 0; f < net.size(); ++f)
