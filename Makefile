@@ -337,10 +337,10 @@ bench: $(TOOLS) $(PLUGIN) $(foreach s,$(SEEDS),$(OUT)/rve/s$(s)_$(NET).net) $(fo
 	$(call plot,bench-scaling,bench-scaling,scaling='$(OUT)/bench/scaling.txt')
 	$(call plot,work-precision,work-precision,wp='$(OUT)/bench/work-precision.txt')
 # make bench-process: section 1b alone (the whole-process time of the group solves, with and
-# without CHOLMOD's chain), a minute.
+# without CHOLMOD's chain, and with BENCH_BASE=REV that revision's), a minute.
 bench-process: $(TOOLS) $(PLUGIN) $(foreach s,$(SEEDS),$(OUT)/rve/s$(s)_$(NET).net)
 	@mkdir -p $(OUT)/bench/solves
-	pipeline/bench.sh $(OUT) process
+	BENCH_BASE="$(BENCH_BASE)" pipeline/bench.sh $(OUT) process
 print-solve-flags:
 	@echo $(SOLVE_FLAGS)
 print-net:
