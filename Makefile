@@ -143,14 +143,16 @@ $(OUT)/rve/%.net: $(OUT)/raw/$$(word 1,$$(subst _p, ,$$*)).net $(BIN)/fn-prestre
 	$(BIN)/fn-prestretch --input $< --stretch $(call field,p,$*) --config $(MODEL) --output $@
 
 # ---- solves: out/sol without, out/fib with per-fibre output -----------------------------------
-$(OUT)/sol/%.sol: $$(call rve_of,$$*) $(SOLVER) data/model.txt data/groups.txt
-	@mkdir -p $(@D)
+# A solve's recipe is the solve alone (its directory made once, order-only): at ~20 ms a solve,
+# a shell or a mkdir per recipe is a measurable part of make all.
+$(OUT)/sol/%.sol: $$(call rve_of,$$*) $(SOLVER) data/model.txt data/groups.txt | $(OUT)/sol
 	$(solve) --output $@
-	@echo "solves: $$(ls $(@D) | grep -c '\.sol$$') done in $(@D)" >&2
 
-$(OUT)/fib/%.sol $(OUT)/fib/%.fib &: $$(call rve_of,$$*) $(SOLVER) data/model.txt data/groups.txt
-	@mkdir -p $(@D)
+$(OUT)/fib/%.sol $(OUT)/fib/%.fib &: $$(call rve_of,$$*) $(SOLVER) data/model.txt data/groups.txt | $(OUT)/fib
 	$(solve) --output $(OUT)/fib/$*.sol --fibres $(OUT)/fib/$*.fib
+
+$(OUT)/sol $(OUT)/fib:
+	mkdir -p $@
 
 # ---- the three groups (Figs. 3-5): n networks x NoAg/LoAg/HiAg -------------------------------
 group_stem = s$(2)_$(NET)_G$(call group_G,$(1))_nu$(group_nu.$(1))
