@@ -139,12 +139,11 @@ for d in ${BENCH_DENSITIES:-170 1700 17000}; do
       printf "%7s %6s %6s %-5s %9s\n" "$d" "$(grep '^# fibre_count' "$rve" | awk '{ print $4 }')" - "${g%:*}" ">$LIMIT (not finished)"
       continue
     fi
-    fib=$(awk '$1 == "fibres" { print $2 }' "$sol") dofs=$(awk '$1 == "dofs" { print $2 }' "$sol")
-    t=$(awk '$1 == "time_solve_s" { print $2 }' "$sol") it=$(awk '$1 == "iterations" { print $2 }' "$sol")
+    fib=$(field fibres "$sol") dofs=$(field dofs "$sol") t=$(field time_solve_s "$sol") it=$(field iterations "$sol")
     pt=-
     if [ "$d" -le "${BENCH_PCG_MAX_DENSITY:-1700}" ]; then
       if timeout "$PCG_LIMIT" $BIN/fn-solve --network "$rve" $FLAGS --G "${g#*:}" --nu-m 0.1 --linear-solver pcg --output "$sol.pcg" 2>/dev/null; then
-        pt=$(awk '$1 == "time_solve_s" { printf "%.3f", $2 }' "$sol.pcg"); else pt=">$PCG_LIMIT"; fi
+        pt=$(printf "%.3f" "$(field time_solve_s "$sol.pcg")"); else pt=">$PCG_LIMIT"; fi
     fi
     bt=
     if [ -n "$BASE" ] && [ "$d" -le "${BENCH_BASE_MAX_DENSITY:-1700}" ]; then
