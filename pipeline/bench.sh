@@ -128,7 +128,7 @@ echo
 field() { awk -v k="$1" '$1 == k { print $2 }' "$2"; }
 # ---- 3. scaling -----------------------------------------------------------------------------
 echo "## 3. scaling (network 1, prestretch $(make -s print-prestretch)): time and peak memory per solve"
-echo "density fibres   dofs group    time_s  iters  factorisations (not PD)  peak_MiB  pcg_time_s${BASE:+  before_s (at $rev)}"
+echo "density fibres   dofs group    time_s  iters  factorisations (not PD in runs)  peak_MiB  pcg_time_s${BASE:+  before_s (at $rev)}"
 printf '# fibnet scaling 2\nfibres\ttime_s\tpeak_MiB\tgroup\n' >"$W/scaling.txt"
 for d in ${BENCH_DENSITIES:-170 1700 17000}; do
   rve=$OUT/rve/s1_d${d}_p$(make -s print-prestretch).net
@@ -150,8 +150,8 @@ for d in ${BENCH_DENSITIES:-170 1700 17000}; do
       $BASE_BIN --network "$rve" $FLAGS --G "${g#*:}" --nu-m 0.1 --output "$sol.before" >/dev/null
       bt=$(printf "%.3f" "$(field time_solve_s "$sol.before")")
     elif [ -n "$BASE" ]; then bt=-; fi
-    nf=$(sed -n 's/^# factorisations = \([0-9]*\) (\([0-9]*\) not.*/\1 (\2)/p' "$sol")
-    printf "%7s %6s %6s %-5s %9.3f %6s  %-22s %9.0f %11s %11s\n" "$d" "$fib" "$dofs" "${g%:*}" "$t" "$it" "$nf" "$((mem / 1024))" "$pt" "$bt"
+    nf=$(sed -n 's/^# factorisations = \([0-9]*\) (\([0-9]*\) not positive definite, in \([0-9]*\) runs.*/\1 (\2 in \3)/p' "$sol")
+    printf "%7s %6s %6s %-5s %9.3f %6s  %-30s %9.0f %11s %11s\n" "$d" "$fib" "$dofs" "${g%:*}" "$t" "$it" "$nf" "$((mem / 1024))" "$pt" "$bt"
     printf '%s\t%s\t%s\t%s\n' "$fib" "$t" "$((mem / 1024))" "${g%:*}" >>"$W/scaling.txt"
   done
 done

@@ -90,6 +90,7 @@ class Iteration {
     double E = assemble(q, l1);
     mu_ = mu0;  // a new load step (or a retry of a failed one) starts afresh
     mu_not_pd_ = 0;
+    last_pd_ = true;
     for (int it = 0;; ++it) {
       if (!std::isfinite(E)) return why = "non-finite energy", Status::kNonFinite;
       res_.residual = rve_.residual(q, l1, g_);
@@ -133,6 +134,7 @@ class Iteration {
   Status step(const Eigen::VectorXd& q, double l1, double E, int it, std::string& why) {
     for (;;) {
       if (!step_direction()) {
+        if (opt_.verbose) std::fprintf(stderr, "newton: lambda1 %.6f it %3d mu %.1e: not positive definite\n", l1, it, mu_);
         mu_not_pd_ = std::max(mu_not_pd_, mu_);
         if ((mu_ = std::max(c_.up * mu_, c_.mu_min)) > c_.mu_max) return why = "Hessian could not be made positive definite", Status::kNotPositiveDefinite;
         continue;
@@ -251,6 +253,10 @@ class Iteration {
     }
   }
 
+  // The failures come in runs: the shift falls below what the Hessian needs, and rises by up
+  // until it suffices. Even a shift rule that knew the needed shift exactly after a failure (a
+  // single shift from the inertia) would keep the first failure of each run: the runs bound what
+  // it can save (not_positive_definite - runs).
   bool factorise(double mu) {
     auto t = Clock::now();
     shifted(mu);
@@ -258,6 +264,8 @@ class Iteration {
     res_.seconds_factorisation += since(t);
     ++res_.factorisations;
     res_.not_positive_definite += !pd;
+    res_.not_positive_definite_runs += !pd && last_pd_;
+    last_pd_ = pd;
     return pd;
   }
 
@@ -291,6 +299,7 @@ class Iteration {
   double energy_noise_ = 0;  // what energy_change() resolves at the current state
   double mu_not_pd_ = 0;  // the largest recent shift at which H + mu S was not positive definite
   double mu_ = 0;  // the shift, carried from step to step and across load steps
+  bool last_pd_ = true;  // whether the last factorisation found H + mu S positive definite
 };
 
 }  // namespace

@@ -126,7 +126,8 @@ struct NewtonResult {
   int halvings = 0;
   int escapes = 0;          // saddle escapes
   int factorisations = 0;   // of H + mu S (Newton steps, retries and the certificate's) ...
-  int not_positive_definite = 0;  // ... of which found not positive definite (a retry with a larger shift)
+  int not_positive_definite = 0;  // ... of which found not positive definite (a retry with a larger shift),
+  int not_positive_definite_runs = 0;  // ... in this many runs of consecutive failures (see Iteration::factorise)
   double residual = 0, energy = 0;
   double tolerance = 0;     // the residual bound that was met: max(tol max(1, |F|), floor)
   double floor = 0;         // the residual's rounding floor at the solution

@@ -304,7 +304,8 @@ int main(int argc, char** argv) {
                                  ? "cholmod, " + std::to_string(r.threads) + " thread(s), ordering " + ordering_name(r.ordering) + cost
                                  : std::string("ldlt, 1 thread(s)"));
       h.add("factorisations", std::to_string(r.factorisations) + " (" + std::to_string(r.not_positive_definite) +
-                                  " not positive definite, each retried with a larger shift)");
+                                  " not positive definite, in " + std::to_string(r.not_positive_definite_runs) +
+                                  " runs; each retried with a larger shift)");
       write_solution(files.output, s, h);
       written.push_back(files.output);
       if (!files.outcome.empty()) write_solution(files.outcome, outcome_record(r, r.status, ""), tool.header("outcome", vm));
