@@ -63,12 +63,13 @@ const char* ordering_name(Ordering o) {
   }
 }
 
-// Measured (make bench, "orderings"): at 1e4 fibres (~1.5e4 unknowns) METIS' nested dissection
-// needs 1.7x fewer flops per factorisation than AMD but solves within 8 % of it (its own cost,
-// the ordering, about cancels the gain); at 1e5 fibres it is 2.3x faster with 36 % less memory.
+// Measured (make bench, section 4): at 1e4 fibres (~1.4e4 unknowns) the nested dissections need
+// 1.7x fewer flops per factorisation than AMD, and CHOLMOD's (NESDIS) was the fastest of the
+// three in each of three runs, by 5-30 % over AMD, METIS' own between them; at 1e5 fibres METIS
+// is 2.0x faster than AMD with 36 % less memory, NESDIS 7 % behind METIS.
 Ordering choose_ordering(Ordering requested, Eigen::Index n) {
   if (requested != Ordering::kAuto) return requested;
-  return n > 30000 ? Ordering::kMetis : Ordering::kAmd;
+  return n > 30000 ? Ordering::kMetis : Ordering::kNesdis;
 }
 
 int factorisation_threads() {

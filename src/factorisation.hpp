@@ -3,7 +3,7 @@
 //    ~1000 unknowns: 0.4 ms, where CHOLMOD's supernodal set-up costs 2 ms);
 //  - CHOLMOD's supernodal LL^T (SuiteSparse, through Eigen) for large ones: its dense (BLAS)
 //    kernels factorise a 1e5-fibre RVE in ~1 s where the simplicial LDL^T takes over a minute;
-//    its fill-reducing ordering AMD up to 30000 unknowns, METIS' nested dissection above.
+//    its fill-reducing ordering CHOLMOD's nested dissection up to 30000 unknowns, METIS' above.
 // Both analyse the pattern once and refactorise many times. factorise() says whether the matrix
 // is positive definite. The pivots and a direction of negative curvature (for the stability
 // certificate and leaving a saddle) come from an LDL^T, made on demand for the CHOLMOD backend.

@@ -35,8 +35,8 @@ check "CHOLMOD supernodal LL^T, 2 thread(s)" OMP_THREAD_LIMIT=3 -- --factorisati
 "$BIN/fn-solve" --network rve.net --G 110 --factorisation cholmod --threads 2 --output c2.sol &&
 "$BIN/fn-solve" --network rve.net --G 110 --factorisation ldlt --output l.sol || fail "a solve failed"
 "$BIN/fn-solve" --network rve.net --G 110 --factorisation cholmod --ordering metis --output m.sol &&
-"$BIN/fn-solve" --network rve.net --G 110 --factorisation cholmod --ordering nesdis --output n.sol || fail "a solve failed"
-for f in c2.sol l.sol m.sol n.sol; do
+"$BIN/fn-solve" --network rve.net --G 110 --factorisation cholmod --ordering amd --output a.sol || fail "a solve failed"
+for f in c2.sol l.sol m.sol a.sol; do
   if awk 'NR == FNR { if ($1 !~ /^#|^time_/) v[$1] = $2; next } $1 !~ /^#|^time_/ && ($2 + 0 == $2) {
       d = $2 - v[$1]; if (d < 0) d = -d; m = v[$1] < 0 ? -v[$1] : v[$1]; if (d > 1e-9 * m + 1e-12) { print $1, v[$1], $2; bad = 1 } } END { exit bad }' c1.sol "$f"; then ok
   else fail "c1.sol and $f differ beyond 1e-9"; fi
@@ -48,9 +48,11 @@ n=$(LD_DEBUG=files "$BIN/fn-solve" --network rve.net --G 110 --factorisation cho
 [ "$n" -gt 0 ] && ok || fail "a CHOLMOD solve did not load libcholmod"
 check_bad() { "$BIN/fn-solve" --network rve.net --output x.sol --threads "$1" 2>&1 | grep -q -- "--threads: must be auto or an integer" && [ ! -e x.sol ] && ok || fail "--threads $1 accepted"; }
 check_bad 0; check_bad two; check_bad 2x
-# The ordering: AMD for this small system under auto, the one asked for otherwise, in the header.
-grep -q '^# factorisation = cholmod, 1 thread(s), ordering amd, ' c1.sol && ok || fail "c1.sol: no AMD ordering in the header"
+# The ordering: CHOLMOD's nested dissection for this small system under auto, the one asked for
+# otherwise, in the header.
+grep -q '^# factorisation = cholmod, 1 thread(s), ordering nesdis, ' c1.sol && ok || fail "c1.sol: no NESDIS ordering in the header"
 grep -q '^# factorisation = cholmod, [0-9]* thread(s), ordering metis, ' m.sol && ok || fail "m.sol: no METIS ordering in the header"
+grep -q '^# factorisation = cholmod, [0-9]* thread(s), ordering amd, ' a.sol && ok || fail "a.sol: no AMD ordering in the header"
 "$BIN/fn-solve" --network rve.net --output x.sol --factorisation cholmod --ordering colamd 2>&1 | grep -q -- "--ordering: must be auto, amd, metis or nesdis" &&
   [ ! -e x.sol ] && ok || fail "--ordering colamd accepted"
 echo "threads: $pass passed, $failed failed"
