@@ -64,9 +64,10 @@ const char* ordering_name(Ordering o) {
 }
 
 // Measured (make bench, section 4): at 1e4 fibres (~1.4e4 unknowns) the nested dissections need
-// 1.7x fewer flops per factorisation than AMD, and CHOLMOD's (NESDIS) was the fastest of the
-// three in each of three runs, by 5-30 % over AMD, METIS' own between them; at 1e5 fibres METIS
-// is 2.0x faster than AMD with 36 % less memory, NESDIS 7 % behind METIS.
+// 1.7x fewer flops per factorisation than AMD, and CHOLMOD's (NESDIS) solved the NoAg network
+// the fastest in each of four runs, by 7-31 % over AMD (HiAg, with a quarter of the
+// factorisations, within the spread); at 1e5 fibres METIS is 2.0-2.4x faster than AMD with 36 %
+// less memory, NESDIS 4-7 % behind METIS.
 Ordering choose_ordering(Ordering requested, Eigen::Index n) {
   if (requested != Ordering::kAuto) return requested;
   return n > 30000 ? Ordering::kMetis : Ordering::kNesdis;

@@ -1,8 +1,11 @@
 // The Newton solver's guarantees (newton.hpp): what it reports as an equilibrium is one. A saddle
 // is never certified, however the stiffnesses are scaled; a lateral stretch left free is
 // reported as undetermined; a network whose fibre lengths span 1e8 converges at the default
-// tolerance, to the same answer as the network without its tiny fibre.
+// tolerance, to the same answer as the network without its tiny fibre; the counts of failed
+// factorisations that a solution's header reports are those of the solver's trace.
 #include <gtest/gtest.h>
+
+#include <sstream>
 
 #include "fixtures.hpp"
 #include "newton.hpp"
@@ -108,6 +111,38 @@ Network split(const Network& net, int f, double t) {
   out.fibres[f] = {a, c};
   out.fibres.push_back({c, b});
   return out;
+}
+
+// The counts of failed positive-definiteness tests, against the solver's trace (--verbose: one
+// line per factorisation of a Newton step, a failed one saying so): the failures, and the runs
+// of consecutive failures that bound what a single shift could save. NoAg networks, whose
+// descent is indefinite; over a few, so that a run longer than one failure occurs.
+TEST(Counts, FailedFactorisationsAndTheirRunsMatchTheTrace) {
+  int longer = 0;
+  for (unsigned long seed : {1, 2, 3, 4}) {
+    const Network net = fixtures::rve_network(seed, 60, 2.0);
+    const Rve rve(net, FibreLaw{3.8}, MatrixLaw(0.0, 0.1));
+    NewtonOptions opt;
+    opt.verbose = true;
+    testing::internal::CaptureStderr();
+    const NewtonResult r = solve(rve, 1.1, opt);
+    const std::string trace = testing::internal::GetCapturedStderr();
+    ASSERT_TRUE(r.converged()) << r.reason;
+    std::istringstream in(trace);
+    int steps = 0, failed = 0, runs = 0;
+    bool last_failed = false;
+    for (std::string line; std::getline(in, line);) {
+      if (line.rfind("newton: ", 0) != 0) continue;
+      const bool f = line.find(": not positive definite") != std::string::npos;
+      steps += !f, failed += f, runs += f && !last_failed;
+      last_failed = f;
+    }
+    EXPECT_EQ(r.not_positive_definite, failed) << "seed " << seed;
+    EXPECT_EQ(r.not_positive_definite_runs, runs) << "seed " << seed;
+    EXPECT_EQ(r.factorisations, steps + failed + r.inertia.factorisations) << "seed " << seed;  // and the certificate's
+    longer += failed > runs;
+  }
+  EXPECT_GT(longer, 0) << "no network had a run of two or more failures";
 }
 
 TEST(RoundingFloor, FibreLengthsSpanning1e8ConvergeToTheUnsplitAnswer) {
