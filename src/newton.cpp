@@ -253,7 +253,7 @@ class Iteration {
     }
   }
 
-  // The failures come in runs: the shift falls below what the Hessian needs, and rises by up
+  // The failures come in runs: the shift falls below what the Hessian needs, and rises (x c_.up)
   // until it suffices. Even a shift rule that knew the needed shift exactly after a failure (a
   // single shift from the inertia) would keep the first failure of each run: the runs bound what
   // it can save (not_positive_definite - runs).
