@@ -1,5 +1,6 @@
 #include "stress.hpp"
 
+#include <cmath>
 #include <limits>
 
 namespace fibnet {
@@ -21,11 +22,17 @@ Measures measure(const Rve& rve, const Eigen::VectorXd& q, double l1) {
   Measures m;
   m.lambda = rve.stretches(q, l1);
   m.J = m.lambda.prod();
-  const double lateral = 0.5 * (m.lambda[rve.free_axis(0)] + m.lambda[rve.free_axis(1)]);
-  m.poisson = l1 == 1 ? std::numeric_limits<double>::quiet_NaN() : -(lateral - 1) / (l1 - 1);
+  const double l2 = m.lambda[rve.free_axis(0)], l3 = m.lambda[rve.free_axis(1)];
+  const double lateral = 0.5 * (l2 + l3);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  m.poisson = l1 == 1 ? nan : -(lateral - 1) / (l1 - 1);
+  m.poisson_log = l1 == 1 ? nan : -(std::log(l2) + std::log(l3)) / (2 * std::log(l1));
+  m.poisson_green = l1 == 1 ? nan : -(l2 * l2 + l3 * l3 - 2) / (2 * (l1 * l1 - 1));
   m.sigma_col = collagen_stress(rve, q, l1);
   m.sigma_nfm = rve.matrix_law().cauchy(m.lambda).asDiagonal();
   m.sigma_tot = m.sigma_col + m.sigma_nfm;
+  m.pressure = -m.sigma_nfm.trace() / 3;
+  m.col_lateral = 0.5 * (m.sigma_col(rve.free_axis(0), rve.free_axis(0)) + m.sigma_col(rve.free_axis(1), rve.free_axis(1)));
   const auto fs = rve.fibres(q, l1);
   double sum = 0;
   for (const auto& f : fs) {

@@ -1,11 +1,18 @@
 // What a solved RVE reports (doc/model.md 6), in natural units (stress E_f A / s^2).
 //
 // Network stress, Eq. 2: sigma^col_ij = (1/V) sum over boundary nodes of x_i f_j, with f = dU/dx
-// the force the boundary applies to the node and V = J V0 (V0 = 1). At equilibrium it equals
-// (1/V) sum_f F_f l_f n_f n_f^T, so it is symmetric; at lambda = 1 it is zero.
-// Matrix stress, Eq. 3, and the parallel sum, Eq. 4: sigma^tot = sigma^col + sigma^nfm.
-// Poisson's ratio [choice, engineering strains]: nu = -((l2 + l3)/2 - 1) / (l1 - 1), with l1 the
-// loaded axis' stretch and l2, l3 the free axes'.
+// the force the boundary applies to the node. The paper calls these "volume-averaged Cauchy
+// stresses" with "V the RVE volume" and does not say which volume; both readings are reported
+// (doc/model.md 6): V = J V0, the current volume (Cauchy stress, sigma), and V = V0 = 1, the
+// reference volume (the same force sums per reference volume, J sigma, the Kirchhoff stress). At
+// equilibrium sigma^col equals (1/V) sum_f F_f l_f n_f n_f^T, so it is symmetric; at lambda = 1 it
+// is zero. Matrix stress, Eq. 3 (Cauchy), and the parallel sum, Eq. 4: sigma^tot = sigma^col +
+// sigma^nfm; per reference volume each is multiplied by the same J, so the matrix's share of
+// sigma^tot is the same in both readings.
+// The matrix's mean stress p = -tr(sigma^nfm) / 3: p > 0 where the matrix is pressurised (Fig. 8).
+// Poisson's ratio: the mean lateral strain over the axial strain, -(e(l2) + e(l3)) / (2 e(l1)),
+// in three strain measures: engineering e = l - 1 [choice, the study's], logarithmic e = ln l,
+// Green e = (l^2 - 1) / 2, with l1 the loaded axis' stretch and l2, l3 the free axes'.
 #pragma once
 #include <Eigen/Core>
 
@@ -15,10 +22,13 @@ namespace fibnet {
 
 struct Measures {
   Eigen::Vector3d lambda;              // in the RVE's axes
-  double J = 1, poisson = 0;
-  Eigen::Matrix3d sigma_col, sigma_nfm, sigma_tot;
-  double mean_stretch = 1;            // mean over fibres of lambda_f
-  double tension = 0, compression = 0;  // fractions of fibres with lambda_f > 1, < 1
+  double J = 1;
+  double poisson = 0, poisson_log = 0, poisson_green = 0;  // engineering, logarithmic, Green strain
+  Eigen::Matrix3d sigma_col, sigma_nfm, sigma_tot;  // per current volume (Cauchy); per V0: J times these
+  double pressure = 0;                 // of the matrix, -tr(sigma^nfm) / 3
+  double col_lateral = 0;              // the network's mean lateral stress, (sigma^col_22 + sigma^col_33) / 2
+  double mean_stretch = 1;             // mean over fibres of lambda_f
+  double tension = 0, compression = 0; // fractions of fibres with lambda_f > 1, < 1
 };
 
 Eigen::Matrix3d collagen_stress(const Rve& rve, const Eigen::VectorXd& q, double l1);

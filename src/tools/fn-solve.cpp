@@ -175,18 +175,27 @@ Solution results(const po::variables_map& vm, const Files& files, const Network&
   s.add("nu_m", vm["nu-m"].as<double>());
   s.add("B", vm["B"].as<double>());
   s.add("E_f_Pa", phys.fibre_modulus);
+  s.add("fibre_radius_nm", phys.fibre_radius * 1e9);
+  s.add("G_star", rve.matrix_law().G);
   s.add("lambda1", m.lambda[0]);
   s.add("lambda2", m.lambda[1]);
   s.add("lambda3", m.lambda[2]);
   s.add("J", m.J);
   s.add("poisson", m.poisson);
+  s.add("poisson_log", m.poisson_log);
+  s.add("poisson_green", m.poisson_green);
+  // The stresses per current volume (sigma_, Cauchy) and per reference volume (sigmaV0_, J sigma):
+  // the two readings of Eq. 2's V (stress.hpp).
   const char* names[] = {"col", "nfm", "tot"};
   const Eigen::Matrix3d* tensors[] = {&m.sigma_col, &m.sigma_nfm, &m.sigma_tot};
-  for (int k = 0; k < 3; ++k)
-    for (int i = 0; i < 3; ++i)
-      for (int j = 0; j < 3; ++j)
-        s.add("sigma_" + std::string(names[k]) + "_" + std::to_string(i + 1) + std::to_string(j + 1) + "_Pa", (*tensors[k])(i, j) * unit);
+  for (const auto& [prefix, scale] : {std::pair<const char*, double>{"sigma_", unit}, {"sigmaV0_", unit * m.J}})
+    for (int k = 0; k < 3; ++k)
+      for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j)
+          s.add(prefix + std::string(names[k]) + "_" + std::to_string(i + 1) + std::to_string(j + 1) + "_Pa", (*tensors[k])(i, j) * scale);
   s.add("nfm_share", m.sigma_tot(axis, axis) != 0 ? m.sigma_nfm(axis, axis) / m.sigma_tot(axis, axis) : 0.0);
+  s.add("pressure_nfm_Pa", m.pressure * unit);
+  s.add("sigma_col_lateral_Pa", m.col_lateral * unit);
   s.add("mean_fibre_stretch", m.mean_stretch);
   s.add("tension_fraction", m.tension);
   s.add("compression_fraction", m.compression);
