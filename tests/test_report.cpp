@@ -13,6 +13,7 @@
 #include "error.hpp"
 #include "report.hpp"
 #include "table.hpp"
+#include "report_fixtures.hpp"
 
 using namespace fibnet;
 
@@ -27,35 +28,9 @@ std::string slurp(const std::string& path) {
 
 std::string temp(const std::string& name) { return (std::filesystem::temp_directory_path() / ("fibnet_test_report_" + name)).string(); }
 
-// A group-statistics file as fn-stats writes it (blocks describe, anova, posthoc), from rows of
-// (variable, group, mean, ci95_half); columns in the order given by `order`.
-std::string stats_text(const std::vector<std::tuple<std::string, std::string, double, double>>& rows, bool reversed = false) {
-  std::vector<std::string> cols = {"variable", "group", "n", "mean", "sd", "ci95_low", "ci95_high", "ci95_half"};
-  if (reversed) std::reverse(cols.begin(), cols.end());
-  std::string s = "# fibnet stats 2\n# tool = test\n# block describe: per group\n";
-  for (size_t i = 0; i < cols.size(); ++i) s += (i ? "\t" : "") + cols[i];
-  s += "\n";
-  for (const auto& [v, g, m, h] : rows) {
-    std::map<std::string, std::string> val = {{"variable", v}, {"group", g}, {"n", "5"}, {"mean", fmt(m)}, {"sd", "0.1"},
-                                              {"ci95_low", fmt(m - h)}, {"ci95_high", fmt(m + h)}, {"ci95_half", fmt(h)}};
-    for (size_t i = 0; i < cols.size(); ++i) s += (i ? "\t" : "") + val[cols[i]];
-    s += "\n";
-  }
-  s += "\n\n# block anova: x\ntest\tvariable\tF\tdf1\tdf2\tp\noneway\tmean_fibre_stretch\t900\t2\t12\t1e-13\n";
-  s += "\n\n# block posthoc: y\ntest\tvariable\tgroup_a\tgroup_b\tdiff\tt\tdf\tp\tp_bonferroni\n";
-  s += "two_sample\tmean_fibre_stretch\tNoAg\tLoAg\t0.02\t20\t8\t1e-8\t3e-8\n";
-  return s + "# end\n";
-}
-
 const char* kPaper =
     "noag_poisson 3\nclaim.noag_poisson.abs_tol 0.3\n"
     "nfm_share_loag_pct 3.8\nnfm_share_hiag_pct 18.6\nclaim.nfm_share.rel_tol 0.25\n";
-
-const Claim& find(const std::vector<Claim>& claims, const std::string& name) {
-  for (const auto& c : claims)
-    if (c.claim == name) return c;
-  throw std::runtime_error("no claim " + name);
-}
 
 }  // namespace
 
@@ -121,41 +96,15 @@ TEST(TableFormat, MalformedTablesAreRefusedWithTheirLine) {
 
 TEST(Report, ReorderedColumnsGiveTheSameReport) {
   const std::vector<std::tuple<std::string, std::string, double, double>> rows = {
-      {"poisson", "NoAg", 3.1, 0.3}, {"poisson", "LoAg", 0.8, 0.02}, {"mean_fibre_stretch", "NoAg", 1.02, 0.001}};
-  const Tables a = parse_tables("s", stats_text(rows), "stats"), b = parse_tables("s", stats_text(rows, true), "stats");
+      {"poisson", "NoAg", 3.1, 0.3}, {"poisson_log", "NoAg", 3.9, 0.4}, {"poisson_green", "NoAg", 2.5, 0.2},
+      {"poisson", "LoAg", 0.8, 0.02}, {"mean_fibre_stretch", "NoAg", 1.02, 0.001}};
+  const Tables a = parse_tables("s", fixtures::stats_text(rows), "stats"), b = parse_tables("s", fixtures::stats_text(rows, true), "stats");
   EXPECT_EQ(group_stat(a, "poisson", "LoAg", "ci95_half"), 0.02);
   EXPECT_EQ(group_stat(b, "poisson", "LoAg", "ci95_half"), 0.02);
   EXPECT_EQ(tests_markdown(a), tests_markdown(b));
-  EXPECT_EQ(compare(parse_values("p", kPaper), Evidence{std::nullopt, a, std::nullopt, std::nullopt}).size(),
-            compare(parse_values("p", kPaper), Evidence{std::nullopt, b, std::nullopt, std::nullopt}).size());
-  EXPECT_EQ(claims_markdown(compare(parse_values("p", kPaper), Evidence{std::nullopt, a, std::nullopt, std::nullopt})),
-            claims_markdown(compare(parse_values("p", kPaper), Evidence{std::nullopt, b, std::nullopt, std::nullopt})));
-}
-
-TEST(Claims, HoldsFailsOrHasNoData) {
-  const Values paper = parse_values("paper.txt", kPaper);
-  // NoAg nu = 3.1 is within 0.3 of 3: holds. LoAg share 7.5 % against 3.8 % +- 25 %: fails.
-  // HiAg has no nfm_share row: no data. The sweep is absent: its claims have no data.
-  const Tables st = parse_tables("stats", stats_text({{"poisson", "NoAg", 3.1, 0.3}, {"nfm_share", "LoAg", 0.075, 0.002},
-                                                      {"sigma_col_11_Pa", "LoAg", 280, 5}, {"sigma_nfm_11_Pa", "LoAg", 22.7, 0.1}}),
-                                 "stats");
-  const auto claims = compare(paper, Evidence{std::nullopt, st, std::nullopt, std::nullopt});
-  EXPECT_EQ(find(claims, "NoAg RVE Poisson's ratio").verdict, Verdict::holds);
-  EXPECT_EQ(find(claims, "NoAg RVE Poisson's ratio").ours, "3.10 ± 0.30");
-  EXPECT_EQ(find(claims, "NFM share of sigma_11, LoAg").verdict, Verdict::fails);
-  EXPECT_EQ(find(claims, "NFM share of sigma_11, LoAg").ours, "7.5 ± 0.2 %");
-  const Claim& hi = find(claims, "NFM share of sigma_11, HiAg");
-  EXPECT_EQ(hi.verdict, Verdict::missing);
-  EXPECT_NE(hi.ours.find("no statistics of 'nfm_share' in group 'HiAg'"), std::string::npos) << hi.ours;
-  EXPECT_EQ(find(claims, "Poisson's ratio vs mean fibre stretch").verdict, Verdict::missing);
-  EXPECT_EQ(find(claims, "fibres per network").verdict, Verdict::missing);  // no group runs
-  // The threshold is data: a tighter one turns the holding claim into a failing one.
-  const auto strict = compare(parse_values("p", "noag_poisson 3\nclaim.noag_poisson.abs_tol 0.05\n"), Evidence{std::nullopt, st, std::nullopt, std::nullopt});
-  EXPECT_EQ(find(strict, "NoAg RVE Poisson's ratio").verdict, Verdict::fails);
-  // And without its threshold, a claim has no data rather than a guessed verdict.
-  const auto none = compare(parse_values("p", "noag_poisson 3\n"), Evidence{std::nullopt, st, std::nullopt, std::nullopt});
-  EXPECT_EQ(find(none, "NoAg RVE Poisson's ratio").verdict, Verdict::missing);
-  EXPECT_NE(claims_markdown(claims).find("| NFM share of sigma_11, HiAg | 18.6 % | no data: "), std::string::npos);
+  const std::string md = claims_markdown(compare(parse_values("p", kPaper), Evidence{std::nullopt, a, std::nullopt, std::nullopt}));
+  EXPECT_NE(md.find("| NoAg RVE Poisson's ratio | ~3 | 3.10 ± 0.30 (engineering strain; logarithmic 3.90, Green 2.50) | calibrated |"), std::string::npos) << md;
+  EXPECT_EQ(md, claims_markdown(compare(parse_values("p", kPaper), Evidence{std::nullopt, b, std::nullopt, std::nullopt})));
 }
 
 TEST(Report, AccuracyAgainstTheReferenceSetting) {
@@ -185,7 +134,7 @@ TEST(Report, MaskHidesTimesAndTheToolVersionOnly) {
 }
 
 TEST(Report, KeyNumbersByName) {
-  const Tables gs = parse_tables("g", stats_text({{"poisson", "NoAg", 3.1, 0.3}}), "stats");
+  const Tables gs = parse_tables("g", fixtures::stats_text({{"poisson", "NoAg", 3.1, 0.3}}), "stats");
   const Table grid = parse_table("grid", "# fibnet stats 2\nnu_m\tG_Pa\tn\tmean_poisson\tsd_poisson\n0.1\t110\t5\t0.8\t0.01\n# end\n", "stats");
   const Tables ss = parse_tables("s", "# fibnet stats 2\n# block pearson: r\ntest\tx\ty\tn\tr\tp\npearson\ta\tb\t9\t-0.99\t1e-9\n# end\n", "stats");
   EXPECT_EQ(key_numbers(gs, grid, ss), "group.NoAg.poisson 3.1000000000000001\nsweep.G110.nu0.1.poisson 0.8\nsweep.pearson_r -0.99\n");

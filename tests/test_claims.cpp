@@ -1,0 +1,161 @@
+// The paper's claims (claims.hpp): each verdict follows from its threshold in the paper's values
+// and from every point of the range it is about; calibration targets and inputs are not counted
+// as reproductions; a stress claim is judged under both readings of Eq. 2; a claim without its
+// data says so.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "claims.hpp"
+#include "report_fixtures.hpp"
+
+using namespace fibnet;
+using fixtures::grid_text;
+using fixtures::stats_text;
+
+namespace {
+
+const Claim& find(const std::vector<Claim>& claims, const std::string& name, int nth = 0) {
+  for (const auto& c : claims)
+    if (c.claim == name && nth-- == 0) return c;
+  throw std::runtime_error("no claim " + name);
+}
+
+const std::vector<double> kG = {1, 10, 110, 330, 720, 1310}, kNu = {0, 0.1, 0.2, 0.3, 0.4};
+
+Evidence sweep_only(const std::string& grid) { return Evidence{std::nullopt, std::nullopt, parse_table("grid", grid, "stats"), std::nullopt}; }
+
+const char* kPaper =
+    "fibres_per_network 700\nclaim.fibres.rel_tol 0.3\nnetworks_per_group 5\nrve_side_um 20\nrve_volume_um3 8000\nclaim.side.rel_tol 0.2\n"
+    "noag_poisson 3\nclaim.noag_poisson.abs_tol 0.3\nnfm_share_loag_pct 3.8\nnfm_share_hiag_pct 18.6\nclaim.nfm_share.rel_tol 0.25\n"
+    "insensitive_G_Pa 300\nclaim.insensitive.ratio 0.25\nclaim.nfm_negative.G_max_Pa 110\nclaim.nfm_negative.nu_min 0.1\n"
+    "claim.nfm_negative.nu_max 0.4\n";
+
+}  // namespace
+
+TEST(Claims, HoldsFailsOrHasNoData) {
+  const Values paper = parse_values("paper.txt", kPaper);
+  // LoAg share 7.5 % against 3.8 % +- 25 %: fails. HiAg has no nfm_share row: no data. The
+  // sweep is absent: its claims have no data.
+  const Tables st = parse_tables("stats", stats_text({{"poisson", "NoAg", 3.1, 0.3}, {"poisson_log", "NoAg", 3.9, 0.4}, {"poisson_green", "NoAg", 2.5, 0.2},
+                                                      {"nfm_share", "LoAg", 0.075, 0.002}, {"sigma_col_11_Pa", "LoAg", 280, 5},
+                                                      {"sigma_nfm_11_Pa", "LoAg", 22.7, 0.1}}),
+                                 "stats");
+  const auto claims = compare(paper, Evidence{std::nullopt, st, std::nullopt, std::nullopt});
+  EXPECT_EQ(find(claims, "NFM share of sigma_11, LoAg").verdict, Verdict::fails);
+  EXPECT_EQ(find(claims, "NFM share of sigma_11, LoAg").ours, "7.5 ± 0.2 %");
+  const Claim& hi = find(claims, "NFM share of sigma_11, HiAg");
+  EXPECT_EQ(hi.verdict, Verdict::missing);
+  EXPECT_NE(hi.ours.find("no statistics of 'nfm_share' in group 'HiAg'"), std::string::npos) << hi.ours;
+  EXPECT_EQ(find(claims, "Poisson's ratio vs mean fibre stretch").verdict, Verdict::missing);
+  EXPECT_EQ(find(claims, "fibres per network").verdict, Verdict::missing);  // no group runs
+  EXPECT_NE(claims_markdown(claims).find("| NFM share of sigma_11, HiAg | 18.6 % | no data: "), std::string::npos);
+  // Without its threshold, a claim has no data rather than a guessed verdict.
+  const auto none = compare(parse_values("p", "nfm_share_loag_pct 3.8\n"), Evidence{std::nullopt, st, std::nullopt, std::nullopt});
+  EXPECT_EQ(find(none, "NFM share of sigma_11, LoAg").verdict, Verdict::missing);
+}
+
+TEST(Claims, CalibrationTargetsAndInputsAreNotReproductions) {
+  const Values paper = parse_values("paper.txt", kPaper);
+  const Tables st = parse_tables("stats", stats_text({{"poisson", "NoAg", 3.1, 0.3}, {"poisson_log", "NoAg", 3.9, 0.4}, {"poisson_green", "NoAg", 2.5, 0.2}}), "stats");
+  auto runs = [](double fibres, double side) {
+    std::string s = "# fibnet summary 2\nrun\tlabel\tfibres\tside_um\n";
+    for (int k = 0; k < 5; ++k) s += "r" + std::to_string(k) + "\tNoAg\t" + fmt(fibres) + "\t" + fmt(side) + "\n";
+    return parse_table("runs", s + "# end\n");
+  };
+  const auto ok = compare(paper, Evidence{runs(735, 21), st, std::nullopt, std::nullopt});
+  EXPECT_EQ(find(ok, "fibres per network").verdict, Verdict::calibrated);
+  EXPECT_EQ(find(ok, "NoAg RVE Poisson's ratio").verdict, Verdict::calibrated);
+  EXPECT_EQ(find(ok, "networks per group").verdict, Verdict::input);
+  EXPECT_EQ(find(ok, "RVE side / volume").verdict, Verdict::input);
+  // A target the calibration missed, or an input the study does not have, is a failure.
+  const auto off = compare(paper, Evidence{runs(2000, 40), st, std::nullopt, std::nullopt});
+  EXPECT_EQ(find(off, "fibres per network").verdict, Verdict::fails);
+  EXPECT_EQ(find(off, "RVE side / volume").verdict, Verdict::fails);
+  const auto strict = compare(parse_values("p", "noag_poisson 3\nclaim.noag_poisson.abs_tol 0.05\n"), Evidence{std::nullopt, st, std::nullopt, std::nullopt});
+  EXPECT_EQ(find(strict, "NoAg RVE Poisson's ratio").verdict, Verdict::fails);
+  // The count keeps them apart from the reproductions.
+  const std::string md = claims_markdown(ok);
+  EXPECT_NE(md.find("claims: 2 inputs and 2 calibration targets, which agree by construction; of the "), std::string::npos) << md;
+}
+
+// "Insensitive above G ~ 300 Pa" is about every G above it: a grid whose spread over nu_m is small
+// at the first G above the threshold and large at a later one fails; small at all of them holds.
+TEST(Claims, InsensitivityIsJudgedAtEveryGAboveTheThreshold) {
+  const Values paper = parse_values("paper.txt", kPaper);
+  auto grid = [](double spread_at_1310) {
+    return grid_text(kG, kNu, {"mean_poisson", "mean_mean_fibre_stretch"}, [=](double G, double nu, const std::string& c) {
+      const double width = G == 1 ? 2.0 : G == 10 ? 1.5 : G == 110 ? 0.4 : G == 330 ? 0.04 : G == 720 ? 0.1 : spread_at_1310;
+      const double x = width * nu / 0.4;  // spread over nu_m: `width`
+      return c == "mean_poisson" ? 1 - x : 1.05 + 0.01 * x;
+    });
+  };
+  const Claim& fails = find(compare(paper, sweep_only(grid(1.0))), "Poisson's ratio, fibre stretch vs nu_m");
+  EXPECT_EQ(fails.verdict, Verdict::fails);
+  EXPECT_NE(fails.ours.find("at G = 330, 720, 1310 Pa: nu 0.02, 0.05, 0.50"), std::string::npos) << fails.ours;
+  EXPECT_EQ(find(compare(paper, sweep_only(grid(0.2))), "Poisson's ratio, fibre stretch vs nu_m").verdict, Verdict::holds);
+  // The first G above the threshold alone (what was judged before) would have held.
+  const std::vector<double> first = {1, 10, 110, 330};
+  const std::string g330 = grid_text(first, kNu, {"mean_poisson", "mean_mean_fibre_stretch"}, [](double G, double nu, const std::string& c) {
+    const double x = (G == 330 ? 0.04 : 2.0) * nu / 0.4;
+    return c == "mean_poisson" ? 1 - x : 1.05 + 0.01 * x;
+  });
+  EXPECT_EQ(find(compare(paper, sweep_only(g330)), "Poisson's ratio, fibre stretch vs nu_m").verdict, Verdict::holds);
+}
+
+// sigma^col per current volume can fall with G while the same force sums per reference volume
+// rise (J grows with G): the two readings of Eq. 2 give two verdicts.
+TEST(Claims, AStressClaimFlipsWithTheReadingOfEq2) {
+  const Values paper = parse_values("paper.txt", kPaper);
+  const std::string g = grid_text(kG, kNu, {"mean_J", "mean_sigma_col_11_Pa", "mean_sigma_tot_11_Pa", "mean_sigmaV0_col_11_Pa", "mean_sigmaV0_tot_11_Pa"},
+                                  [](double G, double, const std::string& c) {
+                                    const double J = 0.5 + 0.5 * std::log10(G + 1) / std::log10(1311.0), cauchy = 300 - std::log(G);
+                                    if (c == "mean_J") return J;
+                                    return c.find("V0") != std::string::npos ? J * cauchy : cauchy;
+                                  });
+  const auto claims = compare(paper, sweep_only(g));
+  EXPECT_EQ(find(claims, "sigma^col, sigma^tot vs G (sweep), per current volume").verdict, Verdict::fails);
+  EXPECT_EQ(find(claims, "sigma^col, sigma^tot vs G (sweep), per reference volume").verdict, Verdict::holds);
+  EXPECT_NE(find(claims, "sigma^col, sigma^tot vs G (sweep), per current volume").ours.find("at 0 of 5 nu_m values"), std::string::npos);
+}
+
+// Fig. 8's mechanism: pressurised means p > 0 everywhere there is a matrix; a negative sigma_11^nfm
+// must lie where p > 0.
+TEST(Claims, PressurisationEverywhereAndWhereTheMatrixPullsBack) {
+  const Values paper = parse_values("paper.txt", kPaper);
+  auto evidence = [](double p_at_high_G) {
+    const std::string g = grid_text(kG, kNu, {"mean_J", "mean_pressure_nfm_Pa", "mean_sigma_nfm_11_Pa", "mean_sigma_nfm_22_Pa", "mean_sigma_nfm_33_Pa"},
+                                    [=](double G, double nu, const std::string& c) {
+                                      if (c == "mean_J") return G < 300 ? 0.9 : 1.04;
+                                      if (c == "mean_pressure_nfm_Pa") return G < 300 ? 5.0 : p_at_high_G;
+                                      if (c == "mean_sigma_nfm_11_Pa") return G <= 10 && nu >= 0.2 ? -1.0 : 10.0;
+                                      return -3.0;
+                                    });
+    const Tables st = parse_tables("stats", stats_text({{"pressure_nfm_Pa", "LoAg", 5, 0.1}, {"pressure_nfm_Pa", "HiAg", p_at_high_G, 0.1},
+                                                        {"sigma_nfm_22_Pa", "LoAg", -3, 0.1}, {"sigma_nfm_33_Pa", "LoAg", -3, 0.1},
+                                                        {"sigma_nfm_22_Pa", "HiAg", -3, 0.1}, {"sigma_nfm_33_Pa", "HiAg", -3, 0.1},
+                                                        {"J", "HiAg", 1.04, 0.001}}),
+                                   "stats");
+    return Evidence{std::nullopt, st, parse_table("grid", g, "stats"), std::nullopt};
+  };
+  const auto tensile = compare(paper, evidence(-30));
+  EXPECT_EQ(find(tensile, "the matrix is pressurised").verdict, Verdict::fails);
+  EXPECT_NE(find(tensile, "the matrix is pressurised").ours.find("p > 0 in 15 of 30 cells, all at G <= 110 Pa"), std::string::npos)
+      << find(tensile, "the matrix is pressurised").ours;
+  EXPECT_EQ(find(tensile, "the matrix's lateral stress").verdict, Verdict::holds);
+  EXPECT_EQ(find(tensile, "negative sigma_11^nfm and pressure").verdict, Verdict::holds);
+  EXPECT_EQ(find(compare(paper, evidence(2)), "the matrix is pressurised").verdict, Verdict::holds);
+}
+
+TEST(Claims, TheNegativeMatrixStressMustStayAtLowG) {
+  const Values paper = parse_values("paper.txt", kPaper);
+  auto grid = [](double G_negative_up_to) {
+    return sweep_only(grid_text(kG, kNu, {"mean_sigma_nfm_11_Pa"}, [=](double G, double nu, const std::string&) {
+      return G <= G_negative_up_to && nu >= 0.2 ? -1.0 : 1.0;
+    }));
+  };
+  EXPECT_EQ(find(compare(paper, grid(10)), "sigma_11^nfm over (G, nu_m)").verdict, Verdict::holds);
+  EXPECT_EQ(find(compare(paper, grid(720)), "sigma_11^nfm over (G, nu_m)").verdict, Verdict::fails);    // also at high G
+  EXPECT_EQ(find(compare(paper, grid(1e9)), "sigma_11^nfm over (G, nu_m)").verdict, Verdict::fails);    // ... and no zero contour
+  EXPECT_EQ(find(compare(paper, grid(0)), "sigma_11^nfm over (G, nu_m)").verdict, Verdict::fails);      // nowhere negative
+}
