@@ -75,6 +75,9 @@ add_library(fibnet STATIC
   src/stats.cpp
   src/report.cpp
   src/claims.cpp
+  src/sensitivity.cpp
+  src/strain_path.cpp
+  src/minima.cpp
   src/provenance.cpp
   src/cli.cpp)
 target_include_directories(fibnet PUBLIC src PRIVATE ${CHOLMOD_INCLUDE_DIR} ${NETTLE_INCLUDE_DIR})

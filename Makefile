@@ -37,7 +37,7 @@ GNUPLOT ?= gnuplot
 # The model parameters go to the tools as they are (--config data/model.txt, which the command
 # line overrides); what the Makefile itself needs from data/ is read once into one generated
 # makefile of ':=' definitions (pipeline/data-mk.sh), remade when a data file changes.
-DATA := data/calibration.txt data/seeds.txt data/groups.txt data/sweep.txt data/paper.txt
+DATA := data/calibration.txt data/seeds.txt data/groups.txt data/sweep.txt data/paper.txt data/readings.txt
 include $(BUILD)/data.mk
 $(BUILD)/data.mk: $(DATA) pipeline/data-mk.sh
 	@mkdir -p $(@D)
@@ -75,15 +75,15 @@ inputs = $(call manifest_write,$(OUT)/manifests/$(1),$(strip $(2)),$(strip $(fil
 run_stem = s$(1)_$(NET)_G$(2)_nu$(3)
 # The label a solution carries: its group's name if (G, nu_m) is a group's, else "-".
 label_of = $(or $(label.$(1).$(2)),-)
-# A solve of the run named by the stem $*; fields B (fibre B), L (lambda_1), t (tolerance) and
-# k (initial load steps) are optional, with data/model.txt's values (and 1 step) otherwise, and
-# so is E (E_f, in SOLVE_FLAGS); r, if given, perturbs the start with that seed (fn-solve
-# --perturb, make minima).
+# A solve of the run named by the stem $*; fields B (fibre B), L (lambda_1), R (fibre radius),
+# t (tolerance) and k (initial load steps) are optional, with data/model.txt's values (and 1 step) otherwise, and
+# so is E (E_f, in SOLVE_FLAGS); a and r, if given, perturb the start by amplitude a with seed r
+# (fn-solve --perturb, make minima).
 override_if = $(if $(call field,$(1),$*),--$(2) $(call field,$(1),$*))
 solve_args = --network $< $(SOLVE_FLAGS) --G $(call field,G,$*) --nu-m $(call field,nu,$*) \
-  $(call override_if,L,lambda1) $(call override_if,B,B) $(call override_if,t,tol) --load-steps $(or $(call field,k,$*),1) \
+  $(call override_if,L,lambda1) $(call override_if,B,B) $(call override_if,R,fibre-radius) $(call override_if,t,tol) --load-steps $(or $(call field,k,$*),1) \
   --label $(call label_of,$(call field,G,$*),$(call field,nu,$*)) \
-  $(if $(call field,r,$*),--perturb $(MINIMA_PERTURB) --perturb-seed $(call field,r,$*))
+  $(if $(call field,r,$*),--perturb $(call field,a,$*) --perturb-seed $(call field,r,$*))
 solve = $(RUN) $(BIN)/fn-solve $(solve_args)
 REPORT = $(BIN)/fn-report
 
@@ -158,13 +158,18 @@ $(OUT)/sol $(OUT)/fib:
 group_stem = s$(2)_$(NET)_G$(call group_G,$(1))_nu$(group_nu.$(1))
 GROUP_SOLS := $(foreach g,$(GROUPS),$(foreach s,$(SEEDS),$(OUT)/fib/$(call group_stem,$(g),$(s)).sol))
 GROUP_FIBS := $(GROUP_SOLS:.sol=.fib)
+# Described per group: the paper's variables (Figs. 3-5), the stresses per reference volume, the
+# matrix's mean and lateral stresses (Fig. 8's mechanism) and the other strain measures.
+GROUP_COLUMNS := poisson,J,sigma_col_11_Pa,sigma_nfm_11_Pa,sigma_tot_11_Pa,nfm_share,mean_fibre_stretch
+GROUP_COLUMNS := $(GROUP_COLUMNS),sigmaV0_col_11_Pa,sigmaV0_nfm_11_Pa,sigmaV0_tot_11_Pa,pressure_nfm_Pa
+GROUP_COLUMNS := $(GROUP_COLUMNS),sigma_nfm_22_Pa,sigma_nfm_33_Pa,sigma_col_lateral_Pa,poisson_log,poisson_green
 groups: $(TAB)/groups.tsv $(TAB)/groups-stats.txt
 
 $(TAB)/groups.tsv: $(GROUP_SOLS) $(call inputs,groups,$(GROUP_SOLS)) $(BIN)/fn-summarize
 	@mkdir -p $(@D)
 	$(BIN)/fn-summarize --output $@ $(GROUP_SOLS)
 $(TAB)/groups-stats.txt: $(TAB)/groups.tsv $(BIN)/fn-stats
-	$(BIN)/fn-stats --input $< --output $@ --group-by label --pair-by network --test mean_fibre_stretch
+	$(BIN)/fn-stats --input $< --output $@ --group-by label --pair-by network --test mean_fibre_stretch --columns $(GROUP_COLUMNS)
 
 # ---- the sweep (Figs. 6-7): every network x G x nu_m ---------------------------------------------
 # SWEEP_CHAIN=1 chains the sweep's solves along nu_m: each (network, G) is solved at the first
@@ -183,7 +188,11 @@ $(OUT)/chain/%.sol $(OUT)/chain/%.state &: $$(call rve_of,$$*) $$(call chain_fro
 	$(solve) $(if $(call chain_from,$*),--initial $(call chain_from,$*)) --output $(OUT)/chain/$*.sol --state $(OUT)/chain/$*.state
 SWEEP_DIR := $(if $(filter 1,$(SWEEP_CHAIN)),chain,sol)
 SWEEP_SOLS := $(foreach s,$(SEEDS),$(foreach G,$(SWEEP_G),$(foreach nu,$(SWEEP_NU),$(OUT)/$(SWEEP_DIR)/s$(s)_$(NET)_G$(G)_nu$(nu).sol)))
+# (per current volume and, sigmaV0_, per reference volume: the two readings of Eq. 2; the matrix's
+# mean and lateral stresses: Fig. 8's mechanism)
 SWEEP_COLUMNS := sigma_nfm_11_Pa,sigma_col_11_Pa,sigma_tot_11_Pa,poisson,mean_fibre_stretch,J
+SWEEP_COLUMNS := $(SWEEP_COLUMNS),sigmaV0_nfm_11_Pa,sigmaV0_col_11_Pa,sigmaV0_tot_11_Pa,pressure_nfm_Pa,sigma_nfm_22_Pa
+SWEEP_COLUMNS := $(SWEEP_COLUMNS),sigma_nfm_33_Pa,sigma_col_lateral_Pa,poisson_log,poisson_green,lambda1
 sweep: $(TAB)/sweep.tsv $(TAB)/sweep-grid.txt $(TAB)/sweep-stats.txt
 
 $(TAB)/sweep.tsv: $(SWEEP_SOLS) $(call inputs,sweep,$(SWEEP_SOLS)) $(BIN)/fn-summarize
@@ -196,7 +205,7 @@ $(TAB)/sweep-stats.txt: $(TAB)/sweep.tsv $(BIN)/fn-stats
 	  --columns poisson,mean_fibre_stretch --correlate poisson,mean_fibre_stretch
 
 # ---- figures (gnuplot; PNG for the README, SVG as the vector format) ---------------------------
-FIGURES := fig1b fig3 fig4 fig5 fig6 fig7
+FIGURES := fig1b fig3 fig4 fig5 fig6 fig6-v0 fig7 pressure
 figures: $(foreach f,$(FIGURES),$(FIG)/$(f).png)
 # plot SCRIPT, NAME, VARIABLES: run gnuplot to temporary names, then rename both outputs. The
 # temporaries carry the shell's pid ($$$$), so that two makes into one FIG never share one.
@@ -220,14 +229,24 @@ $(FIG)/fig5.png $(FIG)/fig5.svg &: figures/fig5.gp figures/common.gp $(GROUP_FIB
 $(FIG)/fig6.png $(FIG)/fig6.svg &: figures/fig6.gp figures/common.gp $(TAB)/sweep-grid.txt
 	$(call plot,fig6,fig6,grid='$(TAB)/sweep-grid.txt'; zoom=110)
 
+# Fig. 6 under the other reading of Eq. 2: the same force sums per reference volume.
+$(FIG)/fig6-v0.png $(FIG)/fig6-v0.svg &: figures/fig6.gp figures/common.gp $(TAB)/sweep-grid.txt
+	$(call plot,fig6,fig6-v0,grid='$(TAB)/sweep-grid.txt'; zoom=110; stress='sigmaV0_')
+
+# Fig. 8's mechanism: the matrix's pressure and the network's lateral stress over the sweep.
+$(FIG)/pressure.png $(FIG)/pressure.svg &: figures/pressure.gp figures/common.gp $(TAB)/sweep-grid.txt
+	$(call plot,pressure,pressure,grid='$(TAB)/sweep-grid.txt'; zoom=110)
+
 $(FIG)/fig7.png $(FIG)/fig7.svg &: figures/fig7.gp figures/common.gp $(TAB)/sweep-grid.txt $(TAB)/sweep.tsv $(TAB)/sweep-stats.txt
 	$(call plot,fig7,fig7,grid='$(TAB)/sweep-grid.txt'; zoom=110; runs='$(TAB)/sweep.tsv'; sstats='$(TAB)/sweep-stats.txt')
 
 # ---- tables for the README ---------------------------------------------------------------------
-TABLES := $(TAB)/groups.md $(TAB)/stats.md $(TAB)/sweep.md $(TAB)/comparison.md
+TABLES := $(TAB)/groups.md $(TAB)/pressure.md $(TAB)/stats.md $(TAB)/sweep.md $(TAB)/comparison.md
 tables: $(TABLES)
 $(TAB)/groups.md: $(TAB)/groups-stats.txt $(BIN)/fn-report
 	$(REPORT) groups $< --output $@
+$(TAB)/pressure.md: $(TAB)/groups-stats.txt $(BIN)/fn-report
+	$(REPORT) pressure $< --output $@
 $(TAB)/stats.md: $(TAB)/groups-stats.txt $(BIN)/fn-report
 	$(REPORT) tests $< --output $@
 $(TAB)/sweep.md: $(TAB)/sweep-grid.txt $(BIN)/fn-report
@@ -241,10 +260,13 @@ readme: $(TABLES)
 	if [ -f $(ACC)/load-steps.txt ]; then $(REPORT) table $(ACC)/load-steps.txt --output $(TAB)/accuracy-load-steps.md; fi
 	if [ -f $(ACC)/size.txt ]; then $(REPORT) size $(ACC)/size.txt --output $(TAB)/accuracy-size.md; fi
 	if [ -f $(TAB)/sens-E-grid.txt ]; then $(REPORT) sensitivity $(foreach p,$(SENS_PARAMS),$(TAB)/sens-$(p)-grid.txt) --output $(TAB)/sensitivity.md; fi
+	if [ -f $(TAB)/readings-grid.txt ]; then $(REPORT) readings $(TAB)/readings-grid.txt --output $(TAB)/readings.md; fi
+	if [ -f $(TAB)/sens-P-grid.txt ]; then $(REPORT) strain-measures $(TAB)/sens-P-grid.txt --output $(TAB)/strain-measures.md; fi
 	if [ -f $(TAB)/rve-size-grid.txt ]; then $(REPORT) size $(TAB)/rve-size-grid.txt --output $(TAB)/rve-size.md; fi
 	if [ -f $(TAB)/rve-size-fit.txt ]; then $(REPORT) size-trend $(TAB)/rve-size-fit.txt --output $(TAB)/rve-size-fit.md; fi
 	if [ -f $(TAB)/rve-size-cal-grid.txt ]; then $(REPORT) size-calibration $(TAB)/rve-size-cal-grid.txt --output $(TAB)/rve-size-calibration.md; fi
 	if [ -f $(TAB)/strain-path-grid.txt ]; then $(REPORT) path $(TAB)/strain-path-grid.txt --output $(TAB)/strain-path.md; fi
+	if [ -f $(TAB)/strain-path-increments-grid.txt ]; then $(REPORT) increments $(TAB)/strain-path-increments-grid.txt --output $(TAB)/strain-path-increments.md; fi
 	if [ -f $(TAB)/stability.tsv ]; then $(REPORT) stability $(TAB)/stability.tsv --output $(TAB)/stability.md; fi
 	if [ -f $(TAB)/stability-collapse.tsv ]; then $(REPORT) table $(TAB)/stability-collapse.tsv --output $(TAB)/stability-collapse.md; fi
 	if [ -f $(OUT)/bench/bench.txt ]; then $(REPORT) text $(OUT)/bench/bench.txt --output $(TAB)/bench.md; fi
@@ -262,7 +284,7 @@ $(OUT)/calibrate/runs.tsv: $(CAL_SOLS) $(call inputs,calibrate,$(CAL_SOLS)) $(BI
 	@mkdir -p $(@D)
 	$(BIN)/fn-summarize --output $@ $(CAL_SOLS)
 $(OUT)/calibrate/grid.txt: $(OUT)/calibrate/runs.tsv $(BIN)/fn-stats
-	$(BIN)/fn-stats --input $< --output $@ --grid seed_density,prestretch --columns fibres,poisson,side_um,omega_11
+	$(BIN)/fn-stats --input $< --output $@ --grid seed_density,prestretch --columns fibres,poisson,side_um,omega_11,poisson_log,poisson_green
 $(OUT)/calibrate/verdict.txt: $(OUT)/calibrate/grid.txt data/calibration.txt $(BIN)/fn-report
 	$(REPORT) calibration $< --recorded data/calibration.txt --output $@
 $(FIG)/calibration.png $(FIG)/calibration.svg &: figures/calibration.gp figures/common.gp $(OUT)/calibrate/grid.txt data/calibration.txt
@@ -379,7 +401,7 @@ $(foreach pair,$(join $(PATH_L),$(addprefix =,$(PATH_PREV))),$(eval path_prev.$(
 # The state the step of stem $(1) starts from (none for the first step).
 path_from = $(if $(filter-out -,$(path_prev.$(call field,L,$(1)))),$(OUT)/path/$(subst _L$(call field,L,$(1)),_L$(path_prev.$(call field,L,$(1))),$(1)).state)
 PATH_SOLS := $(foreach g,$(GROUPS),$(foreach s,$(SEEDS),$(foreach l,$(PATH_L),$(OUT)/path/$(call group_stem,$(g),$(s))_L$(l).sol)))
-strain-path: $(TAB)/strain-path.md $(TAB)/strain-path-final.md $(FIG)/strain-path.png
+strain-path: $(TAB)/strain-path.md $(TAB)/strain-path-increments.md $(TAB)/strain-path-final.md $(FIG)/strain-path.png
 $(OUT)/path/%.sol $(OUT)/path/%.state &: $$(call rve_of,$$*) $$(call path_from,$$*) $(SOLVER) data/model.txt data/groups.txt
 	@mkdir -p $(@D)
 	$(solve) $(if $(call path_from,$*),--initial $(call path_from,$*)) --output $(OUT)/path/$*.sol --state $(OUT)/path/$*.state
@@ -392,19 +414,29 @@ $(TAB)/strain-path-final.tsv: $(TAB)/strain-path.tsv $(TAB)/groups.tsv $(BIN)/fn
 	$(REPORT) path-vs-one-step $(TAB)/strain-path.tsv $(TAB)/groups.tsv --lambda1 $(lastword $(PATH_L)) --output $@
 $(TAB)/strain-path.md: $(TAB)/strain-path-grid.txt data/groups.txt $(BIN)/fn-report
 	$(REPORT) path $< --groups data/groups.txt --output $@
+# Between steps (and from the reference to the first): tangent stiffness, incremental Poisson's ratio.
+$(TAB)/strain-path-increments.tsv: $(TAB)/strain-path.tsv $(BIN)/fn-report
+	$(REPORT) path-increments $< --output $@
+$(TAB)/strain-path-increments-grid.txt: $(TAB)/strain-path-increments.tsv $(BIN)/fn-stats
+	$(BIN)/fn-stats --input $< --output $@ --grid G_Pa,lambda_to --columns lambda_from,tangent_tot_Pa,tangent_col_Pa,tangent_nfm_Pa,poisson_incremental
+$(TAB)/strain-path-increments.md: $(TAB)/strain-path-increments-grid.txt data/groups.txt $(BIN)/fn-report
+	$(REPORT) increments $< --groups data/groups.txt --output $@
 $(TAB)/strain-path-final.md: $(TAB)/strain-path-final.tsv $(BIN)/fn-report
 	$(REPORT) table $< --output $@
-$(FIG)/strain-path.png $(FIG)/strain-path.svg &: figures/strain-path.gp figures/common.gp $(TAB)/strain-path-grid.txt
-	$(call plot,strain-path,strain-path,grid='$(TAB)/strain-path-grid.txt'; groups='$(foreach g,$(GROUPS),$(g)=$(group_G.$(g)))')
+$(FIG)/strain-path.png $(FIG)/strain-path.svg &: figures/strain-path.gp figures/common.gp $(TAB)/strain-path-grid.txt $(TAB)/strain-path-increments-grid.txt
+	$(call plot,strain-path,strain-path,grid='$(TAB)/strain-path-grid.txt'; inc='$(TAB)/strain-path-increments-grid.txt'; groups='$(foreach g,$(GROUPS),$(g)=$(group_G.$(g)))')
 
 # ---- how unique is a NoAg answer (make minima): the same network from several starts -----------
 # Per network, NoAg at lambda_1 = 1.1, from: the one-step cold start (the paper's tables), 2 and 4
-# load steps, the strain path, MINIMA_SEEDS random perturbations of the reference state (each
-# interior node by up to MINIMA_PERTURB of its shortest fibre), and a continuation in G
-# (CONT_G, each solve started from the previous one's state, down to G = 0). Every certified
-# minimum is kept; the table gives per network their spread and the lowest energy.
-MINIMA_PERTURB ?= 0.2
-MINIMA_SEEDS ?= 1 2 3
+# load steps, the strain path, MINIMA_SEEDS random perturbations of the reference state at each
+# amplitude of MINIMA_PERTURB (each interior node by up to that fraction of its shortest fibre
+# along each axis: 0.5, the largest fn-solve --perturb allows, keeps every fibre from being turned
+# inside out), and a continuation in G (CONT_G, each solve started from the previous one's state,
+# down to G = 0). Every certified minimum is kept (src/minima.hpp): per network the distinct
+# minima, their spread and the lowest energy; per amplitude, the starts that left the one-step
+# solve's minimum.
+MINIMA_PERTURB ?= 0.1 0.2 0.3 0.4 0.5
+MINIMA_SEEDS ?= 1 2 3 4 5 6
 CONT_G ?= 10 1 0.1 0
 CONT_PREV := - $(wordlist 1,$(words $(wordlist 2,$(words $(CONT_G)),$(CONT_G))),$(CONT_G))
 $(foreach pair,$(join $(CONT_G),$(addprefix =,$(CONT_PREV))),$(eval cont_prev.$(pair)))
@@ -415,25 +447,33 @@ $(OUT)/cont/%.sol $(OUT)/cont/%.state &: $$(call rve_of,$$*) $$(call cont_from,$
 	$(solve) $(if $(call cont_from,$*),--initial $(call cont_from,$*)) --output $(OUT)/cont/$*.sol --state $(OUT)/cont/$*.state
 noag_stem = $(call group_stem,NoAg,$(1))
 MINIMA_SOLS := $(foreach s,$(SEEDS),$(OUT)/fib/$(call noag_stem,$(s)).sol $(foreach k,2 4,$(OUT)/sol/$(call noag_stem,$(s))_k$(k).sol) \
-  $(OUT)/path/$(call noag_stem,$(s))_L1.1.sol $(foreach r,$(MINIMA_SEEDS),$(OUT)/sol/$(call noag_stem,$(s))_r$(r).sol) \
+  $(OUT)/path/$(call noag_stem,$(s))_L$(lastword $(PATH_L)).sol \
+  $(foreach a,$(MINIMA_PERTURB),$(foreach r,$(MINIMA_SEEDS),$(OUT)/sol/$(call noag_stem,$(s))_a$(a)_r$(r).sol)) \
   $(OUT)/cont/s$(s)_$(NET)_G0_nu$(NU_M)_cont.sol)
 minima: $(TAB)/minima.md $(FIG)/minima.png
 	@cat $<
 $(FIG)/minima.png $(FIG)/minima.svg &: figures/minima.gp figures/common.gp $(TAB)/minima.tsv $(TAB)/groups-stats.txt
 	$(call plot,minima,minima,runs='$(TAB)/minima.tsv'; stats='$(TAB)/groups-stats.txt')
-# The continuation's steps, named first so that make builds each from its predecessor.
+# The continuation's and the strain path's steps, named first: make does not chain one pattern
+# rule through itself, so each step must be a target in its own right to be built from its
+# predecessor.
 CONT_CHAIN := $(foreach s,$(SEEDS),$(foreach G,$(CONT_G),$(OUT)/cont/s$(s)_$(NET)_G$(G)_nu$(NU_M)_cont.sol))
+CONT_CHAIN += $(foreach s,$(SEEDS),$(foreach l,$(PATH_L),$(OUT)/path/$(call noag_stem,$(s))_L$(l).sol))
 $(TAB)/minima.tsv: $(CONT_CHAIN) $(MINIMA_SOLS) $(call inputs,minima,$(CONT_CHAIN) $(MINIMA_SOLS)) $(BIN)/fn-summarize
 	@mkdir -p $(@D)
 	$(BIN)/fn-summarize --output $@ $(MINIMA_SOLS)
 $(TAB)/minima.md: $(TAB)/minima.tsv $(TAB)/groups-stats.txt $(BIN)/fn-report
 	$(REPORT) minima $(TAB)/minima.tsv $(TAB)/groups-stats.txt --output $@
 
-# ---- which single change reconciles the paper (make sensitivity) -----------------------------
-# One input at a time, the three groups on every network: E_f, B, the prestretch p and the seed
-# density. For each value, the NoAg Poisson's ratio and the matrix's share of sigma_11 in LoAg
-# and HiAg, against the paper's 3, 3.8 % and 18.6 % (data/paper.txt). The default study is
-# untouched: these are runs of their own (fields E, B of the stem; other networks for p and d).
+# ---- what would reconcile the paper's shares (make sensitivity) ----------------------------
+# E_f, A, s and G enter the equilibrium only through G* = G s^2 / (E_f A) (doc/model.md 3): a
+# scan of E_f is a scan of G* (tests/pipeline/groups.sh). One input at a time, the three groups on
+# every network: E_f (that is, G*), B, the prestretch p and the seed density; for each value the
+# NoAg Poisson's ratio (where it can change) and the matrix's share of sigma_11 in LoAg and HiAg,
+# against the paper's 3, 3.8 % and 18.6 % (data/paper.txt), and what reconciling them costs. Then
+# the readings of the paper (data/readings.txt), a row each, and the calibration under each
+# strain measure of Poisson's ratio (from the prestretch scan). The default study is untouched:
+# these are runs of their own (fields E, B, R of the stem; other networks for p and d).
 SENS_E ?= 3.25e6 6.5e6 9.75e6 13e6 14e6 15e6 16e6 17e6 19.5e6
 SENS_B ?= 1 2 3.8 6 10
 SENS_P ?= 1.5 2 2.5 3
@@ -443,25 +483,38 @@ SENS_E_SOLS := $(foreach v,$(SENS_E),$(call group_runs_at,$(NET),_E$(v)))
 SENS_B_SOLS := $(foreach v,$(SENS_B),$(call group_runs_at,$(NET),_B$(v)))
 SENS_P_SOLS := $(foreach v,$(SENS_P),$(call group_runs_at,d$(DENSITY)_p$(v),))
 SENS_D_SOLS := $(foreach v,$(SENS_D),$(call group_runs_at,d$(v)_p$(PRESTRETCH),))
+# A reading's runs: NoAg and its two matrix groups on every network, with its E_f, B and radius.
+READING_SOLS := $(sort $(foreach r,$(data.readings),$(foreach s,$(SEEDS),$(foreach G,0 $(word 4,$(reading.$(r))) $(word 5,$(reading.$(r))),\
+  $(OUT)/sol/s$(s)_$(NET)_G$(G)_nu$(NU_M)_E$(word 1,$(reading.$(r)))_B$(word 2,$(reading.$(r)))_R$(word 3,$(reading.$(r))).sol))))
 SENS_COLUMN_E := E_f_Pa
 SENS_COLUMN_B := B
 SENS_COLUMN_P := prestretch
 SENS_COLUMN_D := seed_density
 SENS_PARAMS := E B P D
-sensitivity: $(TAB)/sensitivity.md $(FIG)/sensitivity.png
-	@cat $<
+SENS_COLUMNS := poisson,nfm_share,sigma_col_11_Pa,sigma_tot_11_Pa,J,G_star,poisson_log,poisson_green
+sensitivity: $(TAB)/sensitivity.md $(TAB)/readings.md $(TAB)/strain-measures.md $(FIG)/sensitivity.png
+	@cat $^ | grep -v '^\(|\|$$\)' || true
 # (each scan's inputs named here with its manifest)
 $(foreach p,$(SENS_PARAMS),$(eval $(TAB)/sens-$(p).tsv: $(SENS_$(p)_SOLS) $(call inputs,sens-$(p),$(SENS_$(p)_SOLS))))
 $(TAB)/sens-%.tsv: $$(SENS_$$*_SOLS) $(BIN)/fn-summarize
 	@mkdir -p $(@D)
 	$(BIN)/fn-summarize --output $@ $(SENS_$*_SOLS)
 $(TAB)/sens-%-grid.txt: $(TAB)/sens-%.tsv $(BIN)/fn-stats
-	$(BIN)/fn-stats --input $< --output $@ --grid G_Pa,$(SENS_COLUMN_$*) --columns poisson,nfm_share,sigma_col_11_Pa
-$(TAB)/sensitivity.md: $(foreach p,$(SENS_PARAMS),$(TAB)/sens-$(p)-grid.txt) data/paper.txt data/groups.txt $(BIN)/fn-report
-	$(REPORT) sensitivity $(foreach p,$(SENS_PARAMS),$(TAB)/sens-$(p)-grid.txt) --paper data/paper.txt --groups data/groups.txt --output $@
-$(FIG)/sensitivity.png $(FIG)/sensitivity.svg &: figures/sensitivity.gp figures/common.gp $(foreach p,$(SENS_PARAMS),$(TAB)/sens-$(p)-grid.txt) data/paper.txt
+	$(BIN)/fn-stats --input $< --output $@ --grid G_Pa,$(SENS_COLUMN_$*) --columns $(SENS_COLUMNS)
+$(TAB)/sensitivity.md: $(foreach p,$(SENS_PARAMS),$(TAB)/sens-$(p)-grid.txt) data/paper.txt data/groups.txt data/readings.txt $(BIN)/fn-report
+	$(REPORT) sensitivity $(foreach p,$(SENS_PARAMS),$(TAB)/sens-$(p)-grid.txt) --paper data/paper.txt --groups data/groups.txt --readings data/readings.txt --output $@
+$(TAB)/readings.tsv: $(READING_SOLS) $(call inputs,readings,$(READING_SOLS)) $(BIN)/fn-summarize
+	@mkdir -p $(@D)
+	$(BIN)/fn-summarize --output $@ $(READING_SOLS)
+$(TAB)/readings-grid.txt: $(TAB)/readings.tsv $(BIN)/fn-stats
+	$(BIN)/fn-stats --input $< --output $@ --grid E_f_Pa,B,fibre_radius_nm,G_Pa --columns $(SENS_COLUMNS)
+$(TAB)/readings.md: $(TAB)/readings-grid.txt data/paper.txt data/readings.txt $(BIN)/fn-report
+	$(REPORT) readings $< --paper data/paper.txt --readings data/readings.txt --output $@
+$(TAB)/strain-measures.md: $(TAB)/sens-P-grid.txt data/paper.txt data/groups.txt $(BIN)/fn-report
+	$(REPORT) strain-measures $< --paper data/paper.txt --groups data/groups.txt --output $@
+$(FIG)/sensitivity.png $(FIG)/sensitivity.svg &: figures/sensitivity.gp figures/common.gp $(foreach p,$(SENS_PARAMS),$(TAB)/sens-$(p)-grid.txt) data/paper.txt data/readings.txt
 	$(call plot,sensitivity,sensitivity,e='$(TAB)/sens-E-grid.txt'; b='$(TAB)/sens-B-grid.txt'; p='$(TAB)/sens-P-grid.txt'; d='$(TAB)/sens-D-grid.txt'; \
-	  lo=$(paper.nfm_share_loag_pct); hi=$(paper.nfm_share_hiag_pct); nu=$(paper.noag_poisson); \
+	  lo=$(paper.nfm_share_loag_pct); hi=$(paper.nfm_share_hiag_pct); nu=$(paper.noag_poisson); E_ref=$(word 1,$(reading.$(word 1,$(data.readings)))); \
 	  G_lo=$(group_G.LoAg); G_hi=$(group_G.HiAg); params='$(foreach p,$(SENS_PARAMS),$(SENS_COLUMN_$(p)))')
 
 # ---- is ~700 fibres enough (make rve-size) ---------------------------------------------------

@@ -21,7 +21,7 @@ done
 # A README block, "<!-- begin NAME -->" to "<!-- end NAME -->", as its file would be.
 block() { awk -v b="<!-- begin $1 -->" -v e="<!-- end $1 -->" '$0 == e { on = 0 } on { print } $0 == b { on = 1 }' README.md; }
 norun() { grep -v '^| run time per simulation |' || true; }
-for t in groups stats sweep comparison; do
+for t in groups pressure stats sweep comparison; do
   n=$((n + 1))
   if ! diff <(block "$t" | norun) <(norun <"$S/out/tables/$t.md") >"$S/$t.diff"; then
     echo "verify: README.md, table $t, differs from what make all gives (< README, > $S/out/tables/$t.md):"

@@ -91,23 +91,34 @@ std::vector<std::string> stat_groups(const Tables& stats) {
   return g;
 }
 
-namespace {
 std::string pm(double m, double h, const char* f) { return strf(f, m) + " ± " + strf(f, h); }
-}  // namespace
 
-std::string groups_markdown(const Tables& stats) {
+std::string describe_markdown(const Tables& stats, const std::vector<Described>& columns) {
   Markdown md;
-  md.header = {"group", "n", "Poisson's ratio", "σ11 col [Pa]", "σ11 nfm [Pa]", "σ11 tot [Pa]", "NFM share", "mean fibre stretch", "J"};
-  const std::vector<std::string> vars = {"poisson", "sigma_col_11_Pa", "sigma_nfm_11_Pa", "sigma_tot_11_Pa", "nfm_share", "mean_fibre_stretch", "J"};
+  md.header = {"group", "n"};
+  for (const auto& c : columns) md.header.push_back(c.header);
   for (const auto& g : stat_groups(stats)) {
-    std::vector<std::string> row{g, strf("%.0f", group_stat(stats, "poisson", g, "n"))};
-    for (const auto& v : vars) {
+    std::vector<std::string> row{g, strf("%.0f", group_stat(stats, columns.front().variable, g, "n"))};
+    for (const auto& c : columns) {
+      const std::string& v = c.variable;
       const char* f = v.size() > 3 && v.compare(v.size() - 3, 3, "_Pa") == 0 ? "%.1f" : "%.4f";
       row.push_back(pm(group_stat(stats, v, g, "mean"), group_stat(stats, v, g, "ci95_half"), f));
     }
     md.rows.push_back(row);
   }
   return md.str();
+}
+
+std::string groups_markdown(const Tables& stats) {
+  return describe_markdown(stats, {{"poisson", "Poisson's ratio"}, {"sigma_col_11_Pa", "σ11 col [Pa]"}, {"sigma_nfm_11_Pa", "σ11 nfm [Pa]"},
+                                   {"sigma_tot_11_Pa", "σ11 tot [Pa]"}, {"nfm_share", "NFM share"}, {"mean_fibre_stretch", "mean fibre stretch"},
+                                   {"J", "J"}});
+}
+
+std::string pressure_markdown(const Tables& stats) {
+  return describe_markdown(stats, {{"pressure_nfm_Pa", "matrix pressure p [Pa]"}, {"sigma_nfm_11_Pa", "σ11 nfm [Pa]"},
+                                   {"sigma_nfm_22_Pa", "σ22 nfm [Pa]"}, {"sigma_nfm_33_Pa", "σ33 nfm [Pa]"},
+                                   {"sigma_col_lateral_Pa", "network lateral σ col [Pa]"}, {"J", "J"}});
 }
 
 std::string tests_markdown(const Tables& stats) {
@@ -152,20 +163,6 @@ std::string size_markdown(const Table& grid, const std::map<double, std::string>
   return md.str();
 }
 
-std::string path_markdown(const Table& grid, const std::map<double, std::string>& group_names) {
-  Markdown md;
-  md.header = {"group", "λ1", "n", "Poisson's ratio", "σ11 tot [Pa]", "σ11 col [Pa]", "σ11 nfm [Pa]", "mean fibre stretch"};
-  for (size_t r = 0; r < grid.rows.size(); ++r) {
-    const double G = grid.number(r, "G_Pa");
-    auto it = group_names.find(G);
-    std::vector<std::string> row{it == group_names.end() ? strf("G = %g", G) : it->second, strf("%.4g", grid.number(r, "lambda1")), grid.at(r, "n")};
-    for (auto [v, f] : std::vector<std::pair<std::string, const char*>>{{"poisson", "%.4f"}, {"sigma_tot_11_Pa", "%.1f"}, {"sigma_col_11_Pa", "%.1f"},
-                                                                        {"sigma_nfm_11_Pa", "%.1f"}, {"mean_fibre_stretch", "%.4f"}})
-      row.push_back(pm(grid.number(r, "mean_" + v), grid.number(r, "ci95_half_" + v), f));
-    md.rows.push_back(row);
-  }
-  return md.str();
-}
 
 std::string table_markdown(const Tables& t) {
   std::string s;
@@ -356,154 +353,36 @@ Table cases_table(const std::vector<std::string>& files) {
 }
 
 // ---- the strain path's end against the one-step solve ---------------------------------------------
-Table path_vs_one_step(const Table& path, const Table& one, double lambda1) {
-  std::map<std::pair<std::string, double>, size_t> one_at;
-  for (size_t r = 0; r < one.rows.size(); ++r) one_at[{one.at(r, "network"), one.number(r, "G_Pa")}] = r;
-  Table t;
-  t.columns = {"network", "group", "poisson_path", "poisson_one_step", "d_poisson", "sigma_tot_11_path_Pa", "sigma_tot_11_one_step_Pa",
-               "d_sigma_rel", "mean_stretch_path", "mean_stretch_one_step", "energy_path", "energy_one_step", "d_energy_rel"};
-  for (size_t r = 0; r < path.rows.size(); ++r) {
-    if (std::abs(path.number(r, "lambda1") - lambda1) > 1e-12) continue;
-    auto it = one_at.find({path.at(r, "network"), path.number(r, "G_Pa")});
-    if (it == one_at.end()) throw InputError(one.source + ": no one-step solve of " + path.at(r, "network") + " at G = " + path.at(r, "G_Pa"));
-    const size_t q = it->second;
-    auto v = [&](const Table& x, size_t i, const char* k) { return x.number(i, k); };
-    auto rel = [](double a, double b) { return b != 0 ? strf("%.3g", (a - b) / b) : std::string("-"); };
-    t.rows.push_back({"s" + path.at(r, "seed"), path.at(r, "label"), strf("%.6g", v(path, r, "poisson")), strf("%.6g", v(one, q, "poisson")),
-                      strf("%.3g", v(path, r, "poisson") - v(one, q, "poisson")), strf("%.6g", v(path, r, "sigma_tot_11_Pa")),
-                      strf("%.6g", v(one, q, "sigma_tot_11_Pa")),
-                      rel(v(path, r, "sigma_tot_11_Pa"), v(one, q, "sigma_tot_11_Pa")),
-                      strf("%.6g", v(path, r, "mean_fibre_stretch")), strf("%.6g", v(one, q, "mean_fibre_stretch")),
-                      strf("%.10g", v(path, r, "energy")), strf("%.10g", v(one, q, "energy")),
-                      rel(v(path, r, "energy"), v(one, q, "energy"))});
-  }
-  return t;
-}
-
-// ---- the NoAg minima (make minima) ---------------------------------------------------------------
-namespace {
-std::string start_of(const std::string& run) {
-  auto ends = [&](const std::string& s) { return run.size() >= s.size() && run.compare(run.size() - s.size(), s.size(), s) == 0; };
-  const size_t u = run.rfind('_');
-  const std::string last = u == std::string::npos ? "" : run.substr(u + 1);
-  if (ends("_cont")) return "continuation in G";
-  if (ends("_L1.1")) return "strain path";
-  if (last.size() > 1 && last[0] == 'k' && std::isdigit(static_cast<unsigned char>(last[1]))) return last.substr(1) + " load steps";
-  if (last.size() > 1 && last[0] == 'r' && std::isdigit(static_cast<unsigned char>(last[1]))) return "perturbed, seed " + last.substr(1);
-  return "one step (the tables)";
-}
-}  // namespace
-
-std::string minima_markdown(const Table& m, const Tables& gs) {
-  struct Run { std::string start; double E, nu, sigma, stretch; };
-  std::vector<std::string> nets;
-  std::map<std::string, std::vector<Run>> by;
-  for (size_t r = 0; r < m.rows.size(); ++r) {
-    if (m.number(r, "stable") != 1) throw InputError(m.source + ":" + std::to_string(m.row_line[r]) + ": an unstable state among the minima");
-    const std::string net = "s" + m.at(r, "seed");
-    if (!by.count(net)) nets.push_back(net);
-    by[net].push_back({start_of(decode_token(m.at(r, "run"))), m.number(r, "energy"), m.number(r, "poisson"), m.number(r, "sigma_tot_11_Pa"),
-                       m.number(r, "mean_fibre_stretch")});
-  }
-  Markdown all, spread;
-  all.header = {"network", "start", "energy", "Poisson's ratio", "σ11 tot [Pa]", "mean fibre stretch"};
-  spread.header = {"network", "distinct minima", "Poisson's ratio range", "σ11 tot range [Pa]", "mean stretch range", "lowest energy from", "one step above it"};
-  double pm_ = 0, tm = 0, lm = 0;
-  for (const auto& net : nets) {
-    const auto& v = by[net];
-    for (const auto& x : v) all.rows.push_back({net, x.start, strf("%.10f", x.E), strf("%.4f", x.nu), strf("%.2f", x.sigma), strf("%.5f", x.stretch)});
-    size_t lo = 0, one = 0;
-    int distinct = 0;
-    for (size_t k = 0; k < v.size(); ++k) {
-      if (v[k].E < v[lo].E - 1e-9 * std::abs(v[lo].E)) lo = k;
-      if (v[k].start.rfind("one step", 0) == 0) one = k;
-      bool fresh = true;
-      for (size_t j = 0; j < k; ++j) fresh &= std::abs(v[k].E - v[j].E) > 1e-9 * std::abs(v[j].E);
-      distinct += fresh;
-    }
-    auto range = [&](double Run::*f) {
-      double a = v[0].*f, b = a;
-      for (const auto& x : v) a = std::min(a, x.*f), b = std::max(b, x.*f);
-      return b - a;
-    };
-    const double pr = range(&Run::nu), tr = range(&Run::sigma), lr = range(&Run::stretch);
-    pm_ = std::max(pm_, pr), tm = std::max(tm, tr), lm = std::max(lm, lr);
-    spread.rows.push_back({net, strf("%d of %zu starts", distinct, v.size()), strf("%.4f", pr), strf("%.2f", tr), strf("%.5f", lr), v[lo].start,
-                           v[lo].E != 0 ? strf("%.2g %%", 100 * (v[one].E - v[lo].E) / v[lo].E) : "-"});
-  }
-  spread.rows.push_back({"largest spread", "", strf("%.4f", pm_), strf("%.2f", tm), strf("%.5f", lm),
-                         strf("between networks, 95 %% CI: ± %.4f, ± %.1f Pa, ± %.5f", group_stat(gs, "poisson", "NoAg", "ci95_half"),
-                              group_stat(gs, "sigma_tot_11_Pa", "NoAg", "ci95_half"), group_stat(gs, "mean_fibre_stretch", "NoAg", "ci95_half")),
-                         ""});
-  return all.str() + "\n" + spread.str();
-}
-
-// ---- sensitivity (make sensitivity) --------------------------------------------------------------
-std::string sensitivity_markdown(const Values& paper, const std::map<std::string, double>& group_G,
-                                 const std::vector<std::pair<std::string, Table>>& scans) {
-  const double lo = paper.get("nfm_share_loag_pct"), hi = paper.get("nfm_share_hiag_pct"), nu = paper.get("noag_poisson");
-  const double share_tol = paper.get("sensitivity.share_points"), nu_tol = paper.get("sensitivity.poisson_abs");
-  auto G_of = [&](const char* g) {
-    auto it = group_G.find(g);
-    if (it == group_G.end()) throw InputError(std::string("no group ") + g + " (data/groups.txt)");
-    return it->second;
-  };
-  const double G_lo = G_of("LoAg"), G_hi = G_of("HiAg");
-  std::string out;
-  for (const auto& [column, g] : scans) {
-    // The scanned parameter is the grid's first column; E_f is shown in MPa.
-    const double scale = column == "E_f_Pa" ? 1e-6 : 1;
-    const std::string name = column == "E_f_Pa" ? "E_f [MPa]" : column == "seed_density" ? "seed density" : column == "prestretch" ? "prestretch p" : column;
-    std::vector<double> values;
-    std::map<double, double> P, L, H;
-    for (size_t r = 0; r < g.rows.size(); ++r) {
-      const double v = g.number(r, column), G = g.number(r, "G_Pa");
-      if (std::find(values.begin(), values.end(), v) == values.end()) values.push_back(v);
-      if (G == 0) P[v] = g.number(r, "mean_poisson");
-      else if (G == G_lo) L[v] = 100 * g.number(r, "mean_nfm_share");
-      else if (G == G_hi) H[v] = 100 * g.number(r, "mean_nfm_share");
-    }
-    out += strf("**%s** (paper: NoAg Poisson's ratio ~%g, shares %g %% and %g %%)\n\n", name.c_str(), nu, lo, hi);
-    Markdown md;
-    md.header = {name, "NoAg Poisson's ratio", "LoAg share [%]", "HiAg share [%]", "largest share miss [points]", "reconciles"};
-    for (double v : values) {
-      if (!P.count(v) || !L.count(v) || !H.count(v)) throw InputError(g.source + ": the value " + fmt(v) + " lacks one of the three groups");
-      const double d = std::max(std::abs(L[v] - lo), std::abs(H[v] - hi));
-      md.rows.push_back({strf("%g", v * scale), strf("%.3f", P[v]), strf("%.2f", L[v]), strf("%.2f", H[v]), strf("%.2f", d),
-                         d <= share_tol && std::abs(P[v] - nu) <= nu_tol ? "yes" : "no"});
-    }
-    // Where a curve crosses the paper's value, interpolated linearly between scanned values.
-    auto cross = [&](std::map<double, double>& A, double target) {
-      std::string s;
-      for (size_t k = 0; k + 1 < values.size(); ++k) {
-        const double a = values[k], b = values[k + 1];
-        if ((A[a] - target) * (A[b] - target) <= 0 && A[a] != A[b])
-          s += (s.empty() ? "" : ", ") + strf("%.3g", scale * (a + (target - A[a]) * (b - a) / (A[b] - A[a])));
-      }
-      return s.empty() ? std::string("no scanned value") : s;
-    };
-    out += md.str() + strf("\nLoAg share reaches %g %% at %s; HiAg reaches %g %% at %s; NoAg Poisson's ratio reaches %g at %s.\n\n", lo,
-                           cross(L, lo).c_str(), hi, cross(H, hi).c_str(), nu, cross(P, nu).c_str());
-  }
-  return out;
-}
 
 // ---- calibration (make calibrate) ----------------------------------------------------------------
 std::string calibration_verdict(const Table& g, const Values& rec, const std::string& grid_name) {
   const double fmin = rec.get("calibration.fibres_min"), fmax = rec.get("calibration.fibres_max"), target = rec.get("calibration.poisson_target");
-  long best = -1;
-  for (size_t r = 0; r < g.rows.size(); ++r) {
-    const double f = g.number(r, "mean_fibres");
-    if (f < fmin || f > fmax) continue;
-    if (best < 0 || std::abs(g.number(r, "mean_poisson") - target) < std::abs(g.number(best, "mean_poisson") - target)) best = static_cast<long>(r);
-  }
+  // The cell of the fibre-count range whose mean Poisson's ratio (in a strain measure) is nearest the target.
+  auto nearest = [&](const std::string& column) {
+    long best = -1;
+    for (size_t r = 0; r < g.rows.size(); ++r) {
+      const double f = g.number(r, "mean_fibres");
+      if (f < fmin || f > fmax) continue;
+      if (best < 0 || std::abs(g.number(r, column) - target) < std::abs(g.number(best, column) - target)) best = static_cast<long>(r);
+    }
+    return best;
+  };
   std::string out = "# fibnet calibration verdict (from " + grid_name + ")\n" +
-                    strf("# rule: mean fibres in [%g, %g], mean NoAg Poisson's ratio nearest %g\n", fmin, fmax, target);
+                    strf("# rule: mean fibres in [%g, %g], mean NoAg Poisson's ratio (engineering strain) nearest %g\n", fmin, fmax, target);
+  const long best = nearest("mean_poisson");
   if (best < 0) return out + "no cell of the grid has its mean fibre count in the range\n";
   const double d = g.number(best, "seed_density"), p = g.number(best, "prestretch");
   out += strf("chosen seed_density %g prestretch %g: %.0f fibres, NoAg Poisson ratio %.3f\n", d, p, g.number(best, "mean_fibres"), g.number(best, "mean_poisson"));
   const double rd = rec.get("seed_density"), rp = rec.get("prestretch");
-  return out + strf("recorded in %s: seed_density %g prestretch %g: %s\n", rec.source.c_str(), rd, rp, rd == d && rp == p ? "agrees" : "DIFFERS from the verdict");
+  out += strf("recorded in %s: seed_density %g prestretch %g: %s\n", rec.source.c_str(), rd, rp, rd == d && rp == p ? "agrees" : "DIFFERS from the verdict");
+  // The same rule in the other strain measures (the study's choice is engineering strain).
+  for (const auto& [name, column] : {std::pair<const char*, const char*>{"logarithmic", "mean_poisson_log"}, {"Green", "mean_poisson_green"}}) {
+    if (!g.has(column)) continue;
+    const long b = nearest(column);
+    out += strf("in %s strain the rule would choose seed_density %g prestretch %g: %.0f fibres, NoAg Poisson ratio %.3f (%.3f at the recorded cell)\n",
+                name, g.number(b, "seed_density"), g.number(b, "prestretch"), g.number(b, "mean_fibres"), g.number(b, column), g.number(best, column));
+  }
+  return out;
 }
 
 // ---- make rve-size ---------------------------------------------------------------------------------

@@ -11,6 +11,8 @@
 namespace fibnet {
 
 std::string strf(const char* format, ...) __attribute__((format(printf, 1, 2)));
+// "m ± h", each with the printf format f.
+std::string pm(double m, double h, const char* f);
 
 // A Markdown table.
 struct Markdown {
@@ -42,16 +44,18 @@ double group_stat(const Tables& stats, const std::string& variable, const std::s
 std::vector<std::string> stat_groups(const Tables& stats);  // in the order of the file
 
 // The README's tables.
-std::string groups_markdown(const Tables& stats);
+// Per group, mean ± 95% CI half-width of each column (fn-stats' block 'describe').
+struct Described {
+  std::string variable, header;
+};
+std::string describe_markdown(const Tables& stats, const std::vector<Described>& columns);
+std::string groups_markdown(const Tables& stats);    // the paper's variables
+std::string pressure_markdown(const Tables& stats);  // Fig. 8's mechanism: the matrix's mean and lateral stresses
 std::string tests_markdown(const Tables& stats);
 std::string sweep_markdown(const Table& grid);
 std::string size_markdown(const Table& grid, const std::map<double, std::string>& group_names);
-std::string path_markdown(const Table& grid, const std::map<double, std::string>& group_names);
 std::string table_markdown(const Tables& t);  // any table file, every block as it is
 std::string stability_markdown(const Table& cases);
-std::string minima_markdown(const Table& minima, const Tables& group_stats);
-std::string sensitivity_markdown(const Values& paper, const std::map<std::string, double>& group_G,
-                                 const std::vector<std::pair<std::string, Table>>& scans);
 std::string calibration_verdict(const Table& grid, const Values& recorded, const std::string& grid_name);
 
 // The numbers a reproduction is judged by, one "key value" per line: per-group means, per-cell
@@ -69,8 +73,6 @@ Table accuracy_table(const Table& summary, const std::string& reference);
 Table work_precision_table(const std::vector<Table>& repetitions, const std::string& reference);
 // The stability grid's case records ("key value" files, pipeline/case.sh), a row per case.
 Table cases_table(const std::vector<std::string>& case_files);
-// Each network's state at the end of the strain path against its one-step solve.
-Table path_vs_one_step(const Table& path, const Table& one_step, double lambda1);
 
 // make rve-size: per group (G) and variable (poisson, sigma_tot_11_Pa, nfm_share) of a grid over
 // seed_density and G_Pa, the trend in the fibre count n fitted to the means, weighted by their

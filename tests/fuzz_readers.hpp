@@ -21,6 +21,9 @@
 #include "stats.hpp"
 #include "claims.hpp"
 #include "report.hpp"
+#include "minima.hpp"
+#include "sensitivity.hpp"
+#include "strain_path.hpp"
 #include "table.hpp"
 
 namespace fibnet::fuzz {
@@ -76,6 +79,7 @@ inline void report(const std::string& name, const std::string& text) {
     }
   };
   quietly([&] { groups_markdown(t); });
+  quietly([&] { pressure_markdown(t); });
   quietly([&] { tests_markdown(t); });
   quietly([&] { table_markdown(t); });
   for (const auto& b : t.blocks) {
@@ -85,6 +89,14 @@ inline void report(const std::string& name, const std::string& text) {
     quietly([&] { stability_markdown(b); });
     quietly([&] { accuracy_table(b, "1"); });
     quietly([&] { minima_markdown(b, t); });
+    quietly([&] { path_increments(b); });
+    quietly([&] { increments_markdown(b, {{0, "NoAg"}}); });
+    const Values p = parse_values("paper", "noag_poisson 3\nnfm_share_loag_pct 3.8\nnfm_share_hiag_pct 18.6\nsensitivity.share_points 1\n"
+                                           "sensitivity.poisson_abs 0.35\n");
+    quietly([&] { gamma_scan_markdown(p, Reading{"as-read", 6.5e6, 3.8, 35, 110, 720}, b); });
+    quietly([&] { scan_markdown(p, {{"NoAg", 0}, {"LoAg", 110}, {"HiAg", 720}}, "B", b); });
+    quietly([&] { readings_markdown(p, {Reading{"as-read", 6.5e6, 3.8, 35, 110, 720}}, b); });
+    quietly([&] { strain_measures_markdown(p, {{"NoAg", 0}, {"LoAg", 110}, {"HiAg", 720}}, b); });
   }
   Evidence e;
   e.group_stats = t;

@@ -9,6 +9,9 @@
 #include "cli.hpp"
 #include "error.hpp"
 #include "report.hpp"
+#include "minima.hpp"
+#include "sensitivity.hpp"
+#include "strain_path.hpp"
 
 using namespace fibnet;
 
@@ -22,6 +25,7 @@ struct Command {
 
 const Command kCommands[] = {
     {"groups", "GROUP_STATS", "per group: mean ± 95% CI of each variable (Markdown)"},
+    {"pressure", "GROUP_STATS", "per group: the matrix's pressure and lateral stresses, the network's lateral stress (Markdown)"},
     {"tests", "GROUP_STATS", "the ANOVA and the post hoc t-tests (Markdown)"},
     {"sweep", "SWEEP_GRID", "the (G, nu_m) grid: mean ± SD over the networks (Markdown)"},
     {"size", "SIZE_GRID", "the RVE-size study (Markdown; --groups)"},
@@ -29,11 +33,15 @@ const Command kCommands[] = {
     {"size-trend", "SIZE_FITS", "make rve-size: the fits, a row per group and variable (Markdown)"},
     {"size-calibration", "CALIBRATION_GRID", "make rve-size: per size, the prestretch that gives the target NoAg Poisson's ratio (Markdown; --groups, --recorded)"},
     {"path", "PATH_GRID", "the strain path: a row per group and step (Markdown; --groups)"},
+    {"path-increments", "PATH_SUMMARY", "the strain path: tangent stiffness and incremental Poisson's ratio per network and interval (table)"},
+    {"increments", "INCREMENTS_GRID", "the strain path's increments: a row per group and interval (Markdown; --groups)"},
     {"table", "TABLE", "any table file, every block as it is (Markdown)"},
     {"text", "FILE", "a text file as a code block (Markdown)"},
     {"stability", "CASES_TABLE", "the stability grid: counts, and every case that did not converge (Markdown)"},
     {"minima", "MINIMA_SUMMARY GROUP_STATS", "the NoAg minima per network and their spread (Markdown)"},
-    {"sensitivity", "GRID...", "the one-at-a-time scans against the paper (Markdown; --paper, --groups)"},
+    {"sensitivity", "GRID...", "the one-at-a-time scans against the paper: a grid over E_f_Pa is the G* scan (Markdown; --paper, --groups, --readings)"},
+    {"readings", "READINGS_GRID", "the readings of the paper, a row each (Markdown; --paper, --readings)"},
+    {"strain-measures", "PRESTRETCH_GRID", "the calibration under each strain measure of Poisson's ratio (Markdown; --paper, --groups)"},
     {"compare", "GROUPS_SUMMARY GROUP_STATS SWEEP_GRID SWEEP_STATS", "the paper's claims against ours (Markdown; --paper); a '-' input is absent"},
     {"calibration", "CALIBRATION_GRID", "the calibration's verdict (text; --recorded)"},
     {"key-numbers", "GROUP_STATS SWEEP_GRID SWEEP_STATS", "the numbers make test compares ('key value' lines)"},
@@ -92,6 +100,7 @@ int main(int argc, char** argv) {
       ("paper", po::value<std::string>()->default_value("data/paper.txt"), "the paper's values and the claims' thresholds")
       ("groups", po::value<std::string>()->default_value("data/groups.txt"), "the simulation groups (name G_Pa nu_m)")
       ("recorded", po::value<std::string>()->default_value("data/calibration.txt"), "the recorded calibration")
+      ("readings", po::value<std::string>()->default_value("data/readings.txt"), "the readings of the paper (the first: this project's)")
       ("reference", po::value<std::string>(), "accuracy: the setting the others are compared with")
       ("lambda1", real("lambda1", 1.1, Range(0, 10, true)), "path-vs-one-step: the strain path's last lambda_1");
   tool.positional.add("command", 1).add("inputs", -1);
@@ -114,7 +123,8 @@ int main(int argc, char** argv) {
     if (vm.count("list")) inputs.push_back({"list", vm["list"].as<std::string>()});
     // The data files the command reads, given or defaulted: an output never overwrites one.
     const std::map<std::string, std::vector<const char*>> reads = {
-        {"compare", {"paper"}}, {"sensitivity", {"paper", "groups"}}, {"path", {"groups"}}, {"size", {"groups"}}, {"calibration", {"recorded"}},
+        {"compare", {"paper"}}, {"sensitivity", {"paper", "groups", "readings"}}, {"readings", {"paper", "readings"}},
+        {"strain-measures", {"paper", "groups"}}, {"path", {"groups"}}, {"increments", {"groups"}}, {"size", {"groups"}}, {"calibration", {"recorded"}},
         {"size-fit", {"groups"}}, {"size-calibration", {"groups", "recorded"}}};
     if (auto it = reads.find(cmd); it != reads.end())
       for (const char* opt : it->second) inputs.push_back({opt, vm[opt].as<std::string>()});
@@ -127,6 +137,7 @@ int main(int argc, char** argv) {
     Tables blocks;     // one of several blocks
     bool is_table = false;
     if (cmd == "groups") text = groups_markdown(tables(in[0], "stats"));
+    else if (cmd == "pressure") text = pressure_markdown(tables(in[0], "stats"));
     else if (cmd == "tests") text = tests_markdown(tables(in[0], "stats"));
     else if (cmd == "sweep") text = sweep_markdown(table(in[0], "stats"));
     else if (cmd == "size") text = size_markdown(table(in[0], "stats"), group_names(vm["groups"].as<std::string>()));
@@ -137,6 +148,11 @@ int main(int argc, char** argv) {
     else if (cmd == "size-calibration") {
       text = size_calibration_markdown(table(in[0], "stats"), group_names(vm["groups"].as<std::string>()),
                                        read_values(vm["recorded"].as<std::string>()).get("calibration.poisson_target"));
+    } else if (cmd == "path-increments") {
+      derived = path_increments(table(in[0], "summary"));
+      is_table = true;
+    } else if (cmd == "increments") {
+      text = increments_markdown(table(in[0], "stats"), group_names(vm["groups"].as<std::string>()));
     } else if (cmd == "path") {
       text = path_markdown(table(in[0], "stats"), group_names(vm["groups"].as<std::string>()));
     } else if (cmd == "table") {
@@ -155,15 +171,20 @@ int main(int argc, char** argv) {
     } else if (cmd == "stability") text = stability_markdown(table(in[0], "stability"));
     else if (cmd == "minima") text = minima_markdown(table(in[0], "summary"), tables(in[1], "stats"));
     else if (cmd == "sensitivity") {
-      std::vector<std::pair<std::string, Table>> scans;
+      const Values paper = read_values(vm["paper"].as<std::string>());
+      const auto G = group_G(vm["groups"].as<std::string>());
       for (const auto& p : in) {
-        Table g = table(p, "stats");
+        const Table g = table(p, "stats");
         // fn-stats --grid G_Pa,PARAM: the scanned parameter is the grid's other key.
         if (g.columns.size() < 2 || g.columns[0] != "G_Pa") throw InputError(p + ": not a grid over G_Pa and a parameter");
-        const std::string column = g.columns[1];
-        scans.emplace_back(column, std::move(g));
+        text += g.columns[1] == "E_f_Pa" ? "**G\\* = G s^2 / (E_f A)**, scanned by E_f\n\n" +
+                                               gamma_scan_markdown(paper, read_readings(vm["readings"].as<std::string>()).front(), g) + "\n"
+                                         : scan_markdown(paper, G, g.columns[1], g);
       }
-      text = sensitivity_markdown(read_values(vm["paper"].as<std::string>()), group_G(vm["groups"].as<std::string>()), scans);
+    } else if (cmd == "readings") {
+      text = readings_markdown(read_values(vm["paper"].as<std::string>()), read_readings(vm["readings"].as<std::string>()), table(in[0], "stats"));
+    } else if (cmd == "strain-measures") {
+      text = strain_measures_markdown(read_values(vm["paper"].as<std::string>()), group_G(vm["groups"].as<std::string>()), table(in[0], "stats"));
     } else if (cmd == "compare") {
       Evidence e;
       if (in[0] != "-") e.groups = table(in[0], "summary");
@@ -206,8 +227,9 @@ int main(int argc, char** argv) {
     }
     if (is_table && output == "-") throw InputError(cmd + ": writes a table file: give --output FILE");
     if (is_table) {
-      // A derived table's file kind is its command's name (the stability grid's cases: "stability").
-      Header h = tool.header(cmd == "cases" ? std::string("stability") : cmd, vm);
+      // A derived table's file kind is its command's name (the stability grid's cases: "stability";
+      // the path's increments, a row per network and interval for fn-stats: "summary").
+      Header h = tool.header(cmd == "cases" ? std::string("stability") : cmd == "path-increments" ? std::string("summary") : cmd, vm);
       if (cmd == "cases") {  // thousands of paths: the count instead
         h.items.erase(std::remove_if(h.items.begin(), h.items.end(), [](const auto& kv) { return kv.first == "param.inputs"; }), h.items.end());
         h.add("cases", std::to_string(in.size()));

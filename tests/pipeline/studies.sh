@@ -1,6 +1,7 @@
 #!/bin/bash
 # make strain-path, make minima, make sensitivity and make rve-size, reduced (networks 1 and 2;
-# one perturbation; two values per scan; three sizes, one size recalibrated): run twice, the
+# two perturbation amplitudes, one seed each; two values per scan; three sizes, one size
+# recalibrated): run twice, the
 # tables are identical (time_ columns aside; rve-size.md, which shows times, is made from
 # rve-size-grid.txt), every step converged, with a matrix (LoAg, HiAg:
 # a unique minimum) the path ends where the one-step solve does (sigma_11^tot and Poisson's
@@ -12,14 +13,15 @@ W=$(mktemp -d)
 trap '[ -n "${KEEP:-}" ] || rm -rf "$W"' EXIT
 # Both runs in the same folder (paths are recorded in the headers): the first is moved aside.
 for run in a b; do
-  make -s -C "$ROOT" OUT="$W/run" FIG="$W/run/figures" SEEDS="1 2" MINIMA_SEEDS=1 SENS_E="6.5e6 13e6" SENS_B="3.8 6" SENS_P="2.5 3" SENS_D="120 150" \
+  make -s -C "$ROOT" OUT="$W/run" FIG="$W/run/figures" SEEDS="1 2" MINIMA_SEEDS=1 MINIMA_PERTURB="0.2 0.5" SENS_E="6.5e6 13e6" SENS_B="3.8 6" SENS_P="2.5 3" SENS_D="120 150" \
     RVE_D="16 40 120" RVE_CAL_D=40 RVE_CAL_P="2 2.5" strain-path minima sensitivity rve-size >"$W/$run.log" 2>&1 || { cat "$W/$run.log"; exit 1; }
   mv "$W/run" "$W/$run"
 done
 status=0
 notime() { case $1 in *.md) cat "$1" ;; *) "$ROOT/build/bin/fn-report" mask "$1" --output - ;; esac; }
-for f in strain-path.tsv strain-path-grid.txt strain-path-final.tsv strain-path.md minima.tsv minima.md \
-  sens-E.tsv sens-B-grid.txt sens-P-grid.txt sens-D-grid.txt sensitivity.md rve-size-grid.txt rve-size-fit.txt rve-size-fit.md \
+for f in strain-path.tsv strain-path-grid.txt strain-path-final.tsv strain-path.md strain-path-increments.tsv strain-path-increments.md \
+  minima.tsv minima.md sens-E.tsv sens-B-grid.txt sens-P-grid.txt sens-D-grid.txt sensitivity.md readings-grid.txt readings.md \
+  strain-measures.md rve-size-grid.txt rve-size-fit.txt rve-size-fit.md \
   rve-size-cal-grid.txt rve-size-calibration.md; do
   cmp -s <(notime "$W/a/tables/$f") <(notime "$W/b/tables/$f") || { echo "FAIL: $f differs between two runs"; status=1; }
 done
@@ -30,12 +32,17 @@ awk -F'\t' '/^#/ { next } !h++ { for (i = 1; i <= NF; i++) c[$i] = i; next }
     if (ds > 1e-8 || dp > 1e-8) { print "FAIL: " $(c["group"]) ": the path ends elsewhere than the one-step solve: " $0; bad = 1 } }
   END { exit bad }' "$W/a/tables/strain-path-final.tsv" || status=1
 [ -s "$W/a/figures/strain-path.png" ] || { echo "FAIL: no figure"; status=1; }
-starts=$(grep -c '^| s1 | ' "$W/a/tables/minima.md")
-[ "$starts" -eq 7 ] || { echo "FAIL: $starts NoAg starts of network 1 in minima.md, expected 6 and the summary row"; status=1; }
-grep -q '^| 13 | ' "$W/a/tables/sensitivity.md" || { echo "FAIL: the E_f scan has no 13 MPa row"; status=1; }
+grep -q '^| s1 | [0-9]*, from 7 starts | ' "$W/a/tables/minima.md" || { echo "FAIL: network 1 has not 7 NoAg starts in minima.md"; status=1; }
+grep -q '^| 0.2 | 2 | ' "$W/a/tables/minima.md" || { echo "FAIL: minima.md has no row for the perturbations by 0.2 (2 starts)"; status=1; }
+grep -q '^| 0.500 | 13 | ' "$W/a/tables/sensitivity.md" || { echo "FAIL: the G* scan has no row G* x 0.5 (E_f 13 MPa)"; status=1; }
+rows=$(grep -c '^| \(as-read\|agarose-young\|green-no-half\|diameter-as-radius\) | ' "$W/a/tables/readings.md")
+[ "$rows" -eq 4 ] || { echo "FAIL: $rows readings in readings.md, expected the 4 of data/readings.txt"; status=1; }
+# 2 networks x 3 groups x 4 intervals (the first from the reference)
+rows=$(($(grep -vc '^#' "$W/a/tables/strain-path-increments.tsv") - 1))
+[ "$rows" -eq 24 ] || { echo "FAIL: $rows path increments, expected 24"; status=1; }
 rows=$(grep -c '^| [a-zA-Z]*Ag | ' "$W/a/tables/rve-size-fit.md")
 [ "$rows" -eq 8 ] || { echo "FAIL: $rows rows in rve-size-fit.md, expected 8 (NoAg 2 variables, LoAg and HiAg 3)"; status=1; }
 grep -q '^\*seed density 40\*' "$W/a/tables/rve-size-calibration.md" || { echo "FAIL: no recalibration at seed density 40"; status=1; }
 for f in sensitivity minima strain-path rve-size; do [ -s "$W/a/figures/$f.png" ] && [ -s "$W/a/figures/$f.svg" ] || { echo "FAIL: no $f figure"; status=1; }; done
-[ $status -eq 0 ] && echo "studies: 8 passed, 0 failed"
+[ $status -eq 0 ] && echo "studies: 11 passed, 0 failed"
 exit $status

@@ -1,0 +1,46 @@
+#!/bin/bash
+# The model's dimensionless groups (doc/model.md 3): E_f, A, s and G enter the equilibrium only
+# through G* = G s^2 / (E_f A). On a group network (network 1 of the study, LoAg), E_f x 2 and
+# G / 2 give the same solution, every dimensionless field (stretches, J, Poisson's ratios, fibre
+# stretch, the matrix's share, G*) to 1e-9, and stresses in Pa in the ratio 2; the fibre radius
+# cancels (r x 2: the same solution, stresses to 1e-9); the collagen concentration does not
+# (phi x 2 is G* / 2 again, stresses x 2). And G* itself matters: G / 2 is not the as-read answer.
+# Usage: groups.sh REPO_ROOT
+set -eu
+ROOT=$1
+BIN=$ROOT/build/bin
+W=$(mktemp -d)
+trap 'rm -rf "$W"' EXIT
+value() { awk -v k="$1" '$1 == k { print $2 }' "$ROOT/data/calibration.txt"; }
+s=$(awk '!/^#/ && NF { print $1; exit }' "$ROOT/data/seeds.txt")
+"$BIN/fn-generate" --seed "$s" --density "$(value seed_density)" --points "$W/p.pts" --output "$W/raw.net"
+"$BIN/fn-prestretch" --input "$W/raw.net" --stretch "$(value prestretch)" --output "$W/rve.net"
+solve() { out=$1; shift; "$BIN/fn-solve" --network "$W/rve.net" --config "$ROOT/data/model.txt" --nu-m 0.1 --output "$W/$out.sol" "$@"; }
+solve as-read --G 110
+solve stiffer --G 110 --fibre-modulus 13e6
+solve softer --G 55
+solve radius --G 110 --fibre-radius 70
+solve denser --G 110 --concentration 2
+status=0
+# same A B RATIO: every dimensionless field of A and B equal to 1e-9 (relative), and every stress
+# field of A equal to RATIO times B's.
+same() {
+  awk -v ratio="$3" -v what="$1 against $2" '
+    function bad(k, a, b) { printf "FAIL: %s: %s %.17g, %.17g\n", what, k, a, b; fail = 1 }
+    FNR == NR { v[$1] = $2; next }
+    $1 ~ /^(lambda[123]|J|poisson|poisson_log|poisson_green|mean_fibre_stretch|nfm_share|G_star)$/ {
+      d = $2 - v[$1]; m = v[$1] < 0 ? -v[$1] : v[$1]; if (d < 0) d = -d
+      if (d > 1e-9 * m + 1e-12) bad($1, v[$1], $2); n++ }
+    $1 ~ /^sigma(V0)?_(col|nfm|tot)_(11|22|33)_Pa$|^pressure_nfm_Pa$/ {
+      d = v[$1] - ratio * $2; m = v[$1] < 0 ? -v[$1] : v[$1]; if (d < 0) d = -d
+      if (d > 1e-9 * m + 1e-9) bad($1, v[$1], ratio * $2); n++ }
+    END { if (n < 29) { print "FAIL: " what ": only " n " fields compared"; fail = 1 } exit fail }' "$W/$1.sol" "$W/$2.sol" || status=1
+}
+same stiffer softer 2
+same radius as-read 1
+same denser softer 2
+# Not vacuous: a G* other than the as-read one is another solution.
+if awk 'FNR == NR { v[$1] = $2; next } $1 == "poisson" { d = $2 - v[$1]; exit !(d < 1e-3 && d > -1e-3) }' "$W/as-read.sol" "$W/softer.sol"; then
+  echo "FAIL: G / 2 gives the as-read Poisson's ratio: the comparison above proves nothing"; status=1; fi
+[ $status -eq 0 ] && echo "groups: E_f x 2 = G / 2 = concentration x 2 (stresses x 2), radius x 2 = as read, on network $s (LoAg)"
+exit $status
