@@ -1,0 +1,30 @@
+# ---- bench (make bench): the speed tables and figures of doc/performance.md ------------------------
+# BENCH_BASE=REV: that git revision's fn-solve is built and timed beside this one (before/after).
+.PHONY: bench bench-process print-solve-flags print-net print-seeds print-prestretch
+BENCH_DENSITIES ?= 170 1700 17000
+STUDY_FIGURES += bench-scaling work-precision
+help.bench-scaling = time and memory per solve against the fibre count (make bench)
+help.work-precision = error against solve time, cold and warm (make bench)
+bench: $(TOOLS) $(PLUGIN) $(foreach s,$(SEEDS),$(OUT)/rve/s$(s)_$(NET).net) $(foreach d,$(BENCH_DENSITIES),$(OUT)/rve/s1_d$(d)_p$(PRESTRETCH).net)
+	BENCH_DENSITIES="$(BENCH_DENSITIES)" BENCH_BASE="$(BENCH_BASE)" pipeline/bench.sh $(OUT)
+	mv $(OUT)/bench/bench.txt.tmp $(OUT)/bench/bench.txt
+	$(call plot,bench-scaling,bench-scaling,scaling='$(OUT)/bench/scaling.txt')
+	$(call plot,work-precision,work-precision,wp='$(OUT)/bench/work-precision.txt')
+# make bench-process: section 1b alone (the whole-process time of the group solves, with and
+# without CHOLMOD's chain, and with BENCH_BASE=REV that revision's), a minute.
+bench-process: $(TOOLS) $(PLUGIN) $(foreach s,$(SEEDS),$(OUT)/rve/s$(s)_$(NET).net)
+	@mkdir -p $(OUT)/bench/solves
+	BENCH_BASE="$(BENCH_BASE)" pipeline/bench.sh $(OUT) process
+$(TAB)/bench.md: $(OUT)/bench/bench.txt $(BIN)/fn-report
+	@mkdir -p $(@D)
+	$(REPORT) text $< --output $@
+README_BLOCKS += bench:$(OUT)/bench/bench.txt
+# (what pipeline/bench.sh asks of the study)
+print-solve-flags:
+	@echo $(SOLVE_FLAGS)
+print-net:
+	@echo $(NET)
+print-seeds:
+	@echo $(SEEDS)
+print-prestretch:
+	@echo $(PRESTRETCH)

@@ -1,0 +1,93 @@
+# ---- runs: how a file's name says what made it, the rules that make networks and solutions, and
+# the three macros every study uses (summarize, chain, plot) ------------------------------------
+
+# Field f of a run's stem: $(call field,G,s1_d100_p2.5_G110_nu0.1) = 110.
+field = $(patsubst $(1)%,%,$(filter $(1)%,$(subst _, ,$(2))))
+# The stem with field f's value replaced: $(call with_field,G,1,s1_d100_p2.5_G110_nu0.1) = s1_d100_p2.5_G1_nu0.1.
+with_field = $(subst $(eval) ,_,$(patsubst $(1)$(call field,$(1),$(3)),$(1)$(2),$(subst _, ,$(3))))
+# The RVE network a run's stem names.
+rve_of = $(OUT)/rve/$(subst $(eval) ,_,$(filter s% d% p%,$(subst _, ,$(1)))).net
+# $(call inputs,NAME,FILES): a manifest, $(OUT)/manifests/NAME, holding the list FILES and
+# rewritten (when the makefile is read) only when that list changes. A table or figure made
+# from a set of runs depends on its manifest, so that it is remade, and its missing runs made,
+# when the set changes (more seeds, another sweep value). .SECONDARY makes every target an
+# intermediate, and make does not remake a missing intermediate for a target that is otherwise
+# up to date: without the manifest such a table would silently stay stale.
+# A manifest holds one path per line (fn-report --list reads it: more than a command line holds).
+$(shell mkdir -p $(OUT)/manifests)
+define newline
+
+
+endef
+manifest_write = $(if $(filter-out $(2),$(3))$(filter-out $(3),$(2)),$(file >$(1),$(subst $(eval) ,$(newline),$(2))))
+inputs = $(call manifest_write,$(OUT)/manifests/$(1),$(strip $(2)),$(strip $(file <$(OUT)/manifests/$(1))))$(OUT)/manifests/$(1)
+# The stem of a run of network S of the study with the given G and nu_m.
+run_stem = s$(1)_$(NET)_G$(2)_nu$(3)
+# The label a solution carries: its group's name if (G, nu_m) is a group's, else "-".
+label_of = $(or $(label.$(1).$(2)),-)
+
+# A solve of the run named by the stem $*: fields s, d, p name the network, G and nu_m the matrix;
+# optional fields override data/model.txt: B (fibre B), E (E_f), L (lambda_1), R (fibre radius),
+# t (tolerance), k (initial load steps, else 1); a and r, if given, perturb the start by amplitude
+# a with seed r (fn-solve --perturb, make minima).
+override_if = $(if $(call field,$(1),$*),--$(2) $(call field,$(1),$*))
+SOLVE_FLAGS = --config $(MODEL) $(call override_if,E,fibre-modulus)
+solve_args = --network $< $(SOLVE_FLAGS) --G $(call field,G,$*) --nu-m $(call field,nu,$*) \
+  $(call override_if,L,lambda1) $(call override_if,B,B) $(call override_if,R,fibre-radius) $(call override_if,t,tol) --load-steps $(or $(call field,k,$*),1) \
+  --label $(call label_of,$(call field,G,$*),$(call field,nu,$*)) \
+  $(if $(call field,r,$*),--perturb $(call field,a,$*) --perturb-seed $(call field,r,$*))
+solve = $(RUN) $(BIN)/fn-solve $(solve_args)
+REPORT = $(BIN)/fn-report
+
+# ---- networks: seed -> points -> raw Voronoi network -> RVE -------------------------------------
+$(OUT)/points/%.pts $(OUT)/raw/%.net &: $(BIN)/fn-generate
+	@mkdir -p $(OUT)/points $(OUT)/raw
+	$(BIN)/fn-generate --seed $(call field,s,$*) --density $(call field,d,$*) \
+	  --points $(OUT)/points/$*.pts --output $(OUT)/raw/$*.net
+
+$(OUT)/rve/%.net: $(OUT)/raw/$$(word 1,$$(subst _p, ,$$*)).net $(BIN)/fn-prestretch $(MODEL)
+	@mkdir -p $(@D)
+	$(BIN)/fn-prestretch --input $< --stretch $(call field,p,$*) --config $(MODEL) --output $@
+
+# ---- solves: out/sol without, out/fib with per-fibre output -----------------------------------
+# A solve's recipe is the solve alone (its directory made once, order-only): at ~20 ms a solve,
+# a shell or a mkdir per recipe is a measurable part of make all.
+$(OUT)/sol/%.sol: $$(call rve_of,$$*) $(SOLVER) data/model.txt data/groups.txt | $(OUT)/sol
+	$(solve) --output $@
+
+$(OUT)/fib/%.sol $(OUT)/fib/%.fib &: $$(call rve_of,$$*) $(SOLVER) data/model.txt data/groups.txt | $(OUT)/fib
+	$(solve) --output $(OUT)/fib/$*.sol --fibres $(OUT)/fib/$*.fib
+
+$(OUT)/sol $(OUT)/fib:
+	mkdir -p $@
+
+# ---- the macros ------------------------------------------------------------------------------
+# $(eval $(call summarize,FILE,RUNS)): the table FILE (a path), a row per solution of RUNS
+# (fn-summarize), remade when one of them or their set (its manifest) changes.
+define summarize
+$(1): $(2) $(call inputs,$(subst /,-,$(patsubst $(OUT)/%,%,$(1))),$(2)) $(BIN)/fn-summarize
+	@mkdir -p $$(@D)
+	$(BIN)/fn-summarize --output $$@ $(2)
+endef
+
+# $(eval $(call chain,DIR,FIELD,VALUES)): the solves $(OUT)/DIR/<stem>.sol and .state, each started
+# from the equilibrium (--initial) of the same stem with FIELD at the previous of VALUES, the first
+# from the stress-free reference. Make does not chain a pattern rule through itself: every step a
+# study needs, its state included, must be named as a prerequisite (chain_steps), not only the
+# last solution (a state that is named "ought to exist", and its own rule is then found for it).
+define chain
+$(foreach pair,$(join $(3),$(addprefix =,- $(wordlist 1,$(words $(wordlist 2,$(words $(3)),$(3))),$(3)))),$(eval prev.$(1).$(pair)))
+$(OUT)/$(1)/%.sol $(OUT)/$(1)/%.state &: $$$$(call rve_of,$$$$*) $$$$(call chain_from,$(1),$(2),$$$$*) $(SOLVER) data/model.txt data/groups.txt
+	@mkdir -p $$(@D)
+	$$(solve) $$(if $$(call chain_from,$(1),$(2),$$*),--initial $$(call chain_from,$(1),$(2),$$*)) --output $(OUT)/$(1)/$$*.sol --state $(OUT)/$(1)/$$*.state
+endef
+# The state the step of stem $(3) in chain $(1) (along field $(2)) starts from; none for the first.
+chain_from = $(if $(filter-out -,$(prev.$(1).$(call field,$(2),$(3)))),$(OUT)/$(1)/$(call with_field,$(2),$(prev.$(1).$(call field,$(2),$(3))),$(3)).state)
+# Every step of chain DIR along FIELD through VALUES for the stem STEM (whose FIELD is any value):
+# its solution and its state.
+chain_steps = $(foreach v,$(3),$(addprefix $(OUT)/$(1)/$(call with_field,$(2),$(v),$(4)),.sol .state))
+
+# $(call plot,SCRIPT,NAME,VARIABLES): run gnuplot to temporary names, then rename both outputs.
+# The temporaries carry the shell's pid ($$$$), so that two makes into one FIG never share one.
+plot = mkdir -p $(FIG) && t=$(FIG)/.$(2).tmp.$$$$ && $(GNUPLOT) -e "out='$$t'; $(3)" figures/$(1).gp && \
+  mv $$t.png $(FIG)/$(2).png && mv $$t.svg $(FIG)/$(2).svg

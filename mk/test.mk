@@ -1,0 +1,51 @@
+# ---- tests, the reproducibility check, fuzzing (doc/testing.md) ----------------------------------
+.PHONY: test reference verify verify-bytes fuzz fuzz-merge
+test: $(TOOLS)
+	cmake --build $(BUILD) -j$(JOBS)
+	cd $(BUILD) && ctest --output-on-failure -j$(JOBS)
+	@echo "make test: unit and pipeline tests passed"
+
+# The reduced study's key numbers, which make test checks: update them only on purpose.
+reference: $(TOOLS)
+	rm -rf $(OUT)/reduced
+	$(MAKE) -s OUT=$(OUT)/reduced FIG=$(OUT)/reduced/figures SEEDS="1 2" SWEEP_G="1 110 1310" SWEEP_NU="0 0.25 0.49" groups sweep tables
+	@mkdir -p tests/reference
+	$(REPORT) key-numbers $(addprefix $(OUT)/reduced/tables/,groups-stats.txt sweep-grid.txt sweep-stats.txt) --output tests/reference/reduced.txt
+
+# make verify: the whole study regenerated from raw seeds into a scratch folder and compared
+# with what the repository holds (pipeline/verify.sh), as a user's CI runs it: the figures' data
+# and the README's tables within a tolerance, the verdicts exactly; make verify-bytes compares
+# the figures' bytes as well (they hold only on the same gnuplot, cairo and fonts).
+VERIFY_DIR ?= $(BUILD)/verify
+verify: $(TOOLS)
+	pipeline/verify.sh $(VERIFY_DIR)
+verify-bytes: $(TOOLS)
+	VERIFY_BYTES=1 pipeline/verify.sh $(VERIFY_DIR)
+
+# ---- fuzzing (make fuzz): every reader under libFuzzer + AddressSanitizer, FUZZ_SECONDS each ----
+# The library itself is instrumented (CMakeLists.txt), so the edges counted are the readers'.
+# Grown corpora land in tests/fuzz/<reader>/corpus (replayed by make test), crashes in crashers/;
+# make fuzz-merge minimises each corpus to the inputs that reach distinct edges (libFuzzer -merge).
+FUZZ_SECONDS ?= 60
+FUZZ_READERS := points network solution state summary stats report
+FUZZ_BUILD := cmake -S . -B $(BUILD)-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DFIBNET_FUZZ=ON >/dev/null && \
+  cmake --build $(BUILD)-fuzz -j$(JOBS) $(foreach r,$(FUZZ_READERS),--target fuzz_$(r))
+fuzz: $(BUILD)/deps.stamp
+	pipeline/install-deps.sh fuzz
+	CC=clang CXX=clang++ $(FUZZ_BUILD)
+	@mkdir -p $(OUT)/fuzz
+	for r in $(FUZZ_READERS); do \
+	  mkdir -p tests/fuzz/$$r/corpus tests/fuzz/$$r/crashers && \
+	  $(BUILD)-fuzz/stage/fuzz_$$r -max_total_time=$(FUZZ_SECONDS) -max_len=4096 -print_final_stats=1 \
+	    -artifact_prefix=tests/fuzz/$$r/crashers/ tests/fuzz/$$r/corpus >$(OUT)/fuzz/$$r.log 2>&1 || exit 1; \
+	  printf '%-9s %s\n' $$r "$$(grep -E '^#[0-9]+.*(DONE|pulse)' $(OUT)/fuzz/$$r.log | tail -n 1)"; \
+	done | tee $(OUT)/fuzz/summary.txt
+fuzz-merge: $(BUILD)/deps.stamp
+	pipeline/install-deps.sh fuzz
+	CC=clang CXX=clang++ $(FUZZ_BUILD)
+	for r in $(FUZZ_READERS); do \
+	  rm -rf tests/fuzz/$$r/merged && mkdir -p tests/fuzz/$$r/merged && \
+	  $(BUILD)-fuzz/stage/fuzz_$$r -merge=1 -max_len=4096 tests/fuzz/$$r/merged tests/fuzz/$$r/corpus >/dev/null 2>&1 && \
+	  rm -rf tests/fuzz/$$r/corpus && mv tests/fuzz/$$r/merged tests/fuzz/$$r/corpus && \
+	  echo "$$r: $$(ls tests/fuzz/$$r/corpus | wc -l) inputs" || exit 1; \
+	done
