@@ -78,6 +78,7 @@ add_library(fibnet STATIC
   src/sensitivity.cpp
   src/strain_path.cpp
   src/minima.cpp
+  src/verify.cpp
   src/provenance.cpp
   src/cli.cpp)
 target_include_directories(fibnet PUBLIC src PRIVATE ${CHOLMOD_INCLUDE_DIR} ${NETTLE_INCLUDE_DIR})

@@ -58,6 +58,25 @@ help.fig6-v0 = the same per reference volume: the $(words $(SWEEP_SOLS)) sweep s
 help.fig7 = Poisson's ratio and fibre stretch over (G, nu_m): the $(words $(SWEEP_SOLS)) sweep solves
 help.pressure = the matrix's pressure and the network's lateral stress (Fig. 8): the $(words $(SWEEP_SOLS)) sweep solves
 
+# The tables each figure plots: committed in figures/data/ (make figure-data, on purpose when a
+# result changes), against which make verify compares a regenerated study.
+plots.fig1b = $(word 1,$(FIG4_FIBS))
+plots.fig3 = $(TAB)/groups-stats.txt
+plots.fig4 = $(FIG4_FIBS)
+plots.fig5 = $(GROUP_FIBS) $(TAB)/groups-stats.txt
+plots.fig6 = $(TAB)/sweep-grid.txt
+plots.fig6-v0 = $(TAB)/sweep-grid.txt
+plots.fig7 = $(TAB)/sweep-grid.txt $(TAB)/sweep.tsv $(TAB)/sweep-stats.txt
+plots.pressure = $(TAB)/sweep-grid.txt
+FIGURE_DATA = $(sort $(foreach f,$(FIGURES),$(plots.$(f))))
+.PHONY: figure-data print-figure-data
+figure-data: $(FIGURE_DATA)
+	@mkdir -p figures/data
+	@for f in $(FIGURE_DATA); do $(REPORT) mask $$f --output figures/data/$${f##*/}.tmp && mv figures/data/$${f##*/}.tmp figures/data/$${f##*/}; done
+	@echo "figure-data: $(words $(FIGURE_DATA)) tables in figures/data"
+print-figure-data:
+	@echo $(FIGURE_DATA)
+
 $(FIG)/fig1b.png $(FIG)/fig1b.svg &: figures/fig1b.gp figures/common.gp $$(word 1,$$(FIG4_FIBS)) $$(call inputs,fig1b,$$(word 1,$$(FIG4_FIBS)))
 	$(call plot,fig1b,fig1b,fib='$(word 1,$(FIG4_FIBS))')
 

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <optional>
 #include <map>
+#include <regex>
 
 #include "claims.hpp"
 #include "cli.hpp"
@@ -12,6 +13,7 @@
 #include "minima.hpp"
 #include "sensitivity.hpp"
 #include "strain_path.hpp"
+#include "verify.hpp"
 
 using namespace fibnet;
 
@@ -53,6 +55,8 @@ const Command kCommands[] = {
     {"scaling", "SCALING_TABLE", "make bench: the power law time ~ fibres^b fitted per group (text)"},
     {"collapse", "RUNS_SUMMARY", "make stability: the collapsed cases with weak matrices, lambda_lat ~ G^k (table)"},
     {"mask", "FILE", "the file with run times and tool versions masked, for comparing two runs (text)"},
+    {"diff-data", "COMMITTED MADE", "make verify: two tables as numbers, within --rtol; the differences (text), exit 1 if any"},
+    {"diff-table", "COMMITTED MADE", "make verify: two Markdown tables, each number within a unit of its last digit, the --exact columns as text; the differences (text), exit 1 if any"},
 };
 
 const Command& find_command(const std::string& name) {
@@ -73,6 +77,28 @@ std::string help_text() {
       "are computed from other tables, and judges the paper's claims (data/paper.txt: each claim's\n"
       "value and threshold). Every column is found by its name. Commands:\n";
   for (const auto& c : kCommands) s += strf("  %-17s %s\n  %-17s   %s\n", c.name, c.inputs, "", c.what);
+  return s;
+}
+
+// The kind a file says it is on its first line ("# fibnet <kind> <format>"), or "?".
+std::string file_kind(const std::string& path) {
+  LineReader first(path);
+  std::string line;
+  first.raw(line);
+  return line.rfind("# fibnet ", 0) == 0 ? line.substr(9, line.rfind(' ') - 9) : "?";
+}
+
+std::vector<std::string> lines_of(const std::string& path) {
+  LineReader r(path);
+  std::vector<std::string> v;
+  std::string line;
+  while (r.raw(line)) v.push_back(line);
+  return v;
+}
+
+std::string read_text(const std::string& path) {
+  std::string s;
+  for (const auto& line : lines_of(path)) s += line + "\n";
   return s;
 }
 
@@ -102,7 +128,9 @@ int main(int argc, char** argv) {
       ("recorded", po::value<std::string>()->default_value("data/calibration.txt"), "the recorded calibration")
       ("readings", po::value<std::string>()->default_value("data/readings.txt"), "the readings of the paper (the first: this project's)")
       ("reference", po::value<std::string>(), "accuracy: the setting the others are compared with")
-      ("lambda1", real("lambda1", 1.1, Range(0, 10, true)), "path-vs-one-step: the strain path's last lambda_1");
+      ("lambda1", real("lambda1", 1.1, Range(0, 10, true)), "path-vs-one-step: the strain path's last lambda_1")
+      ("rtol", real("rtol", 1e-6, Range(0, 1)), "diff-data: the relative tolerance")
+      ("exact", po::value<std::string>()->default_value(""), "diff-table: comma-separated columns compared as text");
   tool.positional.add("command", 1).add("inputs", -1);
   return tool.main(argc, argv, [&](const po::variables_map& vm) {
     const std::string cmd = vm["command"].as<std::string>();
@@ -156,16 +184,10 @@ int main(int argc, char** argv) {
     } else if (cmd == "path") {
       text = path_markdown(table(in[0], "stats"), group_names(vm["groups"].as<std::string>()));
     } else if (cmd == "table") {
-      LineReader first(in[0]);
-      std::string line;
-      first.raw(line);
-      const std::string kind = line.rfind("# fibnet ", 0) == 0 ? line.substr(9, line.rfind(' ') - 9) : "?";
-      text = table_markdown(tables(in[0], kind.c_str()));
+      text = table_markdown(tables(in[0], file_kind(in[0]).c_str()));
     } else if (cmd == "text") {
-      LineReader r(in[0]);
-      std::string line;
       text = "```\n";
-      while (r.raw(line))
+      for (const auto& line : lines_of(in[0]))
         if (line.rfind("# fibnet ", 0) != 0) text += line + "\n";
       text += "```\n";
     } else if (cmd == "stability") text = stability_markdown(table(in[0], "stability"));
@@ -208,6 +230,22 @@ int main(int argc, char** argv) {
       is_table = true;
     } else if (cmd == "mask") {
       text = masked(in[0]);
+    } else if (cmd == "diff-data" || cmd == "diff-table") {
+      std::vector<std::string> d;
+      if (cmd == "diff-data") {
+        // (the kind is the committed file's: both must be one)
+        const std::string kind = file_kind(in[0]);
+        d = diff_tables(read_tables(in[0], kind), read_tables(in[1], kind), vm["rtol"].as<double>());
+      } else {
+        std::vector<std::string> exact;
+        for (const auto& t : split(std::regex_replace(vm["exact"].as<std::string>(), std::regex(","), " "))) exact.push_back(t);
+        d = diff_markdown(in[1] + " against " + in[0], read_text(in[0]), read_text(in[1]), exact);
+      }
+      for (const auto& line : d) text += line + "\n";
+      if (!d.empty()) {
+        std::fputs(text.c_str(), stderr);
+        throw NumericalError(std::to_string(d.size()) + " difference(s) between " + in[1] + " and " + in[0]);
+      }
     } else if (cmd == "accuracy") {
       if (!vm.count("reference")) throw InputError("accuracy: --reference SETTING is required");
       derived = accuracy_table(table(in[0], "summary"), vm["reference"].as<std::string>());
