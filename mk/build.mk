@@ -13,16 +13,17 @@ $(BUILD)/deps.stamp: pipeline/install-deps.sh
 	pipeline/install-deps.sh
 	@touch $@
 
-# CMake builds into $(BUILD)/stage; each tool is installed into $(BIN) only when its bytes
-# change, so that a solution is remade only when the solver that made it changed (a comment
-# edited in the library rebuilds it, and reruns nothing; make -n, which cannot run the tools'
-# empty recipe, still lists the solves it would then find up to date).
+# CMake builds the tools (not the tests: make test builds those) into $(BUILD)/stage; each is
+# installed into $(BIN) only when its bytes change, so that a solution is remade only when the
+# solver that made it changed (a comment edited in the library rebuilds it, and reruns nothing;
+# make -n, which cannot run the tools' empty recipe, still lists the solves it would then find
+# up to date).
 tools: $(TOOLS) $(PLUGIN)
 $(if $(filter-out $(wildcard $(TOOLS) $(PLUGIN)),$(TOOLS) $(PLUGIN)),$(shell rm -f $(BUILD)/tools.stamp))
 $(TOOLS) $(PLUGIN): $(BUILD)/tools.stamp ;
 $(BUILD)/tools.stamp: $(SOURCES) tests/CMakeLists.txt $(BUILD)/deps.stamp
 	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release >/dev/null
-	cmake --build $(BUILD) -j$(JOBS)
+	cmake --build $(BUILD) -j$(JOBS) $(addprefix --target ,$(TOOL_NAMES) fibnet_cholmod build_record)
 	@mkdir -p $(BIN)
 	@for t in $(TOOL_NAMES) $(notdir $(PLUGIN)); do cmp -s $(BUILD)/stage/$$t $(BIN)/$$t || { cp $(BUILD)/stage/$$t $(BIN)/$$t.tmp && mv $(BIN)/$$t.tmp $(BIN)/$$t && echo "installed $(BIN)/$$t"; }; done
 	@cp $(BUILD)/stage/fibnet-build.txt $(BIN)/fibnet-build.txt.tmp && mv $(BIN)/fibnet-build.txt.tmp $(BIN)/fibnet-build.txt
