@@ -11,7 +11,7 @@ GROUP_FIBS := $(GROUP_SOLS:.sol=.fib)
 # Described per group: the paper's variables (Figs. 3-5), the stresses per reference volume, the
 # matrix's mean and lateral stresses (Fig. 8's mechanism) and the other strain measures.
 GROUP_COLUMNS := poisson,J,sigma_col_11_Pa,sigma_nfm_11_Pa,sigma_tot_11_Pa,nfm_share,mean_fibre_stretch
-GROUP_COLUMNS := $(GROUP_COLUMNS),sigmaV0_col_11_Pa,sigmaV0_nfm_11_Pa,sigmaV0_tot_11_Pa,pressure_nfm_Pa
+GROUP_COLUMNS := $(GROUP_COLUMNS),sigmaV0_col_11_Pa,sigmaV0_nfm_11_Pa,sigmaV0_tot_11_Pa,pressure_nfm_Pa,pressure_vol_nfm_Pa
 GROUP_COLUMNS := $(GROUP_COLUMNS),sigma_nfm_22_Pa,sigma_nfm_33_Pa,sigma_col_lateral_Pa,poisson_log,poisson_green
 groups: $(TAB)/groups.tsv $(TAB)/groups-stats.txt
 $(eval $(call summarize,$(TAB)/groups.tsv,$(GROUP_SOLS)))
@@ -31,7 +31,7 @@ SWEEP_SOLS := $(foreach s,$(SEEDS),$(foreach G,$(SWEEP_G),$(foreach nu,$(SWEEP_N
 # (per current volume and, sigmaV0_, per reference volume: the two readings of Eq. 2; the matrix's
 # mean and lateral stresses: Fig. 8's mechanism)
 SWEEP_COLUMNS := sigma_nfm_11_Pa,sigma_col_11_Pa,sigma_tot_11_Pa,poisson,mean_fibre_stretch,J
-SWEEP_COLUMNS := $(SWEEP_COLUMNS),sigmaV0_nfm_11_Pa,sigmaV0_col_11_Pa,sigmaV0_tot_11_Pa,pressure_nfm_Pa,sigma_nfm_22_Pa
+SWEEP_COLUMNS := $(SWEEP_COLUMNS),sigmaV0_nfm_11_Pa,sigmaV0_col_11_Pa,sigmaV0_tot_11_Pa,pressure_nfm_Pa,pressure_vol_nfm_Pa,sigma_nfm_22_Pa
 SWEEP_COLUMNS := $(SWEEP_COLUMNS),sigma_nfm_33_Pa,sigma_col_lateral_Pa,poisson_log,poisson_green,lambda1
 sweep: $(TAB)/sweep.tsv $(TAB)/sweep-grid.txt $(TAB)/sweep-stats.txt
 $(eval $(call summarize,$(TAB)/sweep.tsv,$(SWEEP_SOLS)))

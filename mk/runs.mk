@@ -28,12 +28,12 @@ label_of = $(or $(label.$(1).$(2)),-)
 
 # A solve of the run named by the stem $*: fields s, d, p name the network, G and nu_m the matrix;
 # optional fields override data/model.txt: B (fibre B), E (E_f), L (lambda_1), R (fibre radius),
-# t (tolerance), k (initial load steps, else 1); a and r, if given, perturb the start by amplitude
+# S (the RVE's side in um, instead of sqrt(A L / phi)), t (tolerance), k (initial load steps, else 1); a and r, if given, perturb the start by amplitude
 # a with seed r (fn-solve --perturb, make minima).
 override_if = $(if $(call field,$(1),$*),--$(2) $(call field,$(1),$*))
 SOLVE_FLAGS = --config $(MODEL) $(call override_if,E,fibre-modulus)
 solve_args = --network $< $(SOLVE_FLAGS) --G $(call field,G,$*) --nu-m $(call field,nu,$*) \
-  $(call override_if,L,lambda1) $(call override_if,B,B) $(call override_if,R,fibre-radius) $(call override_if,t,tol) --load-steps $(or $(call field,k,$*),1) \
+  $(call override_if,L,lambda1) $(call override_if,B,B) $(call override_if,R,fibre-radius) $(call override_if,S,side) $(call override_if,t,tol) --load-steps $(or $(call field,k,$*),1) \
   --label $(call label_of,$(call field,G,$*),$(call field,nu,$*)) \
   $(if $(call field,r,$*),--perturb $(call field,a,$*) --perturb-seed $(call field,r,$*))
 solve = $(RUN) $(BIN)/fn-solve $(solve_args)

@@ -15,9 +15,9 @@ SENS_E_SOLS := $(foreach v,$(SENS_E),$(call group_runs_at,$(NET),_E$(v)))
 SENS_B_SOLS := $(foreach v,$(SENS_B),$(call group_runs_at,$(NET),_B$(v)))
 SENS_P_SOLS := $(foreach v,$(SENS_P),$(call group_runs_at,d$(DENSITY)_p$(v),))
 SENS_D_SOLS := $(foreach v,$(SENS_D),$(call group_runs_at,d$(v)_p$(PRESTRETCH),))
-# A reading's runs: NoAg and its two matrix groups on every network, with its E_f, B and radius.
-READING_SOLS := $(sort $(foreach r,$(data.readings),$(foreach s,$(SEEDS),$(foreach G,0 $(word 4,$(reading.$(r))) $(word 5,$(reading.$(r))),\
-  $(OUT)/sol/s$(s)_$(NET)_G$(G)_nu$(NU_M)_E$(word 1,$(reading.$(r)))_B$(word 2,$(reading.$(r)))_R$(word 3,$(reading.$(r))).sol))))
+# A reading's runs: NoAg and its two matrix groups on every network, with its E_f, B, radius and side.
+READING_SOLS := $(sort $(foreach r,$(data.readings),$(foreach s,$(SEEDS),$(foreach G,0 $(word 5,$(reading.$(r))) $(word 6,$(reading.$(r))),\
+  $(OUT)/sol/s$(s)_$(NET)_G$(G)_nu$(NU_M)_E$(word 1,$(reading.$(r)))_B$(word 2,$(reading.$(r)))_R$(word 3,$(reading.$(r)))_S$(word 4,$(reading.$(r))).sol))))
 SENS_COLUMN_E := E_f_Pa
 SENS_COLUMN_B := B
 SENS_COLUMN_P := prestretch
@@ -28,7 +28,7 @@ SENS_COLUMNS := poisson,nfm_share,sigma_col_11_Pa,sigma_tot_11_Pa,J,G_star,poiss
 STUDY_FIGURES += sensitivity
 help.sensitivity = the scans of G*, B, p and the seed density: $(words $(sort $(foreach p,$(SENS_PARAMS),$(SENS_$(p)_SOLS)) $(READING_SOLS))) solves (make sensitivity)
 sensitivity: $(TAB)/sensitivity.md $(TAB)/readings.md $(TAB)/strain-measures.md $(FIG)/sensitivity.png
-	@cat $^ | grep -v '^\(|\|$$\)' || true
+	@cat $(filter %.md,$^) | grep -v '^\(|\|$$\)' || true
 $(foreach p,$(SENS_PARAMS),$(eval $(call summarize,$(TAB)/sens-$(p).tsv,$(SENS_$(p)_SOLS))))
 $(TAB)/sens-%-grid.txt: $(TAB)/sens-%.tsv $(BIN)/fn-stats
 	$(BIN)/fn-stats --input $< --output $@ --grid G_Pa,$(SENS_COLUMN_$*) --columns $(SENS_COLUMNS)
@@ -36,7 +36,7 @@ $(TAB)/sensitivity.md: $(foreach p,$(SENS_PARAMS),$(TAB)/sens-$(p)-grid.txt) dat
 	$(REPORT) sensitivity $(foreach p,$(SENS_PARAMS),$(TAB)/sens-$(p)-grid.txt) --paper data/paper.txt --groups data/groups.txt --readings data/readings.txt --output $@
 $(eval $(call summarize,$(TAB)/readings.tsv,$(READING_SOLS)))
 $(TAB)/readings-grid.txt: $(TAB)/readings.tsv $(BIN)/fn-stats
-	$(BIN)/fn-stats --input $< --output $@ --grid E_f_Pa,B,fibre_radius_nm,G_Pa --columns $(SENS_COLUMNS)
+	$(BIN)/fn-stats --input $< --output $@ --grid E_f_Pa,B,fibre_radius_nm,side_given_um,G_Pa --columns $(SENS_COLUMNS)
 $(TAB)/readings.md: $(TAB)/readings-grid.txt data/paper.txt data/readings.txt $(BIN)/fn-report
 	$(REPORT) readings $< --paper data/paper.txt --readings data/readings.txt --output $@
 $(TAB)/strain-measures.md: $(TAB)/sens-P-grid.txt data/paper.txt data/groups.txt $(BIN)/fn-report

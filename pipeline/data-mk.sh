@@ -3,7 +3,7 @@
 # as $(BUILD)/data.mk, remade when a data file changes): the calibration (data.<name>), the
 # seeds, the groups (their names, group_G.<name>, group_nu.<name>, and label.<G>.<nu_m> the
 # name of a group's (G, nu_m)), the sweep's values, the paper's values (paper.<name>) and its
-# readings (data.readings, and reading.<name> := E_f B radius G_LoAg G_HiAg).
+# readings (data.readings, and reading.<name> := E_f B radius side G_LoAg G_HiAg).
 # The model parameters are not here: the tools read them from data/model.txt (--config).
 set -eu
 echo "# made by pipeline/data-mk.sh from data/*.txt; do not edit"
@@ -18,6 +18,6 @@ awk '
   FILENAME ~ /sweep.txt$/ { k = $1; $1 = ""; sub(/^ +/, ""); out("data.sweep_" k, $0); next }
   FILENAME ~ /paper.txt$/ { out("paper." $1, $2); next }
   FILENAME ~ /readings.txt$/ { readings = readings (readings == "" ? "" : " ") $1
-    out("reading." $1, $2 " " $3 " " $4 " " $5 " " $6); next }
+    out("reading." $1, $2 " " $3 " " $4 " " $5 " " $6 " " $7); next }
   END { out("data.seeds", seeds); out("data.groups", groups); out("data.readings", readings) }
 ' data/calibration.txt data/seeds.txt data/groups.txt data/sweep.txt data/paper.txt data/readings.txt

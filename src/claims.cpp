@@ -15,6 +15,7 @@ const char* verdict_name(Verdict v) {
     case Verdict::missing: return "no data";
     case Verdict::calibrated: return "calibrated";
     case Verdict::input: return "input";
+    case Verdict::implied: return "by construction";
   }
   return "?";
 }
@@ -125,7 +126,7 @@ void side(const Context& x, Claim& c) {
   for (double a : s) v.push_back(a * a * a);
   const double target = x.P.get("rve_side_um");
   c.ours = strf("%.2f um / %.0f um^3", mean(s), mean(v));
-  c.verdict = met(std::abs(mean(s) - target) <= x.P.get("claim.side.rel_tol") * target, Verdict::input);
+  c.verdict = met(std::abs(mean(s) - target) <= x.P.get("claim.side.rel_tol") * target, Verdict::calibrated);
   c.note = "follows from the inputs (c, rho, r) and the calibrated network's fibre length: s = sqrt(A L / phi), doc/model.md 3";
 }
 
@@ -155,6 +156,16 @@ void groups_poisson(const Context& x, Claim& c) {
   c.ours = strf("nu %.2f, %.2f, %.2f; abs(J - 1) %.3f, %.3f, %.3f", nu[0], nu[1], nu[2], j[0], j[1], j[2]);
   c.verdict = verdict(monotone(nu, -1) && monotone(j, -1));
   c.note = "NoAg, LoAg, HiAg; the same order in every strain measure (each is monotone in the lateral stretch)";
+  // Beyond the groups: along the sweep at the groups' nu_m, J passes 1 and the RVE dilates.
+  if (x.e.sweep_grid && x.e.groups) {
+    const Grid g = x.sweep();
+    const double nu_m = x.noag("nu_m").front();
+    std::vector<double> dj;
+    for (double J : g.at_nu(nu_m, "mean_J")) dj.push_back(std::abs(J - 1));
+    if (dj.size() == g.G.size())
+      c.note += strf(". Over the sweep at nu_m = %g, abs(J - 1) = %s at G = %s Pa: not monotone where J passes 1 (HiAg dilates, J %.3f)",
+                     nu_m, join(dj, "%.3f").c_str(), join(g.G).c_str(), x.stat("J", "HiAg"));
+  }
 }
 
 void groups_stretch(const Context& x, Claim& c) {
@@ -179,23 +190,26 @@ void nfm_negative(const Context& x, Claim& c) {
   const Grid g = x.sweep();
   const double Gmax = x.P.get("claim.nfm_negative.G_max_Pa"), lo = x.P.get("claim.nfm_negative.nu_min"), hi = x.P.get("claim.nfm_negative.nu_max");
   int neg = 0, inside = 0, high_G = 0;
-  double nu_lo = INFINITY, nu_hi = -INFINITY, G_hi = 0;
+  double nu_lo = INFINITY, nu_hi = -INFINITY, G_hi = 0, most = 0, nu_most = 0;
   for (size_t r = 0; r < g.cells(); ++r) {
-    const double G = g.at(r, "G_Pa"), nu = g.at(r, "nu_m");
-    if (!(g.at(r, "mean_sigma_nfm_11_Pa") < 0)) continue;
+    const double G = g.at(r, "G_Pa"), nu = g.at(r, "nu_m"), v = g.at(r, "mean_sigma_nfm_11_Pa");
+    if (!(v < 0)) continue;
     ++neg;
+    if (v < most) most = v, nu_most = nu;
     inside += G <= Gmax && nu >= lo && nu <= hi;
     high_G += G > Gmax;
     nu_lo = std::min(nu_lo, nu), nu_hi = std::max(nu_hi, nu), G_hi = std::max(G_hi, G);
   }
   const int n = static_cast<int>(g.cells());
-  c.ours = neg ? strf("%d of %d cells negative, all at G <= %g Pa and %g <= nu_m <= %g; %d of them at G <= %g Pa, %g <= nu_m <= %g", neg, n,
-                      G_hi, nu_lo, nu_hi, inside, Gmax, lo, hi)
+  c.ours = neg ? strf("%d of %d cells negative, all at G <= %g Pa and %g <= nu_m <= %g, %d of them in the claim's box (G <= %g Pa, "
+                      "%g <= nu_m <= %g); the most negative at nu_m = %g",
+                      neg, n, G_hi, nu_lo, nu_hi, inside, Gmax, lo, hi, nu_most)
                : strf("none of %d cells negative", n);
   // Negative at low G and moderate nu_m, nowhere at high G, and positive somewhere: the zero
   // contour crosses the map.
   c.verdict = verdict(inside > 0 && high_G == 0 && neg < n);
-  c.note = "Fig. 6a; the sign is the same under either reading of Eq. 2 (J > 0)";
+  c.note = "Fig. 6a; the negative region reaches high nu_m too, as Fig. 8's caption (\"low shear modulus and high Poisson's ratio\") "
+           "has it; the sign is the same per reference volume (J > 0)";
 }
 
 // sigma^col and sigma^tot rise with G at every nu_m, per current volume (prefix "sigma_") or
@@ -211,75 +225,92 @@ void stresses_rise(const Context& x, Claim& c, const std::string& prefix) {
   c.ours = strf("rising in G at %d of %d nu_m values (sigma^col), %d of %d (sigma^tot)", mc, n, mt, n);
   c.verdict = verdict(mc == n && mt == n);
   const auto J = g.at_nu(g.nu.front(), "mean_J");
-  if (prefix == "sigma_")
+  if (prefix == "sigma_") {
     c.note = strf("Fig. 6b, c. The force sum of Eq. 2 divided by the current volume, which grows with G (J %.2f to %.2f from G = %g to %g Pa "
-                  "at nu_m = %g): the network's force sum per reference volume is the next row",
+                  "at nu_m = %g): the same force sums per reference volume rise (next row)",
                   J.front(), J.back(), g.G.front(), g.G.back(), g.nu.front());
-  else
-    c.note = "the same force sums over the reference volume V0 (J times the row above); the matrix's likewise";
+  } else {
+    c.note = "not the paper's definition (Cauchy); what a code that divided Eq. 2's force sums by the undeformed volume would give: J sigma = "
+             "lambda_1 P, P the force over the undeformed area (the engineering stress of a tensile test)";
+  }
+}
+
+// The spread over nu_m of column c at every G of the sweep, over the lowest G's.
+std::vector<double> spread_ratios(const Grid& g, const std::string& c) {
+  std::vector<double> r;
+  for (double G : g.G) r.push_back(spread(g.at_G(G, c)) / spread(g.at_G(g.G.front(), c)));
+  return r;
+}
+// The largest of the ratios at G >= threshold (the cut above which the verdict would hold).
+double worst_above(const Grid& g, const std::vector<double>& r, double threshold) {
+  double w = 0;
+  for (size_t k = 0; k < g.G.size(); ++k)
+    if (g.G[k] >= threshold) w = std::max(w, r[k]);
+  return w;
+}
+std::vector<double> at_or_above(const Grid& g, double threshold) {
+  std::vector<double> above;
+  for (double G : g.G)
+    if (G >= threshold) above.push_back(G);
+  if (above.empty()) throw InputError("the sweep has no G >= " + fmt(threshold) + " Pa");
+  return above;
 }
 
 // "For all stress measures, increasing nu_m had minimal impact at high G, but made a more
-// significant impact at low values of G": at every sweep G at or above the threshold, the spread
-// over nu_m of each stress [Pa] below `ratio` of the lowest G's, per current or reference volume.
+// significant impact at low values of G": "high G" as in the paper's same words about Fig. 7
+// (G >= insensitive_G_Pa), "minimal" as there (below `ratio` of the lowest G's spread over nu_m),
+// at every G from the threshold up; per current volume, or (the alternative) per reference volume.
 void stresses_nu_m(const Context& x, Claim& c, const std::string& prefix) {
   const Grid g = x.sweep();
   const double threshold = x.P.get("insensitive_G_Pa"), ratio = x.P.get("claim.insensitive.ratio");
-  std::vector<double> above;
-  for (double G : g.G)
-    if (G >= threshold) above.push_back(G);
-  if (above.empty()) throw InputError("the sweep has no G >= " + fmt(threshold) + " Pa");
-  bool ok = true;
-  std::string parts;
+  at_or_above(g, threshold);
+  std::string parts, failing;
   for (const char* s : {"nfm", "col", "tot"}) {
-    const std::string col = "mean_" + prefix + s + "_11_Pa";
-    std::vector<double> sp;
-    for (double G : above) sp.push_back(spread(g.at_G(G, col)));
-    const double low = spread(g.at_G(g.G.front(), col));
-    for (double v : sp) ok &= v < ratio * low;
-    parts += strf("%s%s %.1f / %s", parts.empty() ? "" : "; ", s, low, join(sp, "%.1f").c_str());
+    const auto r = spread_ratios(g, "mean_" + prefix + s + "_11_Pa");
+    const double w = worst_above(g, r, threshold);
+    if (!(w < ratio)) failing += strf("%ssigma^%s (%.2f)", failing.empty() ? "" : ", ", s, w);
+    parts += strf("%s%s %s", parts.empty() ? "" : "; ", s, join(r, "%.2f").c_str());
   }
-  c.ours = strf("spread over nu_m [Pa] at G = %g / %s Pa: %s", g.G.front(), join(above).c_str(), parts.c_str());
-  c.verdict = verdict(ok);
-  // Relative to the stress itself: the matrix's stress grows with G, and with it nu_m's effect.
-  auto relative = [&](const char* s, double G) {
-    const auto v = g.at_G(G, "mean_" + prefix + s + "_11_Pa");
-    return spread(v) / std::abs(mean(v));
-  };
-  c.note = strf("Fig. 6, right column; \"minimal\": below %g of the lowest G's spread, at every G >= %g Pa%s. Relative to the mean "
-                "stress at that G, sigma^col's spread falls from %.2f to %.2f (G = %g to %g Pa), sigma^tot's is %.2f and %.2f: at high G "
-                "the matrix's own stress, which nu_m changes, is a large part of the total",
-                ratio, threshold, prefix == "sigma_" ? "" : "; the same force sums over the reference volume", relative("col", g.G.front()),
-                relative("col", g.G.back()), g.G.front(), g.G.back(), relative("tot", g.G.front()), relative("tot", g.G.back()));
+  c.ours = strf("spread over nu_m against G = %g Pa's, at G = %s Pa: %s", g.G.front(), join(g.G).c_str(), parts.c_str());
+  c.verdict = verdict(failing.empty());
+  if (prefix != "sigma_") {
+    c.note = "the same force sums per reference volume (the row above's alternative)";
+    return;
+  }
+  // The matrix's stress scales with G (Eq. 3): per unit G its spread over nu_m falls, in Pa it grows.
+  const double lo = spread(g.at_G(g.G.front(), "mean_sigma_nfm_11_Pa")) / g.G.front(), hi = spread(g.at_G(g.G.back(), "mean_sigma_nfm_11_Pa")) / g.G.back();
+  c.note = strf("Fig. 6, right column; \"high G\": G >= %g Pa, as the paper's same words for Fig. 7; \"minimal\": below %g of the lowest G's "
+                "spread. %s. The matrix's stress is proportional to G (Eq. 3): its spread over nu_m per unit G falls from %.3g to %.3g "
+                "(G = %g to %g Pa), but in Pa it grows with G",
+                threshold, ratio, failing.empty() ? "Holds for every stress" : ("Fails for " + failing + ", the largest ratio at G >= the threshold").c_str(), lo,
+                hi, g.G.front(), g.G.back());
 }
 
 // "Relatively consistent values when G > 300 Pa": at every sweep G at or above the threshold,
-// the spread over nu_m below `ratio` of the lowest G's spread, for Poisson's ratio and fibre stretch.
+// the spread over nu_m below `ratio` of the lowest G's, for Poisson's ratio and fibre stretch.
 void insensitive(const Context& x, Claim& c) {
   const Grid g = x.sweep();
   const double threshold = x.P.get("insensitive_G_Pa"), ratio = x.P.get("claim.insensitive.ratio");
-  std::vector<double> above;
-  for (double G : g.G)
-    if (G >= threshold) above.push_back(G);
-  if (above.empty()) throw InputError("the sweep has no G >= " + fmt(threshold) + " Pa");
-  const double lo = g.G.front();
-  bool ok = true;
-  std::vector<double> rn, rf;
-  for (double G : above) {
-    rn.push_back(spread(g.at_G(G, "mean_poisson")) / spread(g.at_G(lo, "mean_poisson")));
-    rf.push_back(spread(g.at_G(G, "mean_mean_fibre_stretch")) / spread(g.at_G(lo, "mean_mean_fibre_stretch")));
-    ok &= rn.back() < ratio && rf.back() < ratio;
-  }
-  c.ours = strf("spread over nu_m against G = %g Pa's, at G = %s Pa: nu %s; mean lambda_f %s", lo, join(above).c_str(), join(rn, "%.2f").c_str(),
+  at_or_above(g, threshold);
+  const auto rn = spread_ratios(g, "mean_poisson"), rf = spread_ratios(g, "mean_mean_fibre_stretch");
+  const double wn = worst_above(g, rn, threshold), wf = worst_above(g, rf, threshold);
+  c.ours = strf("spread over nu_m against G = %g Pa's, at G = %s Pa: nu %s; mean lambda_f %s", g.G.front(), join(g.G).c_str(), join(rn, "%.2f").c_str(),
                 join(rf, "%.2f").c_str());
-  c.verdict = verdict(ok);
+  c.verdict = verdict(wn < ratio && wf < ratio);
   // Where the trend in nu_m changes sign (falls at low G, rises at high G), the spread passes a minimum.
   std::vector<double> rising;
   for (double G : g.G)
     if (monotone(g.at_G(G, "mean_poisson"), 1)) rising.push_back(G);
-  c.note = strf("Fig. 7a, b; \"insensitive\": below %g of the lowest G's spread, at every G >= %g Pa. Poisson's ratio rises with nu_m at "
-                "G = %s Pa and falls below: the spread is smallest where the trend turns",
-                ratio, threshold, join(rising).c_str());
+  std::string failing;
+  if (!(wn < ratio)) failing += strf("nu (%.2f)", wn);
+  if (!(wf < ratio)) failing += strf("%smean lambda_f (%.2f)", failing.empty() ? "" : " and ", wf);
+  c.note = strf("Fig. 7a, b; \"insensitive\": below %g of the lowest G's spread, at every G >= %g Pa. %s. Poisson's ratio rises with nu_m at "
+                "G = %s Pa and falls below it: the spread is smallest where the trend turns, and above it grows with G as nu_RVE follows "
+                "nu_m (next row)",
+                ratio, threshold,
+                failing.empty() ? "Holds at every G above the threshold"
+                                : ("Fails on " + failing + ", the largest ratio at G >= the threshold: the verdict would hold only for a cut above it").c_str(),
+                join(rising).c_str());
 }
 
 void nu_m_trends(const Context& x, Claim& c) {
@@ -308,20 +339,36 @@ void correlation(const Context& x, Claim& c) {
 }
 
 // Fig. 8: the matrix's mean stress p = -tr(sigma^nfm) / 3, in the matrix groups and every cell.
+// Fig. 8's pressure, two ways: the matrix's mean stress p = -tr(sigma^nfm) / 3, and the part of Eq. 3
+// that resists the volume change, p_vol = (G / J)(J^(-2 beta) - 1) (matrix_law.hpp), positive
+// exactly where J < 1. Pressurised: p > 0 in the matrix groups and every cell of the sweep.
 void pressurised(const Context& x, Claim& c) {
   const Grid g = x.sweep();
-  std::vector<double> pg;
-  for (const char* k : kMatrixGroups) pg.push_back(x.stat("pressure_nfm_Pa", k));
-  int pos = 0, pos_dilated = 0;
-  double Gmax = 0;
-  for (size_t r = 0; r < g.cells(); ++r)
-    if (g.at(r, "mean_pressure_nfm_Pa") > 0) ++pos, pos_dilated += g.at(r, "mean_J") > 1, Gmax = std::max(Gmax, g.at(r, "G_Pa"));
-  const int n = static_cast<int>(g.cells());
-  c.ours = strf("p = %.2f Pa (LoAg), %.2f Pa (HiAg); p > 0 in %d of %d cells%s", pg[0], pg[1], pos, n,
-                pos ? strf(", all at G <= %g Pa, %d of them with J > 1", Gmax, pos_dilated).c_str() : "");
-  c.verdict = verdict(pg[0] > 0 && pg[1] > 0 && pos == n);
-  c.note = strf("p = -tr(sigma^nfm) / 3 (out/tables/pressure.md). HiAg's matrix is dilated (J = %.3f) and its mean stress tensile; the "
-                "matrix resists the lateral contraction in every case (next row)",
+  std::string groups;
+  bool ok = true;
+  for (const char* column : {"pressure_nfm_Pa", "pressure_vol_nfm_Pa"})
+    for (const char* k : kMatrixGroups) {
+      const double p = x.stat(column, k);
+      ok &= p > 0;
+      groups += strf("%s%.2f", groups.empty() ? "" : ", ", p);
+    }
+  auto positive = [&](const char* column, int& n, int& dilated, double& Gmax) {
+    n = dilated = 0, Gmax = 0;
+    for (size_t r = 0; r < g.cells(); ++r)
+      if (g.at(r, column) > 0) ++n, dilated += g.at(r, "mean_J") > 1, Gmax = std::max(Gmax, g.at(r, "G_Pa"));
+  };
+  int n, nd, v, vd;
+  double Gn, Gv;
+  positive("mean_pressure_nfm_Pa", n, nd, Gn);
+  positive("mean_pressure_vol_nfm_Pa", v, vd, Gv);
+  const int cells = static_cast<int>(g.cells());
+  c.ours = strf("p, p_vol = %s Pa (LoAg p, HiAg p, LoAg p_vol, HiAg p_vol); p > 0 in %d of %d cells (at G <= %g Pa, %d with J > 1), "
+                "p_vol > 0 in %d (at G <= %g Pa, %d with J > 1)",
+                groups.c_str(), n, cells, Gn, nd, v, Gv, vd);
+  c.verdict = verdict(ok && n == cells && v == cells);
+  c.note = strf("p = -tr(sigma^nfm) / 3, the mean stress; p_vol = (G / J)(J^(-2 beta) - 1), Eq. 3's part that resists the volume change "
+                "(doc/model.md 6; out/tables/pressure.md). Both are positive only where the RVE loses volume: HiAg's matrix is dilated "
+                "(J = %.3f), its pressure negative. The matrix does resist the lateral contraction everywhere (next row)",
                 x.stat("J", "HiAg"));
 }
 
@@ -340,15 +387,22 @@ void lateral_compression(const Context& x, Claim& c) {
   c.note = "with free faces sigma_22^col = -sigma_22^nfm (sigma_col_lateral_Pa)";
 }
 
+// A negative sigma_11^nfm where the matrix is pressurised. Where its lateral stresses are
+// compressive too, tr sigma^nfm < 0 and p > 0 follow: by construction; a cell with sigma_11^nfm < 0
+// and a lateral stress >= 0 is a real test.
 void negative_where_pressurised(const Context& x, Claim& c) {
   const Grid g = x.sweep();
-  int neg = 0, both = 0;
-  for (size_t r = 0; r < g.cells(); ++r)
-    if (g.at(r, "mean_sigma_nfm_11_Pa") < 0) ++neg, both += g.at(r, "mean_pressure_nfm_Pa") > 0;
+  int neg = 0, both = 0, tested = 0;
+  for (size_t r = 0; r < g.cells(); ++r) {
+    if (!(g.at(r, "mean_sigma_nfm_11_Pa") < 0)) continue;
+    ++neg, both += g.at(r, "mean_pressure_nfm_Pa") > 0;
+    tested += !(g.at(r, "mean_sigma_nfm_22_Pa") < 0 && g.at(r, "mean_sigma_nfm_33_Pa") < 0);
+  }
   if (!neg) throw InputError("no cell of the sweep has sigma_11^nfm < 0");
   c.ours = strf("%d of the %d cells with sigma_11^nfm < 0 have p > 0", both, neg);
-  c.verdict = verdict(both == neg);
-  c.note = "Fig. 8b: the pressure outweighs the matrix's reaction force along the load";
+  c.verdict = both < neg ? Verdict::fails : tested ? Verdict::holds : Verdict::implied;
+  c.note = tested ? "Fig. 8b: the pressure outweighs the matrix's reaction force along the load"
+                  : "Fig. 8b. Every such cell has compressive lateral stresses too (row above), so tr sigma^nfm < 0 and p > 0 follow";
 }
 
 void run_time(const Context& x, Claim& c) {
@@ -360,7 +414,7 @@ void run_time(const Context& x, Claim& c) {
   const double med = n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
   c.ours = strf("median %.1f ms (C++)", 1000 * med);
   c.verdict = verdict(med < x.P.get("run_time_s"));
-  c.note = "solve only, this machine; see make bench";
+  c.note = "not a claim of the model: solve only, this machine (doc/performance.md)";
 }
 
 // ---- the claims, in the README's order -------------------------------------------------------------
@@ -368,6 +422,7 @@ struct Rule {
   std::string claim;
   std::function<std::string(const Context&)> paper;
   std::function<void(const Context&, Claim&)> judge;
+  Kind kind = Kind::reproduction;
 };
 
 std::vector<Rule> rules() {
@@ -388,16 +443,18 @@ std::vector<Rule> rules() {
       {"mean fibre stretch vs G (groups)", [](const Context& x) { return "increases; groups differ, p < " + x.value("fibre_stretch_p", "%g"); }, groups_stretch},
       {"sigma_11^nfm over (G, nu_m)", is("negative at low G and moderate nu_m; a zero contour crosses the map"), nfm_negative},
       {"sigma^col, sigma^tot vs G (sweep), per current volume", is("increase with G"), [](const Context& x, Claim& c) { stresses_rise(x, c, "sigma_"); }},
-      {"sigma^col, sigma^tot vs G (sweep), per reference volume", is("increase with G"), [](const Context& x, Claim& c) { stresses_rise(x, c, "sigmaV0_"); }},
+      {"sigma^col, sigma^tot vs G (sweep), per reference volume (alternative)", is("increase with G"), [](const Context& x, Claim& c) { stresses_rise(x, c, "sigmaV0_"); },
+       Kind::alternative},
       {"stresses vs nu_m, per current volume", is("minimal impact at high G, more at low G"), [](const Context& x, Claim& c) { stresses_nu_m(x, c, "sigma_"); }},
-      {"stresses vs nu_m, per reference volume", is("minimal impact at high G, more at low G"), [](const Context& x, Claim& c) { stresses_nu_m(x, c, "sigmaV0_"); }},
+      {"stresses vs nu_m, per reference volume (alternative)", is("minimal impact at high G, more at low G"), [](const Context& x, Claim& c) { stresses_nu_m(x, c, "sigmaV0_"); },
+       Kind::alternative},
       {"Poisson's ratio, fibre stretch vs nu_m", is("insensitive above G ~ 300-400 Pa"), insensitive},
       {"Poisson's ratio, fibre stretch vs nu_m", is("nu decreases, lambda_f increases with nu_m"), nu_m_trends},
       {"Poisson's ratio vs mean fibre stretch", is("strong inverse correlation"), correlation},
       {"the matrix is pressurised", is("extension pressurises the matrix (Abstract, Fig. 8)"), pressurised},
       {"the matrix's lateral stress", is("compressive in the 2- and 3-directions (Discussion)"), lateral_compression},
       {"negative sigma_11^nfm and pressure", is("negative where the pressure outweighs the reaction force (Fig. 8b)"), negative_where_pressurised},
-      {"run time per simulation", is("a few minutes (Matlab)"), run_time},
+      {"run time per simulation", is("a few minutes (Matlab)"), run_time, Kind::aside},
   };
   r.insert(r.end(), rest.begin(), rest.end());
   return r;
@@ -413,6 +470,7 @@ std::vector<Claim> compare(const Values& P, const Evidence& e) {
     Claim c;
     c.claim = rule.claim;
     c.paper = rule.paper(x);
+    c.kind = rule.kind;
     try {
       rule.judge(x, c);
     } catch (const InputError& err) {
@@ -428,16 +486,25 @@ std::vector<Claim> compare(const Values& P, const Evidence& e) {
 std::string claims_markdown(const std::vector<Claim>& claims) {
   Markdown md;
   md.header = {"claim", "paper", "this reproduction", "holds", "note"};
-  int count[5] = {0, 0, 0, 0, 0};
+  int verdicts[6] = {}, aside = 0, alternatives = 0, alternatives_hold = 0, reproductions = 0;
   for (const auto& c : claims) {
     md.rows.push_back({c.claim, c.paper, c.ours, verdict_name(c.verdict), c.note});
-    ++count[static_cast<int>(c.verdict)];
+    if (c.kind == Kind::aside) ++aside;
+    else if (c.kind == Kind::alternative) ++alternatives, alternatives_hold += c.verdict == Verdict::holds;
+    else if (c.verdict == Verdict::holds || c.verdict == Verdict::fails || c.verdict == Verdict::missing) ++reproductions, ++verdicts[static_cast<int>(c.verdict)];
+    else ++verdicts[static_cast<int>(c.verdict)];
   }
-  const int reproductions = count[0] + count[1] + count[2];
-  std::string s = md.str() + strf("\n%zu claims: %d inputs and %d calibration targets, which agree by construction; of the %d reproductions, "
-                                  "%d hold and %d do not",
-                                  claims.size(), count[4], count[3], reproductions, count[0], count[1]);
-  return s + (count[2] ? strf(" (%d without data).\n", count[2]) : std::string(".\n"));
+  auto v = [&](Verdict k) { return verdicts[static_cast<int>(k)]; };
+  auto n = [](int k, const char* one, const char* many) { return strf("%d %s", k, k == 1 ? one : many); };
+  std::string s = md.str() + "\n" + n(static_cast<int>(claims.size()), "row", "rows") + ". " + n(v(Verdict::input), "input", "inputs") + ", " +
+                  n(v(Verdict::calibrated), "calibration target", "calibration targets") + " and " + n(v(Verdict::implied), "row", "rows") +
+                  " by construction agree without testing the model; " + n(aside, "row compares", "rows compare") +
+                  " what is not the model's (run time). Of the " + n(reproductions, "reproduction", "reproductions") +
+                  " (the stresses as the paper defines them, per current volume), " + n(v(Verdict::holds), "holds", "hold") + " and " +
+                  n(v(Verdict::fails), "does not", "do not");
+  if (v(Verdict::missing)) s += strf(" (%d without data)", v(Verdict::missing));
+  if (alternatives) s += strf("; with the stresses per reference volume instead, %d of %d hold", alternatives_hold, alternatives);
+  return s + ".\n";
 }
 
 }  // namespace fibnet

@@ -4,15 +4,19 @@
 // value and the claim's threshold from data/paper.txt.
 //
 // A verdict says what kind of evidence the row is:
-//   holds / fails   a reproduction: the model could have disagreed, and did not / did;
-//   calibrated      a target the study's inputs were tuned to reach (make calibrate), so that
-//                   agreeing tests nothing (fails if the calibration missed it);
-//   input           a value the study sets, or one that follows from them alone;
-//   missing         a table, block, column or value it needs is absent: said so, never guessed.
-// A claim about a range (every G above a threshold, every cell of the sweep) is judged at every
-// point of the range, and the row reports each point. A claim about stresses whose verdict can
-// depend on the reading of Eq. 2 (V the current or the reference volume, stress.hpp) is judged
-// under both, a row each.
+//   holds / fails     the model could have disagreed, and did not / did;
+//   calibrated        a target the study's inputs were tuned to reach (make calibrate), or what
+//                     follows from such a target, so that agreeing tests nothing (fails if the
+//                     calibration missed it);
+//   input             a value the study sets;
+//   by construction   what follows from another row or from the equations (fails if it does not);
+//   missing           a table, block, column or value it needs is absent: said so, never guessed.
+// And each row is one of three kinds: a reproduction of the paper as its text defines the
+// quantities (stresses are Cauchy stresses: the paper says so); an alternative, the same claim
+// with the stresses per reference volume (as if the paper's code had divided Eq. 2's force sums
+// by the undeformed volume), reported beside it and counted apart; or an aside, a comparison that
+// is not a claim of the model (the run time). A claim about a range (every G above a threshold,
+// every cell of the sweep) is judged at every point of the range, and the row reports each point.
 #pragma once
 #include <optional>
 #include <string>
@@ -22,12 +26,14 @@
 
 namespace fibnet {
 
-enum class Verdict { holds, fails, missing, calibrated, input };
+enum class Verdict { holds, fails, missing, calibrated, input, implied };
+enum class Kind { reproduction, alternative, aside };
 
 struct Claim {
   std::string claim, paper, ours;
   Verdict verdict = Verdict::missing;
   std::string note;
+  Kind kind = Kind::reproduction;
 };
 
 // What the claims are judged on: the group runs (fn-summarize), their statistics (fn-stats),
@@ -40,9 +46,9 @@ struct Evidence {
 };
 
 std::vector<Claim> compare(const Values& paper, const Evidence& e);
-// The table, then one line that counts the verdicts by kind (reproductions apart from the
-// calibration targets and inputs).
+// The table, then one line that counts the verdicts: the reproductions apart from the
+// calibration targets, inputs and what holds by construction, the alternatives and asides apart.
 std::string claims_markdown(const std::vector<Claim>& claims);
-const char* verdict_name(Verdict v);  // "yes", "no", "no data", "calibrated", "input"
+const char* verdict_name(Verdict v);  // "yes", "no", "no data", "calibrated", "input", "by construction"
 
 }  // namespace fibnet

@@ -44,4 +44,10 @@ Eigen::Vector3d MatrixLaw::cauchy(const Eigen::Vector3d& l) const {
   return G * (l.cwiseAbs2() / J - std::pow(J, -2 * beta - 1) * Eigen::Vector3d::Ones());
 }
 
+double MatrixLaw::volumetric_pressure(const Eigen::Vector3d& l) const {
+  if (G == 0) return 0;
+  const double J = l.prod();
+  return G / J * std::expm1(-2 * beta * std::log(J));
+}
+
 }  // namespace fibnet

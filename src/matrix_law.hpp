@@ -27,6 +27,10 @@ struct MatrixLaw {
   Eigen::Vector3d gradient(const Eigen::Vector3d& l) const;  // dPsi/dl_i
   Eigen::Matrix3d hessian(const Eigen::Vector3d& l) const;   // d2Psi/dl_i dl_j
   Eigen::Vector3d cauchy(const Eigen::Vector3d& l) const;    // sigma_ii, Eq. 3
+  // Eq. 3 as a reaction and a pressure, sigma = (G / J)(B - I) - p_vol I: the part that resists
+  // the volume change, p_vol = (G / J)(J^(-2 beta) - 1), zero at J = 1 and positive where the
+  // matrix is compressed (J < 1, beta > 0) (Fig. 8's P^nfm; doc/model.md 6).
+  double volumetric_pressure(const Eigen::Vector3d& l) const;
 };
 
 }  // namespace fibnet

@@ -14,6 +14,8 @@ const std::vector<Parameter>& parameters() {
       {"fibre-radius", "nm", 35, {0, 1e4, true}, "fibre radius r", "paper: fibre diameter 70 nm"},
       {"concentration", "mg/mL", 1.0, {0, 1e3, true}, "collagen concentration c", "paper: collagen concentration 1.0 mg/mL"},
       {"collagen-density", "g/mL", 1.34, {0, 100, true}, "collagen density rho", "paper: collagen density 1.34 g/mL"},
+      {"side", "um", 0, {0, 1e6}, "the RVE's physical side s; 0: from the collagen volume fraction, s = sqrt(A L / phi)",
+       "this project (doc/model.md 3; the paper: ~20 um, from the same relation)"},
       {"B", "-", 3.8, {0, 200}, "fibre nonlinearity B (Eq. 1)", "paper, Model Formulation: B = 3.8 (from ref. 55)"},
       {"lambda1", "-", 1.1, {0, 10, true}, "applied stretch lambda_1", "paper, Model Solution: 10% strain"},
       {"G", "Pa", 0, {0, 1e10}, "matrix shear modulus G (Eq. 3)", "paper: 0, 110, 720 Pa for NoAg, LoAg, HiAg (data/groups.txt)"},
@@ -42,7 +44,7 @@ void add_parameters(po::options_description& o, const std::vector<std::string>& 
 }
 
 void add_physical_options(po::options_description& o, bool with_modulus) {
-  add_parameters(o, {"fibre-radius", "concentration", "collagen-density"});
+  add_parameters(o, {"fibre-radius", "concentration", "collagen-density", "side"});
   if (with_modulus) add_parameters(o, {"fibre-modulus"});
 }
 
@@ -51,6 +53,7 @@ Physical physical_options(const po::variables_map& vm, bool with_modulus) {
   p.fibre_radius = vm["fibre-radius"].as<double>() * 1e-9;
   p.concentration = vm["concentration"].as<double>();
   p.collagen_density = vm["collagen-density"].as<double>() * 1e3;
+  p.side_given = vm["side"].as<double>() * 1e-6;
   require(p.volume_fraction() < 1, "concentration", "must be below the collagen density (volume fraction c / rho < 1)");
   if (with_modulus) p.fibre_modulus = vm["fibre-modulus"].as<double>();
   return p;

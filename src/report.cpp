@@ -376,11 +376,17 @@ std::string calibration_verdict(const Table& g, const Values& rec, const std::st
   const double rd = rec.get("seed_density"), rp = rec.get("prestretch");
   out += strf("recorded in %s: seed_density %g prestretch %g: %s\n", rec.source.c_str(), rd, rp, rd == d && rp == p ? "agrees" : "DIFFERS from the verdict");
   // The same rule in the other strain measures (the study's choice is engineering strain).
+  // The same rule in the other strain measures (the study's choice is engineering strain); the
+  // target is reached if the range's cells lie on both sides of it.
   for (const auto& [name, column] : {std::pair<const char*, const char*>{"logarithmic", "mean_poisson_log"}, {"Green", "mean_poisson_green"}}) {
     if (!g.has(column)) continue;
     const long b = nearest(column);
-    out += strf("in %s strain the rule would choose seed_density %g prestretch %g: %.0f fibres, NoAg Poisson ratio %.3f (%.3f at the recorded cell)\n",
-                name, g.number(b, "seed_density"), g.number(b, "prestretch"), g.number(b, "mean_fibres"), g.number(b, column), g.number(best, column));
+    bool above = false, below = false;
+    for (size_t r = 0; r < g.rows.size(); ++r)
+      if (g.number(r, "mean_fibres") >= fmin && g.number(r, "mean_fibres") <= fmax) (g.number(r, column) >= target ? above : below) = true;
+    out += strf("in %s strain the rule would choose seed_density %g prestretch %g: %.0f fibres, NoAg Poisson ratio %.3f (%.3f at the recorded cell)%s\n",
+                name, g.number(b, "seed_density"), g.number(b, "prestretch"), g.number(b, "mean_fibres"), g.number(b, column), g.number(best, column),
+                above && below ? "" : strf("; the target %g is not reached in the grid", target).c_str());
   }
   return out;
 }

@@ -12,9 +12,9 @@ std::vector<Reading> read_readings(const std::string& path) {
   std::vector<Reading> out;
   std::vector<std::string> t;
   while (in.next(t)) {
-    if (t.size() != 6) in.fail("expected 'name E_f_Pa B fibre_radius_nm G_LoAg_Pa G_HiAg_Pa'");
-    out.push_back({t[0], in.to_double(t[1], "E_f_Pa"), in.to_double(t[2], "B"), in.to_double(t[3], "fibre_radius_nm"),
-                   in.to_double(t[4], "G_LoAg_Pa"), in.to_double(t[5], "G_HiAg_Pa")});
+    if (t.size() != 7) in.fail("expected 'name E_f_Pa B fibre_radius_nm side_um G_LoAg_Pa G_HiAg_Pa'");
+    out.push_back({t[0], in.to_double(t[1], "E_f_Pa"), in.to_double(t[2], "B"), in.to_double(t[3], "fibre_radius_nm"), in.to_double(t[4], "side_um"),
+                   in.to_double(t[5], "G_LoAg_Pa"), in.to_double(t[6], "G_HiAg_Pa")});
   }
   if (out.empty()) throw InputError(path + ": no reading");
   return out;
@@ -66,7 +66,7 @@ struct Targets {
   double lo, hi, nu, share_tol, nu_tol;
   explicit Targets(const Values& p)
       : lo(p.get("nfm_share_loag_pct")), hi(p.get("nfm_share_hiag_pct")), nu(p.get("noag_poisson")),
-        share_tol(p.get("sensitivity.share_points")), nu_tol(p.get("sensitivity.poisson_abs")) {}
+        share_tol(p.get("sensitivity.share_points")), nu_tol(p.get("claim.noag_poisson.abs_tol")) {}
   double miss(double L, double H) const { return std::max(std::abs(L - lo), std::abs(H - hi)); }
 };
 
@@ -76,7 +76,7 @@ std::string gamma_scan_markdown(const Values& paper, const Reading& as_read, con
   const Targets T(paper);
   const double ref = g.number(cell(g, {{"G_Pa", as_read.G_lo}, {"E_f_Pa", as_read.E_f}}), "mean_G_star");
   Markdown md;
-  md.header = {"G* / G* as read", "E_f [MPa] (or G / k)", "LoAg share [%]", "HiAg share [%]", "largest share miss [points]", "reconciles",
+  md.header = {"G* / G* as read", "E_f [MPa]", "LoAg share [%]", "HiAg share [%]", "largest share miss [points]", "reconciles",
                "LoAg ν", "HiAg ν", "LoAg J", "HiAg J", "σ11 tot LoAg, HiAg [Pa] (E_f carries it)", "(G carries it)"};
   std::vector<double> factor, L, H;
   for (double E : values_of(g, "E_f_Pa")) {
@@ -120,24 +120,25 @@ std::string readings_markdown(const Values& paper, const std::vector<Reading>& r
   const Targets T(paper);
   const Reading& as_read = readings.front();
   auto row_of = [&](const Reading& r, double G) {
-    return cell(g, {{"E_f_Pa", r.E_f}, {"B", r.B}, {"fibre_radius_nm", r.radius_nm}, {"G_Pa", G}});
+    return cell(g, {{"E_f_Pa", r.E_f}, {"B", r.B}, {"fibre_radius_nm", r.radius_nm}, {"side_given_um", r.side_um}, {"G_Pa", G}});
   };
   const double ref = g.number(row_of(as_read, as_read.G_lo), "mean_G_star");
   Markdown md;
-  md.header = {"reading", "E_f [MPa], B, r [nm], G LoAg, HiAg [Pa]", "G* / G* as read", "NoAg ν", "LoAg share [%]", "HiAg share [%]", "reconciles",
+  md.header = {"reading", "E_f [MPa], B, r [nm], s [um], G LoAg, HiAg [Pa]", "G* / G* as read", "NoAg ν", "LoAg share [%]", "HiAg share [%]", "reconciles",
                "LoAg ν", "HiAg ν", "LoAg J", "HiAg J", "σ11 tot NoAg, LoAg, HiAg [Pa]"};
   md.rows.push_back({"the paper's text", "as read", "-", strf("~%g", T.nu), strf("%g", T.lo), strf("%g", T.hi), "-", "-", "-", "-", "-", "-"});
   for (const Reading& r : readings) {
     const size_t no = row_of(r, 0), lo = row_of(r, r.G_lo), hi = row_of(r, r.G_hi);
     const double nu = g.number(no, "mean_poisson"), l = 100 * g.number(lo, "mean_nfm_share"), h = 100 * g.number(hi, "mean_nfm_share");
-    md.rows.push_back({r.name, strf("%g, %g, %g, %g, %.4g", r.E_f * 1e-6, r.B, r.radius_nm, r.G_lo, r.G_hi), strf("%.3f", g.number(lo, "mean_G_star") / ref),
+    md.rows.push_back({r.name, strf("%g, %g, %g, %s, %g, %.4g", r.E_f * 1e-6, r.B, r.radius_nm, r.side_um > 0 ? strf("%g", r.side_um).c_str() : "from phi",
+                            r.G_lo, r.G_hi), strf("%.3f", g.number(lo, "mean_G_star") / ref),
                        strf("%.3f", nu), strf("%.2f", l), strf("%.2f", h),
                        T.miss(l, h) <= T.share_tol && std::abs(nu - T.nu) <= T.nu_tol ? "yes" : "no", strf("%.3f", g.number(lo, "mean_poisson")),
                        strf("%.3f", g.number(hi, "mean_poisson")), strf("%.4f", g.number(lo, "mean_J")), strf("%.4f", g.number(hi, "mean_J")),
                        strf("%.0f, %.0f, %.0f", g.number(no, "mean_sigma_tot_11_Pa"), g.number(lo, "mean_sigma_tot_11_Pa"), g.number(hi, "mean_sigma_tot_11_Pa"))});
   }
-  return md.str() + strf("\n\"Reconciles\": both shares within %g points of the paper's and the NoAg Poisson's ratio within %g of ~%g "
-                         "(data/paper.txt). The paper's text gives no Poisson's ratio, J or stress of the matrix groups.\n",
+  return md.str() + strf("\n\"Reconciles\": both shares within %g percentage point(s) of the paper's and the NoAg Poisson's ratio within "
+                         "%g of ~%g (data/paper.txt). The paper's text gives no Poisson's ratio, J or stress of the matrix groups.\n",
                          T.share_tol, T.nu_tol, T.nu);
 }
 
@@ -175,7 +176,8 @@ std::string strain_measures_markdown(const Values& paper, const std::map<std::st
     const double w = (c.front() - p[k]) / (p[k + 1] - p[k]);
     md.rows.push_back({name, at, list(c, "%.2f"), strf("%.1f", L[k] + w * (L[k + 1] - L[k])), strf("%.1f", H[k] + w * (H[k + 1] - H[k]))});
   }
-  return md.str() + "\nFrom the prestretch scan (seed density as calibrated); linear between the scanned prestretches.\n";
+  return md.str() + "\nFrom the prestretch scan at the calibrated seed density, linear between the scanned prestretches (make calibrate's "
+                    "rule, which varies the seed density too, gives its own cell in each measure).\n";
 }
 
 }  // namespace fibnet

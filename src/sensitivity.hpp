@@ -29,7 +29,7 @@ namespace fibnet {
 // first is this project's own (the study's data/model.txt and data/groups.txt).
 struct Reading {
   std::string name;
-  double E_f, B, radius_nm, G_lo, G_hi;  // Pa, -, nm, Pa, Pa (LoAg and HiAg; NoAg is G = 0)
+  double E_f, B, radius_nm, side_um, G_lo, G_hi;  // Pa, -, nm, um (0: from phi), Pa, Pa (LoAg, HiAg; NoAg is G = 0)
 };
 std::vector<Reading> read_readings(const std::string& path);
 
@@ -37,7 +37,7 @@ std::vector<Reading> read_readings(const std::string& path);
 std::string gamma_scan_markdown(const Values& paper, const Reading& as_read, const Table& grid);
 // A scan of another parameter: grid = fn-stats --grid G_Pa,COLUMN.
 std::string scan_markdown(const Values& paper, const std::map<std::string, double>& group_G, const std::string& column, const Table& grid);
-// grid = fn-stats --grid E_f_Pa,B,fibre_radius_nm,G_Pa over every reading's runs.
+// grid = fn-stats --grid E_f_Pa,B,fibre_radius_nm,side_given_um,G_Pa over every reading's runs.
 std::string readings_markdown(const Values& paper, const std::vector<Reading>& readings, const Table& grid);
 // grid = the prestretch scan (fn-stats --grid G_Pa,prestretch with poisson, poisson_log,
 // poisson_green and nfm_share).

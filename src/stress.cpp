@@ -32,6 +32,7 @@ Measures measure(const Rve& rve, const Eigen::VectorXd& q, double l1) {
   m.sigma_nfm = rve.matrix_law().cauchy(m.lambda).asDiagonal();
   m.sigma_tot = m.sigma_col + m.sigma_nfm;
   m.pressure = -m.sigma_nfm.trace() / 3;
+  m.pressure_vol = rve.matrix_law().volumetric_pressure(m.lambda);
   m.col_lateral = 0.5 * (m.sigma_col(rve.free_axis(0), rve.free_axis(0)) + m.sigma_col(rve.free_axis(1), rve.free_axis(1)));
   const auto fs = rve.fibres(q, l1);
   double sum = 0;

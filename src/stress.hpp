@@ -9,7 +9,9 @@
 // is zero. Matrix stress, Eq. 3 (Cauchy), and the parallel sum, Eq. 4: sigma^tot = sigma^col +
 // sigma^nfm; per reference volume each is multiplied by the same J, so the matrix's share of
 // sigma^tot is the same in both readings.
-// The matrix's mean stress p = -tr(sigma^nfm) / 3: p > 0 where the matrix is pressurised (Fig. 8).
+// The matrix's pressure, as its mean stress p = -tr(sigma^nfm) / 3 and as the part of Eq. 3 that
+// resists the volume change, p_vol = (G / J)(J^(-2 beta) - 1) (matrix_law.hpp): p > 0 where the
+// matrix is pressurised (Fig. 8).
 // Poisson's ratio: the mean lateral strain over the axial strain, -(e(l2) + e(l3)) / (2 e(l1)),
 // in three strain measures: engineering e = l - 1 [choice, the study's], logarithmic e = ln l,
 // Green e = (l^2 - 1) / 2, with l1 the loaded axis' stretch and l2, l3 the free axes'.
@@ -26,6 +28,7 @@ struct Measures {
   double poisson = 0, poisson_log = 0, poisson_green = 0;  // engineering, logarithmic, Green strain
   Eigen::Matrix3d sigma_col, sigma_nfm, sigma_tot;  // per current volume (Cauchy); per V0: J times these
   double pressure = 0;                 // of the matrix, -tr(sigma^nfm) / 3
+  double pressure_vol = 0;             // of the matrix, its volumetric part (G / J)(J^(-2 beta) - 1)
   double col_lateral = 0;              // the network's mean lateral stress, (sigma^col_22 + sigma^col_33) / 2
   double mean_stretch = 1;             // mean over fibres of lambda_f
   double tension = 0, compression = 0; // fractions of fibres with lambda_f > 1, < 1

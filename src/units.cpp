@@ -15,7 +15,7 @@ Physical::Physical()
 double Physical::area() const { return M_PI * fibre_radius * fibre_radius; }
 
 double Physical::side(double total_length) const {
-  return std::sqrt(area() * total_length / volume_fraction());
+  return side_given > 0 ? side_given : std::sqrt(area() * total_length / volume_fraction());
 }
 
 double Physical::stress_unit(double side) const { return fibre_modulus * area() / (side * side); }

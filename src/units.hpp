@@ -16,10 +16,11 @@ struct Physical {
   double fibre_radius;       // r [m]
   double concentration;      // c [kg/m^3] (= mg/mL)
   double collagen_density;   // rho [kg/m^3]
+  double side_given = 0;     // s [m] if given (--side), else 0: from the volume fraction
 
   double area() const;                             // A [m^2]
   double volume_fraction() const { return concentration / collagen_density; }
-  double side(double total_length) const;          // s [m]
+  double side(double total_length) const;          // s [m]: side_given, or sqrt(A L / phi)
   double stress_unit(double side) const;           // E_f A / s^2 [Pa]
 };
 

@@ -92,10 +92,10 @@ inline void report(const std::string& name, const std::string& text) {
     quietly([&] { path_increments(b); });
     quietly([&] { increments_markdown(b, {{0, "NoAg"}}); });
     const Values p = parse_values("paper", "noag_poisson 3\nnfm_share_loag_pct 3.8\nnfm_share_hiag_pct 18.6\nsensitivity.share_points 1\n"
-                                           "sensitivity.poisson_abs 0.35\n");
-    quietly([&] { gamma_scan_markdown(p, Reading{"as-read", 6.5e6, 3.8, 35, 110, 720}, b); });
+                                           "claim.noag_poisson.abs_tol 0.3\n");
+    quietly([&] { gamma_scan_markdown(p, Reading{"as-read", 6.5e6, 3.8, 35, 0, 110, 720}, b); });
     quietly([&] { scan_markdown(p, {{"NoAg", 0}, {"LoAg", 110}, {"HiAg", 720}}, "B", b); });
-    quietly([&] { readings_markdown(p, {Reading{"as-read", 6.5e6, 3.8, 35, 110, 720}}, b); });
+    quietly([&] { readings_markdown(p, {Reading{"as-read", 6.5e6, 3.8, 35, 0, 110, 720}}, b); });
     quietly([&] { strain_measures_markdown(p, {{"NoAg", 0}, {"LoAg", 110}, {"HiAg", 720}}, b); });
   }
   Evidence e;

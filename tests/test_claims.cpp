@@ -67,7 +67,7 @@ TEST(Claims, CalibrationTargetsAndInputsAreNotReproductions) {
   EXPECT_EQ(find(ok, "fibres per network").verdict, Verdict::calibrated);
   EXPECT_EQ(find(ok, "NoAg RVE Poisson's ratio").verdict, Verdict::calibrated);
   EXPECT_EQ(find(ok, "networks per group").verdict, Verdict::input);
-  EXPECT_EQ(find(ok, "RVE side / volume").verdict, Verdict::input);
+  EXPECT_EQ(find(ok, "RVE side / volume").verdict, Verdict::calibrated);  // from the calibrated network's fibre length
   // A target the calibration missed, or an input the study does not have, is a failure.
   const auto off = compare(paper, Evidence{runs(2000, 40), st, std::nullopt, std::nullopt});
   EXPECT_EQ(find(off, "fibres per network").verdict, Verdict::fails);
@@ -76,7 +76,10 @@ TEST(Claims, CalibrationTargetsAndInputsAreNotReproductions) {
   EXPECT_EQ(find(strict, "NoAg RVE Poisson's ratio").verdict, Verdict::fails);
   // The count keeps them apart from the reproductions.
   const std::string md = claims_markdown(ok);
-  EXPECT_NE(md.find("claims: 2 inputs and 2 calibration targets, which agree by construction; of the "), std::string::npos) << md;
+  EXPECT_NE(md.find("1 input, 3 calibration targets and 0 rows by construction agree without testing the model; 1 row compares what is "
+                    "not the model's (run time). Of the 13 reproductions"),
+            std::string::npos)
+      << md;
 }
 
 // "Insensitive above G ~ 300 Pa" is about every G above it: a grid whose spread over nu_m is small
@@ -92,7 +95,7 @@ TEST(Claims, InsensitivityIsJudgedAtEveryGAboveTheThreshold) {
   };
   const Claim& fails = find(compare(paper, sweep_only(grid(1.0))), "Poisson's ratio, fibre stretch vs nu_m");
   EXPECT_EQ(fails.verdict, Verdict::fails);
-  EXPECT_NE(fails.ours.find("at G = 330, 720, 1310 Pa: nu 0.02, 0.05, 0.50"), std::string::npos) << fails.ours;
+  EXPECT_NE(fails.ours.find("at G = 1, 10, 110, 330, 720, 1310 Pa: nu 1.00, 0.75, 0.20, 0.02, 0.05, 0.50"), std::string::npos) << fails.ours;
   EXPECT_EQ(find(compare(paper, sweep_only(grid(0.2))), "Poisson's ratio, fibre stretch vs nu_m").verdict, Verdict::holds);
   // The first G above the threshold alone (what was judged before) would have held.
   const std::vector<double> first = {1, 10, 110, 330};
@@ -115,7 +118,9 @@ TEST(Claims, AStressClaimFlipsWithTheReadingOfEq2) {
                                   });
   const auto claims = compare(paper, sweep_only(g));
   EXPECT_EQ(find(claims, "sigma^col, sigma^tot vs G (sweep), per current volume").verdict, Verdict::fails);
-  EXPECT_EQ(find(claims, "sigma^col, sigma^tot vs G (sweep), per reference volume").verdict, Verdict::holds);
+  EXPECT_EQ(find(claims, "sigma^col, sigma^tot vs G (sweep), per reference volume (alternative)").verdict, Verdict::holds);
+  EXPECT_EQ(find(claims, "sigma^col, sigma^tot vs G (sweep), per reference volume (alternative)").kind, Kind::alternative);
+  EXPECT_NE(claims_markdown(claims).find("with the stresses per reference volume instead, 1 of 2 hold"), std::string::npos);
   EXPECT_NE(find(claims, "sigma^col, sigma^tot vs G (sweep), per current volume").ours.find("at 0 of 5 nu_m values"), std::string::npos);
 }
 
@@ -124,14 +129,16 @@ TEST(Claims, AStressClaimFlipsWithTheReadingOfEq2) {
 TEST(Claims, PressurisationEverywhereAndWhereTheMatrixPullsBack) {
   const Values paper = parse_values("paper.txt", kPaper);
   auto evidence = [](double p_at_high_G) {
-    const std::string g = grid_text(kG, kNu, {"mean_J", "mean_pressure_nfm_Pa", "mean_sigma_nfm_11_Pa", "mean_sigma_nfm_22_Pa", "mean_sigma_nfm_33_Pa"},
+    const std::string g = grid_text(kG, kNu, {"mean_J", "mean_pressure_nfm_Pa", "mean_pressure_vol_nfm_Pa", "mean_sigma_nfm_11_Pa",
+                                              "mean_sigma_nfm_22_Pa", "mean_sigma_nfm_33_Pa"},
                                     [=](double G, double nu, const std::string& c) {
                                       if (c == "mean_J") return G < 300 ? 0.9 : 1.04;
-                                      if (c == "mean_pressure_nfm_Pa") return G < 300 ? 5.0 : p_at_high_G;
+                                      if (c == "mean_pressure_nfm_Pa" || c == "mean_pressure_vol_nfm_Pa") return G < 300 ? 5.0 : p_at_high_G;
                                       if (c == "mean_sigma_nfm_11_Pa") return G <= 10 && nu >= 0.2 ? -1.0 : 10.0;
                                       return -3.0;
                                     });
     const Tables st = parse_tables("stats", stats_text({{"pressure_nfm_Pa", "LoAg", 5, 0.1}, {"pressure_nfm_Pa", "HiAg", p_at_high_G, 0.1},
+                                                        {"pressure_vol_nfm_Pa", "LoAg", 2, 0.1}, {"pressure_vol_nfm_Pa", "HiAg", p_at_high_G, 0.1},
                                                         {"sigma_nfm_22_Pa", "LoAg", -3, 0.1}, {"sigma_nfm_33_Pa", "LoAg", -3, 0.1},
                                                         {"sigma_nfm_22_Pa", "HiAg", -3, 0.1}, {"sigma_nfm_33_Pa", "HiAg", -3, 0.1},
                                                         {"J", "HiAg", 1.04, 0.001}}),
@@ -140,10 +147,11 @@ TEST(Claims, PressurisationEverywhereAndWhereTheMatrixPullsBack) {
   };
   const auto tensile = compare(paper, evidence(-30));
   EXPECT_EQ(find(tensile, "the matrix is pressurised").verdict, Verdict::fails);
-  EXPECT_NE(find(tensile, "the matrix is pressurised").ours.find("p > 0 in 15 of 30 cells, all at G <= 110 Pa"), std::string::npos)
+  EXPECT_NE(find(tensile, "the matrix is pressurised").ours.find("p > 0 in 15 of 30 cells (at G <= 110 Pa, 0 with J > 1), p_vol > 0 in 15"), std::string::npos)
       << find(tensile, "the matrix is pressurised").ours;
   EXPECT_EQ(find(tensile, "the matrix's lateral stress").verdict, Verdict::holds);
-  EXPECT_EQ(find(tensile, "negative sigma_11^nfm and pressure").verdict, Verdict::holds);
+  // Every negative sigma_11^nfm has compressive lateral stresses too: p > 0 follows.
+  EXPECT_EQ(find(tensile, "negative sigma_11^nfm and pressure").verdict, Verdict::implied);
   EXPECT_EQ(find(compare(paper, evidence(2)), "the matrix is pressurised").verdict, Verdict::holds);
 }
 
@@ -158,4 +166,84 @@ TEST(Claims, TheNegativeMatrixStressMustStayAtLowG) {
   EXPECT_EQ(find(compare(paper, grid(720)), "sigma_11^nfm over (G, nu_m)").verdict, Verdict::fails);    // also at high G
   EXPECT_EQ(find(compare(paper, grid(1e9)), "sigma_11^nfm over (G, nu_m)").verdict, Verdict::fails);    // ... and no zero contour
   EXPECT_EQ(find(compare(paper, grid(0)), "sigma_11^nfm over (G, nu_m)").verdict, Verdict::fails);      // nowhere negative
+}
+
+// "Minimal impact of nu_m at high G", for every stress, at every G from the threshold up, per current
+// volume and (the alternative) per reference volume, each from its own columns.
+TEST(Claims, StressesAgainstNuMAtEveryHighG) {
+  const Values paper = parse_values("paper.txt", kPaper);
+  const std::vector<std::string> columns = {"mean_sigma_nfm_11_Pa", "mean_sigma_col_11_Pa", "mean_sigma_tot_11_Pa",
+                                            "mean_sigmaV0_nfm_11_Pa", "mean_sigmaV0_col_11_Pa", "mean_sigmaV0_tot_11_Pa"};
+  auto grid = [&](double cauchy_at_1310, double v0_at_1310) {
+    return sweep_only(grid_text(kG, kNu, columns, [=](double G, double nu, const std::string& c) {
+      const bool v0 = c.find("V0") != std::string::npos;
+      const double width = G == 1 ? 40 : G < 300 ? 20 : G == 1310 ? (v0 ? v0_at_1310 : cauchy_at_1310) : 1;
+      return 100 + width * nu / 0.4;
+    }));
+  };
+  const auto good = compare(paper, grid(2, 50));
+  EXPECT_EQ(find(good, "stresses vs nu_m, per current volume").verdict, Verdict::holds);
+  EXPECT_EQ(find(good, "stresses vs nu_m, per reference volume (alternative)").verdict, Verdict::fails);
+  // Small at the first G above the threshold, large at the last: fails.
+  const auto bad = compare(paper, grid(50, 2));
+  EXPECT_EQ(find(bad, "stresses vs nu_m, per current volume").verdict, Verdict::fails);
+  EXPECT_NE(find(bad, "stresses vs nu_m, per current volume").note.find("Fails for sigma^nfm (1.25)"), std::string::npos)
+      << find(bad, "stresses vs nu_m, per current volume").note;
+  EXPECT_EQ(find(bad, "stresses vs nu_m, per reference volume (alternative)").verdict, Verdict::holds);
+}
+
+TEST(Claims, TheMatrixLateralStressMustBeCompressiveInEveryCell) {
+  const Values paper = parse_values("paper.txt", kPaper);
+  auto evidence = [](double lateral_at_one_cell) {
+    const std::string g = grid_text(kG, kNu, {"mean_sigma_nfm_22_Pa", "mean_sigma_nfm_33_Pa"}, [=](double G, double nu, const std::string&) {
+      return G == 1310 && nu == 0.4 ? lateral_at_one_cell : -3.0;
+    });
+    const Tables st = parse_tables("stats", stats_text({{"sigma_nfm_22_Pa", "LoAg", -3, 0.1}, {"sigma_nfm_33_Pa", "LoAg", -3, 0.1},
+                                                        {"sigma_nfm_22_Pa", "HiAg", -3, 0.1}, {"sigma_nfm_33_Pa", "HiAg", -3, 0.1}}),
+                                   "stats");
+    return Evidence{std::nullopt, st, parse_table("grid", g, "stats"), std::nullopt};
+  };
+  EXPECT_EQ(find(compare(paper, evidence(-1)), "the matrix's lateral stress").verdict, Verdict::holds);
+  EXPECT_EQ(find(compare(paper, evidence(0.5)), "the matrix's lateral stress").verdict, Verdict::fails);  // one cell of the sweep
+}
+
+// A negative sigma_11^nfm where p <= 0 fails; where the lateral stresses are not compressive the
+// coincidence is a real test (holds); where they are, it follows (by construction).
+TEST(Claims, NegativeMatrixStressAndPressure) {
+  const Values paper = parse_values("paper.txt", kPaper);
+  auto evidence = [](double p, double lateral) {
+    return sweep_only(grid_text(kG, kNu, {"mean_sigma_nfm_11_Pa", "mean_pressure_nfm_Pa", "mean_sigma_nfm_22_Pa", "mean_sigma_nfm_33_Pa"},
+                                [=](double G, double nu, const std::string& c) {
+                                  const bool negative = G <= 10 && nu >= 0.2;
+                                  if (c == "mean_sigma_nfm_11_Pa") return negative ? -1.0 : 5.0;
+                                  if (c == "mean_pressure_nfm_Pa") return negative ? p : -1.0;
+                                  return negative ? lateral : -2.0;
+                                }));
+  };
+  EXPECT_EQ(find(compare(paper, evidence(-0.1, -2)), "negative sigma_11^nfm and pressure").verdict, Verdict::fails);
+  EXPECT_EQ(find(compare(paper, evidence(0.3, 0.2)), "negative sigma_11^nfm and pressure").verdict, Verdict::holds);
+  EXPECT_EQ(find(compare(paper, evidence(0.3, -2)), "negative sigma_11^nfm and pressure").verdict, Verdict::implied);
+}
+
+TEST(Claims, TrendsInNuMAtEveryG) {
+  const Values paper = parse_values("paper.txt", kPaper);
+  auto grid = [](double G_rising) {
+    return sweep_only(grid_text(kG, kNu, {"mean_poisson", "mean_mean_fibre_stretch", "mean_lambda1"}, [=](double G, double nu, const std::string& c) {
+      if (c == "mean_lambda1") return 1.1;
+      const double sign = G == G_rising ? -1 : 1;
+      return c == "mean_poisson" ? 1 - sign * nu : 1.05 + sign * 0.01 * nu;
+    }));
+  };
+  EXPECT_EQ(find(compare(paper, grid(-1)), "Poisson's ratio, fibre stretch vs nu_m", 1).verdict, Verdict::holds);
+  EXPECT_EQ(find(compare(paper, grid(720)), "Poisson's ratio, fibre stretch vs nu_m", 1).verdict, Verdict::fails);  // one G against it
+}
+
+TEST(Claims, StrongInverseCorrelation) {
+  const Values paper = parse_values("paper.txt", std::string(kPaper) + "claim.correlation.r_max -0.7\n");
+  auto stats = [](double r) {
+    return Evidence{std::nullopt, std::nullopt, std::nullopt,
+                    parse_tables("s", "# fibnet stats 2\n# block pearson: r\nx\ty\tn\tr\tp\npoisson\tmean_fibre_stretch\t330\t" + fmt(r) + "\t1e-9\n# end\n", "stats")};
+  };
+  EXPECT_EQ(find(compare(paper, stats(-0.9)), "Poisson's ratio vs mean fibre stretch").verdict, Verdict::holds);
+  EXPECT_EQ(find(compare(paper, stats(-0.5)), "Poisson's ratio vs mean fibre stretch").verdict, Verdict::fails);
 }

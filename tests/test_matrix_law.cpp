@@ -99,3 +99,20 @@ TEST(MatrixOnlyRve, UniaxialStretchGivesPowerLaw) {
 }
 
 }  // namespace
+
+// Eq. 3 splits into a reaction (G / J)(B - I) and an isotropic pressure that resists the volume
+// change, sigma = (G / J)(B - I) - p_vol I: zero at J = 1, positive when compressed (J < 1).
+TEST(MatrixLaw, VolumetricPressureIsTheIsotropicPartOfEquationThree) {
+  for (double nu : {0.0, 0.1, 0.3, 0.49}) {
+    const MatrixLaw m(110, nu);
+    for (const Eigen::Vector3d& l : {Eigen::Vector3d(1.1, 0.8, 0.85), Eigen::Vector3d(1.1, 0.97, 0.98), Eigen::Vector3d(0.9, 1.2, 1.1)}) {
+      const double J = l.prod(), p = m.volumetric_pressure(l);
+      const Eigen::Vector3d s = m.cauchy(l);
+      for (int i = 0; i < 3; ++i) EXPECT_NEAR(s[i], 110 / J * (l[i] * l[i] - 1) - p, 1e-12 * std::max(110.0, std::abs(s[i])));
+      if (nu > 0) {
+        EXPECT_EQ(p > 0, J < 1) << "nu " << nu << " J " << J;
+      }
+    }
+    EXPECT_NEAR(m.volumetric_pressure(Eigen::Vector3d(1.1, 1 / std::sqrt(1.1), 1 / std::sqrt(1.1))), 0, 1e-12);  // J = 1
+  }
+}

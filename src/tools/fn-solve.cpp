@@ -176,6 +176,7 @@ Solution results(const po::variables_map& vm, const Files& files, const Network&
   s.add("B", vm["B"].as<double>());
   s.add("E_f_Pa", phys.fibre_modulus);
   s.add("fibre_radius_nm", phys.fibre_radius * 1e9);
+  s.add("side_given_um", phys.side_given * 1e6);
   s.add("G_star", rve.matrix_law().G);
   s.add("lambda1", m.lambda[0]);
   s.add("lambda2", m.lambda[1]);
@@ -195,6 +196,7 @@ Solution results(const po::variables_map& vm, const Files& files, const Network&
           s.add(prefix + std::string(names[k]) + "_" + std::to_string(i + 1) + std::to_string(j + 1) + "_Pa", (*tensors[k])(i, j) * scale);
   s.add("nfm_share", m.sigma_tot(axis, axis) != 0 ? m.sigma_nfm(axis, axis) / m.sigma_tot(axis, axis) : 0.0);
   s.add("pressure_nfm_Pa", m.pressure * unit);
+  s.add("pressure_vol_nfm_Pa", m.pressure_vol * unit);
   s.add("sigma_col_lateral_Pa", m.col_lateral * unit);
   s.add("mean_fibre_stretch", m.mean_stretch);
   s.add("tension_fraction", m.tension);
