@@ -16,6 +16,11 @@ namespace fibnet {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+std::string brief(double x) {  // a number in a message
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.2g", x);
+  return buf;
+}
 double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
 // Without the matrix (G = 0), a lateral stretch below SolverConstants::collapse ends the solve:
@@ -28,8 +33,9 @@ double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::
 // G = 0 collapses.)
 
 // The certificate (see newton.hpp): the inertia of H + sigma D, and when it is positive
-// definite, the smallest eigenvalue of Hs and the lateral stiffness at sigma and 100 sigma.
-Inertia certify(Factorisation& f, const SparseMatrix& H, const std::vector<int>& diag_slots, const SolverConstants& c) {
+// definite, the smallest eigenvalue of Hs, the lateral stiffness at sigma and 100 sigma, and
+// (given the gradient g) the lateral part of the Newton correction (H + sigma D)^-1 g.
+Inertia certify(Factorisation& f, const SparseMatrix& H, const std::vector<int>& diag_slots, const SolverConstants& c, const Eigen::VectorXd* g = nullptr) {
   Inertia in;
   const Eigen::Index n = H.rows();
   double big = 0;
@@ -71,6 +77,7 @@ Inertia certify(Factorisation& f, const SparseMatrix& H, const std::vector<int>&
   const Eigen::VectorXd z = y.cwiseQuotient(s);
   in.lambda_min = z.dot(A.selfadjointView<Eigen::Lower>() * z) - in.shift;
   in.lateral = lateral();
+  if (g) in.correction = f.solve(*g).tail(2).cwiseAbs().maxCoeff();
   // A free stretch has lateral ~ K sigma with K = O(1) (the stiffness-weighted share of the
   // interior in its null vector); far above that it is determined without the second shift.
   if (in.lateral < c.determined_lateral && (++in.factorisations, f.factorise(shifted(c.second_shift * in.shift))))
@@ -91,29 +98,47 @@ class Iteration {
     mu_ = mu0;  // a new load step (or a retry of a failed one) starts afresh
     mu_not_pd_ = 0;
     last_pd_ = true;
+    double least_u = std::numeric_limits<double>::infinity();  // the least u of the unresolved states (below)
+    int stalled = 0;  // unresolved states since u last fell
     for (int it = 0;; ++it) {
       if (!std::isfinite(E)) return why = "non-finite energy", Status::kNonFinite;
       res_.residual = rve_.residual(q, l1, g_);
+      bool unresolved = false;
       if (res_.residual < tolerance(q, l1)) {
-        // Converged: certify, and leave a saddle if it is one.
-        res_.inertia = certify(factor_, H_, rve_.diagonal_slots(), c_);
+        // Converged: certify, and leave a saddle if it is one. Where the floor is the bound,
+        // the answer must be resolved as well, else the iteration goes on (newton.hpp).
+        res_.inertia = certify(factor_, H_, rve_.diagonal_slots(), c_, &g_);
         res_.factorisations += res_.inertia.factorisations;
-        if (res_.inertia.negative == 0) return res_.energy = E, Status::kConverged;
-        if (res_.inertia.negative > 0 && res_.escapes < opt_.max_escapes && escape(q, l1, E)) {
+        const double strain = std::abs(l1 - 1), u = res_.inertia.correction;
+        unresolved = res_.inertia.negative == 0 && floor_binds_ && u > c_.resolution * strain;
+        if (unresolved) {
+          // Newton's steps shrink u until rounding dominates, where it only fluctuates: a few
+          // states without a new least u are at that limit.
+          if (u < least_u) least_u = u, stalled = 0;
+          why = "the strain " + brief(l1 - 1) + " is below what the tolerance resolves: with the residual at its rounding floor (" +
+                brief(res_.floor) + "), lambda_2 and lambda_3 are uncertain by " + brief(least_u) + ", " + brief(least_u / strain) +
+                " of the strain (resolved: below " + brief(c_.resolution) + "); smallest resolvable strain about " + brief(least_u / c_.resolution);
+          if (++stalled > c_.unresolved_stall) return Status::kUnresolved;
+        } else if (res_.inertia.negative == 0) {
+          return res_.energy = E, Status::kConverged;
+        } else if (res_.inertia.negative > 0 && res_.escapes < opt_.max_escapes && escape(q, l1, E)) {
           ++res_.escapes;
           E = assemble(q, l1);
           continue;
+        } else {
+          why = "converged to a saddle (" + std::to_string(res_.inertia.negative) + " eigenvalues below -" + fmt(res_.inertia.shift) + ") and could not leave it";
+          return Status::kSaddle;
         }
-        why = "converged to a saddle (" + std::to_string(res_.inertia.negative) + " eigenvalues below -" + fmt(res_.inertia.shift) + ") and could not leave it";
-        return Status::kSaddle;
       }
+      if (unresolved && it >= opt_.max_iterations) return Status::kUnresolved;
       if (it >= opt_.max_iterations) {
         why = "no convergence in " + std::to_string(opt_.max_iterations) + " iterations (residual " + fmt(res_.residual) + ")";
         return Status::kMaxIterations;
       }
       ++res_.iterations;
-      const Status s = step(q, l1, E, it, why);  // trial_: the accepted step
-      if (s != Status::kConverged) return s;
+      std::string failed;
+      const Status s = step(q, l1, E, it, failed);  // trial_: the accepted step
+      if (s != Status::kConverged) return unresolved ? Status::kUnresolved : (why = failed, s);
       q = trial_;
       E = assemble(q, l1);
       const Eigen::Vector3d l = rve_.stretches(q, l1);
@@ -201,14 +226,16 @@ class Iteration {
     mu_not_pd_ = mu_not_pd_ / 2 < c_.mu_min ? 0 : mu_not_pd_ / 2;
   }
 
-  // tol, relative to the largest fibre force where that exceeds E_f A (forces of hundreds, at
-  // large stretch and B, cannot balance to 1e-10 absolute in double precision), and never below
-  // what the residual resolves (Rve::residual_scale).
+  // The residual bound (newton.hpp): tol times the larger of the largest fibre force and the
+  // load's stress, the latter counted up to E_f A, and never below what the residual resolves
+  // (Rve::residual_scale). floor_binds_: the floor, not tol, is the bound.
   double tolerance(const Eigen::VectorXd& q, double l1) {
     const Rve::ResidualScale rs = rve_.residual_scale(q, l1);
     res_.floor = rs.floor;
     energy_noise_ = rs.energy_noise;
-    return res_.tolerance = std::max(opt_.tol * std::max(1.0, rs.max_force), rs.floor);
+    const double asked = opt_.tol * std::max(rs.max_force, std::min(1.0, rs.load));
+    floor_binds_ = rs.floor > asked;
+    return res_.tolerance = std::max(asked, rs.floor);
   }
 
   double assemble(const Eigen::VectorXd& q, double l1) {
@@ -297,6 +324,7 @@ class Iteration {
   SparseMatrix H_, A_;
   Eigen::VectorXd g_, gt_, d_, trial_;
   double energy_noise_ = 0;  // what energy_change() resolves at the current state
+  bool floor_binds_ = false;  // the residual bound is its rounding floor, not tol (tolerance())
   double mu_not_pd_ = 0;  // the largest recent shift at which H + mu S was not positive definite
   double mu_ = 0;  // the shift, carried from step to step and across load steps
   bool last_pd_ = true;  // whether the last factorisation found H + mu S positive definite
@@ -314,6 +342,7 @@ const char* status_name(Status s) {
     case Status::kNonFinite: return "nonfinite";
     case Status::kCollapsed: return "collapsed";
     case Status::kUndetermined: return "undetermined";
+    case Status::kUnresolved: return "unresolved";
   }
   return "?";
 }
@@ -352,7 +381,8 @@ NewtonResult solve(const Rve& rve, double lambda1, const NewtonOptions& opt, con
         continue;
       }
       res.status = s;  // the last failure is the one reported
-      if (++res.halvings > opt.max_halvings) break;
+      // (a shorter step does not resolve a strain better: it is no load step's failure)
+      if (s == Status::kUnresolved || ++res.halvings > opt.max_halvings) break;
       step *= 0.5;
     }
     if (at == lambda1) res.status = Status::kConverged;

@@ -8,12 +8,33 @@
 // rho > 0.75, mu x 2 if rho < 0.25; mu -> 0 gives Newton's quadratic convergence); otherwise
 // the step is shortened to d/2, d/4, d/8 under Armijo's condition before mu is raised (x 4)
 // and the matrix factorised again. Near convergence E changes by less than its rounding error, so there a step
-// is accepted if it shrinks the residual. Convergence: the residual (Rve::residual, natural
-// units: interior forces and the lateral stresses) below tol, times the largest fibre force
-// where that exceeds 1 (E_f A), and not below what the residual can resolve at all
-// (Rve::residual_scale: the rounding floor of the forces and of the matrix stress); a trial
-// step whose energy is not finite is shortened, like one that does not descend. A failed load
-// step is halved, and starts with mu afresh.
+// is accepted if it shrinks the residual. A trial step whose energy is not finite is
+// shortened, like one that does not descend. A failed load step is halved, and starts with mu
+// afresh.
+//
+// Convergence. The residual r (Rve::residual, natural units: the largest interior force and
+// the lateral stresses) must fall below
+//   bound = max(tol max(F_max, min(1, S)), floor),
+// F_max the largest fibre force, S = |sigma^tot_11| the stress the applied stretch produces at
+// the state (the load; Rve::ResidualScale::load), floor what the residual resolves at all
+// (Rve::residual_scale: the rounding of the forces and of the matrix stress). Every force and
+// stress of the problem is of the load's size, and of the size of the strain h = lambda_1 - 1
+// when that is small (S ~ 30 h on the paper's networks): a bound absolute in the force unit
+// E_f A accepts the starting guess at h = 1e-8 (a lone fibre in the matrix). So tol is relative to the load's scale below
+// E_f A, and absolute in E_f A above it (at the paper's lambda_1 = 1.1, S = 4.1 to 13: min(1, S) = 1),
+// and relative to F_max above that (forces of hundreds, at large stretch and B, cannot balance
+// to 1e-10 absolute in double precision).
+// Where the floor is the bound (floor > tol max(F_max, min(1, S)): small strains, or a floor
+// raised by fibre lengths that span decades), r says little about the answer: the floor is
+// the worst case of rounding at the stiffest nodes, where it moves nothing, while the same
+// residual at a soft node leaves its position, and the lateral stretches, far from the
+// equilibrium. The answer is then judged itself: the lateral part of the Newton correction
+// (H + sigma D)^-1 g, from the certificate's factorisation, is how far lambda_2 and lambda_3 are
+// from equilibrium to first order, their uncertainty u. Converged if u <= resolution |h|;
+// else the iteration goes on, and if u stops falling (no new least u in unresolved_stall
+// states, or no step accepted) before it is that small (rounding, ~ eps |x| / l0 in a fibre of
+// rest length l0, outweighs the strain's forces), the solve ends "unresolved": the strain is
+// below what the tolerance resolves, and u / resolution is a strain that it resolves.
 // The certificate (Inertia, below) says whether the equilibrium is stable. A converged saddle
 // is left along its direction of negative curvature and the iteration goes on; a saddle is
 // never reported as an equilibrium.
@@ -58,10 +79,15 @@ struct SolverConstants {
   double determined_lateral = 1e-4;  // a scaled lateral stiffness above it needs no second shift
   double second_shift = 100;         // the second shift, in units of sigma
   double determined_ratio = 0.1;     // lateral(sigma) / lateral(100 sigma) above it: determined
+  // Where the floor is the residual's bound, the lateral stretches' uncertainty (the Newton
+  // correction) must be below this fraction of the strain |lambda_1 - 1|: Poisson's ratio to
+  // ~1e-5 relative. (A lateral stretch is itself a double: at h = 1e-10, resolved to eps / h = 2e-6.)
+  double resolution = 1e-5;
+  int unresolved_stall = 4;  // states without a new least uncertainty: rounding's limit (unresolved)
 };
 
 struct NewtonOptions {
-  double tol = 1e-10;       // on the residual, natural units (relative to max |F| if > 1)
+  double tol = 1e-10;       // on the residual, natural units (relative to the load's scale: above)
   int max_iterations = 500; // per load step
   int load_steps = 1;       // initial number of equal steps from lambda_1 = 1
   int max_halvings = 12;    // of a failed load step
@@ -84,6 +110,7 @@ enum class Status {
   kNonFinite,            // "nonfinite": E, or a number of the result, is not finite
   kCollapsed,            // "collapsed": without matrix, the free faces close with E decreasing
   kUndetermined,         // "undetermined": a lateral stretch costs no energy (J, nu undefined)
+  kUnresolved,           // "unresolved": the strain is below what the tolerance resolves (above)
 };
 const char* status_name(Status s);
 
@@ -111,6 +138,7 @@ struct Inertia {
   double lateral = 0;              // smallest eigenvalue of the scaled Schur complement, at sigma
   double lateral_ratio = 1;        // that eigenvalue at sigma over that at 100 sigma
   int factorisations = 0;          // made for it: 1, or 2 with the second shift
+  double correction = 0;           // max |lateral part of (H + sigma D)^-1 g|, when solve() certifies
   bool stable() const { return negative == 0; }
   bool determined(const SolverConstants& c = {}) const { return lateral_ratio > c.determined_ratio; }
 };

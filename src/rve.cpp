@@ -221,18 +221,21 @@ Rve::ResidualScale Rve::residual_scale(const Eigen::VectorXd& q, double l1) cons
   // A fibre's force error, e_f = eps (|x_a| + |x_b|) k_f, adds up at each of its nodes, and
   // over the boundary fibres in the lateral stresses (lever arm |X| <= 1/2, times lambda / J).
   std::vector<double> node(net_.nodes(), 0.0);
-  double lateral = 0;
+  double lateral = 0, pull = 0;  // pull: dE/dlambda_1 at fixed q
   ResidualScale r;
   for (int f = 0; f < net_.size(); ++f) {
     const int ia = net_.fibres[f].a, ib = net_.fibres[f].b;
     const Eigen::Vector3d &a = x[ia], &b = x[ib];
-    const double lambda = (b - a).norm() / l0_[f];
-    const double F = std::abs(fibre_.force(lambda)), xab = a.cwiseAbs().maxCoeff() + b.cwiseAbs().maxCoeff();
+    const double length = (b - a).norm(), lambda = length / l0_[f], signed_force = fibre_.force(lambda);
+    const double F = std::abs(signed_force), xab = a.cwiseAbs().maxCoeff() + b.cwiseAbs().maxCoeff();
     const double e = eps * (xab * fibre_.stiffness(lambda) / l0_[f] + F);
     r.max_force = std::max(r.max_force, F);
     node[ia] += e, node[ib] += e;
     if (net_.boundary(ia) || net_.boundary(ib)) lateral += e;
     r.energy_noise += F * xab;
+    // dU/dx_b = F n = -dU/dx_a, and a boundary node's loaded coordinate is lambda_1 X.
+    const double axial = signed_force * (b[axis_] - a[axis_]) / length;
+    pull += ((net_.boundary(ib) ? net_.X[ib][axis_] : 0.0) - (net_.boundary(ia) ? net_.X[ia][axis_] : 0.0)) * axial;
   }
   double worst = 0;
   for (int i = 0; i < net_.nodes(); ++i)
@@ -241,6 +244,7 @@ Rve::ResidualScale Rve::residual_scale(const Eigen::VectorXd& q, double l1) cons
   r.floor = 2 * worst + 100 * eps * matrix_.G * (1 + 2 * std::abs(matrix_.beta));
   const double psi = matrix_.energy(l);
   r.energy_noise = 2 * eps * r.energy_noise + 4 * eps * (std::isfinite(psi) ? std::abs(psi) : 0.0);
+  r.load = std::abs(l1 / l.prod() * (pull + matrix_.gradient(l)[axis_]));
   return r;
 }
 

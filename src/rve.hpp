@@ -93,8 +93,12 @@ class Rve {
   // The same position errors make energy_change() uncertain by up to
   //   energy_noise = 2 eps sum_f |F_f| (|x_a| + |x_b|) + 4 eps |Psi|,
   // below which a change in E says nothing about whether a step descends.
+  // And the load: |sigma^tot| along the loaded axis, the stress the applied stretch produces
+  // at q, = (lambda_1 / J) |dE/dlambda_1| (the derivative at fixed q: the boundary nodes' pull
+  // on the loaded faces, and the matrix's), against which the solver judges the residual at
+  // small strains (newton.hpp).
   struct ResidualScale {
-    double max_force = 0, floor = 0, energy_noise = 0;
+    double max_force = 0, floor = 0, energy_noise = 0, load = 0;
   };
   ResidualScale residual_scale(const Eigen::VectorXd& q, double l1) const;
 

@@ -8,7 +8,7 @@ foreach(t fibre_law matrix_law voronoi clip rve factorisation mechanics newton n
 endforeach()
 
 # Pipeline checks: the tools as a user runs them.
-foreach(t bad_input guards determinism threads)
+foreach(t bad_input guards hostile determinism threads)
   add_test(NAME pipeline.${t} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/pipeline/${t}.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY})
 endforeach()
 add_test(NAME pipeline.warm_start COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/pipeline/warm_start.sh ${PROJECT_SOURCE_DIR})

@@ -2,7 +2,8 @@
 // is never certified, however the stiffnesses are scaled; a lateral stretch left free is
 // reported as undetermined; a network whose fibre lengths span 1e8 converges at the default
 // tolerance, to the same answer as the network without its tiny fibre; the counts of failed
-// factorisations that a solution's header reports are those of the solver's trace.
+// factorisations that a solution's header reports are those of the solver's trace; at small
+// strains the answer tends to the tangent (exactly 0.1 for a lone fibre in the matrix).
 #include <gtest/gtest.h>
 
 #include <sstream>
@@ -11,6 +12,9 @@
 #include "newton.hpp"
 #include "error.hpp"
 #include "stress.hpp"
+#include "units.hpp"
+
+#include <Eigen/SparseCholesky>
 
 using namespace fibnet;
 
@@ -169,6 +173,89 @@ TEST(RoundingFloor, FibreLengthsSpanning1e8ConvergeToTheUnsplitAnswer) {
   const Measures m0 = measure(plain, r0.q, 1.1), m = measure(rve, r.q, 1.1);
   EXPECT_NEAR(m.poisson, m0.poisson, 1e-6 * std::abs(m0.poisson));
   EXPECT_NEAR(m.sigma_tot(0, 0), m0.sigma_tot(0, 0), 1e-6 * std::abs(m0.sigma_tot(0, 0)));
+}
+
+// ---- small strains: the residual judged against the load's own scale (newton.hpp) ----------
+
+// SolverConstants::resolution: at small strains the lateral stretches are resolved to 1e-5 of
+// the strain, so Poisson's ratio to 1e-5.
+constexpr double kResolution = 1e-5;
+
+// The strain h = lambda_1 - 1 as the solver sees it (1 + h rounded), for h = 1e-3 ... 1e-10.
+std::vector<double> small_strains() {
+  std::vector<double> h;
+  for (double e = 1e-3; e > 5e-11; e /= 10) h.push_back((1 + e) - 1);
+  return h;
+}
+
+// A lone fibre along axis 1 in the matrix: the fibre pulls along axis 1 only, so the lateral
+// stretches are the matrix's alone, lambda_2 = lambda_3 = lambda_1^(-nu_m) exactly, and
+// nu(h) = (1 - (1 + h)^(-nu_m)) / h -> nu_m. The starting guess (nu = 0) and a residual
+// absolute in E_f A (nu 0.0917 at h = 1e-7) are both far from it.
+TEST(SmallStrain, ALoneFibreInTheMatrixGivesTheExactPoissonsRatio) {
+  for (double G : {0.01, 1.0, 100.0}) {
+    const Rve rve(lone_fibre(), FibreLaw{3.8}, MatrixLaw(G, 0.1));
+    for (double h : small_strains()) {
+      const NewtonResult r = solve(rve, 1 + h, NewtonOptions{});
+      ASSERT_TRUE(r.converged()) << "G " << G << ", h " << h << ": " << r.reason;
+      const double exact = -std::expm1(-0.1 * std::log1p(h)) / h;
+      EXPECT_NEAR(measure(rve, r.q, 1 + h).poisson, exact, kResolution) << "G " << G << ", h " << h;
+    }
+  }
+}
+
+// The tangent Poisson's ratio of a network: the linear response at the reference, H x = -b with
+// b = d(grad E)/d lambda_1 (central differences at the reference state; the slack network's
+// mechanisms regularised by 1e-12 D, to which b is orthogonal), nu_t = -(x_l2 + x_l3) / 2.
+double tangent_poisson(const Rve& rve) {
+  const Eigen::VectorXd q = rve.affine_state(1, 1, 1);
+  SparseMatrix H = rve.pattern();
+  Eigen::VectorXd g, up, down;
+  rve.evaluate(q, 1, &g, &H);
+  const double d = 1e-6;
+  rve.evaluate(q, 1 + d, &up, nullptr);
+  rve.evaluate(q, 1 - d, &down, nullptr);
+  for (int k : rve.diagonal_slots()) H.valuePtr()[k] += 1e-12 * std::abs(H.valuePtr()[k]) + 1e-300;
+  const Eigen::SimplicialLDLT<SparseMatrix, Eigen::Lower> ldlt(H);
+  const Eigen::VectorXd x = ldlt.solve(-(up - down) / (2 * d));
+  return -(x[rve.dofs() - 2] + x[rve.dofs() - 1]) / 2;
+}
+
+// A LoAg network of the reduced pipeline (seed 1, density 120, p = 2.5; G = 110 Pa): nu(1 + h)
+// tends to the tangent as h -> 0, nu(h) = nu_t + O(h) (here |slope| < 1), down to h = 1e-10,
+// where a residual absolute in E_f A returned 0.61 and the floor alone 0.89 at h = 1e-9.
+TEST(SmallStrain, AGroupNetworkTendsToItsTangentPoissonsRatio) {
+  const Network net = fixtures::rve_network(1, 120, 2.5);
+  const Physical phys;
+  const Rve rve(net, FibreLaw{3.8}, MatrixLaw(110 / phys.stress_unit(phys.side(net.total_length())), 0.1));
+  const double nu_t = tangent_poisson(rve);
+  ASSERT_GT(nu_t, 0.5);
+  for (double h : small_strains()) {
+    const NewtonResult r = solve(rve, 1 + h, NewtonOptions{});
+    ASSERT_TRUE(r.converged()) << "h " << h << ": " << r.reason;
+    EXPECT_NEAR(measure(rve, r.q, 1 + h).poisson, nu_t, h + kResolution) << "h " << h;
+    // --tol 1e-15 gives the same answer, to the same resolution
+    NewtonOptions tight;
+    tight.tol = 1e-15;
+    const NewtonResult t = solve(rve, 1 + h, tight);
+    ASSERT_TRUE(t.converged()) << "h " << h << ", tol 1e-15: " << t.reason;
+    EXPECT_NEAR(measure(rve, t.q, 1 + h).poisson, measure(rve, r.q, 1 + h).poisson, 2 * kResolution) << "h " << h;
+  }
+}
+
+// Far below what rounding resolves: refused, with the strain it can resolve, in a few
+// iterations and without halving the load step.
+TEST(SmallStrain, AStrainBelowTheResolutionIsRefused) {
+  const Network net = fixtures::rve_network(1, 120, 2.5);
+  const Physical phys;
+  const Rve rve(net, FibreLaw{3.8}, MatrixLaw(110 / phys.stress_unit(phys.side(net.total_length())), 0.1));
+  const NewtonResult r = solve(rve, 1 + 1e-14, NewtonOptions{});
+  EXPECT_EQ(r.status, Status::kUnresolved);
+  EXPECT_STREQ(status_name(r.status), "unresolved");
+  EXPECT_NE(r.reason.find("is below what the tolerance resolves"), std::string::npos) << r.reason;
+  EXPECT_NE(r.reason.find("smallest resolvable strain about "), std::string::npos) << r.reason;
+  EXPECT_LT(r.iterations, 50);
+  EXPECT_EQ(r.halvings, 0);
 }
 
 }  // namespace

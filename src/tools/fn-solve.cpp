@@ -248,6 +248,7 @@ int main(int argc, char** argv) {
   add_physical_options(tool.options, true);
   tool.enable_config();
   return tool.main(argc, argv, [&](const po::variables_map& vm) {
+    require(vm["lambda1"].as<double>() != 1, "lambda1", "must not be 1: no strain, and Poisson's ratio -(lambda_2 - 1) / (lambda_1 - 1) is 0/0");
     const Files files = run_files(vm);
     tool.check_files(files.inputs(), files.outputs());
     const NewtonOptions opt = solver_options(vm);

@@ -74,8 +74,8 @@ expect 2 "zero.net:7: zero-length fibre" "$O" -- "$BIN/fn-solve" --network "$W/z
 expect 2 "--nu-m: must be in \(-1, 0.4999\], got 0.5" "$O" -- "$BIN/fn-solve" --network "$W/rve.net" --output "$O" --nu-m 0.5
 expect 2 "--nu-m: must be in \(-1, 0.4999\], got 0.7" "$O" -- "$BIN/fn-solve" --network "$W/rve.net" --output "$O" --nu-m 0.7
 expect 2 "--G: must be in \[0, 1e\+10\], got -1" "$O" -- "$BIN/fn-solve" --network "$W/rve.net" --output "$O" --G -1
-expect 2 "--lambda1: must be in \(0, 10\]" "$O" -- "$BIN/fn-solve" --network "$W/rve.net" --output "$O" --lambda1 0
-expect 2 "--lambda1: must be in \(0, 10\]" "$O" -- "$BIN/fn-solve" --network "$W/rve.net" --output "$O" --lambda1 -1.1
+expect 2 "--lambda1: must be in \[0.1, 10\]" "$O" -- "$BIN/fn-solve" --network "$W/rve.net" --output "$O" --lambda1 0
+expect 2 "--lambda1: must be in \[0.1, 10\]" "$O" -- "$BIN/fn-solve" --network "$W/rve.net" --output "$O" --lambda1 -1.1
 expect 2 "--fibre-radius: must be in \(0, 10000\], got -35" "$O" -- "$BIN/fn-solve" --network "$W/rve.net" --output "$O" --fibre-radius -35
 expect 2 "--fibre-modulus: must be in \(0, 1e\+15\], got 0" "$O" -- "$BIN/fn-solve" --network "$W/rve.net" --output "$O" --fibre-modulus 0
 expect 2 "--B: must be in \[0, 200\]" "$O" -- "$BIN/fn-solve" --network "$W/rve.net" --output "$O" --B -1
