@@ -6,6 +6,8 @@
 #include <cmath>
 #include <filesystem>
 #include <iostream>
+#include <map>
+#include <climits>
 #include <unistd.h>
 
 #include "error.hpp"
@@ -129,7 +131,7 @@ Header Tool::header(const std::string& kind, const po::variables_map& vm) const 
   // The inputs' SHA-256 (of a list of files: of their sha256sum lines).
   if (hashes_.empty())
     for (const auto& [option, paths] : inputs_)
-      hashes_.emplace_back("input_sha256." + option, paths.size() == 1 ? sha256_file(paths[0])
+      hashes_.emplace_back("input_sha256." + option, paths.size() == 1 ? sha256_input(paths[0])
                                                                         : sha256_files(paths) + " (" + std::to_string(paths.size()) + " files)");
   for (const auto& kv : hashes_) h.items.push_back(kv);
   return h;
@@ -194,12 +196,28 @@ void check_run_files(const std::vector<RunFile>& inputs, const std::vector<RunFi
         throw InputError("--" + o.option + ": '" + o.path + "' is also the output --" + outputs[j].option);
     std::error_code ec;
     const fs::path p = resolved(o.path);
-    if (fs::is_directory(p, ec)) throw InputError("--" + o.option + ": '" + o.path + "' is a directory");
+    // An output replaces its target by renaming a new file over it: a device, a FIFO or a
+    // socket would be replaced (as root, /dev/null), not written. Only a regular file, or none.
+    const fs::file_status st = fs::status(p, ec);
+    if (fs::exists(st) && !fs::is_regular_file(st)) {
+      const char* kind = fs::is_directory(st) ? "a directory" : fs::is_character_file(st) ? "a character device"
+                       : fs::is_block_file(st) ? "a block device" : fs::is_fifo(st) ? "a FIFO" : fs::is_socket(st) ? "a socket" : "not a regular file";
+      throw InputError("--" + o.option + ": '" + o.path + "' is " + kind + ": an output is a regular file, written under a temporary name and renamed over it");
+    }
     const fs::path dir = p.parent_path();
     if (!fs::is_directory(dir, ec))
       throw InputError("--" + o.option + ": '" + o.path + "': directory '" + dir.string() + "' does not exist");
     if (::access(dir.c_str(), W_OK | X_OK) != 0)
       throw InputError("--" + o.option + ": '" + o.path + "': directory '" + dir.string() + "' is not writable");
+    // The temporary's name must fit the directory, or the output would fail after the work.
+    const long name_max = ::pathconf(dir.c_str(), _PC_NAME_MAX);
+    const std::string tmp = AtomicFile::temporary(o.path), tmp_name = fs::path(tmp).filename().string();
+    const size_t longest = name_max > 0 ? name_max : NAME_MAX;
+    if (tmp_name.size() > longest)
+      throw InputError("--" + o.option + ": '" + o.path + "': its temporary '" + tmp_name + "' (" + std::to_string(tmp_name.size()) +
+                       " bytes) is longer than a name in its directory may be (" + std::to_string(longest) + " bytes)");
+    if (tmp.size() >= PATH_MAX)
+      throw InputError("--" + o.option + ": '" + o.path + "': its temporary's path is longer than a path may be (" + std::to_string(PATH_MAX - 1) + " bytes)");
   }
 }
 

@@ -73,8 +73,10 @@ bool valid_label(const std::string& s);
 
 // The files of one run, checked before anything is read or written: an output that names an
 // input or another output (the same file after resolving links, '.' and '..'; hard links by
-// identity) is refused, and so is an output that is a directory or whose directory does not
-// exist or cannot be written. Throws InputError naming the option (exit 2).
+// identity) is refused, and so is an output that exists and is not a regular file (a
+// directory, a device, a FIFO, a socket), whose directory does not exist or cannot be written,
+// or whose temporary (AtomicFile::temporary) is a longer name than the directory allows.
+// Throws InputError naming the option (exit 2).
 void check_run_files(const std::vector<RunFile>& inputs, const std::vector<RunFile>& outputs);
 
 }  // namespace fibnet

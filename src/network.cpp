@@ -23,9 +23,9 @@ long count_line(LineReader& in, const char* key) {
       errno = 0;
       long n = std::strtol(v.c_str(), &end, 10);
       if (end == v.c_str() || *end != '\0' || n < 0 || errno == ERANGE) in.fail(std::string("bad count '") + v + "'");
-      // Each entry is a line of its own: a count beyond the lines left is a truncated file.
-      if (static_cast<size_t>(n) > in.remaining())
-        in.fail(std::string("truncated: '# ") + key + " = " + v + "' but only " + std::to_string(in.remaining()) + " lines follow");
+      // Each entry is a line of its own, of at least 6 bytes ("0 1 2\n"): a larger count is no file's.
+      if (static_cast<size_t>(n) > in.limits().bytes / 6)
+        in.fail(std::string("'# ") + key + " = " + v + "': more lines than a file of at most " + std::to_string(in.limits().bytes) + " bytes holds");
       return n;
     }
     if (s[0] != '#') in.fail(std::string("expected '# ") + key + " = <count>' before data");
@@ -41,7 +41,7 @@ void expect_data(LineReader& in, std::vector<std::string>& t, long i, long n, co
     if (s[a] == '#') {
       // Comments (such as the '# columns' line) may stand anywhere; a count or the end may not.
       std::string k, v;
-      bool structural = s.rfind("# end", 0) == 0 || (parse_header_item(s, k, v) && (k == "nodes" || k == "fibres"));
+      bool structural = s == "# end" || (parse_header_item(s, k, v) && (k == "nodes" || k == "fibres"));
       if (!structural) continue;
       in.fail("truncated: " + std::string(what) + " block has " + std::to_string(i) + " of " +
               std::to_string(n) + " lines");
@@ -92,8 +92,7 @@ Network parse(LineReader& in, const std::string& path) {
   if (first != "# fibnet network 1") in.fail("unsupported network format version: '" + first + "'");
 
   std::vector<std::string> t;
-  const long n = count_line(in, "nodes");
-  net.X.reserve(n);
+  const long n = count_line(in, "nodes");  // (no reserve: memory follows the lines that are there)
   for (long i = 0; i < n; ++i) {
     expect_data(in, t, i, n, "node");
     if (t.size() != 5) in.fail("node line needs 5 columns (id x y z face), has " + std::to_string(t.size()));

@@ -14,6 +14,7 @@
 #include <unistd.h>
 
 #include "error.hpp"
+#include "textio.hpp"
 
 namespace fibnet {
 
@@ -63,9 +64,14 @@ std::string sha256_file(const std::string& path) {
   return hex(d, sizeof d);
 }
 
+std::string sha256_input(const std::string& path) {
+  const std::string read = sha256_as_read(path);
+  return read.empty() ? sha256_file(path) : read;
+}
+
 std::string sha256_files(const std::vector<std::string>& paths) {
   std::string lines;
-  for (const auto& p : paths) lines += sha256_file(p) + "  " + p + "\n";
+  for (const auto& p : paths) lines += sha256_input(p) + "  " + p + "\n";
   sha256_ctx ctx;
   sha256_init(&ctx);
   sha256_update(&ctx, lines.size(), reinterpret_cast<const uint8_t*>(lines.data()));

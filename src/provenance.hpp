@@ -18,7 +18,11 @@ std::string library_versions();
 
 // The SHA-256 of a file's bytes, in hex (nettle); throws InputError if it cannot be read.
 std::string sha256_file(const std::string& path);
-// The SHA-256 of a list of files: of their "<sha256>  <path>" lines (sha256sum's format).
+// The SHA-256 of an input as the tool read it: of the bytes its parser consumed, in that pass
+// (sha256_as_read: a pipe, or a file replaced since, records what was parsed); of the file as
+// it is now only if the tool did not read it to its end.
+std::string sha256_input(const std::string& path);
+// The SHA-256 of a list of inputs: of their "<sha256_input>  <path>" lines (sha256sum's format).
 std::string sha256_files(const std::vector<std::string>& paths);
 
 }  // namespace fibnet

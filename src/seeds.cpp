@@ -47,6 +47,10 @@ Points parse(LineReader& in) {
   std::vector<std::string> t;
   Points p;
   while (in.next(t)) {
+    // '# points = N' comes before the points: no more are read.
+    const auto declared = in.header().find("points");
+    if (declared == in.header().end()) in.fail("a point line before '# points = <count>'");
+    if (static_cast<long>(p.size()) >= in.to_long(declared->second, "points")) in.fail("more point lines than '# points = " + declared->second + "'");
     if (t.size() != 3) in.fail("point line needs 3 columns (x y z), has " + std::to_string(t.size()));
     p.emplace_back(in.to_double(t[0], "x"), in.to_double(t[1], "y"), in.to_double(t[2], "z"));
   }

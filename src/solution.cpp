@@ -1,10 +1,15 @@
 #include "solution.hpp"
 
 #include <set>
+#include <stdexcept>
 
 namespace fibnet {
 
 void write_solution(const std::string& path, const Solution& s, const Header& header) {
+  // Each value is one token (text is written encode_token'd): what a line holds, a reader reads.
+  for (const auto& [k, v] : s.fields)
+    if (split(v) != std::vector<std::string>{v})
+      throw std::logic_error("write_solution: the value of '" + k + "' is not one token: '" + encode_token(v) + "'");
   AtomicFile out(path);
   header.write(out);
   out.printf("# columns = key value\n");

@@ -10,6 +10,7 @@
 // Fields whose name starts with "time_" are wall-clock measurements: the only content that
 // differs between two runs of the same input.
 #pragma once
+#include <cmath>
 #include <string>
 #include <utility>
 #include <vector>
@@ -20,8 +21,14 @@ namespace fibnet {
 
 struct Solution {
   std::vector<std::pair<std::string, std::string>> fields;
+  // The fields added as numbers whose value is not finite, by name. A text field (a path, a
+  // label) is not a number, whatever it reads as ("infarct.net", "nano"): only the type says.
+  std::vector<std::string> non_finite;
   void add(const std::string& key, const std::string& value) { fields.emplace_back(key, value); }
-  void add(const std::string& key, double value) { fields.emplace_back(key, fmt(value)); }
+  void add(const std::string& key, double value) {
+    if (!std::isfinite(value)) non_finite.push_back(key);
+    fields.emplace_back(key, fmt(value));
+  }
 };
 
 void write_solution(const std::string& path, const Solution& s, const Header& header);

@@ -24,10 +24,17 @@ State parse(LineReader& in) {
   std::vector<std::string> t;
   std::string line;
   bool ended = false;
+  long declared = -1;  // '# nodes = N', which comes before the node lines: no more are read
   while (in.raw(line)) {
     if (line == "# end") { ended = true; continue; }
-    if (line.find_first_not_of(" \t") == std::string::npos || line[0] == '#') continue;
+    if (line.empty() || line[0] == '#') continue;
     if (ended) in.fail("content after '# end'");
+    if (declared < 0) {
+      const auto it = in.header().find("nodes");
+      if (it == in.header().end()) in.fail("a node line before '# nodes = <count>'");
+      declared = in.to_long(it->second, "nodes");
+    }
+    if (static_cast<long>(s.x.size()) >= declared) in.fail("more node lines than '# nodes = " + std::to_string(declared) + "'");
     t = split(line);
     if (t.size() != 4) in.fail("a node line is 'id x y z', found " + std::to_string(t.size()) + " tokens");
     if (in.to_long(t[0], "node id") != static_cast<long>(s.x.size()))

@@ -13,27 +13,35 @@
 #include <sstream>
 #include <unistd.h>
 
+#include <nettle/sha2.h>
+
 #include "error.hpp"
 
 namespace fibnet {
 
+// Negative zero is written 0: the same number, and one spelling of it (a lateral stretch of
+// exactly 1 gives Poisson's ratio -0 / h).
 std::string fmt(double x) {
+  if (x == 0) x = 0;
   char buf[40];
   std::snprintf(buf, sizeof buf, "%.17g", x);
   return buf;
 }
 
 std::string shortest(double x) {
+  if (x == 0) x = 0;  // (as fmt)
   char buf[40];
   const auto r = std::to_chars(buf, buf + sizeof buf, x);
   return std::string(buf, r.ptr);
 }
 
 namespace {
+// spaces: every space, else only a leading or trailing one (which a reader trims).
 std::string percent_encode(const std::string& s, bool spaces) {
   std::string out;
-  for (unsigned char c : s) {
-    if (c == '%' || c < ' ' || (spaces && c == ' ') || c == 0x7f) {
+  for (size_t i = 0; i < s.size(); ++i) {
+    const unsigned char c = s[i];
+    if (c == '%' || c < ' ' || (c == ' ' && (spaces || i == 0 || i + 1 == s.size())) || c == 0x7f) {
       char buf[4];
       std::snprintf(buf, sizeof buf, "%%%02X", c);
       out += buf;
@@ -81,7 +89,7 @@ void register_temporary(const std::string& tmp) {
   std::call_once(installed, [] {
     // A signal that was ignored when the process started (SIGINT in a background job, SIGHUP
     // under nohup) stays ignored.
-    for (int sig : {SIGINT, SIGTERM, SIGHUP})
+    for (int sig : {SIGINT, SIGTERM, SIGHUP, SIGXFSZ})
       if (std::signal(sig, remove_temporaries_and_die) == SIG_IGN) std::signal(sig, SIG_IGN);
   });
   std::lock_guard<std::mutex> lock(g_temporaries_mutex);
@@ -103,10 +111,10 @@ void unregister_temporary(const std::string& tmp) {
 }
 }  // namespace
 
+std::string AtomicFile::temporary(const std::string& path) { return path + ".tmp." + std::to_string(::getpid()); }
+
 AtomicFile::AtomicFile(std::string path) : path_(std::move(path)) {
-  // The temporary lives beside the target (same file system, so rename is atomic) and carries
-  // the pid, so that concurrent make -j jobs never share one.
-  tmp_ = path_ + ".tmp." + std::to_string(::getpid());
+  tmp_ = temporary(path_);
   register_temporary(tmp_);
   f_ = std::fopen(tmp_.c_str(), "w");
   if (!f_) {
@@ -168,45 +176,105 @@ bool parse_header_item(const std::string& line, std::string& key, std::string& v
   if (line.empty() || line[0] != '#') return false;
   auto eq = line.find(" = ");
   if (eq == std::string::npos) return false;
-  auto trim = [](std::string s) {
-    size_t a = s.find_first_not_of(" \t#"), b = s.find_last_not_of(" \t\r");
+  auto trim = [](const std::string& s, const char* leading) {
+    size_t a = s.find_first_not_of(leading), b = s.find_last_not_of(" \t\r");
     return a == std::string::npos ? std::string() : s.substr(a, b - a + 1);
   };
-  key = trim(line.substr(0, eq));
-  value = decode_token(trim(line.substr(eq + 3)));
+  key = trim(line.substr(0, eq), " \t#");
+  value = decode_token(trim(line.substr(eq + 3), " \t"));  // (a value may start with '#')
   return !key.empty();
 }
 
-LineReader::LineReader(const std::string& path) : path_(path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path + ": cannot open: " + std::strerror(errno));
-  std::string s;
-  while (std::getline(in, s)) add(std::move(s));
-  if (in.bad()) throw InputError(path + ": read error");
+namespace {
+std::mutex g_read_mutex;
+std::map<std::string, std::string>& g_read_hashes() {
+  static std::map<std::string, std::string> m;
+  return m;
+}
+}  // namespace
+
+std::string sha256_as_read(const std::string& path) {
+  std::lock_guard<std::mutex> lock(g_read_mutex);
+  const auto it = g_read_hashes().find(path);
+  return it == g_read_hashes().end() ? std::string() : it->second;
 }
 
-void LineReader::add(std::string s) {
-  if (lines_.empty() && s.rfind("\xEF\xBB\xBF", 0) == 0) s.erase(0, 3);  // UTF-8 byte-order mark
-  if (!s.empty() && s.back() == '\r') s.pop_back();                      // CRLF line end
-  if (s.find('\0') != std::string::npos)
-    throw InputError(path_ + ":" + std::to_string(lines_.size() + 1) + ": binary data (NUL byte)");
-  lines_.push_back(std::move(s));
-}
-
-LineReader::LineReader(const std::string& path, const std::string& text) : path_(path) {
-  size_t a = 0;
-  while (a < text.size()) {
-    size_t b = text.find('\n', a);
-    if (b == std::string::npos) b = text.size();
-    add(text.substr(a, b - a));
-    a = b + 1;
+struct LineReader::Hash {
+  sha256_ctx ctx;
+  Hash() { sha256_init(&ctx); }
+  void add(const char* p, size_t n) { sha256_update(&ctx, n, reinterpret_cast<const uint8_t*>(p)); }
+  std::string hex() {
+    uint8_t d[SHA256_DIGEST_SIZE];
+    sha256_digest(&ctx, sizeof d, d);
+    static const char* digits = "0123456789abcdef";
+    std::string s;
+    for (uint8_t b : d) s += digits[b >> 4], s += digits[b & 15];
+    return s;
   }
+};
+
+LineReader::LineReader(const std::string& path, Limits limits) : path_(path), limits_(limits), hash_(new Hash) {
+  file_ = std::fopen(path.c_str(), "rb");
+  if (!file_) throw InputError(path + ": cannot open: " + std::strerror(errno));
+}
+
+LineReader::LineReader(const std::string& path, const std::string& text, Limits limits)
+    : path_(path), limits_(limits), text_(&text), hash_(new Hash) {}
+
+LineReader::~LineReader() {
+  if (file_) std::fclose(file_);
+}
+
+// The next chunk of the file (or of the text: the same path through the reader).
+bool LineReader::fill() {
+  buf_.erase(0, at_);
+  at_ = 0;
+  char chunk[1 << 16];
+  size_t n;
+  if (file_) {
+    n = std::fread(chunk, 1, sizeof chunk, file_);
+    if (n == 0 && std::ferror(file_)) fail_at(line_no_, std::string("read error: ") + std::strerror(errno));
+  } else {
+    n = text_->copy(chunk, sizeof chunk, bytes_);
+  }
+  if (n == 0) return false;
+  if ((bytes_ += n) > limits_.bytes)
+    fail_at(line_no_ + 1, "the file is larger than " + std::to_string(limits_.bytes) + " bytes, the most a fibnet file may be");
+  hash_->add(chunk, n);
+  buf_.append(chunk, n);
+  return true;
+}
+
+bool LineReader::read_line(std::string& s) {
+  if (end_) return false;
+  size_t searched = 0, lf;  // searched: bytes after at_ known to hold no LF
+  while ((lf = buf_.find('\n', at_ + searched)) == std::string::npos) {
+    searched = buf_.size() - at_;
+    if (searched > limits_.line) break;
+    if (!fill()) break;  // (fill() drops the bytes before at_: at_ becomes 0)
+  }
+  const size_t stop = lf == std::string::npos ? buf_.size() : lf;
+  if (stop - at_ > limits_.line) fail_at(line_no_ + 1, "a line longer than " + std::to_string(limits_.line) + " bytes");
+  if (lf == std::string::npos && stop == at_) {  // the end
+    end_ = true;
+    if (file_) {  // (a text in memory is no file)
+      std::lock_guard<std::mutex> lock(g_read_mutex);
+      g_read_hashes().emplace(path_, hash_->hex());
+    }
+    return false;
+  }
+  s.assign(buf_, at_, stop - at_);
+  at_ = lf == std::string::npos ? stop : lf + 1;
+  return true;
 }
 
 bool LineReader::raw(std::string& line) {
-  if (pos_ >= lines_.size()) return false;
-  line = lines_[pos_++];
-  line_no_ = static_cast<int>(pos_);
+  if (!read_line(line)) return false;
+  ++line_no_;
+  if (line_no_ == 1 && line.rfind("\xEF\xBB\xBF", 0) == 0) line.erase(0, 3);  // UTF-8 byte-order mark
+  if (line.find('\0') != std::string::npos) fail("binary data (NUL byte)");
+  const size_t end = line.find_last_not_of(" \t\r");  // CRLF line ends, trailing blanks
+  line.erase(end == std::string::npos ? 0 : end + 1);
   std::string k, v;
   if (parse_header_item(line, k, v)) header_[k] = v;
   return true;

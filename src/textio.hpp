@@ -7,12 +7,14 @@
 #pragma once
 #include <cstdio>
 #include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
 namespace fibnet {
 
 // %.17g: the shortest printf format that round-trips every double (the data columns).
+// Negative zero is written "0" by both.
 std::string fmt(double x);
 // The shortest decimal that reads back to the same double (std::to_chars): header values,
 // where people read them (param.B = 3.8, not 3.7999999999999998).
@@ -22,18 +24,25 @@ std::string shortest(double x);
 // summary's run name): '%', whitespace and control characters are written %XX (two hex
 // digits), so that a path with a space or a newline stays one token and cannot inject a line.
 // Header values (the rest of a '# key = value' line) keep their spaces: encode_value writes
-// only '%' and control characters (a newline would start a forged header line) as %XX.
-// decode_token undoes either.
+// only '%', control characters (a newline would start a forged header line) and a leading or
+// trailing space (which the reader trims) as %XX. decode_token undoes either. A text value that
+// travels from a header into a file's data (a network's seed into a solution) is encode_token'd
+// there: one token, whatever the header held.
+
 std::string encode_token(const std::string& s);
 std::string encode_value(const std::string& s);
 std::string decode_token(const std::string& s);
 
 // An output file that appears under its name only when commit() succeeds. Its temporary is
-// removed when the object dies, and also on SIGINT, SIGTERM or SIGHUP (a handler installed
-// with the first AtomicFile unlinks every live temporary, then lets the signal kill the process).
+// removed when the object dies, and also on SIGINT, SIGTERM, SIGHUP or SIGXFSZ (a file size
+// limit, ulimit -f, reached while writing): a handler installed with the first AtomicFile
+// unlinks every live temporary, then lets the signal kill the process.
 class AtomicFile {
  public:
   explicit AtomicFile(std::string path);
+  // The temporary of an output path: beside it (rename is atomic within a file system), with
+  // the pid, so that concurrent make -j jobs never share one.
+  static std::string temporary(const std::string& path);
   ~AtomicFile();  // removes the temporary file unless committed
   AtomicFile(const AtomicFile&) = delete;
   AtomicFile& operator=(const AtomicFile&) = delete;
@@ -61,13 +70,31 @@ struct Header {
 };
 
 // Line-by-line reader that knows where it is, for error messages "file:line: what". Lines may
-// end in LF or CRLF (the CR is dropped), and a UTF-8 byte-order mark before the first line is
-// skipped: files edited on Windows read as the same file.
+// end in LF or CRLF (the CR is dropped), a UTF-8 byte-order mark before the first line is
+// skipped, and trailing blanks (spaces, tabs) are dropped from every line: files edited on
+// Windows or by hand read as the same file, and a marker ("# end") matches exactly.
+// The file is read as the parser asks for lines, in one pass, with limits: a line longer than
+// Limits::line or a file larger than Limits::bytes is refused ("file:line: ..."), so that what
+// it holds in memory is what the parser keeps (bounded by the counts the file declares), not
+// what a source offers (an endless FIFO). The bytes read are hashed as they are read: a file
+// read to its end records its SHA-256 (sha256_as_read), the record of the input being the
+// bytes that were parsed, whatever the file is or becomes (a pipe, a file replaced later).
+struct ReadLimits {
+  // A --list of 1e5 paths on one line is ~6 MB; 256 MiB is 40 times the largest network of
+  // the studies (1e5 fibres, ~6 MB), and one that large would need far more memory to solve.
+  size_t line = size_t(16) << 20;
+  size_t bytes = size_t(256) << 20;
+};
 class LineReader {
  public:
-  explicit LineReader(const std::string& path);  // throws InputError if unreadable
+  using Limits = ReadLimits;
+  explicit LineReader(const std::string& path, Limits limits = {});  // throws InputError if unreadable
   // The same over text in memory, named path in messages (for tests and the fuzzer).
-  LineReader(const std::string& path, const std::string& text);
+  LineReader(const std::string& path, const std::string& text, Limits limits = {});
+  LineReader(const std::string& path, std::string&& text, Limits limits = {}) = delete;  // (read where it lies)
+  ~LineReader();
+  LineReader(const LineReader&) = delete;
+  LineReader& operator=(const LineReader&) = delete;
 
   // Next line that is neither blank nor a comment, split on whitespace; false at end of file.
   bool next(std::vector<std::string>& tokens);
@@ -77,8 +104,8 @@ class LineReader {
 
   const std::map<std::string, std::string>& header() const { return header_; }
   int line_number() const { return line_no_; }
-  size_t remaining() const { return lines_.size() - pos_; }
   const std::string& path() const { return path_; }
+  const Limits& limits() const { return limits_; }
   [[noreturn]] void fail(const std::string& what) const;   // at the current line
   [[noreturn]] void fail_at(int line, const std::string& what) const;
 
@@ -86,13 +113,25 @@ class LineReader {
   long to_long(const std::string& token, const char* what) const;
 
  private:
-  void add(std::string line);  // one line as read: BOM, CR and NUL handled here
+  bool read_line(std::string& s);  // the next line as read, without its LF; false at the end
+  bool fill();                     // more bytes into buf_; false at the end of the source
   std::string path_;
-  std::vector<std::string> lines_;
-  size_t pos_ = 0;
+  Limits limits_;
+  std::FILE* file_ = nullptr;      // the source: a file, or
+  const std::string* text_ = nullptr;  // a text in memory (the caller's, alive while read)
+  std::string buf_;                // what has been read and not yet consumed
+  size_t at_ = 0;                  // in buf_
+  size_t bytes_ = 0;               // read from the source so far
+  bool end_ = false;
   int line_no_ = 0;
   std::map<std::string, std::string> header_;
+  struct Hash;
+  std::unique_ptr<Hash> hash_;
 };
+
+// The SHA-256 (hex) of the bytes a LineReader read of this path, in the pass that parsed them,
+// if it read the file to its end; "" otherwise. By the path as given.
+std::string sha256_as_read(const std::string& path);
 
 // "key = value" from a '#' comment line, or false.
 bool parse_header_item(const std::string& line, std::string& key, std::string& value);

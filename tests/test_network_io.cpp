@@ -1,13 +1,22 @@
 // The network format: exact round trip, and every malformed input rejected with file and line.
+// The reader every format shares (LineReader): markers matched exactly, trailing blanks dropped,
+// bounded lines and files, the bytes read hashed as they are read; header values that stay what
+// they were through a file.
 #include <gtest/gtest.h>
 
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <thread>
+#include <sys/stat.h>
 
 #include "error.hpp"
 #include "fixtures.hpp"
 #include "network.hpp"
+#include "provenance.hpp"
+#include "solution.hpp"
+#include "state.hpp"
 
 using namespace fibnet;
 
@@ -109,6 +118,143 @@ TEST(NetworkIo, PartNotConnectedToTheBoundaryIsRejected) {
       "# fibres = 2\n0 0 1\n1 2 3\n# end\n";
   const std::string e = error_of(g);
   EXPECT_NE(e.find("not connected to the boundary"), std::string::npos) << e;
+}
+
+// "# end" is a marker, matched exactly (trailing blanks aside): a comment that begins like it,
+// inside a block, is a comment; trailing blanks on any line change nothing.
+TEST(LineReader, MarkersMatchExactlyAndTrailingBlanksAreDropped) {
+  const std::string g = kGood;
+  EXPECT_EQ(error_of(replace(g, "1 0 0 0 0\n", "# end of the -x face\n1 0 0 0 0\n")), "");
+  EXPECT_EQ(error_of(replace(g, "# end\n", "# end \t\n")), "");
+  std::string blanks;
+  for (size_t a = 0, b; a < g.size(); a = b + 1) b = g.find('\n', a), blanks += g.substr(a, b - a) + " \t \r\n";
+  EXPECT_EQ(error_of(blanks), "");
+  const Network x = parse_network("x", blanks), y = parse_network("y", g);
+  EXPECT_EQ(x.X, y.X);
+  EXPECT_EQ(error_of(replace(g, "# end\n", "# ended\n")).find("truncated: missing '# end'") != std::string::npos, true);
+}
+
+// A line longer than the limit, and a file larger than it, are refused with their line; so is a
+// count that no file within the limit could hold, before anything is allocated for it.
+TEST(LineReader, LinesAndFilesAreBounded) {
+  ReadLimits small;
+  small.line = 100, small.bytes = 1000;
+  const std::string text = "# fibnet network 1\n" + std::string(200, 'x') + "\n";
+  std::string line;
+  try {
+    LineReader in("t", text, small);
+    while (in.raw(line)) {}
+    ADD_FAILURE() << "a long line was read";
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(), "t:2: a line longer than 100 bytes");
+  }
+  std::string many;
+  for (int i = 0; i < 200; ++i) many += "# comment\n";
+  try {
+    LineReader in("t", many, small);
+    while (in.raw(line)) {}
+    ADD_FAILURE() << "a large file was read";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("the file is larger than 1000 bytes"), std::string::npos) << e.what();
+  }
+  // An endless source, a FIFO fed forever by another thread: the limit ends the read.
+  const std::string fifo = temp_path("endless.fifo");
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  std::thread writer([&] {
+    std::FILE* f = std::fopen(fifo.c_str(), "w");
+    while (f && std::fputs("# a comment, for ever\n", f) >= 0) {}
+    if (f) std::fclose(f);
+  });
+  std::signal(SIGPIPE, SIG_IGN);
+  try {
+    LineReader in(fifo, small);
+    while (in.raw(line)) {}
+    ADD_FAILURE() << "an endless FIFO was read to its end";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("the file is larger than 1000 bytes"), std::string::npos) << e.what();
+  }
+  writer.join();
+  std::remove(fifo.c_str());
+  const std::string e = error_of(replace(kGood, "# nodes = 3", "# nodes = 99999999999999"));
+  EXPECT_NE(e.find("bad.net:2: '# nodes = 99999999999999': more lines than a file of at most"), std::string::npos) << e;
+}
+
+// Lines read the same however the file is cut into the reader's chunks (64 KiB): a file of long
+// lines, CRLF ends among them, read from disk and from memory.
+TEST(LineReader, ChunksDoNotCutLines) {
+  std::string text;
+  for (int i = 0; i < 3000; ++i) text += std::string(37 + i % 91, 'a' + i % 26) + (i % 3 ? "\r\n" : "\n");
+  const std::string path = write_text("chunks.txt", text);
+  LineReader file(path), memory("m", text);
+  std::string a, b;
+  int n = 0;
+  while (file.raw(a)) {
+    ASSERT_TRUE(memory.raw(b));
+    ASSERT_EQ(a, std::string(37 + n % 91, 'a' + n % 26)) << "line " << n + 1;
+    ASSERT_EQ(a, b);
+    ++n;
+  }
+  EXPECT_FALSE(memory.raw(b));
+  EXPECT_EQ(n, 3000);
+  // Read to its end, the file's SHA-256 is recorded: of the bytes read, the same as of the file.
+  EXPECT_EQ(sha256_as_read(path), sha256_file(path));
+  EXPECT_EQ(sha256_as_read("m"), "");  // (a text in memory is no file)
+  std::remove(path.c_str());
+}
+
+// The hash is of what was parsed, in the pass that parsed it: a file replaced afterwards, or a
+// pipe that cannot be read twice, records the bytes the network came from.
+TEST(LineReader, TheHashIsOfTheBytesParsed) {
+  const std::string path = write_text("hashed.net", kGood);
+  const std::string before = sha256_file(path);
+  read_network(path);
+  std::ofstream(path) << "# fibnet network 1\n# something else\n";
+  EXPECT_EQ(sha256_input(path), before);
+  EXPECT_NE(sha256_file(path), before);
+  std::remove(path.c_str());
+}
+
+// Header values are what they were, through a file and back: spaces, '%', control characters
+// (encoded), a leading '#', leading and trailing spaces. Carried into a solution's data they
+// are one token.
+TEST(HeaderValues, RoundTripAsTheyWere) {
+  const std::vector<std::string> values = {"7 (by hand)", "100%", "a\nG_Pa 999", "#3", "  both  ", "tab\there", "%41"};
+  Header h;
+  h.kind = "state";
+  h.tool = "test";
+  for (size_t i = 0; i < values.size(); ++i) h.add("v" + std::to_string(i), values[i]);
+  const std::string path = temp_path("header.state");
+  write_state(path, State{0, {1, 1, 1}, {{0, 0, 0}}}, h);
+  LineReader in(path);
+  std::string line;
+  int lines = 0;
+  while (in.raw(line)) ++lines;
+  EXPECT_EQ(lines, 2 + static_cast<int>(values.size()) + 4 + 2 + 1 + 1);  // format, tool; axis, stretches; count, columns; a node; end
+  for (size_t i = 0; i < values.size(); ++i) EXPECT_EQ(in.header().at("v" + std::to_string(i)), values[i]);
+  std::remove(path.c_str());
+  for (const auto& v : values) {
+    EXPECT_EQ(split(encode_token(v)).size(), 1u) << v;
+    EXPECT_EQ(decode_token(encode_token(v)), v);
+  }
+}
+
+// A solution knows its numbers by their type: text that reads as a number ("infarct.net" as
+// "inf", "nano" as "nan") is text. And a value that is not one token is never written.
+TEST(SolutionFields, NumbersAreKnownByTypeNotByText) {
+  Solution s;
+  s.add("network", "infarct.net");
+  s.add("label", "nano");
+  s.add("poisson", std::nan(""));
+  s.add("J", 1.0);
+  s.add("energy", -HUGE_VAL);
+  EXPECT_EQ(s.non_finite, (std::vector<std::string>{"poisson", "energy"}));
+  Solution t;
+  t.add("seed", "7 (by hand)");
+  Header h;
+  h.kind = "solution";
+  h.tool = "test";
+  EXPECT_THROW(write_solution(temp_path("t.sol"), t, h), std::logic_error);
+  EXPECT_FALSE(std::filesystem::exists(temp_path("t.sol")));
 }
 
 }  // namespace

@@ -108,7 +108,8 @@ TEST(TableFormat, MalformedTablesAreRefusedWithTheirLine) {
     ADD_FAILURE() << "accepted: " << body;
   };
   refused("a\tb\n1\t2\t3\n# end\n", "t.tsv:3: row has 3 values");
-  refused("a\tb\n1\t\n# end\n", "t.tsv:3: empty field 2");
+  refused("a\tb\tc\n1\t\t3\n# end\n", "t.tsv:3: empty field 2");
+  refused("a\tb\n1\t\n# end\n", "t.tsv:3: row has 1 values");  // (a trailing blank, a tab too, is dropped)
   refused("a\ta\n1\t2\n# end\n", "column 'a' named twice");
   refused("a\tb\n1 x\t2\n# end\n", "holds white space");
   refused("a\tb\n1\t2\n", "truncated");

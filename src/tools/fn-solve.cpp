@@ -163,10 +163,11 @@ Solution results(const po::variables_map& vm, const Files& files, const Network&
   Solution s;
   s.add("label", vm["label"].as<std::string>());
   s.add("network", encode_token(files.network));
-  s.add("seed", net.meta_or("seed", "-"));
-  s.add("seed_density", net.meta_or("seed_density", "-"));
-  s.add("prestretch", net.meta_or("prestretch", "-"));
-  s.add("omega_11", net.meta_or("omega_11", "-"));
+  // (the network's header values, as text: one token each; an empty one is absent)
+  for (const char* key : {"seed", "seed_density", "prestretch", "omega_11"}) {
+    const std::string v = net.meta_or(key, "");
+    s.add(key, v.empty() ? "-" : encode_token(v));
+  }
   s.add("fibres", net.size());
   s.add("nodes", net.nodes());
   s.add("dofs", rve.dofs());
@@ -281,12 +282,8 @@ int main(int argc, char** argv) {
     if (!r.converged()) fail(r.status, r.reason);
     const Measures m = measure(rve, r.q, l1);
     const Solution s = results(vm, files, net, rve, r, m, phys, side, unit);
-    // A number this tool prints is the answer: a NaN or infinity anywhere is a failure.
-    for (const auto& [key, value] : s.fields) {
-      const double x = std::strtod(value.c_str(), nullptr);
-      if (value != "-" && (std::isnan(x) || std::isinf(x)))
-        fail(Status::kNonFinite, "the result '" + key + "' is not finite (" + value + ")");
-    }
+    // A number this tool prints is the answer: a NaN or infinity in one is a failure.
+    for (const auto& key : s.non_finite) fail(Status::kNonFinite, "the result '" + key + "' is not finite");
     // The outputs stand or fall together: the solution last, and the others removed if it fails.
     std::vector<std::string> written;
     try {

@@ -42,7 +42,7 @@ expect 2 "unrecognised option|unrecognized option" "$O" -- "$BIN/fn-generate" --
 
 # fn-prestretch
 printf '# fibnet network 1\n# nodes = 2\n0 0 0 0 0\n' >"$W/trunc.net"
-expect 2 "trunc.net:2: truncated: .# nodes = 2. but only 1 lines follow" "$O" -- "$BIN/fn-prestretch" --input "$W/trunc.net" --stretch 1.5 --output "$O"
+expect 2 "trunc.net:3: truncated: node block has 1 of 2 lines" "$O" -- "$BIN/fn-prestretch" --input "$W/trunc.net" --stretch 1.5 --output "$O"
 expect 2 "--stretch: must be in \[1, 100\]" "$O" -- "$BIN/fn-prestretch" --input "$W/raw.net" --stretch 0.5 --output "$O"
 expect 2 "--stretch: must be in \[1, 100\]" "$O" -- "$BIN/fn-prestretch" --input "$W/raw.net" --stretch -1 --output "$O"
 expect 2 "--omega11: must be in \(0, 1\)" "$O" -- "$BIN/fn-prestretch" --input "$W/raw.net" --omega11 1.5 --output "$O"

@@ -59,5 +59,102 @@ printf 'lambda1 = 1\n' >one.cfg
 expect 2 "^fn-solve: --lambda1: must not be 1" -- "$BIN/fn-solve" --network rve.net --output x.sol --config one.cfg
 expect 2 "^fn-solve: --lambda1: must be in \[0.1, 10\], got 1e-300" -- timeout 10 "$BIN/fn-solve" --network rve.net --output x.sol --lambda1 1e-300
 
+# ---- 2. text is text: the non-finite check reads numbers only ----
+cp rve.net infarct.net && cp rve.net nanofibre.net
+expect 0 "" -- "$BIN/fn-solve" --network infarct.net --output inf.sol --G 110 --label Infarct
+expect 0 "" -- "$BIN/fn-solve" --network nanofibre.net --output nan.sol --G 110 --label nano
+check "grep -q '^label Infarct$' inf.sol && grep -q '^network nanofibre.net$' nan.sol" "the runs infarct and nano"
+
+# ---- 3. the record of the input is the input, as it was read ----
+want=$(sha256sum <rve.net | cut -d' ' -f1)
+expect 0 "" -- "$BIN/fn-solve" --network <(cat rve.net) --output pipe.sol --G 110
+check "grep -q '^# input_sha256.network = $want$' pipe.sol" "a network from a pipe records $(grep input_sha256.network pipe.sol), not $want"
+cp rve.net moving.net
+"$BIN/fn-solve" --network moving.net --output moving.sol --G 110 --load-steps 2000 &
+pid=$!
+sleep 0.3
+cp raw.net moving.new && mv moving.new moving.net  # replaced while it solves
+wait $pid || fail "the solve of a network replaced under it"
+check "grep -q '^# input_sha256.network = $want$' moving.sol" "a network replaced during the solve records $(grep input_sha256.network moving.sol), not the solved one's $want"
+printf 'B = 3.8\n' >b.cfg
+expect 0 "" -- "$BIN/fn-solve" --network rve.net --output cfg.sol --G 110 --config <(cat b.cfg)
+check "grep -q \"^# input_sha256.config = $(sha256sum <b.cfg | cut -d' ' -f1)$\" cfg.sol" "a config from a pipe: $(grep input_sha256.config cfg.sol)"
+
+# ---- 4. an output that exists and is not a regular file is refused, before any work ----
+mknod null c 1 3 && mkfifo fifo && mkdir dir
+perl -MIO::Socket::UNIX -e 'IO::Socket::UNIX->new(Local => $ARGV[0], Listen => 1) or die' sock 2>/dev/null
+for o in null:"a character device" fifo:"a FIFO" dir:"a directory" sock:"a socket"; do
+  [ -e "${o%%:*}" ] || { echo "(skipped: no ${o%%:*})"; continue; }
+  expect 2 "^fn-solve: --output: '${o%%:*}' is ${o#*:}: an output is a regular file" -- "$BIN/fn-solve" --network rve.net --output "${o%%:*}"
+  expect 2 "^fn-solve: --state: '${o%%:*}' is ${o#*:}" -- "$BIN/fn-solve" --network rve.net --output x.sol --state "${o%%:*}"
+  no_temporaries "${o%%:*}"
+done
+check "[ -c null ] && [ -p fifo ] && [ -d dir ]" "an output that was not a regular file was replaced: $(ls -l null fifo 2>&1)"
+ln -s null link
+expect 2 "^fn-summarize: --output: 'link' is a character device" -- "$BIN/fn-summarize" --output link a.sol
+check "[ -c null ] && [ -L link ]" "the link to a device, or the device, was replaced"
+# A legal name of 254 bytes: its temporary would exceed NAME_MAX. Refused before the solve (1.3 s).
+long=$(printf 'a%.0s' $(seq 250)).sol
+start=$(date +%s%N)
+expect 2 "^fn-solve: --output: '$long': its temporary '$long.tmp.[0-9]+' \([0-9]+ bytes\) is longer than a name in its directory may be \(255 bytes\)" -- \
+  "$BIN/fn-solve" --network rve.net --output "$long" --G 110 --load-steps 2000
+check "[ $(( ($(date +%s%N) - start) / 1000000 )) -lt 1000 ]" "the long name was refused after the solve, not before"
+
+# ---- 5. header text that travels into a record stays one token; markers match exactly ----
+# header NAME VALUE: rve.net with the seed recorded as VALUE (a line as the file holds it)
+header() { sed "s|^# seed = .*|# seed = $2|" rve.net >"$1"; }
+header hand.net '7 (by hand)'
+expect 0 "" -- "$BIN/fn-solve" --network hand.net --output hand.sol --G 110
+expect 0 "" -- "$BIN/fn-summarize" --output hand.tsv hand.sol a.sol
+check "grep -q '^seed 7%20(by%20hand)$' hand.sol && grep -q $'\t7%20(by%20hand)\t' hand.tsv" "a seed with spaces: $(grep '^seed' hand.sol)"
+header forged.net '7%0AG_Pa 999'
+expect 0 "" -- "$BIN/fn-solve" --network forged.net --output forged.sol --G 110
+check "[ \$(grep -c '^G_Pa ' forged.sol) -eq 1 ] && grep -q '^G_Pa 110$' forged.sol && grep -q '^seed 7%0AG_Pa%20999$' forged.sol" \
+  "an encoded newline in a header forged a line: $(grep -n 'G_Pa\|^seed' forged.sol | tr '\n' ' ')"
+header pct.net '100%'
+expect 0 "" -- "$BIN/fn-solve" --network pct.net --output pct.sol --G 110
+check "grep -q '^seed 100%25$' pct.sol" "a seed with '%': $(grep '^seed' pct.sol)"
+# A comment that begins like the end marker, an end marker with a trailing blank, trailing
+# blanks on every line: the same network.
+awk '/^# columns = id x y z face/ { print; print "# end of the -x face"; next } { print }' rve.net >comment.net
+sed 's/^# end$/# end /' rve.net >endblank.net
+sed 's/$/ \t /' rve.net >blanks.net
+strip() { grep -Ev '^(time_|network |# param.network |# param.output |# input_sha256.network )' "$1"; }
+for n in comment endblank blanks; do
+  expect 0 "" -- "$BIN/fn-solve" --network $n.net --output $n.sol --G 110 --label A
+  check "cmp -s <(strip a.sol) <(strip $n.sol)" "$n.net solves differently: $(diff <(strip a.sol) <(strip $n.sol) 2>&1 | head -3)"
+done
+sed 's/$/ /' a.sol >ablank.sol
+expect 0 "" -- "$BIN/fn-summarize" --output ablank.tsv ablank.sol
+
+# ---- 6. bounded reading: an endless stream ends with a clear error, in bounded memory ----
+mkfifo endless.net
+(ulimit -v 2000000; exec timeout 20 "$BIN/fn-solve" --network endless.net --output x.sol) >out.txt 2>err.txt &
+pid=$!
+timeout 20 yes >endless.net 2>/dev/null
+wait $pid
+code=$?
+check "[ $code -eq 2 ] && grep -q 'endless.net:1: not a fibnet network file' err.txt" "a FIFO fed by yes: exit $code, $(head -c 200 err.txt)"
+(ulimit -v 2000000; exec timeout 20 "$BIN/fn-solve" --network endless.net --output x.sol) >out.txt 2>err.txt &
+pid=$!
+timeout 20 yes | tr -d '\n' >endless.net 2>/dev/null
+wait $pid
+code=$?
+check "[ $code -eq 2 ] && grep -q 'endless.net:1: a line longer than 16777216 bytes' err.txt" "an endless line: exit $code, $(head -c 200 err.txt)"
+# A count no file can hold is refused, not allocated.
+printf '# fibnet network 1\n# nodes = 999999999999\n0 0 0 0 0\n' >huge.net
+expect 2 "huge.net:2: '# nodes = 999999999999': more lines than a file of at most 268435456 bytes holds" -- "$BIN/fn-solve" --network huge.net --output x.sol
+
+# ---- 8. the smaller items ----
+# A file size limit reached while writing (SIGXFSZ) leaves no temporary.
+code=$(bash -c 'ulimit -f 8; "$0" --network loag.net --output xfsz.sol --fibres xfsz.fib --G 110; echo $?' "$BIN/fn-solve" 2>/dev/null)
+check "[ $code -gt 128 ] && [ ! -e xfsz.sol ] && [ ! -e xfsz.fib ]" "ulimit -f: exit $code"
+no_temporaries xfsz.sol xfsz.fib
+# Negative zero is written 0.
+printf '# fibnet summary 2\nrun\tlabel\tnetwork\tx\nr1\tA\tn1\t-0\nr2\tA\tn2\t-0\nr3\tB\tn1\t1\nr4\tB\tn2\t2\n# end\n' >zero.tsv
+expect 0 "" -- "$BIN/fn-stats" --input zero.tsv --output zero.txt --test x --columns x
+check "grep -q $'^x\tA\t2\t0\t0\t0\t0\t0$' zero.txt" "negative zero: $(grep $'^x\tA' zero.txt)"
+[ ! -e x.sol ] && [ ! -e x.tsv ] || fail "a refused run left an output"
+
 echo "hostile: $passes passed, $fails failed"
 [ "$fails" -eq 0 ]
