@@ -94,7 +94,7 @@ PLUGIN := $(BIN)/libfibnet_cholmod.so
 SOLVER := $(BIN)/fn-solve $(PLUGIN)
 SOURCES := CMakeLists.txt cmake/build-record.cmake $(wildcard src/*.hpp src/*.cpp src/tools/*.cpp)
 
-.PHONY: rve-size bench-process verify help print-solve-flags print-net print-seeds print-prestretch fuzz solves array test-slurm strain-path minima sensitivity all tools deps test clean clean-figures groups sweep figures tables calibrate readme reference stability accuracy bench
+.PHONY: rve-size bench-process bench-load verify help print-solve-flags print-net print-seeds print-prestretch fuzz solves array test-slurm strain-path minima sensitivity all tools deps test clean clean-figures groups sweep figures tables calibrate readme reference stability accuracy bench
 
 # ---- make help: the targets and the variables a user may set ---------------------------------
 help:
@@ -333,8 +333,9 @@ $(FIG)/accuracy.png $(FIG)/accuracy.svg &: figures/accuracy.gp figures/common.gp
 # ---- bench (make bench): speed tables, README "Speed" ------------------------------------------
 # BENCH_BASE=REV: that git revision's fn-solve is built and timed beside this one (before/after).
 BENCH_DENSITIES ?= 170 1700 17000
-bench: $(TOOLS) $(PLUGIN) $(foreach s,$(SEEDS),$(OUT)/rve/s$(s)_$(NET).net) $(foreach d,$(BENCH_DENSITIES),$(OUT)/rve/s1_d$(d)_p$(PRESTRETCH).net)
-	BENCH_DENSITIES="$(BENCH_DENSITIES)" BENCH_BASE="$(BENCH_BASE)" pipeline/bench.sh $(OUT)
+BENCH_LOAD_DENSITY ?= 1000
+bench: $(TOOLS) $(PLUGIN) $(foreach s,$(SEEDS),$(OUT)/rve/s$(s)_$(NET).net) $(foreach d,$(BENCH_DENSITIES) $(BENCH_LOAD_DENSITY),$(OUT)/rve/s1_d$(d)_p$(PRESTRETCH).net)
+	BENCH_DENSITIES="$(BENCH_DENSITIES)" BENCH_LOAD_DENSITY=$(BENCH_LOAD_DENSITY) BENCH_BASE="$(BENCH_BASE)" pipeline/bench.sh $(OUT)
 	mv $(OUT)/bench/bench.txt.tmp $(OUT)/bench/bench.txt
 	$(call plot,bench-scaling,bench-scaling,scaling='$(OUT)/bench/scaling.txt')
 	$(call plot,work-precision,work-precision,wp='$(OUT)/bench/work-precision.txt')
@@ -343,6 +344,10 @@ bench: $(TOOLS) $(PLUGIN) $(foreach s,$(SEEDS),$(OUT)/rve/s$(s)_$(NET).net) $(fo
 bench-process: $(TOOLS) $(PLUGIN) $(foreach s,$(SEEDS),$(OUT)/rve/s$(s)_$(NET).net)
 	@mkdir -p $(OUT)/bench/solves
 	BENCH_BASE="$(BENCH_BASE)" pipeline/bench.sh $(OUT) process
+# make bench-load: section 6 alone (threads under load; with BENCH_BASE=REV that revision's
+# fn-solve beside), a minute or two.
+bench-load: $(TOOLS) $(PLUGIN) $(OUT)/rve/s1_d$(BENCH_LOAD_DENSITY)_p$(PRESTRETCH).net
+	BENCH_LOAD_DENSITY=$(BENCH_LOAD_DENSITY) BENCH_BASE="$(BENCH_BASE)" pipeline/bench.sh $(OUT) load
 print-solve-flags:
 	@echo $(SOLVE_FLAGS)
 print-net:

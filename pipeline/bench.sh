@@ -10,12 +10,13 @@
 #     1e4 fibres (NoAg, HiAg) and 1e5 (HiAg): time, factorisation time, fill, flops, memory;
 #  5. work-precision on measured seconds: the 15 group runs at each tolerance (cold) and the
 #     LoAg and HiAg runs started from their nu_m = 0.05 neighbour's equilibrium (warm), R
-#     repetitions; errors against the runs at 5e-12 (figures/work-precision.png).
+#     repetitions; errors against the runs at 5e-12 (figures/work-precision.png);
+#  6. threads under load: --threads 1 and 2 on a ~6,000-fibre network beside a busy core.
 # With BENCH_BASE=REV (a git revision), that revision's fn-solve is built into OUT/bench/base and
 # timed beside the current one, interleaved, in sections 1, 1b and 3 (up to 1e4 fibres): the
 # before/after pairs of one run.
-# Usage: bench.sh OUT [process] (run by make bench, which builds the tools and networks first;
-# "process": section 1b alone, make bench-process).
+# Usage: bench.sh OUT [process|load] (run by make bench, which builds the tools and networks
+# first; "process": section 1b alone, make bench-process; "load": section 6 alone, make bench-load).
 set -eu
 OUT=$1 BIN=build/bin
 R=${BENCH_REPS:-5} PCG_LIMIT=${BENCH_PCG_LIMIT:-120} LIMIT=${BENCH_LIMIT:-1200}
@@ -72,7 +73,41 @@ process_times() {
   done
   echo
 }
+# ---- 6. threads under load ----------------------------------------------------------------------
+# A shared machine: a ~6,000-fibre network (network 1 at seed density BENCH_LOAD_DENSITY, 1000,
+# p 2.5: ~8,000 unknowns, the CHOLMOD backend), NoAg, solved with --threads 1 and 2 while a busy
+# loop occupies one core; each run in turn (with BENCH_BASE, that revision's fn-solve too), the
+# solve time (time_solve_s), median and range over BENCH_LOAD_REPS (5) runs.
+threads_under_load() {
+  local rve=$OUT/rve/s1_d${BENCH_LOAD_DENSITY:-1000}_p$(make -s print-prestretch).net reps=${BENCH_LOAD_REPS:-5}
+  : >"$W/load.txt"
+  ( while :; do :; done ) &
+  local busy=$!
+  for rep in $(seq 1 "$reps"); do
+    for mode in now ${BASE:+before}; do
+      for t in 1 2; do
+        local solver=$BIN/fn-solve sol=$W/solves/load_${mode}_t$t.sol
+        [ $mode = before ] && solver=$BASE_BIN
+        env -u MAKEFLAGS "$solver" --network "$rve" $FLAGS --G 0 --threads $t --output "$sol"
+        echo "$mode $t $(field time_solve_s "$sol") $(field fibres "$sol") $(field dofs "$sol")" >>"$W/load.txt"
+      done
+    done
+  done
+  kill "$busy"
+  wait "$busy" 2>/dev/null || true  # (killed: its status is 143)
+  echo "## 6. threads under load: network 1 at density ${BENCH_LOAD_DENSITY:-1000} ($(awk 'NR == 1 { print $4 " fibres, " $5 " unknowns" }' "$W/load.txt")), NoAg, beside a busy loop on one of the $(nproc) cores ($reps runs each, interleaved)"
+  echo "fn-solve  threads  median_s    min_s    max_s"
+  for mode in now ${BASE:+before}; do
+    for t in 1 2; do
+      awk -v m=$mode -v t=$t '$1 == m && $2 == t { print $3 }' "$W/load.txt" | sort -g | awk -v m=$mode -v t=$t -v b="$BASE" '{ a[NR] = $1 } END {
+        printf "%-8s %8s %9.2f %8.2f %8.2f\n", m == "now" ? "now" : b, t, NR % 2 ? a[(NR + 1) / 2] : (a[NR / 2] + a[NR / 2 + 1]) / 2, a[1], a[NR] }'
+    done
+  done
+  echo
+}
+field() { awk -v k="$1" '$1 == k { print $2 }' "$2"; }
 if [ "${2:-}" = process ]; then process_times; exit 0; fi  # make bench-process: this section alone
+if [ "${2:-}" = load ]; then threads_under_load; exit 0; fi  # make bench-load: this section alone
 exec > >(tee "$W/bench.txt.tmp")
 
 echo "# fibnet bench 1"
@@ -125,7 +160,6 @@ solves=$(find "$W/paper/sol" "$W/paper/fib" -name '*.sol' | wc -l)
 echo "## 2. the whole paper from clean, make -j2 (tools built): $(awk -v a="$start" -v b="$end" 'BEGIN { printf "%.1f", b - a }') s for $solves solves, every figure and table"
 echo
 
-field() { awk -v k="$1" '$1 == k { print $2 }' "$2"; }
 # ---- 3. scaling -----------------------------------------------------------------------------
 echo "## 3. scaling (network 1, prestretch $(make -s print-prestretch)): time and peak memory per solve"
 echo "density fibres   dofs group    time_s  iters  factorisations (not PD in runs)  peak_MiB  pcg_time_s${BASE:+  before_s (at $rev)}"
@@ -205,4 +239,6 @@ done
 $BIN/fn-report work-precision "$W"/wp/rep*.tsv --reference c$REF --output "$W/work-precision.txt"
 echo "## 5. work-precision: largest error over the runs against the solves at tol $REF, and the solve time (median of the runs, median over $R repetitions, [min, max])"
 $BIN/fn-report table "$W/work-precision.txt" --output -
+echo
+threads_under_load
 exec >&- 2>&-

@@ -41,6 +41,12 @@ Factory cholmod_factory() {
     ::mallopt(M_TRIM_THRESHOLD, 512 << 20);
     const int threads = factorisation_threads();
     if (!std::getenv("OMP_THREAD_LIMIT") || g_threads > 0) ::setenv("OMP_THREAD_LIMIT", std::to_string(threads).c_str(), 1);
+    // libgomp's threads wait for the next parallel region by spinning (300000 spins, then a
+    // futex), unless told otherwise: on a machine another job shares, a spinning thread takes
+    // the core that the thread it waits for needs (a 5,800-fibre solve with 2 threads beside a
+    // busy core: 11.3 s against 1.2 s with one; make bench, "threads under load"). Passive:
+    // they sleep at once. (The user's own setting stands.)
+    ::setenv("OMP_WAIT_POLICY", "passive", 0);
     void* h = ::dlopen((dir + "libfibnet_cholmod.so").c_str(), RTLD_NOW | RTLD_LOCAL);
     if (!h) throw std::runtime_error(std::string("cannot load the CHOLMOD backend: ") + ::dlerror());
     factory = reinterpret_cast<Factory>(::dlsym(h, "fibnet_cholmod_llt"));

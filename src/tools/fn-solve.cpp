@@ -243,7 +243,7 @@ int main(int argc, char** argv) {
       ("threads", po::value<std::string>()->default_value("auto"),
           "threads of the CHOLMOD backend (systems above 6000 unknowns; the small ones are single-threaded): a number, "
           "or auto: SLURM_CPUS_PER_TASK under Slurm, 1 under make -j (a solve per core), else OMP_THREAD_LIMIT if set, "
-          "else every core")
+          "else every core; they wait passively (OMP_WAIT_POLICY, unless set), so that a shared machine's other jobs keep their cores")
       ("verbose,v", "print one line per Newton iteration on stderr");
   add_parameters(tool.options, {"lambda1", "G", "nu-m", "B", "tol"});
   add_physical_options(tool.options, true);

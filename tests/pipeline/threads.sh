@@ -3,7 +3,7 @@
 # loading on demand: a small
 # solve (Eigen's LDL^T) never loads CHOLMOD's chain; a CHOLMOD solve uses the threads chosen
 # (--threads N; auto: SLURM_CPUS_PER_TASK, 1 under make -j, else OMP_THREAD_LIMIT, else every
-# core), and the answer depends neither on them nor on the ordering (to 1e-9).
+# core), waiting passively, and the answer depends neither on them nor on the ordering (to 1e-9).
 # Usage: threads.sh BIN_DIR
 set -u
 BIN=$1
@@ -46,6 +46,12 @@ n=$(LD_DEBUG=files "$BIN/fn-solve" --network rve.net --G 110 --output s.sol 2>&1
 [ "$n" -eq 0 ] && ok || fail "a small solve loaded CHOLMOD ($n)"
 n=$(LD_DEBUG=files "$BIN/fn-solve" --network rve.net --G 110 --factorisation cholmod --output s.sol 2>&1 | grep -c 'file=.*libcholmod')
 [ "$n" -gt 0 ] && ok || fail "a CHOLMOD solve did not load libcholmod"
+# Its threads wait passively between CHOLMOD's parallel regions (they sleep at once instead of
+# spinning on a core that another job may need), unless the user chose: libgomp's own account.
+spin() { env -u MAKEFLAGS "$@" OMP_DISPLAY_ENV=verbose "$BIN/fn-solve" --network rve.net --G 110 --factorisation cholmod --threads 2 \
+           --output w.sol 2>&1 | sed -n "s/^  GOMP_SPINCOUNT = '\(.*\)'$/\1/p"; }
+[ "$(spin)" = 0 ] && ok || fail "the OpenMP threads spin while they wait: GOMP_SPINCOUNT '$(spin)'"
+[ "$(spin OMP_WAIT_POLICY=active)" -gt 0 ] && ok || fail "OMP_WAIT_POLICY=active was overridden: GOMP_SPINCOUNT '$(spin OMP_WAIT_POLICY=active)'"
 check_bad() { "$BIN/fn-solve" --network rve.net --output x.sol --threads "$1" 2>&1 | grep -q -- "--threads: must be auto or an integer" && [ ! -e x.sol ] && ok || fail "--threads $1 accepted"; }
 check_bad 0; check_bad two; check_bad 2x
 # The ordering: CHOLMOD's nested dissection for this small system under auto, the one asked for
