@@ -26,14 +26,21 @@ int Tool::main(int argc, char** argv, const std::function<void(const po::variabl
     po::variables_map vm;
     try {
       po::store(po::command_line_parser(argc, argv).options(options).positional(positional).run(), vm);
+      // The text asked for, or exit 1 if it could not be written (as coreutils do: > /dev/full).
+      auto printed = [&] {
+        std::cout.flush();
+        if (std::cout) return 0;
+        std::cerr << name_ << ": standard output: write error\n";
+        return 1;
+      };
       if (vm.count("help")) {
         std::cout << "Usage: " << name_ << " " << synopsis_ << "\n\n" << description_ << "\n\n" << options << "\n"
                   << "Exit status: 0 success, 2 bad usage or input, 1 numerical failure.\n";
-        return 0;
+        return printed();
       }
       if (vm.count("version")) {
         std::cout << name_ << " " << FIBNET_VERSION << "\n";
-        return 0;
+        return printed();
       }
       if (config_ && vm.count("config")) read_config(config_path_ = vm["config"].as<std::string>(), vm);
       po::notify(vm);
@@ -67,12 +74,15 @@ void Tool::read_config(const std::string& path, po::variables_map& vm) const {
     const size_t a = x.find_first_not_of(" \t"), b = x.find_last_not_of(" \t");
     return a == std::string::npos ? std::string() : x.substr(a, b - a + 1);
   };
+  std::map<std::string, int> given;  // parameter -> its line
   while (in.raw(line)) {
     line = trim(line.substr(0, line.find('#')));
     if (line.empty()) continue;
     const size_t eq = line.find('=');
     if (eq == std::string::npos) in.fail("expected 'name = value'");
     const std::string key = trim(line.substr(0, eq)), value = trim(line.substr(eq + 1));
+    if (const auto [it, first] = given.emplace(key, in.line_number()); !first)
+      in.fail("'" + key + "' given twice (first on line " + std::to_string(it->second) + ")");
     const Parameter* p = nullptr;
     for (const auto& q : parameters())
       if (key == q.name) p = &q;

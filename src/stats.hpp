@@ -20,7 +20,9 @@ namespace fibnet {
 
 struct Describe {
   int n = 0;
-  double mean = 0, sd = 0, ci_half = 0;  // ci_half: half-width of the 95% CI (0 if n < 2)
+  double mean = 0, sd = 0, ci_half = 0;  // ci_half: half-width of the 95% CI
+  // One value has no spread: sd and the CI are undefined (n - 1 = 0 degrees of freedom), not 0.
+  bool spread_defined() const { return n > 1; }
 };
 Describe describe(const std::vector<double>& x);
 

@@ -15,6 +15,11 @@ TEST(Stats, DescribeGivesMeanSdAndStudentInterval) {
   EXPECT_DOUBLE_EQ(d.mean, 3);
   EXPECT_NEAR(d.sd, std::sqrt(2.5), 1e-15);
   EXPECT_NEAR(d.ci_half, 2.7764451051977987 * std::sqrt(2.5) / std::sqrt(5.0), 1e-12);  // t_{0.975,4}
+  EXPECT_TRUE(d.spread_defined());
+  // One value: a mean, and no spread (n - 1 = 0 degrees of freedom), which fn-stats writes '-'.
+  const Describe one = describe({4});
+  EXPECT_EQ(one.mean, 4);
+  EXPECT_FALSE(one.spread_defined());
 }
 
 TEST(Stats, OneWayAnova) {

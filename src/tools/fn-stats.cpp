@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <unordered_map>
 
 #include "cli.hpp"
 #include "error.hpp"
@@ -20,6 +21,7 @@ std::string num(double x, bool defined) { return defined ? fmt(x) : "-"; }
 void why_undefined(TableWriter& out, bool defined, const std::string& what, const std::string& why) {
   if (!defined) out.comment("undefined: " + what + ": " + why);
 }
+const char* const kOneValue = "one value has no spread (n - 1 = 0 degrees of freedom)";
 
 std::vector<std::string> csv(const std::string& s) {
   std::vector<std::string> out;
@@ -66,8 +68,9 @@ void write_grid(const Table& t, const po::variables_map& vm, Header h) {
       std::vector<double> x;
       for (size_t r : rows) x.push_back(v[r]);
       const Describe d = describe(x);
-      for (double y : {d.mean, d.sd, d.ci_half}) row.push_back(fmt(y));
+      row.insert(row.end(), {fmt(d.mean), num(d.sd, d.spread_defined()), num(d.ci_half, d.spread_defined())});
     }
+    why_undefined(out, rows.size() > 1, "sd_ and ci95_half_ of this cell", kOneValue);
     out.row(row);
   }
   out.commit();
@@ -79,15 +82,22 @@ struct Design {
   const Table& t;
   int gcol, pcol;
   std::vector<std::string> groups, subjects;
+  std::vector<size_t> group, subject;  // of each row (an index each: linear in the rows)
   Design(const Table& table, const std::string& group_by, const std::string& pair_by)
       : t(table), gcol(table.column(group_by)), pcol(table.column(pair_by)) {
+    auto index = [](std::vector<std::string>& names, std::unordered_map<std::string, size_t>& of, const std::string& name) {
+      const auto [it, fresh] = of.emplace(name, names.size());
+      if (fresh) names.push_back(name);
+      return it->second;
+    };
+    std::unordered_map<std::string, size_t> group_index, subject_index;
     for (const auto& row : t.rows) {
-      if (std::find(groups.begin(), groups.end(), row[gcol]) == groups.end()) groups.push_back(row[gcol]);
-      if (std::find(subjects.begin(), subjects.end(), row[pcol]) == subjects.end()) subjects.push_back(row[pcol]);
+      group.push_back(index(groups, group_index, row[gcol]));
+      subject.push_back(index(subjects, subject_index, row[pcol]));
     }
   }
-  size_t group_of(size_t r) const { return std::find(groups.begin(), groups.end(), t.rows[r][gcol]) - groups.begin(); }
-  size_t subject_of(size_t r) const { return std::find(subjects.begin(), subjects.end(), t.rows[r][pcol]) - subjects.begin(); }
+  size_t group_of(size_t r) const { return group[r]; }
+  size_t subject_of(size_t r) const { return subject[r]; }
   // The column's values per group.
   std::vector<std::vector<double>> by_group(const std::string& column) const {
     const auto x = t.numbers(column);
@@ -157,7 +167,9 @@ int main(int argc, char** argv) {
       const auto g = by_group(column);
       for (size_t i = 0; i < groups.size(); ++i) {
         const Describe d = describe(g[i]);
-        out.row({column, groups[i], std::to_string(d.n), fmt(d.mean), fmt(d.sd), fmt(d.mean - d.ci_half), fmt(d.mean + d.ci_half), fmt(d.ci_half)});
+        const bool s = d.spread_defined();
+        why_undefined(out, s, "sd and CI of " + column + " in " + groups[i], kOneValue);
+        out.row({column, groups[i], std::to_string(d.n), fmt(d.mean), num(d.sd, s), num(d.mean - d.ci_half, s), num(d.mean + d.ci_half, s), num(d.ci_half, s)});
       }
     }
     const std::string test = vm["test"].as<std::string>();

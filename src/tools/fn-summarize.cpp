@@ -1,6 +1,10 @@
 // fn-summarize: many solution files -> one table, a row per run (for gnuplot and fn-stats).
 #include <algorithm>
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
+#include <map>
+#include <sys/stat.h>
 
 #include "cli.hpp"
 #include "error.hpp"
@@ -22,6 +26,14 @@ int main(int argc, char** argv) {
     std::vector<RunFile> in;
     for (const auto& path : inputs) in.push_back({"inputs", path});
     tool.check_files(in, {{"output", vm["output"].as<std::string>()}});
+    // A run is a row once: the same file given twice (by another path, or a hard link) is refused.
+    std::map<std::pair<dev_t, ino_t>, std::string> files;
+    for (const auto& path : inputs) {
+      struct stat st;
+      if (::stat(path.c_str(), &st) != 0) throw InputError(path + ": cannot open: " + std::strerror(errno));
+      if (const auto [it, fresh] = files.emplace(std::make_pair(st.st_dev, st.st_ino), path); !fresh)
+        throw InputError("--inputs: '" + path + "' is the same file as '" + it->second + "': each run once");
+    }
     Table t;
     for (const auto& path : inputs) {
       const Solution s = read_solution(path);
@@ -29,12 +41,19 @@ int main(int argc, char** argv) {
         t.columns.push_back("run");
         for (const auto& f : s.fields) t.columns.push_back(f.first);
       }
-      if (s.fields.size() + 1 != t.columns.size()) throw InputError(path + ": has " + std::to_string(s.fields.size()) + " fields, the first file has " + std::to_string(t.columns.size() - 1));
-      std::vector<std::string> row{encode_token(std::filesystem::path(path).stem().string())};
-      for (size_t i = 0; i < s.fields.size(); ++i) {
-        if (s.fields[i].first != t.columns[i + 1]) throw InputError(path + ": field " + std::to_string(i + 1) + " is '" + s.fields[i].first + "', expected '" + t.columns[i + 1] + "'");
-        row.push_back(s.fields[i].second);
+      // The same fields in the same order as the first file's; else the first that differs, by name.
+      for (size_t i = 0; i < std::max(s.fields.size(), t.columns.size() - 1); ++i) {
+        const std::string* want = i + 1 < t.columns.size() ? &t.columns[i + 1] : nullptr;
+        const std::string* got = i < s.fields.size() ? &s.fields[i].first : nullptr;
+        if (want && got && *want == *got) continue;
+        const bool has_want = want && std::any_of(s.fields.begin(), s.fields.end(), [&](const auto& f) { return f.first == *want; });
+        if (want && !has_want) throw InputError(path + ": no field '" + *want + "' (" + inputs.front() + " has it)");
+        if (got && std::find(t.columns.begin() + 1, t.columns.end(), *got) == t.columns.end())
+          throw InputError(path + ": field '" + *got + "' is not one of " + inputs.front() + "'s");
+        throw InputError(path + ": field " + std::to_string(i + 1) + " is '" + *got + "', expected '" + *want + "' (the order of " + inputs.front() + ")");
       }
+      std::vector<std::string> row{encode_token(std::filesystem::path(path).stem().string())};
+      for (const auto& f : s.fields) row.push_back(f.second);
       t.rows.push_back(std::move(row));
     }
     Header h = tool.header("summary", vm);

@@ -146,10 +146,38 @@ printf '# fibnet network 1\n# nodes = 999999999999\n0 0 0 0 0\n' >huge.net
 expect 2 "huge.net:2: '# nodes = 999999999999': more lines than a file of at most 268435456 bytes holds" -- "$BIN/fn-solve" --network huge.net --output x.sol
 
 # ---- 8. the smaller items ----
+# A grid cell of one run: its SD and CI are undefined, not 0.
+printf '# fibnet summary 2\nrun\tG_Pa\tnu_m\tx\nr1\t1\t0\t5\nr2\t1\t0.1\t6\nr3\t1\t0.1\t7\n# end\n' >grid.tsv
+expect 0 "" -- "$BIN/fn-stats" --input grid.tsv --output grid.txt --grid G_Pa,nu_m --columns x
+check "grep -q $'^1\t0\t1\t5\t-\t-$' grid.txt && grep -q '^# undefined: sd_ and ci95_half_ of this cell: one value has no spread' grid.txt && grep -Eq $'^1\t0.10*1?\t2\t6.5\t' grid.txt" \
+  "a cell of one run: $(grep -v '^# [a-z_.]* = ' grid.txt | head -c 400)"
+# The paired statistics of 40,000 subjects in two groups: linear, not quadratic (24 s before).
+awk 'BEGIN { print "# fibnet summary 2"; print "run\tlabel\tnetwork\tx"; for (i = 0; i < 40000; i++) { printf "a%d\tA\tn%d\t%d\n", i, i, i % 7; printf "b%d\tB\tn%d\t%d\n", i, i, (i * i) % 11 } print "# end" }' >many.tsv
+start=$(date +%s%N)
+expect 0 "" -- "$BIN/fn-stats" --input many.tsv --output many.txt --test x --columns x
+ms=$(( ($(date +%s%N) - start) / 1000000 ))
+check "[ $ms -lt 2000 ] && grep -q $'^paired\tx\tA\tB\t' many.txt" "40,000 paired subjects took $ms ms (0.1 s here; 7 s when quadratic)"
+# --help and --version that cannot be written: exit 1, as coreutils.
+for t in fn-generate fn-prestretch fn-solve fn-summarize fn-stats fn-report; do
+  for o in --help --version; do
+    "$BIN/$t" $o >/dev/full 2>err.txt; code=$?
+    check "[ $code -eq 1 ] && grep -q '^$t: standard output: write error' err.txt" "$t $o >/dev/full: exit $code, $(head -c 100 err.txt)"
+  done
+done
+# A parameter given twice in a config file.
+printf 'B = 3.8\nG = 1\nB = 5\n' >twice.cfg
+expect 2 "twice.cfg:3: 'B' given twice \(first on line 1\)" -- "$BIN/fn-solve" --network rve.net --output x.sol --config twice.cfg
 # A file size limit reached while writing (SIGXFSZ) leaves no temporary.
 code=$(bash -c 'ulimit -f 8; "$0" --network loag.net --output xfsz.sol --fibres xfsz.fib --G 110; echo $?' "$BIN/fn-solve" 2>/dev/null)
 check "[ $code -gt 128 ] && [ ! -e xfsz.sol ] && [ ! -e xfsz.fib ]" "ulimit -f: exit $code"
 no_temporaries xfsz.sol xfsz.fib
+# fn-summarize names the field that is missing, and refuses a file given twice.
+grep -v '^poisson ' a.sol >nopoisson.sol
+expect 2 "nopoisson.sol: no field 'poisson' \(a.sol has it\)" -- "$BIN/fn-summarize" --output x.tsv a.sol nopoisson.sol
+ln a.sol hardlink.sol
+expect 2 "--inputs: 'a.sol' is the same file as 'a.sol'" -- "$BIN/fn-summarize" --output x.tsv a.sol b.sol a.sol
+expect 2 "--inputs: 'hardlink.sol' is the same file as 'a.sol'" -- "$BIN/fn-summarize" --output x.tsv a.sol hardlink.sol
+expect 2 "--inputs: './a.sol' is the same file as 'a.sol'" -- "$BIN/fn-summarize" --output x.tsv a.sol ./a.sol
 # Negative zero is written 0.
 printf '# fibnet summary 2\nrun\tlabel\tnetwork\tx\nr1\tA\tn1\t-0\nr2\tA\tn2\t-0\nr3\tB\tn1\t1\nr4\tB\tn2\t2\n# end\n' >zero.tsv
 expect 0 "" -- "$BIN/fn-stats" --input zero.tsv --output zero.txt --test x --columns x
