@@ -8,28 +8,9 @@
 # Usage: hostile.sh BIN_DIR
 set -u
 BIN=$1
-W=$(mktemp -d)
-trap 'rm -rf "$W"' EXIT
-cd "$W" || exit 1
-fails=0 passes=0
-pass() { passes=$((passes + 1)); }
-fail() { echo "FAIL: $*"; fails=$((fails + 1)); }
+source "$(dirname "$0")/checks.sh"  # a scratch folder W, entered; pass, fail, expect
+# check CONDITION WHAT: the condition (evaluated) holds, else WHAT failed.
 check() { if eval "$1"; then pass; else fail "$2"; fi; }
-
-# expect CODE PATTERN -- command...: the exit code and a regex the one-line message must match
-# (an empty PATTERN: nothing on stderr).
-expect() {
-  local code=$1 pattern=$2
-  shift 3
-  "$@" >out.txt 2>err.txt
-  local got=$? ok=1
-  if [ -z "$pattern" ]; then [ -s err.txt ] && ok=0; else grep -Eq -- "$pattern" err.txt || ok=0; fi
-  if [ "$got" -ne "$code" ] || [ "$(wc -l <err.txt)" -gt 1 ] || [ $ok -eq 0 ]; then
-    fail "$* -> exit $got (want $code), stderr: $(head -c 300 err.txt)"
-  else
-    pass
-  fi
-}
 field() { awk -v k="$1" '$1 == k { print $2 }' "$2"; }
 # no_temporaries FILE...: no temporary of these was left
 no_temporaries() { local f; for f in "$@"; do if compgen -G "$f.tmp.*" >/dev/null; then fail "a temporary of $f was left"; else pass; fi; done; }
