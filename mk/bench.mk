@@ -1,12 +1,13 @@
 # ---- bench (make bench): the speed tables and figures of doc/performance.md ------------------------
 # BENCH_BASE=REV: that git revision's fn-solve is built and timed beside this one (before/after).
-.PHONY: bench bench-process print-solve-flags print-net print-seeds print-prestretch
+.PHONY: bench bench-process bench-load print-solve-flags print-net print-seeds print-prestretch
 BENCH_DENSITIES ?= 170 1700 17000
+BENCH_LOAD_DENSITY ?= 1000
 STUDY_FIGURES += bench-scaling work-precision
 help.bench-scaling = time and memory per solve against the fibre count (make bench)
 help.work-precision = error against solve time, cold and warm (make bench)
-bench: $(TOOLS) $(PLUGIN) $(foreach s,$(SEEDS),$(OUT)/rve/s$(s)_$(NET).net) $(foreach d,$(BENCH_DENSITIES),$(OUT)/rve/s1_d$(d)_p$(PRESTRETCH).net)
-	BENCH_DENSITIES="$(BENCH_DENSITIES)" BENCH_BASE="$(BENCH_BASE)" pipeline/bench.sh $(OUT)
+bench: $(TOOLS) $(PLUGIN) $(foreach s,$(SEEDS),$(OUT)/rve/s$(s)_$(NET).net) $(foreach d,$(BENCH_DENSITIES) $(BENCH_LOAD_DENSITY),$(OUT)/rve/s1_d$(d)_p$(PRESTRETCH).net)
+	BENCH_DENSITIES="$(BENCH_DENSITIES)" BENCH_LOAD_DENSITY=$(BENCH_LOAD_DENSITY) BENCH_BASE="$(BENCH_BASE)" pipeline/bench.sh $(OUT)
 	mv $(OUT)/bench/bench.txt.tmp $(OUT)/bench/bench.txt
 	$(call plot,bench-scaling,bench-scaling,scaling='$(OUT)/bench/scaling.txt')
 	$(call plot,work-precision,work-precision,wp='$(OUT)/bench/work-precision.txt')
@@ -15,6 +16,10 @@ bench: $(TOOLS) $(PLUGIN) $(foreach s,$(SEEDS),$(OUT)/rve/s$(s)_$(NET).net) $(fo
 bench-process: $(TOOLS) $(PLUGIN) $(foreach s,$(SEEDS),$(OUT)/rve/s$(s)_$(NET).net)
 	@mkdir -p $(OUT)/bench/solves
 	BENCH_BASE="$(BENCH_BASE)" pipeline/bench.sh $(OUT) process
+# make bench-load: section 6 alone (threads under load; with BENCH_BASE=REV that revision's
+# fn-solve beside), a minute or two.
+bench-load: $(TOOLS) $(PLUGIN) $(OUT)/rve/s1_d$(BENCH_LOAD_DENSITY)_p$(PRESTRETCH).net
+	BENCH_LOAD_DENSITY=$(BENCH_LOAD_DENSITY) BENCH_BASE="$(BENCH_BASE)" pipeline/bench.sh $(OUT) load
 $(TAB)/bench.md: $(OUT)/bench/bench.txt $(BIN)/fn-report
 	@mkdir -p $(@D)
 	$(REPORT) text $< --output $@

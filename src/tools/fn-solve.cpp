@@ -163,10 +163,11 @@ Solution results(const po::variables_map& vm, const Files& files, const Network&
   Solution s;
   s.add("label", vm["label"].as<std::string>());
   s.add("network", encode_token(files.network));
-  s.add("seed", net.meta_or("seed", "-"));
-  s.add("seed_density", net.meta_or("seed_density", "-"));
-  s.add("prestretch", net.meta_or("prestretch", "-"));
-  s.add("omega_11", net.meta_or("omega_11", "-"));
+  // (the network's header values, as text: one token each; an empty one is absent)
+  for (const char* key : {"seed", "seed_density", "prestretch", "omega_11"}) {
+    const std::string v = net.meta_or(key, "");
+    s.add(key, v.empty() ? "-" : encode_token(v));
+  }
   s.add("fibres", net.size());
   s.add("nodes", net.nodes());
   s.add("dofs", rve.dofs());
@@ -253,12 +254,13 @@ int main(int argc, char** argv) {
       ("threads", po::value<std::string>()->default_value("auto"),
           "threads of the CHOLMOD backend (systems above 6000 unknowns; the small ones are single-threaded): a number, "
           "or auto: SLURM_CPUS_PER_TASK under Slurm, 1 under make -j (a solve per core), else OMP_THREAD_LIMIT if set, "
-          "else every core")
+          "else every core; they wait passively (OMP_WAIT_POLICY, unless set), so that a shared machine's other jobs keep their cores")
       ("verbose,v", "print one line per Newton iteration on stderr");
   add_parameters(tool.options, {"lambda1", "G", "nu-m", "B", "tol"});
   add_physical_options(tool.options, true);
   tool.enable_config();
   return tool.main(argc, argv, [&](const po::variables_map& vm) {
+    require(vm["lambda1"].as<double>() != 1, "lambda1", "must not be 1: no strain, and Poisson's ratio -(lambda_2 - 1) / (lambda_1 - 1) is 0/0");
     const Files files = run_files(vm);
     tool.check_files(files.inputs(), files.outputs());
     const NewtonOptions opt = solver_options(vm);
@@ -291,12 +293,8 @@ int main(int argc, char** argv) {
     if (!r.converged()) fail(r.status, r.reason);
     const Measures m = measure(rve, r.q, l1);
     const Solution s = results(vm, files, net, rve, r, m, phys, side, unit);
-    // A number this tool prints is the answer: a NaN or infinity anywhere is a failure.
-    for (const auto& [key, value] : s.fields) {
-      const double x = std::strtod(value.c_str(), nullptr);
-      if (value != "-" && (std::isnan(x) || std::isinf(x)))
-        fail(Status::kNonFinite, "the result '" + key + "' is not finite (" + value + ")");
-    }
+    // A number this tool prints is the answer: a NaN or infinity in one is a failure.
+    for (const auto& key : s.non_finite) fail(Status::kNonFinite, "the result '" + key + "' is not finite");
     // The outputs stand or fall together: the solution last, and the others removed if it fails.
     std::vector<std::string> written;
     try {

@@ -42,7 +42,7 @@ expect 2 "unrecognised option|unrecognized option" "$O" -- "$BIN/fn-generate" --
 
 # fn-prestretch
 printf '# fibnet network 1\n# nodes = 2\n0 0 0 0 0\n' >"$W/trunc.net"
-expect 2 "trunc.net:2: truncated: .# nodes = 2. but only 1 lines follow" "$O" -- "$BIN/fn-prestretch" --input "$W/trunc.net" --stretch 1.5 --output "$O"
+expect 2 "trunc.net:3: truncated: node block has 1 of 2 lines" "$O" -- "$BIN/fn-prestretch" --input "$W/trunc.net" --stretch 1.5 --output "$O"
 expect 2 "--stretch: must be in \[1, 100\]" "$O" -- "$BIN/fn-prestretch" --input "$W/raw.net" --stretch 0.5 --output "$O"
 expect 2 "--stretch: must be in \[1, 100\]" "$O" -- "$BIN/fn-prestretch" --input "$W/raw.net" --stretch -1 --output "$O"
 expect 2 "--omega11: must be in \(0, 1\)" "$O" -- "$BIN/fn-prestretch" --input "$W/raw.net" --omega11 1.5 --output "$O"
@@ -74,8 +74,8 @@ expect 2 "zero.net:7: zero-length fibre" "$O" -- "$BIN/fn-solve" --network "$W/z
 expect 2 "--nu-m: must be in \(-1, 0.4999\], got 0.5" "$O" -- "$BIN/fn-solve" --network "$W/rve.net" --output "$O" --nu-m 0.5
 expect 2 "--nu-m: must be in \(-1, 0.4999\], got 0.7" "$O" -- "$BIN/fn-solve" --network "$W/rve.net" --output "$O" --nu-m 0.7
 expect 2 "--G: must be in \[0, 1e\+10\], got -1" "$O" -- "$BIN/fn-solve" --network "$W/rve.net" --output "$O" --G -1
-expect 2 "--lambda1: must be in \(0, 10\]" "$O" -- "$BIN/fn-solve" --network "$W/rve.net" --output "$O" --lambda1 0
-expect 2 "--lambda1: must be in \(0, 10\]" "$O" -- "$BIN/fn-solve" --network "$W/rve.net" --output "$O" --lambda1 -1.1
+expect 2 "--lambda1: must be in \[0.1, 10\]" "$O" -- "$BIN/fn-solve" --network "$W/rve.net" --output "$O" --lambda1 0
+expect 2 "--lambda1: must be in \[0.1, 10\]" "$O" -- "$BIN/fn-solve" --network "$W/rve.net" --output "$O" --lambda1 -1.1
 expect 2 "--fibre-radius: must be in \(0, 10000\], got -35" "$O" -- "$BIN/fn-solve" --network "$W/rve.net" --output "$O" --fibre-radius -35
 expect 2 "--fibre-modulus: must be in \(0, 1e\+15\], got 0" "$O" -- "$BIN/fn-solve" --network "$W/rve.net" --output "$O" --fibre-modulus 0
 expect 2 "--B: must be in \[0, 200\]" "$O" -- "$BIN/fn-solve" --network "$W/rve.net" --output "$O" --B -1
