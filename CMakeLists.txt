@@ -2,7 +2,8 @@ cmake_minimum_required(VERSION 3.18)
 project(fibnet VERSION 1.0.0 LANGUAGES CXX)
 
 # The reference implementation of Lake, Hadi, Lai & Barocas (2012): a Voronoi collagen network in
-# parallel with a neo-Hookean matrix. A small library (src/) and one thin tool per step (src/tools).
+# parallel with a neo-Hookean matrix. A small library in layers (src/<layer>/) and one thin tool
+# per step (src/app/tools/).
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -39,7 +40,7 @@ find_package(Boost 1.70 REQUIRED COMPONENTS program_options)
 # CHOLMOD (SuiteSparse) has no CMake package on Debian 12: its header and library directly.
 find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
 find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
-# nettle: SHA-256 of every input, recorded in every output (src/provenance.cpp).
+# nettle: SHA-256 of every input, recorded in every output (src/io/provenance.cpp).
 find_path(NETTLE_INCLUDE_DIR nettle/sha2.h REQUIRED)
 if(FIBNET_STATIC_LIBS)
   find_library(NETTLE_STATIC_LIBRARY NAMES libnettle.a REQUIRED)
@@ -55,47 +56,53 @@ else()
   set(FIBNET_GSL GSL::gsl)
 endif()
 
-add_library(fibnet STATIC
-  src/textio.cpp
-  src/network.cpp
-  src/seeds.cpp
-  src/voronoi.cpp
-  src/clip.cpp
-  src/units.cpp
-  src/parameters.cpp
-  src/fibre_law.cpp
-  src/matrix_law.cpp
-  src/rve.cpp
-  src/factorisation.cpp
-  src/newton.cpp
-  src/stress.cpp
-  src/solution.cpp
-  src/state.cpp
-  src/table.cpp
-  src/stats.cpp
-  src/report.cpp
-  src/claims.cpp
-  src/sensitivity.cpp
-  src/strain_path.cpp
-  src/minima.cpp
-  src/verify.cpp
-  src/provenance.cpp
-  src/cli.cpp)
-target_include_directories(fibnet PUBLIC src PRIVATE ${CHOLMOD_INCLUDE_DIR} ${NETTLE_INCLUDE_DIR})
-target_compile_definitions(fibnet PUBLIC FIBNET_VERSION="${PROJECT_VERSION}")
-# Warnings are the project's own concern, not its users': PRIVATE to each target.
-target_compile_options(fibnet PRIVATE -Wall -Wextra)
-# Boost.Graph is header-only; it comes with Boost's headers.
-target_include_directories(fibnet SYSTEM PUBLIC ${GSL_INCLUDE_DIRS})
-target_link_libraries(fibnet PUBLIC Eigen3::Eigen ${FIBNET_QHULL} ${FIBNET_GSL} Boost::program_options ${FIBNET_NETTLE} ${CMAKE_DL_LIBS})
-# CHOLMOD as a plugin beside the tools, loaded only for a large system (src/cholmod_backend.hpp):
+# The library in layers, a target each (src/<layer>/), each linking only the layers below it:
+#   core      errors, the spelling of numbers
+#   model     units and parameters, the fibre and matrix laws, the network, the RVE problem, stress
+#   geometry  seed points, the Voronoi tessellation (Qhull), prestretch, clip and prune
+#   solver    the factorisations (Eigen; CHOLMOD as a plugin), Newton's method and its certificate
+#   io        the text formats, tables, solutions, states, provenance
+#   analysis  statistics, the reports, the claims and the studies' tables
+#   app       the command line (parameters as options, the files of a run); src/app/tools/ the tools
+# A layer's headers are on the include path of that layer and those above it only, so a file that
+# includes a higher layer's header does not build (tests/CMakeLists.txt checks that it does not).
+function(fibnet_layer name)
+  cmake_parse_arguments(L "" "" "SOURCES;LINK" ${ARGN})
+  add_library(fibnet_${name} STATIC ${L_SOURCES})
+  target_include_directories(fibnet_${name} PUBLIC src/${name})
+  target_compile_options(fibnet_${name} PRIVATE -Wall -Wextra)
+  target_link_libraries(fibnet_${name} PUBLIC ${L_LINK})
+endfunction()
+fibnet_layer(core SOURCES src/core/format.cpp)
+target_compile_definitions(fibnet_core PUBLIC FIBNET_VERSION="${PROJECT_VERSION}")
+fibnet_layer(model LINK fibnet_core Eigen3::Eigen ${FIBNET_GSL} SOURCES
+  src/model/units.cpp src/model/parameters.cpp src/model/fibre_law.cpp src/model/matrix_law.cpp src/model/network.cpp
+  src/model/rve.cpp src/model/stress.cpp)
+target_include_directories(fibnet_model SYSTEM PUBLIC ${GSL_INCLUDE_DIRS})
+# (Boost.Graph is header-only; it comes with Boost's headers)
+fibnet_layer(geometry LINK fibnet_model ${FIBNET_QHULL} Boost::headers SOURCES
+  src/geometry/seeds.cpp src/geometry/voronoi.cpp src/geometry/clip.cpp)
+fibnet_layer(solver LINK fibnet_model ${CMAKE_DL_LIBS} SOURCES src/solver/factorisation.cpp src/solver/newton.cpp)
+target_include_directories(fibnet_solver PRIVATE ${CHOLMOD_INCLUDE_DIR})
+fibnet_layer(io LINK fibnet_solver fibnet_geometry ${FIBNET_NETTLE} SOURCES
+  src/io/textio.cpp src/io/table.cpp src/io/solution.cpp src/io/state.cpp src/io/network_io.cpp src/io/points.cpp
+  src/io/provenance.cpp)
+target_include_directories(fibnet_io PRIVATE ${NETTLE_INCLUDE_DIR})
+fibnet_layer(analysis LINK fibnet_io ${FIBNET_GSL} SOURCES
+  src/analysis/stats.cpp src/analysis/report.cpp src/analysis/claims.cpp src/analysis/sensitivity.cpp
+  src/analysis/strain_path.cpp src/analysis/minima.cpp src/analysis/verify.cpp)
+fibnet_layer(app LINK fibnet_io Boost::program_options SOURCES src/app/cli.cpp)
+# Everything, for the tests.
+add_library(fibnet INTERFACE)
+target_link_libraries(fibnet INTERFACE fibnet_app fibnet_analysis)
+# CHOLMOD as a plugin beside the tools, loaded only for a large system (src/solver/cholmod_backend.hpp):
 # a small solve does not load SuiteSparse's chain, and its OpenMP thread limit is set first.
-add_library(fibnet_cholmod MODULE src/cholmod_backend.cpp)
+add_library(fibnet_cholmod MODULE src/solver/cholmod_backend.cpp)
 set_target_properties(fibnet_cholmod PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_RUNTIME_OUTPUT_DIRECTORY})
-target_include_directories(fibnet_cholmod PRIVATE src ${CHOLMOD_INCLUDE_DIR})
+target_include_directories(fibnet_cholmod PRIVATE src/solver ${CHOLMOD_INCLUDE_DIR})
 target_compile_options(fibnet_cholmod PRIVATE -Wall -Wextra)
 target_link_libraries(fibnet_cholmod PRIVATE Eigen3::Eigen ${CHOLMOD_LIBRARY})
-add_dependencies(fibnet fibnet_cholmod)
+add_dependencies(fibnet_solver fibnet_cholmod)
 
 # The build record beside the tools: what the sources were (git describe), at every build.
 add_custom_target(build_record ALL
@@ -105,9 +112,9 @@ add_custom_target(build_record ALL
   COMMENT "build record (git describe)" VERBATIM)
 
 foreach(tool fn-generate fn-prestretch fn-solve fn-summarize fn-stats fn-report)
-  add_executable(${tool} src/tools/${tool}.cpp)
+  add_executable(${tool} src/app/tools/${tool}.cpp)
   target_compile_options(${tool} PRIVATE -Wall -Wextra)
-  target_link_libraries(${tool} PRIVATE fibnet)
+  target_link_libraries(${tool} PRIVATE fibnet_app fibnet_analysis)
   if(FIBNET_STATIC_LIBS AND NOT FIBNET_FUZZ)  # (AddressSanitizer wants the shared libstdc++)
     target_link_options(${tool} PRIVATE -static-libstdc++ -static-libgcc)
   endif()

@@ -4,7 +4,7 @@
 # amplitude of MINIMA_PERTURB (each interior node by up to that fraction of its shortest fibre
 # along each axis: 0.5, the largest fn-solve --perturb allows, keeps every fibre from being turned
 # inside out), and a continuation in G (CONT_G, each solve started from the previous one's state,
-# down to G = 0). Every certified minimum is kept (src/minima.hpp): per network the distinct
+# down to G = 0). Every certified minimum is kept (src/analysis/minima.hpp): per network the distinct
 # minima, their spread and the lowest energy; per amplitude, the starts that left the one-step
 # solve's minimum.
 .PHONY: minima

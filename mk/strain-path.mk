@@ -1,7 +1,7 @@
 # ---- the strain path (make strain-path): the experiment's four steps, quasi-statically -----------
 # Every group network through lambda_1 = PATH_L, each step started from the previous step's
 # equilibrium (fn-solve --initial), as a slow test loads the co-gel; between the steps the
-# tangent stiffness and the incremental Poisson's ratio (src/strain_path.hpp); then the final
+# tangent stiffness and the incremental Poisson's ratio (src/analysis/strain_path.hpp); then the final
 # state against the one-step solve of the group runs (out/fib).
 .PHONY: strain-path
 PATH_L ?= 1.025 1.05 1.075 1.1

@@ -1,6 +1,6 @@
 #!/bin/bash
 # verify-compare.sh SCRATCH: a study made into SCRATCH (SCRATCH/out, SCRATCH/figures) against the
-# repository, as data (src/verify.hpp):
+# repository, as data (src/analysis/verify.hpp):
 #  - each table a figure of make all plots (make print-figure-data) against its committed copy in
 #    figures/data/, every number within a relative RTOL (default 1e-6) of the column's scale;
 #  - each table of make all in README.md or doc/*.md (a block "<!-- begin NAME -->") against the

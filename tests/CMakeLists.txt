@@ -7,6 +7,27 @@ foreach(t fibre_law matrix_law voronoi clip rve factorisation mechanics newton n
   gtest_discover_tests(test_${t} DISCOVERY_TIMEOUT 60)
 endforeach()
 
+# The layers (CMakeLists.txt): a file of a layer builds with a header of its own layer or a lower
+# one, and does not with a higher layer's header (layers/check.sh). Each case is a target outside
+# the default build, built by the test, one at a time.
+set(FIBNET_LAYER_CHECKS
+  model:network.hpp:ok model:textio.hpp:refused model:cli.hpp:refused
+  geometry:rve.hpp:ok geometry:newton.hpp:refused
+  solver:rve.hpp:ok solver:table.hpp:refused
+  io:newton.hpp:ok io:report.hpp:refused
+  analysis:table.hpp:ok analysis:cli.hpp:refused)
+foreach(item ${FIBNET_LAYER_CHECKS})
+  string(REPLACE ":" ";" check ${item})
+  list(GET check 0 LAYER)
+  list(GET check 1 HEADER)
+  string(REPLACE "." "_" name "layer_${LAYER}_${HEADER}")
+  configure_file(layers/includes.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/${name}.cpp @ONLY)
+  add_library(${name} OBJECT EXCLUDE_FROM_ALL ${CMAKE_CURRENT_BINARY_DIR}/${name}.cpp)
+  target_link_libraries(${name} PRIVATE fibnet_${LAYER})
+endforeach()
+add_test(NAME layers COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/layers/check.sh ${CMAKE_BINARY_DIR} ${FIBNET_LAYER_CHECKS})
+set_tests_properties(layers PROPERTIES RUN_SERIAL TRUE)
+
 # Pipeline checks: the tools as a user runs them.
 foreach(t bad_input guards hostile determinism threads)
   add_test(NAME pipeline.${t} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/pipeline/${t}.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY})

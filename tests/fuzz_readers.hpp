@@ -14,6 +14,8 @@
 #include <vector>
 
 #include "error.hpp"
+#include "network_io.hpp"
+#include "points.hpp"
 #include "network.hpp"
 #include "seeds.hpp"
 #include "solution.hpp"

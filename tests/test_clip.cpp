@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "clip.hpp"
+#include "network_io.hpp"
 #include "error.hpp"
 #include "seeds.hpp"
 #include "voronoi.hpp"

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "fixtures.hpp"
+#include "network_io.hpp"
 #include "newton.hpp"
 #include "stress.hpp"
 

@@ -12,6 +12,7 @@
 #include <sys/stat.h>
 
 #include "error.hpp"
+#include "network_io.hpp"
 #include "fixtures.hpp"
 #include "network.hpp"
 #include "provenance.hpp"
@@ -62,7 +63,7 @@ TEST(NetworkIo, RoundTripIsExact) {
   h.tool = "test";
   const std::string path = temp_path("rt.net");
   write_network(path, a, h);
-  const Network b = read_network(path);
+  const Network b = read_network(path).net;
   ASSERT_EQ(a.nodes(), b.nodes());
   ASSERT_EQ(a.size(), b.size());
   for (int i = 0; i < a.nodes(); ++i) {
@@ -129,7 +130,7 @@ TEST(LineReader, MarkersMatchExactlyAndTrailingBlanksAreDropped) {
   std::string blanks;
   for (size_t a = 0, b; a < g.size(); a = b + 1) b = g.find('\n', a), blanks += g.substr(a, b - a) + " \t \r\n";
   EXPECT_EQ(error_of(blanks), "");
-  const Network x = parse_network("x", blanks), y = parse_network("y", g);
+  const Network x = parse_network("x", blanks).net, y = parse_network("y", g).net;
   EXPECT_EQ(x.X, y.X);
   EXPECT_EQ(error_of(replace(g, "# end\n", "# ended\n")).find("truncated: missing '# end'") != std::string::npos, true);
 }

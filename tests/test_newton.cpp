@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "fixtures.hpp"
+#include "network_io.hpp"
 #include "newton.hpp"
 #include "error.hpp"
 #include "stress.hpp"

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include "clip.hpp"
+#include "network_io.hpp"
 #include "error.hpp"
 #include "seeds.hpp"
 #include "voronoi.hpp"

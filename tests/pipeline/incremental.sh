@@ -15,7 +15,7 @@ sol=$W/out/sol/s1_d20_p1.5_G110_nu0.1.sol
 make -s -C "$R" OUT="$W/out" "$sol" >"$W/log" 2>&1 || { cat "$W/log"; exit 1; }
 before=$(stat -c %Y.%N "$R/build/bin/fn-solve") made=$(stat -c %Y "$sol")
 sleep 1
-touch "$(ls "$R"/src/*/stats.cpp "$R"/src/stats.cpp 2>/dev/null | head -n 1)" "$(ls "$R"/src/*/newton.cpp "$R"/src/newton.cpp 2>/dev/null | head -n 1)"
+touch "$R/src/analysis/stats.cpp" "$R/src/solver/newton.cpp"
 make -s -C "$R" tools >"$W/log" 2>&1 || { cat "$W/log"; exit 1; }
 status=0
 grep -q "Building CXX" "$W/log" || [ "$(find "$R/build" -name '*.o' -newer "$sol" | wc -l)" -gt 0 ] || { echo "FAIL: the touched sources rebuilt nothing"; status=1; }

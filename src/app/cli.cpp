@@ -1,0 +1,256 @@
+#include "cli.hpp"
+
+#include <algorithm>
+#include <charconv>
+#include <cstdlib>
+#include <cmath>
+#include <filesystem>
+#include <iostream>
+#include <map>
+#include <climits>
+#include <unistd.h>
+
+#include "error.hpp"
+#include "parameters.hpp"
+#include "provenance.hpp"
+
+namespace fibnet {
+
+Tool::Tool(std::string name, std::string synopsis, std::string description)
+    : name_(std::move(name)), synopsis_(std::move(synopsis)), description_(std::move(description)) {
+  options.add_options()("help,h", "print this help and exit")("version", "print the version and exit");
+}
+
+int Tool::main(int argc, char** argv, const std::function<void(const po::variables_map&)>& body) {
+  try {
+    po::variables_map vm;
+    try {
+      po::store(po::command_line_parser(argc, argv).options(options).positional(positional).run(), vm);
+      // The text asked for, or exit 1 if it could not be written (as coreutils do: > /dev/full).
+      auto printed = [&] {
+        std::cout.flush();
+        if (std::cout) return 0;
+        std::cerr << name_ << ": standard output: write error\n";
+        return 1;
+      };
+      if (vm.count("help")) {
+        std::cout << "Usage: " << name_ << " " << synopsis_ << "\n\n" << description_ << "\n\n" << options << "\n"
+                  << "Exit status: 0 success, 2 bad usage or input, 1 numerical failure.\n";
+        return printed();
+      }
+      if (vm.count("version")) {
+        std::cout << name_ << " " << FIBNET_VERSION << "\n";
+        return printed();
+      }
+      if (config_ && vm.count("config")) read_config(config_path_ = vm["config"].as<std::string>(), vm);
+      po::notify(vm);
+    } catch (const po::error& e) {
+      throw InputError(std::string("usage: ") + e.what() + " (see --help)");
+    }
+    body(vm);
+    return 0;
+  } catch (const InputError& e) {
+    std::cerr << name_ << ": " << e.what() << "\n";
+    return 2;
+  } catch (const NumericalError& e) {
+    std::cerr << name_ << ": numerical failure: " << e.what() << "\n";
+    return 1;
+  } catch (const std::exception& e) {
+    std::cerr << name_ << ": error: " << e.what() << "\n";
+    return 1;
+  }
+}
+
+void Tool::enable_config() {
+  config_ = true;
+  options.add_options()("config", po::value<std::string>(), "read model parameters from this file ('name = value' lines, e.g. "
+                                                            "data/model.txt); the command line overrides it");
+}
+
+void Tool::read_config(const std::string& path, po::variables_map& vm) const {
+  LineReader in(path);
+  std::string line;
+  auto trim = [](const std::string& x) {
+    const size_t a = x.find_first_not_of(" \t"), b = x.find_last_not_of(" \t");
+    return a == std::string::npos ? std::string() : x.substr(a, b - a + 1);
+  };
+  std::map<std::string, int> given;  // parameter -> its line
+  while (in.raw(line)) {
+    line = trim(line.substr(0, line.find('#')));
+    if (line.empty()) continue;
+    const size_t eq = line.find('=');
+    if (eq == std::string::npos) in.fail("expected 'name = value'");
+    const std::string key = trim(line.substr(0, eq)), value = trim(line.substr(eq + 1));
+    if (const auto [it, first] = given.emplace(key, in.line_number()); !first)
+      in.fail("'" + key + "' given twice (first on line " + std::to_string(it->second) + ")");
+    const Parameter* p = nullptr;
+    for (const auto& q : parameters())
+      if (key == q.name) p = &q;
+    if (!p) {
+      std::string names;
+      for (const auto& q : parameters()) names += (names.empty() ? "" : ", ") + std::string(q.name);
+      in.fail("unknown parameter '" + key + "' (parameters: " + names + ")");
+    }
+    const double x = in.to_double(value, key.c_str());
+    if (!p->range.contains(x)) in.fail(key + ": must be in " + p->range.text() + ", got " + value);
+    if (!options.find_nothrow(key, false)) continue;     // another tool's parameter
+    if (vm.count(key) && !vm[key].defaulted()) continue;  // given on the command line
+    vm.erase(key);
+    vm.insert({key, po::variable_value(boost::any(x), false)});
+  }
+}
+
+void Tool::check_files(const std::vector<RunFile>& given_inputs, const std::vector<RunFile>& outputs) {
+  std::vector<RunFile> inputs = given_inputs;
+  if (config_ && !config_path_.empty()) inputs.push_back({"config", config_path_});
+  check_run_files(inputs, outputs);
+  for (const auto& f : inputs) {
+    auto it = std::find_if(inputs_.begin(), inputs_.end(), [&](const auto& x) { return x.first == f.option; });
+    if (it == inputs_.end()) inputs_.push_back({f.option, {f.path}});
+    else it->second.push_back(f.path);
+  }
+}
+
+Header Tool::header(const std::string& kind, const po::variables_map& vm) const {
+  Header h;
+  h.kind = kind;
+  h.tool = name_;
+  h.add("build", build_description());
+  h.add("libraries", library_versions());
+  for (const auto& [key, value] : vm) {
+    const auto& v = value.value();
+    std::string s;
+    if (auto p = boost::any_cast<double>(&v)) s = shortest(*p);
+    else if (auto p = boost::any_cast<std::string>(&v)) s = *p;
+    else if (auto p = boost::any_cast<int>(&v)) s = std::to_string(*p);
+    else if (auto p = boost::any_cast<long>(&v)) s = std::to_string(*p);
+    else if (auto p = boost::any_cast<unsigned long>(&v)) s = std::to_string(*p);
+    else if (auto p = boost::any_cast<std::vector<std::string>>(&v)) {
+      for (const auto& x : *p) s += (s.empty() ? "" : " ") + x;
+    } else s = "(set)";
+    h.add("param." + key, s);
+  }
+  // Under Slurm, the job (and step, or array task) that ran the tool: the record that a file
+  // was made on the cluster (make test-slurm checks it). Absent elsewhere.
+  if (const char* job = std::getenv("SLURM_JOB_ID")) {
+    std::string id = job;
+    if (const char* task = std::getenv("SLURM_ARRAY_TASK_ID")) id += std::string("_") + task;
+    if (const char* step = std::getenv("SLURM_STEP_ID")) id += std::string(".") + step;
+    h.add("slurm_job", id);
+  }
+  // The inputs' SHA-256 (of a list of files: of their sha256sum lines).
+  if (hashes_.empty())
+    for (const auto& [option, paths] : inputs_)
+      hashes_.emplace_back("input_sha256." + option, paths.size() == 1 ? sha256_input(paths[0])
+                                                                        : sha256_files(paths) + " (" + std::to_string(paths.size()) + " files)");
+  for (const auto& kv : hashes_) h.items.push_back(kv);
+  return h;
+}
+
+void require(bool ok, const std::string& option, const std::string& what) {
+  if (!ok) throw InputError("--" + option + ": " + what);
+}
+
+
+po::typed_value<double>* real(const std::string& name, const Range& r) {
+  return po::value<double>()->notifier([name, r](double x) {
+    require(r.contains(x), name, "must be in " + r.text() + ", got " + shortest(x) + (r.why.empty() ? "" : " (" + r.why + ")"));
+  });
+}
+
+po::typed_value<double>* real(const std::string& name, double default_value, const Range& r) {
+  return real(name, r)->default_value(default_value, shortest(default_value));
+}
+
+po::typed_value<int>* integer(const std::string& name, int default_value, int lo, int hi) {
+  return po::value<int>()->default_value(default_value)->notifier([name, lo, hi](int x) {
+    require(x >= lo && x <= hi, name, "must be an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got " + std::to_string(x));
+  });
+}
+
+bool valid_label(const std::string& s) {
+  if (s.empty() || s.size() > 64) return false;
+  for (unsigned char c : s)
+    if (!(std::isalnum(c) || c == '.' || c == '_' || c == '+' || c == '-')) return false;
+  return true;
+}
+
+po::typed_value<std::string>* label_option(const std::string& name, const std::string& default_value) {
+  return po::value<std::string>()->default_value(default_value)->notifier([name](const std::string& s) {
+    require(valid_label(s), name, "must be 1 to 64 characters from A-Z a-z 0-9 . _ + - (one token in every file), got '" + encode_token(s) + "'");
+  });
+}
+
+void check_run_files(const std::vector<RunFile>& inputs, const std::vector<RunFile>& outputs) {
+  namespace fs = std::filesystem;
+  auto resolved = [](const std::string& p) {
+    std::error_code ec;
+    fs::path r = fs::weakly_canonical(fs::absolute(p), ec);
+    return ec ? fs::absolute(p).lexically_normal() : r;
+  };
+  auto same = [&](const std::string& a, const std::string& b) {
+    std::error_code ec;
+    if (resolved(a) == resolved(b)) return true;
+    return fs::exists(a, ec) && fs::exists(b, ec) && fs::equivalent(a, b, ec);
+  };
+  for (size_t i = 0; i < outputs.size(); ++i) {
+    const RunFile& o = outputs[i];
+    for (const RunFile& in : inputs)
+      if (same(o.path, in.path))
+        throw InputError("--" + o.option + ": '" + o.path + "' is the input --" + in.option + "; an output never overwrites an input");
+    for (size_t j = 0; j < i; ++j)
+      if (same(o.path, outputs[j].path))
+        throw InputError("--" + o.option + ": '" + o.path + "' is also the output --" + outputs[j].option);
+    std::error_code ec;
+    const fs::path p = resolved(o.path);
+    // An output replaces its target by renaming a new file over it: a device, a FIFO or a
+    // socket would be replaced (as root, /dev/null), not written. Only a regular file, or none.
+    const fs::file_status st = fs::status(p, ec);
+    if (fs::exists(st) && !fs::is_regular_file(st)) {
+      const char* kind = fs::is_directory(st) ? "a directory" : fs::is_character_file(st) ? "a character device"
+                       : fs::is_block_file(st) ? "a block device" : fs::is_fifo(st) ? "a FIFO" : fs::is_socket(st) ? "a socket" : "not a regular file";
+      throw InputError("--" + o.option + ": '" + o.path + "' is " + kind + ": an output is a regular file, written under a temporary name and renamed over it");
+    }
+    const fs::path dir = p.parent_path();
+    if (!fs::is_directory(dir, ec))
+      throw InputError("--" + o.option + ": '" + o.path + "': directory '" + dir.string() + "' does not exist");
+    if (::access(dir.c_str(), W_OK | X_OK) != 0)
+      throw InputError("--" + o.option + ": '" + o.path + "': directory '" + dir.string() + "' is not writable");
+    // The temporary's name must fit the directory, or the output would fail after the work.
+    const long name_max = ::pathconf(dir.c_str(), _PC_NAME_MAX);
+    const std::string tmp = AtomicFile::temporary(o.path), tmp_name = fs::path(tmp).filename().string();
+    const size_t longest = name_max > 0 ? name_max : NAME_MAX;
+    if (tmp_name.size() > longest)
+      throw InputError("--" + o.option + ": '" + o.path + "': its temporary '" + tmp_name + "' (" + std::to_string(tmp_name.size()) +
+                       " bytes) is longer than a name in its directory may be (" + std::to_string(longest) + " bytes)");
+    if (tmp.size() >= PATH_MAX)
+      throw InputError("--" + o.option + ": '" + o.path + "': its temporary's path is longer than a path may be (" + std::to_string(PATH_MAX - 1) + " bytes)");
+  }
+}
+
+void add_parameters(po::options_description& o, const std::vector<std::string>& names) {
+  for (const auto& n : names) {
+    const Parameter& p = parameter(n);
+    const std::string unit = std::string(p.unit) == "-" ? "" : std::string(" [") + p.unit + "]";
+    const std::string doc = std::string(p.doc) + unit + ", in " + p.range.text() + " (" + p.source + ")";
+    o.add_options()(p.name, real(p.name, p.value, p.range), doc.c_str());
+  }
+}
+
+void add_physical_options(po::options_description& o, bool with_modulus) {
+  add_parameters(o, {"fibre-radius", "concentration", "collagen-density", "side"});
+  if (with_modulus) add_parameters(o, {"fibre-modulus"});
+}
+
+Physical physical_options(const po::variables_map& vm, bool with_modulus) {
+  Physical p;
+  p.fibre_radius = vm["fibre-radius"].as<double>() * 1e-9;
+  p.concentration = vm["concentration"].as<double>();
+  p.collagen_density = vm["collagen-density"].as<double>() * 1e3;
+  p.side_given = vm["side"].as<double>() * 1e-6;
+  require(p.volume_fraction() < 1, "concentration", "must be below the collagen density (volume fraction c / rho < 1)");
+  if (with_modulus) p.fibre_modulus = vm["fibre-modulus"].as<double>();
+  return p;
+}
+
+}  // namespace fibnet

@@ -1,0 +1,82 @@
+// The shape every tool shares: Boost.Program_options command line, --help and --version, the
+// exit codes (0 success, 2 bad usage or input, 1 numerical failure) and one-line errors.
+#pragma once
+#include <boost/program_options.hpp>
+#include <functional>
+#include <string>
+
+#include "parameters.hpp"
+#include "textio.hpp"
+#include "units.hpp"
+
+namespace fibnet {
+
+namespace po = boost::program_options;
+
+// An input or output file of a run, with the option that names it.
+struct RunFile {
+  std::string option, path;
+};
+
+class Tool {
+ public:
+  Tool(std::string name, std::string synopsis, std::string description);
+  po::options_description options{"Options"};
+  po::positional_options_description positional;
+
+  // Parses, then runs body; maps exceptions to exit codes with one line on stderr.
+  int main(int argc, char** argv, const std::function<void(const po::variables_map&)>& body);
+
+  // A header naming this tool with every option that was given or defaulted, the build and the
+  // libraries (provenance.hpp), and the SHA-256 of every input given to check_files.
+  Header header(const std::string& kind, const po::variables_map& vm) const;
+  const std::string& name() const { return name_; }
+
+  // check_run_files (below), remembering the inputs for header().
+  void check_files(const std::vector<RunFile>& inputs, const std::vector<RunFile>& outputs);
+
+  // Adds --config FILE: model parameters (parameters.hpp) from "name = value" lines, '#'
+  // comments; the command line overrides the file, and a parameter this tool does not take is
+  // skipped (one file serves every tool). Each error names the file and line.
+  void enable_config();
+
+ private:
+  void read_config(const std::string& path, po::variables_map& vm) const;
+  std::string name_, synopsis_, description_;
+  bool config_ = false;
+  std::string config_path_;
+  std::vector<std::pair<std::string, std::vector<std::string>>> inputs_;  // by option
+  mutable std::vector<std::pair<std::string, std::string>> hashes_;      // computed once
+};
+
+// Checks for options: throw InputError("--name: ...") unless the condition holds.
+void require(bool ok, const std::string& option, const std::string& what);
+
+// Option values checked where they are declared: po::notify runs the check, and a value out
+// of range is "--name: must be in [lo, hi], got x" (exit 2), naming the flag that was given.
+po::typed_value<double>* real(const std::string& name, const Range& r);
+po::typed_value<double>* real(const std::string& name, double default_value, const Range& r);
+po::typed_value<int>* integer(const std::string& name, int default_value, int lo, int hi);
+
+// Adds the named parameters to a tool's options, each with its default, range, unit and source.
+void add_parameters(po::options_description& o, const std::vector<std::string>& names);
+
+// --fibre-radius, --concentration, --collagen-density (and --fibre-modulus when with_modulus):
+// the physical constants of doc/model.md 3, read into Physical in SI units.
+void add_physical_options(po::options_description& o, bool with_modulus);
+Physical physical_options(const po::variables_map& vm, bool with_modulus);
+
+// A run label (fn-solve --label): 1 to 64 characters from [A-Za-z0-9._+-], so that it is one
+// token in every file the pipeline writes. "-" means no label.
+po::typed_value<std::string>* label_option(const std::string& name, const std::string& default_value);
+bool valid_label(const std::string& s);
+
+// The files of one run, checked before anything is read or written: an output that names an
+// input or another output (the same file after resolving links, '.' and '..'; hard links by
+// identity) is refused, and so is an output that exists and is not a regular file (a
+// directory, a device, a FIFO, a socket), whose directory does not exist or cannot be written,
+// or whose temporary (AtomicFile::temporary) is a longer name than the directory allows.
+// Throws InputError naming the option (exit 2).
+void check_run_files(const std::vector<RunFile>& inputs, const std::vector<RunFile>& outputs);
+
+}  // namespace fibnet

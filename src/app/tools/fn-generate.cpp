@@ -1,0 +1,45 @@
+// fn-generate: RNG seed and seed-point density -> seed points and the raw Voronoi network of
+// the parent box [-1, 1]^3 (doc/model.md 1).
+#include <cstdio>
+
+#include "cli.hpp"
+#include "error.hpp"
+#include "network_io.hpp"
+#include "points.hpp"
+#include "seeds.hpp"
+#include "voronoi.hpp"
+
+using namespace fibnet;
+
+int main(int argc, char** argv) {
+  Tool tool("fn-generate", "--seed S --density D --points P.pts --output RAW.net",
+            "Draws round(8 D) seed points uniformly in the parent box [-1,1]^3 (GSL mt19937 seeded\n"
+            "with S) and writes them, then their Voronoi tessellation (Qhull 'v Qbb') as a network.");
+  tool.options.add_options()
+      ("seed", po::value<std::string>()->required(), "RNG seed (gsl_rng_mt19937), in [1, 4294967295]: each gives its own stream")
+      ("density", real("density", {0, 6.25e6, true}), "seed points per unit RVE volume, in (0, 6.25e6]")
+      ("points", po::value<std::string>()->required(), "output: the seed points")
+      ("output,o", po::value<std::string>()->required(), "output: the raw Voronoi network");
+  return tool.main(argc, argv, [&](const po::variables_map& vm) {
+    const std::string points = vm["points"].as<std::string>(), output = vm["output"].as<std::string>();
+    tool.check_files({}, {{"points", points}, {"output", output}});
+    const unsigned long seed = parse_seed(vm["seed"].as<std::string>());
+    const long n = seed_count(vm["density"].as<double>());
+    require(n >= 5, "density", "gives " + std::to_string(n) + " seed points in the parent box; need at least 5");
+    const Points p = draw_seed_points(seed, n);
+    const Voronoi v = voronoi(p);
+    Header hp = tool.header("points", vm);
+    Header hn = tool.header("network", vm);
+    hn.add("seed_points", std::to_string(p.size()));
+    hn.add("voronoi_nodes", std::to_string(v.network.nodes()));
+    hn.add("voronoi_fibres", std::to_string(v.network.size()));
+    // The two outputs stand or fall together.
+    write_points(points, p, hp);
+    try {
+      write_network(output, v.network, hn);
+    } catch (...) {
+      std::remove(points.c_str());
+      throw;
+    }
+  });
+}

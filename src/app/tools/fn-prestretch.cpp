@@ -1,0 +1,49 @@
+// fn-prestretch: raw network and a prestretch p (or a target Omega_11) -> the clipped RVE
+// network (doc/model.md 2), recording its orientation tensor, what was removed, and its side s.
+#include <cmath>
+
+#include "clip.hpp"
+#include "cli.hpp"
+#include "parameters.hpp"
+#include "error.hpp"
+#include "network_io.hpp"
+
+using namespace fibnet;
+
+int main(int argc, char** argv) {
+  Tool tool("fn-prestretch", "--input RAW.net (--stretch P | --omega11 W) --output RVE.net",
+            "Stretches the raw network by diag(P,1,1), clips it to the RVE [-1/2,1/2]^3, keeps the\n"
+            "largest connected component, prunes dangling ends, merges near-duplicate nodes and drops\n"
+            "zero-length and duplicate fibres. With --omega11, P is found by bisection so that the\n"
+            "clipped network's length-weighted orientation tensor has Omega_11 = W.");
+  tool.options.add_options()
+      ("input,i", po::value<std::string>()->required(), "the raw network (fn-generate)")
+      ("stretch", real("stretch", {1, 100}), "prestretch p along the 1-axis, in [1, 100]")
+      ("omega11", real("omega11", {0, 1, true, true}), "target Omega_11, in (0, 1) (reachable: (1/3, 1)): find p")
+      ("merge-tol", real("merge-tol", 1e-9, {0, 0.01, false, true}), "merge nodes closer than this [RVE side], in [0, 0.01)")
+      ("output,o", po::value<std::string>()->required(), "output: the RVE network");
+  add_physical_options(tool.options, false);
+  tool.enable_config();
+  return tool.main(argc, argv, [&](const po::variables_map& vm) {
+    require(vm.count("stretch") + vm.count("omega11") == 1, "stretch", "give exactly one of --stretch and --omega11");
+    const Physical phys = physical_options(vm, false);
+    const double tol = vm["merge-tol"].as<double>();
+    tool.check_files({{"input", vm["input"].as<std::string>()}}, {{"output", vm["output"].as<std::string>()}});
+    const NetworkFile input = read_network(vm["input"].as<std::string>());
+    const Network& raw = input.net;
+    const double p = vm.count("stretch") ? vm["stretch"].as<double>() : stretch_for_alignment(raw, vm["omega11"].as<double>(), tol);
+    ClipReport r;
+    const Network rve = prestretch_and_clip(raw, p, tol, &r);
+    const Eigen::Matrix3d omega = orientation_tensor(rve);
+    Header h = tool.header("network", vm);
+    h.add("seed", input.meta_or("param.seed", "-"));
+    h.add("seed_density", input.meta_or("param.density", "-"));
+    h.add("prestretch", p);
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) h.add("omega_" + std::to_string(i + 1) + std::to_string(j + 1), omega(i, j));
+    for (const auto& [name, count] : r.counts()) h.add(name, std::to_string(count));
+    h.add("total_length", rve.total_length());
+    h.add("side_um", phys.side(rve.total_length()) * 1e6);
+    write_network(vm["output"].as<std::string>(), rve, h);
+  });
+}

@@ -1,0 +1,329 @@
+// fn-solve: an RVE network, lambda_1 and the material parameters -> the solved RVE
+// (doc/model.md 4-6): stretches, Poisson's ratio, the stress tensors in Pa, fibre-stretch
+// statistics, and how the solve went (iterations, residual, time, stability certificate).
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <gsl/gsl_rng.h>
+#include <memory>
+#include <optional>
+#include <thread>
+#include <iostream>
+
+#include "cli.hpp"
+#include "parameters.hpp"
+#include "error.hpp"
+#include "network_io.hpp"
+#include "newton.hpp"
+#include "solution.hpp"
+#include "state.hpp"
+#include "stress.hpp"
+#include "table.hpp"
+
+using namespace fibnet;
+
+namespace {
+
+void write_fibres(const std::string& path, const Rve& rve, const Eigen::VectorXd& q, double l1,
+                  const Header& header, double force_unit) {
+  const Network& net = rve.network();
+  const auto x = rve.positions(q, l1);
+  const auto fs = rve.fibres(q, l1);
+  TableWriter out(path, header);
+  out.comment("fibres = " + std::to_string(net.size()));
+  out.comment("X: reference, x: deformed, both in RVE-side units; stretch = l / l0; face_a, face_b:");
+  out.comment("the face each end node lies on (0 interior, 1..6 the face -x, +x, -y, +y, -z, +z)");
+  out.block("", "", {"id", "a", "b", "face_a", "face_b", "Xa", "Ya", "Za", "Xb", "Yb", "Zb", "xa", "ya", "za", "xb", "yb", "zb", "stretch", "force_N"});
+  for (int f = 0; f < net.size(); ++f) {
+    const int a = net.fibres[f].a, b = net.fibres[f].b;
+    std::vector<std::string> row{std::to_string(f), std::to_string(a), std::to_string(b), std::to_string(net.face[a]), std::to_string(net.face[b])};
+    for (const auto* v : {&net.X[a], &net.X[b], &x[a], &x[b]})
+      for (int k = 0; k < 3; ++k) row.push_back(fmt((*v)[k]));
+    row.push_back(fmt(fs[f].stretch));
+    row.push_back(fmt(fs[f].force * force_unit));
+    out.row(row);
+  }
+  out.commit();
+}
+
+// q's interior coordinates displaced by fraction h (2u - 1), h the unknown's length scale
+// (Rve::length_scale), u uniform from GSL's mt19937 with this seed, in the order of the unknowns.
+void perturb_interior(const Rve& rve, Eigen::VectorXd& q, double fraction, int seed) {
+  std::unique_ptr<gsl_rng, void (*)(gsl_rng*)> rng(gsl_rng_alloc(gsl_rng_mt19937), gsl_rng_free);
+  gsl_rng_set(rng.get(), static_cast<unsigned long>(seed));
+  const Eigen::VectorXd h = rve.length_scale();
+  for (Eigen::Index i = 0; i + 2 < q.size(); ++i) q[i] += fraction * h[i] * (2 * gsl_rng_uniform(rng.get()) - 1);
+}
+
+// The run's files, by option.
+struct Files {
+  std::string network, output, fibres, state, initial, outcome;
+  std::vector<RunFile> inputs() const {
+    std::vector<RunFile> in{{"network", network}};
+    if (!initial.empty()) in.push_back({"initial", initial});
+    return in;
+  }
+  std::vector<RunFile> outputs() const {
+    std::vector<RunFile> out{{"output", output}};
+    for (const auto& [option, path] : {std::pair<const char*, const std::string&>{"outcome", outcome}, {"fibres", fibres}, {"state", state}})
+      if (!path.empty()) out.push_back({option, path});
+    return out;
+  }
+};
+
+Files run_files(const po::variables_map& vm) {
+  auto opt = [&](const char* name) { return vm.count(name) ? vm[name].as<std::string>() : std::string(); };
+  return {opt("network"), opt("output"), opt("fibres"), opt("state"), opt("initial"), opt("outcome")};
+}
+
+// --threads auto: what the situation calls for (see --help).
+int auto_threads() {
+  auto positive = [](const char* v) { return v ? std::max(0, std::atoi(v)) : 0; };
+  if (const int t = positive(std::getenv("SLURM_CPUS_PER_TASK"))) return t;
+  if (const char* mf = std::getenv("MAKEFLAGS"); mf && std::string(mf).find("jobserver") != std::string::npos) return 1;
+  if (const int t = positive(std::getenv("OMP_THREAD_LIMIT"))) return t;
+  return std::max(1u, std::thread::hardware_concurrency());
+}
+
+int threads_option(const po::variables_map& vm) {
+  const std::string t = vm["threads"].as<std::string>();
+  if (t == "auto") return auto_threads();
+  char* end = nullptr;
+  const long n = std::strtol(t.c_str(), &end, 10);
+  require(!t.empty() && *end == '\0' && n >= 1 && n <= 1024, "threads", "must be auto or an integer in [1, 1024], got '" + t + "'");
+  return static_cast<int>(n);
+}
+
+NewtonOptions solver_options(const po::variables_map& vm) {
+  NewtonOptions opt;
+  opt.tol = vm["tol"].as<double>();
+  opt.load_steps = vm["load-steps"].as<int>();
+  opt.max_iterations = vm["max-iterations"].as<int>();
+  opt.verbose = vm.count("verbose") > 0;
+  const std::string ls = vm["linear-solver"].as<std::string>();
+  require(ls == "ldlt" || ls == "pcg", "linear-solver", "must be ldlt or pcg");
+  opt.linear_solver = ls == "pcg" ? LinearSolver::kPcg : LinearSolver::kLdlt;
+  const std::string fa = vm["factorisation"].as<std::string>();
+  require(fa == "auto" || fa == "ldlt" || fa == "cholmod", "factorisation", "must be auto, ldlt or cholmod");
+  opt.backend = fa == "ldlt" ? Backend::kEigenLdlt : fa == "cholmod" ? Backend::kCholmod : Backend::kAuto;
+  return opt;
+}
+
+Ordering ordering_option(const po::variables_map& vm) {
+  const std::string o = vm["ordering"].as<std::string>();
+  for (Ordering k : {Ordering::kAuto, Ordering::kAmd, Ordering::kMetis, Ordering::kNesdis})
+    if (o == ordering_name(k)) return k;
+  require(false, "ordering", "must be auto, amd, metis or nesdis, got '" + o + "'");
+  return Ordering::kAuto;
+}
+
+// Where the solve starts: the reference (none), a state (--initial), either perturbed (--perturb).
+std::optional<Start> starting_state(const Rve& rve, const po::variables_map& vm, const std::string& initial, int axis) {
+  const double perturb = vm["perturb"].as<double>();
+  if (initial.empty() && perturb == 0) return std::nullopt;
+  Start start;
+  if (!initial.empty()) {
+    const State st = read_state(initial);
+    if (st.axis != axis) throw InputError(initial + ": a state loaded along axis " + std::to_string(st.axis + 1) + ", not --axis " + std::to_string(axis + 1));
+    start.q = rve.state(st.x, st.lambda, initial);
+    start.lambda1 = st.lambda[axis];
+  } else {
+    start.q = rve.affine_state(1, 1, 1);
+  }
+  if (perturb > 0) perturb_interior(rve, start.q, perturb, vm["perturb-seed"].as<int>());
+  return start;
+}
+
+// fn-solve --outcome: how the solve ended, as data.
+// How far the solve went: shared by the solution and the outcome.
+void add_progress(Solution& s, const NewtonResult& r) {
+  s.add("iterations", r.iterations);
+  s.add("load_steps", r.load_steps);
+  s.add("halvings", r.halvings);
+  s.add("escapes", r.escapes);
+  s.add("residual", r.residual);
+  s.add("residual_bound", r.tolerance);
+}
+
+Solution outcome_record(const NewtonResult& r, Status status, const std::string& reason) {
+  Solution o;
+  o.add("status", status_name(status));
+  o.add("reason", encode_token(reason.empty() ? "-" : reason));
+  add_progress(o, r);
+  o.add("inertia_negative", r.inertia.negative);
+  o.add("lambda_min", r.inertia.lambda_min);
+  o.add("time_solve_s", r.seconds);
+  return o;
+}
+
+// The solution's fields (README, "File formats"): the run, the answer in Pa, how it was found.
+Solution results(const po::variables_map& vm, const Files& files, const NetworkFile& file, const Rve& rve, const NewtonResult& r,
+                 const Measures& m, const Physical& phys, double side, double unit) {
+  const int axis = vm["axis"].as<int>() - 1;
+  const Network& net = file.net;
+  Solution s;
+  s.add("label", vm["label"].as<std::string>());
+  s.add("network", encode_token(files.network));
+  // (the network's header values, as text: one token each; an empty one is absent)
+  for (const char* key : {"seed", "seed_density", "prestretch", "omega_11"}) {
+    const std::string v = file.meta_or(key, "");
+    s.add(key, v.empty() ? "-" : encode_token(v));
+  }
+  s.add("fibres", net.size());
+  s.add("nodes", net.nodes());
+  s.add("dofs", rve.dofs());
+  s.add("side_um", side * 1e6);
+  s.add("G_Pa", vm["G"].as<double>());
+  s.add("nu_m", vm["nu-m"].as<double>());
+  s.add("B", vm["B"].as<double>());
+  s.add("E_f_Pa", phys.fibre_modulus);
+  s.add("fibre_radius_nm", phys.fibre_radius * 1e9);
+  s.add("side_given_um", phys.side_given * 1e6);
+  s.add("G_star", rve.matrix_law().G);
+  s.add("lambda1", m.lambda[0]);
+  s.add("lambda2", m.lambda[1]);
+  s.add("lambda3", m.lambda[2]);
+  s.add("J", m.J);
+  s.add("poisson", m.poisson);
+  s.add("poisson_log", m.poisson_log);
+  s.add("poisson_green", m.poisson_green);
+  // The stresses per current volume (sigma_, Cauchy) and per reference volume (sigmaV0_, J sigma):
+  // the two readings of Eq. 2's V (stress.hpp).
+  const char* names[] = {"col", "nfm", "tot"};
+  const Eigen::Matrix3d* tensors[] = {&m.sigma_col, &m.sigma_nfm, &m.sigma_tot};
+  for (const auto& [prefix, scale] : {std::pair<const char*, double>{"sigma_", unit}, {"sigmaV0_", unit * m.J}})
+    for (int k = 0; k < 3; ++k)
+      for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j)
+          s.add(prefix + std::string(names[k]) + "_" + std::to_string(i + 1) + std::to_string(j + 1) + "_Pa", (*tensors[k])(i, j) * scale);
+  s.add("nfm_share", m.sigma_tot(axis, axis) != 0 ? m.sigma_nfm(axis, axis) / m.sigma_tot(axis, axis) : 0.0);
+  s.add("pressure_nfm_Pa", m.pressure * unit);
+  s.add("pressure_vol_nfm_Pa", m.pressure_vol * unit);
+  s.add("sigma_col_lateral_Pa", m.col_lateral * unit);
+  s.add("mean_fibre_stretch", m.mean_stretch);
+  s.add("tension_fraction", m.tension);
+  s.add("compression_fraction", m.compression);
+  s.add("energy", r.energy);
+  s.add("status", status_name(r.status));
+  add_progress(s, r);
+  s.add("residual_floor", r.floor);
+  s.add("stable", r.inertia.stable() ? 1 : 0);
+  s.add("inertia_positive", r.inertia.positive);
+  s.add("inertia_negative", r.inertia.negative);
+  s.add("certificate_shift", r.inertia.shift);
+  s.add("lambda_min", r.inertia.lambda_min);
+  s.add("lateral_stiffness", r.inertia.lateral);
+  s.add("time_solve_s", r.seconds);
+  s.add("time_assembly_s", r.seconds_assembly);
+  s.add("time_factorisation_s", r.seconds_factorisation);
+  s.add("cg_iterations", r.cg_iterations);
+  return s;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Tool tool("fn-solve", "--network RVE.net --output RUN.sol [options]",
+            "Applies lambda_1 to the RVE along --axis (default 1), leaves the other faces free, and\n"
+            "finds the stable equilibrium of fibres (Eq. 1) in parallel with a neo-Hookean matrix\n"
+            "(Eq. 3) by Newton's method with the exact sparse Hessian and a trust region.\n"
+            "Exit 1, with the reason, if it cannot.");
+  tool.options.add_options()
+      ("network,n", po::value<std::string>()->required(), "the RVE network (fn-prestretch)")
+      ("output,o", po::value<std::string>()->required(), "output: the solution")
+      ("fibres", po::value<std::string>(), "output: per-fibre stretch and deformed coordinates")
+      ("state", po::value<std::string>(), "output: the equilibrium state (every node's position, the stretches), for --initial")
+      ("outcome", po::value<std::string>(), "output: how the solve ended ('key value': status, reason, iterations, residual, time ...), "
+          "written also when it fails (exit 1): status converged, max_iterations, no_descent, not_positive_definite, saddle, "
+          "nonfinite, collapsed or undetermined")
+      ("initial", po::value<std::string>(), "start from this state (fn-solve --state of the same network and axis, at any lambda_1) "
+          "instead of the stress-free reference: a warm start, or the next step of a strain path")
+      ("perturb", real("perturb", 0.0, {0, 0.5}), "displace every interior node of the start (the reference, or --initial) by a "
+          "uniform random amount, along each axis up to this fraction of its shortest fibre, in [0, 0.5]: another start, to find other minima")
+      ("perturb-seed", integer("perturb-seed", 1, 1, 2147483647), "RNG seed of --perturb (gsl_rng_mt19937)")
+      ("label", label_option("label", "-"), "a name for the run (e.g. its group): 1-64 of A-Z a-z 0-9 . _ + -")
+      ("axis", integer("axis", 1, 1, 3), "the loaded axis, 1, 2 or 3 (the paper's: 1); the other two are free")
+      ("load-steps", integer("load-steps", 1, 1, 100000), "initial number of load steps")
+      ("max-iterations", integer("max-iterations", 500, 1, 10000000), "Newton iterations per load step")
+      ("linear-solver", po::value<std::string>()->default_value("ldlt"),
+          "ldlt (sparse LDL^T), or pcg: the baseline, Jacobi-preconditioned conjugate gradients")
+      ("factorisation", po::value<std::string>()->default_value("auto"),
+          "ldlt (Eigen's simplicial LDL^T), cholmod (CHOLMOD's supernodal LL^T), or auto: by size")
+      ("ordering", po::value<std::string>()->default_value("auto"),
+          "fill-reducing ordering of the CHOLMOD backend: amd (approximate minimum degree), metis (METIS' nested dissection), "
+          "nesdis (CHOLMOD's nested dissection), or auto: by size, as measured (make bench)")
+      ("threads", po::value<std::string>()->default_value("auto"),
+          "threads of the CHOLMOD backend (systems above 6000 unknowns; the small ones are single-threaded): a number, "
+          "or auto: SLURM_CPUS_PER_TASK under Slurm, 1 under make -j (a solve per core), else OMP_THREAD_LIMIT if set, "
+          "else every core; they wait passively (OMP_WAIT_POLICY, unless set), so that a shared machine's other jobs keep their cores")
+      ("verbose,v", "print one line per Newton iteration on stderr");
+  add_parameters(tool.options, {"lambda1", "G", "nu-m", "B", "tol"});
+  add_physical_options(tool.options, true);
+  tool.enable_config();
+  return tool.main(argc, argv, [&](const po::variables_map& vm) {
+    require(vm["lambda1"].as<double>() != 1, "lambda1", "must not be 1: no strain, and Poisson's ratio -(lambda_2 - 1) / (lambda_1 - 1) is 0/0");
+    const Files files = run_files(vm);
+    tool.check_files(files.inputs(), files.outputs());
+    const NewtonOptions opt = solver_options(vm);
+    set_factorisation_threads(threads_option(vm));
+    set_factorisation_ordering(ordering_option(vm));
+    const Physical phys = physical_options(vm, true);
+    const double l1 = vm["lambda1"].as<double>();
+    const int axis = vm["axis"].as<int>() - 1;
+
+    const NetworkFile file = read_network(files.network);
+    validate_rve(file);
+    const Network& net = file.net;
+    const double side = phys.side(net.total_length());
+    const double unit = phys.stress_unit(side);  // Pa per natural stress unit
+    const Rve rve(net, FibreLaw{vm["B"].as<double>()}, MatrixLaw(vm["G"].as<double>() / unit, vm["nu-m"].as<double>()), axis);
+    const auto start = starting_state(rve, vm, files.initial, axis);
+    const NewtonResult r = solve(rve, l1, opt, start ? &*start : nullptr);
+    if (opt.verbose)
+      std::fprintf(stderr, "factorisation: %s, %d thread(s), ordering %s, %.4g nonzeros in the factor, %.4g flops\n",
+                   r.backend == Backend::kCholmod ? "CHOLMOD supernodal LL^T" : "Eigen simplicial LDL^T", r.threads, ordering_name(r.ordering),
+                   r.factor_nonzeros, r.flops);
+    if (opt.verbose)
+      std::fprintf(stderr, "certificate: pivots %d+ %d-, shift %g, lambda_min %.6g, lateral stiffness %.6g (ratio to 100x shift %.6g)\n",
+                   r.inertia.positive, r.inertia.negative, r.inertia.shift, r.inertia.lambda_min, r.inertia.lateral, r.inertia.lateral_ratio);
+    // The outcome as data (--outcome), whether or not the solve gave an answer; then exit 1
+    // with the reason where it did not.
+    auto fail = [&](Status status, const std::string& reason) {
+      if (!files.outcome.empty()) write_solution(files.outcome, outcome_record(r, status, reason), tool.header("outcome", vm));
+      throw NumericalError(reason);
+    };
+    if (!r.converged()) fail(r.status, r.reason);
+    const Measures m = measure(rve, r.q, l1);
+    const Solution s = results(vm, files, file, rve, r, m, phys, side, unit);
+    // A number this tool prints is the answer: a NaN or infinity in one is a failure.
+    for (const auto& key : s.non_finite) fail(Status::kNonFinite, "the result '" + key + "' is not finite");
+    // The outputs stand or fall together: the solution last, and the others removed if it fails.
+    std::vector<std::string> written;
+    try {
+      if (!files.fibres.empty()) {
+        write_fibres(files.fibres, rve, r.q, l1, tool.header("fibres", vm), phys.fibre_modulus * phys.area());
+        written.push_back(files.fibres);
+      }
+      if (!files.state.empty()) {
+        write_state(files.state, State{axis, m.lambda, rve.positions(r.q, l1)}, tool.header("state", vm));
+        written.push_back(files.state);
+      }
+      Header h = tool.header("solution", vm);
+      char cost[128];
+      std::snprintf(cost, sizeof cost, ", %.6g nonzeros in L, %.6g flops per factorisation", r.factor_nonzeros, r.flops);
+      h.add("factorisation", r.backend == Backend::kCholmod
+                                 ? "cholmod, " + std::to_string(r.threads) + " thread(s), ordering " + ordering_name(r.ordering) + cost
+                                 : std::string("ldlt, 1 thread(s)"));
+      h.add("factorisations", std::to_string(r.factorisations) + " (" + std::to_string(r.not_positive_definite) +
+                                  " not positive definite, in " + std::to_string(r.not_positive_definite_runs) +
+                                  " runs; each retried with a larger shift)");
+      write_solution(files.output, s, h);
+      written.push_back(files.output);
+      if (!files.outcome.empty()) write_solution(files.outcome, outcome_record(r, r.status, ""), tool.header("outcome", vm));
+    } catch (...) {
+      for (const auto& f : written) std::remove(f.c_str());
+      throw;
+    }
+  });
+}

@@ -1,0 +1,169 @@
+#include "network_io.hpp"
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <numeric>
+#include <set>
+
+#include "error.hpp"
+
+namespace fibnet {
+
+namespace {
+// A boundary node must lie on its face to this tolerance; a node inside the RVE within it.
+constexpr double kFaceTol = 1e-9;
+
+long count_line(LineReader& in, const char* key) {
+  std::string s, k, v;
+  while (in.raw(s)) {
+    if (s.find_first_not_of(" \t\r") == std::string::npos) continue;
+    if (parse_header_item(s, k, v) && k == key) {
+      char* end = nullptr;
+      errno = 0;
+      long n = std::strtol(v.c_str(), &end, 10);
+      if (end == v.c_str() || *end != '\0' || n < 0 || errno == ERANGE) in.fail(std::string("bad count '") + v + "'");
+      // Each entry is a line of its own, of at least 6 bytes ("0 1 2\n"): a larger count is no file's.
+      if (static_cast<size_t>(n) > in.limits().bytes / 6)
+        in.fail(std::string("'# ") + key + " = " + v + "': more lines than a file of at most " + std::to_string(in.limits().bytes) + " bytes holds");
+      return n;
+    }
+    if (s[0] != '#') in.fail(std::string("expected '# ") + key + " = <count>' before data");
+  }
+  in.fail(std::string("truncated: missing '# ") + key + " = <count>'");
+}
+
+void expect_data(LineReader& in, std::vector<std::string>& t, long i, long n, const char* what) {
+  std::string s;
+  while (in.raw(s)) {
+    size_t a = s.find_first_not_of(" \t\r");
+    if (a == std::string::npos) continue;
+    if (s[a] == '#') {
+      // Comments (such as the '# columns' line) may stand anywhere; a count or the end may not.
+      std::string k, v;
+      bool structural = s == "# end" || (parse_header_item(s, k, v) && (k == "nodes" || k == "fibres"));
+      if (!structural) continue;
+      in.fail("truncated: " + std::string(what) + " block has " + std::to_string(i) + " of " +
+              std::to_string(n) + " lines");
+    }
+    t = split(s);
+    return;
+  }
+  in.fail("truncated: " + std::string(what) + " block has " + std::to_string(i) + " of " +
+          std::to_string(n) + " lines");
+}
+}  // namespace
+
+namespace {
+NetworkFile parse(LineReader& in, const std::string& path);
+}
+
+NetworkFile read_network(const std::string& path) {
+  LineReader in(path);
+  return parse(in, path);
+}
+
+NetworkFile parse_network(const std::string& name, const std::string& text) {
+  LineReader in(name, text);
+  return parse(in, name);
+}
+
+namespace {
+NetworkFile parse(LineReader& in, const std::string& path) {
+  NetworkFile file;
+  file.source = path;
+  Network& net = file.net;
+  std::string first;
+  if (!in.raw(first)) in.fail("empty file (expected '# fibnet network 1')");
+  if (first.rfind("# fibnet network ", 0) != 0) in.fail("not a fibnet network file (first line '" + first.substr(0, 60) + "')");
+  if (first != "# fibnet network 1") in.fail("unsupported network format version: '" + first + "'");
+
+  std::vector<std::string> t;
+  const long n = count_line(in, "nodes");  // (no reserve: memory follows the lines that are there)
+  for (long i = 0; i < n; ++i) {
+    expect_data(in, t, i, n, "node");
+    if (t.size() != 5) in.fail("node line needs 5 columns (id x y z face), has " + std::to_string(t.size()));
+    if (in.to_long(t[0], "node id") != i) in.fail("node id " + t[0] + " out of order (expected " + std::to_string(i) + ")");
+    Eigen::Vector3d x(in.to_double(t[1], "x"), in.to_double(t[2], "y"), in.to_double(t[3], "z"));
+    long f = in.to_long(t[4], "face");
+    if (f < 0 || f > 6) in.fail("face code " + t[4] + " is not 0..6");
+    net.X.push_back(x);
+    net.face.push_back(static_cast<int>(f));
+    file.node_line.push_back(in.line_number());
+  }
+  const long m = count_line(in, "fibres");
+  std::set<std::pair<int, int>> seen;
+  for (long i = 0; i < m; ++i) {
+    expect_data(in, t, i, m, "fibre");
+    if (t.size() != 3) in.fail("fibre line needs 3 columns (id a b), has " + std::to_string(t.size()));
+    if (in.to_long(t[0], "fibre id") != i) in.fail("fibre id " + t[0] + " out of order (expected " + std::to_string(i) + ")");
+    long a = in.to_long(t[1], "node a"), b = in.to_long(t[2], "node b");
+    if (a < 0 || a >= n || b < 0 || b >= n) in.fail("fibre names a node that does not exist (" + t[1] + ", " + t[2] + "; there are " + std::to_string(n) + ")");
+    if (a == b) in.fail("fibre joins node " + t[1] + " to itself");
+    if (!seen.insert({std::min(a, b), std::max(a, b)}).second) in.fail("duplicate fibre between nodes " + t[1] + " and " + t[2]);
+    if ((net.X[a] - net.X[b]).norm() <= 1e-12) in.fail("zero-length fibre between nodes " + t[1] + " and " + t[2]);
+    net.fibres.push_back({static_cast<int>(a), static_cast<int>(b)});
+    file.fibre_line.push_back(in.line_number());
+  }
+  std::string s;
+  bool ended = false;
+  while (in.raw(s)) {
+    if (s.find_first_not_of(" \t\r") == std::string::npos) continue;
+    if (s == "# end") { ended = true; continue; }
+    if (ended || s[0] != '#') in.fail("unexpected content after the fibre block");
+  }
+  if (!ended) in.fail("truncated: missing '# end'");
+  file.meta = in.header();
+  return file;
+}
+}  // namespace
+
+void write_network(const std::string& path, const Network& net, const Header& header) {
+  AtomicFile out(path);
+  header.write(out);
+  out.printf("# nodes = %d\n# columns = id x y z face\n", net.nodes());
+  for (int i = 0; i < net.nodes(); ++i)
+    out.printf("%d %.17g %.17g %.17g %d\n", i, net.X[i][0], net.X[i][1], net.X[i][2], net.face[i]);
+  out.printf("\n\n# fibres = %d\n# columns = id a b\n", net.size());
+  for (int f = 0; f < net.size(); ++f) out.printf("%d %d %d\n", f, net.fibres[f].a, net.fibres[f].b);
+  out.printf("# end\n");
+  out.commit();
+}
+
+void validate_rve(const Network& net, const std::string& source, const std::vector<int>& node_line) {
+  auto where = [&](const std::vector<int>& lines, int i) {
+    return source + ":" + (lines.empty() ? std::string("?") : std::to_string(lines[i])) + ": ";
+  };
+  if (net.size() == 0) throw InputError(source + ": empty network: no fibres");
+  int nb = 0;
+  for (int i = 0; i < net.nodes(); ++i) {
+    const auto& x = net.X[i];
+    if (x.cwiseAbs().maxCoeff() > 0.5 + kFaceTol)
+      throw InputError(where(node_line, i) + "node " + std::to_string(i) + " lies outside the RVE [-0.5, 0.5]^3");
+    if (int f = net.face[i]; f != 0) {
+      ++nb;
+      if (std::abs(x[face_axis(f)] - face_coordinate(f)) > kFaceTol)
+        throw InputError(where(node_line, i) + "boundary node " + std::to_string(i) + " is not on its face " + std::to_string(f));
+    }
+  }
+  if (nb == 0) throw InputError(source + ": network has no boundary nodes");
+  // Every node must reach the boundary through fibres: breadth-first search from all boundary
+  // nodes at once.
+  std::vector<std::vector<int>> adj(net.nodes());
+  for (const auto& f : net.fibres) {
+    adj[f.a].push_back(f.b);
+    adj[f.b].push_back(f.a);
+  }
+  std::vector<char> reached(net.nodes(), 0);
+  std::vector<int> queue;
+  for (int i = 0; i < net.nodes(); ++i)
+    if (net.boundary(i)) reached[i] = 1, queue.push_back(i);
+  for (size_t q = 0; q < queue.size(); ++q)
+    for (int j : adj[queue[q]])
+      if (!reached[j]) reached[j] = 1, queue.push_back(j);
+  for (int i = 0; i < net.nodes(); ++i)
+    if (!reached[i] || adj[i].empty())
+      throw InputError(where(node_line, i) + "node " + std::to_string(i) + (adj[i].empty() ? " belongs to no fibre" : " is not connected to the boundary"));
+}
+
+}  // namespace fibnet

@@ -1,0 +1,37 @@
+// The model's parameters, each declared once: name, unit, default (the paper's value), the
+// admissible range with its reason, a one-line doc and the source. The table feeds the tools'
+// command lines (app/cli.hpp: program_options, range checks, --help), the defaults of Physical
+// (units.hpp) and --config (data/model.txt, the study's parameters, checked against it by a
+// test).
+#pragma once
+#include <string>
+#include <vector>
+
+namespace fibnet {
+
+// An admissible interval for a parameter; a value outside it (or NaN) is refused.
+struct Range {
+  Range(double lo_, double hi_, bool lo_open_ = false, bool hi_open_ = false, std::string why_ = "")
+      : lo(lo_), hi(hi_), lo_open(lo_open_), hi_open(hi_open_), why(std::move(why_)) {}
+  double lo, hi;
+  bool lo_open, hi_open;  // (lo, ...] or [..., hi)
+  std::string why;        // appended to the message, if not empty
+  bool contains(double x) const { return (lo_open ? x > lo : x >= lo) && (hi_open ? x < hi : x <= hi); }
+  std::string text() const;                 // "(0, 10]"
+};
+
+
+struct Parameter {
+  const char* name;     // the option: "fibre-modulus"
+  const char* unit;     // "Pa", "nm", "-"
+  double value;         // the default: the paper's value
+  Range range;          // admissible values, and why they end there
+  const char* doc;      // "fibre modulus E_f"
+  const char* source;   // "paper, Model Formulation: E_f = 6.5 MPa"
+};
+
+// The table (parameters.cpp). Throws std::out_of_range for a name it does not hold.
+const std::vector<Parameter>& parameters();
+const Parameter& parameter(const std::string& name);
+
+}  // namespace fibnet

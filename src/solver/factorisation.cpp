@@ -1,0 +1,165 @@
+#include "factorisation.hpp"
+
+#include <Eigen/SparseCholesky>
+#include <cstdlib>
+#include <dlfcn.h>
+#include <malloc.h>
+#include <mutex>
+#include <stdexcept>
+#include <string>
+#include <thread>
+#include <unistd.h>
+
+#include "cholmod_backend.hpp"
+
+#include <cholmod.h>
+
+namespace fibnet {
+
+namespace {
+int g_threads = 0;  // set_factorisation_threads; 0: not chosen
+Ordering g_ordering = Ordering::kAuto;
+
+// The plugin, loaded once, on first use, from beside the executable. Before libgomp loads with
+// it, OMP_THREAD_LIMIT is set to the chosen thread count (unless the user set it); OpenBLAS is
+// given the same count. With make -j running a solve per core, more would oversubscribe the
+// machine (measured: minutes instead of seconds for a 1e5-fibre RVE with OpenBLAS unbounded).
+using Factory = SparseLLT* (*)(int, const char*);
+Factory cholmod_factory() {
+  static Factory factory = nullptr;
+  static std::once_flag once;
+  std::call_once(once, [] {
+    char exe[4096];
+    const ssize_t n = ::readlink("/proc/self/exe", exe, sizeof exe - 1);
+    std::string dir = n > 0 ? std::string(exe, static_cast<size_t>(n)) : std::string();
+    dir = dir.substr(0, dir.find_last_of('/') + 1);
+    // CHOLMOD allocates its update workspace afresh at every factorisation (and each solve its
+    // result): with glibc's default thresholds, blocks of that size are mapped and unmapped each
+    // time and their pages faulted in again, which cost 15-20 % of the factorisation time at 1e4
+    // fibres, depending on which blocks happened to raise glibc's adaptive threshold before.
+    // Large solves keep their freed memory in the heap instead (32 MiB is glibc's largest mmap
+    // threshold; the factor itself, far larger at 1e5 fibres, is allocated once per solve).
+    ::mallopt(M_MMAP_THRESHOLD, 32 << 20);
+    ::mallopt(M_TRIM_THRESHOLD, 512 << 20);
+    const int threads = factorisation_threads();
+    if (!std::getenv("OMP_THREAD_LIMIT") || g_threads > 0) ::setenv("OMP_THREAD_LIMIT", std::to_string(threads).c_str(), 1);
+    // libgomp's threads wait for the next parallel region by spinning (300000 spins, then a
+    // futex), unless told otherwise: on a machine another job shares, a spinning thread takes
+    // the core that the thread it waits for needs (a 5,800-fibre solve with 2 threads beside a
+    // busy core: 11.3 s against 1.2 s with one; make bench, "threads under load"). Passive:
+    // they sleep at once. (The user's own setting stands.)
+    ::setenv("OMP_WAIT_POLICY", "passive", 0);
+    void* h = ::dlopen((dir + "libfibnet_cholmod.so").c_str(), RTLD_NOW | RTLD_LOCAL);
+    if (!h) throw std::runtime_error(std::string("cannot load the CHOLMOD backend: ") + ::dlerror());
+    factory = reinterpret_cast<Factory>(::dlsym(h, "fibnet_cholmod_llt"));
+    if (!factory) throw std::runtime_error(std::string("the CHOLMOD backend has no entry point: ") + ::dlerror());
+  });
+  if (!factory) throw std::runtime_error("the CHOLMOD backend could not be loaded");
+  return factory;
+}
+}  // namespace
+
+void set_factorisation_threads(int threads) { g_threads = threads; }
+void set_factorisation_ordering(Ordering ordering) { g_ordering = ordering; }
+
+const char* ordering_name(Ordering o) {
+  switch (o) {
+    case Ordering::kAmd: return "amd";
+    case Ordering::kMetis: return "metis";
+    case Ordering::kNesdis: return "nesdis";
+    default: return "auto";
+  }
+}
+
+// Measured (make bench, section 4): at 1e4 fibres (~1.4e4 unknowns) the nested dissections need
+// 1.7x fewer flops per factorisation than AMD, and CHOLMOD's (NESDIS) solved the NoAg network
+// the fastest in each of four runs, by 7-31 % over AMD (HiAg, with a quarter of the
+// factorisations, within the spread); at 1e5 fibres METIS is 2.0-2.4x faster than AMD with 36 %
+// less memory, NESDIS 4-7 % behind METIS.
+Ordering choose_ordering(Ordering requested, Eigen::Index n) {
+  if (requested != Ordering::kAuto) return requested;
+  return n > 30000 ? Ordering::kMetis : Ordering::kNesdis;
+}
+
+int factorisation_threads() {
+  if (g_threads > 0) return g_threads;
+  if (const char* limit = std::getenv("OMP_THREAD_LIMIT"))
+    if (const int t = std::atoi(limit); t > 0) return t;
+  return 1;
+}
+
+Backend choose_backend(Backend requested, Eigen::Index n) {
+  if (requested != Backend::kAuto) return requested;
+  return n > 6000 ? Backend::kCholmod : Backend::kEigenLdlt;  // the crossover, make bench
+}
+
+struct Factorisation::Impl {
+  using LDLT = Eigen::SimplicialLDLT<SparseMatrix, Eigen::Lower>;
+  LDLT ldlt;
+  std::unique_ptr<SparseLLT> llt;  // the CHOLMOD backend only (the plugin)
+  SparseMatrix last;         // (CHOLMOD: the matrix, for an LDL^T on demand)
+  bool ldlt_current = false;
+  // The LDL^T of the last matrix factorised.
+  const LDLT& current_ldlt() {
+    if (!ldlt_current) {
+      ldlt.compute(last);
+      ldlt_current = true;
+    }
+    return ldlt;
+  }
+};
+
+Factorisation::Factorisation(Backend backend, const SparseMatrix& pattern)
+    : backend_(choose_backend(backend, pattern.rows())), impl_(std::make_unique<Impl>()) {
+  if (backend_ == Backend::kCholmod) {
+    ordering_ = choose_ordering(g_ordering, pattern.rows());
+    impl_->llt.reset(cholmod_factory()(factorisation_threads(), ordering_name(ordering_)));
+    if (!impl_->llt) throw std::runtime_error(std::string("the CHOLMOD backend has no ordering '") + ordering_name(ordering_) + "'");
+    impl_->llt->analyse(pattern);
+  } else {
+    impl_->ldlt.analyzePattern(pattern);
+  }
+}
+
+Factorisation::~Factorisation() = default;
+
+int Factorisation::thread_limit() const { return impl_->llt ? impl_->llt->thread_limit() : 1; }
+double Factorisation::flops() const { return impl_->llt ? impl_->llt->flops() : 0; }
+double Factorisation::factor_nonzeros() const { return impl_->llt ? impl_->llt->factor_nonzeros() : impl_->ldlt.matrixL().nestedExpression().nonZeros(); }
+
+bool Factorisation::factorise(const SparseMatrix& A) {
+  Impl& m = *impl_;
+  if (backend_ == Backend::kCholmod) {
+    m.last = A;
+    m.ldlt_current = false;
+    return m.llt->factorise(A);
+  }
+  m.ldlt.factorize(A);
+  m.ldlt_current = true;
+  return m.ldlt.info() == Eigen::Success && m.ldlt.vectorD().minCoeff() > 0;
+}
+
+Eigen::VectorXd Factorisation::solve(const Eigen::VectorXd& b) const {
+  return backend_ == Backend::kCholmod ? Eigen::VectorXd(impl_->llt->solve(b)) : Eigen::VectorXd(impl_->ldlt.solve(b));
+}
+
+int Factorisation::negative_pivots() {
+  const Impl::LDLT& f = impl_->current_ldlt();
+  if (f.info() != Eigen::Success) return -1;
+  return static_cast<int>((f.vectorD().array() <= 0).count());
+}
+
+Eigen::VectorXd Factorisation::negative_curvature_direction() {
+  const Impl::LDLT& f = impl_->current_ldlt();
+  Eigen::Index i;
+  f.vectorD().minCoeff(&i);
+  Eigen::VectorXd y = Eigen::VectorXd::Unit(f.rows(), i);
+  f.matrixU().solveInPlace(y);
+  return f.permutationPinv() * y;
+}
+
+std::string cholmod_version() {
+  return std::to_string(CHOLMOD_MAIN_VERSION) + "." + std::to_string(CHOLMOD_SUB_VERSION) + "." + std::to_string(CHOLMOD_SUBSUB_VERSION);
+}
+
+}  // namespace fibnet
