@@ -11,7 +11,14 @@
 
 #include "claims.hpp"
 #include "error.hpp"
-#include "report.hpp"
+#include "calibration.hpp"
+#include "markdown.hpp"
+#include "paper_tables.hpp"
+#include "performance.hpp"
+#include "rve_size.hpp"
+#include "stability.hpp"
+#include "values.hpp"
+#include "verify.hpp"
 #include "table.hpp"
 #include "report_fixtures.hpp"
 

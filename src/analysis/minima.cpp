@@ -9,7 +9,9 @@
 #include <utility>
 
 #include "error.hpp"
-#include "report.hpp"
+#include "markdown.hpp"
+#include "paper_tables.hpp"
+#include "values.hpp"
 
 namespace fibnet {
 

@@ -21,7 +21,9 @@
 #include <string>
 #include <vector>
 
-#include "report.hpp"
+#include "markdown.hpp"
+#include "paper_tables.hpp"
+#include "values.hpp"
 
 namespace fibnet {
 

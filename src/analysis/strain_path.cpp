@@ -6,7 +6,9 @@
 #include <tuple>
 
 #include "error.hpp"
-#include "report.hpp"
+#include "markdown.hpp"
+#include "paper_tables.hpp"
+#include "values.hpp"
 
 namespace fibnet {
 

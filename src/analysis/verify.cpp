@@ -5,7 +5,7 @@
 #include <cstdlib>
 #include <regex>
 
-#include "report.hpp"
+#include "markdown.hpp"
 
 namespace fibnet {
 
@@ -123,6 +123,56 @@ std::vector<std::string> diff_markdown(const std::string& name, const std::strin
       const bool text = std::find(exact.begin(), exact.end(), header[c]) != exact.end();
       if (text ? ca[c] != cb[c] : !agree(ca[c], cb[c])) out.push_back(where + "column '" + header[c] + "': " + cb[c] + " against " + ca[c]);
     }
+  }
+  return out;
+}
+
+
+// ---- masking -------------------------------------------------------------------------------------
+std::string masked(const std::string& path) {
+  LineReader in(path);
+  std::string line, out;
+  std::vector<bool> mask;  // the time_* columns of the current block
+  bool table = false, expect_header = true;
+  int blanks = 0;
+  auto provenance = [](const std::string& l) {
+    for (const char* p : {"# tool = ", "# build = ", "# param.output = ", "# input_sha256."})
+      if (l.rfind(p, 0) == 0) return true;
+    return false;
+  };
+  while (in.raw(line)) {
+    if (in.line_number() == 1) table = line.rfind("# fibnet ", 0) == 0 && line.size() > 2 && line.compare(line.size() - 2, 2, " 2") == 0;
+    if (line.rfind("# slurm_job = ", 0) == 0) continue;  // present only where Slurm ran the tool
+    if (provenance(line) && line.find(" = ") != std::string::npos) { out += line.substr(0, line.find(" = ") + 3) + "*\n"; continue; }
+    if (!table) {  // "key value" records: a solution, a case
+      out += (line.rfind("time_", 0) == 0 ? line.substr(0, line.find(' ')) + " *" : line) + "\n";
+      continue;
+    }
+    if (line.empty()) {
+      if (++blanks == 2) expect_header = true;
+      out += "\n";
+      continue;
+    }
+    blanks = 0;
+    if (line[0] == '#') { out += line + "\n"; continue; }
+    std::vector<std::string> f;
+    for (size_t a = 0;;) {
+      const size_t b = line.find('\t', a);
+      f.push_back(line.substr(a, b == std::string::npos ? std::string::npos : b - a));
+      if (b == std::string::npos) break;
+      a = b + 1;
+    }
+    if (expect_header) {
+      mask.assign(f.size(), false);
+      for (size_t i = 0; i < f.size(); ++i) mask[i] = f[i].rfind("time_", 0) == 0 || f[i].find("_time_") != std::string::npos;
+      expect_header = false;
+    } else {
+      for (size_t i = 0; i < f.size() && i < mask.size(); ++i)
+        if (mask[i]) f[i] = "*";
+    }
+    std::string s;
+    for (const auto& x : f) s += (s.empty() ? "" : "\t") + x;
+    out += s + "\n";
   }
   return out;
 }

@@ -25,4 +25,10 @@ std::vector<std::string> diff_tables(const Tables& committed, const Tables& made
 std::vector<std::string> diff_markdown(const std::string& name, const std::string& committed, const std::string& made,
                                        const std::vector<std::string>& exact);
 
+// The file with what differs between two runs of the same study masked: time_* columns and
+// fields, the tool's version and build, the inputs' SHA-256 (their headers hold the build), the
+// "# param.output" line; the "# slurm_job" line (only where Slurm ran the tool) is dropped (the
+// tests' comparisons of two runs).
+std::string masked(const std::string& path);
+
 }  // namespace fibnet

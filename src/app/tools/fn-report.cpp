@@ -1,84 +1,60 @@
 // fn-report: the pipeline's tables -> the README's tables and the paper-vs-reproduction
-// comparison, every column found by name (report.hpp, claims.hpp). One command per report.
+// comparison, every column found by name (src/analysis/). One command per report, each a row of
+// the registry below: its name, its inputs, what it makes, the data files it reads, and the small
+// function that makes it.
 #include <algorithm>
 #include <cstdio>
-#include <optional>
+#include <functional>
 #include <map>
-#include <regex>
+#include <optional>
 
+#include "calibration.hpp"
 #include "claims.hpp"
 #include "cli.hpp"
 #include "error.hpp"
-#include "report.hpp"
+#include "markdown.hpp"
 #include "minima.hpp"
+#include "paper_tables.hpp"
+#include "performance.hpp"
+#include "rve_size.hpp"
 #include "sensitivity.hpp"
+#include "stability.hpp"
 #include "strain_path.hpp"
+#include "values.hpp"
 #include "verify.hpp"
 
 using namespace fibnet;
 
 namespace {
 
-struct Command {
-  const char* name;
-  const char* inputs;  // for --help and the arity check: the inputs, in order ("..." many)
-  const char* what;
+// What a command is given: its inputs, the options, and readers of the files it names.
+struct Run {
+  const std::vector<std::string>& in;
+  const po::variables_map& vm;
+  std::string path(const char* option) const { return vm[option].as<std::string>(); }
+  Table table(size_t i, const char* kind = "stats") const { return read_table(in[i], kind); }
+  Tables tables(size_t i, const char* kind = "stats") const { return read_tables(in[i], kind); }
+  Values paper() const { return read_values(path("paper")); }
+  std::map<double, std::string> group_names() const {
+    std::map<double, std::string> m;
+    for (const auto& g : read_groups(path("groups"))) m[g.G] = g.name;
+    return m;
+  }
+  std::map<std::string, double> group_G() const {
+    std::map<std::string, double> m;
+    for (const auto& g : read_groups(path("groups"))) m[g.name] = g.G;
+    return m;
+  }
 };
 
-const Command kCommands[] = {
-    {"groups", "GROUP_STATS", "per group: mean ± 95% CI of each variable (Markdown)"},
-    {"pressure", "GROUP_STATS", "per group: the matrix's pressure and lateral stresses, the network's lateral stress (Markdown)"},
-    {"tests", "GROUP_STATS", "the ANOVA and the post hoc t-tests (Markdown)"},
-    {"sweep", "SWEEP_GRID", "the (G, nu_m) grid: mean ± SD over the networks (Markdown)"},
-    {"size", "SIZE_GRID", "the RVE-size study (Markdown; --groups)"},
-    {"size-fit", "SIZE_GRID", "make rve-size: the trend in the fibre count fitted per group and variable (table; --groups)"},
-    {"size-trend", "SIZE_FITS", "make rve-size: the fits, a row per group and variable (Markdown)"},
-    {"size-calibration", "CALIBRATION_GRID", "make rve-size: per size, the prestretch that gives the target NoAg Poisson's ratio (Markdown; --groups, --recorded)"},
-    {"path", "PATH_GRID", "the strain path: a row per group and step (Markdown; --groups)"},
-    {"path-increments", "PATH_SUMMARY", "the strain path: tangent stiffness and incremental Poisson's ratio per network and interval (table)"},
-    {"increments", "INCREMENTS_GRID", "the strain path's increments: a row per group and interval (Markdown; --groups)"},
-    {"table", "TABLE", "any table file, every block as it is (Markdown)"},
-    {"text", "FILE", "a text file as a code block (Markdown)"},
-    {"stability", "CASES_TABLE", "the stability grid: counts, and every case that did not converge (Markdown)"},
-    {"minima", "MINIMA_SUMMARY GROUP_STATS", "the NoAg minima per network and their spread (Markdown)"},
-    {"sensitivity", "GRID...", "the one-at-a-time scans against the paper: a grid over E_f_Pa is the G* scan (Markdown; --paper, --groups, --readings)"},
-    {"readings", "READINGS_GRID", "the readings of the paper, a row each (Markdown; --paper, --readings)"},
-    {"strain-measures", "PRESTRETCH_GRID", "the calibration under each strain measure of Poisson's ratio (Markdown; --paper, --groups)"},
-    {"compare", "GROUPS_SUMMARY GROUP_STATS SWEEP_GRID SWEEP_STATS", "the paper's claims against ours (Markdown; --paper); a '-' input is absent"},
-    {"calibration", "CALIBRATION_GRID", "the calibration's verdict (text; --recorded)"},
-    {"key-numbers", "GROUP_STATS SWEEP_GRID SWEEP_STATS", "the numbers make test compares ('key value' lines)"},
-    {"accuracy", "SUMMARY", "errors per solver setting against the runs at --reference (table)"},
-    {"work-precision", "SUMMARY...", "make bench: each summary one repetition; errors against --reference and the median time with its spread (table)"},
-    {"cases", "CASE...", "the stability grid's case records as one table (table)"},
-    {"path-vs-one-step", "PATH_SUMMARY GROUPS_SUMMARY", "the strain path's end against the one-step solves (table; --lambda1)"},
-    {"timing", "SUMMARY...", "make bench: per group the median, smallest, largest time, iterations, time shares; a second summary (the baseline): the ratio (text)"},
-    {"scaling", "SCALING_TABLE", "make bench: the power law time ~ fibres^b fitted per group (text)"},
-    {"collapse", "RUNS_SUMMARY", "make stability: the collapsed cases with weak matrices, lambda_lat ~ G^k (table)"},
-    {"mask", "FILE", "the file with run times and tool versions masked, for comparing two runs (text)"},
-    {"diff-data", "COMMITTED MADE", "make verify: two tables as numbers, within --rtol; the differences (text), exit 1 if any"},
-    {"diff-table", "COMMITTED MADE", "make verify: two Markdown tables, each number within a unit of its last digit, the --exact columns as text; the differences (text), exit 1 if any"},
+// What a command makes: text (Markdown or plain), or a table file of the given kind.
+struct Made {
+  std::string text;
+  std::optional<Tables> tables;
+  std::string kind;
 };
-
-const Command& find_command(const std::string& name) {
-  for (const auto& c : kCommands)
-    if (name == c.name) return c;
-  throw InputError("unknown command '" + name + "' (see --help)");
-}
-
-size_t arity(const Command& c) {
-  const std::string s = c.inputs;
-  if (s.find("...") != std::string::npos) return 0;
-  return static_cast<size_t>(std::count(s.begin(), s.end(), ' ') + 1);
-}
-
-std::string help_text() {
-  std::string s =
-      "Renders the pipeline's tables for people (Markdown for the README), derives the tables that\n"
-      "are computed from other tables, and judges the paper's claims (data/paper.txt: each claim's\n"
-      "value and threshold). Every column is found by its name. Commands:\n";
-  for (const auto& c : kCommands) s += strf("  %-17s %s\n  %-17s   %s\n", c.name, c.inputs, "", c.what);
-  return s;
-}
+Made text(std::string s) { return {std::move(s), std::nullopt, ""}; }
+Made table(const std::string& kind, Table t) { return {"", Tables{"", {}, {std::move(t)}}, kind}; }
 
 // The kind a file says it is on its first line ("# fibnet <kind> <format>"), or "?".
 std::string file_kind(const std::string& path) {
@@ -102,16 +78,161 @@ std::string read_text(const std::string& path) {
   return s;
 }
 
-std::map<double, std::string> group_names(const std::string& path) {
-  std::map<double, std::string> m;
-  for (const auto& g : read_groups(path)) m[g.G] = g.name;
-  return m;
+Made sensitivity(const Run& r) {
+  std::string s;
+  for (size_t i = 0; i < r.in.size(); ++i) {
+    const Table g = r.table(i);
+    // fn-stats --grid G_Pa,PARAM: the scanned parameter is the grid's other key.
+    if (g.columns.size() < 2 || g.columns[0] != "G_Pa") throw InputError(r.in[i] + ": not a grid over G_Pa and a parameter");
+    s += g.columns[1] == "E_f_Pa" ? "**G\\* = G s^2 / (E_f A)**, scanned by E_f\n\n" +
+                                        gamma_scan_markdown(r.paper(), read_readings(r.path("readings")).front(), g) + "\n"
+                                  : scan_markdown(r.paper(), r.group_G(), g.columns[1], g);
+  }
+  return text(s);
 }
 
-std::map<std::string, double> group_G(const std::string& path) {
-  std::map<std::string, double> m;
-  for (const auto& g : read_groups(path)) m[g.name] = g.G;
-  return m;
+Made compare_claims(const Run& r) {
+  Evidence e;
+  if (r.in[0] != "-") e.groups = r.table(0, "summary");
+  if (r.in[1] != "-") e.group_stats = r.tables(1);
+  if (r.in[2] != "-") e.sweep_grid = r.table(2);
+  if (r.in[3] != "-") e.sweep_stats = r.tables(3);
+  return text(claims_markdown(compare(r.paper(), e)));
+}
+
+Made timing(const Run& r) {
+  if (r.in.size() > 2) throw InputError("timing: expected SUMMARY [BASELINE_SUMMARY], got " + std::to_string(r.in.size()) + " inputs");
+  const Table ours = r.table(0, "summary");
+  const std::optional<Table> base = r.in.size() > 1 ? std::optional<Table>(r.table(1, "summary")) : std::nullopt;
+  return text(timing_text(ours, base ? &*base : nullptr));
+}
+
+std::string reference(const Run& r, const char* command) {
+  if (!r.vm.count("reference")) throw InputError(std::string(command) + ": --reference SETTING is required");
+  return r.path("reference");
+}
+
+// make verify: the differences, one a line, and exit 1 (a numerical failure) if there are any.
+Made differences(std::vector<std::string> d, const Run& r) {
+  std::string s;
+  for (const auto& line : d) s += line + "\n";
+  if (!d.empty()) {
+    std::fputs(s.c_str(), stderr);
+    throw NumericalError(std::to_string(d.size()) + " difference(s) between " + r.in[1] + " and " + r.in[0]);
+  }
+  return text(s);
+}
+
+struct Command {
+  const char* name;
+  const char* inputs;  // for --help and the arity check: the inputs, in order ("..." many)
+  const char* what;
+  std::vector<const char*> reads;  // the data files it reads (options): an output never overwrites one
+  std::function<Made(const Run&)> make;
+};
+
+const std::vector<Command>& commands() {
+  static const std::vector<Command> all = {
+      {"groups", "GROUP_STATS", "per group: mean ± 95% CI of each variable (Markdown)", {}, [](const Run& r) { return text(groups_markdown(r.tables(0))); }},
+      {"pressure", "GROUP_STATS", "per group: the matrix's pressure and lateral stresses, the network's lateral stress (Markdown)", {},
+       [](const Run& r) { return text(pressure_markdown(r.tables(0))); }},
+      {"tests", "GROUP_STATS", "the ANOVA and the post hoc t-tests (Markdown)", {}, [](const Run& r) { return text(tests_markdown(r.tables(0))); }},
+      {"sweep", "SWEEP_GRID", "the (G, nu_m) grid: mean ± SD over the networks (Markdown)", {}, [](const Run& r) { return text(sweep_markdown(r.table(0))); }},
+      {"compare", "GROUPS_SUMMARY GROUP_STATS SWEEP_GRID SWEEP_STATS", "the paper's claims against ours (Markdown; --paper); a '-' input is absent",
+       {"paper"}, compare_claims},
+      {"key-numbers", "GROUP_STATS SWEEP_GRID SWEEP_STATS", "the numbers make test compares ('key value' lines)", {},
+       [](const Run& r) { return text(key_numbers(r.tables(0), r.table(1), r.tables(2))); }},
+      {"calibration", "CALIBRATION_GRID", "the calibration's verdict (text; --recorded)", {"recorded"},
+       [](const Run& r) { return text(calibration_verdict(r.table(0), read_values(r.path("recorded")), r.in[0])); }},
+      {"sensitivity", "GRID...", "the one-at-a-time scans against the paper: a grid over E_f_Pa is the G* scan (Markdown; --paper, --groups, --readings)",
+       {"paper", "groups", "readings"}, sensitivity},
+      {"readings", "READINGS_GRID", "the readings of the paper, a row each (Markdown; --paper, --readings)", {"paper", "readings"},
+       [](const Run& r) { return text(readings_markdown(r.paper(), read_readings(r.path("readings")), r.table(0))); }},
+      {"strain-measures", "PRESTRETCH_GRID", "the calibration under each strain measure of Poisson's ratio (Markdown; --paper, --groups)", {"paper", "groups"},
+       [](const Run& r) { return text(strain_measures_markdown(r.paper(), r.group_G(), r.table(0))); }},
+      {"path", "PATH_GRID", "the strain path: a row per group and step (Markdown; --groups)", {"groups"},
+       [](const Run& r) { return text(path_markdown(r.table(0), r.group_names())); }},
+      {"path-increments", "PATH_SUMMARY", "the strain path: tangent stiffness and incremental Poisson's ratio per network and interval (table)", {},
+       [](const Run& r) { return table("summary", path_increments(r.table(0, "summary"))); }},
+      {"increments", "INCREMENTS_GRID", "the strain path's increments: a row per group and interval (Markdown; --groups)", {"groups"},
+       [](const Run& r) { return text(increments_markdown(r.table(0), r.group_names())); }},
+      {"path-vs-one-step", "PATH_SUMMARY GROUPS_SUMMARY", "the strain path's end against the one-step solves (table; --lambda1)", {},
+       [](const Run& r) { return table("path-vs-one-step", path_vs_one_step(r.table(0, "summary"), r.table(1, "summary"), r.vm["lambda1"].as<double>())); }},
+      {"minima", "MINIMA_SUMMARY GROUP_STATS", "the NoAg minima per network and their spread (Markdown)", {},
+       [](const Run& r) { return text(minima_markdown(r.table(0, "summary"), r.tables(1))); }},
+      {"size", "SIZE_GRID", "the RVE-size study (Markdown; --groups)", {"groups"}, [](const Run& r) { return text(size_markdown(r.table(0), r.group_names())); }},
+      {"size-fit", "SIZE_GRID", "make rve-size: the trend in the fibre count fitted per group and variable (table; --groups)", {"groups"},
+       [](const Run& r) { return Made{"", size_fit_tables(r.table(0), r.group_names()), "size-fit"}; }},
+      {"size-trend", "SIZE_FITS", "make rve-size: the fits, a row per group and variable (Markdown)", {},
+       [](const Run& r) { return text(size_fit_markdown(r.tables(0, "size-fit"))); }},
+      {"size-calibration", "CALIBRATION_GRID", "make rve-size: per size, the prestretch that gives the target NoAg Poisson's ratio (Markdown; --groups, --recorded)",
+       {"groups", "recorded"},
+       [](const Run& r) {
+         return text(size_calibration_markdown(r.table(0), r.group_names(), read_values(r.path("recorded")).get("calibration.poisson_target")));
+       }},
+      {"stability", "CASES_TABLE", "the stability grid: counts, and every case that did not converge (Markdown)", {},
+       [](const Run& r) { return text(stability_markdown(r.table(0, "stability"))); }},
+      {"cases", "CASE...", "the stability grid's case records as one table (table)", {}, [](const Run& r) { return table("stability", cases_table(r.in)); }},
+      {"collapse", "RUNS_SUMMARY", "make stability: the collapsed cases with weak matrices, lambda_lat ~ G^k (table)", {},
+       [](const Run& r) { return table("collapse", collapse_table(r.table(0, "summary"))); }},
+      {"accuracy", "SUMMARY", "errors per solver setting against the runs at --reference (table)", {},
+       [](const Run& r) { return table("accuracy", accuracy_table(r.table(0, "summary"), reference(r, "accuracy"))); }},
+      {"work-precision", "SUMMARY...", "make bench: each summary one repetition; errors against --reference and the median time with its spread (table)", {},
+       [](const Run& r) {
+         std::vector<Table> reps;
+         for (size_t i = 0; i < r.in.size(); ++i) reps.push_back(r.table(i, "summary"));
+         return table("work-precision", work_precision_table(reps, reference(r, "work-precision")));
+       }},
+      {"timing", "SUMMARY...", "make bench: per group the median, smallest, largest time, iterations, time shares; a second summary (the baseline): the ratio (text)",
+       {}, timing},
+      {"scaling", "SCALING_TABLE", "make bench: the power law time ~ fibres^b fitted per group (text)", {},
+       [](const Run& r) { return text(scaling_fits(r.table(0, "scaling"))); }},
+      {"table", "TABLE", "any table file, every block as it is (Markdown)", {},
+       [](const Run& r) { return text(table_markdown(read_tables(r.in[0], file_kind(r.in[0])))); }},
+      {"text", "FILE", "a text file as a code block (Markdown)", {},
+       [](const Run& r) {
+         std::string s = "```\n";
+         for (const auto& line : lines_of(r.in[0]))
+           if (line.rfind("# fibnet ", 0) != 0) s += line + "\n";
+         return text(s + "```\n");
+       }},
+      {"mask", "FILE", "the file with run times and tool versions masked, for comparing two runs (text)", {},
+       [](const Run& r) { return text(masked(r.in[0])); }},
+      {"diff-data", "COMMITTED MADE", "make verify: two tables as numbers, within --rtol; the differences (text), exit 1 if any", {},
+       [](const Run& r) {
+         const std::string kind = file_kind(r.in[0]);  // (the committed file's: both must be one)
+         return differences(diff_tables(read_tables(r.in[0], kind), read_tables(r.in[1], kind), r.vm["rtol"].as<double>()), r);
+       }},
+      {"diff-table", "COMMITTED MADE",
+       "make verify: two Markdown tables, each number within a unit of its last digit, the --exact columns as text; the differences (text), exit 1 if any", {},
+       [](const Run& r) {
+         std::string exact = r.path("exact");
+         std::replace(exact.begin(), exact.end(), ',', ' ');
+         return differences(diff_markdown(r.in[1] + " against " + r.in[0], read_text(r.in[0]), read_text(r.in[1]), split(exact)), r);
+       }},
+  };
+  return all;
+}
+
+const Command& find_command(const std::string& name) {
+  for (const auto& c : commands())
+    if (name == c.name) return c;
+  throw InputError("unknown command '" + name + "' (see --help)");
+}
+
+size_t arity(const Command& c) {
+  const std::string s = c.inputs;
+  if (s.find("...") != std::string::npos) return 0;
+  return static_cast<size_t>(std::count(s.begin(), s.end(), ' ') + 1);
+}
+
+std::string help_text() {
+  std::string s =
+      "Renders the pipeline's tables for people (Markdown for the README), derives the tables that\n"
+      "are computed from other tables, and judges the paper's claims (data/paper.txt: each claim's\n"
+      "value and threshold). Every column is found by its name. Commands:\n";
+  for (const auto& c : commands()) s += strf("  %-17s %s\n  %-17s   %s\n", c.name, c.inputs, "", c.what);
+  return s;
 }
 
 }  // namespace
@@ -149,140 +270,28 @@ int main(int argc, char** argv) {
     for (const auto& p : in)
       if (p != "-") inputs.push_back({"inputs", p});
     if (vm.count("list")) inputs.push_back({"list", vm["list"].as<std::string>()});
-    // The data files the command reads, given or defaulted: an output never overwrites one.
-    const std::map<std::string, std::vector<const char*>> reads = {
-        {"compare", {"paper"}}, {"sensitivity", {"paper", "groups", "readings"}}, {"readings", {"paper", "readings"}},
-        {"strain-measures", {"paper", "groups"}}, {"path", {"groups"}}, {"increments", {"groups"}}, {"size", {"groups"}}, {"calibration", {"recorded"}},
-        {"size-fit", {"groups"}}, {"size-calibration", {"groups", "recorded"}}};
-    if (auto it = reads.find(cmd); it != reads.end())
-      for (const char* opt : it->second) inputs.push_back({opt, vm[opt].as<std::string>()});
+    for (const char* opt : c.reads) inputs.push_back({opt, vm[opt].as<std::string>()});  // an output never overwrites one
     tool.check_files(inputs, output == "-" ? std::vector<RunFile>{} : std::vector<RunFile>{{"output", output}});
-    auto tables = [](const std::string& p, const char* kind) { return read_tables(p, kind); };
-    auto table = [](const std::string& p, const char* kind) { return read_table(p, kind); };
 
-    std::string text;  // a Markdown or text output, or:
-    Table derived;     // a table output (one block), or
-    Tables blocks;     // one of several blocks
-    bool is_table = false;
-    if (cmd == "groups") text = groups_markdown(tables(in[0], "stats"));
-    else if (cmd == "pressure") text = pressure_markdown(tables(in[0], "stats"));
-    else if (cmd == "tests") text = tests_markdown(tables(in[0], "stats"));
-    else if (cmd == "sweep") text = sweep_markdown(table(in[0], "stats"));
-    else if (cmd == "size") text = size_markdown(table(in[0], "stats"), group_names(vm["groups"].as<std::string>()));
-    else if (cmd == "size-fit") {
-      blocks = size_fit_tables(table(in[0], "stats"), group_names(vm["groups"].as<std::string>()));
-      is_table = true;
-    } else if (cmd == "size-trend") text = size_fit_markdown(tables(in[0], "size-fit"));
-    else if (cmd == "size-calibration") {
-      text = size_calibration_markdown(table(in[0], "stats"), group_names(vm["groups"].as<std::string>()),
-                                       read_values(vm["recorded"].as<std::string>()).get("calibration.poisson_target"));
-    } else if (cmd == "path-increments") {
-      derived = path_increments(table(in[0], "summary"));
-      is_table = true;
-    } else if (cmd == "increments") {
-      text = increments_markdown(table(in[0], "stats"), group_names(vm["groups"].as<std::string>()));
-    } else if (cmd == "path") {
-      text = path_markdown(table(in[0], "stats"), group_names(vm["groups"].as<std::string>()));
-    } else if (cmd == "table") {
-      text = table_markdown(tables(in[0], file_kind(in[0]).c_str()));
-    } else if (cmd == "text") {
-      text = "```\n";
-      for (const auto& line : lines_of(in[0]))
-        if (line.rfind("# fibnet ", 0) != 0) text += line + "\n";
-      text += "```\n";
-    } else if (cmd == "stability") text = stability_markdown(table(in[0], "stability"));
-    else if (cmd == "minima") text = minima_markdown(table(in[0], "summary"), tables(in[1], "stats"));
-    else if (cmd == "sensitivity") {
-      const Values paper = read_values(vm["paper"].as<std::string>());
-      const auto G = group_G(vm["groups"].as<std::string>());
-      for (const auto& p : in) {
-        const Table g = table(p, "stats");
-        // fn-stats --grid G_Pa,PARAM: the scanned parameter is the grid's other key.
-        if (g.columns.size() < 2 || g.columns[0] != "G_Pa") throw InputError(p + ": not a grid over G_Pa and a parameter");
-        text += g.columns[1] == "E_f_Pa" ? "**G\\* = G s^2 / (E_f A)**, scanned by E_f\n\n" +
-                                               gamma_scan_markdown(paper, read_readings(vm["readings"].as<std::string>()).front(), g) + "\n"
-                                         : scan_markdown(paper, G, g.columns[1], g);
-      }
-    } else if (cmd == "readings") {
-      text = readings_markdown(read_values(vm["paper"].as<std::string>()), read_readings(vm["readings"].as<std::string>()), table(in[0], "stats"));
-    } else if (cmd == "strain-measures") {
-      text = strain_measures_markdown(read_values(vm["paper"].as<std::string>()), group_G(vm["groups"].as<std::string>()), table(in[0], "stats"));
-    } else if (cmd == "compare") {
-      Evidence e;
-      if (in[0] != "-") e.groups = table(in[0], "summary");
-      if (in[1] != "-") e.group_stats = tables(in[1], "stats");
-      if (in[2] != "-") e.sweep_grid = table(in[2], "stats");
-      if (in[3] != "-") e.sweep_stats = tables(in[3], "stats");
-      text = claims_markdown(compare(read_values(vm["paper"].as<std::string>()), e));
-    } else if (cmd == "calibration") {
-      text = calibration_verdict(table(in[0], "stats"), read_values(vm["recorded"].as<std::string>()), in[0]);
-    } else if (cmd == "key-numbers") {
-      text = key_numbers(tables(in[0], "stats"), table(in[1], "stats"), tables(in[2], "stats"));
-    } else if (cmd == "timing") {
-      if (in.size() > 2) throw InputError("timing: expected SUMMARY [BASELINE_SUMMARY], got " + std::to_string(in.size()) + " inputs");
-      const Table ours = table(in[0], "summary");
-      const std::optional<Table> base = in.size() > 1 ? std::optional<Table>(table(in[1], "summary")) : std::nullopt;
-      text = timing_text(ours, base ? &*base : nullptr);
-    } else if (cmd == "scaling") {
-      text = scaling_fits(table(in[0], "scaling"));
-    } else if (cmd == "collapse") {
-      derived = collapse_table(table(in[0], "summary"));
-      is_table = true;
-    } else if (cmd == "mask") {
-      text = masked(in[0]);
-    } else if (cmd == "diff-data" || cmd == "diff-table") {
-      std::vector<std::string> d;
-      if (cmd == "diff-data") {
-        // (the kind is the committed file's: both must be one)
-        const std::string kind = file_kind(in[0]);
-        d = diff_tables(read_tables(in[0], kind), read_tables(in[1], kind), vm["rtol"].as<double>());
-      } else {
-        std::vector<std::string> exact;
-        for (const auto& t : split(std::regex_replace(vm["exact"].as<std::string>(), std::regex(","), " "))) exact.push_back(t);
-        d = diff_markdown(in[1] + " against " + in[0], read_text(in[0]), read_text(in[1]), exact);
-      }
-      for (const auto& line : d) text += line + "\n";
-      if (!d.empty()) {
-        std::fputs(text.c_str(), stderr);
-        throw NumericalError(std::to_string(d.size()) + " difference(s) between " + in[1] + " and " + in[0]);
-      }
-    } else if (cmd == "accuracy") {
-      if (!vm.count("reference")) throw InputError("accuracy: --reference SETTING is required");
-      derived = accuracy_table(table(in[0], "summary"), vm["reference"].as<std::string>());
-      is_table = true;
-    } else if (cmd == "work-precision") {
-      if (!vm.count("reference")) throw InputError("work-precision: --reference SETTING is required");
-      std::vector<Table> reps;
-      for (const auto& p : in) reps.push_back(table(p, "summary"));
-      derived = work_precision_table(reps, vm["reference"].as<std::string>());
-      is_table = true;
-    } else if (cmd == "cases") {
-      derived = cases_table(in);
-      is_table = true;
-    } else if (cmd == "path-vs-one-step") {
-      derived = path_vs_one_step(table(in[0], "summary"), table(in[1], "summary"), vm["lambda1"].as<double>());
-      is_table = true;
-    }
-    if (is_table && output == "-") throw InputError(cmd + ": writes a table file: give --output FILE");
-    if (is_table) {
-      // A derived table's file kind is its command's name (the stability grid's cases: "stability";
-      // the path's increments, a row per network and interval for fn-stats: "summary").
-      Header h = tool.header(cmd == "cases" ? std::string("stability") : cmd == "path-increments" ? std::string("summary") : cmd, vm);
+    const Made made = c.make(Run{in, vm});
+    if (made.tables) {
+      if (output == "-") throw InputError(cmd + ": writes a table file: give --output FILE");
+      Header h = tool.header(made.kind, vm);
       if (cmd == "cases") {  // thousands of paths: the count instead
         h.items.erase(std::remove_if(h.items.begin(), h.items.end(), [](const auto& kv) { return kv.first == "param.inputs"; }), h.items.end());
         h.add("cases", std::to_string(in.size()));
       }
-      if (blocks.blocks.empty()) write_table(output, derived, h);
-      else write_tables(output, blocks, h);
+      if (made.tables->blocks.size() == 1 && made.tables->blocks[0].name.empty()) write_table(output, made.tables->blocks[0], h);
+      else write_tables(output, *made.tables, h);
       return;
     }
     if (output == "-") {
-      std::fputs(text.c_str(), stdout);
+      std::fputs(made.text.c_str(), stdout);
       if (std::fflush(stdout) != 0) throw InputError("standard output: write failed");
       return;
     }
     AtomicFile out(output);
-    out.printf("%s", text.c_str());
+    out.printf("%s", made.text.c_str());
     out.commit();
   });
 }

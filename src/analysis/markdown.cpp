@@ -1,0 +1,43 @@
+#include "markdown.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "error.hpp"
+
+namespace fibnet {
+
+
+
+std::string Markdown::str() const {
+  auto line = [](const std::vector<std::string>& cells) {
+    std::string s = "|";
+    for (const auto& c : cells) s += " " + c + " |";
+    return s + "\n";
+  };
+  std::string s = line(header) + "|";
+  for (size_t i = 0; i < header.size(); ++i) s += "---|";
+  s += "\n";
+  for (const auto& r : rows) s += line(r);
+  return s;
+}
+
+
+std::string pm(double m, double h, const char* f) { return strf(f, m) + " ± " + strf(f, h); }
+
+
+
+std::string table_markdown(const Tables& t) {
+  std::string s;
+  for (const auto& b : t.blocks) {
+    if (!s.empty()) s += "\n";
+    if (!b.title.empty()) s += "*" + b.title + "*\n\n";
+    Markdown md;
+    md.header = b.columns;
+    md.rows = b.rows;
+    s += md.str();
+  }
+  return s;
+}
+
+}  // namespace fibnet

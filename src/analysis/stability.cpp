@@ -1,0 +1,122 @@
+#include "stability.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include "markdown.hpp"
+#include "solution.hpp"
+
+#include "error.hpp"
+
+namespace fibnet {
+
+
+std::string stability_markdown(const Table& c) {
+  std::map<std::string, int> status;
+  std::map<std::string, int> undetermined;  // by lambda_1 and G
+  std::vector<size_t> others;
+  int most_iterations = 0;
+  double slowest = -1;
+  size_t slow = 0;
+  for (size_t r = 0; r < c.rows.size(); ++r) {
+    const std::string& s = c.at(r, "status");
+    ++status[s];
+    if (s == "undetermined") ++undetermined["lambda_1 = " + c.at(r, "lambda1") + " and G = " + c.at(r, "G_Pa") + " Pa"];
+    else if (s != "converged") others.push_back(r);
+    else {
+      most_iterations = std::max(most_iterations, static_cast<int>(c.number(r, "iterations")));
+      if (c.number(r, "time_solve_s") > slowest) slowest = c.number(r, "time_solve_s"), slow = r;
+    }
+  }
+  std::string out = std::to_string(c.rows.size()) + " cases: ";
+  for (const auto& [k, n] : status) out += std::to_string(n) + " " + k + "; ";
+  out += strf("most iterations %d; slowest %.3f s.\n\n", most_iterations, slowest);
+  for (const auto& [k, n] : undetermined) out += strf("Undetermined: %d cases at %s (every network and B).\n\n", n, k.c_str());
+  if (slowest >= 0) others.push_back(slow);
+  Markdown md;
+  md.header = {"network", "B", "λ1", "G [Pa]", "ν_m", "status", "iterations", "load steps", "halvings", "residual", "time [s]", "λ_min", "reason"};
+  for (size_t r : others) {
+    std::vector<std::string> row;
+    for (const char* k : {"network", "B", "lambda1", "G_Pa", "nu_m", "status", "iterations", "load_steps", "halvings", "residual", "time_solve_s", "lambda_min"})
+      row.push_back(c.at(r, k));
+    row.push_back(decode_token(c.at(r, "reason")));
+    md.rows.push_back(row);
+  }
+  return out + md.str();
+}
+
+
+// ---- stability cases ---------------------------------------------------------------------------
+Table cases_table(const std::vector<std::string>& files) {
+  Table t;
+  t.columns = {"network", "B", "lambda1", "G_Pa", "nu_m", "status", "iterations", "load_steps", "halvings", "residual", "time_solve_s", "lambda_min",
+               "poisson", "sigma_tot_11_Pa", "reason"};
+  for (const auto& path : files) {
+    LineReader in(path);
+    std::string line;
+    if (!in.raw(line) || line != "# fibnet case 1") in.fail("not a fibnet case file, format 1");
+    std::map<std::string, std::string> v;
+    while (in.raw(line)) {
+      if (line.empty() || line[0] == '#') continue;
+      const size_t sp = line.find(' ');
+      if (sp == std::string::npos) in.fail("expected 'key value'");
+      v[line.substr(0, sp)] = line.substr(sp + 1);
+    }
+    if (!v.count("status")) in.fail("no status");
+    // The case's parameters are the fields of its name: s1_d120_p2.5_B3.8_L1.1_G0_nu0.1.case
+    std::string stem = path.substr(path.find_last_of('/') + 1);
+    stem = stem.substr(0, stem.rfind('.'));
+    std::map<std::string, std::string> f;
+    size_t a = 0;
+    while (a <= stem.size()) {
+      size_t b = stem.find('_', a);
+      if (b == std::string::npos) b = stem.size();
+      const std::string p = stem.substr(a, b - a);
+      if (p.rfind("nu", 0) == 0) f["nu"] = p.substr(2);
+      else if (!p.empty()) f[p.substr(0, 1)] = p.substr(1);
+      a = b + 1;
+    }
+    auto get = [](const std::map<std::string, std::string>& m, const std::string& k) {
+      auto it = m.find(k);
+      return it == m.end() || it->second.empty() ? std::string("-") : it->second;
+    };
+    t.rows.push_back({"s" + get(f, "s"), get(f, "B"), get(f, "L"), get(f, "G"), get(f, "nu"), get(v, "status"), get(v, "iterations"),
+                      get(v, "load_steps"), get(v, "halvings"), get(v, "residual"), get(v, "time_solve_s"), get(v, "lambda_min"),
+                      get(v, "poisson"), get(v, "sigma_tot_11_Pa"), encode_token(decode_token(get(v, "reason")))});
+  }
+  return t;
+}
+
+
+// ---- make stability: the collapsed cases with weak matrices --------------------------------------
+Table collapse_table(const Table& runs) {
+  std::map<std::string, std::map<double, double>> lat;  // case -> G -> smaller lateral stretch
+  std::vector<std::string> order;
+  for (size_t r = 0; r < runs.rows.size(); ++r) {
+    const std::string run = decode_token(runs.at(r, "run"));
+    const size_t u = run.rfind("_G");
+    if (u == std::string::npos) throw InputError(runs.source + ": run '" + run + "' is not named <case>_G<G>");
+    const std::string name = run.substr(0, u);
+    if (!lat.count(name)) order.push_back(name);
+    lat[name][runs.number(r, "G_Pa")] = std::min(runs.number(r, "lambda2"), runs.number(r, "lambda3"));
+  }
+  Table t;
+  std::vector<double> Gs;
+  for (const auto& [G, l] : lat[order.empty() ? "" : order[0]]) Gs.push_back(G);
+  std::sort(Gs.rbegin(), Gs.rend());
+  t.columns = {"case"};
+  for (double G : Gs) t.columns.push_back("lat_G" + strf("%g", G));
+  t.columns.push_back("exponent");
+  for (const auto& name : order) {
+    const auto& m = lat[name];
+    if (m.size() != Gs.size()) throw InputError(runs.source + ": case " + name + " lacks a G of the others");
+    std::vector<std::string> row{name};
+    for (double G : Gs) row.push_back(strf("%.4g", m.at(G)));
+    // lambda_lat ~ G^k between the largest and the smallest G
+    const double a = m.at(Gs.front()), b = m.at(Gs.back());
+    row.push_back(Gs.size() > 1 && Gs.back() > 0 && a > 0 && b > 0 ? strf("%.3f", std::log(a / b) / std::log(Gs.front() / Gs.back())) : "-");
+    t.rows.push_back(row);
+  }
+  return t;
+}
+
+}  // namespace fibnet

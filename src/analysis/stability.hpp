@@ -1,0 +1,21 @@
+// make stability: the stiff and extreme cases, a row per case, and the collapsed cases with weak
+// matrices.
+#pragma once
+#include <map>
+#include <string>
+#include <vector>
+
+#include "table.hpp"
+
+namespace fibnet {
+
+std::string stability_markdown(const Table& cases);  // the counts, and every case that did not converge
+// The stability grid's case records ("key value" files, pipeline/case.sh), a row per case.
+Table cases_table(const std::vector<std::string>& case_files);
+
+// make stability: for each collapsed case solved again with weak matrices (a summary of runs
+// named <case>_G<G>), the smaller lateral stretch at each G and the exponent k of
+// lambda_lat ~ G^k between the largest and smallest G.
+Table collapse_table(const Table& runs);
+
+}  // namespace fibnet
