@@ -20,6 +20,7 @@
 #include "seeds.hpp"
 #include "solution.hpp"
 #include "state.hpp"
+#include "design.hpp"
 #include "stats.hpp"
 #include "claims.hpp"
 #include "calibration.hpp"
@@ -46,35 +47,32 @@ inline void state(const std::string& name, const std::string& text) { parse_stat
 
 inline void summary(const std::string& name, const std::string& text) { parse_table(name, text); }
 
+// fn-stats' design, as fn-stats uses it: grouped by label (or the first column) and paired by
+// network (or the group column), every other column described and tested, and the grid's cells.
 inline void stats(const std::string& name, const std::string& text) {
   const Table t = parse_table(name, text);
   if (t.columns.size() < 2 || t.rows.empty()) return;
-  const auto label = std::find(t.columns.begin(), t.columns.end(), "label");
-  const size_t gc = label == t.columns.end() ? 0 : label - t.columns.begin();
-  std::vector<std::string> groups;
-  for (const auto& row : t.rows)
-    if (std::find(groups.begin(), groups.end(), row[gc]) == groups.end()) groups.push_back(row[gc]);
-  for (size_t c = 0; c < t.columns.size(); ++c) {
-    if (c == gc) continue;
-    std::vector<double> x;
+  const std::string group_by = t.has("label") ? "label" : t.columns[0];
+  const Design d(t, group_by, t.has("network") ? "network" : group_by);
+  for (const auto& column : t.columns) {
+    if (column == group_by) continue;
     try {
-      x = t.numbers(t.columns[c]);
-    } catch (const InputError&) {
-      continue;  // fn-stats refuses a column that is not numeric; the others are still read
-    }
-    std::vector<std::vector<double>> g(groups.size());
-    for (size_t r = 0; r < x.size(); ++r) g[std::find(groups.begin(), groups.end(), t.rows[r][gc]) - groups.begin()].push_back(x[r]);
-    for (const auto& v : g) describe(v);
-    try {
+      const auto g = d.by_group(column);
+      for (const auto& v : g) describe(v);
       anova_oneway(g);
       for (size_t i = 0; i + 1 < g.size(); ++i) ttest_two_sample(g[i], g[i + 1]);
-      if (g.size() > 1 && g[0].size() == g[1].size()) {
-        ttest_paired(g[0], g[1]);
-        anova_repeated({g[0], g[1]});
+      if (g.size() > 1 && d.subjects.size() > 1) {
+        const auto p = d.paired(column);
+        anova_repeated(p);
+        ttest_paired(p[0], p[1]);
       }
-      if (x.size() > 1) pearson(x, x);
-    } catch (const InputError&) {
+      pearson(t.numbers(column), t.numbers(column));
+    } catch (const InputError&) {  // a column that is not numeric, a subject not once in each group
     }
+  }
+  try {
+    grid_cells(t, {t.columns[0], t.columns[1]});
+  } catch (const InputError&) {
   }
 }
 

@@ -5,10 +5,10 @@
 #include <cmath>
 #include <limits>
 #include <map>
-#include <unordered_map>
 
 #include "cli.hpp"
 #include "error.hpp"
+#include "design.hpp"
 #include "stats.hpp"
 #include "table.hpp"
 
@@ -39,17 +39,10 @@ std::vector<std::string> csv(const std::string& s) {
 void write_grid(const Table& t, const po::variables_map& vm, Header h) {
   const auto keys = csv(vm["grid"].as<std::string>());
   if (keys.size() < 2) throw InputError("--grid: give two or more columns, A,B[,C...]");
-  std::vector<std::vector<double>> key_values;
-  for (const auto& k : keys) key_values.push_back(t.numbers(k));
   const auto columns = csv(vm["columns"].as<std::string>());
   std::vector<std::vector<double>> values;
   for (const auto& c : columns) values.push_back(t.numbers(c));
-  std::map<std::vector<double>, std::vector<size_t>> cells;
-  for (size_t r = 0; r < t.rows.size(); ++r) {
-    std::vector<double> key;
-    for (const auto& k : key_values) key.push_back(k[r]);
-    cells[key].push_back(r);
-  }
+  const auto cells = grid_cells(t, keys);
   h.add("cells", std::to_string(cells.size()));
   TableWriter out(vm["output"].as<std::string>(), h);
   std::vector<std::string> cols = keys;
@@ -75,53 +68,6 @@ void write_grid(const Table& t, const po::variables_map& vm, Header h) {
   }
   out.commit();
 }
-
-// The design of the comparison: rows grouped by one column, and paired across groups by
-// another (the subject: the same network in every group), both in order of first appearance.
-struct Design {
-  const Table& t;
-  int gcol, pcol;
-  std::vector<std::string> groups, subjects;
-  std::vector<size_t> group, subject;  // of each row (an index each: linear in the rows)
-  Design(const Table& table, const std::string& group_by, const std::string& pair_by)
-      : t(table), gcol(table.column(group_by)), pcol(table.column(pair_by)) {
-    auto index = [](std::vector<std::string>& names, std::unordered_map<std::string, size_t>& of, const std::string& name) {
-      const auto [it, fresh] = of.emplace(name, names.size());
-      if (fresh) names.push_back(name);
-      return it->second;
-    };
-    std::unordered_map<std::string, size_t> group_index, subject_index;
-    for (const auto& row : t.rows) {
-      group.push_back(index(groups, group_index, row[gcol]));
-      subject.push_back(index(subjects, subject_index, row[pcol]));
-    }
-  }
-  size_t group_of(size_t r) const { return group[r]; }
-  size_t subject_of(size_t r) const { return subject[r]; }
-  // The column's values per group.
-  std::vector<std::vector<double>> by_group(const std::string& column) const {
-    const auto x = t.numbers(column);
-    std::vector<std::vector<double>> g(groups.size());
-    for (size_t r = 0; r < t.rows.size(); ++r) g[group_of(r)].push_back(x[r]);
-    return g;
-  }
-  // Paired values: [group][subject], requiring each subject once in each group.
-  std::vector<std::vector<double>> paired(const std::string& column) const {
-    const auto x = t.numbers(column);
-    std::vector<std::vector<double>> g(groups.size(), std::vector<double>(subjects.size()));
-    std::vector<std::vector<int>> count(groups.size(), std::vector<int>(subjects.size(), 0));
-    for (size_t r = 0; r < t.rows.size(); ++r) {
-      g[group_of(r)][subject_of(r)] = x[r];
-      ++count[group_of(r)][subject_of(r)];
-    }
-    for (size_t gi = 0; gi < groups.size(); ++gi)
-      for (size_t si = 0; si < subjects.size(); ++si)
-        if (count[gi][si] != 1)
-          throw InputError(t.source + ": subject '" + subjects[si] + "' appears " + std::to_string(count[gi][si]) + " times in group '" + groups[gi] +
-                           "'; pairing needs exactly once");
-    return g;
-  }
-};
 
 }  // namespace
 
