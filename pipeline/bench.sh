@@ -184,7 +184,7 @@ for d in ${BENCH_DENSITIES:-170 1700 17000}; do
       $BASE_BIN --network "$rve" $FLAGS --G "${g#*:}" --nu-m 0.1 --output "$sol.before" >/dev/null
       bt=$(printf "%.3f" "$(field time_solve_s "$sol.before")")
     elif [ -n "$BASE" ]; then bt=-; fi
-    nf=$(sed -n 's/^# factorisations = \([0-9]*\) (\([0-9]*\) not positive definite, in \([0-9]*\) runs.*/\1 (\2 in \3)/p' "$sol")
+    nf="$(field factorisations "$sol") ($(field not_positive_definite "$sol") in $(field not_positive_definite_runs "$sol"))"
     printf "%7s %6s %6s %-5s %9.3f %6s  %-30s %9.0f %11s %11s\n" "$d" "$fib" "$dofs" "${g%:*}" "$t" "$it" "$nf" "$((mem / 1024))" "$pt" "$bt"
     printf '%s\t%s\t%s\t%s\n' "$fib" "$t" "$((mem / 1024))" "${g%:*}" >>"$W/scaling.txt"
   done
@@ -204,10 +204,9 @@ for run in ${BENCH_ORDERING_RUNS:-1700:NoAg:0 1700:HiAg:720 17000:HiAg:720}; do
     mem=$( { /usr/bin/time -f "%M" timeout "$LIMIT" $BIN/fn-solve --network "$rve" $FLAGS --G "$G" --nu-m 0.1 --factorisation cholmod --ordering $o \
       --output "$sol" >/dev/null; } 2>&1 | tail -n 1)
     [ -f "$sol" ] || { printf "%7s %6s %-5s %-8s  >%s (not finished)\n" "$d" - "$g" $o "$LIMIT"; continue; }
-    cost=$(grep '^# factorisation = ' "$sol")  # "..., N nonzeros in L, F flops per factorisation"
-    printf "%7s %6s %-5s %-8s %7.2f %11.2f %6s  %-10s  %-19s %9.0f\n" "$d" "$(field fibres "$sol")" "$g" $o "$(field time_solve_s "$sol")" \
-      "$(field time_factorisation_s "$sol")" "$(field iterations "$sol")" "$(echo "$cost" | sed 's/.*, \([^ ]*\) nonzeros.*/\1/')" \
-      "$(echo "$cost" | sed 's/.*L, \([^ ]*\) flops.*/\1/')" "$((mem / 1024))"
+    printf "%7s %6s %-5s %-8s %7.2f %11.2f %6s  %-10.6g  %-19.6g %9.0f\n" "$d" "$(field fibres "$sol")" "$g" $o "$(field time_solve_s "$sol")" \
+      "$(field time_factorisation_s "$sol")" "$(field iterations "$sol")" "$(field factor_nonzeros "$sol")" \
+      "$(field flops_per_factorisation "$sol")" "$((mem / 1024))"
   done
 done
 echo

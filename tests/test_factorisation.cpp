@@ -37,7 +37,7 @@ struct Problem {
 TEST(Factorisation, CholmodSolvesTheSameSystems) {
   const Problem p;
   const SparseMatrix A = p.shifted(0.3);  // positive definite (the compressed fibres' negative stiffness shifted away)
-  Factorisation small(Backend::kEigenLdlt, p.rve.pattern()), large(Backend::kCholmod, p.rve.pattern());
+  Factorisation small({Backend::kEigenLdlt}, p.rve.pattern()), large({Backend::kCholmod}, p.rve.pattern());
   ASSERT_TRUE(small.factorise(A));
   ASSERT_TRUE(large.factorise(A));
   const Eigen::VectorXd b = Eigen::VectorXd::Ones(A.rows());
@@ -58,7 +58,7 @@ TEST(Factorisation, PivotsCountTheNegativeEigenvalues) {
   ASSERT_GT(negative, 0);
   ASSERT_GT(ev.cwiseAbs().minCoeff(), 1e-8 * ev.cwiseAbs().maxCoeff());  // no eigenvalue near 0: the count is robust
   for (Backend backend : {Backend::kEigenLdlt, Backend::kCholmod}) {
-    Factorisation f(backend, p.rve.pattern());
+    Factorisation f({backend}, p.rve.pattern());
     EXPECT_FALSE(f.factorise(A));
     EXPECT_EQ(f.negative_pivots(), negative);
     const Eigen::VectorXd d = f.negative_curvature_direction();

@@ -308,3 +308,24 @@ TEST(WarmStart, StateRoundTripsAndChecksItsNetwork) {
 }
 
 }  // namespace
+
+// The options say which of them is out of range before anything is solved.
+TEST(NewtonOptions, ValidateNamesTheOptionOutOfRange) {
+  NewtonOptions o;
+  std::string why;
+  EXPECT_TRUE(o.validate(&why)) << why;
+  EXPECT_EQ(o.tol, parameter("tol").value);  // the one default, from the parameter table
+  o.tol = 0;
+  EXPECT_FALSE(o.validate(&why));
+  EXPECT_NE(why.find("tol"), std::string::npos) << why;
+  o = NewtonOptions{};
+  o.factorisation.threads = -1;
+  EXPECT_FALSE(o.validate(&why));
+  EXPECT_NE(why.find("threads"), std::string::npos) << why;
+  o = NewtonOptions{};
+  o.max_iterations = 0;
+  EXPECT_FALSE(o.validate(&why));
+  const Network net = fixtures::rve_network();
+  const Rve rve(net, FibreLaw{3.8}, MatrixLaw(1, 0.1));
+  EXPECT_THROW(solve(rve, 1.1, o), InputError);
+}

@@ -17,18 +17,23 @@
 namespace fibnet {
 
 namespace {
-int g_threads = 0;  // set_factorisation_threads; 0: not chosen
-Ordering g_ordering = Ordering::kAuto;
+// The threads of FactorisationOptions: the value asked for, else OMP_THREAD_LIMIT, else 1.
+int thread_count(int asked) {
+  if (asked > 0) return asked;
+  if (const char* limit = std::getenv("OMP_THREAD_LIMIT"))
+    if (const int t = std::atoi(limit); t > 0) return t;
+  return 1;
+}
 
 // The plugin, loaded once, on first use, from beside the executable. Before libgomp loads with
 // it, OMP_THREAD_LIMIT is set to the chosen thread count (unless the user set it); OpenBLAS is
 // given the same count. With make -j running a solve per core, more would oversubscribe the
 // machine (measured: minutes instead of seconds for a 1e5-fibre RVE with OpenBLAS unbounded).
 using Factory = SparseLLT* (*)(int, const char*);
-Factory cholmod_factory() {
+Factory cholmod_factory(int asked_threads) {
   static Factory factory = nullptr;
   static std::once_flag once;
-  std::call_once(once, [] {
+  std::call_once(once, [asked_threads] {
     char exe[4096];
     const ssize_t n = ::readlink("/proc/self/exe", exe, sizeof exe - 1);
     std::string dir = n > 0 ? std::string(exe, static_cast<size_t>(n)) : std::string();
@@ -41,8 +46,8 @@ Factory cholmod_factory() {
     // threshold; the factor itself, far larger at 1e5 fibres, is allocated once per solve).
     ::mallopt(M_MMAP_THRESHOLD, 32 << 20);
     ::mallopt(M_TRIM_THRESHOLD, 512 << 20);
-    const int threads = factorisation_threads();
-    if (!std::getenv("OMP_THREAD_LIMIT") || g_threads > 0) ::setenv("OMP_THREAD_LIMIT", std::to_string(threads).c_str(), 1);
+    const int threads = thread_count(asked_threads);
+    if (!std::getenv("OMP_THREAD_LIMIT") || asked_threads > 0) ::setenv("OMP_THREAD_LIMIT", std::to_string(threads).c_str(), 1);
     // libgomp's threads wait for the next parallel region by spinning (300000 spins, then a
     // futex), unless told otherwise: on a machine another job shares, a spinning thread takes
     // the core that the thread it waits for needs (a 5,800-fibre solve with 2 threads beside a
@@ -58,9 +63,6 @@ Factory cholmod_factory() {
   return factory;
 }
 }  // namespace
-
-void set_factorisation_threads(int threads) { g_threads = threads; }
-void set_factorisation_ordering(Ordering ordering) { g_ordering = ordering; }
 
 const char* ordering_name(Ordering o) {
   switch (o) {
@@ -79,13 +81,6 @@ const char* ordering_name(Ordering o) {
 Ordering choose_ordering(Ordering requested, Eigen::Index n) {
   if (requested != Ordering::kAuto) return requested;
   return n > 30000 ? Ordering::kMetis : Ordering::kNesdis;
-}
-
-int factorisation_threads() {
-  if (g_threads > 0) return g_threads;
-  if (const char* limit = std::getenv("OMP_THREAD_LIMIT"))
-    if (const int t = std::atoi(limit); t > 0) return t;
-  return 1;
 }
 
 Backend choose_backend(Backend requested, Eigen::Index n) {
@@ -109,11 +104,11 @@ struct Factorisation::Impl {
   }
 };
 
-Factorisation::Factorisation(Backend backend, const SparseMatrix& pattern)
-    : backend_(choose_backend(backend, pattern.rows())), impl_(std::make_unique<Impl>()) {
+Factorisation::Factorisation(const FactorisationOptions& o, const SparseMatrix& pattern)
+    : backend_(choose_backend(o.backend, pattern.rows())), impl_(std::make_unique<Impl>()) {
   if (backend_ == Backend::kCholmod) {
-    ordering_ = choose_ordering(g_ordering, pattern.rows());
-    impl_->llt.reset(cholmod_factory()(factorisation_threads(), ordering_name(ordering_)));
+    ordering_ = choose_ordering(o.ordering, pattern.rows());
+    impl_->llt.reset(cholmod_factory(o.threads)(thread_count(o.threads), ordering_name(ordering_)));
     if (!impl_->llt) throw std::runtime_error(std::string("the CHOLMOD backend has no ordering '") + ordering_name(ordering_) + "'");
     impl_->llt->analyse(pattern);
   } else {

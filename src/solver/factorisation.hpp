@@ -26,9 +26,19 @@ const char* ordering_name(Ordering o);  // "auto", "amd", "metis", "nesdis"
 // The CHOLMOD the plugin is compiled against (its header's version; nothing is loaded).
 std::string cholmod_version();
 
+// How to factorise (Solver::Options in Ceres' style: every choice here, none a process global).
+struct FactorisationOptions {
+  Backend backend = Backend::kAuto;  // kAuto: by size (choose_backend)
+  Ordering ordering = Ordering::kAuto;  // of the CHOLMOD backend; kAuto: by size (choose_ordering)
+  // The CHOLMOD backend's threads (its OpenMP regions; OpenBLAS under them stays single-
+  // threaded); 0: OMP_THREAD_LIMIT if set, else 1. libgomp reads its limit once, when the plugin
+  // loads: the first CHOLMOD factorisation of a process fixes it for the process.
+  int threads = 0;
+};
+
 class Factorisation {
  public:
-  Factorisation(Backend backend, const SparseMatrix& pattern);
+  Factorisation(const FactorisationOptions& options, const SparseMatrix& pattern);
   ~Factorisation();
   Factorisation(const Factorisation&) = delete;
   Factorisation& operator=(const Factorisation&) = delete;
@@ -55,15 +65,7 @@ class Factorisation {
 
 // The backend kAuto picks for a system of n unknowns.
 Backend choose_backend(Backend requested, Eigen::Index n);
-// The ordering of the CHOLMOD backend: the one set (set_factorisation_ordering), or for kAuto the
-// one that kAuto picks for n unknowns (by measurement, make bench).
-void set_factorisation_ordering(Ordering ordering);
+// The ordering kAuto picks for n unknowns (by measurement, make bench).
 Ordering choose_ordering(Ordering requested, Eigen::Index n);
-
-// The threads of the CHOLMOD backend (its OpenMP regions and OpenBLAS' kernels), to be chosen
-// before the first large factorisation: the value set, else OMP_THREAD_LIMIT, else 1. The
-// Eigen LDL^T of small systems is single-threaded.
-void set_factorisation_threads(int threads);
-int factorisation_threads();
 
 }  // namespace fibnet

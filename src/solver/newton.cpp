@@ -8,6 +8,7 @@
 #include <cmath>
 #include <limits>
 
+#include "error.hpp"
 #include "factorisation.hpp"
 #include "format.hpp"
 
@@ -89,7 +90,7 @@ Inertia certify(Factorisation& f, const SparseMatrix& H, const std::vector<int>&
 class Iteration {
  public:
   Iteration(const Rve& rve, const NewtonOptions& opt, NewtonResult& res)
-      : rve_(rve), opt_(opt), c_(opt.c), res_(res), factor_(opt.backend, rve.pattern()) {}  // analysed once
+      : rve_(rve), opt_(opt), c_(opt.c), res_(res), factor_(opt.factorisation, rve.pattern()) {}  // analysed once
 
   // mu0: the first shift; c.mu0 from the reference state (singular), c.mu_min from a warm start
   // (near an equilibrium, where Newton's own step is the one to take).
@@ -332,6 +333,17 @@ class Iteration {
 
 }  // namespace
 
+bool NewtonOptions::validate(std::string* why) const {
+  auto bad = [&](const std::string& w) { return (why ? *why = w : w), false; };
+  if (!(tol > 0)) return bad("tol must be > 0, got " + fmt(tol));
+  if (max_iterations < 1) return bad("max_iterations must be >= 1, got " + std::to_string(max_iterations));
+  if (load_steps < 1) return bad("load_steps must be >= 1, got " + std::to_string(load_steps));
+  if (max_halvings < 0 || max_escapes < 0) return bad("max_halvings and max_escapes must be >= 0");
+  if (factorisation.threads < 0) return bad("threads must be >= 0 (0: OMP_THREAD_LIMIT or 1), got " + std::to_string(factorisation.threads));
+  if (!(cg_tolerance > 0 && cg_tolerance < 1)) return bad("cg_tolerance must be in (0, 1), got " + fmt(cg_tolerance));
+  return true;
+}
+
 const char* status_name(Status s) {
   switch (s) {
     case Status::kConverged: return "converged";
@@ -347,15 +359,16 @@ const char* status_name(Status s) {
   return "?";
 }
 
-Inertia certify(const Rve& rve, const Eigen::VectorXd& q, double lambda1, Backend backend, const SolverConstants& c) {
+Inertia certify(const Rve& rve, const Eigen::VectorXd& q, double lambda1, const FactorisationOptions& fo, const SolverConstants& c) {
   SparseMatrix H = rve.pattern();
   Eigen::VectorXd g;
   rve.evaluate(q, lambda1, &g, &H);
-  Factorisation f(backend, rve.pattern());
+  Factorisation f(fo, rve.pattern());
   return certify(f, H, rve.diagonal_slots(), c);
 }
 
 NewtonResult solve(const Rve& rve, double lambda1, const NewtonOptions& opt, const Start* from) {
+  if (std::string why; !opt.validate(&why)) throw InputError("solver options: " + why);
   const auto start = Clock::now();
   NewtonResult res;
   res.lambda1 = lambda1;

@@ -43,6 +43,7 @@
 #include <string>
 
 #include "factorisation.hpp"
+#include "parameters.hpp"
 #include "rve.hpp"
 
 namespace fibnet {
@@ -86,17 +87,22 @@ struct SolverConstants {
   int unresolved_stall = 4;  // states without a new least uncertainty: rounding's limit (unresolved)
 };
 
+// Every choice of a solve, in the style of Ceres' Solver::Options: the tools set these, and the
+// defaults are the study's (fn-solve's options take theirs from here, and tol from the
+// parameter table).
 struct NewtonOptions {
-  double tol = 1e-10;       // on the residual, natural units (relative to the load's scale: above)
+  double tol = parameter("tol").value;  // on the residual, natural units (relative to the load's scale: above)
   int max_iterations = 500; // per load step
   int load_steps = 1;       // initial number of equal steps from lambda_1 = 1
   int max_halvings = 12;    // of a failed load step
   int max_escapes = 20;     // from saddles
   bool verbose = false;     // one line per iteration on stderr
   LinearSolver linear_solver = LinearSolver::kLdlt;
-  Backend backend = Backend::kAuto;  // of the factorisation (factorisation.hpp)
+  FactorisationOptions factorisation;  // backend, ordering, threads (factorisation.hpp)
   double cg_tolerance = 1e-10;  // relative residual of each PCG solve (baseline only)
   SolverConstants c;
+  // True if every option is in its range; else false, with the first that is not in *why.
+  bool validate(std::string* why) const;
 };
 
 // How a solve ended: the solution's `status` field (and fn-solve --outcome's). Only kConverged
@@ -180,7 +186,7 @@ struct Start {
 NewtonResult solve(const Rve& rve, double lambda1, const NewtonOptions& opt, const Start* start = nullptr);
 
 // The certificate of the state q at lambda1, as solve() makes it at convergence.
-Inertia certify(const Rve& rve, const Eigen::VectorXd& q, double lambda1, Backend backend = Backend::kAuto,
+Inertia certify(const Rve& rve, const Eigen::VectorXd& q, double lambda1, const FactorisationOptions& f = {},
                 const SolverConstants& c = {});
 
 

@@ -30,14 +30,15 @@ check "CHOLMOD supernodal LL^T, 3 thread(s)" OMP_THREAD_LIMIT=3 -- --factorisati
 check "CHOLMOD supernodal LL^T, 1 thread(s)" "MAKEFLAGS= -j2 --jobserver-auth=3,4" OMP_THREAD_LIMIT=3 -- --factorisation cholmod
 check "CHOLMOD supernodal LL^T, 2 thread(s)" SLURM_CPUS_PER_TASK=2 -- --factorisation cholmod
 check "CHOLMOD supernodal LL^T, 2 thread(s)" OMP_THREAD_LIMIT=3 -- --factorisation cholmod --threads 2
-# The answer is the same with 1 and 2 threads, and with the LDL^T.
+# The answer is the same with 1 and 2 threads, and with the LDL^T (the fields that say how it was
+# found aside: the factorisation's facts).
 "$BIN/fn-solve" --network rve.net --G 110 --factorisation cholmod --threads 1 --output c1.sol &&
 "$BIN/fn-solve" --network rve.net --G 110 --factorisation cholmod --threads 2 --output c2.sol &&
 "$BIN/fn-solve" --network rve.net --G 110 --factorisation ldlt --output l.sol || fail "a solve failed"
 "$BIN/fn-solve" --network rve.net --G 110 --factorisation cholmod --ordering metis --output m.sol &&
 "$BIN/fn-solve" --network rve.net --G 110 --factorisation cholmod --ordering amd --output a.sol || fail "a solve failed"
 for f in c2.sol l.sol m.sol a.sol; do
-  if awk 'NR == FNR { if ($1 !~ /^#|^time_/) v[$1] = $2; next } $1 !~ /^#|^time_/ && ($2 + 0 == $2) {
+  if awk -v how='^(#|time_|factorisation|factor_nonzeros|flops_per_factorisation)' 'NR == FNR { if ($1 !~ how) v[$1] = $2; next } $1 !~ how && ($2 + 0 == $2) {
       d = $2 - v[$1]; if (d < 0) d = -d; m = v[$1] < 0 ? -v[$1] : v[$1]; if (d > 1e-9 * m + 1e-12) { print $1, v[$1], $2; bad = 1 } } END { exit bad }' c1.sol "$f"; then ok
   else fail "c1.sol and $f differ beyond 1e-9"; fi
 done
@@ -55,10 +56,11 @@ spin() { env -u MAKEFLAGS "$@" OMP_DISPLAY_ENV=verbose "$BIN/fn-solve" --network
 check_bad() { "$BIN/fn-solve" --network rve.net --output x.sol --threads "$1" 2>&1 | grep -q -- "--threads: must be auto or an integer" && [ ! -e x.sol ] && ok || fail "--threads $1 accepted"; }
 check_bad 0; check_bad two; check_bad 2x
 # The ordering: CHOLMOD's nested dissection for this small system under auto, the one asked for
-# otherwise, in the header.
-grep -q '^# factorisation = cholmod, 1 thread(s), ordering nesdis, ' c1.sol && ok || fail "c1.sol: no NESDIS ordering in the header"
-grep -q '^# factorisation = cholmod, [0-9]* thread(s), ordering metis, ' m.sol && ok || fail "m.sol: no METIS ordering in the header"
-grep -q '^# factorisation = cholmod, [0-9]* thread(s), ordering amd, ' a.sol && ok || fail "a.sol: no AMD ordering in the header"
+# otherwise, in the solution's fields.
+facts() { awk '$1 == "factorisation" || $1 == "factorisation_threads" || $1 == "ordering" { printf "%s ", $2 }' "$1"; }
+[ "$(facts c1.sol)" = "cholmod 1 nesdis " ] && ok || fail "c1.sol: not cholmod, 1 thread, NESDIS: $(facts c1.sol)"
+[[ "$(facts m.sol)" =~ ^cholmod\ [0-9]+\ metis\ $ ]] && ok || fail "m.sol: no METIS ordering: $(facts m.sol)"
+[[ "$(facts a.sol)" =~ ^cholmod\ [0-9]+\ amd\ $ ]] && ok || fail "a.sol: no AMD ordering: $(facts a.sol)"
 "$BIN/fn-solve" --network rve.net --output x.sol --factorisation cholmod --ordering colamd 2>&1 | grep -q -- "--ordering: must be auto, amd, metis or nesdis" &&
   [ ! -e x.sol ] && ok || fail "--ordering colamd accepted"
 echo "threads: $pass passed, $failed failed"

@@ -95,6 +95,14 @@ int threads_option(const po::variables_map& vm) {
   return static_cast<int>(n);
 }
 
+Ordering ordering_option(const po::variables_map& vm) {
+  const std::string o = vm["ordering"].as<std::string>();
+  for (Ordering k : {Ordering::kAuto, Ordering::kAmd, Ordering::kMetis, Ordering::kNesdis})
+    if (o == ordering_name(k)) return k;
+  require(false, "ordering", "must be auto, amd, metis or nesdis, got '" + o + "'");
+  return Ordering::kAuto;
+}
+
 NewtonOptions solver_options(const po::variables_map& vm) {
   NewtonOptions opt;
   opt.tol = vm["tol"].as<double>();
@@ -106,17 +114,12 @@ NewtonOptions solver_options(const po::variables_map& vm) {
   opt.linear_solver = ls == "pcg" ? LinearSolver::kPcg : LinearSolver::kLdlt;
   const std::string fa = vm["factorisation"].as<std::string>();
   require(fa == "auto" || fa == "ldlt" || fa == "cholmod", "factorisation", "must be auto, ldlt or cholmod");
-  opt.backend = fa == "ldlt" ? Backend::kEigenLdlt : fa == "cholmod" ? Backend::kCholmod : Backend::kAuto;
+  opt.factorisation.backend = fa == "ldlt" ? Backend::kEigenLdlt : fa == "cholmod" ? Backend::kCholmod : Backend::kAuto;
+  opt.factorisation.ordering = ordering_option(vm);
+  opt.factorisation.threads = threads_option(vm);
   return opt;
 }
 
-Ordering ordering_option(const po::variables_map& vm) {
-  const std::string o = vm["ordering"].as<std::string>();
-  for (Ordering k : {Ordering::kAuto, Ordering::kAmd, Ordering::kMetis, Ordering::kNesdis})
-    if (o == ordering_name(k)) return k;
-  require(false, "ordering", "must be auto, amd, metis or nesdis, got '" + o + "'");
-  return Ordering::kAuto;
-}
 
 // Where the solve starts: the reference (none), a state (--initial), either perturbed (--perturb).
 std::optional<Start> starting_state(const Rve& rve, const po::variables_map& vm, const std::string& initial, int axis) {
@@ -214,6 +217,17 @@ Solution results(const po::variables_map& vm, const Files& files, const NetworkF
   s.add("certificate_shift", r.inertia.shift);
   s.add("lambda_min", r.inertia.lambda_min);
   s.add("lateral_stiffness", r.inertia.lateral);
+  // How it was found: the factorisation (backend, threads, ordering, its factor's size and
+  // flops) and every factorisation of the solve, the certificate's included, with those found
+  // not positive definite and the runs they came in (each a shift rising until it sufficed).
+  s.add("factorisation", r.backend == Backend::kCholmod ? "cholmod" : "ldlt");
+  s.add("factorisation_threads", r.threads);
+  s.add("ordering", r.backend == Backend::kCholmod ? ordering_name(r.ordering) : "amd");
+  s.add("factor_nonzeros", r.factor_nonzeros);
+  s.add("flops_per_factorisation", r.flops);
+  s.add("factorisations", r.factorisations);
+  s.add("not_positive_definite", r.not_positive_definite);
+  s.add("not_positive_definite_runs", r.not_positive_definite_runs);
   s.add("time_solve_s", r.seconds);
   s.add("time_assembly_s", r.seconds_assembly);
   s.add("time_factorisation_s", r.seconds_factorisation);
@@ -244,8 +258,8 @@ int main(int argc, char** argv) {
       ("perturb-seed", integer("perturb-seed", 1, 1, 2147483647), "RNG seed of --perturb (gsl_rng_mt19937)")
       ("label", label_option("label", "-"), "a name for the run (e.g. its group): 1-64 of A-Z a-z 0-9 . _ + -")
       ("axis", integer("axis", 1, 1, 3), "the loaded axis, 1, 2 or 3 (the paper's: 1); the other two are free")
-      ("load-steps", integer("load-steps", 1, 1, 100000), "initial number of load steps")
-      ("max-iterations", integer("max-iterations", 500, 1, 10000000), "Newton iterations per load step")
+      ("load-steps", integer("load-steps", NewtonOptions{}.load_steps, 1, 100000), "initial number of load steps")
+      ("max-iterations", integer("max-iterations", NewtonOptions{}.max_iterations, 1, 10000000), "Newton iterations per load step")
       ("linear-solver", po::value<std::string>()->default_value("ldlt"),
           "ldlt (sparse LDL^T), or pcg: the baseline, Jacobi-preconditioned conjugate gradients")
       ("factorisation", po::value<std::string>()->default_value("auto"),
@@ -266,8 +280,6 @@ int main(int argc, char** argv) {
     const Files files = run_files(vm);
     tool.check_files(files.inputs(), files.outputs());
     const NewtonOptions opt = solver_options(vm);
-    set_factorisation_threads(threads_option(vm));
-    set_factorisation_ordering(ordering_option(vm));
     const Physical phys = physical_options(vm, true);
     const double l1 = vm["lambda1"].as<double>();
     const int axis = vm["axis"].as<int>() - 1;
@@ -309,15 +321,7 @@ int main(int argc, char** argv) {
         write_state(files.state, State{axis, m.lambda, rve.positions(r.q, l1)}, tool.header("state", vm));
         written.push_back(files.state);
       }
-      Header h = tool.header("solution", vm);
-      char cost[128];
-      std::snprintf(cost, sizeof cost, ", %.6g nonzeros in L, %.6g flops per factorisation", r.factor_nonzeros, r.flops);
-      h.add("factorisation", r.backend == Backend::kCholmod
-                                 ? "cholmod, " + std::to_string(r.threads) + " thread(s), ordering " + ordering_name(r.ordering) + cost
-                                 : std::string("ldlt, 1 thread(s)"));
-      h.add("factorisations", std::to_string(r.factorisations) + " (" + std::to_string(r.not_positive_definite) +
-                                  " not positive definite, in " + std::to_string(r.not_positive_definite_runs) +
-                                  " runs; each retried with a larger shift)");
+      const Header h = tool.header("solution", vm);
       write_solution(files.output, s, h);
       written.push_back(files.output);
       if (!files.outcome.empty()) write_solution(files.outcome, outcome_record(r, r.status, ""), tool.header("outcome", vm));
