@@ -86,7 +86,7 @@ fibnet_layer(solver LINK fibnet_model ${CMAKE_DL_LIBS} SOURCES src/solver/factor
 target_include_directories(fibnet_solver PRIVATE ${CHOLMOD_INCLUDE_DIR})
 fibnet_layer(io LINK fibnet_solver fibnet_geometry ${FIBNET_NETTLE} SOURCES
   src/io/textio.cpp src/io/table.cpp src/io/solution.cpp src/io/state.cpp src/io/network_io.cpp src/io/points.cpp
-  src/io/values.cpp src/io/provenance.cpp)
+  src/io/config.cpp src/io/values.cpp src/io/provenance.cpp)
 target_include_directories(fibnet_io PRIVATE ${NETTLE_INCLUDE_DIR})
 fibnet_layer(analysis LINK fibnet_io ${FIBNET_GSL} SOURCES
   src/analysis/stats.cpp src/analysis/design.cpp src/analysis/markdown.cpp src/analysis/paper_tables.cpp src/analysis/claims.cpp

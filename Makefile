@@ -33,13 +33,18 @@ GNUPLOT ?= gnuplot
 
 # ---- parameters from data/ ------------------------------------------------------------------
 # The model parameters go to the tools as they are (--config data/model.txt, which the command
-# line overrides); what the Makefile itself needs from data/ is read once into one generated
-# makefile of ':=' definitions (pipeline/data-mk.sh), remade when a data file changes.
+# line overrides); what the Makefile itself needs from data/ is read once, by the tools' own
+# parser (fn-report make-data, src/io/values.hpp), into one generated makefile of ':='
+# definitions, remade when a data file changes (the tools are built first for it; make clean and
+# make deps need no data).
 DATA := data/calibration.txt data/seeds.txt data/groups.txt data/sweep.txt data/paper.txt data/readings.txt
+ifeq ($(filter-out clean clean-figures deps,$(or $(MAKECMDGOALS),all)),)
+else
 include $(BUILD)/data.mk
-$(BUILD)/data.mk: $(DATA) pipeline/data-mk.sh
+endif
+$(BUILD)/data.mk: $(DATA) $(BUILD)/bin/fn-report
 	@mkdir -p $(@D)
-	pipeline/data-mk.sh >$@.tmp.$$$$ && mv $@.tmp.$$$$ $@
+	$(BUILD)/bin/fn-report make-data $(DATA) --output $@
 MODEL := data/model.txt
 DENSITY ?= $(data.seed_density)
 PRESTRETCH ?= $(data.prestretch)

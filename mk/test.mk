@@ -27,7 +27,7 @@ verify-bytes: $(TOOLS)
 # Grown corpora land in tests/fuzz/<reader>/corpus (replayed by make test), crashes in crashers/;
 # make fuzz-merge minimises each corpus to the inputs that reach distinct edges (libFuzzer -merge).
 FUZZ_SECONDS ?= 60
-FUZZ_READERS := points network solution state summary stats report
+FUZZ_READERS := $(notdir $(patsubst %/,%,$(wildcard tests/fuzz/*/)))  # a folder per reader
 FUZZ_BUILD := cmake -S . -B $(BUILD)-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DFIBNET_FUZZ=ON >/dev/null && \
   cmake --build $(BUILD)-fuzz -j$(JOBS) $(foreach r,$(FUZZ_READERS),--target fuzz_$(r))
 fuzz: $(BUILD)/deps.stamp

@@ -1,9 +1,10 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
-foreach(t fibre_law matrix_law voronoi clip rve factorisation mechanics newton network_io stats report claims fuzz_corpus)
+foreach(t fibre_law matrix_law voronoi clip rve factorisation mechanics newton network_io textio cli stats report claims fuzz_corpus)
   add_executable(test_${t} test_${t}.cpp)
   target_compile_options(test_${t} PRIVATE -Wall -Wextra)
   target_link_libraries(test_${t} PRIVATE fibnet GTest::gtest_main)
+  target_compile_definitions(test_${t} PRIVATE FIBNET_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
   gtest_discover_tests(test_${t} DISCOVERY_TIMEOUT 60)
 endforeach()
 
@@ -50,11 +51,14 @@ add_test(NAME pipeline.reproduction COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/pip
 set_tests_properties(pipeline.reproduction PROPERTIES TIMEOUT 1200)
 target_compile_definitions(test_fuzz_corpus PRIVATE FIBNET_FUZZ_DIR="${CMAKE_CURRENT_SOURCE_DIR}/fuzz")
 
-# make fuzz: a libFuzzer target per reader (clang only; fuzz_readers.hpp)
+# make fuzz: a libFuzzer target per reader (clang only; fuzz_readers.hpp), one per folder of
+# tests/fuzz (test_fuzz_corpus checks that the folders are the readers).
 if(FIBNET_FUZZ)
-  foreach(reader points network solution state summary stats report)
+  file(GLOB fuzz_folders LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}/fuzz ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/*)
+  list(REMOVE_ITEM fuzz_folders README)
+  foreach(reader ${fuzz_folders})
     add_executable(fuzz_${reader} fuzz_main.cpp)
-    target_compile_definitions(fuzz_${reader} PRIVATE FIBNET_FUZZ_READER=${reader})
+    target_compile_definitions(fuzz_${reader} PRIVATE FIBNET_FUZZ_READER=${reader} FIBNET_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
     target_link_libraries(fuzz_${reader} PRIVATE fibnet)
     target_link_options(fuzz_${reader} PRIVATE -fsanitize=fuzzer)
   endforeach()

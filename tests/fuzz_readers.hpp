@@ -30,6 +30,7 @@
 #include "rve_size.hpp"
 #include "stability.hpp"
 #include "values.hpp"
+#include "config.hpp"
 #include "minima.hpp"
 #include "sensitivity.hpp"
 #include "strain_path.hpp"
@@ -97,19 +98,34 @@ inline void report(const std::string& name, const std::string& text) {
     quietly([&] { minima_markdown(b, t); });
     quietly([&] { path_increments(b); });
     quietly([&] { increments_markdown(b, {{0, "NoAg"}}); });
-    const Values p = parse_values("paper", "noag_poisson 3\nnfm_share_loag_pct 3.8\nnfm_share_hiag_pct 18.6\nsensitivity.share_points 1\n"
-                                           "claim.noag_poisson.abs_tol 0.3\n");
+    const Values p = parse_values("paper", "noag_poisson = 3\nnfm_share_loag_pct = 3.8\nnfm_share_hiag_pct = 18.6\nsensitivity.share_points = 1\n"
+                                           "claim.noag_poisson.abs_tol = 0.3\n");
     quietly([&] { gamma_scan_markdown(p, Reading{"as-read", 6.5e6, 3.8, 35, 0, 110, 720}, b); });
     quietly([&] { scan_markdown(p, {{"NoAg", 0}, {"LoAg", 110}, {"HiAg", 720}}, "B", b); });
     quietly([&] { readings_markdown(p, {Reading{"as-read", 6.5e6, 3.8, 35, 0, 110, 720}}, b); });
     quietly([&] { strain_measures_markdown(p, {{"NoAg", 0}, {"LoAg", 110}, {"HiAg", 720}}, b); });
   }
   Evidence e;
+  static const std::vector<Group> design = read_groups(FIBNET_DATA_DIR "/groups.txt");
+  e.design = design;
   e.group_stats = t;
   e.sweep_stats = t;
   if (!t.blocks.empty()) e.sweep_grid = t.blocks.front(), e.groups = t.blocks.front();
-  const Values paper = parse_values("paper", "noag_poisson 3\nclaim.noag_poisson.abs_tol 0.3\n");
+  const Values paper = parse_values("paper", "noag_poisson = 3\nclaim.noag_poisson.abs_tol = 0.3\n");
   compare(paper, e);  // never throws: what is missing is a verdict
+}
+
+// A configuration file (config.hpp) as every reader of one takes it: its entries as numbers
+// (the tools' --config), as the reports' values, and as the Makefile's definitions.
+inline void config(const std::string& name, const std::string& text) {
+  const Config c = parse_config(name, text);
+  for (const auto& e : c.entries) {
+    try {
+      c.number(e);
+    } catch (const InputError&) {  // a list of words is a value too, only not a number
+    }
+  }
+  parse_values(name, text);
 }
 
 struct Reader {
@@ -118,7 +134,7 @@ struct Reader {
 };
 inline const std::vector<Reader>& readers() {
   static const std::vector<Reader> all{{"points", points}, {"network", network}, {"solution", solution}, {"state", state},
-                                       {"summary", summary}, {"stats", stats}, {"report", report}};
+                                       {"summary", summary}, {"stats", stats}, {"report", report}, {"config", config}};
   return all;
 }
 

@@ -8,8 +8,15 @@
 #include <vector>
 
 #include "textio.hpp"
+#include "values.hpp"
 
 namespace fibnet::fixtures {
+
+// The study's groups, as the pipeline reads them (data/groups.txt).
+inline const std::vector<Group>& design() {
+  static const std::vector<Group> groups = read_groups(FIBNET_DATA_DIR "/groups.txt");
+  return groups;
+}
 
 // A group-statistics file as fn-stats writes it (blocks describe, anova, posthoc), from rows of
 // (variable, group, mean, ci95_half); columns in the order given by `order`.

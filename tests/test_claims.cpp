@@ -10,6 +10,7 @@
 #include "report_fixtures.hpp"
 
 using namespace fibnet;
+using fixtures::design;
 using fixtures::grid_text;
 using fixtures::stats_text;
 
@@ -23,13 +24,13 @@ const Claim& find(const std::vector<Claim>& claims, const std::string& name, int
 
 const std::vector<double> kG = {1, 10, 110, 330, 720, 1310}, kNu = {0, 0.1, 0.2, 0.3, 0.4};
 
-Evidence sweep_only(const std::string& grid) { return Evidence{std::nullopt, std::nullopt, parse_table("grid", grid, "stats"), std::nullopt}; }
+Evidence sweep_only(const std::string& grid) { return Evidence{std::nullopt, std::nullopt, parse_table("grid", grid, "stats"), std::nullopt, design()}; }
 
 const char* kPaper =
-    "fibres_per_network 700\nclaim.fibres.rel_tol 0.3\nnetworks_per_group 5\nrve_side_um 20\nrve_volume_um3 8000\nclaim.side.rel_tol 0.2\n"
-    "noag_poisson 3\nclaim.noag_poisson.abs_tol 0.3\nnfm_share_loag_pct 3.8\nnfm_share_hiag_pct 18.6\nclaim.nfm_share.rel_tol 0.25\n"
-    "insensitive_G_Pa 300\nclaim.insensitive.ratio 0.25\nclaim.nfm_negative.G_max_Pa 110\nclaim.nfm_negative.nu_min 0.1\n"
-    "claim.nfm_negative.nu_max 0.4\n";
+    "fibres_per_network = 700\nclaim.fibres.rel_tol = 0.3\nnetworks_per_group = 5\nrve_side_um = 20\nrve_volume_um3 = 8000\nclaim.side.rel_tol = 0.2\n"
+    "noag_poisson = 3\nclaim.noag_poisson.abs_tol = 0.3\nnfm_share_loag_pct = 3.8\nnfm_share_hiag_pct = 18.6\nclaim.nfm_share.rel_tol = 0.25\n"
+    "insensitive_G_Pa = 300\nclaim.insensitive.ratio = 0.25\nclaim.nfm_negative.G_max_Pa = 110\nclaim.nfm_negative.nu_min = 0.1\n"
+    "claim.nfm_negative.nu_max = 0.4\n";
 
 }  // namespace
 
@@ -41,7 +42,7 @@ TEST(Claims, HoldsFailsOrHasNoData) {
                                                       {"nfm_share", "LoAg", 0.075, 0.002}, {"sigma_col_11_Pa", "LoAg", 280, 5},
                                                       {"sigma_nfm_11_Pa", "LoAg", 22.7, 0.1}}),
                                  "stats");
-  const auto claims = compare(paper, Evidence{std::nullopt, st, std::nullopt, std::nullopt});
+  const auto claims = compare(paper, Evidence{std::nullopt, st, std::nullopt, std::nullopt, design()});
   EXPECT_EQ(find(claims, "NFM share of sigma_11, LoAg").verdict, Verdict::fails);
   EXPECT_EQ(find(claims, "NFM share of sigma_11, LoAg").ours, "7.5 ± 0.2 %");
   const Claim& hi = find(claims, "NFM share of sigma_11, HiAg");
@@ -51,7 +52,7 @@ TEST(Claims, HoldsFailsOrHasNoData) {
   EXPECT_EQ(find(claims, "fibres per network").verdict, Verdict::missing);  // no group runs
   EXPECT_NE(claims_markdown(claims).find("| NFM share of sigma_11, HiAg | 18.6 % | no data: "), std::string::npos);
   // Without its threshold, a claim has no data rather than a guessed verdict.
-  const auto none = compare(parse_values("p", "nfm_share_loag_pct 3.8\n"), Evidence{std::nullopt, st, std::nullopt, std::nullopt});
+  const auto none = compare(parse_values("p", "nfm_share_loag_pct = 3.8\n"), Evidence{std::nullopt, st, std::nullopt, std::nullopt, design()});
   EXPECT_EQ(find(none, "NFM share of sigma_11, LoAg").verdict, Verdict::missing);
 }
 
@@ -63,16 +64,16 @@ TEST(Claims, CalibrationTargetsAndInputsAreNotReproductions) {
     for (int k = 0; k < 5; ++k) s += "r" + std::to_string(k) + "\tNoAg\t" + fmt(fibres) + "\t" + fmt(side) + "\n";
     return parse_table("runs", s + "# end\n");
   };
-  const auto ok = compare(paper, Evidence{runs(735, 21), st, std::nullopt, std::nullopt});
+  const auto ok = compare(paper, Evidence{runs(735, 21), st, std::nullopt, std::nullopt, design()});
   EXPECT_EQ(find(ok, "fibres per network").verdict, Verdict::calibrated);
   EXPECT_EQ(find(ok, "NoAg RVE Poisson's ratio").verdict, Verdict::calibrated);
   EXPECT_EQ(find(ok, "networks per group").verdict, Verdict::input);
   EXPECT_EQ(find(ok, "RVE side / volume").verdict, Verdict::calibrated);  // from the calibrated network's fibre length
   // A target the calibration missed, or an input the study does not have, is a failure.
-  const auto off = compare(paper, Evidence{runs(2000, 40), st, std::nullopt, std::nullopt});
+  const auto off = compare(paper, Evidence{runs(2000, 40), st, std::nullopt, std::nullopt, design()});
   EXPECT_EQ(find(off, "fibres per network").verdict, Verdict::fails);
   EXPECT_EQ(find(off, "RVE side / volume").verdict, Verdict::fails);
-  const auto strict = compare(parse_values("p", "noag_poisson 3\nclaim.noag_poisson.abs_tol 0.05\n"), Evidence{std::nullopt, st, std::nullopt, std::nullopt});
+  const auto strict = compare(parse_values("p", "noag_poisson = 3\nclaim.noag_poisson.abs_tol = 0.05\n"), Evidence{std::nullopt, st, std::nullopt, std::nullopt, design()});
   EXPECT_EQ(find(strict, "NoAg RVE Poisson's ratio").verdict, Verdict::fails);
   // The count keeps them apart from the reproductions.
   const std::string md = claims_markdown(ok);
@@ -143,7 +144,7 @@ TEST(Claims, PressurisationEverywhereAndWhereTheMatrixPullsBack) {
                                                         {"sigma_nfm_22_Pa", "HiAg", -3, 0.1}, {"sigma_nfm_33_Pa", "HiAg", -3, 0.1},
                                                         {"J", "HiAg", 1.04, 0.001}}),
                                    "stats");
-    return Evidence{std::nullopt, st, parse_table("grid", g, "stats"), std::nullopt};
+    return Evidence{std::nullopt, st, parse_table("grid", g, "stats"), std::nullopt, design()};
   };
   const auto tensile = compare(paper, evidence(-30));
   EXPECT_EQ(find(tensile, "the matrix is pressurised").verdict, Verdict::fails);
@@ -201,7 +202,7 @@ TEST(Claims, TheMatrixLateralStressMustBeCompressiveInEveryCell) {
     const Tables st = parse_tables("stats", stats_text({{"sigma_nfm_22_Pa", "LoAg", -3, 0.1}, {"sigma_nfm_33_Pa", "LoAg", -3, 0.1},
                                                         {"sigma_nfm_22_Pa", "HiAg", -3, 0.1}, {"sigma_nfm_33_Pa", "HiAg", -3, 0.1}}),
                                    "stats");
-    return Evidence{std::nullopt, st, parse_table("grid", g, "stats"), std::nullopt};
+    return Evidence{std::nullopt, st, parse_table("grid", g, "stats"), std::nullopt, design()};
   };
   EXPECT_EQ(find(compare(paper, evidence(-1)), "the matrix's lateral stress").verdict, Verdict::holds);
   EXPECT_EQ(find(compare(paper, evidence(0.5)), "the matrix's lateral stress").verdict, Verdict::fails);  // one cell of the sweep
@@ -239,10 +240,10 @@ TEST(Claims, TrendsInNuMAtEveryG) {
 }
 
 TEST(Claims, StrongInverseCorrelation) {
-  const Values paper = parse_values("paper.txt", std::string(kPaper) + "claim.correlation.r_max -0.7\n");
+  const Values paper = parse_values("paper.txt", std::string(kPaper) + "claim.correlation.r_max = -0.7\n");
   auto stats = [](double r) {
     return Evidence{std::nullopt, std::nullopt, std::nullopt,
-                    parse_tables("s", "# fibnet stats 2\n# block pearson: r\nx\ty\tn\tr\tp\npoisson\tmean_fibre_stretch\t330\t" + fmt(r) + "\t1e-9\n# end\n", "stats")};
+                    parse_tables("s", "# fibnet stats 2\n# block pearson: r\nx\ty\tn\tr\tp\npoisson\tmean_fibre_stretch\t330\t" + fmt(r) + "\t1e-9\n# end\n", "stats"), design()};
   };
   EXPECT_EQ(find(compare(paper, stats(-0.9)), "Poisson's ratio vs mean fibre stretch").verdict, Verdict::holds);
   EXPECT_EQ(find(compare(paper, stats(-0.5)), "Poisson's ratio vs mean fibre stretch").verdict, Verdict::fails);

@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <sstream>
 
 #include "fuzz_readers.hpp"
@@ -42,6 +43,15 @@ TEST_P(FuzzCorpus, EveryInputIsAcceptedOrRejectedCleanly) {
   EXPECT_GE(inputs, 5) << "the corpus of " << reader.name << " is missing";
   EXPECT_GT(accepted, 0) << "no valid input in the corpus of " << reader.name;
   EXPECT_GT(rejected, 0) << "no invalid input in the corpus of " << reader.name;
+}
+
+// The folders are the readers (CMake and make fuzz take the list from the folders).
+TEST(FuzzCorpus, AFolderPerReader) {
+  std::set<std::string> folders, names;
+  for (const auto& entry : std::filesystem::directory_iterator(FIBNET_FUZZ_DIR))
+    if (entry.is_directory()) folders.insert(entry.path().filename().string());
+  for (const auto& r : fibnet::fuzz::readers()) names.insert(r.name);
+  EXPECT_EQ(folders, names);
 }
 
 INSTANTIATE_TEST_SUITE_P(Readers, FuzzCorpus, ::testing::ValuesIn(fibnet::fuzz::readers()),

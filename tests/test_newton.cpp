@@ -244,7 +244,7 @@ TEST(SmallStrain, AGroupNetworkTendsToItsTangentPoissonsRatio) {
   }
 }
 
-// Far below what rounding resolves: refused, with the strain it can resolve, in a few
+// Far below what rounding resolves: refused, with the strain it might resolve, in a few
 // iterations and without halving the load step.
 TEST(SmallStrain, AStrainBelowTheResolutionIsRefused) {
   const Network net = fixtures::rve_network(1, 120, 2.5);
@@ -254,7 +254,7 @@ TEST(SmallStrain, AStrainBelowTheResolutionIsRefused) {
   EXPECT_EQ(r.status, Status::kUnresolved);
   EXPECT_STREQ(status_name(r.status), "unresolved");
   EXPECT_NE(r.reason.find("is below what the tolerance resolves"), std::string::npos) << r.reason;
-  EXPECT_NE(r.reason.find("smallest resolvable strain about "), std::string::npos) << r.reason;
+  EXPECT_NE(r.reason.find("a strain above about "), std::string::npos) << r.reason;
   EXPECT_LT(r.iterations, 50);
   EXPECT_EQ(r.halvings, 0);
 }

@@ -3,6 +3,7 @@
 // from its threshold in the paper values, and a claim without its data says so.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -36,8 +37,8 @@ std::string slurp(const std::string& path) {
 std::string temp(const std::string& name) { return (std::filesystem::temp_directory_path() / ("fibnet_test_report_" + name)).string(); }
 
 const char* kPaper =
-    "noag_poisson 3\nclaim.noag_poisson.abs_tol 0.3\n"
-    "nfm_share_loag_pct 3.8\nnfm_share_hiag_pct 18.6\nclaim.nfm_share.rel_tol 0.25\n";
+    "noag_poisson = 3\nclaim.noag_poisson.abs_tol = 0.3\n"
+    "nfm_share_loag_pct = 3.8\nnfm_share_hiag_pct = 18.6\nclaim.nfm_share.rel_tol = 0.25\n";
 
 }  // namespace
 
@@ -110,9 +111,9 @@ TEST(Report, ReorderedColumnsGiveTheSameReport) {
   EXPECT_EQ(group_stat(a, "poisson", "LoAg", "ci95_half"), 0.02);
   EXPECT_EQ(group_stat(b, "poisson", "LoAg", "ci95_half"), 0.02);
   EXPECT_EQ(tests_markdown(a), tests_markdown(b));
-  const std::string md = claims_markdown(compare(parse_values("p", kPaper), Evidence{std::nullopt, a, std::nullopt, std::nullopt}));
+  const std::string md = claims_markdown(compare(parse_values("p", kPaper), Evidence{std::nullopt, a, std::nullopt, std::nullopt, fixtures::design()}));
   EXPECT_NE(md.find("| NoAg RVE Poisson's ratio | ~3 | 3.10 ± 0.30 (engineering strain; logarithmic 3.90, Green 2.50) | calibrated |"), std::string::npos) << md;
-  EXPECT_EQ(md, claims_markdown(compare(parse_values("p", kPaper), Evidence{std::nullopt, b, std::nullopt, std::nullopt})));
+  EXPECT_EQ(md, claims_markdown(compare(parse_values("p", kPaper), Evidence{std::nullopt, b, std::nullopt, std::nullopt, fixtures::design()})));
 }
 
 TEST(Report, AccuracyAgainstTheReferenceSetting) {
@@ -228,4 +229,14 @@ TEST(Report, WorkPrecisionTakesTheMedianTimeOverRepetitions) {
   Table other = rep(0.1);
   other.rows[0][1] = "102";
   EXPECT_THROW(work_precision_table({rep(0.1), other}, "c1e-9"), InputError);
+}
+
+// A cell is one cell: text from a file (a failure's reason) cannot add a column or a row.
+TEST(Report, MarkdownCellsCannotForgeColumnsOrRows) {
+  fibnet::Markdown md;
+  md.header = {"case", "reason"};
+  md.rows = {{"G 1e10", "no descent | forged |\n| row | x |"}};
+  const std::string s = md.str();
+  EXPECT_EQ(std::count(s.begin(), s.end(), '\n'), 3) << s;
+  EXPECT_NE(s.find("no descent \\| forged \\| \\| row \\| x \\|"), std::string::npos) << s;
 }

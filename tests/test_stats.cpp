@@ -4,6 +4,7 @@
 #include <cmath>
 #include <gsl/gsl_cdf.h>
 
+#include "error.hpp"
 #include "stats.hpp"
 
 using namespace fibnet;
@@ -89,3 +90,20 @@ TEST(Stats, ZeroVarianceIsUndefined) {
 }
 
 }  // namespace
+
+// A group of one value: the pooled t-test is defined (it adds to the difference, not to the
+// variance; df = n_a + n_b - 2), and what has no degrees of freedom is undefined, not an error.
+TEST(Stats, AGroupOfOneValue) {
+  const TTest t = ttest_two_sample({1}, {2, 4});
+  ASSERT_TRUE(t.defined) << t.why;
+  EXPECT_DOUBLE_EQ(t.diff, -2);
+  EXPECT_DOUBLE_EQ(t.df, 1);
+  EXPECT_NEAR(t.t, -2 / std::sqrt(3.0), 1e-14);                          // pooled variance 2, sqrt(2 (1 + 1/2))
+  EXPECT_NEAR(t.p, 1 - 2 / M_PI * std::atan(2 / std::sqrt(3.0)), 1e-12);  // t with 1 dof is Cauchy's
+  EXPECT_FALSE(ttest_two_sample({1}, {2}).defined);
+  EXPECT_FALSE(ttest_paired({1}, {2}).defined);
+  EXPECT_FALSE(anova_oneway({{1}, {2}, {3}}).defined);
+  EXPECT_TRUE(anova_oneway({{1}, {2, 3}}).defined);
+  EXPECT_FALSE(anova_repeated({{1}, {2}}).defined);
+  EXPECT_THROW(ttest_two_sample({}, {2, 3}), InputError);
+}

@@ -48,6 +48,11 @@ std::string join(const std::vector<double>& x, const char* f = "%g") {
   for (double v : x) s += (s.empty() ? "" : ", ") + strf(f, v);
   return s.empty() ? "none" : s;
 }
+std::string join(const std::vector<std::string>& x, const std::string& suffix = "") {
+  std::string s;
+  for (const auto& v : x) s += (s.empty() ? "" : ", ") + v + suffix;
+  return s.empty() ? "none" : s;
+}
 
 // The sweep grid (fn-stats --grid G_Pa,nu_m) as cells (G, nu_m) -> row.
 struct Grid {
@@ -81,13 +86,40 @@ struct Context {
   double stat(const std::string& v, const std::string& g, const char* field = "mean") const {
     return group_stat(need(e.group_stats, "group statistics"), v, g, field);
   }
-  // A column of the NoAg group runs.
+  // The groups by G (data/groups.txt), those with a matrix (G > 0), and the one without (the
+  // paper's NoAg).
+  std::vector<std::string> groups() const {
+    std::vector<Group> d = e.design;
+    if (d.empty()) throw InputError("no groups (data/groups.txt)");
+    std::stable_sort(d.begin(), d.end(), [](const Group& a, const Group& b) { return a.G < b.G; });
+    std::vector<std::string> names;
+    for (const auto& g : d) names.push_back(g.name);
+    return names;
+  }
+  std::vector<std::string> matrix_groups() const {
+    std::vector<std::string> names;
+    for (const auto& g : groups())
+      if (G_of(g) > 0) names.push_back(g);
+    return names;
+  }
+  std::string bare() const {
+    for (const auto& g : groups())
+      if (G_of(g) == 0) return g;
+    throw InputError("no group without a matrix (G = 0) in the groups");
+  }
+  double G_of(const std::string& name) const {
+    for (const auto& g : e.design)
+      if (g.name == name) return g.G;
+    throw InputError("no group " + name);
+  }
+  // A column of the runs of the group without a matrix.
   std::vector<double> noag(const std::string& column) const {
     const Table& t = need(e.groups, "group runs");
+    const std::string name = bare();
     std::vector<double> x;
     for (size_t r = 0; r < t.rows.size(); ++r)
-      if (t.at(r, "label") == "NoAg") x.push_back(t.number(r, column));
-    if (x.empty()) throw InputError(t.source + ": no NoAg run");
+      if (t.at(r, "label") == name) x.push_back(t.number(r, column));
+    if (x.empty()) throw InputError(t.source + ": no " + name + " run");
     return x;
   }
   Grid sweep() const { return Grid(need(e.sweep_grid, "sweep grid")); }
@@ -99,9 +131,6 @@ struct Context {
     }
   }
 };
-
-const char* kGroups[] = {"NoAg", "LoAg", "HiAg"};
-const char* kMatrixGroups[] = {"LoAg", "HiAg"};
 
 // ---- the judges, one per claim ------------------------------------------------------------------
 
@@ -131,14 +160,15 @@ void side(const Context& x, Claim& c) {
 }
 
 void noag_poisson(const Context& x, Claim& c) {
-  const double nu = x.stat("poisson", "NoAg"), h = x.stat("poisson", "NoAg", "ci95_half");
-  c.ours = strf("%.2f ± %.2f (engineering strain; logarithmic %.2f, Green %.2f)", nu, h, x.stat("poisson_log", "NoAg"), x.stat("poisson_green", "NoAg"));
+  const std::string g = x.bare();
+  const double nu = x.stat("poisson", g), h = x.stat("poisson", g, "ci95_half");
+  c.ours = strf("%.2f ± %.2f (engineering strain; logarithmic %.2f, Green %.2f)", nu, h, x.stat("poisson_log", g), x.stat("poisson_green", g));
   c.verdict = met(std::abs(nu - x.P.get("noag_poisson")) <= x.P.get("claim.noag_poisson.abs_tol"), Verdict::calibrated);
   c.note = "the prestretch and seed density were chosen to give it, in engineering strain (make calibrate); in another strain "
            "measure the same networks give another value, and the calibration another prestretch (make sensitivity)";
 }
 
-void nfm_share(const Context& x, Claim& c, const char* g, const std::string& key) {
+void nfm_share(const Context& x, Claim& c, const std::string& g, const std::string& key) {
   const double ps = x.P.get(key), ours = x.stat("nfm_share", g), h = x.stat("nfm_share", g, "ci95_half");
   const double col = x.stat("sigma_col_11_Pa", g), nfm = x.stat("sigma_nfm_11_Pa", g);
   c.ours = strf("%.1f ± %.1f %%", 100 * ours, 100 * h);
@@ -152,10 +182,11 @@ void nfm_share(const Context& x, Claim& c, const char* g, const std::string& key
 
 void groups_poisson(const Context& x, Claim& c) {
   std::vector<double> nu, j;
-  for (const char* g : kGroups) nu.push_back(x.stat("poisson", g)), j.push_back(std::abs(x.stat("J", g) - 1));
-  c.ours = strf("nu %.2f, %.2f, %.2f; abs(J - 1) %.3f, %.3f, %.3f", nu[0], nu[1], nu[2], j[0], j[1], j[2]);
+  const auto groups = x.groups();
+  for (const auto& g : groups) nu.push_back(x.stat("poisson", g)), j.push_back(std::abs(x.stat("J", g) - 1));
+  c.ours = "nu " + join(nu, "%.2f") + "; abs(J - 1) " + join(j, "%.3f");
   c.verdict = verdict(monotone(nu, -1) && monotone(j, -1));
-  c.note = "NoAg, LoAg, HiAg; the same order in every strain measure (each is monotone in the lateral stretch)";
+  c.note = join(groups) + "; the same order in every strain measure (each is monotone in the lateral stretch)";
   // Beyond the groups: along the sweep at the groups' nu_m, J passes 1 and the RVE dilates.
   if (x.e.sweep_grid && x.e.groups) {
     const Grid g = x.sweep();
@@ -163,14 +194,14 @@ void groups_poisson(const Context& x, Claim& c) {
     std::vector<double> dj;
     for (double J : g.at_nu(nu_m, "mean_J")) dj.push_back(std::abs(J - 1));
     if (dj.size() == g.G.size())
-      c.note += strf(". Over the sweep at nu_m = %g, abs(J - 1) = %s at G = %s Pa: not monotone where J passes 1 (HiAg dilates, J %.3f)",
-                     nu_m, join(dj, "%.3f").c_str(), join(g.G).c_str(), x.stat("J", "HiAg"));
+      c.note += strf(". Over the sweep at nu_m = %g, abs(J - 1) = %s at G = %s Pa: not monotone where J passes 1 (%s dilates, J %.3f)",
+                     nu_m, join(dj, "%.3f").c_str(), join(g.G).c_str(), groups.back().c_str(), x.stat("J", groups.back()));
   }
 }
 
 void groups_stretch(const Context& x, Claim& c) {
   std::vector<double> s;
-  for (const char* g : kGroups) s.push_back(x.stat("mean_fibre_stretch", g));
+  for (const auto& g : x.groups()) s.push_back(x.stat("mean_fibre_stretch", g));
   const Tables& st = need(x.e.group_stats, "group statistics");
   const Table& a = st.block("anova");
   double p = NAN, pmax = 0;
@@ -181,7 +212,7 @@ void groups_stretch(const Context& x, Claim& c) {
     if (t.at(r, "test") == "two_sample") pmax = std::max(pmax, t.number(r, "p_bonferroni"));
   if (std::isnan(p)) throw InputError(st.source + ": no one-way ANOVA");
   const double alpha = x.P.get("fibre_stretch_p");
-  c.ours = strf("%.4f, %.4f, %.4f; ANOVA p = %.2g; largest post hoc p = %.2g", s[0], s[1], s[2], p, pmax);
+  c.ours = join(s, "%.4f") + strf("; ANOVA p = %.2g; largest post hoc p = %.2g", p, pmax);
   c.verdict = verdict(monotone(s, 1) && p < alpha && pmax < alpha);
   c.note = "one-way ANOVA, Bonferroni-corrected two-sample t-tests";
 }
@@ -344,13 +375,13 @@ void correlation(const Context& x, Claim& c) {
 // exactly where J < 1. Pressurised: p > 0 in the matrix groups and every cell of the sweep.
 void pressurised(const Context& x, Claim& c) {
   const Grid g = x.sweep();
-  std::string groups;
+  const auto matrix = x.matrix_groups();
+  std::vector<double> groups;
   bool ok = true;
   for (const char* column : {"pressure_nfm_Pa", "pressure_vol_nfm_Pa"})
-    for (const char* k : kMatrixGroups) {
-      const double p = x.stat(column, k);
-      ok &= p > 0;
-      groups += strf("%s%.2f", groups.empty() ? "" : ", ", p);
+    for (const auto& k : matrix) {
+      groups.push_back(x.stat(column, k));
+      ok &= groups.back() > 0;
     }
   auto positive = [&](const char* column, int& n, int& dilated, double& Gmax) {
     n = dilated = 0, Gmax = 0;
@@ -362,14 +393,14 @@ void pressurised(const Context& x, Claim& c) {
   positive("mean_pressure_nfm_Pa", n, nd, Gn);
   positive("mean_pressure_vol_nfm_Pa", v, vd, Gv);
   const int cells = static_cast<int>(g.cells());
-  c.ours = strf("p, p_vol = %s Pa (LoAg p, HiAg p, LoAg p_vol, HiAg p_vol); p > 0 in %d of %d cells (at G <= %g Pa, %d with J > 1), "
+  c.ours = strf("p, p_vol = %s Pa (%s, %s); p > 0 in %d of %d cells (at G <= %g Pa, %d with J > 1), "
                 "p_vol > 0 in %d (at G <= %g Pa, %d with J > 1)",
-                groups.c_str(), n, cells, Gn, nd, v, Gv, vd);
+                join(groups, "%.2f").c_str(), join(matrix, " p").c_str(), join(matrix, " p_vol").c_str(), n, cells, Gn, nd, v, Gv, vd);
   c.verdict = verdict(ok && n == cells && v == cells);
   c.note = strf("p = -tr(sigma^nfm) / 3, the mean stress; p_vol = (G / J)(J^(-2 beta) - 1), Eq. 3's part that resists the volume change "
-                "(doc/model.md 6; out/tables/pressure.md). Both are positive only where the RVE loses volume: HiAg's matrix is dilated "
+                "(doc/model.md 6; out/tables/pressure.md). Both are positive only where the RVE loses volume: %s's matrix is dilated "
                 "(J = %.3f), its pressure negative. The matrix does resist the lateral contraction everywhere (next row)",
-                x.stat("J", "HiAg"));
+                matrix.back().c_str(), x.stat("J", matrix.back()));
 }
 
 void lateral_compression(const Context& x, Claim& c) {
@@ -377,12 +408,14 @@ void lateral_compression(const Context& x, Claim& c) {
   int comp = 0;
   for (size_t r = 0; r < g.cells(); ++r) comp += g.at(r, "mean_sigma_nfm_22_Pa") < 0 && g.at(r, "mean_sigma_nfm_33_Pa") < 0;
   bool groups = true;
+  const auto matrix = x.matrix_groups();
   std::vector<double> s;
-  for (const char* k : kMatrixGroups) {
+  for (const auto& k : matrix) {
     s.push_back(x.stat("sigma_nfm_22_Pa", k));
     groups &= x.stat("sigma_nfm_22_Pa", k) < 0 && x.stat("sigma_nfm_33_Pa", k) < 0;
   }
-  c.ours = strf("in %d of %zu cells; sigma_22^nfm = %.1f Pa (LoAg), %.1f Pa (HiAg), balancing the network's lateral tension", comp, g.cells(), s[0], s[1]);
+  c.ours = strf("in %d of %zu cells; sigma_22^nfm = %s Pa (%s), balancing the network's lateral tension", comp, g.cells(), join(s, "%.1f").c_str(),
+                join(matrix).c_str());
   c.verdict = verdict(groups && comp == static_cast<int>(g.cells()));
   c.note = "with free faces sigma_22^col = -sigma_22^nfm (sigma_col_lateral_Pa)";
 }
@@ -425,7 +458,7 @@ struct Rule {
   Kind kind = Kind::reproduction;
 };
 
-std::vector<Rule> rules() {
+std::vector<Rule> rules(const Context& x) {
   auto is = [](const char* s) { return [s](const Context&) { return std::string(s); }; };
   std::vector<Rule> r = {
       {"fibres per network", [](const Context& x) { return "~" + x.value("fibres_per_network", "%g"); }, fibres},
@@ -433,9 +466,17 @@ std::vector<Rule> rules() {
       {"RVE side / volume", [](const Context& x) { return "~" + x.value("rve_side_um", "%g") + " um / ~" + x.value("rve_volume_um3", "%g") + " um^3"; }, side},
       {"NoAg RVE Poisson's ratio", [](const Context& x) { return "~" + x.value("noag_poisson", "%g"); }, noag_poisson},
   };
-  for (const char* g : kMatrixGroups) {
-    const std::string key = std::string("nfm_share_") + (g[0] == 'L' ? "loag" : "hiag") + "_pct";
-    r.push_back({std::string("NFM share of sigma_11, ") + g, [key](const Context& x) { return x.value(key, "%g") + " %"; },
+  // A row per matrix group, its paper value nfm_share_<label>_pct (data/paper.txt).
+  std::vector<std::string> matrix;
+  try {
+    matrix = x.matrix_groups();
+  } catch (const InputError&) {
+    r.push_back({"NFM share of sigma_11", is("(per matrix group)"), [](const Context& x, Claim&) { x.matrix_groups(); }});
+  }
+  for (const auto& g : matrix) {
+    std::string key = "nfm_share_" + g + "_pct";
+    std::transform(key.begin(), key.end(), key.begin(), [](unsigned char ch) { return std::tolower(ch); });
+    r.push_back({"NFM share of sigma_11, " + g, [key](const Context& x) { return x.value(key, "%g") + " %"; },
                  [g, key](const Context& x, Claim& c) { nfm_share(x, c, g, key); }});
   }
   const std::vector<Rule> rest = {
@@ -466,7 +507,7 @@ std::vector<Claim> compare(const Values& P, const Evidence& e) {
   const Context x{P, e};
   std::vector<Claim> out;
   // Each claim is judged on its own: what it lacks makes it "no data", not the report wrong.
-  for (const Rule& rule : rules()) {
+  for (const Rule& rule : rules(x)) {
     Claim c;
     c.claim = rule.claim;
     c.paper = rule.paper(x);

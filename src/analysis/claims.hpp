@@ -39,12 +39,15 @@ struct Claim {
 };
 
 // What the claims are judged on: the group runs (fn-summarize), their statistics (fn-stats),
-// the sweep's grid and statistics. Any of them may be absent.
+// the sweep's grid and statistics, and the groups. Any of them may be absent.
 struct Evidence {
   std::optional<Table> groups;
   std::optional<Tables> group_stats;
   std::optional<Table> sweep_grid;
   std::optional<Tables> sweep_stats;
+  // The groups themselves (data/groups.txt): which label has no matrix (G = 0, the paper's
+  // NoAg), which have one, and their order by G. A claim about the groups without them has no data.
+  std::vector<Group> design;
 };
 
 std::vector<Claim> compare(const Values& paper, const Evidence& e);

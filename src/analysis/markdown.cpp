@@ -7,12 +7,20 @@
 
 namespace fibnet {
 
-
+namespace {
+// A cell is one cell: a '|' in its text is escaped and a line end is a space (a reason that
+// came from a file cannot add a column or a row).
+std::string cell(const std::string& c) {
+  std::string s;
+  for (char ch : c) s += ch == '|' ? std::string("\\|") : ch == '\n' || ch == '\r' ? std::string(" ") : std::string(1, ch);
+  return s;
+}
+}  // namespace
 
 std::string Markdown::str() const {
   auto line = [](const std::vector<std::string>& cells) {
     std::string s = "|";
-    for (const auto& c : cells) s += " " + c + " |";
+    for (const auto& c : cells) s += " " + cell(c) + " |";
     return s + "\n";
   };
   std::string s = line(header) + "|";
@@ -22,10 +30,7 @@ std::string Markdown::str() const {
   return s;
 }
 
-
 std::string pm(double m, double h, const char* f) { return strf(f, m) + " ± " + strf(f, h); }
-
-
 
 std::string table_markdown(const Tables& t) {
   std::string s;

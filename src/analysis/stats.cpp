@@ -44,7 +44,13 @@ FTest anova_oneway(const std::vector<std::vector<double>>& groups) {
   int N = 0;
   double total = 0;
   for (const auto& g : groups) N += g.size(), total = std::accumulate(g.begin(), g.end(), total);
-  if (k < 2 || N <= k) throw InputError("ANOVA needs at least 2 groups and more observations than groups");
+  if (k < 2) throw InputError("ANOVA needs at least 2 groups");
+  FTest r;
+  r.df1 = k - 1, r.df2 = N - k;
+  if (N <= k) {
+    r.defined = false, r.why = "no degrees of freedom within the groups (every group holds one value)";
+    return r;
+  }
   const double grand = total / N;
   double ssb = 0, ssw = 0;
   for (const auto& g : groups) {
@@ -52,8 +58,6 @@ FTest anova_oneway(const std::vector<std::vector<double>>& groups) {
     ssb += g.size() * (m - grand) * (m - grand);
     for (double x : g) ssw += (x - m) * (x - m);
   }
-  FTest r;
-  r.df1 = k - 1, r.df2 = N - k;
   if (negligible(ssw, N, largest(groups))) {
     r.defined = false, r.why = "zero variance within every group";
     return r;
@@ -69,7 +73,12 @@ FTest anova_repeated(const std::vector<std::vector<double>>& groups) {
   const size_t n = groups[0].size();
   for (const auto& g : groups)
     if (g.size() != n) throw InputError("repeated-measures ANOVA needs the same subjects in every group");
-  if (n < 2) throw InputError("repeated-measures ANOVA needs at least 2 subjects");
+  FTest r;
+  r.df1 = k - 1, r.df2 = (k - 1) * (n - 1.0);
+  if (n < 2) {
+    r.defined = false, r.why = "one subject: no degrees of freedom for the error";
+    return r;
+  }
   double grand = 0;
   for (const auto& g : groups) for (double x : g) grand += x;
   grand /= k * n;
@@ -86,8 +95,6 @@ FTest anova_repeated(const std::vector<std::vector<double>>& groups) {
     ss_subjects += k * (m - grand) * (m - grand);
   }
   const double ss_error = std::max(ss_total - ss_groups - ss_subjects, 0.0);
-  FTest r;
-  r.df1 = k - 1, r.df2 = (k - 1) * (n - 1.0);
   // ss_error is a difference of sums: its rounding is relative to ss_total.
   if (negligible(ss_error, k * n, largest(groups)) || ss_error <= 1e-13 * ss_total) {
     r.defined = false, r.why = "zero residual variance (group differences identical for every subject)";
@@ -99,11 +106,17 @@ FTest anova_repeated(const std::vector<std::vector<double>>& groups) {
 }
 
 TTest ttest_two_sample(const std::vector<double>& a, const std::vector<double>& b) {
-  if (a.size() < 2 || b.size() < 2) throw InputError("a t-test needs at least 2 values per group");
+  // The pooled-variance test: a group of one value adds to the difference, not to the variance;
+  // it needs n_a + n_b - 2 >= 1 degrees of freedom.
+  if (a.empty() || b.empty()) throw InputError("a t-test needs a value in each group");
   const Describe da = describe(a), db = describe(b);
   TTest r;
   r.diff = da.mean - db.mean;
   r.df = da.n + db.n - 2.0;
+  if (r.df < 1) {
+    r.defined = false, r.why = "one value in each group: no degrees of freedom";
+    return r;
+  }
   const double pooled = ((da.n - 1) * da.sd * da.sd + (db.n - 1) * db.sd * db.sd) / r.df;
   if (negligible(pooled * r.df, a.size() + b.size(), largest({a, b}))) {
     r.defined = false, r.why = "zero variance in both groups";
@@ -115,11 +128,15 @@ TTest ttest_two_sample(const std::vector<double>& a, const std::vector<double>& 
 }
 
 TTest ttest_paired(const std::vector<double>& a, const std::vector<double>& b) {
-  if (a.size() != b.size() || a.size() < 2) throw InputError("a paired t-test needs two equal samples of at least 2");
+  if (a.size() != b.size() || a.empty()) throw InputError("a paired t-test needs two equal samples");
+  TTest r;
+  if (a.size() < 2) {
+    r.defined = false, r.why = "one pair: no degrees of freedom";
+    return r;
+  }
   std::vector<double> d(a.size());
   for (size_t i = 0; i < a.size(); ++i) d[i] = a[i] - b[i];
   const Describe dd = describe(d);
-  TTest r;
   r.diff = dd.mean;
   r.df = dd.n - 1.0;
   if (negligible(dd.sd * dd.sd * r.df, d.size(), largest({a, b}))) {

@@ -1,4 +1,5 @@
 #include "cli.hpp"
+#include "config.hpp"
 
 #include <algorithm>
 #include <charconv>
@@ -68,35 +69,22 @@ void Tool::enable_config() {
 }
 
 void Tool::read_config(const std::string& path, po::variables_map& vm) const {
-  LineReader in(path);
-  std::string line;
-  auto trim = [](const std::string& x) {
-    const size_t a = x.find_first_not_of(" \t"), b = x.find_last_not_of(" \t");
-    return a == std::string::npos ? std::string() : x.substr(a, b - a + 1);
-  };
-  std::map<std::string, int> given;  // parameter -> its line
-  while (in.raw(line)) {
-    line = trim(line.substr(0, line.find('#')));
-    if (line.empty()) continue;
-    const size_t eq = line.find('=');
-    if (eq == std::string::npos) in.fail("expected 'name = value'");
-    const std::string key = trim(line.substr(0, eq)), value = trim(line.substr(eq + 1));
-    if (const auto [it, first] = given.emplace(key, in.line_number()); !first)
-      in.fail("'" + key + "' given twice (first on line " + std::to_string(it->second) + ")");
+  const Config config = fibnet::read_config(path);
+  for (const ConfigEntry& e : config.entries) {
     const Parameter* p = nullptr;
     for (const auto& q : parameters())
-      if (key == q.name) p = &q;
+      if (e.name == q.name) p = &q;
     if (!p) {
       std::string names;
       for (const auto& q : parameters()) names += (names.empty() ? "" : ", ") + std::string(q.name);
-      in.fail("unknown parameter '" + key + "' (parameters: " + names + ")");
+      config.fail(e, "unknown parameter '" + e.name + "' (parameters: " + names + ")");
     }
-    const double x = in.to_double(value, key.c_str());
-    if (!p->range.contains(x)) in.fail(key + ": must be in " + p->range.text() + ", got " + value);
-    if (!options.find_nothrow(key, false)) continue;     // another tool's parameter
-    if (vm.count(key) && !vm[key].defaulted()) continue;  // given on the command line
-    vm.erase(key);
-    vm.insert({key, po::variable_value(boost::any(x), false)});
+    const double x = config.number(e);
+    if (!p->range.contains(x)) config.fail(e, e.name + ": " + p->range.refusal(e.value));
+    if (!options.find_nothrow(e.name, false)) continue;       // another tool's parameter
+    if (vm.count(e.name) && !vm[e.name].defaulted()) continue;  // given on the command line
+    vm.erase(e.name);
+    vm.insert({e.name, po::variable_value(boost::any(x), false)});
   }
 }
 
@@ -154,7 +142,7 @@ void require(bool ok, const std::string& option, const std::string& what) {
 
 po::typed_value<double>* real(const std::string& name, const Range& r) {
   return po::value<double>()->notifier([name, r](double x) {
-    require(r.contains(x), name, "must be in " + r.text() + ", got " + shortest(x) + (r.why.empty() ? "" : " (" + r.why + ")"));
+    require(r.contains(x), name, r.refusal(shortest(x)));
   });
 }
 
@@ -218,13 +206,20 @@ void check_run_files(const std::vector<RunFile>& inputs, const std::vector<RunFi
       throw InputError("--" + o.option + ": '" + o.path + "': directory '" + dir.string() + "' is not writable");
     // The temporary's name must fit the directory, or the output would fail after the work.
     const long name_max = ::pathconf(dir.c_str(), _PC_NAME_MAX);
-    const std::string tmp = AtomicFile::temporary(o.path), tmp_name = fs::path(tmp).filename().string();
+    const std::string tmp = AtomicFile::temporary(AtomicFile::target(o.path)), tmp_name = fs::path(tmp).filename().string();
     const size_t longest = name_max > 0 ? name_max : NAME_MAX;
     if (tmp_name.size() > longest)
       throw InputError("--" + o.option + ": '" + o.path + "': its temporary '" + tmp_name + "' (" + std::to_string(tmp_name.size()) +
                        " bytes) is longer than a name in its directory may be (" + std::to_string(longest) + " bytes)");
     if (tmp.size() >= PATH_MAX)
       throw InputError("--" + o.option + ": '" + o.path + "': its temporary's path is longer than a path may be (" + std::to_string(PATH_MAX - 1) + " bytes)");
+    // Writable is what writing says (as root, access() says yes to a read-only or /proc file
+    // system): the temporary made and removed now, before the work.
+    try {
+      AtomicFile::probe(o.path);
+    } catch (const InputError& e) {
+      throw InputError("--" + o.option + ": " + e.what());
+    }
   }
 }
 

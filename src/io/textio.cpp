@@ -11,6 +11,8 @@
 #include <csignal>
 #include <mutex>
 #include <sstream>
+#include <fcntl.h>
+#include <filesystem>
 #include <unistd.h>
 
 #include <nettle/sha2.h>
@@ -95,17 +97,64 @@ void unregister_temporary(const std::string& tmp) {
 }
 }  // namespace
 
-std::string AtomicFile::temporary(const std::string& path) { return path + ".tmp." + std::to_string(::getpid()); }
+std::string AtomicFile::temporary(const std::string& path, int n) {
+  return path + ".tmp." + std::to_string(::getpid()) + "." + std::to_string(n);
+}
 
-AtomicFile::AtomicFile(std::string path) : path_(std::move(path)) {
-  tmp_ = temporary(path_);
+std::string AtomicFile::target(const std::string& path) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  fs::path p = path;
+  for (int hops = 0; hops < 40 && fs::is_symlink(p, ec); ++hops) {  // (a dangling link too)
+    const fs::path t = fs::read_symlink(p, ec);
+    if (ec) break;
+    p = t.is_absolute() ? t : p.parent_path() / t;
+  }
+  return p == fs::path(path) ? path : fs::weakly_canonical(p, ec).string();
+}
+
+namespace {
+// A new temporary of path, open for writing: the first number whose name is free.
+int create_temporary(const std::string& path, std::string& tmp) {
+  for (int n = 0; n <= AtomicFile::kMaxTemporaryNumber; ++n) {
+    tmp = AtomicFile::temporary(path, n);
+    const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0666);
+    if (fd >= 0 || errno != EEXIST) return fd;
+  }
+  errno = EEXIST;
+  return -1;
+}
+}  // namespace
+
+AtomicFile::AtomicFile(std::string path) : path_(target(path)) {
+  const int fd = create_temporary(path_, tmp_);
+  if (fd < 0) throw InputError(path + ": cannot write: " + std::strerror(errno));
   register_temporary(tmp_);
-  f_ = std::fopen(tmp_.c_str(), "w");
+  f_ = ::fdopen(fd, "w");
   if (!f_) {
+    ::close(fd);
+    ::unlink(tmp_.c_str());
     unregister_temporary(tmp_);
-    throw InputError(path_ + ": cannot write: " + std::strerror(errno));
+    throw InputError(path + ": cannot write: " + std::strerror(errno));
   }
 }
+
+void AtomicFile::probe(const std::string& path) {
+  std::string tmp;
+  const int fd = create_temporary(target(path), tmp);
+  if (fd < 0) throw InputError(path + ": cannot write here: " + std::strerror(errno));
+  ::close(fd);
+  ::unlink(tmp.c_str());
+}
+
+DeferSignals::DeferSignals() {
+  sigset_t s;
+  sigemptyset(&s);
+  for (int sig : {SIGINT, SIGTERM, SIGHUP, SIGXFSZ}) sigaddset(&s, sig);
+  ::sigprocmask(SIG_BLOCK, &s, &old_);
+}
+
+DeferSignals::~DeferSignals() { ::sigprocmask(SIG_SETMASK, &old_, nullptr); }
 
 AtomicFile::~AtomicFile() {
   if (f_) std::fclose(f_);
@@ -157,14 +206,16 @@ std::vector<std::string> split(const std::string& s) {
 }
 
 bool parse_header_item(const std::string& line, std::string& key, std::string& value) {
-  if (line.empty() || line[0] != '#') return false;
+  // Exactly "# key = value": one '#' and one space, as the writer writes it ("## key = value"
+  // and "#key = value" are comments, not items).
+  if (line.size() < 3 || line[0] != '#' || line[1] != ' ' || line[2] == ' ' || line[2] == '#') return false;
   auto eq = line.find(" = ");
   if (eq == std::string::npos) return false;
   auto trim = [](const std::string& s, const char* leading) {
     size_t a = s.find_first_not_of(leading), b = s.find_last_not_of(" \t\r");
     return a == std::string::npos ? std::string() : s.substr(a, b - a + 1);
   };
-  key = trim(line.substr(0, eq), " \t#");
+  key = trim(line.substr(2, eq - 2), " \t");
   value = decode_token(trim(line.substr(eq + 3), " \t"));  // (a value may start with '#')
   return !key.empty();
 }
@@ -238,7 +289,9 @@ bool LineReader::read_line(std::string& s) {
     if (!fill()) break;  // (fill() drops the bytes before at_: at_ becomes 0)
   }
   const size_t stop = lf == std::string::npos ? buf_.size() : lf;
-  if (stop - at_ > limits_.line) fail_at(line_no_ + 1, "a line longer than " + std::to_string(limits_.line) + " bytes");
+  // (the line's length without its line end, LF or CRLF)
+  const size_t length = stop - at_ - (stop > at_ && buf_[stop - 1] == '\r' && lf != std::string::npos);
+  if (length > limits_.line) fail_at(line_no_ + 1, "a line longer than " + std::to_string(limits_.line) + " bytes");
   if (lf == std::string::npos && stop == at_) {  // the end
     end_ = true;
     if (file_) {  // (a text in memory is no file)
@@ -252,6 +305,16 @@ bool LineReader::read_line(std::string& s) {
   return true;
 }
 
+std::string message_text(const std::string& s, size_t most) {
+  std::string out;
+  for (unsigned char ch : s) {
+    if (out.size() >= most) return out + "...";
+    if (ch < 0x20 || ch == 0x7f) out += strf("%%%02X", ch);  // a file's bytes quoted in a message: no raw control characters
+    else out += static_cast<char>(ch);
+  }
+  return out;
+}
+
 bool LineReader::raw(std::string& line) {
   if (!read_line(line)) return false;
   ++line_no_;
@@ -259,8 +322,11 @@ bool LineReader::raw(std::string& line) {
   if (line.find('\0') != std::string::npos) fail("binary data (NUL byte)");
   const size_t end = line.find_last_not_of(" \t\r");  // CRLF line ends, trailing blanks
   line.erase(end == std::string::npos ? 0 : end + 1);
+  // The header is the leading block of '#' lines: a "# key = value" comment further down (in a
+  // data block, after the counts) is not metadata and overrides none.
   std::string k, v;
-  if (parse_header_item(line, k, v)) header_[k] = v;
+  if (in_header_ && parse_header_item(line, k, v)) header_[k] = v;
+  else if (in_header_ && !line.empty() && line[0] != '#' && line.find_first_not_of(" \t") != std::string::npos) in_header_ = false;
   return true;
 }
 
@@ -279,16 +345,24 @@ bool LineReader::next(std::vector<std::string>& tokens) {
 void LineReader::fail(const std::string& what) const { fail_at(line_no_, what); }
 
 void LineReader::fail_at(int line, const std::string& what) const {
-  throw InputError(path_ + ":" + std::to_string(line) + ": " + what);
+  throw InputError(path_ + ":" + std::to_string(line) + ": " + message_text(what));
+}
+
+std::string parse_decimal(const std::string& token, double& x) {
+  errno = 0;
+  char* end = nullptr;
+  x = std::strtod(token.c_str(), &end);
+  // Decimal only: strtod would read "0x10" as 16.
+  if (end == token.c_str() || *end != '\0' || token.find_first_of("xXpP") != std::string::npos) return "is not a number";
+  if (!std::isfinite(x)) return "is not finite";
+  // A value that underflows (1e-400 to 0 or a subnormal) is not the value written.
+  if (errno == ERANGE) return "is beyond what a double holds";
+  return "";
 }
 
 double LineReader::to_double(const std::string& token, const char* what) const {
-  errno = 0;
-  char* end = nullptr;
-  double x = std::strtod(token.c_str(), &end);
-  if (end == token.c_str() || *end != '\0')
-    fail(std::string(what) + " is not a number: '" + token + "'");
-  if (!std::isfinite(x)) fail(std::string(what) + " is not finite: '" + token + "'");
+  double x;
+  if (const std::string why = parse_decimal(token, x); !why.empty()) fail(std::string(what) + " " + why + ": '" + token + "'");
   return x;
 }
 

@@ -5,6 +5,7 @@
 //  - Outputs are written to a temporary name beside the target and renamed when complete, so
 //    that a failed run never leaves a half-written file under the real name.
 #pragma once
+#include <csignal>
 #include <cstdio>
 #include <map>
 #include <memory>
@@ -32,12 +33,19 @@ std::string decode_token(const std::string& s);
 // removed when the object dies, and also on SIGINT, SIGTERM, SIGHUP or SIGXFSZ (a file size
 // limit, ulimit -f, reached while writing): a handler installed with the first AtomicFile
 // unlinks every live temporary, then lets the signal kill the process.
+// The output is the file the path names: where its last component is a symbolic link, the
+// link's target (the link stays a link). The temporary is created new (O_EXCL, O_NOFOLLOW): a
+// file or a link planted under its name is never written through.
 class AtomicFile {
  public:
   explicit AtomicFile(std::string path);
   // The temporary of an output path: beside it (rename is atomic within a file system), with
-  // the pid, so that concurrent make -j jobs never share one.
-  static std::string temporary(const std::string& path);
+  // the pid, so that concurrent make -j jobs never share one, and a number n, the first that
+  // names no file yet. kMaxTemporaryNumber bounds n (and so the name's length).
+  static constexpr int kMaxTemporaryNumber = 99;
+  static std::string temporary(const std::string& path, int n = kMaxTemporaryNumber);
+  // The file a path names: the target of a symbolic link (followed to its end), else the path.
+  static std::string target(const std::string& path);
   ~AtomicFile();  // removes the temporary file unless committed
   AtomicFile(const AtomicFile&) = delete;
   AtomicFile& operator=(const AtomicFile&) = delete;
@@ -46,11 +54,27 @@ class AtomicFile {
   void printf(const char* format, ...) __attribute__((format(printf, 2, 3)));
   void line(const std::string& s);
   void commit();  // flush, close, rename; throws InputError if the disk refused
+  // Creates and removes the temporary of path: whether an output there can be written at all,
+  // asked before any work (throws InputError with the reason).
+  static void probe(const std::string& path);
 
  private:
   std::string path_, tmp_;
   std::FILE* f_ = nullptr;
   bool done_ = false;
+};
+
+// While it lives, SIGINT, SIGTERM, SIGHUP and SIGXFSZ wait: a run's outputs are committed one
+// after another, and a signal between two commits would leave some of them without the rest.
+class DeferSignals {
+ public:
+  DeferSignals();
+  ~DeferSignals();  // the signals that came meanwhile are delivered now
+  DeferSignals(const DeferSignals&) = delete;
+  DeferSignals& operator=(const DeferSignals&) = delete;
+
+ private:
+  sigset_t old_;
 };
 
 // The header every output starts with: format line, producing tool and version, parameters.
@@ -94,7 +118,8 @@ class LineReader {
   // Next line that is neither blank nor a comment, split on whitespace; false at end of file.
   bool next(std::vector<std::string>& tokens);
   // Next line, whatever it is (for strict structural lines); false at end of file.
-  // Both collect the "# key = value" lines they pass in header().
+  // Both collect in header() the "# key = value" lines of the file's header, the leading block
+  // of '#' lines (not those further down: a comment in a data block is no metadata).
   bool raw(std::string& line);
 
   const std::map<std::string, std::string>& header() const { return header_; }
@@ -120,6 +145,7 @@ class LineReader {
   bool end_ = false;
   int line_no_ = 0;
   std::map<std::string, std::string> header_;
+  bool in_header_ = true;  // still in the leading block of '#' lines
   struct Hash;
   std::unique_ptr<Hash> hash_;
 };
@@ -128,7 +154,15 @@ class LineReader {
 // if it read the file to its end; "" otherwise. By the path as given.
 std::string sha256_as_read(const std::string& path);
 
-// "key = value" from a '#' comment line, or false.
+// A decimal number (no hexadecimal, finite, not underflowing): "" if token is one, into x; else
+// why not ("is not a number", "is not finite", "is beyond what a double holds").
+std::string parse_decimal(const std::string& token, double& x);
+
+// Text for a one-line message: control characters written %XX, cut to `most` bytes (a file's
+// bytes quoted in an error: a CR-only file is one "line", an escape sequence would act).
+std::string message_text(const std::string& s, size_t most = 300);
+
+// "key = value" from a line "# key = value" (exactly one '#' and one space before the key), or false.
 bool parse_header_item(const std::string& line, std::string& key, std::string& value);
 std::vector<std::string> split(const std::string& s);
 

@@ -3,12 +3,11 @@
 #include <algorithm>
 #include <cmath>
 
+#include "config.hpp"
 #include "error.hpp"
 
 namespace fibnet {
 
-
-// ---- values ------------------------------------------------------------------------------------
 double Values::get(const std::string& name) const {
   auto it = v.find(name);
   if (it == v.end()) throw InputError(source + ": no value '" + name + "'");
@@ -17,30 +16,16 @@ double Values::get(const std::string& name) const {
 
 
 namespace {
-Values parse_values(LineReader& in) {
+Values values_of(const Config& c) {
   Values out;
-  out.source = in.path();
-  std::vector<std::string> t;
-  while (in.next(t)) {
-    if (t.size() < 2 || (t.size() > 2 && t[2][0] != '#')) in.fail("expected 'name value', optionally followed by a '#' comment");
-    if (out.v.count(t[0])) in.fail("'" + t[0] + "' given twice");
-    out.v[t[0]] = in.to_double(t[1], t[0].c_str());
-  }
+  out.source = c.source;
+  for (const auto& e : c.entries) out.v[e.name] = c.number(e);
   return out;
 }
 }  // namespace
 
-
-Values read_values(const std::string& path) {
-  LineReader in(path);
-  return parse_values(in);
-}
-
-Values parse_values(const std::string& name, const std::string& text) {
-  LineReader in(name, text);
-  return parse_values(in);
-}
-
+Values read_values(const std::string& path) { return values_of(read_config(path)); }
+Values parse_values(const std::string& name, const std::string& text) { return values_of(parse_config(name, text)); }
 
 std::vector<Group> read_groups(const std::string& path) {
   LineReader in(path);
@@ -50,6 +35,54 @@ std::vector<Group> read_groups(const std::string& path) {
     if (t.size() < 3) in.fail("expected 'name G_Pa nu_m ...'");
     out.push_back({t[0], in.to_double(t[1], "G_Pa"), in.to_double(t[2], "nu_m")});
   }
+  return out;
+}
+
+namespace {
+// The rows of a whitespace table (data/groups.txt ...), each of at least `columns` tokens, every
+// token of `numeric` a number; the tokens as written.
+std::vector<std::vector<std::string>> rows_of(const std::string& path, size_t columns, const std::vector<size_t>& numeric, const char* expected) {
+  LineReader in(path);
+  std::vector<std::vector<std::string>> rows;
+  std::vector<std::string> t;
+  while (in.next(t)) {
+    if (t.size() < columns) in.fail(std::string("expected '") + expected + "'");
+    for (size_t k : numeric) in.to_double(t[k], expected);
+    rows.push_back(t);
+  }
+  if (rows.empty()) throw InputError(path + ": no rows");
+  return rows;
+}
+}  // namespace
+
+std::string make_definitions(const DataFiles& f) {
+  std::string out = "# made by fn-report make-data from data/*.txt; do not edit\n";
+  auto def = [&](const std::string& k, const std::string& v) { out += k + " := " + v + "\n"; };
+  const Config cal = read_config(f.calibration);
+  for (const auto& e : cal.entries) cal.number(e), def("data." + e.name, e.value);
+  std::string seeds;
+  for (const auto& r : rows_of(f.seeds, 1, {0}, "seed")) seeds += (seeds.empty() ? "" : " ") + r[0];
+  def("data.seeds", seeds);
+  std::string groups;
+  for (const auto& r : rows_of(f.groups, 3, {1, 2}, "name G_Pa nu_m")) {
+    groups += (groups.empty() ? "" : " ") + r[0];
+    def("group_G." + r[0], r[1]), def("group_nu." + r[0], r[2]), def("label." + r[1] + "." + r[2], r[0]);
+  }
+  def("data.groups", groups);
+  const Config sweep = read_config(f.sweep);
+  for (const auto& e : sweep.entries) {
+    for (const auto& w : split(e.value))
+      if (double x; !parse_decimal(w, x).empty()) sweep.fail(e, e.name + ": '" + w + "' is not a number");
+    def("data.sweep_" + e.name, e.value);
+  }
+  const Config paper = read_config(f.paper);
+  for (const auto& e : paper.entries) paper.number(e), def("paper." + e.name, e.value);
+  std::string readings;
+  for (const auto& r : rows_of(f.readings, 7, {1, 2, 3, 4, 5, 6}, "name E_f_Pa B fibre_radius_nm side_um G_LoAg_Pa G_HiAg_Pa")) {
+    readings += (readings.empty() ? "" : " ") + r[0];
+    def("reading." + r[0], r[1] + " " + r[2] + " " + r[3] + " " + r[4] + " " + r[5] + " " + r[6]);
+  }
+  def("data.readings", readings);
   return out;
 }
 

@@ -1,5 +1,6 @@
-// The data files of values a report compares with (data/paper.txt, data/calibration.txt: "name value"
-// lines) and the simulation groups (data/groups.txt).
+// The study's data files (data/): the values a report compares with (data/paper.txt,
+// data/calibration.txt: "name = value", config.hpp), the simulation groups (data/groups.txt), and
+// the definitions the Makefile reads from all of them (fn-report make-data).
 #pragma once
 #include <map>
 #include <string>
@@ -9,7 +10,7 @@
 
 namespace fibnet {
 
-// "name value" lines (data/paper.txt, data/calibration.txt): the values a report compares with.
+// "name = value" numbers (data/paper.txt, data/calibration.txt; config.hpp): the values a report compares with.
 struct Values {
   std::string source;
   std::map<std::string, double> v;
@@ -25,5 +26,15 @@ struct Group {
   double G, nu;
 };
 std::vector<Group> read_groups(const std::string& path);
+
+// The data files as make definitions (":=" lines), each value as the file writes it (the runs'
+// names are made of them): data.<name> of the calibration, data.seeds, the groups (data.groups,
+// group_G.<name>, group_nu.<name>, label.<G>.<nu_m> its name), data.sweep_<name>, paper.<name>,
+// and the readings (data.readings, reading.<name> := E_f B radius side G_LoAg G_HiAg). Every value
+// is checked as a number where it is one; an error names its file and line.
+struct DataFiles {
+  std::string calibration, seeds, groups, sweep, paper, readings;
+};
+std::string make_definitions(const DataFiles& files);
 
 }  // namespace fibnet

@@ -4,6 +4,7 @@
 // (units.hpp) and --config (data/model.txt, the study's parameters, checked against it by a
 // test).
 #pragma once
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -11,13 +12,17 @@ namespace fibnet {
 
 // An admissible interval for a parameter; a value outside it (or NaN) is refused.
 struct Range {
-  Range(double lo_, double hi_, bool lo_open_ = false, bool hi_open_ = false, std::string why_ = "")
-      : lo(lo_), hi(hi_), lo_open(lo_open_), hi_open(hi_open_), why(std::move(why_)) {}
+  Range(double lo_, double hi_, bool lo_open_ = false, bool hi_open_ = false, std::string why_ = "", double except_ = NAN)
+      : lo(lo_), hi(hi_), lo_open(lo_open_), hi_open(hi_open_), why(std::move(why_)), except(except_) {}
   double lo, hi;
   bool lo_open, hi_open;  // (lo, ...] or [..., hi)
   std::string why;        // appended to the message, if not empty
-  bool contains(double x) const { return (lo_open ? x > lo : x >= lo) && (hi_open ? x < hi : x <= hi); }
-  std::string text() const;                 // "(0, 10]"
+  double except;          // a value inside that is refused (lambda_1 = 1: no strain), or NaN
+  bool contains(double x) const { return (lo_open ? x > lo : x >= lo) && (hi_open ? x < hi : x <= hi) && !(x == except); }
+  std::string text() const;                 // "(0, 10]", "[0.1, 10] except 1"
+  // The refusal of a value outside, one wording for the command line and a config file:
+  // "must be in [0.1, 10] except 1, got 1 (why)".
+  std::string refusal(const std::string& got) const;
 };
 
 

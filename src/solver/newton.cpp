@@ -105,20 +105,29 @@ class Iteration {
       if (!std::isfinite(E)) return why = "non-finite energy", Status::kNonFinite;
       res_.residual = rve_.residual(q, l1, g_);
       bool unresolved = false;
-      if (res_.residual < tolerance(q, l1)) {
+      if (converged(q, l1)) {
         // Converged: certify, and leave a saddle if it is one. Where the floor is the bound,
         // the answer must be resolved as well, else the iteration goes on (newton.hpp).
         res_.inertia = certify(factor_, H_, rve_.diagonal_slots(), c_, &g_);
         res_.factorisations += res_.inertia.factorisations;
+        // Resolved: Poisson's ratio (u against the strain) and J and the stresses (u against each
+        // lateral stretch: at a large stretch the sides may close to lambda ~ 1e-6) both to 1e-5.
+        const Eigen::Vector3d l = rve_.stretches(q, l1);
         const double strain = std::abs(l1 - 1), u = res_.inertia.correction;
-        unresolved = res_.inertia.negative == 0 && floor_binds_ && u > c_.resolution * strain;
+        const double scale = std::min({strain, l[rve_.free_axis(0)], l[rve_.free_axis(1)]});
+        unresolved = res_.inertia.negative == 0 && floor_binds_ && u > c_.resolution * scale;
         if (unresolved) {
           // Newton's steps shrink u until rounding dominates, where it only fluctuates: a few
           // states without a new least u are at that limit.
           if (u < least_u) least_u = u, stalled = 0;
-          why = "the strain " + brief(l1 - 1) + " is below what the tolerance resolves: with the residual at its rounding floor (" +
-                brief(res_.floor) + "), lambda_2 and lambda_3 are uncertain by " + brief(least_u) + ", " + brief(least_u / strain) +
-                " of the strain (resolved: below " + brief(c_.resolution) + "); smallest resolvable strain about " + brief(least_u / c_.resolution);
+          why = scale < strain
+                    ? "the lateral stretches (down to " + brief(scale) + ") are below what the tolerance resolves: with the residual at its rounding floor (" +
+                          brief(res_.floor) + "), they are uncertain by " + brief(least_u) + ", " + brief(least_u / scale) + " of themselves (resolved: below " +
+                          brief(c_.resolution) + "), so J and the stresses are not determined"
+                    : "the strain " + brief(l1 - 1) + " is below what the tolerance resolves: with the residual at its rounding floor (" +
+                          brief(res_.floor) + "), lambda_2 and lambda_3 are uncertain by " + brief(least_u) + ", " + brief(least_u / strain) +
+                          " of the strain (resolved: below " + brief(c_.resolution) + "); if that uncertainty does not change with the strain, a strain above about " +
+                          brief(least_u / c_.resolution) + " resolves";
           if (++stalled > c_.unresolved_stall) return Status::kUnresolved;
         } else if (res_.inertia.negative == 0) {
           return res_.energy = E, Status::kConverged;
@@ -230,14 +239,20 @@ class Iteration {
   // The residual bound (newton.hpp): tol times the larger of the largest fibre force and the
   // load's stress, the latter counted up to E_f A, and never below what the residual resolves
   // (Rve::residual_scale). floor_binds_: the floor, not tol, is the bound.
-  double tolerance(const Eigen::VectorXd& q, double l1) {
+  // The residual against tol times the load's scale, never below what it resolves at all (its
+  // rounding floor: Rve::residual_scale). One floor for both parts: a node's force imbalance at its
+  // floor reaches the boundary's forces through the fibres that carry it (a 1e-11 fibre in a chain
+  // to a face leaves the lateral stresses uncertain by its own floor).
+  bool converged(const Eigen::VectorXd& q, double l1) {
     const Rve::ResidualScale rs = rve_.residual_scale(q, l1);
     res_.floor = rs.floor;
     energy_noise_ = rs.energy_noise;
     const double asked = opt_.tol * std::max(rs.max_force, std::min(1.0, rs.load));
     floor_binds_ = rs.floor > asked;
-    return res_.tolerance = std::max(asked, rs.floor);
+    res_.tolerance = std::max(asked, rs.floor);
+    return res_.residual < res_.tolerance;
   }
+
 
   double assemble(const Eigen::VectorXd& q, double l1) {
     auto t = Clock::now();
@@ -299,16 +314,18 @@ class Iteration {
 
   // Move along the direction of most negative curvature of the unshifted LDL^T: for the most
   // negative pivot d_i, y with L^T y = e_i gives d = P^-1 y with d^T H d = d_i < 0.
+  // The descent is judged by energy_change() (accurate relative to itself) against what it
+  // resolves here, not by two energies whose difference may be below their rounding (a small
+  // strain under a stiff matrix).
   bool escape(Eigen::VectorXd& q, double l1, double E) {
     Eigen::VectorXd d = factor_.negative_curvature_direction();
     if (g_.dot(d) > 0) d = -d;
     d /= d.cwiseAbs().maxCoeff();
-    const double noise = c_.noise * std::abs(E);
     for (double alpha = c_.escape_first; alpha > c_.escape_last; alpha *= 0.5) {
       Eigen::VectorXd trial = q + alpha * d;
-      const double Et = rve_.energy(trial, l1);
-      if (opt_.verbose) std::fprintf(stderr, "escape: alpha %g E %.17g -> %.17g\n", alpha, E, Et);
-      if (std::isfinite(Et) && Et < E - noise) return q = trial, true;
+      const double dE = rve_.energy_change(q, trial, l1);
+      if (opt_.verbose) std::fprintf(stderr, "escape: alpha %g E %.17g, change %.6g (resolved to %.3g)\n", alpha, E, dE, energy_noise_);
+      if (std::isfinite(dE) && dE < -energy_noise_) return q = trial, true;
     }
     return false;
   }
@@ -325,7 +342,7 @@ class Iteration {
   SparseMatrix H_, A_;
   Eigen::VectorXd g_, gt_, d_, trial_;
   double energy_noise_ = 0;  // what energy_change() resolves at the current state
-  bool floor_binds_ = false;  // the residual bound is its rounding floor, not tol (tolerance())
+  bool floor_binds_ = false;  // the residual's bound is its rounding floor, not tol (converged())
   double mu_not_pd_ = 0;  // the largest recent shift at which H + mu S was not positive definite
   double mu_ = 0;  // the shift, carried from step to step and across load steps
   bool last_pd_ = true;  // whether the last factorisation found H + mu S positive definite
@@ -377,7 +394,7 @@ NewtonResult solve(const Rve& rve, double lambda1, const NewtonOptions& opt, con
   Eigen::VectorXd q = from ? from->q : rve.affine_state(1, 1, 1);
   double at = from ? from->lambda1 : 1;
   double step = (lambda1 - at) / std::max(opt.load_steps, 1);
-  std::string why;
+  std::string why, why_halved;
   // The first shift: a warm start is near an equilibrium, where Newton's own step is the one.
   auto mu0 = [&] { return from && res.load_steps == 0 && res.halvings == 0 ? opt.c.mu_min : opt.c.mu0; };
   if (lambda1 == at) {
@@ -393,9 +410,15 @@ NewtonResult solve(const Rve& rve, double lambda1, const NewtonOptions& opt, con
         ++res.load_steps;
         continue;
       }
+      // A shorter step does not resolve a strain better: an unresolved step is no load step's
+      // failure. If it came of halving, the failure that made the step shorter is the one.
+      if (s == Status::kUnresolved && res.halvings > 0) {
+        why = why_halved + " (then halved down to a step of " + brief(std::abs(next - at)) + ", below what the tolerance resolves)";
+        break;
+      }
       res.status = s;  // the last failure is the one reported
-      // (a shorter step does not resolve a strain better: it is no load step's failure)
       if (s == Status::kUnresolved || ++res.halvings > opt.max_halvings) break;
+      why_halved = why;
       step *= 0.5;
     }
     if (at == lambda1) res.status = Status::kConverged;

@@ -11,7 +11,7 @@ ROOT=$1
 BIN=$ROOT/build/bin
 W=$(mktemp -d)
 trap 'rm -rf "$W"' EXIT
-value() { awk -v k="$1" '$1 == k { print $2 }' "$ROOT/data/calibration.txt"; }
+value() { awk -v k="$1" '$1 == k && $2 == "=" { print $3 }' "$ROOT/data/calibration.txt"; }
 s=$(awk '!/^#/ && NF { print $1; exit }' "$ROOT/data/seeds.txt")
 "$BIN/fn-generate" --seed "$s" --density "$(value seed_density)" --points "$W/p.pts" --output "$W/raw.net"
 "$BIN/fn-prestretch" --input "$W/raw.net" --stretch "$(value prestretch)" --output "$W/rve.net"

@@ -32,13 +32,13 @@ for l in 1.000000001 1.0000000001; do
       "lambda_1 = $l, tol $tol: Poisson's ratio $nu, at 1 + 1e-6 $nu_t"
   done
 done
-expect 1 "the strain 1e-14 is below what the tolerance resolves: .*smallest resolvable strain about " -- \
+expect 1 "the strain 1e-14 is below what the tolerance resolves: .*a strain above about " -- \
   "$BIN/fn-solve" --network loag.net --G 110 --lambda1 1.00000000000001 --output tiny.sol --outcome tiny.out
 check "[ ! -e tiny.sol ] && grep -q '^status unresolved$' tiny.out" "the outcome of an unresolved strain: $(head -c 200 tiny.out 2>&1)"
-expect 2 "^fn-solve: --lambda1: must not be 1: no strain" -- "$BIN/fn-solve" --network rve.net --output x.sol --lambda1 1
+expect 2 "^fn-solve: --lambda1: must be in \[0.1, 10\] except 1, got 1 " -- "$BIN/fn-solve" --network rve.net --output x.sol --lambda1 1
 printf 'lambda1 = 1\n' >one.cfg
-expect 2 "^fn-solve: --lambda1: must not be 1" -- "$BIN/fn-solve" --network rve.net --output x.sol --config one.cfg
-expect 2 "^fn-solve: --lambda1: must be in \[0.1, 10\], got 1e-300" -- timeout 10 "$BIN/fn-solve" --network rve.net --output x.sol --lambda1 1e-300
+expect 2 "^fn-solve: one.cfg:1: lambda1: must be in \[0.1, 10\] except 1, got 1" -- "$BIN/fn-solve" --network rve.net --output x.sol --config one.cfg
+expect 2 "^fn-solve: --lambda1: must be in \[0.1, 10\] except 1, got 1e-300" -- timeout 10 "$BIN/fn-solve" --network rve.net --output x.sol --lambda1 1e-300
 
 # ---- 2. text is text: the non-finite check reads numbers only ----
 cp rve.net infarct.net && cp rve.net nanofibre.net
@@ -77,7 +77,7 @@ check "[ -c null ] && [ -L link ]" "the link to a device, or the device, was rep
 # A legal name of 254 bytes: its temporary would exceed NAME_MAX. Refused before the solve (1.3 s).
 long=$(printf 'a%.0s' $(seq 250)).sol
 start=$(date +%s%N)
-expect 2 "^fn-solve: --output: '$long': its temporary '$long.tmp.[0-9]+' \([0-9]+ bytes\) is longer than a name in its directory may be \(255 bytes\)" -- \
+expect 2 "^fn-solve: --output: '$long': its temporary '$long.tmp.[0-9]+.[0-9]+' \([0-9]+ bytes\) is longer than a name in its directory may be \(255 bytes\)" -- \
   "$BIN/fn-solve" --network rve.net --output "$long" --G 110 --load-steps 2000
 check "[ $(( ($(date +%s%N) - start) / 1000000 )) -lt 1000 ]" "the long name was refused after the solve, not before"
 

@@ -97,6 +97,7 @@ Made compare_claims(const Run& r) {
   if (r.in[1] != "-") e.group_stats = r.tables(1);
   if (r.in[2] != "-") e.sweep_grid = r.table(2);
   if (r.in[3] != "-") e.sweep_stats = r.tables(3);
+  e.design = read_groups(r.path("groups"));
   return text(claims_markdown(compare(r.paper(), e)));
 }
 
@@ -139,7 +140,7 @@ const std::vector<Command>& commands() {
       {"tests", "GROUP_STATS", "the ANOVA and the post hoc t-tests (Markdown)", {}, [](const Run& r) { return text(tests_markdown(r.tables(0))); }},
       {"sweep", "SWEEP_GRID", "the (G, nu_m) grid: mean ± SD over the networks (Markdown)", {}, [](const Run& r) { return text(sweep_markdown(r.table(0))); }},
       {"compare", "GROUPS_SUMMARY GROUP_STATS SWEEP_GRID SWEEP_STATS", "the paper's claims against ours (Markdown; --paper); a '-' input is absent",
-       {"paper"}, compare_claims},
+       {"paper", "groups"}, compare_claims},
       {"key-numbers", "GROUP_STATS SWEEP_GRID SWEEP_STATS", "the numbers make test compares ('key value' lines)", {},
        [](const Run& r) { return text(key_numbers(r.tables(0), r.table(1), r.tables(2))); }},
       {"calibration", "CALIBRATION_GRID", "the calibration's verdict (text; --recorded)", {"recorded"},
@@ -198,6 +199,8 @@ const std::vector<Command>& commands() {
        }},
       {"mask", "FILE", "the file with run times and tool versions masked, for comparing two runs (text)", {},
        [](const Run& r) { return text(masked(r.in[0])); }},
+      {"make-data", "CALIBRATION SEEDS GROUPS SWEEP PAPER READINGS", "the data files as the Makefile's definitions (':=' lines)", {},
+       [](const Run& r) { return text(make_definitions({r.in[0], r.in[1], r.in[2], r.in[3], r.in[4], r.in[5]})); }},
       {"diff-data", "COMMITTED MADE", "make verify: two tables as numbers, within --rtol; the differences (text), exit 1 if any", {},
        [](const Run& r) {
          const std::string kind = file_kind(r.in[0]);  // (the committed file's: both must be one)

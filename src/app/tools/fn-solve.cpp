@@ -8,6 +8,7 @@
 #include <gsl/gsl_rng.h>
 #include <memory>
 #include <optional>
+#include <sched.h>
 #include <thread>
 #include <iostream>
 
@@ -83,6 +84,9 @@ int auto_threads() {
   if (const int t = positive(std::getenv("SLURM_CPUS_PER_TASK"))) return t;
   if (const char* mf = std::getenv("MAKEFLAGS"); mf && std::string(mf).find("jobserver") != std::string::npos) return 1;
   if (const int t = positive(std::getenv("OMP_THREAD_LIMIT"))) return t;
+  // The cores this process may run on (its affinity: taskset, a cpuset), not the machine's.
+  cpu_set_t set;
+  if (::sched_getaffinity(0, sizeof set, &set) == 0) return std::max(1, CPU_COUNT(&set));
   return std::max(1u, std::thread::hardware_concurrency());
 }
 
@@ -276,7 +280,6 @@ int main(int argc, char** argv) {
   add_physical_options(tool.options, true);
   tool.enable_config();
   return tool.main(argc, argv, [&](const po::variables_map& vm) {
-    require(vm["lambda1"].as<double>() != 1, "lambda1", "must not be 1: no strain, and Poisson's ratio -(lambda_2 - 1) / (lambda_1 - 1) is 0/0");
     const Files files = run_files(vm);
     tool.check_files(files.inputs(), files.outputs());
     const NewtonOptions opt = solver_options(vm);
@@ -289,6 +292,9 @@ int main(int argc, char** argv) {
     const Network& net = file.net;
     const double side = phys.side(net.total_length());
     const double unit = phys.stress_unit(side);  // Pa per natural stress unit
+    if (!std::isnormal(side) || !std::isnormal(unit) || !std::isnormal(vm["G"].as<double>() / unit + 1))
+      throw InputError("--fibre-radius, --concentration, --collagen-density, --side, --fibre-modulus: the RVE's side " + shortest(side) +
+                       " m and the stress unit E_f A / s^2 = " + shortest(unit) + " Pa under- or overflow a double");
     const Rve rve(net, FibreLaw{vm["B"].as<double>()}, MatrixLaw(vm["G"].as<double>() / unit, vm["nu-m"].as<double>()), axis);
     const auto start = starting_state(rve, vm, files.initial, axis);
     const NewtonResult r = solve(rve, l1, opt, start ? &*start : nullptr);
@@ -312,6 +318,7 @@ int main(int argc, char** argv) {
     for (const auto& key : s.non_finite) fail(Status::kNonFinite, "the result '" + key + "' is not finite");
     // The outputs stand or fall together: the solution last, and the others removed if it fails.
     std::vector<std::string> written;
+    const DeferSignals defer;  // (until every output is committed, or all are removed)
     try {
       if (!files.fibres.empty()) {
         write_fibres(files.fibres, rve, r.q, l1, tool.header("fibres", vm), phys.fibre_modulus * phys.area());

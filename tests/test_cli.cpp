@@ -1,0 +1,108 @@
+// The command line every tool shares (app/cli): a value out of its range is refused with the
+// flag or the config file's line and the one wording of the range (parameters.hpp), the
+// command line overrides a config file, and the run's files are checked before any work.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "cli.hpp"
+#include "error.hpp"
+
+namespace fs = std::filesystem;
+using namespace fibnet;
+
+namespace {
+
+struct Outcome {
+  int code = -1;
+  std::string err;
+  double G = NAN, lambda1 = NAN;
+};
+
+// A tool that takes G and lambda1 (fn-solve's parameters) and --config, run on args.
+Outcome run(std::vector<std::string> args) {
+  Tool tool("fn-test", "fn-test [options]", "a test tool");
+  add_parameters(tool.options, {"G", "lambda1"});
+  tool.enable_config();
+  args.insert(args.begin(), "fn-test");
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  Outcome r;
+  ::testing::internal::CaptureStderr();
+  r.code = tool.main(static_cast<int>(argv.size()), argv.data(), [&](const po::variables_map& vm) {
+    r.G = vm["G"].as<double>();
+    r.lambda1 = vm["lambda1"].as<double>();
+  });
+  r.err = ::testing::internal::GetCapturedStderr();
+  return r;
+}
+
+std::string write(const std::string& name, const std::string& text) {
+  const fs::path p = fs::temp_directory_path() / (std::to_string(getpid()) + "-" + name);
+  std::ofstream(p) << text;
+  return p.string();
+}
+
+}  // namespace
+
+TEST(Cli, DefaultsAreTheParameterTable) {
+  const Outcome r = run({});
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(r.G, parameter("G").value);
+  EXPECT_EQ(r.lambda1, parameter("lambda1").value);
+}
+
+TEST(Cli, AValueOutOfRangeNamesTheFlagAndTheRange) {
+  const Outcome r = run({"--lambda1", "1"});
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(r.err.rfind("fn-test: --lambda1: " + parameter("lambda1").range.refusal("1"), 0), 0u) << r.err;
+  EXPECT_NE(r.err.find("except 1"), std::string::npos) << r.err;
+  const Outcome g = run({"--G", "-1"});
+  EXPECT_EQ(g.code, 2);
+  EXPECT_EQ(g.err.rfind("fn-test: --G: must be in [0, ", 0), 0u) << g.err;
+  for (const char* bad : {"0x10", "nan", "1e999", "abc"}) EXPECT_EQ(run({"--G", bad}).code, 2) << bad;
+}
+
+TEST(Cli, AConfigFileErrorNamesItsLineInTheSameWords) {
+  const std::string f = write("range.cfg", "# a comment\nG = 110\nlambda1 = 1\n");
+  const Outcome r = run({"--config", f});
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(r.err, "fn-test: " + f + ":3: lambda1: " + parameter("lambda1").range.refusal("1") + "\n");
+  const std::string unknown = write("unknown.cfg", "G = 110\nshear = 3\n");
+  EXPECT_EQ(run({"--config", unknown}).err.rfind("fn-test: " + unknown + ":2: unknown parameter 'shear'", 0), 0u);
+  const std::string twice = write("twice.cfg", "G = 110\nG = 720\n");
+  EXPECT_EQ(run({"--config", twice}).err.rfind("fn-test: " + twice + ":2: ", 0), 0u);
+  fs::remove(f), fs::remove(unknown), fs::remove(twice);
+}
+
+TEST(Cli, TheCommandLineOverridesTheConfigFile) {
+  const std::string f = write("override.cfg", "G = 720\nlambda1 = 1.2\nconcentration = 2\n");  // another tool's too
+  const Outcome fromfile = run({"--config", f});
+  EXPECT_EQ(fromfile.code, 0) << fromfile.err;
+  EXPECT_EQ(fromfile.G, 720);
+  EXPECT_EQ(fromfile.lambda1, 1.2);
+  const Outcome given = run({"--config", f, "--G", "110"});
+  EXPECT_EQ(given.G, 110);
+  EXPECT_EQ(given.lambda1, 1.2);
+  fs::remove(f);
+}
+
+TEST(Cli, AnOutputThatIsAnInputIsRefusedBeforeAnyWork) {
+  const std::string in = write("in.txt", "x\n");
+  auto error_of = [](const std::function<void()>& f) {
+    try {
+      f();
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_EQ(error_of([&] { check_run_files({{"input", in}}, {{"output", in}}); }).rfind("--output: ", 0), 0u);
+  const std::string via = (fs::path(in).parent_path() / "." / fs::path(in).filename()).string();
+  EXPECT_NE(error_of([&] { check_run_files({{"input", in}}, {{"output", via}}); }), "");
+  EXPECT_NE(error_of([&] { check_run_files({}, {{"output", "/dev/null"}}); }), "");
+  EXPECT_EQ(error_of([&] { check_run_files({{"input", in}}, {{"output", in + ".out"}}); }), "");
+  fs::remove(in);
+}
