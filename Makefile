@@ -49,12 +49,16 @@ MODEL := data/model.txt
 DENSITY ?= $(data.seed_density)
 PRESTRETCH ?= $(data.prestretch)
 SEEDS ?= $(data.seeds)
+# The groups in order of G (fn-report make-data refuses another order): the first without a
+# matrix (G = 0, the paper's NoAg), the last the stiffest matrix.
 GROUPS := $(data.groups)
+BARE := $(firstword $(GROUPS))
+STIFFEST := $(lastword $(GROUPS))
 SWEEP_G ?= $(data.sweep_G)
 SWEEP_NU ?= $(data.sweep_nu_m)
 group_G = $(group_G.$(1))
-# The groups' matrix Poisson's ratio (data/groups.txt: the same in the three).
-NU_M := $(group_nu.NoAg)
+# The groups' matrix Poisson's ratio (data/groups.txt: one value, make-data checks it).
+NU_M := $(group_nu.$(BARE))
 NET := d$(DENSITY)_p$(PRESTRETCH)
 FIRST := $(firstword $(SEEDS))
 

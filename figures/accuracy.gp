@@ -32,10 +32,10 @@ do for [t = 1:2] {
   set xlabel "mean solve time [s]"
   set ylabel "95% CI half-width / mean"
   set key top right
-  plot size using (solve_time(1)):(rel("poisson")) with points pt 7 ps 1.3 title "{/Symbol n}, NoAg", \
-       size using (solve_time(1)):(rel("sigma_tot_11_Pa")) with points pt 5 ps 1.3 title "{/Symbol s}_{11}, NoAg", \
-       size using (solve_time(0)):(rel("poisson")) with points pt 6 ps 1.3 title "{/Symbol n}, HiAg", \
-       size using (solve_time(0)):(rel("sigma_tot_11_Pa")) with points pt 4 ps 1.3 title "{/Symbol s}_{11}, HiAg", \
+  plot size using (solve_time(1)):(rel("poisson")) with points pt 7 ps 1.3 title ("{/Symbol n}, ".g0), \
+       size using (solve_time(1)):(rel("sigma_tot_11_Pa")) with points pt 5 ps 1.3 title ("{/Symbol s}_{11}, ".g0), \
+       size using (solve_time(0)):(rel("poisson")) with points pt 6 ps 1.3 title ("{/Symbol n}, ".g2), \
+       size using (solve_time(0)):(rel("sigma_tot_11_Pa")) with points pt 4 ps 1.3 title ("{/Symbol s}_{11}, ".g2), \
        size using (solve_time(1)):(rel("poisson")):(sprintf("%.0f", column("mean_fibres"))) with labels offset 0,1 font ",8" notitle
   unset logscale y
   set format y "%g"

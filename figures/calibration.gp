@@ -10,9 +10,9 @@ line(i, c) = column("seed_density") == word(densities, i) + 0 ? column(c) : NaN
 chosen(c) = column("seed_density") == density && column("prestretch") == prestretch ? column(c) : NaN
 do for [t = 1:2] {
   eval terminal(t, 1300, 500, 12)
-  set multiplot layout 1,2 title "Calibration: seed density (seed points per RVE volume) and prestretch, NoAg" font ",13"
+  set multiplot layout 1,2 title ("Calibration: seed density (seed points per RVE volume) and prestretch, ".g0) font ",13"
   set key bottom right
-  set title sprintf("(a) NoAg RVE Poisson's ratio (experiment ≈ %g)", nu)
+  set title sprintf(("(a) ".g0." RVE Poisson's ratio (experiment ≈ %g)"), nu)
   set ylabel "{/Symbol n}_{RVE}"
   plot nu with lines dt 2 lc rgb "black" title sprintf("%g", nu), \
        for [i = 1:words(densities)] grid using (line(i, "prestretch")):"mean_poisson":"ci95_half_poisson" with yerrorlines lw 2 pt 7 title "density ".word(densities, i), \

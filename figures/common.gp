@@ -13,7 +13,12 @@ terminal(t, w, h, fs) = t == 1 ? sprintf("set terminal pngcairo size %d,%d font 
                                : sprintf("set terminal svg size %d,%d font 'Sans,%d' dynamic; set output '%s.svg'", w, h, fs, out)
 group_colour(i) = i == 0 ? 0x7f7f7f : i == 1 ? 0x4c9ed9 : 0x1f4e9c
 group_rgb(i) = sprintf("#%06x", group_colour(i))
-group_index(g) = g eq "NoAg" ? 0 : g eq "LoAg" ? 1 : g eq "HiAg" ? 2 : NaN
+# groups = the groups' labels in order of G and groups_G their moduli (data/groups.txt; the
+# Makefile passes both to every figure): group_index("LoAg") = 1, NaN for a label that is not one.
+group_index(g) = (_gi = sum [_k = 1:words(groups)] (word(groups, _k) eq g ? _k : 0), _gi > 0 ? _gi - 1 : NaN)
+g0 = word(groups, 1); g1 = word(groups, 2); g2 = word(groups, 3)  # (the paper's three, by G)
+# @group_xtics: the x tics at 0, 1, ... named by the groups.
+group_xtics = '_x = ""; do for [_k = 1:words(groups)] { _x = _x . (_k > 1 ? ", " : "") . sprintf("\"%s\" %d", word(groups, _k), _k - 1) }; eval "set xtics (" . _x . ")"' 
 stars(p) = p < 0.001 ? "***" : p < 0.01 ? "**" : p < 0.05 ? "*" : "n.s."
 # A filter: column c of the rows whose (string) column k is v, NaN elsewhere.
 where(k, v, c) = strcol(k) eq v ? column(c) : NaN

@@ -2,8 +2,9 @@
 # (c) the share of sigma_11 carried by collagen and by the matrix.
 # Input: stats = fn-stats output for the groups (block describe).
 load 'figures/common.gp'
-set xtics ("NoAg" 0, "LoAg" 1, "HiAg" 2) nomirror
-set xrange [-0.6:2.6]
+@group_xtics
+set xtics nomirror
+set xrange [-0.6:words(groups) - 0.4]
 set boxwidth 0.6
 # (macros, expanded where the loop below is read)
 g = 'group_index(strcol("group"))'

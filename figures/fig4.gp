@@ -1,9 +1,9 @@
 # Fig. 4: the network of one seed, undeformed (top row) and at lambda_1 = 1.1 in each group, in 3D
 # and projected on the 1-2 and 1-3 planes, each fibre coloured by its stretch lambda_f.
-# Input: f1, f2, f3 = fn-solve --fibres output of NoAg, LoAg, HiAg for that network; seed.
+# Input: f1, f2, f3 = fn-solve --fibres output of the three groups for that network; seed.
 load 'figures/common.gp'
 files = f1." ".f2." ".f3
-names = "NoAg LoAg HiAg"
+names = groups
 # The colour range: symmetric about 1, as wide as the largest departure in the three groups.
 d = 0
 do for [i = 1:3] {

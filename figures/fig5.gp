@@ -1,8 +1,8 @@
 # Fig. 5: (a) fibre-stretch frequency distributions per group (all fibres of the n networks);
 # (b) mean fibre stretch per group, mean +- 95% CI, with the significance of the Bonferroni-
 # corrected post hoc t-tests (*** p < 0.001, ** p < 0.01, * p < 0.05).
-# Input: noag, loag, hiag = lists of per-fibre files (fn-solve --fibres); stats = fn-stats output
-# of the groups (blocks describe and posthoc).
+# Input: fibs1, fibs2, fibs3 = lists of per-fibre files (fn-solve --fibres) of the three groups,
+# in order of G (groups); stats = fn-stats output of the groups (blocks describe and posthoc).
 load 'figures/common.gp'
 # (a) is a histogram of every fibre of a group's n networks, in bins of w, counted here.
 w = 0.005
@@ -10,7 +10,7 @@ array n[3]
 lo = 1; hi = 1
 do for [i = 1:3] {
   n[i] = 0
-  eval "list = ".word("noag loag hiag", i)
+  eval "list = fibs".i
   do for [f in list] {
     stats f using "stretch" nooutput
     n[i] = n[i] + STATS_records
@@ -23,7 +23,7 @@ nb = floor(hi / w) - b0 + 1
 array h[3 * nb]
 do for [k = 1:3 * nb] { h[k] = 0 }
 do for [i = 1:3] {
-  eval "list = ".word("noag loag hiag", i)
+  eval "list = fibs".i
   do for [f in list] {
     stats f using (k = (i - 1) * nb + floor(column("stretch") / w) - b0 + 1, h[k] = h[k] + 1) nooutput
   }
@@ -31,9 +31,9 @@ do for [i = 1:3] {
 centre(j) = (b0 + j - 0.5) * w
 # The corrected p of a pair of groups (block posthoc, two-sample tests).
 p(a, b) = sprintf("stats stats index 'block posthoc' using (strcol('test') eq 'two_sample' && strcol('group_a') eq '%s' && strcol('group_b') eq '%s' ? column('p_bonferroni') : NaN) nooutput; P = STATS_max", a, b)
-eval p("NoAg", "LoAg"); p01 = P
-eval p("NoAg", "HiAg"); p02 = P
-eval p("LoAg", "HiAg"); p12 = P
+eval p(word(groups, 1), word(groups, 2)); p01 = P
+eval p(word(groups, 1), word(groups, 3)); p02 = P
+eval p(word(groups, 2), word(groups, 3)); p12 = P
 stats stats index "block describe" using (where("variable", "mean_fibre_stretch", "ci95_high")) nooutput
 top = STATS_max
 stats stats index "block describe" using (where("variable", "mean_fibre_stretch", "ci95_low")) nooutput
@@ -49,12 +49,12 @@ do for [t = 1:2] {
   set xrange [lo - w:hi + w]
   set yrange [0:*]
   plot for [i = 1:3] [j = 1:nb:1] '+' using (centre(j)):(h[(i - 1) * nb + j] / (1.0 * n[i])) with lines lw 2 lc rgb group_rgb(i - 1) \
-       title word("NoAg LoAg HiAg", i)
+       title word(groups, i)
   unset key
   set title "(b) mean fibre stretch"
   set xlabel ""
   set ylabel "mean {/Symbol l}_f"
-  set xtics ("NoAg" 0, "LoAg" 1, "HiAg" 2)
+  @group_xtics
   set xrange [-0.6:2.6]
   set yrange [bottom - 0.3 * span:top + 0.6 * span]
   set boxwidth 0.6

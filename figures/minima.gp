@@ -10,10 +10,10 @@ array vars[2] = ["poisson", "sigma_tot_11_Pa"]
 array labels[2] = ["RVE Poisson's ratio", "{/Symbol s}_{11}^{tot} [Pa]"]
 do for [t = 1:2] {
   eval terminal(t, 1400, 550, 12)
-  set multiplot layout 1,2 title "NoAg: the minima each network reaches from several starts, against the spread between networks" font ",13"
+  set multiplot layout 1,2 title (g0.": the minima each network reaches from several starts, against the spread between networks") font ",13"
   do for [k = 1:2] {
-    eval describe(stats, vars[k], "NoAg", "mean"); m = VALUE
-    eval describe(stats, vars[k], "NoAg", "ci95_half"); h = VALUE
+    eval describe(stats, vars[k], g0, "mean"); m = VALUE
+    eval describe(stats, vars[k], g0, "ci95_half"); h = VALUE
     set ylabel labels[k]
     set yrange [m - 1.6 * h : m + 1.6 * h]
     plot m - h with filledcurves y1 = m + h fc rgb "#e8e8e8" title "group mean ± 95% CI", \

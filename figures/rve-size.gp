@@ -28,24 +28,24 @@ do for [t = 1:2] {
   set ylabel "Poisson's ratio (mean ± 95% CI)"
   set yrange [0:*]
   set arrow 1 from paper_fibres, graph 0 to paper_fibres, graph 1 nohead dt 3 lc rgb "#7f7f7f"
-  plot grid using (at(0, "mean_fibres")):(at(0, "mean_poisson")):(at(0, "ci95_half_poisson")) with yerrorbars pt 7 lc rgb group_rgb(0) title "NoAg", \
-       grid using (at(G_lo, "mean_fibres")):(at(G_lo, "mean_poisson")):(at(G_lo, "ci95_half_poisson")) with yerrorbars pt 7 lc rgb group_rgb(1) title "LoAg", \
-       grid using (at(G_hi, "mean_fibres")):(at(G_hi, "mean_poisson")):(at(G_hi, "ci95_half_poisson")) with yerrorbars pt 7 lc rgb group_rgb(2) title "HiAg", \
-       fits index "block curves" using "fibres":(curve("NoAg", "poisson", "limit")) with lines dt 2 lw 2 lc rgb group_rgb(0) title "NoAg: a + b n^{-1/3}", \
-       fits index "block curves" using "fibres":(curve("NoAg", "poisson", "log")) with lines lw 2 lc rgb group_rgb(0) title "NoAg: a + b ln n", \
-       nu with lines dt 3 lw 2 lc rgb "#7f7f7f" title sprintf("NoAg target ~%g", nu)
+  plot grid using (at(0, "mean_fibres")):(at(0, "mean_poisson")):(at(0, "ci95_half_poisson")) with yerrorbars pt 7 lc rgb group_rgb(0) title g0, \
+       grid using (at(G_lo, "mean_fibres")):(at(G_lo, "mean_poisson")):(at(G_lo, "ci95_half_poisson")) with yerrorbars pt 7 lc rgb group_rgb(1) title g1, \
+       grid using (at(G_hi, "mean_fibres")):(at(G_hi, "mean_poisson")):(at(G_hi, "ci95_half_poisson")) with yerrorbars pt 7 lc rgb group_rgb(2) title g2, \
+       fits index "block curves" using "fibres":(curve(g0, "poisson", "limit")) with lines dt 2 lw 2 lc rgb group_rgb(0) title (g0.": a + b n^{-1/3}"), \
+       fits index "block curves" using "fibres":(curve(g0, "poisson", "log")) with lines lw 2 lc rgb group_rgb(0) title (g0.": a + b ln n"), \
+       nu with lines dt 3 lw 2 lc rgb "#7f7f7f" title sprintf((g0." target ~%g"), nu)
   set title "(b) the matrix's share of {/Symbol s}_{11}"
   set ylabel "share [%] (mean ± 95% CI)"
-  plot grid using (at(G_lo, "mean_fibres")):(100 * at(G_lo, "mean_nfm_share")):(100 * at(G_lo, "ci95_half_nfm_share")) with yerrorbars pt 7 lc rgb group_rgb(1) title "LoAg", \
-       grid using (at(G_hi, "mean_fibres")):(100 * at(G_hi, "mean_nfm_share")):(100 * at(G_hi, "ci95_half_nfm_share")) with yerrorbars pt 7 lc rgb group_rgb(2) title "HiAg", \
+  plot grid using (at(G_lo, "mean_fibres")):(100 * at(G_lo, "mean_nfm_share")):(100 * at(G_lo, "ci95_half_nfm_share")) with yerrorbars pt 7 lc rgb group_rgb(1) title g1, \
+       grid using (at(G_hi, "mean_fibres")):(100 * at(G_hi, "mean_nfm_share")):(100 * at(G_hi, "ci95_half_nfm_share")) with yerrorbars pt 7 lc rgb group_rgb(2) title g2, \
        lo with lines dt 2 lc rgb group_rgb(1) title sprintf("paper %.1f %%", lo), \
        hi with lines dt 2 lc rgb group_rgb(2) title sprintf("paper %.1f %%", hi)
   unset arrow 1
   unset logscale x
   set xrange [p_lo - 0.05 * (p_hi - p_lo):p_hi + 0.05 * (p_hi - p_lo)]
   set xlabel "prestretch p"
-  set title "(c) the calibration at other sizes: NoAg Poisson's ratio"
-  set ylabel "NoAg Poisson's ratio (mean ± 95% CI)"
+  set title ("(c) the calibration at other sizes: ".g0." Poisson's ratio")
+  set ylabel (g0." Poisson's ratio (mean ± 95% CI)")
   plot for [k = 1:words(densities)] cal using "prestretch":(cal_at(0, word(densities, k) + 0, "mean_poisson")):(cal_at(0, word(densities, k) + 0, "ci95_half_poisson")) \
          with yerrorlines pt 7 lw 2 lc rgb shade[(k - 1) % 4 + 1] title sprintf("seed density %s", word(densities, k)), \
        nu with lines dt 3 lw 2 lc rgb "#7f7f7f" title sprintf("target ~%g", nu)
@@ -54,9 +54,9 @@ do for [t = 1:2] {
   set key top right
   set yrange [0:1.4 * share_hi]
   plot for [k = 1:words(densities)] cal using "prestretch":(100 * cal_at(G_lo, word(densities, k) + 0, "mean_nfm_share")) \
-         with linespoints pt 7 lw 2 dt 2 lc rgb shade[(k - 1) % 4 + 1] title sprintf("LoAg, density %s", word(densities, k)), \
+         with linespoints pt 7 lw 2 dt 2 lc rgb shade[(k - 1) % 4 + 1] title sprintf((g1.", density %s"), word(densities, k)), \
        for [k = 1:words(densities)] cal using "prestretch":(100 * cal_at(G_hi, word(densities, k) + 0, "mean_nfm_share")) \
-         with linespoints pt 5 lw 2 lc rgb shade[(k - 1) % 4 + 1] title sprintf("HiAg, density %s", word(densities, k)), \
+         with linespoints pt 5 lw 2 lc rgb shade[(k - 1) % 4 + 1] title sprintf((g2.", density %s"), word(densities, k)), \
        lo with lines dt 3 lc rgb group_rgb(1) title sprintf("paper %.1f %%", lo), \
        hi with lines dt 3 lc rgb group_rgb(2) title sprintf("paper %.1f %%", hi)
   unset multiplot

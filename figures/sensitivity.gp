@@ -9,7 +9,7 @@ load 'figures/common.gp'
 set ytics nomirror
 set y2tics
 set ylabel "matrix share of {/Symbol s}_{11} [%]"
-set y2label "NoAg Poisson's ratio"
+set y2label (g0." Poisson's ratio")
 set yrange [0:*]
 set y2range [0:*]
 set key below horizontal maxrows 2 font ",10"
@@ -27,9 +27,9 @@ do for [t = 1:2] {
     set xlabel labels[k]
     f = files[k]
     xname = word(params, k)
-    plot f using (xof(k, xname)):(at(G_lo, "mean_nfm_share") * 100) with linespoints lw 2 pt 7 lc rgb group_rgb(1) title "LoAg share", \
-         f using (xof(k, xname)):(at(G_hi, "mean_nfm_share") * 100) with linespoints lw 2 pt 7 lc rgb group_rgb(2) title "HiAg share", \
-         f using (xof(k, xname)):(k == 1 ? NaN : at(0, "mean_poisson")) axes x1y2 with linespoints lw 2 pt 5 lc rgb group_rgb(0) title "NoAg Poisson's ratio", \
+    plot f using (xof(k, xname)):(at(G_lo, "mean_nfm_share") * 100) with linespoints lw 2 pt 7 lc rgb group_rgb(1) title (g1." share"), \
+         f using (xof(k, xname)):(at(G_hi, "mean_nfm_share") * 100) with linespoints lw 2 pt 7 lc rgb group_rgb(2) title (g2." share"), \
+         f using (xof(k, xname)):(k == 1 ? NaN : at(0, "mean_poisson")) axes x1y2 with linespoints lw 2 pt 5 lc rgb group_rgb(0) title (g0." Poisson's ratio"), \
          lo with lines dt 2 lc rgb group_rgb(1) title sprintf("paper %.1f %%", lo), \
          hi with lines dt 2 lc rgb group_rgb(2) title sprintf("paper %.1f %%", hi), \
          nu axes x1y2 with lines dt 3 lw 2 lc rgb "#7f7f7f" title sprintf("paper ~%g", nu)

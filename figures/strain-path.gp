@@ -4,14 +4,14 @@
 # sigma_11^tot and the incremental Poisson's ratio, at each interval's midpoint.
 # Input: grid = fn-stats --grid G_Pa,lambda1 --columns poisson,sigma_tot_11_Pa,sigma_col_11_Pa,
 # sigma_nfm_11_Pa,mean_fibre_stretch; inc = fn-stats --grid G_Pa,lambda_to of fn-report
-# path-increments; groups = "NAME=G ..." (data/groups.txt).
+# path-increments; groups, groups_G = the groups and their G (common.gp).
 load 'figures/common.gp'
 set xlabel "applied strain {/Symbol l}_1 - 1"
 eval span(grid, "lambda1")
 set xrange [0:1.1 * (HI - 1)]
 set key top left
-name(i) = (w = word(groups, i + 1), w[1:strstrt(w, "=") - 1])
-group_G(i) = (w = word(groups, i + 1), real(w[strstrt(w, "=") + 1:]))
+name(i) = word(groups, i + 1)
+group_G(i) = real(word(groups_G, i + 1))
 at(i, c) = column("G_Pa") == group_G(i) ? column(c) : NaN
 array panels[6] = ["sigma_tot_11_Pa", "sigma_col_11_Pa", "sigma_nfm_11_Pa", "poisson", "tangent_tot_Pa", "poisson_incremental"]
 array titles[6] = ["(a) total stress {/Symbol s}_{11}^{tot} [Pa]", "(b) network stress {/Symbol s}_{11}^{col} [Pa]", \

@@ -1,6 +1,6 @@
 # ---- bench (make bench): the speed tables and figures of doc/performance.md ------------------------
 # BENCH_BASE=REV: that git revision's fn-solve is built and timed beside this one (before/after).
-.PHONY: bench bench-process bench-load print-solve-flags print-net print-seeds print-prestretch
+.PHONY: bench bench-process bench-load print-solve-flags print-net print-seeds print-prestretch print-groups print-group-labels print-nu-m
 BENCH_DENSITIES ?= 170 1700 17000
 BENCH_LOAD_DENSITY ?= 1000
 STUDY_FIGURES += bench-scaling work-precision
@@ -24,7 +24,7 @@ $(TAB)/bench.md: $(OUT)/bench/bench.txt $(BIN)/fn-report
 	@mkdir -p $(@D)
 	$(REPORT) text $< --output $@
 README_BLOCKS += bench:$(OUT)/bench/bench.txt
-# (what pipeline/bench.sh asks of the study)
+# (what pipeline/bench.sh and the tests ask of the study: print-groups is "label:G ..." in order of G)
 print-solve-flags:
 	@echo $(SOLVE_FLAGS)
 print-net:
@@ -33,3 +33,9 @@ print-seeds:
 	@echo $(SEEDS)
 print-prestretch:
 	@echo $(PRESTRETCH)
+print-groups:
+	@echo $(foreach g,$(GROUPS),$(g):$(group_G.$(g)))
+print-group-labels:
+	@echo $(GROUPS)
+print-nu-m:
+	@echo $(NU_M)

@@ -6,7 +6,7 @@
 .PHONY: calibrate
 CAL_D ?= 60 80 100 120 150
 CAL_P ?= 1.5 2 2.5 3
-CAL_SOLS := $(foreach d,$(CAL_D),$(foreach p,$(CAL_P),$(foreach s,$(SEEDS),$(OUT)/sol/s$(s)_d$(d)_p$(p)_G0_nu$(NU_M).sol)))
+CAL_SOLS := $(foreach d,$(CAL_D),$(foreach p,$(CAL_P),$(foreach s,$(SEEDS),$(OUT)/sol/s$(s)_d$(d)_p$(p)_G$(call group_G,$(BARE))_nu$(NU_M).sol)))
 STUDY_FIGURES += calibration
 help.calibration = the calibration: $(words $(CAL_SOLS)) NoAg solves (make calibrate)
 calibrate: $(OUT)/calibrate/verdict.txt $(FIG)/calibration.png

@@ -13,13 +13,13 @@ MINIMA_SEEDS ?= 1 2 3 4 5 6
 CONT_G ?= 10 1 0.1 0
 # (continuation runs are named <stem>_cont)
 $(eval $(call chain,cont,G,$(CONT_G)))
-noag_stem = $(call group_stem,NoAg,$(1))
+noag_stem = $(call group_stem,$(BARE),$(1))
 MINIMA_SOLS := $(foreach s,$(SEEDS),$(OUT)/fib/$(call noag_stem,$(s)).sol $(foreach k,2 4,$(OUT)/sol/$(call noag_stem,$(s))_k$(k).sol) \
   $(OUT)/path/$(call noag_stem,$(s))_L$(lastword $(PATH_L)).sol \
   $(foreach a,$(MINIMA_PERTURB),$(foreach r,$(MINIMA_SEEDS),$(OUT)/sol/$(call noag_stem,$(s))_a$(a)_r$(r).sol)) \
-  $(OUT)/cont/s$(s)_$(NET)_G0_nu$(NU_M)_cont.sol)
+  $(OUT)/cont/s$(s)_$(NET)_G$(call group_G,$(BARE))_nu$(NU_M)_cont.sol)
 # The continuation's and the strain path's every step (make does not chain a rule through itself).
-MINIMA_CHAINS := $(foreach s,$(SEEDS),$(call chain_steps,cont,G,$(CONT_G),s$(s)_$(NET)_G0_nu$(NU_M)_cont) \
+MINIMA_CHAINS := $(foreach s,$(SEEDS),$(call chain_steps,cont,G,$(CONT_G),s$(s)_$(NET)_G$(call group_G,$(BARE))_nu$(NU_M)_cont) \
   $(call chain_steps,path,L,$(PATH_L),$(call noag_stem,$(s))_L$(lastword $(PATH_L))))
 STUDY_FIGURES += minima
 help.minima = the NoAg minima: $(words $(sort $(MINIMA_SOLS) $(MINIMA_CHAINS))) solves (make minima)

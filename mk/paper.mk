@@ -44,6 +44,8 @@ SOLVES := $(GROUP_SOLS) $(SWEEP_SOLS)
 solves: $(SOLVES)
 
 # ---- figures (gnuplot; PNG for the README, SVG as the vector format) ---------------------------
+# Figs. 6-8 zoom on G up to the softer matrix group's (the paper's G <= 110 Pa panels).
+FIG6_ZOOM_G = $(group_G.$(word 2,$(GROUPS)))
 FIGURES := fig1b fig3 fig4 fig5 fig6 fig6-v0 fig7 pressure
 figures: $(foreach f,$(FIGURES),$(FIG)/$(f).png)
 FIG4_FIBS := $(foreach g,$(GROUPS),$(OUT)/fib/$(call group_stem,$(g),$(FIRST)).fib)
@@ -87,21 +89,21 @@ $(FIG)/fig4.png $(FIG)/fig4.svg &: figures/fig4.gp figures/common.gp $(FIG4_FIBS
 	$(call plot,fig4,fig4,f1='$(word 1,$(FIG4_FIBS))'; f2='$(word 2,$(FIG4_FIBS))'; f3='$(word 3,$(FIG4_FIBS))'; seed='$(FIRST)')
 
 $(FIG)/fig5.png $(FIG)/fig5.svg &: figures/fig5.gp figures/common.gp $(GROUP_FIBS) $(call inputs,fig5,$(GROUP_FIBS)) $(TAB)/groups-stats.txt
-	$(call plot,fig5,fig5,stats='$(TAB)/groups-stats.txt'; noag='$(call fibs_of,NoAg)'; loag='$(call fibs_of,LoAg)'; hiag='$(call fibs_of,HiAg)')
+	$(call plot,fig5,fig5,stats='$(TAB)/groups-stats.txt'; $(foreach i,1 2 3,fibs$(i)='$(call fibs_of,$(word $(i),$(GROUPS)))';))
 
 $(FIG)/fig6.png $(FIG)/fig6.svg &: figures/fig6.gp figures/common.gp $(TAB)/sweep-grid.txt
-	$(call plot,fig6,fig6,grid='$(TAB)/sweep-grid.txt'; zoom=110)
+	$(call plot,fig6,fig6,grid='$(TAB)/sweep-grid.txt'; zoom=$(FIG6_ZOOM_G))
 
 # Fig. 6 under the other reading of Eq. 2: the same force sums per reference volume.
 $(FIG)/fig6-v0.png $(FIG)/fig6-v0.svg &: figures/fig6.gp figures/common.gp $(TAB)/sweep-grid.txt
-	$(call plot,fig6,fig6-v0,grid='$(TAB)/sweep-grid.txt'; zoom=110; stress='sigmaV0_')
+	$(call plot,fig6,fig6-v0,grid='$(TAB)/sweep-grid.txt'; zoom=$(FIG6_ZOOM_G); stress='sigmaV0_')
 
 $(FIG)/fig7.png $(FIG)/fig7.svg &: figures/fig7.gp figures/common.gp $(TAB)/sweep-grid.txt $(TAB)/sweep.tsv $(TAB)/sweep-stats.txt
-	$(call plot,fig7,fig7,grid='$(TAB)/sweep-grid.txt'; zoom=110; runs='$(TAB)/sweep.tsv'; sstats='$(TAB)/sweep-stats.txt')
+	$(call plot,fig7,fig7,grid='$(TAB)/sweep-grid.txt'; zoom=$(FIG6_ZOOM_G); runs='$(TAB)/sweep.tsv'; sstats='$(TAB)/sweep-stats.txt')
 
 # Fig. 8's mechanism: the matrix's pressure and the network's lateral stress over the sweep.
 $(FIG)/pressure.png $(FIG)/pressure.svg &: figures/pressure.gp figures/common.gp $(TAB)/sweep-grid.txt
-	$(call plot,pressure,pressure,grid='$(TAB)/sweep-grid.txt'; zoom=110)
+	$(call plot,pressure,pressure,grid='$(TAB)/sweep-grid.txt'; zoom=$(FIG6_ZOOM_G))
 
 # ---- tables for the README ---------------------------------------------------------------------
 TABLES := $(TAB)/groups.md $(TAB)/pressure.md $(TAB)/stats.md $(TAB)/sweep.md $(TAB)/comparison.md

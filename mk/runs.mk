@@ -89,5 +89,5 @@ chain_steps = $(foreach v,$(3),$(addprefix $(OUT)/$(1)/$(call with_field,$(2),$(
 
 # $(call plot,SCRIPT,NAME,VARIABLES): run gnuplot to temporary names, then rename both outputs.
 # The temporaries carry the shell's pid ($$$$), so that two makes into one FIG never share one.
-plot = mkdir -p $(FIG) && t=$(FIG)/.$(2).tmp.$$$$ && $(GNUPLOT) -e "out='$$t'; $(3)" figures/$(1).gp && \
+plot = mkdir -p $(FIG) && t=$(FIG)/.$(2).tmp.$$$$ && $(GNUPLOT) -e "out='$$t'; groups='$(GROUPS)'; groups_G='$(foreach g,$(GROUPS),$(group_G.$(g)))'; $(3)" figures/$(1).gp && \
   mv $$t.png $(FIG)/$(2).png && mv $$t.svg $(FIG)/$(2).svg

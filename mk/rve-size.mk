@@ -36,6 +36,6 @@ $(TAB)/rve-size-calibration.md: $(TAB)/rve-size-cal-grid.txt data/groups.txt dat
 	$(REPORT) size-calibration $< --groups data/groups.txt --recorded data/calibration.txt --output $@
 $(FIG)/rve-size.png $(FIG)/rve-size.svg &: figures/rve-size.gp figures/common.gp $(TAB)/rve-size-grid.txt $(TAB)/rve-size-fit.txt $(TAB)/rve-size-cal-grid.txt data/groups.txt
 	$(call plot,rve-size,rve-size,grid='$(TAB)/rve-size-grid.txt'; fits='$(TAB)/rve-size-fit.txt'; cal='$(TAB)/rve-size-cal-grid.txt'; densities='$(RVE_CAL_D)'; \
-	  G_lo=$(group_G.LoAg); G_hi=$(group_G.HiAg); nu=$(data.calibration.poisson_target); paper_fibres=$(paper.fibres_per_network); \
+	  G_lo=$(group_G.$(word 2,$(GROUPS))); G_hi=$(group_G.$(STIFFEST)); nu=$(data.calibration.poisson_target); paper_fibres=$(paper.fibres_per_network); \
 	  lo=$(paper.nfm_share_loag_pct); hi=$(paper.nfm_share_hiag_pct))
 README_BLOCKS += rve-size:$(TAB)/rve-size-grid.txt rve-size-fit:$(TAB)/rve-size-fit.txt rve-size-calibration:$(TAB)/rve-size-cal-grid.txt

@@ -44,5 +44,5 @@ $(TAB)/strain-measures.md: $(TAB)/sens-P-grid.txt data/paper.txt data/groups.txt
 $(FIG)/sensitivity.png $(FIG)/sensitivity.svg &: figures/sensitivity.gp figures/common.gp $(foreach p,$(SENS_PARAMS),$(TAB)/sens-$(p)-grid.txt) data/paper.txt data/readings.txt
 	$(call plot,sensitivity,sensitivity,e='$(TAB)/sens-E-grid.txt'; b='$(TAB)/sens-B-grid.txt'; p='$(TAB)/sens-P-grid.txt'; d='$(TAB)/sens-D-grid.txt'; \
 	  lo=$(paper.nfm_share_loag_pct); hi=$(paper.nfm_share_hiag_pct); nu=$(paper.noag_poisson); E_ref=$(word 1,$(reading.$(word 1,$(data.readings)))); \
-	  G_lo=$(group_G.LoAg); G_hi=$(group_G.HiAg); params='$(foreach p,$(SENS_PARAMS),$(SENS_COLUMN_$(p)))')
+	  G_lo=$(group_G.$(word 2,$(GROUPS))); G_hi=$(group_G.$(STIFFEST)); params='$(foreach p,$(SENS_PARAMS),$(SENS_COLUMN_$(p)))')
 README_BLOCKS += sensitivity:$(TAB)/sens-E-grid.txt readings:$(TAB)/readings-grid.txt strain-measures:$(TAB)/sens-P-grid.txt

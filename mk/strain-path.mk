@@ -27,6 +27,6 @@ $(TAB)/strain-path-increments.md: $(TAB)/strain-path-increments-grid.txt data/gr
 $(TAB)/strain-path-final.md: $(TAB)/strain-path-final.tsv $(BIN)/fn-report
 	$(REPORT) table $< --output $@
 $(FIG)/strain-path.png $(FIG)/strain-path.svg &: figures/strain-path.gp figures/common.gp $(TAB)/strain-path-grid.txt $(TAB)/strain-path-increments-grid.txt
-	$(call plot,strain-path,strain-path,grid='$(TAB)/strain-path-grid.txt'; inc='$(TAB)/strain-path-increments-grid.txt'; groups='$(foreach g,$(GROUPS),$(g)=$(group_G.$(g)))')
+	$(call plot,strain-path,strain-path,grid='$(TAB)/strain-path-grid.txt'; inc='$(TAB)/strain-path-increments-grid.txt')
 README_BLOCKS += strain-path:$(TAB)/strain-path-grid.txt strain-path-increments:$(TAB)/strain-path-increments-grid.txt \
   strain-path-final:$(TAB)/strain-path-final.tsv

@@ -36,6 +36,10 @@ if [ -n "$BASE" ]; then
   BASE_BIN=$W/base/$rev/stage/fn-solve
 fi
 FLAGS=$(make -s print-solve-flags)
+# The groups (data/groups.txt, "label:G" in order of G) and their nu_m; the first has no matrix,
+# the last the stiffest; the scaling and orderings take those two, the warm starts the matrix groups.
+GROUPS=$(make -s print-groups) NU_M=$(make -s print-nu-m)
+BARE=${GROUPS%% *} STIFFEST=${GROUPS##* } MATRIX=${GROUPS#* }
 NET=$(make -s print-net)
 SEEDS=$(make -s print-seeds)
 # ---- 1b. the whole process, as make runs it ------------------------------------------------------
@@ -48,14 +52,14 @@ process_times() {
   chain=$(ldconfig -p | awk '/libcholmod\.so\./ { print $NF; exit }')
   : >"$W/process.txt"
   for rep in $(seq 1 "$R"); do
-    for g in NoAg:0 LoAg:110 HiAg:720; do
+    for g in $GROUPS; do
       for s in $SEEDS; do
         for mode in plugin linked ${BASE:+before}; do
           local pre=() solver=$BIN/fn-solve
           [ $mode = linked ] && pre=(LD_PRELOAD="$chain")
           [ $mode = before ] && solver=$BASE_BIN
           a=$EPOCHREALTIME
-          env "${pre[@]}" "$solver" --network "$OUT/rve/s${s}_$NET.net" $FLAGS --G "${g#*:}" --nu-m 0.1 --output "$W/solves/proc.sol"
+          env "${pre[@]}" "$solver" --network "$OUT/rve/s${s}_$NET.net" $FLAGS --G "${g#*:}" --nu-m "$NU_M" --output "$W/solves/proc.sol"
           b=$EPOCHREALTIME
           echo "$mode $a $b" >>"$W/process.txt"
         done
@@ -75,7 +79,7 @@ process_times() {
 }
 # ---- 6. threads under load ----------------------------------------------------------------------
 # A shared machine: a ~6,000-fibre network (network 1 at seed density BENCH_LOAD_DENSITY, 1000,
-# p 2.5: ~8,000 unknowns, the CHOLMOD backend), NoAg, solved with --threads 1 and 2 while a busy
+# p 2.5: ~8,000 unknowns, the CHOLMOD backend), the group without a matrix, solved with --threads 1 and 2 while a busy
 # loop occupies one core; each run in turn (with BENCH_BASE, that revision's fn-solve too), the
 # solve time (time_solve_s), median and range over BENCH_LOAD_REPS (5) runs.
 threads_under_load() {
@@ -88,14 +92,14 @@ threads_under_load() {
       for t in 1 2; do
         local solver=$BIN/fn-solve sol=$W/solves/load_${mode}_t$t.sol
         [ $mode = before ] && solver=$BASE_BIN
-        env -u MAKEFLAGS "$solver" --network "$rve" $FLAGS --G 0 --threads $t --output "$sol"
+        env -u MAKEFLAGS "$solver" --network "$rve" $FLAGS --G "${BARE#*:}" --nu-m "$NU_M" --threads $t --output "$sol"
         echo "$mode $t $(field time_solve_s "$sol") $(field fibres "$sol") $(field dofs "$sol")" >>"$W/load.txt"
       done
     done
   done
   kill "$busy"
   wait "$busy" 2>/dev/null || true  # (killed: its status is 143)
-  echo "## 6. threads under load: network 1 at density ${BENCH_LOAD_DENSITY:-1000} ($(awk 'NR == 1 { print $4 " fibres, " $5 " unknowns" }' "$W/load.txt")), NoAg, beside a busy loop on one of the $(nproc) cores ($reps runs each, interleaved)"
+  echo "## 6. threads under load: network 1 at density ${BENCH_LOAD_DENSITY:-1000} ($(awk 'NR == 1 { print $4 " fibres, " $5 " unknowns" }' "$W/load.txt")), ${BARE%:*}, beside a busy loop on one of the $(nproc) cores ($reps runs each, interleaved)"
   echo "fn-solve  threads  median_s    min_s    max_s"
   for mode in now ${BASE:+before}; do
     for t in 1 2; do
@@ -121,12 +125,12 @@ echo
 # ours, the PCG baseline, and with BENCH_BASE the same LDL^T solves by that revision's fn-solve.
 SOLVERS="ldlt pcg${BASE:+ before}"
 for rep in $(seq 1 "$R"); do
-  for g in NoAg:0 LoAg:110 HiAg:720; do
+  for g in $GROUPS; do
     for s in $SEEDS; do
       for solver in $SOLVERS; do
         bin=$BIN/fn-solve ls=$solver
         [ $solver = before ] && bin=$BASE_BIN ls=ldlt
-        $bin --network "$OUT/rve/s${s}_$NET.net" $FLAGS --G "${g#*:}" --nu-m 0.1 --label "${g%:*}" \
+        $bin --network "$OUT/rve/s${s}_$NET.net" $FLAGS --G "${g#*:}" --nu-m "$NU_M" --label "${g%:*}" \
           --linear-solver "$ls" --output "$W/solves/${solver}_r${rep}_s${s}_${g%:*}.sol"
       done
     done
@@ -152,12 +156,18 @@ echo
 process_times
 
 # ---- 2. the whole paper from clean ------------------------------------------------------------
-rm -rf "$W/paper"
-start=$(date +%s.%N)
-make -s -j2 OUT="$W/paper" FIG="$W/paper/figures" all >/dev/null 2>"$W/paper.log"
-end=$(date +%s.%N)
+# What a fresh clone's make all does once the packages are there: the tools built into an empty
+# build directory (make -j2 tools), then every solve, table and figure into an empty out/.
+rm -rf "$W/paper" "$W/build"
+t0=$(date +%s.%N)
+make -s -j2 BUILD="$W/build" tools >/dev/null 2>"$W/build.log"
+t1=$(date +%s.%N)
+make -s -j2 BUILD="$W/build" OUT="$W/paper" FIG="$W/paper/figures" all >/dev/null 2>"$W/paper.log"
+t2=$(date +%s.%N)
 solves=$(find "$W/paper/sol" "$W/paper/fib" -name '*.sol' | wc -l)
-echo "## 2. the whole paper from clean, make -j2 (tools built): $(awk -v a="$start" -v b="$end" 'BEGIN { printf "%.1f", b - a }') s for $solves solves, every figure and table"
+secs() { awk -v a="$1" -v b="$2" 'BEGIN { printf "%.1f", b - a }'; }
+echo "## 2. the whole paper from clean, make -j2: $(secs "$t1" "$t2") s for $solves solves, every figure and table (tools built); building the tools from an empty build directory $(secs "$t0" "$t1") s before it"
+rm -rf "$W/build"
 echo
 
 # ---- 3. scaling -----------------------------------------------------------------------------
@@ -166,9 +176,9 @@ echo "density fibres   dofs group    time_s  iters  factorisations (not PD in ru
 printf '# fibnet scaling 2\nfibres\ttime_s\tpeak_MiB\tgroup\n' >"$W/scaling.txt"
 for d in ${BENCH_DENSITIES:-170 1700 17000}; do
   rve=$OUT/rve/s1_d${d}_p$(make -s print-prestretch).net
-  for g in NoAg:0 HiAg:720; do
+  for g in $BARE $STIFFEST; do
     sol=$W/solves/scale_d${d}_${g%:*}.sol
-    mem=$( { /usr/bin/time -f "%M" timeout "$LIMIT" $BIN/fn-solve --network "$rve" $FLAGS --G "${g#*:}" --nu-m 0.1 --output "$sol" >/dev/null; } 2>&1 | tail -n 1)
+    mem=$( { /usr/bin/time -f "%M" timeout "$LIMIT" $BIN/fn-solve --network "$rve" $FLAGS --G "${g#*:}" --nu-m "$NU_M" --output "$sol" >/dev/null; } 2>&1 | tail -n 1)
     if [ ! -f "$sol" ]; then
       printf "%7s %6s %6s %-5s %9s\n" "$d" "$(grep '^# fibre_count' "$rve" | awk '{ print $4 }')" - "${g%:*}" ">$LIMIT (not finished)"
       continue
@@ -176,12 +186,12 @@ for d in ${BENCH_DENSITIES:-170 1700 17000}; do
     fib=$(field fibres "$sol") dofs=$(field dofs "$sol") t=$(field time_solve_s "$sol") it=$(field iterations "$sol")
     pt=-
     if [ "$d" -le "${BENCH_PCG_MAX_DENSITY:-1700}" ]; then
-      if timeout "$PCG_LIMIT" $BIN/fn-solve --network "$rve" $FLAGS --G "${g#*:}" --nu-m 0.1 --linear-solver pcg --output "$sol.pcg" 2>/dev/null; then
+      if timeout "$PCG_LIMIT" $BIN/fn-solve --network "$rve" $FLAGS --G "${g#*:}" --nu-m "$NU_M" --linear-solver pcg --output "$sol.pcg" 2>/dev/null; then
         pt=$(printf "%.3f" "$(field time_solve_s "$sol.pcg")"); else pt=">$PCG_LIMIT"; fi
     fi
     bt=
     if [ -n "$BASE" ] && [ "$d" -le "${BENCH_BASE_MAX_DENSITY:-1700}" ]; then
-      $BASE_BIN --network "$rve" $FLAGS --G "${g#*:}" --nu-m 0.1 --output "$sol.before" >/dev/null
+      $BASE_BIN --network "$rve" $FLAGS --G "${g#*:}" --nu-m "$NU_M" --output "$sol.before" >/dev/null
       bt=$(printf "%.3f" "$(field time_solve_s "$sol.before")")
     elif [ -n "$BASE" ]; then bt=-; fi
     nf="$(field factorisations "$sol") ($(field not_positive_definite "$sol") in $(field not_positive_definite_runs "$sol"))"
@@ -196,12 +206,12 @@ echo
 # ---- 4. orderings ---------------------------------------------------------------------------------
 echo "## 4. the CHOLMOD backend's fill-reducing orderings, side by side (network 1, fn-solve --factorisation cholmod --ordering O)"
 echo "density fibres group ordering  time_s  factorise_s  iters  nnz(L)      flops/factorisation  peak_MiB"
-for run in ${BENCH_ORDERING_RUNS:-1700:NoAg:0 1700:HiAg:720 17000:HiAg:720}; do
+for run in ${BENCH_ORDERING_RUNS:-1700:$BARE 1700:$STIFFEST 17000:$STIFFEST}; do
   d=${run%%:*} g=${run#*:}; G=${g#*:} g=${g%:*}
   rve=$OUT/rve/s1_d${d}_p$(make -s print-prestretch).net
   for o in amd metis nesdis; do
     sol=$W/solves/order_d${d}_${g}_$o.sol
-    mem=$( { /usr/bin/time -f "%M" timeout "$LIMIT" $BIN/fn-solve --network "$rve" $FLAGS --G "$G" --nu-m 0.1 --factorisation cholmod --ordering $o \
+    mem=$( { /usr/bin/time -f "%M" timeout "$LIMIT" $BIN/fn-solve --network "$rve" $FLAGS --G "$G" --nu-m "$NU_M" --factorisation cholmod --ordering $o \
       --output "$sol" >/dev/null; } 2>&1 | tail -n 1)
     [ -f "$sol" ] || { printf "%7s %6s %-5s %-8s  >%s (not finished)\n" "$d" - "$g" $o "$LIMIT"; continue; }
     printf "%7s %6s %-5s %-8s %7.2f %11.2f %6s  %-10.6g  %-19.6g %9.0f\n" "$d" "$(field fibres "$sol")" "$g" $o "$(field time_solve_s "$sol")" \
@@ -215,7 +225,7 @@ echo
 TOLS=${BENCH_TOLS:-1e-2 1e-3 1e-4 1e-5 1e-6 1e-7 1e-8 1e-10}
 REF=5e-12
 mkdir -p "$W/wp"
-for g in LoAg:110 HiAg:720; do  # the warm starts' neighbours: nu_m = 0.05, solved once
+for g in $MATRIX; do  # the warm starts' neighbours: nu_m = 0.05, solved once
   for s in $SEEDS; do
     $BIN/fn-solve --network "$OUT/rve/s${s}_$NET.net" $FLAGS --G "${g#*:}" --nu-m 0.05 --output "$W/wp/n_s${s}_${g%:*}.sol" --state "$W/wp/n_s${s}_${g%:*}.state"
   done
@@ -223,12 +233,12 @@ done
 for rep in $(seq 1 "$R"); do
   rm -f "$W"/wp/r_*.sol
   for t in $TOLS $REF; do
-    for g in NoAg:0 LoAg:110 HiAg:720; do
+    for g in $GROUPS; do
       for s in $SEEDS; do
-        stem=s${s}_${NET}_G${g#*:}_nu0.1
-        $BIN/fn-solve --network "$OUT/rve/s${s}_$NET.net" $FLAGS --G "${g#*:}" --nu-m 0.1 --tol "$t" --output "$W/wp/r_${stem}_c$t.sol"
-        [ "${g%:*}" = NoAg ] || [ "$t" = $REF ] ||
-          $BIN/fn-solve --network "$OUT/rve/s${s}_$NET.net" $FLAGS --G "${g#*:}" --nu-m 0.1 --tol "$t" --initial "$W/wp/n_s${s}_${g%:*}.state" \
+        stem=s${s}_${NET}_G${g#*:}_nu$NU_M
+        $BIN/fn-solve --network "$OUT/rve/s${s}_$NET.net" $FLAGS --G "${g#*:}" --nu-m "$NU_M" --tol "$t" --output "$W/wp/r_${stem}_c$t.sol"
+        [ "$g" = "$BARE" ] || [ "$t" = $REF ] ||
+          $BIN/fn-solve --network "$OUT/rve/s${s}_$NET.net" $FLAGS --G "${g#*:}" --nu-m "$NU_M" --tol "$t" --initial "$W/wp/n_s${s}_${g%:*}.state" \
             --output "$W/wp/r_${stem}_w$t.sol"
       done
     done

@@ -13,6 +13,7 @@
 #include "error.hpp"
 #include "provenance.hpp"
 #include "textio.hpp"
+#include "values.hpp"
 
 namespace fs = std::filesystem;
 using namespace fibnet;
@@ -205,4 +206,24 @@ TEST_F(Scratch, TheHashIsTheStandardsAndOfWhatWasRead) {
   EXPECT_EQ(sha256_input(f), as_read);
   EXPECT_NE(sha256_file(f), as_read);
   EXPECT_NE(error_of([&] { sha256_file(at("absent.txt")); }), "");
+}
+
+// data/groups.txt (io/values): in increasing G from the group without a matrix, one nu_m; the
+// pipeline takes the first as NoAg and the last as the stiffest, so another order is refused.
+TEST_F(Scratch, GroupsAreInOrderOfGFromTheOneWithoutAMatrix) {
+  auto groups = [&](const std::string& text) {
+    const std::string f = at("groups.txt");
+    { std::ofstream(f) << text; }
+    return f;
+  };
+  const auto ok = read_groups(groups("# columns = label G_Pa nu_m\nA 0 0.1\nB 110 0.1 0.125\nC 720 0.1\n"));
+  ASSERT_EQ(ok.size(), 3u);
+  EXPECT_EQ(ok[2].name, "C");
+  EXPECT_EQ(ok[1].G, 110);
+  const std::string f = at("groups.txt");
+  EXPECT_EQ(error_of([&] { read_groups(groups("A 110 0.1\nB 0 0.1\n")); }).rfind(f + ":1: the first group must be", 0), 0u);
+  EXPECT_EQ(error_of([&] { read_groups(groups("A 0 0.1\nB 720 0.1\nC 110 0.1\n")); }).rfind(f + ":3: the groups must be in increasing G_Pa", 0), 0u);
+  EXPECT_EQ(error_of([&] { read_groups(groups("A 0 0.1\nB 110 0.2\n")); }).rfind(f + ":2: every group has the same nu_m", 0), 0u);
+  EXPECT_EQ(error_of([&] { read_groups(groups("A 0 0.1\nA 110 0.1\n")); }).rfind(f + ":2: group 'A' given twice", 0), 0u);
+  EXPECT_NE(error_of([&] { read_groups(groups("# nothing\n")); }), "");
 }

@@ -86,14 +86,12 @@ struct Context {
   double stat(const std::string& v, const std::string& g, const char* field = "mean") const {
     return group_stat(need(e.group_stats, "group statistics"), v, g, field);
   }
-  // The groups by G (data/groups.txt), those with a matrix (G > 0), and the one without (the
-  // paper's NoAg).
+  // The groups in order of G (data/groups.txt, as read_groups keeps them), those with a matrix
+  // (G > 0), and the one without (the paper's NoAg).
   std::vector<std::string> groups() const {
-    std::vector<Group> d = e.design;
-    if (d.empty()) throw InputError("no groups (data/groups.txt)");
-    std::stable_sort(d.begin(), d.end(), [](const Group& a, const Group& b) { return a.G < b.G; });
+    if (e.design.empty()) throw InputError("no groups (data/groups.txt)");
     std::vector<std::string> names;
-    for (const auto& g : d) names.push_back(g.name);
+    for (const auto& g : e.design) names.push_back(g.name);
     return names;
   }
   std::vector<std::string> matrix_groups() const {

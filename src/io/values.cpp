@@ -33,8 +33,17 @@ std::vector<Group> read_groups(const std::string& path) {
   std::vector<std::string> t;
   while (in.next(t)) {
     if (t.size() < 3) in.fail("expected 'name G_Pa nu_m ...'");
-    out.push_back({t[0], in.to_double(t[1], "G_Pa"), in.to_double(t[2], "nu_m")});
+    const Group g{t[0], in.to_double(t[1], "G_Pa"), in.to_double(t[2], "nu_m")};
+    // The pipeline takes the first group as the one without a matrix, the last as the stiffest,
+    // and one nu_m for all (the paper's 0.1): a file that says otherwise is refused, not misread.
+    if (out.empty() && g.G != 0) in.fail("the first group must be the one without a matrix (G_Pa 0), got " + t[1]);
+    if (!out.empty() && !(g.G > out.back().G)) in.fail("the groups must be in increasing G_Pa, got " + t[1] + " after " + shortest(out.back().G));
+    if (!out.empty() && g.nu != out.back().nu) in.fail("every group has the same nu_m (" + shortest(out.back().nu) + "), got " + t[2]);
+    for (const auto& o : out)
+      if (o.name == g.name) in.fail("group '" + g.name + "' given twice");
+    out.push_back(g);
   }
+  if (out.empty()) in.fail("no groups");
   return out;
 }
 
@@ -64,6 +73,7 @@ std::string make_definitions(const DataFiles& f) {
   for (const auto& r : rows_of(f.seeds, 1, {0}, "seed")) seeds += (seeds.empty() ? "" : " ") + r[0];
   def("data.seeds", seeds);
   std::string groups;
+  read_groups(f.groups);  // in order of G, the first without a matrix, one nu_m
   for (const auto& r : rows_of(f.groups, 3, {1, 2}, "name G_Pa nu_m")) {
     groups += (groups.empty() ? "" : " ") + r[0];
     def("group_G." + r[0], r[1]), def("group_nu." + r[0], r[2]), def("label." + r[1] + "." + r[2], r[0]);

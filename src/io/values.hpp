@@ -20,7 +20,8 @@ struct Values {
 Values read_values(const std::string& path);
 Values parse_values(const std::string& name, const std::string& text);
 
-// data/groups.txt: "name G_Pa nu_m" per line, the simulation groups.
+// data/groups.txt: "name G_Pa nu_m" per line, the simulation groups, in increasing G from the
+// one without a matrix (G = 0), with one nu_m: a file in another order is refused (file:line).
 struct Group {
   std::string name;
   double G, nu;

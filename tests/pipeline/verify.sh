@@ -20,7 +20,8 @@ mkdir -p "$S/figures" "$W/gp/figures"
 cp figures/*.png figures/*.svg "$S/figures/"
 cp figures/*.gp "$W/gp/figures/"
 sed -i "s/font 'Sans,%d'/font 'Serif,%d'/g" "$W/gp/figures/common.gp"
-(cd "$W/gp" && gnuplot -e "out='$S/figures/fig3'; stats='$ROOT/figures/data/groups-stats.txt'" figures/fig3.gp)
+groups=$(make -s print-group-labels)
+(cd "$W/gp" && gnuplot -e "out='$S/figures/fig3'; groups='$groups'; stats='$ROOT/figures/data/groups-stats.txt'" figures/fig3.gp)
 status=0
 pipeline/verify-compare.sh "$S" >"$W/ok.log" 2>&1 || { echo "FAIL: the committed data, one figure in another font, did not verify:"; cat "$W/ok.log"; status=1; }
 n=$(ls "$S"/figures/*.png "$S"/figures/*.svg | wc -l)

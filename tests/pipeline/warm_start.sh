@@ -1,6 +1,6 @@
 #!/bin/bash
 # fn-solve --initial on every group network of the study (seeds of data/seeds.txt, density and
-# prestretch of data/calibration.txt): with a matrix (G = 110, 720 Pa) the minimum is unique,
+# prestretch of data/calibration.txt): with a matrix (the groups of data/groups.txt with G > 0) the minimum is unique,
 # so a warm start from the nu_m = 0.1 equilibrium reproduces the cold solve at nu_m = 0.15 to
 # 1e-8 (Poisson's ratio, sigma_11^tot and ^col, mean fibre stretch), in fewer iterations. A
 # state of another network, or of another axis, is refused with exit 2.
@@ -16,7 +16,7 @@ status=0 n=0 cold_it=0 warm_it=0
 for s in $(awk '!/^#/ && NF { print $1 }' "$ROOT/data/seeds.txt"); do
   "$BIN/fn-generate" --seed "$s" --density "$density" --points "$W/p$s.pts" --output "$W/raw$s.net"
   "$BIN/fn-prestretch" --input "$W/raw$s.net" --stretch "$p" --output "$W/rve$s.net"
-  for G in 110 720; do
+  for G in $(awk '!/^#/ && NF && $2 > 0 { print $2 }' "$ROOT/data/groups.txt"); do
     "$BIN/fn-solve" --network "$W/rve$s.net" --output "$W/a.sol" --G "$G" --nu-m 0.1 --state "$W/a.state"
     "$BIN/fn-solve" --network "$W/rve$s.net" --output "$W/cold.sol" --G "$G" --nu-m 0.15
     "$BIN/fn-solve" --network "$W/rve$s.net" --output "$W/warm.sol" --G "$G" --nu-m 0.15 --initial "$W/a.state"
