@@ -23,7 +23,11 @@ bench-load: $(TOOLS) $(PLUGIN) $(OUT)/rve/s1_d$(BENCH_LOAD_DENSITY)_p$(PRESTRETC
 $(TAB)/bench.md: $(OUT)/bench/bench.txt $(BIN)/fn-report
 	@mkdir -p $(@D)
 	$(REPORT) text $< --output $@
-README_BLOCKS += bench:$(OUT)/bench/bench.txt
+README_BLOCKS += bench:$(OUT)/bench/bench.txt runtime:$(OUT)/bench/bench.txt
+# The README's run time: section 2 of the bench (the whole paper from clean, and the build).
+$(TAB)/runtime.md: $(OUT)/bench/bench.txt
+	@mkdir -p $(@D)
+	sed -n 's/^## 2\. //p' $< >$@.tmp && [ -s $@.tmp ] && mv $@.tmp $@
 # (what pipeline/bench.sh and the tests ask of the study: print-groups is "label:G ..." in order of G)
 print-solve-flags:
 	@echo $(SOLVE_FLAGS)

@@ -16,6 +16,10 @@ $(OUT)/calibrate/grid.txt: $(OUT)/calibrate/runs.tsv $(BIN)/fn-stats
 	$(BIN)/fn-stats --input $< --output $@ --grid seed_density,prestretch --columns fibres,poisson,side_um,omega_11,poisson_log,poisson_green
 $(OUT)/calibrate/verdict.txt: $(OUT)/calibrate/grid.txt data/calibration.txt $(BIN)/fn-report
 	$(REPORT) calibration $< --recorded data/calibration.txt --output $@
+$(TAB)/calibration.md: $(OUT)/calibrate/verdict.txt $(BIN)/fn-report
+	@mkdir -p $(@D)
+	$(REPORT) text $< --output $@
+README_BLOCKS += calibration:$(OUT)/calibrate/verdict.txt
 $(FIG)/calibration.png $(FIG)/calibration.svg &: figures/calibration.gp figures/common.gp $(OUT)/calibrate/grid.txt data/calibration.txt
 	$(call plot,calibration,calibration,grid='$(OUT)/calibrate/grid.txt'; density=$(DENSITY); prestretch=$(PRESTRETCH); densities='$(CAL_D)'; \
 	  fibres=$(paper.fibres_per_network); nu=$(paper.noag_poisson))

@@ -106,8 +106,15 @@ $(FIG)/pressure.png $(FIG)/pressure.svg &: figures/pressure.gp figures/common.gp
 	$(call plot,pressure,pressure,grid='$(TAB)/sweep-grid.txt'; zoom=$(FIG6_ZOOM_G))
 
 # ---- tables for the README ---------------------------------------------------------------------
-TABLES := $(TAB)/groups.md $(TAB)/pressure.md $(TAB)/stats.md $(TAB)/sweep.md $(TAB)/comparison.md
+# (make verify compares each with its block in README.md or doc/*.md: make print-tables)
+TABLES := $(TAB)/groups.md $(TAB)/pressure.md $(TAB)/stats.md $(TAB)/sweep.md $(TAB)/comparison.md $(TAB)/parameters.md
 tables: $(TABLES)
+.PHONY: print-tables
+print-tables:
+	@echo $(notdir $(basename $(TABLES)))
+$(TAB)/parameters.md: $(BIN)/fn-report
+	@mkdir -p $(@D)
+	$(REPORT) parameters --output $@
 $(TAB)/groups.md: $(TAB)/groups-stats.txt $(BIN)/fn-report
 	$(REPORT) groups $< --output $@
 $(TAB)/pressure.md: $(TAB)/groups-stats.txt $(BIN)/fn-report

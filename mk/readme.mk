@@ -5,5 +5,11 @@
 block_name = $(word 1,$(subst :, ,$(1)))
 block_input = $(word 2,$(subst :, ,$(1)))
 STUDY_BLOCKS = $(foreach b,$(README_BLOCKS),$(if $(wildcard $(call block_input,$(b))),$(TAB)/$(call block_name,$(b)).md))
-readme: $(TABLES) $$(STUDY_BLOCKS)
+readme: $(TABLES) $(TAB)/example.md $$(STUDY_BLOCKS)
 	pipeline/update-readme.sh $(TAB) README.md $(wildcard doc/*.md)
+
+# The worked example (README, "By hand"): the tools on one network, the commands and what they
+# print (tests/pipeline/example.sh checks the README's block against a rerun).
+$(TAB)/example.md: pipeline/example.sh $(TOOLS) data/model.txt data/groups.txt data/calibration.txt
+	@mkdir -p $(@D)
+	pipeline/example.sh $(OUT) $@

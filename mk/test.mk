@@ -40,6 +40,10 @@ fuzz: $(BUILD)/deps.stamp
 	    -artifact_prefix=tests/fuzz/$$r/crashers/ tests/fuzz/$$r/corpus >$(OUT)/fuzz/$$r.log 2>&1 || exit 1; \
 	  printf '%-9s %s\n' $$r "$$(grep -E '^#[0-9]+.*(DONE|pulse)' $(OUT)/fuzz/$$r.log | tail -n 1)"; \
 	done | tee $(OUT)/fuzz/summary.txt
+$(TAB)/fuzz.md: $(OUT)/fuzz/summary.txt $(BIN)/fn-report
+	@mkdir -p $(@D)
+	$(REPORT) text $< --output $@
+README_BLOCKS += fuzz:$(OUT)/fuzz/summary.txt
 fuzz-merge: $(BUILD)/deps.stamp
 	pipeline/install-deps.sh fuzz
 	CC=clang CXX=clang++ $(FUZZ_BUILD)

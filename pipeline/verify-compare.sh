@@ -24,7 +24,7 @@ done
 # A block, "<!-- begin NAME -->" to "<!-- end NAME -->", of whichever page holds it.
 block() { awk -v b="<!-- begin $1 -->" -v e="<!-- end $1 -->" '$0 == e { on = 0 } on { print } $0 == b { on = 1 }' README.md doc/*.md; }
 norun() { grep -v '^| run time per simulation |' || true; }
-for t in groups pressure stats sweep comparison; do
+for t in $(make -s print-tables); do
   n=$((n + 1))
   block "$t" | norun >"$S/$t.committed.md"
   norun <"$S/out/tables/$t.md" >"$S/$t.made.md"

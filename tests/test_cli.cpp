@@ -6,8 +6,10 @@
 
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 
 #include "cli.hpp"
+#include "config.hpp"
 #include "error.hpp"
 
 namespace fs = std::filesystem;
@@ -105,4 +107,17 @@ TEST(Cli, AnOutputThatIsAnInputIsRefusedBeforeAnyWork) {
   EXPECT_NE(error_of([&] { check_run_files({}, {{"output", "/dev/null"}}); }), "");
   EXPECT_EQ(error_of([&] { check_run_files({{"input", in}}, {{"output", in + ".out"}}); }), "");
   fs::remove(in);
+}
+
+// data/model.txt is the parameter table's defaults (fn-report model-config writes it): a value
+// changed in one and not the other fails here, with the text it should be.
+TEST(Cli, TheStudysModelFileIsTheParameterTable) {
+  std::ifstream in(FIBNET_DATA_DIR "/model.txt");
+  std::stringstream s;
+  s << in.rdbuf();
+  EXPECT_EQ(s.str(), config_text()) << "regenerate it: build/bin/fn-report model-config --output data/model.txt";
+  // ... and it is a config every tool reads: each value in its range.
+  const Config c = read_config(FIBNET_DATA_DIR "/model.txt");
+  for (const auto& e : c.entries) EXPECT_TRUE(parameter(e.name).range.contains(c.number(e))) << e.name;
+  EXPECT_EQ(c.entries.size(), parameters().size() - 1);  // all but G
 }

@@ -159,11 +159,31 @@ TEST(Report, CollapseExponentBetweenTheLargestAndSmallestModulus) {
   // lambda_lat = 0.01 G^0.4: k = 0.4 whatever the order of the runs.
   std::string text = "# fibnet summary 2\nrun\tG_Pa\tlambda2\tlambda3\n";
   for (double G : {1.0, 100.0, 10.0}) text += "s1_B30_L1.5_G" + fmt(G) + "\t" + fmt(G) + "\t" + fmt(0.01 * std::pow(G, 0.4)) + "\t1\n";
-  const Table t = collapse_table(parse_table("runs", text + "# end\n"));
+  const Table none = parse_table("refused", "# fibnet summary 2\nrun\tG_Pa\tstatus\n# end\n");
+  const Table t = collapse_table(parse_table("runs", text + "# end\n"), none);
   ASSERT_EQ(t.rows.size(), 1u);
-  EXPECT_EQ(t.columns, (std::vector<std::string>{"case", "lat_G100", "lat_G10", "lat_G1", "exponent"}));
+  EXPECT_EQ(t.columns, (std::vector<std::string>{"case", "lat_G100", "lat_G10", "lat_G1", "exponent", "refused"}));
   EXPECT_EQ(t.at(0, "case"), "s1_B30_L1.5");
   EXPECT_EQ(t.at(0, "exponent"), "0.400");
+  EXPECT_EQ(t.at(0, "refused"), "none");
+}
+
+// A solve that fn-solve refused (its lateral stretch unresolved) is '-' at its G and named; the
+// exponent needs both ends; a case refused at every G is still a row.
+TEST(Report, CollapseKeepsTheRefusedSolvesAsRefused) {
+  const std::string runs = "# fibnet summary 2\nrun\tG_Pa\tlambda2\tlambda3\ns1_B10_L2_G100\t100\t0.02\t0.03\ns1_B10_L2_G1\t1\t" +
+                           fmt(0.02 * std::pow(0.01, 0.4)) + "\t0.004\ns1_B30_L2_G10\t10\t0.001\t0.001\n# end\n";
+  const std::string refused = "# fibnet summary 2\nrun\tG_Pa\tstatus\ns1_B10_L2_G10\t10\tunresolved\ns1_B30_L2_G100\t100\tunresolved\n"
+                              "s1_B30_L2_G1\t1\tunresolved\ns2_B30_L2_G100\t100\tunresolved\ns2_B30_L2_G10\t10\tunresolved\ns2_B30_L2_G1\t1\tunresolved\n# end\n";
+  const Table t = collapse_table(parse_table("runs", runs), parse_table("refused", refused));
+  ASSERT_EQ(t.rows.size(), 3u);
+  EXPECT_EQ(t.at(0, "lat_G10"), "-");
+  EXPECT_EQ(t.at(0, "exponent"), "0.400");  // between G = 100 and 1, where both were solved
+  EXPECT_EQ(t.at(0, "refused"), "G10:unresolved");
+  EXPECT_EQ(t.at(1, "exponent"), "-");
+  EXPECT_EQ(t.at(2, "case"), "s2_B30_L2");  // (in order of case)
+  EXPECT_EQ(t.at(2, "refused"), "G100:unresolved,G10:unresolved,G1:unresolved");
+  EXPECT_THROW(collapse_table(parse_table("runs", runs), parse_table("refused", "# fibnet summary 2\nrun\tG_Pa\tstatus\n# end\n")), InputError);
 }
 
 // A size grid (fn-stats --grid seed_density,G_Pa) whose means follow y = a + b n^(-1/3) exactly.

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "error.hpp"
+#include "parameters.hpp"
 
 namespace fibnet {
 
@@ -28,6 +29,14 @@ std::string Markdown::str() const {
   s += "\n";
   for (const auto& r : rows) s += line(r);
   return s;
+}
+
+std::string parameters_markdown() {
+  Markdown md;
+  md.header = {"option", "unit", "default", "range", "what", "source"};
+  for (const auto& p : parameters())
+    md.rows.push_back({std::string("`--") + p.name + "`", p.unit, shortest(p.value), p.range.text() + (p.range.why.empty() ? "" : ": " + p.range.why), p.doc, p.source});
+  return md.str();
 }
 
 std::string pm(double m, double h, const char* f) { return strf(f, m) + " ± " + strf(f, h); }

@@ -11,6 +11,9 @@ namespace fibnet {
 // "m ± h", each with the printf format f.
 std::string pm(double m, double h, const char* f);
 
+// The parameter table (parameters.hpp): name, unit, default, range and why it ends there, source.
+std::string parameters_markdown();
+
 // A Markdown table.
 struct Markdown {
   std::vector<std::string> header;

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
+#include <set>
 #include "markdown.hpp"
 #include "solution.hpp"
 
@@ -88,32 +90,43 @@ Table cases_table(const std::vector<std::string>& files) {
 
 
 // ---- make stability: the collapsed cases with weak matrices --------------------------------------
-Table collapse_table(const Table& runs) {
-  std::map<std::string, std::map<double, double>> lat;  // case -> G -> smaller lateral stretch
+Table collapse_table(const Table& runs, const Table& refused) {
+  std::map<std::string, std::map<double, double>> lat;        // case -> G -> smaller lateral stretch
+  std::map<std::string, std::map<double, std::string>> why;   // case -> G -> fn-solve's status
   std::vector<std::string> order;
-  for (size_t r = 0; r < runs.rows.size(); ++r) {
-    const std::string run = decode_token(runs.at(r, "run"));
+  std::set<double> all_G;
+  auto case_of = [&](const Table& t, size_t r) {
+    const std::string run = decode_token(t.at(r, "run"));
     const size_t u = run.rfind("_G");
-    if (u == std::string::npos) throw InputError(runs.source + ": run '" + run + "' is not named <case>_G<G>");
+    if (u == std::string::npos) throw InputError(t.source + ": run '" + run + "' is not named <case>_G<G>");
     const std::string name = run.substr(0, u);
-    if (!lat.count(name)) order.push_back(name);
-    lat[name][runs.number(r, "G_Pa")] = std::min(runs.number(r, "lambda2"), runs.number(r, "lambda3"));
-  }
+    if (std::find(order.begin(), order.end(), name) == order.end()) order.push_back(name);
+    all_G.insert(t.number(r, "G_Pa"));
+    return name;
+  };
+  for (size_t r = 0; r < runs.rows.size(); ++r)
+    lat[case_of(runs, r)][runs.number(r, "G_Pa")] = std::min(runs.number(r, "lambda2"), runs.number(r, "lambda3"));
+  for (size_t r = 0; r < refused.rows.size(); ++r) why[case_of(refused, r)][refused.number(r, "G_Pa")] = refused.at(r, "status");
+  std::sort(order.begin(), order.end());  // by case, refused or not
+  const std::vector<double> Gs(all_G.rbegin(), all_G.rend());  // largest first
   Table t;
-  std::vector<double> Gs;
-  for (const auto& [G, l] : lat[order.empty() ? "" : order[0]]) Gs.push_back(G);
-  std::sort(Gs.rbegin(), Gs.rend());
   t.columns = {"case"};
   for (double G : Gs) t.columns.push_back("lat_G" + strf("%g", G));
-  t.columns.push_back("exponent");
+  t.columns.insert(t.columns.end(), {"exponent", "refused"});
   for (const auto& name : order) {
     const auto& m = lat[name];
-    if (m.size() != Gs.size()) throw InputError(runs.source + ": case " + name + " lacks a G of the others");
     std::vector<std::string> row{name};
-    for (double G : Gs) row.push_back(strf("%.4g", m.at(G)));
-    // lambda_lat ~ G^k between the largest and the smallest G
-    const double a = m.at(Gs.front()), b = m.at(Gs.back());
-    row.push_back(Gs.size() > 1 && Gs.back() > 0 && a > 0 && b > 0 ? strf("%.3f", std::log(a / b) / std::log(Gs.front() / Gs.back())) : "-");
+    std::string refusals;
+    for (double G : Gs) {
+      row.push_back(m.count(G) ? strf("%.4g", m.at(G)) : "-");
+      if (why[name].count(G)) refusals += (refusals.empty() ? "" : ",") + strf("G%g:", G) + why[name].at(G);
+      else if (!m.count(G)) throw InputError(runs.source + ": case " + name + " has no run at G = " + strf("%g", G) + ", solved or refused");
+    }
+    // lambda_lat ~ G^k between the largest and the smallest G, where both were solved
+    const bool ends = Gs.size() > 1 && Gs.back() > 0 && m.count(Gs.front()) && m.count(Gs.back());
+    const double a = ends ? m.at(Gs.front()) : 0, b = ends ? m.at(Gs.back()) : 0;
+    row.push_back(ends && a > 0 && b > 0 ? strf("%.3f", std::log(a / b) / std::log(Gs.front() / Gs.back())) : "-");
+    row.push_back(refusals.empty() ? "none" : refusals);
     t.rows.push_back(row);
   }
   return t;

@@ -15,7 +15,9 @@ Table cases_table(const std::vector<std::string>& case_files);
 
 // make stability: for each collapsed case solved again with weak matrices (a summary of runs
 // named <case>_G<G>), the smaller lateral stretch at each G and the exponent k of
-// lambda_lat ~ G^k between the largest and smallest G.
-Table collapse_table(const Table& runs);
+// lambda_lat ~ G^k between the largest and smallest G. The solves that fn-solve refused (a table
+// run, G_Pa, status: a lateral stretch below what the tolerance resolves is "unresolved") are
+// '-' at their G, named in the column "refused"; the exponent needs both ends.
+Table collapse_table(const Table& runs, const Table& refused);
 
 }  // namespace fibnet

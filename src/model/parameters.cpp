@@ -38,6 +38,20 @@ const std::vector<Parameter>& parameters() {
   return table;
 }
 
+std::string config_text() {
+  std::string s =
+      "# fibnet data: the model parameters of the study, read by fn-prestretch and fn-solve with\n"
+      "# --config data/model.txt (\"name = value\"; the command line overrides a value). Generated from\n"
+      "# the parameter table, src/model/parameters.cpp, by fn-report model-config: the study's values\n"
+      "# are the table's defaults (test_cli checks it). G is each group's (data/groups.txt).\n";
+  for (const auto& p : parameters()) {
+    if (std::string(p.name) == "G") continue;
+    const std::string unit = std::string(p.unit) == "-" ? "" : std::string(p.unit) + "; ";
+    s += strf("%-16s = %-7s # %s%s\n", p.name, shortest(p.value).c_str(), unit.c_str(), p.source);
+  }
+  return s;
+}
+
 const Parameter& parameter(const std::string& name) {
   for (const auto& p : parameters())
     if (name == p.name) return p;

@@ -39,4 +39,9 @@ struct Parameter {
 const std::vector<Parameter>& parameters();
 const Parameter& parameter(const std::string& name);
 
+// The table's defaults as a config file (config.hpp): "name = default  # unit; source" a line,
+// every parameter but G, which is a group's (data/groups.txt). data/model.txt is this text, so
+// that the study's values are the table's (test_cli fails on drift; fn-report model-config).
+std::string config_text();
+
 }  // namespace fibnet

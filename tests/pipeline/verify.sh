@@ -14,7 +14,7 @@ S=$W/s
 for f in $(make -s OUT="$S/out" FIG="$S/figures" print-figure-data); do mkdir -p "${f%/*}"; cp "figures/data/${f##*/}" "$f"; done
 # ... the README's tables ...
 block() { awk -v b="<!-- begin $1 -->" -v e="<!-- end $1 -->" '$0 == e { on = 0 } on { print } $0 == b { on = 1 }' README.md doc/*.md; }
-for t in groups pressure stats sweep comparison; do block "$t" >"$S/out/tables/$t.md"; done
+for t in $(make -s print-tables); do block "$t" >"$S/out/tables/$t.md"; done
 # ... and the figures, Fig. 3 redrawn from its committed data in another font.
 mkdir -p "$S/figures" "$W/gp/figures"
 cp figures/*.png figures/*.svg "$S/figures/"

@@ -134,6 +134,9 @@ struct Command {
 
 const std::vector<Command>& commands() {
   static const std::vector<Command> all = {
+      {"parameters", "", "the model's parameters: unit, default, range and why it ends there, source (Markdown)", {},
+       [](const Run&) { return text(parameters_markdown()); }},
+      {"model-config", "", "the parameter table's defaults as a config file (data/model.txt is this)", {}, [](const Run&) { return text(config_text()); }},
       {"groups", "GROUP_STATS", "per group: mean ± 95% CI of each variable (Markdown)", {}, [](const Run& r) { return text(groups_markdown(r.tables(0))); }},
       {"pressure", "GROUP_STATS", "per group: the matrix's pressure and lateral stresses, the network's lateral stress (Markdown)", {},
        [](const Run& r) { return text(pressure_markdown(r.tables(0))); }},
@@ -174,8 +177,8 @@ const std::vector<Command>& commands() {
       {"stability", "CASES_TABLE", "the stability grid: counts, and every case that did not converge (Markdown)", {},
        [](const Run& r) { return text(stability_markdown(r.table(0, "stability"))); }},
       {"cases", "CASE...", "the stability grid's case records as one table (table)", {}, [](const Run& r) { return table("stability", cases_table(r.in)); }},
-      {"collapse", "RUNS_SUMMARY", "make stability: the collapsed cases with weak matrices, lambda_lat ~ G^k (table)", {},
-       [](const Run& r) { return table("collapse", collapse_table(r.table(0, "summary"))); }},
+      {"collapse", "RUNS_SUMMARY REFUSED", "make stability: the collapsed cases with weak matrices, lambda_lat ~ G^k; REFUSED the runs fn-solve refused (table)", {},
+       [](const Run& r) { return table("collapse", collapse_table(r.table(0, "summary"), r.table(1, "summary"))); }},
       {"accuracy", "SUMMARY", "errors per solver setting against the runs at --reference (table)", {},
        [](const Run& r) { return table("accuracy", accuracy_table(r.table(0, "summary"), reference(r, "accuracy"))); }},
       {"work-precision", "SUMMARY...", "make bench: each summary one repetition; errors against --reference and the median time with its spread (table)", {},
@@ -223,10 +226,11 @@ const Command& find_command(const std::string& name) {
   throw InputError("unknown command '" + name + "' (see --help)");
 }
 
+// How many inputs a command takes, from its synopsis: "" none, "A B" two, "A..." one or more (SIZE_MAX).
 size_t arity(const Command& c) {
   const std::string s = c.inputs;
-  if (s.find("...") != std::string::npos) return 0;
-  return static_cast<size_t>(std::count(s.begin(), s.end(), ' ') + 1);
+  if (s.find("...") != std::string::npos) return SIZE_MAX;
+  return s.empty() ? 0 : static_cast<size_t>(std::count(s.begin(), s.end(), ' ') + 1);
 }
 
 std::string help_text() {
@@ -266,8 +270,8 @@ int main(int argc, char** argv) {
       while (list.next(t)) in.insert(in.end(), t.begin(), t.end());
     }
     const size_t n = arity(c);
-    if ((n && in.size() != n) || (!n && in.empty()))
-      throw InputError(cmd + ": expected " + c.inputs + ", got " + std::to_string(in.size()) + " input(s)");
+    if (n == SIZE_MAX ? in.empty() : in.size() != n)
+      throw InputError(cmd + ": expected " + (n ? c.inputs : "no input") + ", got " + std::to_string(in.size()) + " input(s)");
     const std::string output = vm["output"].as<std::string>();
     std::vector<RunFile> inputs;
     for (const auto& p : in)
