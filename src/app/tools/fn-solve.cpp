@@ -164,12 +164,11 @@ Solution outcome_record(const NewtonResult& r, Status status, const std::string&
   return o;
 }
 
-// The solution's fields (README, "File formats"): the run, the answer in Pa, how it was found.
-Solution results(const po::variables_map& vm, const Files& files, const NetworkFile& file, const Rve& rve, const NewtonResult& r,
-                 const Measures& m, const Physical& phys, double side, double unit) {
-  const int axis = vm["axis"].as<int>() - 1;
+// The solution's fields (doc/tools.md, "File formats"), in three parts: the run, the answer in
+// Pa, how it was found.
+void add_run(Solution& s, const po::variables_map& vm, const Files& files, const NetworkFile& file, const Rve& rve, const Physical& phys,
+             double side) {
   const Network& net = file.net;
-  Solution s;
   s.add("label", vm["label"].as<std::string>());
   s.add("network", encode_token(files.network));
   // (the network's header values, as text: one token each; an empty one is absent)
@@ -188,6 +187,9 @@ Solution results(const po::variables_map& vm, const Files& files, const NetworkF
   s.add("fibre_radius_nm", phys.fibre_radius * 1e9);
   s.add("side_given_um", phys.side_given * 1e6);
   s.add("G_star", rve.matrix_law().G);
+}
+
+void add_answer(Solution& s, const Measures& m, int axis, double unit) {
   s.add("lambda1", m.lambda[0]);
   s.add("lambda2", m.lambda[1]);
   s.add("lambda3", m.lambda[2]);
@@ -211,6 +213,9 @@ Solution results(const po::variables_map& vm, const Files& files, const NetworkF
   s.add("mean_fibre_stretch", m.mean_stretch);
   s.add("tension_fraction", m.tension);
   s.add("compression_fraction", m.compression);
+}
+
+void add_how_found(Solution& s, const NewtonResult& r) {
   s.add("energy", r.energy);
   s.add("status", status_name(r.status));
   add_progress(s, r);
@@ -236,17 +241,22 @@ Solution results(const po::variables_map& vm, const Files& files, const NetworkF
   s.add("time_assembly_s", r.seconds_assembly);
   s.add("time_factorisation_s", r.seconds_factorisation);
   s.add("cg_iterations", r.cg_iterations);
+}
+
+Solution results(const po::variables_map& vm, const Files& files, const NetworkFile& file, const Rve& rve, const NewtonResult& r,
+                 const Measures& m, const Physical& phys, double side, double unit) {
+  Solution s;
+  add_run(s, vm, files, file, rve, phys, side);
+  add_answer(s, m, vm["axis"].as<int>() - 1, unit);
+  add_how_found(s, r);
   return s;
 }
 
 }  // namespace
 
-int main(int argc, char** argv) {
-  Tool tool("fn-solve", "--network RVE.net --output RUN.sol [options]",
-            "Applies lambda_1 to the RVE along --axis (default 1), leaves the other faces free, and\n"
-            "finds the stable equilibrium of fibres (Eq. 1) in parallel with a neo-Hookean matrix\n"
-            "(Eq. 3) by Newton's method with the exact sparse Hessian and a trust region.\n"
-            "Exit 1, with the reason, if it cannot.");
+// The options: the files, the start, the solver's settings, then the model's parameters
+// (parameters.hpp) and --config.
+void add_options(Tool& tool) {
   tool.options.add_options()
       ("network,n", po::value<std::string>()->required(), "the RVE network (fn-prestretch)")
       ("output,o", po::value<std::string>()->required(), "output: the solution")
@@ -254,7 +264,7 @@ int main(int argc, char** argv) {
       ("state", po::value<std::string>(), "output: the equilibrium state (every node's position, the stretches), for --initial")
       ("outcome", po::value<std::string>(), "output: how the solve ended ('key value': status, reason, iterations, residual, time ...), "
           "written also when it fails (exit 1): status converged, max_iterations, no_descent, not_positive_definite, saddle, "
-          "nonfinite, collapsed or undetermined")
+          "nonfinite, collapsed, undetermined or unresolved")
       ("initial", po::value<std::string>(), "start from this state (fn-solve --state of the same network and axis, at any lambda_1) "
           "instead of the stress-free reference: a warm start, or the next step of a strain path")
       ("perturb", real("perturb", 0.0, {0, 0.5}), "displace every interior node of the start (the reference, or --initial) by a "
@@ -274,11 +284,20 @@ int main(int argc, char** argv) {
       ("threads", po::value<std::string>()->default_value("auto"),
           "threads of the CHOLMOD backend (systems above 6000 unknowns; the small ones are single-threaded): a number, "
           "or auto: SLURM_CPUS_PER_TASK under Slurm, 1 under make -j (a solve per core), else OMP_THREAD_LIMIT if set, "
-          "else every core; they wait passively (OMP_WAIT_POLICY, unless set), so that a shared machine's other jobs keep their cores")
+          "else the cores this process may run on (its affinity); they wait passively (OMP_WAIT_POLICY, unless set), so that a shared machine's other jobs keep their cores")
       ("verbose,v", "print one line per Newton iteration on stderr");
   add_parameters(tool.options, {"lambda1", "G", "nu-m", "B", "tol"});
   add_physical_options(tool.options, true);
   tool.enable_config();
+}
+
+int main(int argc, char** argv) {
+  Tool tool("fn-solve", "--network RVE.net --output RUN.sol [options]",
+            "Applies lambda_1 to the RVE along --axis (default 1), leaves the other faces free, and\n"
+            "finds the stable equilibrium of fibres (Eq. 1) in parallel with a neo-Hookean matrix\n"
+            "(Eq. 3) by Newton's method with the exact sparse Hessian and a trust region.\n"
+            "Exit 1, with the reason, if it cannot.");
+  add_options(tool);
   return tool.main(argc, argv, [&](const po::variables_map& vm) {
     const Files files = run_files(vm);
     tool.check_files(files.inputs(), files.outputs());

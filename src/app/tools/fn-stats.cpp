@@ -69,6 +69,64 @@ void write_grid(const Table& t, const po::variables_map& vm, Header h) {
   out.commit();
 }
 
+// The blocks of the group statistics, one function each (the paper's Statistical Analysis,
+// doc/model.md 7): per-group description, the ANOVAs of the test column, the post hoc t-tests,
+// and Pearson's r.
+void write_describe(TableWriter& out, const Design& d, const std::vector<std::string>& columns) {
+  out.block("describe", "per-group statistics (95% CI: Student t, n - 1 dof)",
+            {"variable", "group", "n", "mean", "sd", "ci95_low", "ci95_high", "ci95_half"});
+  for (const auto& column : columns) {
+    const auto g = d.by_group(column);
+    for (size_t i = 0; i < d.groups.size(); ++i) {
+      const Describe x = describe(g[i]);
+      const bool s = x.spread_defined();
+      why_undefined(out, s, "sd and CI of " + column + " in " + d.groups[i], kOneValue);
+      out.row({column, d.groups[i], std::to_string(x.n), fmt(x.mean), num(x.sd, s), num(x.mean - x.ci_half, s), num(x.mean + x.ci_half, s), num(x.ci_half, s)});
+    }
+  }
+}
+
+void write_anova(TableWriter& out, const Design& d, const std::string& test, const std::string& pair_by,
+                 const std::vector<std::vector<double>>& paired) {
+  out.block("anova", "ANOVA of " + test + " across groups (oneway: the paper's; repeated: paired by " + pair_by + ")",
+            {"test", "variable", "F", "df1", "df2", "p"});
+  const FTest a = anova_oneway(d.by_group(test));
+  why_undefined(out, a.defined, "oneway " + test, a.why);
+  out.row({"oneway", test, num(a.F, a.defined), fmt(a.df1), fmt(a.df2), num(a.p, a.defined)});
+  if (paired.empty()) return;
+  const FTest rm = anova_repeated(paired);
+  why_undefined(out, rm.defined, "repeated " + test, rm.why);
+  out.row({"repeated", test, num(rm.F, rm.defined), fmt(rm.df1), fmt(rm.df2), num(rm.p, rm.defined)});
+}
+
+void write_posthoc(TableWriter& out, const Design& d, const std::string& test, const std::vector<std::vector<double>>& paired) {
+  const auto& groups = d.groups;
+  const int m = static_cast<int>(groups.size() * (groups.size() - 1) / 2);
+  out.block("posthoc", "post hoc t-tests of " + test + ", two-sided; p_bonferroni = min(1, p x " + std::to_string(m) + " pairs)",
+            {"test", "variable", "group_a", "group_b", "diff", "t", "df", "p", "p_bonferroni"});
+  const auto g = d.by_group(test);
+  auto row = [&](const char* kind, size_t i, size_t j, const TTest& r) {
+    why_undefined(out, r.defined, std::string(kind) + " " + groups[i] + " " + groups[j], r.why);
+    out.row({kind, test, groups[i], groups[j], fmt(r.diff), num(r.t, r.defined), fmt(r.df), num(r.p, r.defined), num(bonferroni(r.p, m), r.defined)});
+  };
+  for (size_t i = 0; i < groups.size(); ++i)
+    for (size_t j = i + 1; j < groups.size(); ++j) {
+      row("two_sample", i, j, ttest_two_sample(g[j], g[i]));
+      if (!paired.empty()) row("paired", i, j, ttest_paired(paired[j], paired[i]));
+    }
+}
+
+void write_pearson(TableWriter& out, const Table& t, const std::string& spec) {
+  const auto xy = csv(spec);
+  if (xy.size() != 2) throw InputError("--correlate: give two columns, X,Y");
+  const auto x = t.numbers(xy[0]), y = t.numbers(xy[1]);
+  const Correlation c = pearson(x, y);
+  out.block("pearson", "Pearson correlation over all " + std::to_string(x.size()) + " rows; p from t = r sqrt((n-2)/(1-r^2)), n-2 dof",
+            {"test", "x", "y", "n", "r", "p"});
+  why_undefined(out, c.defined, "pearson " + xy[0] + " " + xy[1], c.why);
+  out.row({"pearson", xy[0], xy[1], std::to_string(x.size()), num(c.r, c.defined), num(c.p, c.defined)});
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -97,63 +155,16 @@ int main(int argc, char** argv) {
     if (vm.count("grid")) return write_grid(t, vm, tool.header("stats", vm));
     const bool pairing = vm["pair-by"].as<std::string>() != "none";
     const Design d(t, vm["group-by"].as<std::string>(), pairing ? vm["pair-by"].as<std::string>() : vm["group-by"].as<std::string>());
-    const auto& groups = d.groups;
-    const auto& subjects = d.subjects;
-    auto by_group = [&](const std::string& column) { return d.by_group(column); };
-    auto paired = [&](const std::string& column) { return d.paired(column); };
-    const int pcol = d.pcol;
-
-    Header h = tool.header("stats", vm);
-    h.add("groups", std::to_string(groups.size()));
-    h.add("subjects", std::to_string(subjects.size()));
-    TableWriter out(vm["output"].as<std::string>(), h);
-    out.block("describe", "per-group statistics (95% CI: Student t, n - 1 dof)",
-              {"variable", "group", "n", "mean", "sd", "ci95_low", "ci95_high", "ci95_half"});
-    for (const auto& column : csv(vm["columns"].as<std::string>())) {
-      const auto g = by_group(column);
-      for (size_t i = 0; i < groups.size(); ++i) {
-        const Describe d = describe(g[i]);
-        const bool s = d.spread_defined();
-        why_undefined(out, s, "sd and CI of " + column + " in " + groups[i], kOneValue);
-        out.row({column, groups[i], std::to_string(d.n), fmt(d.mean), num(d.sd, s), num(d.mean - d.ci_half, s), num(d.mean + d.ci_half, s), num(d.ci_half, s)});
-      }
-    }
     const std::string test = vm["test"].as<std::string>();
-    out.block("anova", "ANOVA of " + test + " across groups (oneway: the paper's; repeated: paired by " + (pairing ? t.columns[pcol] : "none") + ")",
-              {"test", "variable", "F", "df1", "df2", "p"});
-    const FTest a = anova_oneway(by_group(test));
-    why_undefined(out, a.defined, "oneway " + test, a.why);
-    out.row({"oneway", test, num(a.F, a.defined), fmt(a.df1), fmt(a.df2), num(a.p, a.defined)});
-    const auto pg = pairing && groups.size() > 1 && subjects.size() > 1 ? paired(test) : std::vector<std::vector<double>>{};
-    if (!pg.empty()) {
-      const FTest rm = anova_repeated(pg);
-      why_undefined(out, rm.defined, "repeated " + test, rm.why);
-      out.row({"repeated", test, num(rm.F, rm.defined), fmt(rm.df1), fmt(rm.df2), num(rm.p, rm.defined)});
-    }
-    const int m = static_cast<int>(groups.size() * (groups.size() - 1) / 2);
-    out.block("posthoc", "post hoc t-tests of " + test + ", two-sided; p_bonferroni = min(1, p x " + std::to_string(m) + " pairs)",
-              {"test", "variable", "group_a", "group_b", "diff", "t", "df", "p", "p_bonferroni"});
-    const auto g = by_group(test);
-    for (size_t i = 0; i < groups.size(); ++i)
-      for (size_t j = i + 1; j < groups.size(); ++j) {
-        const TTest r = ttest_two_sample(g[j], g[i]);
-        why_undefined(out, r.defined, "two_sample " + groups[i] + " " + groups[j], r.why);
-        out.row({"two_sample", test, groups[i], groups[j], fmt(r.diff), num(r.t, r.defined), fmt(r.df), num(r.p, r.defined), num(bonferroni(r.p, m), r.defined)});
-        if (pg.empty()) continue;
-        const TTest s = ttest_paired(pg[j], pg[i]);
-        why_undefined(out, s.defined, "paired " + groups[i] + " " + groups[j], s.why);
-        out.row({"paired", test, groups[i], groups[j], fmt(s.diff), num(s.t, s.defined), fmt(s.df), num(s.p, s.defined), num(bonferroni(s.p, m), s.defined)});
-      }
-    if (vm.count("correlate")) {
-      const auto xy = csv(vm["correlate"].as<std::string>());
-      if (xy.size() != 2) throw InputError("--correlate: give two columns, X,Y");
-      const auto x = t.numbers(xy[0]), y = t.numbers(xy[1]);
-      const Correlation c = pearson(x, y);
-      out.block("pearson", "Pearson correlation over all " + std::to_string(x.size()) + " rows; p from t = r sqrt((n-2)/(1-r^2)), n-2 dof",
-                {"test", "x", "y", "n", "r", "p"});
-      why_undefined(out, c.defined, "pearson " + xy[0] + " " + xy[1], c.why);
-      out.row({"pearson", xy[0], xy[1], std::to_string(x.size()), num(c.r, c.defined), num(c.p, c.defined)});
-    }
+    const auto paired = pairing && d.groups.size() > 1 && d.subjects.size() > 1 ? d.paired(test) : std::vector<std::vector<double>>{};
+    Header h = tool.header("stats", vm);
+    h.add("groups", std::to_string(d.groups.size()));
+    h.add("subjects", std::to_string(d.subjects.size()));
+    TableWriter out(vm["output"].as<std::string>(), h);
+    write_describe(out, d, csv(vm["columns"].as<std::string>()));
+    write_anova(out, d, test, pairing ? t.columns[d.pcol] : "none", paired);
+    write_posthoc(out, d, test, paired);
+    if (vm.count("correlate")) write_pearson(out, t, vm["correlate"].as<std::string>());
     out.commit();
   });
 }
