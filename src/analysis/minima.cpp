@@ -49,6 +49,31 @@ struct Run {
 
 bool same(double a, double b) { return std::abs(a - b) <= 1e-9 * std::abs(b); }
 
+using Minima = std::vector<std::pair<const Run*, std::vector<std::pair<std::string, int>>>>;
+using Basins = std::map<double, std::array<int, 4>>;  // per amplitude: starts, in the one-step minimum, in another, lower
+
+// The distinct minima of one network's runs, lowest energy first, with the starts (by kind, in
+// the order of the runs) that reached each; the perturbed starts counted per amplitude against
+// the one-step minimum.
+Minima distinct_minima(const std::vector<Run>& v, const Run& one, Basins& by_amplitude) {
+  Minima minima;
+  for (const auto& x : v) {
+    auto it = std::find_if(minima.begin(), minima.end(), [&](const auto& y) { return same(x.E, y.first->E); });
+    if (it == minima.end()) it = minima.insert(minima.end(), {&x, {}});
+    auto& kinds = it->second;
+    auto k = std::find_if(kinds.begin(), kinds.end(), [&](const auto& y) { return y.first == x.start.kind; });
+    if (k == kinds.end()) k = kinds.insert(kinds.end(), {x.start.kind, 0});
+    ++k->second;
+    if (x.start.kind == "perturbed") {
+      auto& a = by_amplitude[x.start.amplitude];
+      ++a[0], same(x.E, one.E) ? ++a[1] : ++a[2];
+      a[3] += x.E < one.E && !same(x.E, one.E);
+    }
+  }
+  std::sort(minima.begin(), minima.end(), [](const auto& a, const auto& b) { return a.first->E < b.first->E; });
+  return minima;
+}
+
 }  // namespace
 
 std::string minima_markdown(const Table& m, const Tables& gs) {
@@ -66,29 +91,13 @@ std::string minima_markdown(const Table& m, const Tables& gs) {
   spread.header = {"network", "distinct minima", "Poisson's ratio range", "σ11 tot range [Pa]", "mean stretch range", "lowest energy from",
                    "one step above it"};
   basin.header = {"perturbation (of each node's shortest fibre)", "starts", "in the one-step minimum", "in another", "of them lower in energy"};
-  std::map<double, std::array<int, 4>> by_amplitude;  // starts, in the one-step minimum, in another, lower
+  Basins by_amplitude;
   double pm_ = 0, tm = 0, lm = 0;
   for (const auto& net : nets) {
     const auto& v = by[net];
     auto one = std::find_if(v.begin(), v.end(), [](const Run& x) { return x.start.kind == "one step"; });
     if (one == v.end()) throw InputError(m.source + ": network " + net + " has no one-step start");
-    // The distinct minima, lowest energy first, with the starts (by kind) that reached each.
-    // (the kinds in the order of the runs; the perturbations' amplitudes are in the last table)
-    std::vector<std::pair<const Run*, std::vector<std::pair<std::string, int>>>> minima;
-    for (const auto& x : v) {
-      auto it = std::find_if(minima.begin(), minima.end(), [&](const auto& y) { return same(x.E, y.first->E); });
-      if (it == minima.end()) it = minima.insert(minima.end(), {&x, {}});
-      auto& kinds = it->second;
-      auto k = std::find_if(kinds.begin(), kinds.end(), [&](const auto& y) { return y.first == x.start.kind; });
-      if (k == kinds.end()) k = kinds.insert(kinds.end(), {x.start.kind, 0});
-      ++k->second;
-      if (x.start.kind == "perturbed") {
-        auto& a = by_amplitude[x.start.amplitude];
-        ++a[0], same(x.E, one->E) ? ++a[1] : ++a[2];
-        a[3] += x.E < one->E && !same(x.E, one->E);
-      }
-    }
-    std::sort(minima.begin(), minima.end(), [](const auto& a, const auto& b) { return a.first->E < b.first->E; });
+    const auto minima = distinct_minima(v, *one, by_amplitude);
     int k = 0;
     for (const auto& [x, starts] : minima) {
       std::string from;

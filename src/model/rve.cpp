@@ -27,17 +27,26 @@ Rve::Rve(const Network& net, const FibreLaw& fibre, const MatrixLaw& matrix, int
       coord_[i][free_axis(0)] = {l2, net.X[i][free_axis(0)]};
       coord_[i][free_axis(1)] = {l3, net.X[i][free_axis(1)]};
     }
+  build_pattern();
+  build_slots();
+}
 
-  // The pattern: every (dof_r, dof_s) a fibre couples, Psi's block, and the whole diagonal,
-  // counted, filled and sorted column by column into compressed storage: a list of triplets
-  // would take several times the memory, and a one-solve process pays for fresh memory in page
-  // faults.
-  auto dof = [&](int f, int r) { const auto& fb = net.fibres[f]; return coord_[r < 3 ? fb.a : fb.b][r % 3].dof; };
+int Rve::fibre_dof(int f, int r) const {
+  const auto& fb = net_.fibres[f];
+  return coord_[r < 3 ? fb.a : fb.b][r % 3].dof;
+}
+
+// The pattern: every (dof_r, dof_s) a fibre couples, Psi's block, and the whole diagonal,
+// counted, filled and sorted column by column into compressed storage: a list of triplets
+// would take several times the memory, and a one-solve process pays for fresh memory in page
+// faults.
+void Rve::build_pattern() {
+  const int l2 = n_ - 2, l3 = n_ - 1;
   auto for_each_pair = [&](auto&& visit) {  // every (row, col) of the lower triangle, with repeats
-    for (int f = 0; f < net.size(); ++f)
+    for (int f = 0; f < net_.size(); ++f)
       for (int r = 0; r < 6; ++r)
         for (int s = 0; s < 6; ++s)
-          if (dof(f, r) >= 0 && dof(f, s) >= 0 && dof(f, r) >= dof(f, s)) visit(dof(f, r), dof(f, s));
+          if (fibre_dof(f, r) >= 0 && fibre_dof(f, s) >= 0 && fibre_dof(f, r) >= fibre_dof(f, s)) visit(fibre_dof(f, r), fibre_dof(f, s));
     for (int i = 0; i < n_; ++i) visit(i, i);
     visit(l3, l2);
   };
@@ -55,19 +64,26 @@ Rve::Rve(const Network& net, const FibreLaw& fibre, const MatrixLaw& matrix, int
   }
   std::vector<double> zeros(inner.size(), 0.0);
   pattern_ = Eigen::Map<const SparseMatrix>(n_, n_, static_cast<Eigen::Index>(inner.size()), outer.data(), inner.data(), zeros.data());
+}
 
+// Where each fibre's 6x6 block, the diagonal and Psi's block land among the pattern's values,
+// found once so that assembly adds without searching.
+void Rve::build_slots() {
+  const int l2 = n_ - 2, l3 = n_ - 1;
   auto slot = [&](int row, int col) {
     const int* begin = pattern_.innerIndexPtr() + pattern_.outerIndexPtr()[col];
     const int* end = pattern_.innerIndexPtr() + pattern_.outerIndexPtr()[col + 1];
     return static_cast<int>(std::lower_bound(begin, end, row) - pattern_.innerIndexPtr());
   };
-  slot_.resize(net.size());
-  l0_.resize(net.size());
-  for (int f = 0; f < net.size(); ++f) {
-    l0_[f] = net.rest_length(f);
+  slot_.resize(net_.size());
+  l0_.resize(net_.size());
+  for (int f = 0; f < net_.size(); ++f) {
+    l0_[f] = net_.rest_length(f);
     for (int r = 0; r < 6; ++r)
-      for (int s = 0; s < 6; ++s)
-        slot_[f][6 * r + s] = dof(f, r) >= 0 && dof(f, s) >= 0 && dof(f, r) >= dof(f, s) ? slot(dof(f, r), dof(f, s)) : -1;
+      for (int s = 0; s < 6; ++s) {
+        const int dr = fibre_dof(f, r), ds = fibre_dof(f, s);
+        slot_[f][6 * r + s] = dr >= 0 && ds >= 0 && dr >= ds ? slot(dr, ds) : -1;
+      }
   }
   diag_slot_.resize(n_);
   for (int i = 0; i < n_; ++i) diag_slot_[i] = slot(i, i);

@@ -113,6 +113,9 @@ class Rve {
   double coordinate(const Coord& c, const Eigen::VectorXd& q, double l1) const {
     return c.dof < 0 ? l1 * c.coeff : c.coeff * q[c.dof];
   }
+  int fibre_dof(int f, int r) const;  // the dof of coordinate r % 3 of fibre f's end r / 3 (-1: fixed)
+  void build_pattern();
+  void build_slots();
 
   Network net_;
   FibreLaw fibre_;

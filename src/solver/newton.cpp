@@ -87,6 +87,19 @@ Inertia certify(Factorisation& f, const SparseMatrix& H, const std::vector<int>&
 }
 
 // One Newton solve at a fixed lambda_1, from q. Mutates q and counters in res.
+// Why an answer at the rounding floor is not yet resolved: the smallest of the strain and the
+// lateral stretches (scale) against the least uncertainty u reached.
+std::string unresolved_reason(double l1, double scale, double u, double floor, double resolution) {
+  const double strain = std::abs(l1 - 1);
+  if (scale < strain)
+    return "the lateral stretches (down to " + brief(scale) + ") are below what the tolerance resolves: with the residual at its rounding floor (" +
+           brief(floor) + "), they are uncertain by " + brief(u) + ", " + brief(u / scale) + " of themselves (resolved: below " +
+           brief(resolution) + "), so J and the stresses are not determined";
+  return "the strain " + brief(l1 - 1) + " is below what the tolerance resolves: with the residual at its rounding floor (" + brief(floor) +
+         "), lambda_2 and lambda_3 are uncertain by " + brief(u) + ", " + brief(u / strain) + " of the strain (resolved: below " + brief(resolution) +
+         "); if that uncertainty does not change with the strain, a strain above about " + brief(u / resolution) + " resolves";
+}
+
 class Iteration {
  public:
   Iteration(const Rve& rve, const NewtonOptions& opt, NewtonResult& res)
@@ -120,14 +133,7 @@ class Iteration {
           // Newton's steps shrink u until rounding dominates, where it only fluctuates: a few
           // states without a new least u are at that limit.
           if (u < least_u) least_u = u, stalled = 0;
-          why = scale < strain
-                    ? "the lateral stretches (down to " + brief(scale) + ") are below what the tolerance resolves: with the residual at its rounding floor (" +
-                          brief(res_.floor) + "), they are uncertain by " + brief(least_u) + ", " + brief(least_u / scale) + " of themselves (resolved: below " +
-                          brief(c_.resolution) + "), so J and the stresses are not determined"
-                    : "the strain " + brief(l1 - 1) + " is below what the tolerance resolves: with the residual at its rounding floor (" +
-                          brief(res_.floor) + "), lambda_2 and lambda_3 are uncertain by " + brief(least_u) + ", " + brief(least_u / strain) +
-                          " of the strain (resolved: below " + brief(c_.resolution) + "); if that uncertainty does not change with the strain, a strain above about " +
-                          brief(least_u / c_.resolution) + " resolves";
+          why = unresolved_reason(l1, scale, least_u, res_.floor, c_.resolution);
           if (++stalled > c_.unresolved_stall) return Status::kUnresolved;
         } else if (res_.inertia.negative == 0) {
           return res_.energy = E, Status::kConverged;

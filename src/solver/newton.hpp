@@ -1,8 +1,9 @@
 // The equilibrium solver (doc/model.md 6): Newton's method on E(q) with a Levenberg-Marquardt
 // trust region, so that every accepted step descends on E.
 //
-// A step is d = -(H + mu S)^-1 g, S = mean|H_ii| I, factorised with Eigen's sparse LDL^T (AMD
-// ordering, symbolic analysis once per solve). mu is first raised until every pivot is
+// A step is d = -(H + mu S)^-1 g, S = mean|H_ii| I, factorised by the backend
+// factorisation.hpp chooses by size (Eigen's sparse LDL^T with AMD ordering, or CHOLMOD's
+// supernodal Cholesky; symbolic analysis once per solve). mu is first raised until every pivot is
 // positive, so that d descends; then the step is judged by rho = (E - E(q + d)) / m, with m
 // the reduction the quadratic model predicts: accepted if rho >= 1e-4 (then mu / 10 if
 // rho > 0.75, mu x 2 if rho < 0.25; mu -> 0 gives Newton's quadratic convergence); otherwise

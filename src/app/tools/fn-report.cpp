@@ -132,6 +132,8 @@ struct Command {
   std::function<Made(const Run&)> make;
 };
 
+// The commands, one entry each: a table rather than code, so it is as long as the list of
+// reports, and --help, the arity check and the dispatch all read it.
 const std::vector<Command>& commands() {
   static const std::vector<Command> all = {
       {"parameters", "", "the model's parameters: unit, default, range and why it ends there, source (Markdown)", {},
