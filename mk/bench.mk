@@ -3,11 +3,12 @@
 .PHONY: bench bench-process bench-load print-solve-flags print-net print-seeds print-prestretch print-groups print-group-labels print-nu-m
 BENCH_DENSITIES ?= 170 1700 17000
 BENCH_LOAD_DENSITY ?= 1000
+BENCH_BACKEND_DENSITIES ?= 120 400 800 1700
 STUDY_FIGURES += bench-scaling work-precision
 help.bench-scaling = time and memory per solve against the fibre count (make bench)
 help.work-precision = error against solve time, cold and warm (make bench)
-bench: $(TOOLS) $(PLUGIN) $(foreach s,$(SEEDS),$(OUT)/rve/s$(s)_$(NET).net) $(foreach d,$(BENCH_DENSITIES) $(BENCH_LOAD_DENSITY),$(OUT)/rve/s1_d$(d)_p$(PRESTRETCH).net)
-	BENCH_DENSITIES="$(BENCH_DENSITIES)" BENCH_LOAD_DENSITY=$(BENCH_LOAD_DENSITY) BENCH_BASE="$(BENCH_BASE)" pipeline/bench.sh $(OUT)
+bench: $(TOOLS) $(PLUGIN) $(foreach s,$(SEEDS),$(OUT)/rve/s$(s)_$(NET).net) $(foreach d,$(sort $(BENCH_DENSITIES) $(BENCH_LOAD_DENSITY) $(BENCH_BACKEND_DENSITIES)),$(OUT)/rve/s1_d$(d)_p$(PRESTRETCH).net)
+	BENCH_DENSITIES="$(BENCH_DENSITIES)" BENCH_BACKEND_DENSITIES="$(BENCH_BACKEND_DENSITIES)" BENCH_LOAD_DENSITY=$(BENCH_LOAD_DENSITY) BENCH_BASE="$(BENCH_BASE)" pipeline/bench.sh $(OUT)
 	mv $(OUT)/bench/bench.txt.tmp $(OUT)/bench/bench.txt
 	$(call plot,bench-scaling,bench-scaling,scaling='$(OUT)/bench/scaling.txt')
 	$(call plot,work-precision,work-precision,wp='$(OUT)/bench/work-precision.txt')

@@ -20,10 +20,10 @@ $(TAB)/groups-stats.txt: $(TAB)/groups.tsv $(BIN)/fn-stats
 
 # The sweep: every network x G x nu_m (data/sweep.txt). SWEEP_CHAIN=1 chains its solves along
 # nu_m: each (network, G) solved at the first nu_m from the stress-free reference, and at each next
-# nu_m from the previous one's equilibrium (fn-solve --initial): fewer Newton iterations, the same
-# answer to 1e-10 at G >= 110 Pa, but at G = 1 and 10 Pa some runs end in another minimum (with so
-# weak a matrix the minimum is not unique; doc/performance.md). The default is therefore the
-# paper's, every point from the reference (tests/pipeline/sweep_chain.sh).
+# nu_m from the previous one's equilibrium (fn-solve --initial): fewer Newton iterations and, at
+# the matrix groups' G, the same answer (to 1e-8, tests/pipeline/sweep_chain.sh). With a weaker
+# matrix the minimum need not be unique (doc/performance.md), so the default solves every point
+# from the reference, each independent of the others.
 SWEEP_CHAIN ?= 0
 $(eval $(call chain,chain,nu,$(SWEEP_NU)))
 SWEEP_DIR := $(if $(filter 1,$(SWEEP_CHAIN)),chain,sol)

@@ -23,8 +23,8 @@ rve-size: $(TAB)/rve-size.md $(TAB)/rve-size-fit.md $(TAB)/rve-size-calibration.
 $(eval $(call summarize,$(TAB)/rve-size.tsv,$(RVE_SIZE_SOLS)))
 $(TAB)/rve-size-grid.txt: $(TAB)/rve-size.tsv $(BIN)/fn-stats
 	$(BIN)/fn-stats --input $< --output $@ --grid seed_density,G_Pa --columns $(RVE_COLUMNS)
-$(TAB)/rve-size-fit.txt: $(TAB)/rve-size-grid.txt data/groups.txt $(BIN)/fn-report
-	$(REPORT) size-fit $< --groups data/groups.txt --output $@
+$(TAB)/rve-size-fit.txt: $(TAB)/rve-size-grid.txt data/groups.txt data/calibration.txt $(BIN)/fn-report
+	$(REPORT) size-fit $< --groups data/groups.txt --recorded data/calibration.txt --output $@
 $(TAB)/rve-size.md: $(TAB)/rve-size-grid.txt data/groups.txt $(BIN)/fn-report
 	$(REPORT) size $< --groups data/groups.txt --output $@
 $(TAB)/rve-size-fit.md: $(TAB)/rve-size-fit.txt $(BIN)/fn-report

@@ -1,5 +1,5 @@
 #!/bin/bash
-# make bench: the benchmark tables (README, "Speed"). Prints them and writes OUT/bench/bench.txt.
+# make bench: the benchmark tables (doc/performance.md). Prints them and writes OUT/bench/bench.txt.
 #  1. per-solve wall time of the paper's group runs (BENCH_REPS repetitions each): median, min,
 #     max per group, Newton iterations, and the share of time in assembly and factorisation;
 #     the same solves with the baseline linear solver (Jacobi-PCG), and the ratio;
@@ -8,6 +8,8 @@
 #     exponent of time against fibres; the baseline where it finishes within BENCH_PCG_LIMIT s;
 #  4. the CHOLMOD backend's orderings (AMD, METIS, CHOLMOD's nested dissection) side by side at
 #     1e4 fibres (NoAg, HiAg) and 1e5 (HiAg): time, factorisation time, fill, flops, memory;
+# 4b. the two factorisation backends (Eigen's LDL^T, CHOLMOD) on the same solves at the sizes of
+#     BENCH_BACKEND_DENSITIES, around fn-solve's crossover (choose_backend): time, best of 3;
 #  5. work-precision on measured seconds: the 15 group runs at each tolerance (cold) and the
 #     LoAg and HiAg runs started from their nu_m = 0.05 neighbour's equilibrium (warm), R
 #     repetitions; errors against the runs at 5e-12 (figures/work-precision.png);
@@ -38,8 +40,8 @@ fi
 FLAGS=$(make -s print-solve-flags)
 # The groups (data/groups.txt, "label:G" in order of G) and their nu_m; the first has no matrix,
 # the last the stiffest; the scaling and orderings take those two, the warm starts the matrix groups.
-GROUPS=$(make -s print-groups) NU_M=$(make -s print-nu-m)
-BARE=${GROUPS%% *} STIFFEST=${GROUPS##* } MATRIX=${GROUPS#* }
+GROUP_LIST=$(make -s print-groups) NU_M=$(make -s print-nu-m)
+BARE=${GROUP_LIST%% *} STIFFEST=${GROUP_LIST##* } MATRIX=${GROUP_LIST#* }
 NET=$(make -s print-net)
 SEEDS=$(make -s print-seeds)
 # ---- 1b. the whole process, as make runs it ------------------------------------------------------
@@ -52,7 +54,7 @@ process_times() {
   chain=$(ldconfig -p | awk '/libcholmod\.so\./ { print $NF; exit }')
   : >"$W/process.txt"
   for rep in $(seq 1 "$R"); do
-    for g in $GROUPS; do
+    for g in $GROUP_LIST; do
       for s in $SEEDS; do
         for mode in plugin linked ${BASE:+before}; do
           local pre=() solver=$BIN/fn-solve
@@ -125,7 +127,7 @@ echo
 # ours, the PCG baseline, and with BENCH_BASE the same LDL^T solves by that revision's fn-solve.
 SOLVERS="ldlt pcg${BASE:+ before}"
 for rep in $(seq 1 "$R"); do
-  for g in $GROUPS; do
+  for g in $GROUP_LIST; do
     for s in $SEEDS; do
       for solver in $SOLVERS; do
         bin=$BIN/fn-solve ls=$solver
@@ -221,6 +223,34 @@ for run in ${BENCH_ORDERING_RUNS:-1700:$BARE 1700:$STIFFEST 17000:$STIFFEST}; do
 done
 echo
 
+# ---- 4b. backends ---------------------------------------------------------------------------------
+# fn-solve --factorisation auto takes the LDL^T below a size and CHOLMOD above it: both on the same
+# solves around that size, each the best of 3 (the least disturbed by the machine's other load).
+best_time() {  # best_time SOL ARGS...: the least time_solve_s of 3 solves
+  local sol=$1 b=
+  shift
+  for _ in 1 2 3; do
+    timeout "$LIMIT" $BIN/fn-solve "$@" --output "$sol" >/dev/null 2>&1 || { echo -; return; }
+    b=$(awk -v t="$(field time_solve_s "$sol")" -v b="$b" 'BEGIN { print (b == "" || t < b) ? t : b }')
+  done
+  printf "%.4f" "$b"
+}
+echo "## 4b. the two backends on the same solves (network 1, fn-solve --factorisation ldlt | cholmod; best of 3); auto: the one fn-solve chooses by size"
+echo "density fibres   dofs group  ldlt_s     cholmod_s  ldlt/cholmod  auto"
+for d in ${BENCH_BACKEND_DENSITIES:-120 400 800 1700}; do
+  rve=$OUT/rve/s1_d${d}_p$(make -s print-prestretch).net
+  for g in $BARE $STIFFEST; do
+    args=(--network "$rve" $FLAGS --G "${g#*:}" --nu-m "$NU_M")
+    tl=$(best_time "$W/solves/backend_d${d}_${g%:*}_ldlt.sol" "${args[@]}" --factorisation ldlt)
+    tc=$(best_time "$W/solves/backend_d${d}_${g%:*}_cholmod.sol" "${args[@]}" --factorisation cholmod)
+    $BIN/fn-solve "${args[@]}" --output "$W/solves/backend_d${d}_${g%:*}_auto.sol" >/dev/null 2>&1 || true
+    sol=$W/solves/backend_d${d}_${g%:*}_auto.sol
+    ratio=$(awk -v a="$tl" -v b="$tc" 'BEGIN { if (a == "-" || b == "-" || b == 0) print "-"; else printf "%.2f", a / b }')
+    printf "%7s %6s %6s %-5s  %-9s  %-9s  %-12s  %s\n" "$d" "$(field fibres "$sol")" "$(field dofs "$sol")" "${g%:*}" "$tl" "$tc" "$ratio" "$(field factorisation "$sol")"
+  done
+done
+echo
+
 # ---- 5. work-precision on measured seconds --------------------------------------------------------
 TOLS=${BENCH_TOLS:-1e-2 1e-3 1e-4 1e-5 1e-6 1e-7 1e-8 1e-10}
 REF=5e-12
@@ -233,7 +263,7 @@ done
 for rep in $(seq 1 "$R"); do
   rm -f "$W"/wp/r_*.sol
   for t in $TOLS $REF; do
-    for g in $GROUPS; do
+    for g in $GROUP_LIST; do
       for s in $SEEDS; do
         stem=s${s}_${NET}_G${g#*:}_nu$NU_M
         $BIN/fn-solve --network "$OUT/rve/s${s}_$NET.net" $FLAGS --G "${g#*:}" --nu-m "$NU_M" --tol "$t" --output "$W/wp/r_${stem}_c$t.sol"

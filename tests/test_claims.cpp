@@ -68,7 +68,7 @@ TEST(Claims, CalibrationTargetsAndInputsAreNotReproductions) {
   EXPECT_EQ(find(ok, "fibres per network").verdict, Verdict::calibrated);
   EXPECT_EQ(find(ok, "NoAg RVE Poisson's ratio").verdict, Verdict::calibrated);
   EXPECT_EQ(find(ok, "networks per group").verdict, Verdict::input);
-  EXPECT_EQ(find(ok, "RVE side / volume").verdict, Verdict::calibrated);  // from the calibrated network's fibre length
+  EXPECT_EQ(find(ok, "RVE side / volume").verdict, Verdict::implied);  // computed from the calibrated network's fibre length
   // A target the calibration missed, or an input the study does not have, is a failure.
   const auto off = compare(paper, Evidence{runs(2000, 40), st, std::nullopt, std::nullopt, design()});
   EXPECT_EQ(find(off, "fibres per network").verdict, Verdict::fails);
@@ -77,7 +77,7 @@ TEST(Claims, CalibrationTargetsAndInputsAreNotReproductions) {
   EXPECT_EQ(find(strict, "NoAg RVE Poisson's ratio").verdict, Verdict::fails);
   // The count keeps them apart from the reproductions.
   const std::string md = claims_markdown(ok);
-  EXPECT_NE(md.find("1 input, 3 calibration targets and 0 rows by construction agree without testing the model; 1 row compares what is "
+  EXPECT_NE(md.find("1 input, 2 calibration targets and 1 row by construction agree without testing the model; 1 row compares what is "
                     "not the model's (run time). Of the 13 reproductions"),
             std::string::npos)
       << md;

@@ -196,7 +196,7 @@ std::string size_grid(double a, double b, double sd) {
 
 TEST(Report, SizeFitRecoversAnExactLimitAndJudgesTheLastChange) {
   const std::map<double, std::string> names = {{0, "NoAg"}};
-  const Tables t = size_fit_tables(parse_table("g", size_grid(4, -10, 0.05), "stats"), names);
+  const Tables t = size_fit_tables(parse_table("g", size_grid(4, -10, 0.05), "stats"), names, 1000.0 / 6);
   const Table& f = t.block("fits");
   ASSERT_EQ(f.rows.size(), 2u);  // poisson: limit and log (the grid has no other variable)
   EXPECT_EQ(f.at(0, "model"), "limit");
@@ -210,11 +210,16 @@ TEST(Report, SizeFitRecoversAnExactLimitAndJudgesTheLastChange) {
   const Table& c = t.block("curves");
   EXPECT_NEAR(c.number(0, "value"), 4 - 10 / 5.0, 1e-12);  // at the smallest size, n = 125
   // A small spread: converged when the change is within it.
-  const Tables u = size_fit_tables(parse_table("g", size_grid(4, -10, 1), "stats"), names);
+  const Tables u = size_fit_tables(parse_table("g", size_grid(4, -10, 1), "stats"), names, 1000.0 / 6);
   EXPECT_EQ(u.block("fits").at(0, "converged"), "yes");
   EXPECT_NE(size_fit_markdown(u).find("| NoAg | poisson | 4 | 4.000 ± "), std::string::npos);
   // No spread to weight by, or too few sizes: refused.
-  EXPECT_THROW(size_fit_tables(parse_table("g", size_grid(4, -10, 0), "stats"), names), InputError);
+  EXPECT_THROW(size_fit_tables(parse_table("g", size_grid(4, -10, 0), "stats"), names, 1000.0 / 6), InputError);
+  // The calibrated size against the limit: at n = 1000, 4 - 10/10 = 3, a - 1 over the half-width 0.062.
+  EXPECT_NEAR(f.number(0, "mean_ref") - f.number(0, "a"), -1, 1e-11);
+  EXPECT_NE(size_fit_markdown(t).find(strf("| %.1f (at 1000 fibres) |", -1 / (0.05 * 1.24))), std::string::npos) << size_fit_markdown(t);
+  // A calibrated density that is not among the sizes: refused.
+  EXPECT_THROW(size_fit_tables(parse_table("g", size_grid(4, -10, 0.05), "stats"), names, 120), InputError);
 }
 
 TEST(Report, SizeCalibrationInterpolatesThePrestretchOfTheTarget) {
@@ -259,4 +264,14 @@ TEST(Report, MarkdownCellsCannotForgeColumnsOrRows) {
   const std::string s = md.str();
   EXPECT_EQ(std::count(s.begin(), s.end(), '\n'), 3) << s;
   EXPECT_NE(s.find("no descent \\| forged \\| \\| row \\| x \\|"), std::string::npos) << s;
+}
+
+// A value that rounds to zero from below is printed as zero; a negative number, a range and a
+// hyphenated word keep their '-'.
+TEST(Report, MarkdownPrintsNoNegativeZero) {
+  fibnet::Markdown md;
+  md.header = {"a", "b", "c", "d"};
+  md.rows = {{"-0.0 ± 0.0", "-0", "-0.01, -0.000e+00", "1-0.0, one-step, x -0.5, -0.0e-3"}};
+  const std::string s = md.str();
+  EXPECT_NE(s.find("| 0.0 ± 0.0 | 0 | -0.01, -0.000e+00 | 1-0.0, one-step, x -0.5, -0.0e-3 |"), std::string::npos) << s;
 }

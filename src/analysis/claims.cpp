@@ -153,7 +153,8 @@ void side(const Context& x, Claim& c) {
   for (double a : s) v.push_back(a * a * a);
   const double target = x.P.get("rve_side_um");
   c.ours = strf("%.2f um / %.0f um^3", mean(s), mean(v));
-  c.verdict = met(std::abs(mean(s) - target) <= x.P.get("claim.side.rel_tol") * target, Verdict::calibrated);
+  // Not a target of make calibrate: the side is computed from the calibrated network (model.md 3).
+  c.verdict = met(std::abs(mean(s) - target) <= x.P.get("claim.side.rel_tol") * target, Verdict::implied);
   c.note = "follows from the inputs (c, rho, r) and the calibrated network's fibre length: s = sqrt(A L / phi), doc/model.md 3";
 }
 
@@ -397,7 +398,9 @@ void pressurised(const Context& x, Claim& c) {
   c.verdict = verdict(ok && n == cells && v == cells);
   c.note = strf("p = -tr(sigma^nfm) / 3, the mean stress; p_vol = (G / J)(J^(-2 beta) - 1), Eq. 3's part that resists the volume change "
                 "(doc/model.md 6; out/tables/pressure.md). Both are positive only where the RVE loses volume: %s's matrix is dilated "
-                "(J = %.3f), its pressure negative. The matrix does resist the lateral contraction everywhere (next row)",
+                "(J = %.3f), its pressure negative. The matrix does resist the lateral contraction everywhere (next row). The paper does not say "
+                "which split of Eq. 3 it calls the pressure: in the split (G / J) B - (G / J) J^(-2 beta) I the second term is positive "
+                "whatever the deformation, and under that reading the row would hold trivially",
                 matrix.back().c_str(), x.stat("J", matrix.back()));
 }
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <regex>
 
 #include "error.hpp"
 #include "parameters.hpp"
@@ -14,7 +15,9 @@ namespace {
 std::string cell(const std::string& c) {
   std::string s;
   for (char ch : c) s += ch == '|' ? std::string("\\|") : ch == '\n' || ch == '\r' ? std::string(" ") : std::string(1, ch);
-  return s;
+  // A mean that rounds to zero from below is zero, not "-0.0": the sign of a rounding error.
+  static const std::regex negative_zero(R"((^|[^\w.])-(0(\.0+)?)(?![\d.eE]))");
+  return std::regex_replace(s, negative_zero, "$1$2");
 }
 }  // namespace
 

@@ -41,13 +41,13 @@ std::string group_name(const std::map<double, std::string>& names, double G) {
 }  // namespace
 
 
-Tables size_fit_tables(const Table& g, const std::map<double, std::string>& names) {
+Tables size_fit_tables(const Table& g, const std::map<double, std::string>& names, double reference_density) {
   Tables out;
   Table fits, curves;
   fits.name = "fits";
   fits.title = "y = a + b x over the sizes, x = n^(-1/3) (limit) or ln n (log), weighted by 1/SE^2";
   fits.columns = {"group", "G_Pa", "variable", "model", "sizes", "a", "se_a", "b", "se_b", "chi2_dof", "fibres_last", "mean_last", "change_last",
-                  "ci95_change_last", "converged"};
+                  "ci95_change_last", "converged", "fibres_ref", "mean_ref", "ci95_ref"};
   curves.name = "curves";
   curves.title = "each fit sampled over the sizes";
   curves.columns = {"group", "G_Pa", "variable", "model", "fibres", "value"};
@@ -68,6 +68,8 @@ Tables size_fit_tables(const Table& g, const std::map<double, std::string>& name
         n.push_back(g.number(r, "mean_fibres")), y.push_back(g.number(r, "mean_" + v)), w.push_back(k / (sd * sd));
       }
       if (n.size() < 3) throw InputError(g.source + ": " + name + ": fewer than 3 sizes, nothing to fit a trend to");
+      const auto ref = std::find_if(rows.begin(), rows.end(), [&](size_t r) { return g.number(r, "seed_density") == reference_density; });
+      if (ref == rows.end()) throw InputError(g.source + ": " + name + ": no size at the calibrated seed density " + fmt(reference_density));
       const size_t L = rows.size() - 1;
       const double change = y[L] - y[L - 1];
       const double ci = std::hypot(g.number(rows[L], "ci95_half_" + v), g.number(rows[L - 1], "ci95_half_" + v));
@@ -79,7 +81,8 @@ Tables size_fit_tables(const Table& g, const std::map<double, std::string>& name
         gsl_fit_wlinear(x.data(), 1, w.data(), 1, y.data(), 1, x.size(), &a, &b, &c00, &c01, &c11, &chisq);
         fits.rows.push_back({name, fmt(G), v, model, std::to_string(n.size()), fmt(a), fmt(std::sqrt(c00)), fmt(b), fmt(std::sqrt(c11)),
                              fmt(chisq / static_cast<double>(n.size() - 2)), fmt(n[L]), fmt(y[L]), fmt(change), fmt(ci),
-                             std::abs(change) <= ci ? "yes" : "no"});
+                             std::abs(change) <= ci ? "yes" : "no", g.at(*ref, "mean_fibres"), g.at(*ref, "mean_" + v),
+                             g.at(*ref, "ci95_half_" + v)});
         const int samples = 40;
         for (int i = 0; i <= samples; ++i) {
           const double f = n.front() * std::pow(n.back() / n.front(), static_cast<double>(i) / samples);
@@ -97,7 +100,7 @@ std::string size_fit_markdown(const Tables& t) {
   const Table& f = t.block("fits");
   Markdown md;
   md.header = {"group", "variable", "sizes", "limit a + b n^(-1/3): a", "χ²/dof", "log a + b ln n: b (per e-fold of n)", "χ²/dof",
-               "change between the two largest sizes", "converged"};
+               "change between the two largest sizes", "converged", "at the calibrated size: mean − a, in CI half-widths"};
   for (size_t r = 0; r + 1 < f.rows.size(); r += 2) {
     if (f.at(r, "model") != "limit" || f.at(r + 1, "model") != "log") throw InputError(f.source + ": the fits are not in limit, log pairs");
     const bool pct = f.at(r, "variable") == "nfm_share";
@@ -107,7 +110,8 @@ std::string size_fit_markdown(const Tables& t) {
                        strf("%.2g", f.number(r, "chi2_dof")), pm(k * f.number(r + 1, "b"), k * f.number(r + 1, "se_b"), fm),
                        strf("%.2g", f.number(r + 1, "chi2_dof")),
                        pm(k * f.number(r, "change_last"), k * f.number(r, "ci95_change_last"), fm) + strf(" (at %.0f fibres)", f.number(r, "fibres_last")),
-                       f.at(r, "converged")});
+                       f.at(r, "converged"),
+                       strf("%.1f (at %.0f fibres)", (f.number(r, "mean_ref") - f.number(r, "a")) / f.number(r, "ci95_ref"), f.number(r, "fibres_ref"))});
   }
   return md.str();
 }

@@ -15,9 +15,11 @@ std::string size_markdown(const Table& grid, const std::map<double, std::string>
 // layer of an RVE whose surface-to-volume ratio falls as n^(-1/3), with a the large-RVE limit;
 // "log", y = a + b ln n, a drift that has no limit. Block "fits": the coefficients, their
 // standard errors, chi^2 per degree of freedom, and the change between the two largest sizes
-// with its 95% half-width (converged: the change within it). Block "curves": each fit sampled
+// with its 95% half-width (converged: the change within it), and at the calibrated size (seed
+// density `reference_density`, the study's own size) the mean and its half-width: how far the
+// study's size sits from the limit a, in its between-network CI. Block "curves": each fit sampled
 // over the sizes, for the figure.
-Tables size_fit_tables(const Table& grid, const std::map<double, std::string>& group_names);
+Tables size_fit_tables(const Table& grid, const std::map<double, std::string>& group_names, double reference_density);
 std::string size_fit_markdown(const Tables& fits);  // the fits block, a row per group and variable
 // make rve-size: the calibration redone at each size of a grid over seed_density, prestretch
 // and G_Pa: per size and prestretch the NoAg Poisson's ratio and the matrix groups' shares of

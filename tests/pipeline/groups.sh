@@ -8,10 +8,7 @@
 # Usage: groups.sh REPO_ROOT
 set -eu
 ROOT=$1
-BIN=$ROOT/build/bin
-W=$(mktemp -d)
-trap 'rm -rf "$W"' EXIT
-value() { awk -v k="$1" '$1 == k && $2 == "=" { print $3 }' "$ROOT/data/calibration.txt"; }
+. "$(dirname "$0")/repo.sh"
 s=$(awk '!/^#/ && NF { print $1; exit }' "$ROOT/data/seeds.txt")
 "$BIN/fn-generate" --seed "$s" --density "$(value seed_density)" --points "$W/p.pts" --output "$W/raw.net"
 "$BIN/fn-prestretch" --input "$W/raw.net" --stretch "$(value prestretch)" --output "$W/rve.net"

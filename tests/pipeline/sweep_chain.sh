@@ -2,8 +2,8 @@
 # make sweep SWEEP_CHAIN=1 (the solves chained along nu_m, each started from the previous
 # equilibrium) gives the cold sweep's answer where the matrix makes the minimum unique: every
 # sweep mean at G >= 110 Pa agrees to 1e-8 relative (reduced: 2 networks, 3 x 3 points), with
-# fewer Newton iterations. (At G = 1 and 10 Pa the full sweep has runs that end in another
-# minimum when chained: not checked here, and why the default stays cold; Makefile.)
+# fewer Newton iterations. (Below the matrix groups' G a chained run may end in another minimum:
+# not checked here, and why the default stays cold; mk/paper.mk.)
 # Usage: sweep_chain.sh REPO_ROOT
 set -eu
 ROOT=$1

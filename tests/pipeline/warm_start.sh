@@ -7,10 +7,7 @@
 # Usage: warm_start.sh REPO_ROOT
 set -eu
 ROOT=$1
-BIN=$ROOT/build/bin
-W=$(mktemp -d)
-trap 'rm -rf "$W"' EXIT
-value() { awk -v k="$1" '$1 == k && $2 == "=" { print $3 }' "$ROOT/data/calibration.txt"; }
+. "$(dirname "$0")/repo.sh"
 density=$(value seed_density) p=$(value prestretch)
 status=0 n=0 cold_it=0 warm_it=0
 for s in $(awk '!/^#/ && NF { print $1 }' "$ROOT/data/seeds.txt"); do

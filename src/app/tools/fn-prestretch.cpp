@@ -13,9 +13,12 @@ using namespace fibnet;
 int main(int argc, char** argv) {
   Tool tool("fn-prestretch", "--input RAW.net (--stretch P | --omega11 W) --output RVE.net",
             "Stretches the raw network by diag(P,1,1), clips it to the RVE [-1/2,1/2]^3, keeps the\n"
-            "largest connected component, prunes dangling ends, merges near-duplicate nodes and drops\n"
-            "zero-length and duplicate fibres. With --omega11, P is found by bisection so that the\n"
-            "clipped network's length-weighted orientation tensor has Omega_11 = W.");
+            "largest connected component, merges near-duplicate nodes and drops zero-length and\n"
+            "duplicate fibres, and prunes every part that carries no load: dangling ends and, more\n"
+            "generally, each part that reaches the faces through one node only (the biconnected\n"
+            "components that do not hold the faces; doc/model.md 2). With --omega11, P is found by\n"
+            "bisection so that the clipped network's length-weighted orientation tensor has\n"
+            "Omega_11 = W.");
   tool.options.add_options()
       ("input,i", po::value<std::string>()->required(), "the raw network (fn-generate)")
       ("stretch", real("stretch", {1, 100}), "prestretch p along the 1-axis, in [1, 100]")

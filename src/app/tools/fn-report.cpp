@@ -167,8 +167,11 @@ const std::vector<Command>& commands() {
       {"minima", "MINIMA_SUMMARY GROUP_STATS", "the NoAg minima per network and their spread (Markdown)", {},
        [](const Run& r) { return text(minima_markdown(r.table(0, "summary"), r.tables(1))); }},
       {"size", "SIZE_GRID", "the RVE-size study (Markdown; --groups)", {"groups"}, [](const Run& r) { return text(size_markdown(r.table(0), r.group_names())); }},
-      {"size-fit", "SIZE_GRID", "make rve-size: the trend in the fibre count fitted per group and variable (table; --groups)", {"groups"},
-       [](const Run& r) { return Made{"", size_fit_tables(r.table(0), r.group_names()), "size-fit"}; }},
+      {"size-fit", "SIZE_GRID", "make rve-size: the trend in the fibre count fitted per group and variable, and the calibrated size against it (table; --groups, --recorded)",
+       {"groups", "recorded"},
+       [](const Run& r) {
+         return Made{"", size_fit_tables(r.table(0), r.group_names(), read_values(r.path("recorded")).get("seed_density")), "size-fit"};
+       }},
       {"size-trend", "SIZE_FITS", "make rve-size: the fits, a row per group and variable (Markdown)", {},
        [](const Run& r) { return text(size_fit_markdown(r.tables(0, "size-fit"))); }},
       {"size-calibration", "CALIBRATION_GRID", "make rve-size: per size, the prestretch that gives the target NoAg Poisson's ratio (Markdown; --groups, --recorded)",
