@@ -13,6 +13,9 @@ GROUP_FIBS := $(GROUP_SOLS:.sol=.fib)
 GROUP_COLUMNS := poisson,J,sigma_col_11_Pa,sigma_nfm_11_Pa,sigma_tot_11_Pa,nfm_share,mean_fibre_stretch
 GROUP_COLUMNS := $(GROUP_COLUMNS),sigmaV0_col_11_Pa,sigmaV0_nfm_11_Pa,sigmaV0_tot_11_Pa,pressure_nfm_Pa,pressure_vol_nfm_Pa
 GROUP_COLUMNS := $(GROUP_COLUMNS),sigma_nfm_22_Pa,sigma_nfm_33_Pa,sigma_col_lateral_Pa,poisson_log,poisson_green
+# ... and the kinematics against the affine motion, the orientation before and after (model.md 6)
+GROUP_COLUMNS := $(GROUP_COLUMNS),mean_fibre_stretch_weighted,affine_mean_fibre_stretch,compression_fraction
+GROUP_COLUMNS := $(GROUP_COLUMNS),affine_compression_fraction,non_affinity,omega_reference_11,omega_deformed_11
 groups: $(TAB)/groups.tsv $(TAB)/groups-stats.txt
 $(eval $(call summarize,$(TAB)/groups.tsv,$(GROUP_SOLS)))
 $(TAB)/groups-stats.txt: $(TAB)/groups.tsv $(BIN)/fn-stats
@@ -33,6 +36,7 @@ SWEEP_SOLS := $(foreach s,$(SEEDS),$(foreach G,$(SWEEP_G),$(foreach nu,$(SWEEP_N
 SWEEP_COLUMNS := sigma_nfm_11_Pa,sigma_col_11_Pa,sigma_tot_11_Pa,poisson,mean_fibre_stretch,J
 SWEEP_COLUMNS := $(SWEEP_COLUMNS),sigmaV0_nfm_11_Pa,sigmaV0_col_11_Pa,sigmaV0_tot_11_Pa,pressure_nfm_Pa,pressure_vol_nfm_Pa,sigma_nfm_22_Pa
 SWEEP_COLUMNS := $(SWEEP_COLUMNS),sigma_nfm_33_Pa,sigma_col_lateral_Pa,poisson_log,poisson_green,lambda1
+SWEEP_COLUMNS := $(SWEEP_COLUMNS),non_affinity,affine_mean_fibre_stretch,omega_reference_11,omega_deformed_11
 sweep: $(TAB)/sweep.tsv $(TAB)/sweep-grid.txt $(TAB)/sweep-stats.txt
 $(eval $(call summarize,$(TAB)/sweep.tsv,$(SWEEP_SOLS)))
 $(TAB)/sweep-grid.txt: $(TAB)/sweep.tsv $(BIN)/fn-stats
@@ -46,7 +50,7 @@ solves: $(SOLVES)
 # ---- figures (gnuplot; PNG for the README, SVG as the vector format) ---------------------------
 # Figs. 6-8 zoom on G up to the softer matrix group's (the paper's G <= 110 Pa panels).
 FIG6_ZOOM_G = $(group_G.$(word 2,$(GROUPS)))
-FIGURES := fig1b fig3 fig4 fig5 fig6 fig6-v0 fig7 pressure
+FIGURES := fig1b fig3 fig4 fig5 fig6 fig6-v0 fig7 pressure kinematics
 figures: $(foreach f,$(FIGURES),$(FIG)/$(f).png)
 FIG4_FIBS := $(foreach g,$(GROUPS),$(OUT)/fib/$(call group_stem,$(g),$(FIRST)).fib)
 fibs_of = $(foreach s,$(SEEDS),$(OUT)/fib/$(call group_stem,$(1),$(s)).fib)
@@ -59,6 +63,7 @@ help.fig6 = stresses over (G, nu_m): the $(words $(SWEEP_SOLS)) sweep solves
 help.fig6-v0 = the same per reference volume: the $(words $(SWEEP_SOLS)) sweep solves
 help.fig7 = Poisson's ratio and fibre stretch over (G, nu_m): the $(words $(SWEEP_SOLS)) sweep solves
 help.pressure = the matrix's pressure and the network's lateral stress (Fig. 8): the $(words $(SWEEP_SOLS)) sweep solves
+help.kinematics = the network against the affine motion, and the reorientation: the $(words $(GROUP_SOLS)) group solves and the $(words $(SWEEP_SOLS)) sweep solves
 
 # The tables each figure plots: committed in figures/data/ (make figure-data, on purpose when a
 # result changes), against which make verify compares a regenerated study.
@@ -70,6 +75,7 @@ plots.fig6 = $(TAB)/sweep-grid.txt
 plots.fig6-v0 = $(TAB)/sweep-grid.txt
 plots.fig7 = $(TAB)/sweep-grid.txt $(TAB)/sweep.tsv $(TAB)/sweep-stats.txt
 plots.pressure = $(TAB)/sweep-grid.txt
+plots.kinematics = $(GROUP_FIBS) $(TAB)/sweep-grid.txt
 FIGURE_DATA = $(sort $(foreach f,$(FIGURES),$(plots.$(f))))
 .PHONY: figure-data print-figure-data
 figure-data: $(FIGURE_DATA)
@@ -105,9 +111,14 @@ $(FIG)/fig7.png $(FIG)/fig7.svg &: figures/fig7.gp figures/common.gp $(TAB)/swee
 $(FIG)/pressure.png $(FIG)/pressure.svg &: figures/pressure.gp figures/common.gp $(TAB)/sweep-grid.txt
 	$(call plot,pressure,pressure,grid='$(TAB)/sweep-grid.txt'; zoom=$(FIG6_ZOOM_G))
 
+# The network against the affine motion (fibre-stretch distributions per group), and how far the
+# fibres turn towards the load over the sweep (model.md 6).
+$(FIG)/kinematics.png $(FIG)/kinematics.svg &: figures/kinematics.gp figures/common.gp $(GROUP_FIBS) $(call inputs,kinematics,$(GROUP_FIBS)) $(TAB)/sweep-grid.txt
+	$(call plot,kinematics,kinematics,grid='$(TAB)/sweep-grid.txt'; $(foreach i,1 2 3,fibs$(i)='$(call fibs_of,$(word $(i),$(GROUPS)))';))
+
 # ---- tables for the README ---------------------------------------------------------------------
 # (make verify compares each with its block in README.md or doc/*.md: make print-tables)
-TABLES := $(TAB)/groups.md $(TAB)/pressure.md $(TAB)/stats.md $(TAB)/sweep.md $(TAB)/comparison.md $(TAB)/parameters.md
+TABLES := $(TAB)/groups.md $(TAB)/pressure.md $(TAB)/kinematics.md $(TAB)/stats.md $(TAB)/sweep.md $(TAB)/comparison.md $(TAB)/parameters.md
 tables: $(TABLES)
 .PHONY: print-tables
 print-tables:
@@ -119,6 +130,8 @@ $(TAB)/groups.md: $(TAB)/groups-stats.txt $(BIN)/fn-report
 	$(REPORT) groups $< --output $@
 $(TAB)/pressure.md: $(TAB)/groups-stats.txt $(BIN)/fn-report
 	$(REPORT) pressure $< --output $@
+$(TAB)/kinematics.md: $(TAB)/groups-stats.txt $(BIN)/fn-report
+	$(REPORT) kinematics $< --output $@
 $(TAB)/stats.md: $(TAB)/groups-stats.txt $(BIN)/fn-report
 	$(REPORT) tests $< --output $@
 $(TAB)/sweep.md: $(TAB)/sweep-grid.txt $(BIN)/fn-report

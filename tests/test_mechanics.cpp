@@ -69,6 +69,46 @@ TEST(Mechanics, MatrixReducesLateralContractionAndRaisesFibreStretch) {
   }
 }
 
+// The kinematics against the affine motion (stress.hpp): at the affine state they coincide with
+// the network's and the non-affinity is 0; at equilibrium they differ, the orientation turns
+// towards the load, and each measure follows its definition computed here independently.
+TEST(Mechanics, AffineKinematicsAndReorientation) {
+  const Network net = paper_like();
+  const Rve rve(net, FibreLaw{3.8}, MatrixLaw(1.8, 0.1));
+  const Measures a = measure(rve, rve.affine_state(1.1, 0.97, 0.95), 1.1);
+  EXPECT_EQ(a.non_affinity, 0.0);
+  EXPECT_NEAR(a.affine_stretch, a.mean_stretch, 1e-14);
+  EXPECT_EQ(a.affine_compression, a.compression);
+  // At rest the deformed orientation is the reference one, a trace-1 tensor.
+  const Measures rest = measure(rve, rve.affine_state(1, 1, 1), 1);
+  EXPECT_LT((rest.omega_deformed - rest.omega_reference).cwiseAbs().maxCoeff(), 1e-15);
+  EXPECT_NEAR(rest.omega_reference.trace(), 1, 1e-14);
+  EXPECT_EQ(rest.weighted_stretch, 1.0);
+
+  const NewtonResult r = solve(rve, 1.1, NewtonOptions{});
+  ASSERT_TRUE(r.converged()) << r.reason;
+  const Measures m = measure(rve, r.q, 1.1);
+  const auto x = rve.positions(r.q, 1.1);
+  double weighted = 0, affine = 0, L = 0, off = 0;
+  int interior = 0, squeezed = 0;
+  for (int f = 0; f < net.size(); ++f) {
+    const Eigen::Vector3d D = net.X[net.fibres[f].b] - net.X[net.fibres[f].a];
+    const Eigen::Vector3d d = x[net.fibres[f].b] - x[net.fibres[f].a];
+    const double s = Eigen::Vector3d(m.lambda[0] * D[0], m.lambda[1] * D[1], m.lambda[2] * D[2]).norm() / D.norm();
+    weighted += d.norm(), L += D.norm(), affine += s, squeezed += s < 1;
+  }
+  for (int i = 0; i < net.nodes(); ++i)
+    if (!net.boundary(i)) off += (x[i] - Eigen::Vector3d(m.lambda[0] * net.X[i][0], m.lambda[1] * net.X[i][1], m.lambda[2] * net.X[i][2])).norm(), ++interior;
+  EXPECT_NEAR(m.weighted_stretch, weighted / L, 1e-14);
+  EXPECT_NEAR(m.affine_stretch, affine / net.size(), 1e-14);
+  EXPECT_NEAR(m.affine_compression, static_cast<double>(squeezed) / net.size(), 1e-15);
+  EXPECT_NEAR(m.non_affinity, off / interior / (L / net.size()), 1e-14);
+  EXPECT_GT(m.non_affinity, 0);
+  EXPECT_GT(m.omega_deformed(0, 0), m.omega_reference(0, 0));  // the fibres turn towards the load
+  EXPECT_NEAR(m.omega_deformed.trace(), 1, 1e-14);
+  EXPECT_LT((m.omega_deformed - m.omega_deformed.transpose()).cwiseAbs().maxCoeff(), 1e-15);
+}
+
 // Rotate the network by R: e2 -> e1, e1 -> -e2, e3 -> e3, i.e. X' = (X2, -X1, X3).
 Network rotated(const Network& net) {
   Network out = net;
@@ -102,6 +142,9 @@ TEST(Mechanics, RotatedNetworkStretchedAlongOneEqualsOriginalAlongTwo) {
     EXPECT_NEAR(mb.poisson, ma.poisson, 10 * tol);
     EXPECT_NEAR(mb.sigma_tot(0, 0), ma.sigma_tot(1, 1), tol * std::abs(ma.sigma_tot(1, 1)));
     EXPECT_NEAR(mb.mean_stretch, ma.mean_stretch, tol);
+    EXPECT_NEAR(mb.affine_stretch, ma.affine_stretch, tol);
+    EXPECT_NEAR(mb.omega_deformed(0, 0), ma.omega_deformed(1, 1), tol);
+    if (G > 0) EXPECT_NEAR(mb.non_affinity, ma.non_affinity, tol);  // (floppy minima differ in node positions)
   }
 }
 

@@ -57,6 +57,14 @@ std::string pressure_markdown(const Tables& stats) {
 }
 
 
+std::string kinematics_markdown(const Tables& stats) {
+  return describe_markdown(stats, {{"mean_fibre_stretch", "mean fibre stretch"}, {"mean_fibre_stretch_weighted", "length-weighted"},
+                                   {"affine_mean_fibre_stretch", "affine"}, {"compression_fraction", "fibres in compression"},
+                                   {"affine_compression_fraction", "affine: in compression"}, {"non_affinity", "non-affinity"},
+                                   {"omega_reference_11", "Ω11 before"}, {"omega_deformed_11", "Ω11 after"}});
+}
+
+
 std::string tests_markdown(const Tables& stats) {
   Markdown md;
   md.header = {"test", "on", "statistic", "p (Bonferroni-corrected for the t-tests)"};

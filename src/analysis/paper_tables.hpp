@@ -22,6 +22,8 @@ struct Described {
 std::string describe_markdown(const Tables& stats, const std::vector<Described>& columns);
 std::string groups_markdown(const Tables& stats);    // the paper's variables
 std::string pressure_markdown(const Tables& stats);  // Fig. 8's mechanism: the matrix's mean and lateral stresses
+// The network against the affine motion, and its orientation before and after the load (model.md 6)
+std::string kinematics_markdown(const Tables& stats);
 std::string tests_markdown(const Tables& stats);
 std::string sweep_markdown(const Table& grid);
 

@@ -247,18 +247,6 @@ Network prestretch_and_clip(const Network& raw, double p, double merge_tol, Clip
   return out;
 }
 
-Eigen::Matrix3d orientation_tensor(const Network& net) {
-  Eigen::Matrix3d omega = Eigen::Matrix3d::Zero();
-  double L = 0;
-  for (const auto& f : net.fibres) {
-    Eigen::Vector3d d = net.X[f.b] - net.X[f.a];
-    double l = d.norm();
-    omega += d * d.transpose() / l;  // l n n^T
-    L += l;
-  }
-  return omega / L;
-}
-
 double stretch_for_alignment(const Network& raw, double target, double merge_tol, double p_max,
                              double p_tol) {
   auto omega11 = [&](double p) {

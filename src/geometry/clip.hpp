@@ -45,9 +45,6 @@ struct ClipReport {
 // Throws InputError if p < 1 or nothing of the network is left inside the RVE.
 Network prestretch_and_clip(const Network& raw, double p, double merge_tol, ClipReport* report);
 
-// Length-weighted orientation tensor Omega = sum_f l_f n_f n_f^T / sum_f l_f (doc/model.md 2).
-Eigen::Matrix3d orientation_tensor(const Network& net);
-
 // The prestretch p in [1, p_max] whose clipped network has Omega_11 = target, by bisection.
 // Omega_11(p) jumps as fibres enter and leave the RVE, so the answer is the p where the sign
 // of Omega_11(p) - target changes, to tolerance p_tol.

@@ -10,6 +10,18 @@ double Network::total_length() const {
   return L;
 }
 
+Eigen::Matrix3d orientation_tensor(const Network& net, const std::vector<Eigen::Vector3d>& x) {
+  Eigen::Matrix3d omega = Eigen::Matrix3d::Zero();
+  double L = 0;
+  for (const auto& f : net.fibres) {
+    const Eigen::Vector3d d = x[f.b] - x[f.a];
+    const double l = d.norm();
+    omega += d * d.transpose() / l;  // l n n^T
+    L += l;
+  }
+  return omega / L;
+}
+
 int face_of(const Eigen::Vector3d& x, double tol) {
   for (int k = 0; k < 3; ++k) {
     if (std::abs(x[k] + 0.5) <= tol) return 2 * k + 1;

@@ -27,6 +27,11 @@ struct Network {
   double total_length() const;
 };
 
+// Length-weighted orientation tensor Omega = sum_f l_f n_f n_f^T / sum_f l_f (doc/model.md 2), of
+// the network at positions x (one per node; the reference positions X by default).
+Eigen::Matrix3d orientation_tensor(const Network& net, const std::vector<Eigen::Vector3d>& x);
+inline Eigen::Matrix3d orientation_tensor(const Network& net) { return orientation_tensor(net, net.X); }
+
 // Face code of a point on the RVE surface (0 if it is on none), and the plane it names.
 int face_of(const Eigen::Vector3d& x, double tol);
 inline int face_axis(int face) { return (face - 1) / 2; }

@@ -34,15 +34,28 @@ Measures measure(const Rve& rve, const Eigen::VectorXd& q, double l1) {
   m.pressure = -m.sigma_nfm.trace() / 3;
   m.pressure_vol = rve.matrix_law().volumetric_pressure(m.lambda);
   m.col_lateral = 0.5 * (m.sigma_col(rve.free_axis(0), rve.free_axis(0)) + m.sigma_col(rve.free_axis(1), rve.free_axis(1)));
+  const Network& net = rve.network();
   const auto fs = rve.fibres(q, l1);
-  double sum = 0;
-  for (const auto& f : fs) {
-    sum += f.stretch;
-    m.tension += f.stretch > 1;
-    m.compression += f.stretch < 1;
+  double sum = 0, weighted = 0, affine = 0, L = 0;
+  for (int f = 0; f < net.size(); ++f) {
+    const double l0 = net.rest_length(f), stretch = fs[f].stretch;
+    const double a = (m.lambda.asDiagonal() * (net.X[net.fibres[f].b] - net.X[net.fibres[f].a])).norm() / l0;
+    sum += stretch, weighted += l0 * stretch, L += l0, affine += a;
+    m.tension += stretch > 1;
+    m.compression += stretch < 1;
+    m.affine_compression += a < 1;
   }
   const double n = static_cast<double>(fs.size());
   m.mean_stretch = sum / n, m.tension /= n, m.compression /= n;
+  m.weighted_stretch = weighted / L, m.affine_stretch = affine / n, m.affine_compression /= n;
+  const auto x = rve.positions(q, l1);
+  double off = 0;
+  int interior = 0;
+  for (int i = 0; i < net.nodes(); ++i)
+    if (!net.boundary(i)) off += (x[i] - m.lambda.asDiagonal() * net.X[i]).norm(), ++interior;
+  m.non_affinity = interior ? off / interior / (L / n) : 0.0;
+  m.omega_reference = orientation_tensor(net);
+  m.omega_deformed = orientation_tensor(net, x);
   return m;
 }
 

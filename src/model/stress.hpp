@@ -15,6 +15,14 @@
 // Poisson's ratio: the mean lateral strain over the axial strain, -(e(l2) + e(l3)) / (2 e(l1)),
 // in three strain measures: engineering e = l - 1 [choice, the study's], logarithmic e = ln l,
 // Green e = (l^2 - 1) / 2, with l1 the loaded axis' stretch and l2, l3 the free axes'.
+// Kinematics against the affine motion x = F X, F = diag(lambda) (doc/model.md 6): each fibre's
+// affine stretch |F D_f| / |D_f|, D_f = X_b - X_a, as the network would stretch if every node
+// followed the RVE's own stretches; the non-affinity, the mean over interior nodes of
+// |x_i - F X_i| in units of the mean rest length (boundary nodes are affine by the boundary
+// condition, so they would only dilute it); the fibre stretch weighted by rest length,
+// sum l0 lambda_f / sum l0, beside the unweighted mean (short boundary stubs count as much as
+// long fibres in the latter); and the length-weighted orientation tensor before and after the
+// load (network.hpp), whose loaded-axis component says how far the fibres turn towards the load.
 #pragma once
 #include <Eigen/Core>
 
@@ -31,7 +39,12 @@ struct Measures {
   double pressure_vol = 0;             // of the matrix, its volumetric part (G / J)(J^(-2 beta) - 1)
   double col_lateral = 0;              // the network's mean lateral stress, (sigma^col_22 + sigma^col_33) / 2
   double mean_stretch = 1;             // mean over fibres of lambda_f
+  double weighted_stretch = 1;         // sum l0 lambda_f / sum l0
   double tension = 0, compression = 0; // fractions of fibres with lambda_f > 1, < 1
+  double affine_stretch = 1;           // mean over fibres of the affine stretch |F D| / |D|
+  double affine_compression = 0;       // fraction of fibres whose affine stretch is < 1
+  double non_affinity = 0;             // mean |x - F X| over interior nodes / mean l0
+  Eigen::Matrix3d omega_reference, omega_deformed;  // orientation tensors, before and after
 };
 
 Eigen::Matrix3d collagen_stress(const Rve& rve, const Eigen::VectorXd& q, double l1);

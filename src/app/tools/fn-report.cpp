@@ -142,6 +142,8 @@ const std::vector<Command>& commands() {
       {"groups", "GROUP_STATS", "per group: mean ± 95% CI of each variable (Markdown)", {}, [](const Run& r) { return text(groups_markdown(r.tables(0))); }},
       {"pressure", "GROUP_STATS", "per group: the matrix's pressure and lateral stresses, the network's lateral stress (Markdown)", {},
        [](const Run& r) { return text(pressure_markdown(r.tables(0))); }},
+      {"kinematics", "GROUP_STATS", "per group: the fibre stretch against the affine motion's, the non-affinity, the orientation before and after (Markdown)", {},
+       [](const Run& r) { return text(kinematics_markdown(r.tables(0))); }},
       {"tests", "GROUP_STATS", "the ANOVA and the post hoc t-tests (Markdown)", {}, [](const Run& r) { return text(tests_markdown(r.tables(0))); }},
       {"sweep", "SWEEP_GRID", "the (G, nu_m) grid: mean ± SD over the networks (Markdown)", {}, [](const Run& r) { return text(sweep_markdown(r.table(0))); }},
       {"compare", "GROUPS_SUMMARY GROUP_STATS SWEEP_GRID SWEEP_STATS", "the paper's claims against ours (Markdown; --paper); a '-' input is absent",

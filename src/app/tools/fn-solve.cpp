@@ -31,17 +31,20 @@ void write_fibres(const std::string& path, const Rve& rve, const Eigen::VectorXd
   const Network& net = rve.network();
   const auto x = rve.positions(q, l1);
   const auto fs = rve.fibres(q, l1);
+  const Eigen::DiagonalMatrix<double, 3> F(rve.stretches(q, l1));
   TableWriter out(path, header);
   out.comment("fibres = " + std::to_string(net.size()));
-  out.comment("X: reference, x: deformed, both in RVE-side units; stretch = l / l0; face_a, face_b:");
+  out.comment("X: reference, x: deformed, both in RVE-side units; stretch = l / l0; affine_stretch = |F (Xb - Xa)| / l0,");
+  out.comment("F = diag(lambda1, lambda2, lambda3), the stretch under the affine motion; face_a, face_b:");
   out.comment("the face each end node lies on (0 interior, 1..6 the face -x, +x, -y, +y, -z, +z)");
-  out.block("", "", {"id", "a", "b", "face_a", "face_b", "Xa", "Ya", "Za", "Xb", "Yb", "Zb", "xa", "ya", "za", "xb", "yb", "zb", "stretch", "force_N"});
+  out.block("", "", {"id", "a", "b", "face_a", "face_b", "Xa", "Ya", "Za", "Xb", "Yb", "Zb", "xa", "ya", "za", "xb", "yb", "zb", "stretch", "affine_stretch", "force_N"});
   for (int f = 0; f < net.size(); ++f) {
     const int a = net.fibres[f].a, b = net.fibres[f].b;
     std::vector<std::string> row{std::to_string(f), std::to_string(a), std::to_string(b), std::to_string(net.face[a]), std::to_string(net.face[b])};
     for (const auto* v : {&net.X[a], &net.X[b], &x[a], &x[b]})
       for (int k = 0; k < 3; ++k) row.push_back(fmt((*v)[k]));
     row.push_back(fmt(fs[f].stretch));
+    row.push_back(fmt((F * (net.X[b] - net.X[a])).norm() / net.rest_length(f)));
     row.push_back(fmt(fs[f].force * force_unit));
     out.row(row);
   }
@@ -213,6 +216,13 @@ void add_answer(Solution& s, const Measures& m, int axis, double unit) {
   s.add("mean_fibre_stretch", m.mean_stretch);
   s.add("tension_fraction", m.tension);
   s.add("compression_fraction", m.compression);
+  // Against the affine motion, and the fibres' orientation before and after (stress.hpp).
+  s.add("mean_fibre_stretch_weighted", m.weighted_stretch);
+  s.add("affine_mean_fibre_stretch", m.affine_stretch);
+  s.add("affine_compression_fraction", m.affine_compression);
+  s.add("non_affinity", m.non_affinity);
+  for (int i = 0; i < 3; ++i) s.add("omega_reference_" + std::to_string(11 * (i + 1)), m.omega_reference(i, i));
+  for (int i = 0; i < 3; ++i) s.add("omega_deformed_" + std::to_string(11 * (i + 1)), m.omega_deformed(i, i));
 }
 
 void add_how_found(Solution& s, const NewtonResult& r) {
