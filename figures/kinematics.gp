@@ -1,7 +1,7 @@
 # The network against the affine motion (doc/model.md 6): (a) the fibre-stretch distribution of
 # each group (all fibres of its n networks; solid) and the distribution the affine motion at the
 # same RVE stretches would give (dashed); over the matrix parameters (G, nu_m), mean over the
-# networks: (b) the reorientation towards the load, Omega_11 after the load less before it, and
+# networks, G on a log scale: (b) the reorientation towards the load, Omega_11 after the load less before it, and
 # (c) the non-affinity, the mean distance of the interior nodes from their affine positions in
 # mean rest lengths.
 # Input: fibs1, fibs2, fibs3 = lists of per-fibre files (fn-solve --fibres: stretch,
@@ -47,7 +47,7 @@ do for [t = 1:2] {
   set title "(a) fibre stretch: network (solid), affine (dashed)"
   set xlabel "fibre stretch {/Symbol l}_f"
   set ylabel "frequency"
-  set key top right
+  set key top left
   set xrange [lo - w:hi + w]
   set yrange [0:*]
   plot for [i = 1:3] [j = 1:nb:1] '+' using (centre(j)):(h[(i - 1) * nb + j] / (1.0 * n[i])) with lines lw 2 lc rgb group_rgb(i - 1) \
@@ -58,15 +58,16 @@ do for [t = 1:2] {
   set view map
   set pm3d map interpolate 4,4
   set palette defined (0 "#ffffff", 1 "#1f4e9c")
-  set xlabel "G [Pa]"
+  set xlabel "G [Pa] (log scale)"
   set ylabel "{/Symbol n}_m"
+  set logscale x
   set xrange [G0:G1]
   set yrange [nu0:nu1]
   set title "(b) reorientation: {/Symbol W}_{11} after - before the load"
   splot grid using "G_Pa":"nu_m":(column("mean_omega_deformed_11") - column("mean_omega_reference_11")) with pm3d
   set title "(c) non-affinity: mean |x - F X| of interior nodes / mean l_0"
   splot grid using "G_Pa":"nu_m":"mean_non_affinity" with pm3d
-  unset view; unset pm3d
+  unset view; unset pm3d; unset logscale x
   set palette defined (0 "#1f3fbf", 0.5 "#b0b0b0", 1 "#d01010")
   unset multiplot
   unset output

@@ -78,7 +78,7 @@ TEST(Claims, CalibrationTargetsAndInputsAreNotReproductions) {
   // The count keeps them apart from the reproductions.
   const std::string md = claims_markdown(ok);
   EXPECT_NE(md.find("1 input, 2 calibration targets and 1 row by construction agree without testing the model; 1 row compares what is "
-                    "not the model's (run time). Of the 13 reproductions"),
+                    "not the model's (run time). Of the 14 reproductions"),
             std::string::npos)
       << md;
 }
@@ -154,6 +154,30 @@ TEST(Claims, PressurisationEverywhereAndWhereTheMatrixPullsBack) {
   // Every negative sigma_11^nfm has compressive lateral stresses too: p > 0 follows.
   EXPECT_EQ(find(tensile, "negative sigma_11^nfm and pressure").verdict, Verdict::implied);
   EXPECT_EQ(find(compare(paper, evidence(2)), "the matrix is pressurised").verdict, Verdict::holds);
+}
+
+// The fibres turn less towards the load as the matrix stiffens: in the groups and along G at
+// every nu_m; one nu_m where the turn grows with G is a failure.
+TEST(Claims, ReorientationFallsWithGInTheGroupsAndAtEveryNuM) {
+  const Values paper = parse_values("paper.txt", kPaper);
+  auto evidence = [](double rising_at_nu) {
+    const std::string g = grid_text(kG, kNu, {"mean_omega_deformed_11", "mean_omega_reference_11"}, [=](double G, double nu, const std::string& c) {
+      if (c == "mean_omega_reference_11") return 0.68;
+      return nu == rising_at_nu ? 0.7 + 1e-5 * G : 0.78 - 1e-5 * G;
+    });
+    const Tables st = parse_tables("stats", stats_text({{"omega_deformed_11", "NoAg", 0.78, 0.02}, {"omega_deformed_11", "LoAg", 0.74, 0.02},
+                                                        {"omega_deformed_11", "HiAg", 0.72, 0.02}, {"omega_reference_11", "NoAg", 0.68, 0.02},
+                                                        {"omega_reference_11", "LoAg", 0.68, 0.02}, {"omega_reference_11", "HiAg", 0.68, 0.02}}),
+                                   "stats");
+    return Evidence{std::nullopt, st, parse_table("grid", g, "stats"), std::nullopt, design()};
+  };
+  const auto good = compare(paper, evidence(-1)), rising = compare(paper, evidence(0.2));
+  const Claim& ok = find(good, "fibre reorientation vs G");
+  EXPECT_EQ(ok.verdict, Verdict::holds);
+  EXPECT_NE(ok.ours.find("dOmega_11 = 0.100, 0.060, 0.040 (NoAg, LoAg, HiAg); falling in G at 5 of 5 nu_m values"), std::string::npos) << ok.ours;
+  const Claim& bad = find(rising, "fibre reorientation vs G");
+  EXPECT_EQ(bad.verdict, Verdict::fails);
+  EXPECT_NE(bad.ours.find("at 4 of 5 nu_m values"), std::string::npos) << bad.ours;
 }
 
 TEST(Claims, TheNegativeMatrixStressMustStayAtLowG) {

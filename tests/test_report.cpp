@@ -275,3 +275,23 @@ TEST(Report, MarkdownPrintsNoNegativeZero) {
   const std::string s = md.str();
   EXPECT_NE(s.find("| 0.0 ± 0.0 | 0 | -0.01, -0.000e+00 | 1-0.0, one-step, x -0.5, -0.0e-3 |"), std::string::npos) << s;
 }
+
+// The kinematics table: a column per measure and, beneath it, the counts over the groups of a
+// network stretched beyond the affine motion and compressing fewer fibres than it would.
+TEST(Report, KinematicsCountsTheGroupsAgainstTheAffineMotion) {
+  std::vector<std::tuple<std::string, std::string, double, double>> rows;
+  for (const auto& [g, net, affine, comp, acomp] : std::vector<std::tuple<std::string, double, double, double, double>>{
+           {"NoAg", 1.02, 0.95, 0.2, 0.5}, {"LoAg", 1.04, 1.05, 0.03, 0.3}}) {
+    for (const auto& [v, m] : std::vector<std::pair<std::string, double>>{{"mean_fibre_stretch", net}, {"mean_fibre_stretch_weighted", net},
+                                                                          {"affine_mean_fibre_stretch", affine}, {"compression_fraction", comp},
+                                                                          {"affine_compression_fraction", acomp}, {"non_affinity", 0.1},
+                                                                          {"omega_reference_11", 0.68}, {"omega_deformed_11", 0.75}})
+      rows.emplace_back(v, g, m, 0.01);
+  }
+  const std::string md = kinematics_markdown(parse_tables("s", fixtures::stats_text(rows), "stats"));
+  EXPECT_NE(md.find("| NoAg | 5 | 1.0200 ± 0.0100 | 1.0200 ± 0.0100 | 0.9500 ± 0.0100 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("above the affine motion's in 1 of 2 groups, and fewer of its fibres are in compression than the affine motion would "
+                    "compress in 2 of 2."),
+            std::string::npos)
+      << md;
+}

@@ -439,6 +439,28 @@ void negative_where_pressurised(const Context& x, Claim& c) {
                   : "Fig. 8b. Every such cell has compressive lateral stresses too (row above), so tr sigma^nfm < 0 and p > 0 follow";
 }
 
+// "As lateral compaction decreased, the reorientation of the fibers towards the direction of
+// loading was limited" (Discussion): the turn towards the load, dOmega_11 = Omega_11 after less
+// before the load (the length-weighted orientation tensor, model.md 6), falls as G grows, in the
+// groups and along G at every nu_m of the sweep.
+void reorientation(const Context& x, Claim& c) {
+  std::vector<double> d;
+  for (const auto& g : x.groups()) d.push_back(x.stat("omega_deformed_11", g) - x.stat("omega_reference_11", g));
+  const Grid g = x.sweep();
+  int falling = 0;
+  for (double nu : g.nu) {
+    const auto after = g.at_nu(nu, "mean_omega_deformed_11"), before = g.at_nu(nu, "mean_omega_reference_11");
+    std::vector<double> turn;
+    for (size_t k = 0; k < after.size(); ++k) turn.push_back(after[k] - before[k]);
+    falling += monotone(turn, -1);
+  }
+  const int n = static_cast<int>(g.nu.size());
+  c.ours = strf("dOmega_11 = %s (%s); falling in G at %d of %d nu_m values of the sweep", join(d, "%.3f").c_str(), join(x.groups()).c_str(), falling, n);
+  c.verdict = verdict(monotone(d, -1) && falling == n);
+  c.note = "dOmega_11: Omega_11 of the length-weighted orientation tensor after the load less before it (doc/model.md 6; "
+           "out/tables/kinematics.md, figures/kinematics.png)";
+}
+
 void run_time(const Context& x, Claim& c) {
   const Table& t = need(x.e.groups, "group runs");
   auto v = t.numbers("time_solve_s");
@@ -493,6 +515,7 @@ std::vector<Rule> rules(const Context& x) {
       {"Poisson's ratio, fibre stretch vs nu_m", is("insensitive above G ~ 300-400 Pa"), insensitive},
       {"Poisson's ratio, fibre stretch vs nu_m", is("nu decreases, lambda_f increases with nu_m"), nu_m_trends},
       {"Poisson's ratio vs mean fibre stretch", is("strong inverse correlation"), correlation},
+      {"fibre reorientation vs G", is("limited as lateral compaction decreases (Discussion)"), reorientation},
       {"the matrix is pressurised", is("extension pressurises the matrix (Abstract, Fig. 8)"), pressurised},
       {"the matrix's lateral stress", is("compressive in the 2- and 3-directions (Discussion)"), lateral_compression},
       {"negative sigma_11^nfm and pressure", is("negative where the pressure outweighs the reaction force (Fig. 8b)"), negative_where_pressurised},

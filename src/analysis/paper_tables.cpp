@@ -58,10 +58,22 @@ std::string pressure_markdown(const Tables& stats) {
 
 
 std::string kinematics_markdown(const Tables& stats) {
+  // Beneath the table, what it shows about the affine motion, counted over the groups.
+  const auto groups = stat_groups(stats);
+  int above = 0, fewer = 0;
+  for (const auto& g : groups) {
+    auto mean = [&](const char* v) { return group_stat(stats, v, g, "mean"); };
+    above += mean("mean_fibre_stretch") > mean("affine_mean_fibre_stretch");
+    fewer += mean("compression_fraction") < mean("affine_compression_fraction");
+  }
+  const int n = static_cast<int>(groups.size());
   return describe_markdown(stats, {{"mean_fibre_stretch", "mean fibre stretch"}, {"mean_fibre_stretch_weighted", "length-weighted"},
                                    {"affine_mean_fibre_stretch", "affine"}, {"compression_fraction", "fibres in compression"},
                                    {"affine_compression_fraction", "affine: in compression"}, {"non_affinity", "non-affinity"},
-                                   {"omega_reference_11", "Ω11 before"}, {"omega_deformed_11", "Ω11 after"}});
+                                   {"omega_reference_11", "Ω11 before"}, {"omega_deformed_11", "Ω11 after"}}) +
+         strf("\nThe network's mean fibre stretch is above the affine motion's in %d of %d groups, and fewer of its fibres are in "
+              "compression than the affine motion would compress in %d of %d.\n",
+              above, n, fewer, n);
 }
 
 
