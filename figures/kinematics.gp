@@ -1,7 +1,8 @@
 # The network against the affine motion (doc/model.md 6): (a) the fibre-stretch distribution of
 # each group (all fibres of its n networks; solid) and the distribution the affine motion at the
 # same RVE stretches would give (dashed); over the matrix parameters (G, nu_m), mean over the
-# networks, G on a log scale: (b) the reorientation towards the load, Omega_11 after the load less before it, and
+# networks, G on a log scale: (b) the turn towards the load, Omega_11 after the load less before it
+# (Omega weighted by rest length both times, so that it changes only as the fibres turn), and
 # (c) the non-affinity, the mean distance of the interior nodes from their affine positions in
 # mean rest lengths.
 # Input: fibs1, fibs2, fibs3 = lists of per-fibre files (fn-solve --fibres: stretch,
@@ -46,7 +47,7 @@ do for [t = 1:2] {
   set multiplot layout 1,3 title "The network against the affine motion, and its reorientation" font ",13"
   set title "(a) fibre stretch: network (solid), affine (dashed)"
   set xlabel "fibre stretch {/Symbol l}_f"
-  set ylabel "frequency"
+  set ylabel "fraction of fibres per bin"
   set key top left
   set xrange [lo - w:hi + w]
   set yrange [0:*]
@@ -63,7 +64,7 @@ do for [t = 1:2] {
   set logscale x
   set xrange [G0:G1]
   set yrange [nu0:nu1]
-  set title "(b) reorientation: {/Symbol W}_{11} after - before the load"
+  set title "(b) turn towards the load: {/Symbol W}_{11} after - before"
   splot grid using "G_Pa":"nu_m":(column("mean_omega_deformed_11") - column("mean_omega_reference_11")) with pm3d
   set title "(c) non-affinity: mean |x - F X| of interior nodes / mean l_0"
   splot grid using "G_Pa":"nu_m":"mean_non_affinity" with pm3d

@@ -15,7 +15,7 @@ GROUP_COLUMNS := $(GROUP_COLUMNS),sigmaV0_col_11_Pa,sigmaV0_nfm_11_Pa,sigmaV0_to
 GROUP_COLUMNS := $(GROUP_COLUMNS),sigma_nfm_22_Pa,sigma_nfm_33_Pa,sigma_col_lateral_Pa,poisson_log,poisson_green
 # ... and the kinematics against the affine motion, the orientation before and after (model.md 6)
 GROUP_COLUMNS := $(GROUP_COLUMNS),mean_fibre_stretch_weighted,affine_mean_fibre_stretch,compression_fraction
-GROUP_COLUMNS := $(GROUP_COLUMNS),affine_compression_fraction,non_affinity,omega_reference_11,omega_deformed_11
+GROUP_COLUMNS := $(GROUP_COLUMNS),affine_compression_fraction,non_affinity,omega_reference_11,omega_deformed_11,omega_affine_11
 groups: $(TAB)/groups.tsv $(TAB)/groups-stats.txt
 $(eval $(call summarize,$(TAB)/groups.tsv,$(GROUP_SOLS)))
 $(TAB)/groups-stats.txt: $(TAB)/groups.tsv $(BIN)/fn-stats
@@ -36,7 +36,7 @@ SWEEP_SOLS := $(foreach s,$(SEEDS),$(foreach G,$(SWEEP_G),$(foreach nu,$(SWEEP_N
 SWEEP_COLUMNS := sigma_nfm_11_Pa,sigma_col_11_Pa,sigma_tot_11_Pa,poisson,mean_fibre_stretch,J
 SWEEP_COLUMNS := $(SWEEP_COLUMNS),sigmaV0_nfm_11_Pa,sigmaV0_col_11_Pa,sigmaV0_tot_11_Pa,pressure_nfm_Pa,pressure_vol_nfm_Pa,sigma_nfm_22_Pa
 SWEEP_COLUMNS := $(SWEEP_COLUMNS),sigma_nfm_33_Pa,sigma_col_lateral_Pa,poisson_log,poisson_green,lambda1
-SWEEP_COLUMNS := $(SWEEP_COLUMNS),non_affinity,affine_mean_fibre_stretch,omega_reference_11,omega_deformed_11
+SWEEP_COLUMNS := $(SWEEP_COLUMNS),non_affinity,affine_mean_fibre_stretch,omega_reference_11,omega_deformed_11,omega_affine_11
 sweep: $(TAB)/sweep.tsv $(TAB)/sweep-grid.txt $(TAB)/sweep-stats.txt
 $(eval $(call summarize,$(TAB)/sweep.tsv,$(SWEEP_SOLS)))
 $(TAB)/sweep-grid.txt: $(TAB)/sweep.tsv $(BIN)/fn-stats

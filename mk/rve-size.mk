@@ -13,7 +13,8 @@
 RVE_D ?= 16 40 120 400 1700 5000 17000
 RVE_CAL_D ?= 120 1700 5000
 RVE_CAL_P ?= 1.75 2 2.25 2.5
-RVE_SIZE_SOLS := $(foreach d,$(RVE_D),$(call group_runs_at,d$(d)_p$(PRESTRETCH),))
+# (the calibrated density among them always: the fit compares it with the fitted limit)
+RVE_SIZE_SOLS := $(foreach d,$(sort $(RVE_D) $(DENSITY)),$(call group_runs_at,d$(d)_p$(PRESTRETCH),))
 RVE_CAL_SOLS := $(foreach d,$(RVE_CAL_D),$(foreach p,$(RVE_CAL_P),$(call group_runs_at,d$(d)_p$(p),)))
 RVE_COLUMNS := fibres,poisson,sigma_tot_11_Pa,nfm_share,time_solve_s,iterations
 STUDY_FIGURES += rve-size

@@ -148,7 +148,7 @@ TEST(Claims, PressurisationEverywhereAndWhereTheMatrixPullsBack) {
   };
   const auto tensile = compare(paper, evidence(-30));
   EXPECT_EQ(find(tensile, "the matrix is pressurised").verdict, Verdict::fails);
-  EXPECT_NE(find(tensile, "the matrix is pressurised").ours.find("p > 0 in 15 of 30 cells (at G <= 110 Pa, 0 with J > 1), p_vol > 0 in 15"), std::string::npos)
+  EXPECT_NE(find(tensile, "the matrix is pressurised").ours.find("p > 0 in 15 of 30 cells (at G <= 110 Pa), p_vol > 0 in 15 (at G <= 110 Pa)"), std::string::npos)
       << find(tensile, "the matrix is pressurised").ours;
   EXPECT_EQ(find(tensile, "the matrix's lateral stress").verdict, Verdict::holds);
   // Every negative sigma_11^nfm has compressive lateral stresses too: p > 0 follows.
@@ -156,28 +156,48 @@ TEST(Claims, PressurisationEverywhereAndWhereTheMatrixPullsBack) {
   EXPECT_EQ(find(compare(paper, evidence(2)), "the matrix is pressurised").verdict, Verdict::holds);
 }
 
-// The fibres turn less towards the load as the matrix stiffens: in the groups and along G at
-// every nu_m; one nu_m where the turn grows with G is a failure.
-TEST(Claims, ReorientationFallsWithGInTheGroupsAndAtEveryNuM) {
+// The fibres turn less towards the load as the lateral compaction falls: in the groups (in order
+// of G) and over every cell of the sweep in order of its Poisson's ratio. Where the affine motion
+// at the same stretches gives the same order, the row follows from the lateral stretches (by
+// construction); where it does not, the network's order is a finding (holds); a group out of
+// order, or two cells of the sweep with the same turn, is a failure.
+TEST(Claims, ReorientationFallsWithTheLateralCompactionEverywhere) {
   const Values paper = parse_values("paper.txt", kPaper);
-  auto evidence = [](double rising_at_nu) {
-    const std::string g = grid_text(kG, kNu, {"mean_omega_deformed_11", "mean_omega_reference_11"}, [=](double G, double nu, const std::string& c) {
-      if (c == "mean_omega_reference_11") return 0.68;
-      return nu == rising_at_nu ? 0.7 + 1e-5 * G : 0.78 - 1e-5 * G;
-    });
-    const Tables st = parse_tables("stats", stats_text({{"omega_deformed_11", "NoAg", 0.78, 0.02}, {"omega_deformed_11", "LoAg", 0.74, 0.02},
-                                                        {"omega_deformed_11", "HiAg", 0.72, 0.02}, {"omega_reference_11", "NoAg", 0.68, 0.02},
-                                                        {"omega_reference_11", "LoAg", 0.68, 0.02}, {"omega_reference_11", "HiAg", 0.68, 0.02}}),
-                                   "stats");
-    return Evidence{std::nullopt, st, parse_table("grid", g, "stats"), std::nullopt, design()};
+  using Turns = std::vector<double>;
+  auto evidence = [](Turns net, Turns affine, double flat_above, bool affine_in_order) {
+    const std::string g = grid_text(kG, kNu, {"mean_poisson", "mean_omega_reference_11", "mean_omega_deformed_11", "mean_omega_affine_11"},
+                                    [=](double G, double nu, const std::string& c) {
+                                      const double p = 3 - std::sqrt(G) / 20 - nu;  // distinct at every cell
+                                      if (c == "mean_poisson") return p;
+                                      if (c == "mean_omega_reference_11") return 0.68;
+                                      if (c == "mean_omega_deformed_11") return 0.70 + 0.02 * std::min(p, flat_above);
+                                      return affine_in_order ? 0.70 + 0.03 * p : 0.75;
+                                    });
+    std::vector<std::tuple<std::string, std::string, double, double>> rows;
+    const std::vector<std::string> groups = {"NoAg", "LoAg", "HiAg"};
+    for (size_t k = 0; k < 3; ++k) {
+      rows.emplace_back("omega_reference_11", groups[k], 0.68, 0.02);
+      rows.emplace_back("omega_deformed_11", groups[k], 0.68 + net[k], 0.02);
+      rows.emplace_back("omega_affine_11", groups[k], 0.68 + affine[k], 0.02);
+    }
+    return Evidence{std::nullopt, parse_tables("stats", stats_text(rows), "stats"), parse_table("grid", g, "stats"), std::nullopt, design()};
   };
-  const auto good = compare(paper, evidence(-1)), rising = compare(paper, evidence(0.2));
-  const Claim& ok = find(good, "fibre reorientation vs G");
-  EXPECT_EQ(ok.verdict, Verdict::holds);
-  EXPECT_NE(ok.ours.find("dOmega_11 = 0.100, 0.060, 0.040 (NoAg, LoAg, HiAg); falling in G at 5 of 5 nu_m values"), std::string::npos) << ok.ours;
-  const Claim& bad = find(rising, "fibre reorientation vs G");
-  EXPECT_EQ(bad.verdict, Verdict::fails);
-  EXPECT_NE(bad.ours.find("at 4 of 5 nu_m values"), std::string::npos) << bad.ours;
+  const Turns net = {0.10, 0.06, 0.04}, affine = {0.13, 0.06, 0.04};
+  const auto both = compare(paper, evidence(net, affine, 10, true)), own = compare(paper, evidence(net, affine, 10, false)),
+             group = compare(paper, evidence({0.10, 0.06, 0.07}, affine, 10, true)), flat = compare(paper, evidence(net, affine, 2.5, true));
+  const std::string name = "fibre reorientation vs G";
+  EXPECT_EQ(find(both, name).verdict, Verdict::implied);
+  EXPECT_NE(find(both, name).ours.find("dOmega_11 = 0.100, 0.060, 0.040 (NoAg, LoAg, HiAg); over the sweep rising with Poisson's ratio at 30 of 30 cells"),
+            std::string::npos)
+      << find(both, name).ours;
+  EXPECT_NE(find(both, name).note.find("The affine motion at the same stretches gives 0.130, 0.060, 0.040, in the same order over the sweep"),
+            std::string::npos)
+      << find(both, name).note;
+  EXPECT_NE(find(both, name).note.find("the network's own part, -0.030, +0.000, +0.000"), std::string::npos) << find(both, name).note;
+  EXPECT_EQ(find(own, name).verdict, Verdict::holds);
+  EXPECT_EQ(find(group, name).verdict, Verdict::fails);
+  EXPECT_EQ(find(flat, name).verdict, Verdict::fails);
+  EXPECT_EQ(find(flat, name).ours.find("at 30 of 30 cells"), std::string::npos) << find(flat, name).ours;
 }
 
 TEST(Claims, TheNegativeMatrixStressMustStayAtLowG) {

@@ -76,14 +76,15 @@ TEST(Mechanics, AffineKinematicsAndReorientation) {
   const Network net = paper_like();
   const Rve rve(net, FibreLaw{3.8}, MatrixLaw(1.8, 0.1));
   const Measures a = measure(rve, rve.affine_state(1.1, 0.97, 0.95), 1.1);
-  EXPECT_EQ(a.non_affinity, 0.0);
+  EXPECT_NEAR(a.non_affinity, 0.0, 1e-15);
   EXPECT_NEAR(a.affine_stretch, a.mean_stretch, 1e-14);
   EXPECT_EQ(a.affine_compression, a.compression);
+  EXPECT_LT((a.omega_affine - a.omega_deformed).cwiseAbs().maxCoeff(), 1e-15);
   // At rest the deformed orientation is the reference one, a trace-1 tensor.
   const Measures rest = measure(rve, rve.affine_state(1, 1, 1), 1);
   EXPECT_LT((rest.omega_deformed - rest.omega_reference).cwiseAbs().maxCoeff(), 1e-15);
   EXPECT_NEAR(rest.omega_reference.trace(), 1, 1e-14);
-  EXPECT_EQ(rest.weighted_stretch, 1.0);
+  EXPECT_NEAR(rest.weighted_stretch, 1.0, 1e-15);
 
   const NewtonResult r = solve(rve, 1.1, NewtonOptions{});
   ASSERT_TRUE(r.converged()) << r.reason;
@@ -91,12 +92,18 @@ TEST(Mechanics, AffineKinematicsAndReorientation) {
   const auto x = rve.positions(r.q, 1.1);
   double weighted = 0, affine = 0, L = 0, off = 0;
   int interior = 0, squeezed = 0;
+  Eigen::Matrix3d turned = Eigen::Matrix3d::Zero(), affine_turned = Eigen::Matrix3d::Zero();
   for (int f = 0; f < net.size(); ++f) {
     const Eigen::Vector3d D = net.X[net.fibres[f].b] - net.X[net.fibres[f].a];
     const Eigen::Vector3d d = x[net.fibres[f].b] - x[net.fibres[f].a];
-    const double s = Eigen::Vector3d(m.lambda[0] * D[0], m.lambda[1] * D[1], m.lambda[2] * D[2]).norm() / D.norm();
+    const Eigen::Vector3d FD(m.lambda[0] * D[0], m.lambda[1] * D[1], m.lambda[2] * D[2]);
+    const double s = FD.norm() / D.norm();
     weighted += d.norm(), L += D.norm(), affine += s, squeezed += s < 1;
+    turned += D.norm() * d.normalized() * d.normalized().transpose();  // directions after, weights before
+    affine_turned += D.norm() * FD.normalized() * FD.normalized().transpose();
   }
+  EXPECT_LT((m.omega_deformed - turned / L).cwiseAbs().maxCoeff(), 1e-14);
+  EXPECT_LT((m.omega_affine - affine_turned / L).cwiseAbs().maxCoeff(), 1e-14);
   for (int i = 0; i < net.nodes(); ++i)
     if (!net.boundary(i)) off += (x[i] - Eigen::Vector3d(m.lambda[0] * net.X[i][0], m.lambda[1] * net.X[i][1], m.lambda[2] * net.X[i][2])).norm(), ++interior;
   EXPECT_NEAR(m.weighted_stretch, weighted / L, 1e-14);
@@ -144,7 +151,9 @@ TEST(Mechanics, RotatedNetworkStretchedAlongOneEqualsOriginalAlongTwo) {
     EXPECT_NEAR(mb.mean_stretch, ma.mean_stretch, tol);
     EXPECT_NEAR(mb.affine_stretch, ma.affine_stretch, tol);
     EXPECT_NEAR(mb.omega_deformed(0, 0), ma.omega_deformed(1, 1), tol);
-    if (G > 0) EXPECT_NEAR(mb.non_affinity, ma.non_affinity, tol);  // (floppy minima differ in node positions)
+    if (G > 0) {  // (floppy minima differ in node positions)
+      EXPECT_NEAR(mb.non_affinity, ma.non_affinity, tol);
+    }
   }
 }
 

@@ -218,6 +218,13 @@ TEST(Report, SizeFitRecoversAnExactLimitAndJudgesTheLastChange) {
   // The calibrated size against the limit: at n = 1000, 4 - 10/10 = 3, a - 1 over the half-width 0.062.
   EXPECT_NEAR(f.number(0, "mean_ref") - f.number(0, "a"), -1, 1e-11);
   EXPECT_NE(size_fit_markdown(t).find(strf("| %.1f (at 1000 fibres) |", -1 / (0.05 * 1.24))), std::string::npos) << size_fit_markdown(t);
+  // A drift in ln n that the limit form cannot follow within the spread: the distance to its
+  // limit is not given.
+  std::string drift = "# fibnet stats 2\nseed_density\tG_Pa\tn\tmean_fibres\tmean_poisson\tsd_poisson\tci95_half_poisson\n";
+  for (double n : {125.0, 1000.0, 8000.0, 64000.0, 512000.0})
+    drift += fmt(n / 6) + "\t0\t5\t" + fmt(n) + "\t" + fmt(3 + 0.15 * std::log(n) + (n == 8000.0 ? 0.05 : 0)) + "\t0.01\t0.0124\n";
+  const std::string md = size_fit_markdown(size_fit_tables(parse_table("g", drift + "# end\n", "stats"), names, 1000.0 / 6));
+  EXPECT_NE(md.find("| no | – |"), std::string::npos) << md;
   // A calibrated density that is not among the sizes: refused.
   EXPECT_THROW(size_fit_tables(parse_table("g", size_grid(4, -10, 0.05), "stats"), names, 120), InputError);
 }
@@ -285,7 +292,8 @@ TEST(Report, KinematicsCountsTheGroupsAgainstTheAffineMotion) {
     for (const auto& [v, m] : std::vector<std::pair<std::string, double>>{{"mean_fibre_stretch", net}, {"mean_fibre_stretch_weighted", net},
                                                                           {"affine_mean_fibre_stretch", affine}, {"compression_fraction", comp},
                                                                           {"affine_compression_fraction", acomp}, {"non_affinity", 0.1},
-                                                                          {"omega_reference_11", 0.68}, {"omega_deformed_11", 0.75}})
+                                                                          {"omega_reference_11", 0.68}, {"omega_deformed_11", 0.75},
+                                                                          {"omega_affine_11", 0.77}})
       rows.emplace_back(v, g, m, 0.01);
   }
   const std::string md = kinematics_markdown(parse_tables("s", fixtures::stats_text(rows), "stats"));

@@ -392,14 +392,16 @@ void pressurised(const Context& x, Claim& c) {
   positive("mean_pressure_nfm_Pa", n, nd, Gn);
   positive("mean_pressure_vol_nfm_Pa", v, vd, Gv);
   const int cells = static_cast<int>(g.cells());
-  c.ours = strf("p, p_vol = %s Pa (%s, %s); p > 0 in %d of %d cells (at G <= %g Pa, %d with J > 1), "
-                "p_vol > 0 in %d (at G <= %g Pa, %d with J > 1)",
-                join(groups, "%.2f").c_str(), join(matrix, " p").c_str(), join(matrix, " p_vol").c_str(), n, cells, Gn, nd, v, Gv, vd);
+  c.ours = strf("p, p_vol = %s Pa (%s, %s); p > 0 in %d of %d cells (at G <= %g Pa), p_vol > 0 in %d (at G <= %g Pa)",
+                join(groups, "%.2f").c_str(), join(matrix, " p").c_str(), join(matrix, " p_vol").c_str(), n, cells, Gn, v, Gv);
+  // (Each network's p > 0 needs its J < 1, below; a mean over networks need not follow.)
+  if (nd || vd) c.ours += strf("; of them with a mean J > 1: %d, %d", nd, vd);
   c.verdict = verdict(ok && n == cells && v == cells);
   c.note = strf("p = -tr(sigma^nfm) / 3, the mean stress; p_vol = (G / J)(J^(-2 beta) - 1), Eq. 3's part that resists the volume change "
-                "(doc/model.md 6; out/tables/pressure.md). Both are positive only where the RVE loses volume: %s's matrix is dilated "
-                "(J = %.3f), its pressure negative. The matrix does resist the lateral contraction everywhere (next row). The paper does not say "
-                "which split of Eq. 3 it calls the pressure: in the split (G / J) B - (G / J) J^(-2 beta) I the second term is positive "
+                "(doc/model.md 6; out/tables/pressure.md). By Eq. 3 either is positive only where J < 1 (p_vol by its form; p since "
+                "tr B / 3 >= J^(2/3)), so the row asks whether the RVE loses volume: %s's is dilated (J = %.3f), its pressure negative. "
+                "The matrix does resist the lateral contraction everywhere (next row). The paper does not say which split of Eq. 3 it "
+                "calls the pressure: in the split (G / J) B - (G / J) J^(-2 beta) I the pressure, (G / J) J^(-2 beta), is positive "
                 "whatever the deformation, and under that reading the row would hold trivially",
                 matrix.back().c_str(), x.stat("J", matrix.back()));
 }
@@ -441,24 +443,39 @@ void negative_where_pressurised(const Context& x, Claim& c) {
 
 // "As lateral compaction decreased, the reorientation of the fibers towards the direction of
 // loading was limited" (Discussion): the turn towards the load, dOmega_11 = Omega_11 after less
-// before the load (the length-weighted orientation tensor, model.md 6), falls as G grows, in the
-// groups and along G at every nu_m of the sweep.
-void reorientation(const Context& x, Claim& c) {
-  std::vector<double> d;
-  for (const auto& g : x.groups()) d.push_back(x.stat("omega_deformed_11", g) - x.stat("omega_reference_11", g));
+// before the load (the orientation tensor weighted by rest length, model.md 6), falls as G grows
+// in the groups, and over the sweep rises with the lateral compaction (every cell, in order of
+// its Poisson's ratio). The affine motion at the same stretches turns the fibres too: where it
+// gives the same order, the row follows from the Poisson's ratio row (by construction).
+struct Turn {
+  std::vector<double> groups;  // dOmega_11 per group, in order of G
+  int disorder = 0;            // sweep cells out of order, by Poisson's ratio
+  bool ok() const { return monotone(groups, -1) && disorder == 0; }
+};
+Turn turn(const Context& x, const std::string& after) {
+  Turn t;
+  for (const auto& g : x.groups()) t.groups.push_back(x.stat(after, g) - x.stat("omega_reference_11", g));
   const Grid g = x.sweep();
-  int falling = 0;
-  for (double nu : g.nu) {
-    const auto after = g.at_nu(nu, "mean_omega_deformed_11"), before = g.at_nu(nu, "mean_omega_reference_11");
-    std::vector<double> turn;
-    for (size_t k = 0; k < after.size(); ++k) turn.push_back(after[k] - before[k]);
-    falling += monotone(turn, -1);
-  }
-  const int n = static_cast<int>(g.nu.size());
-  c.ours = strf("dOmega_11 = %s (%s); falling in G at %d of %d nu_m values of the sweep", join(d, "%.3f").c_str(), join(x.groups()).c_str(), falling, n);
-  c.verdict = verdict(monotone(d, -1) && falling == n);
-  c.note = "dOmega_11: Omega_11 of the length-weighted orientation tensor after the load less before it (doc/model.md 6; "
-           "out/tables/kinematics.md, figures/kinematics.png)";
+  std::vector<std::pair<double, double>> cells;  // (Poisson's ratio, dOmega_11)
+  for (size_t r = 0; r < g.cells(); ++r) cells.emplace_back(g.at(r, "mean_poisson"), g.at(r, "mean_" + after) - g.at(r, "mean_omega_reference_11"));
+  std::sort(cells.begin(), cells.end());
+  for (size_t k = 1; k < cells.size(); ++k) t.disorder += !(cells[k].second > cells[k - 1].second);
+  return t;
+}
+void reorientation(const Context& x, Claim& c) {
+  const Turn net = turn(x, "omega_deformed_11"), affine = turn(x, "omega_affine_11");
+  const size_t cells = x.sweep().cells();
+  std::vector<double> own;
+  for (size_t k = 0; k < net.groups.size(); ++k) own.push_back(net.groups[k] - affine.groups[k]);
+  c.ours = strf("dOmega_11 = %s (%s); over the sweep rising with Poisson's ratio at %zu of %zu cells", join(net.groups, "%.3f").c_str(),
+                join(x.groups()).c_str(), cells - net.disorder, cells);
+  c.verdict = !net.ok() ? Verdict::fails : affine.ok() ? Verdict::implied : Verdict::holds;
+  c.note = strf("dOmega_11: Omega_11 after the load less before it (doc/model.md 6; out/tables/kinematics.md, figures/kinematics.png). "
+                "The affine motion at the same stretches gives %s, %s: %s; the network's own part, %s",
+                join(affine.groups, "%.3f").c_str(),
+                affine.disorder ? strf("out of order at %d cells of the sweep", affine.disorder).c_str() : "in the same order over the sweep",
+                affine.ok() ? "the order follows from the lateral stretches (the Poisson's ratio row)" : "the network's order is its own",
+                join(own, "%+.3f").c_str());
 }
 
 void run_time(const Context& x, Claim& c) {

@@ -70,7 +70,8 @@ std::string kinematics_markdown(const Tables& stats) {
   return describe_markdown(stats, {{"mean_fibre_stretch", "mean fibre stretch"}, {"mean_fibre_stretch_weighted", "length-weighted"},
                                    {"affine_mean_fibre_stretch", "affine"}, {"compression_fraction", "fibres in compression"},
                                    {"affine_compression_fraction", "affine: in compression"}, {"non_affinity", "non-affinity"},
-                                   {"omega_reference_11", "Ω11 before"}, {"omega_deformed_11", "Ω11 after"}}) +
+                                   {"omega_reference_11", "Ω11 before"}, {"omega_deformed_11", "Ω11 after"},
+                                   {"omega_affine_11", "Ω11 after, affine"}}) +
          strf("\nThe network's mean fibre stretch is above the affine motion's in %d of %d groups, and fewer of its fibres are in "
               "compression than the affine motion would compress in %d of %d.\n",
               above, n, fewer, n);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <set>
+#include <gsl/gsl_cdf.h>
 #include <gsl/gsl_fit.h>
 #include "markdown.hpp"
 
@@ -96,11 +97,21 @@ Tables size_fit_tables(const Table& g, const std::map<double, std::string>& name
 }
 
 
+namespace {
+// A fit row whose form the data reject: chi^2 over its degrees of freedom (sizes less two) this
+// large or larger has probability below 1 %.
+bool rejected(const Table& f, size_t r) {
+  const double dof = f.number(r, "sizes") - 2;
+  return gsl_cdf_chisq_Q(f.number(r, "chi2_dof") * dof, dof) < 0.01;
+}
+}  // namespace
+
 std::string size_fit_markdown(const Tables& t) {
   const Table& f = t.block("fits");
   Markdown md;
   md.header = {"group", "variable", "sizes", "limit a + b n^(-1/3): a", "χ²/dof", "log a + b ln n: b (per e-fold of n)", "χ²/dof",
-               "change between the two largest sizes", "converged", "at the calibrated size: mean − a, in CI half-widths"};
+               "change between the two largest sizes", "converged",
+               "at the calibrated size: mean − a, in CI half-widths (– where the limit form is rejected, χ² p < 0.01)"};
   for (size_t r = 0; r + 1 < f.rows.size(); r += 2) {
     if (f.at(r, "model") != "limit" || f.at(r + 1, "model") != "log") throw InputError(f.source + ": the fits are not in limit, log pairs");
     const bool pct = f.at(r, "variable") == "nfm_share";
@@ -111,7 +122,8 @@ std::string size_fit_markdown(const Tables& t) {
                        strf("%.2g", f.number(r + 1, "chi2_dof")),
                        pm(k * f.number(r, "change_last"), k * f.number(r, "ci95_change_last"), fm) + strf(" (at %.0f fibres)", f.number(r, "fibres_last")),
                        f.at(r, "converged"),
-                       strf("%.1f (at %.0f fibres)", (f.number(r, "mean_ref") - f.number(r, "a")) / f.number(r, "ci95_ref"), f.number(r, "fibres_ref"))});
+                       rejected(f, r) ? std::string("–")
+                                      : strf("%.1f (at %.0f fibres)", (f.number(r, "mean_ref") - f.number(r, "a")) / f.number(r, "ci95_ref"), f.number(r, "fibres_ref"))});
   }
   return md.str();
 }

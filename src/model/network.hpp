@@ -27,8 +27,10 @@ struct Network {
   double total_length() const;
 };
 
-// Length-weighted orientation tensor Omega = sum_f l_f n_f n_f^T / sum_f l_f (doc/model.md 2), of
-// the network at positions x (one per node; the reference positions X by default).
+// Length-weighted orientation tensor Omega = sum_f l0_f n_f n_f^T / sum_f l0_f (doc/model.md 2),
+// n_f the direction of fibre f at positions x (one per node; the reference positions X by
+// default) and l0_f its rest length: the same weights before and after a deformation, so that
+// Omega changes only as the fibres turn, not as they stretch.
 Eigen::Matrix3d orientation_tensor(const Network& net, const std::vector<Eigen::Vector3d>& x);
 inline Eigen::Matrix3d orientation_tensor(const Network& net) { return orientation_tensor(net, net.X); }
 

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <limits>
+#include <vector>
 
 namespace fibnet {
 
@@ -49,13 +50,17 @@ Measures measure(const Rve& rve, const Eigen::VectorXd& q, double l1) {
   m.mean_stretch = sum / n, m.tension /= n, m.compression /= n;
   m.weighted_stretch = weighted / L, m.affine_stretch = affine / n, m.affine_compression /= n;
   const auto x = rve.positions(q, l1);
+  std::vector<Eigen::Vector3d> affine_x(net.X.size());
   double off = 0;
   int interior = 0;
-  for (int i = 0; i < net.nodes(); ++i)
-    if (!net.boundary(i)) off += (x[i] - m.lambda.asDiagonal() * net.X[i]).norm(), ++interior;
+  for (int i = 0; i < net.nodes(); ++i) {
+    affine_x[i] = m.lambda.asDiagonal() * net.X[i];
+    if (!net.boundary(i)) off += (x[i] - affine_x[i]).norm(), ++interior;
+  }
   m.non_affinity = interior ? off / interior / (L / n) : 0.0;
   m.omega_reference = orientation_tensor(net);
   m.omega_deformed = orientation_tensor(net, x);
+  m.omega_affine = orientation_tensor(net, affine_x);
   return m;
 }
 

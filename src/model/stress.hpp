@@ -21,8 +21,9 @@
 // |x_i - F X_i| in units of the mean rest length (boundary nodes are affine by the boundary
 // condition, so they would only dilute it); the fibre stretch weighted by rest length,
 // sum l0 lambda_f / sum l0, beside the unweighted mean (short boundary stubs count as much as
-// long fibres in the latter); and the length-weighted orientation tensor before and after the
-// load (network.hpp), whose loaded-axis component says how far the fibres turn towards the load.
+// long fibres in the latter); and the orientation tensor (network.hpp, weighted by rest length)
+// before the load, after it, and under the affine motion at the same stretches: how far the
+// fibres turn towards the load, and how much of that turn the RVE's stretches alone would give.
 #pragma once
 #include <Eigen/Core>
 
@@ -44,7 +45,7 @@ struct Measures {
   double affine_stretch = 1;           // mean over fibres of the affine stretch |F D| / |D|
   double affine_compression = 0;       // fraction of fibres whose affine stretch is < 1
   double non_affinity = 0;             // mean |x - F X| over interior nodes / mean l0
-  Eigen::Matrix3d omega_reference, omega_deformed;  // orientation tensors, before and after
+  Eigen::Matrix3d omega_reference, omega_deformed, omega_affine;  // orientation: before, after, affine
 };
 
 Eigen::Matrix3d collagen_stress(const Rve& rve, const Eigen::VectorXd& q, double l1);

@@ -223,6 +223,7 @@ void add_answer(Solution& s, const Measures& m, int axis, double unit) {
   s.add("non_affinity", m.non_affinity);
   for (int i = 0; i < 3; ++i) s.add("omega_reference_" + std::to_string(11 * (i + 1)), m.omega_reference(i, i));
   for (int i = 0; i < 3; ++i) s.add("omega_deformed_" + std::to_string(11 * (i + 1)), m.omega_deformed(i, i));
+  for (int i = 0; i < 3; ++i) s.add("omega_affine_" + std::to_string(11 * (i + 1)), m.omega_affine(i, i));
 }
 
 void add_how_found(Solution& s, const NewtonResult& r) {
