@@ -1,6 +1,6 @@
 # ---- bench (make bench): the speed tables and figures of doc/performance.md ------------------------
 # BENCH_BASE=REV: that git revision's fn-solve is built and timed beside this one (before/after).
-.PHONY: bench bench-process bench-load print-solve-flags print-net print-seeds print-prestretch print-groups print-group-labels print-nu-m
+.PHONY: bench bench-process bench-load bench-backends print-solve-flags print-net print-seeds print-prestretch print-groups print-group-labels print-nu-m
 BENCH_DENSITIES ?= 170 1700 17000
 BENCH_LOAD_DENSITY ?= 1000
 BENCH_BACKEND_DENSITIES ?= 120 400 800 1700
@@ -21,6 +21,10 @@ bench-process: $(TOOLS) $(PLUGIN) $(foreach s,$(SEEDS),$(OUT)/rve/s$(s)_$(NET).n
 # fn-solve beside), a minute or two.
 bench-load: $(TOOLS) $(PLUGIN) $(OUT)/rve/s1_d$(BENCH_LOAD_DENSITY)_p$(PRESTRETCH).net
 	BENCH_LOAD_DENSITY=$(BENCH_LOAD_DENSITY) BENCH_BASE="$(BENCH_BASE)" pipeline/bench.sh $(OUT) load
+# make bench-backends: section 4b alone (LDL^T against CHOLMOD on the same solves around the size
+# at which fn-solve switches; BENCH_BACKEND_DENSITIES), a few minutes.
+bench-backends: $(TOOLS) $(PLUGIN) $(foreach d,$(sort $(BENCH_BACKEND_DENSITIES)),$(OUT)/rve/s1_d$(d)_p$(PRESTRETCH).net)
+	BENCH_BACKEND_DENSITIES="$(BENCH_BACKEND_DENSITIES)" pipeline/bench.sh $(OUT) backends
 $(TAB)/bench.md: $(OUT)/bench/bench.txt $(BIN)/fn-report
 	@mkdir -p $(@D)
 	$(REPORT) text $< --output $@

@@ -17,8 +17,9 @@
 # With BENCH_BASE=REV (a git revision), that revision's fn-solve is built into OUT/bench/base and
 # timed beside the current one, interleaved, in sections 1, 1b and 3 (up to 1e4 fibres): the
 # before/after pairs of one run.
-# Usage: bench.sh OUT [process|load] (run by make bench, which builds the tools and networks
-# first; "process": section 1b alone, make bench-process; "load": section 6 alone, make bench-load).
+# Usage: bench.sh OUT [process|load|backends] (run by make bench, which builds the tools and
+# networks first; "process": section 1b alone, make bench-process; "load": section 6 alone, make
+# bench-load; "backends": section 4b alone, make bench-backends).
 set -eu
 OUT=$1 BIN=build/bin
 R=${BENCH_REPS:-5} PCG_LIMIT=${BENCH_PCG_LIMIT:-120} LIMIT=${BENCH_LIMIT:-1200}
@@ -112,8 +113,38 @@ threads_under_load() {
   echo
 }
 field() { awk -v k="$1" '$1 == k { print $2 }' "$2"; }
+# ---- 4b. backends ---------------------------------------------------------------------------------
+# fn-solve --factorisation auto takes the LDL^T below a size and CHOLMOD above it: both on the same
+# solves around that size, each the best of 3 (the least disturbed by the machine's other load).
+best_time() {  # best_time SOL ARGS...: the least time_solve_s of 3 solves
+  local sol=$1 b=
+  shift
+  for _ in 1 2 3; do
+    timeout "$LIMIT" $BIN/fn-solve "$@" --output "$sol" >/dev/null 2>&1 || { echo -; return; }
+    b=$(awk -v t="$(field time_solve_s "$sol")" -v b="$b" 'BEGIN { print (b == "" || t < b) ? t : b }')
+  done
+  printf "%.4f" "$b"
+}
+backends() {
+  echo "## 4b. the two backends on the same solves (network 1, fn-solve --factorisation ldlt | cholmod; best of 3); auto: the one fn-solve chooses by size"
+  echo "density fibres   dofs group  ldlt_s     cholmod_s  ldlt/cholmod  auto"
+  for d in ${BENCH_BACKEND_DENSITIES:-120 400 800 1700}; do
+    rve=$OUT/rve/s1_d${d}_p$(make -s print-prestretch).net
+    for g in $BARE $STIFFEST; do
+      args=(--network "$rve" $FLAGS --G "${g#*:}" --nu-m "$NU_M")
+      tl=$(best_time "$W/solves/backend_d${d}_${g%:*}_ldlt.sol" "${args[@]}" --factorisation ldlt)
+      tc=$(best_time "$W/solves/backend_d${d}_${g%:*}_cholmod.sol" "${args[@]}" --factorisation cholmod)
+      $BIN/fn-solve "${args[@]}" --output "$W/solves/backend_d${d}_${g%:*}_auto.sol" >/dev/null 2>&1 || true
+      sol=$W/solves/backend_d${d}_${g%:*}_auto.sol
+      ratio=$(awk -v a="$tl" -v b="$tc" 'BEGIN { if (a == "-" || b == "-" || b == 0) print "-"; else printf "%.2f", a / b }')
+      printf "%7s %6s %6s %-5s  %-9s  %-9s  %-12s  %s\n" "$d" "$(field fibres "$sol")" "$(field dofs "$sol")" "${g%:*}" "$tl" "$tc" "$ratio" "$(field factorisation "$sol")"
+    done
+  done
+  echo
+}
 if [ "${2:-}" = process ]; then process_times; exit 0; fi  # make bench-process: this section alone
 if [ "${2:-}" = load ]; then threads_under_load; exit 0; fi  # make bench-load: this section alone
+if [ "${2:-}" = backends ]; then backends; exit 0; fi  # make bench-backends: this section alone
 exec > >(tee "$W/bench.txt.tmp")
 
 echo "# fibnet bench 1"
@@ -223,33 +254,8 @@ for run in ${BENCH_ORDERING_RUNS:-1700:$BARE 1700:$STIFFEST 17000:$STIFFEST}; do
 done
 echo
 
-# ---- 4b. backends ---------------------------------------------------------------------------------
-# fn-solve --factorisation auto takes the LDL^T below a size and CHOLMOD above it: both on the same
-# solves around that size, each the best of 3 (the least disturbed by the machine's other load).
-best_time() {  # best_time SOL ARGS...: the least time_solve_s of 3 solves
-  local sol=$1 b=
-  shift
-  for _ in 1 2 3; do
-    timeout "$LIMIT" $BIN/fn-solve "$@" --output "$sol" >/dev/null 2>&1 || { echo -; return; }
-    b=$(awk -v t="$(field time_solve_s "$sol")" -v b="$b" 'BEGIN { print (b == "" || t < b) ? t : b }')
-  done
-  printf "%.4f" "$b"
-}
-echo "## 4b. the two backends on the same solves (network 1, fn-solve --factorisation ldlt | cholmod; best of 3); auto: the one fn-solve chooses by size"
-echo "density fibres   dofs group  ldlt_s     cholmod_s  ldlt/cholmod  auto"
-for d in ${BENCH_BACKEND_DENSITIES:-120 400 800 1700}; do
-  rve=$OUT/rve/s1_d${d}_p$(make -s print-prestretch).net
-  for g in $BARE $STIFFEST; do
-    args=(--network "$rve" $FLAGS --G "${g#*:}" --nu-m "$NU_M")
-    tl=$(best_time "$W/solves/backend_d${d}_${g%:*}_ldlt.sol" "${args[@]}" --factorisation ldlt)
-    tc=$(best_time "$W/solves/backend_d${d}_${g%:*}_cholmod.sol" "${args[@]}" --factorisation cholmod)
-    $BIN/fn-solve "${args[@]}" --output "$W/solves/backend_d${d}_${g%:*}_auto.sol" >/dev/null 2>&1 || true
-    sol=$W/solves/backend_d${d}_${g%:*}_auto.sol
-    ratio=$(awk -v a="$tl" -v b="$tc" 'BEGIN { if (a == "-" || b == "-" || b == 0) print "-"; else printf "%.2f", a / b }')
-    printf "%7s %6s %6s %-5s  %-9s  %-9s  %-12s  %s\n" "$d" "$(field fibres "$sol")" "$(field dofs "$sol")" "${g%:*}" "$tl" "$tc" "$ratio" "$(field factorisation "$sol")"
-  done
-done
-echo
+# ---- 4b. backends (the function above) ---------------------------------------------------------
+backends
 
 # ---- 5. work-precision on measured seconds --------------------------------------------------------
 TOLS=${BENCH_TOLS:-1e-2 1e-3 1e-4 1e-5 1e-6 1e-7 1e-8 1e-10}
