@@ -83,9 +83,12 @@ Ordering choose_ordering(Ordering requested, Eigen::Index n) {
   return n > 30000 ? Ordering::kMetis : Ordering::kNesdis;
 }
 
+// Measured (make bench-backends, network 1 at 800-1700 seeds, NoAg and HiAg): at 6,542 unknowns
+// the LDL^T is ~1.2x faster than CHOLMOD, at 8,246 the two are even (ratios 1.02, 1.03), and
+// above CHOLMOD is faster by 1.3x (9,839 unknowns) to 1.7-1.9x (14,171).
 Backend choose_backend(Backend requested, Eigen::Index n) {
   if (requested != Backend::kAuto) return requested;
-  return n > 6000 ? Backend::kCholmod : Backend::kEigenLdlt;  // the crossover, make bench
+  return n > kCholmodAbove ? Backend::kCholmod : Backend::kEigenLdlt;
 }
 
 struct Factorisation::Impl {

@@ -63,7 +63,9 @@ class Factorisation {
   std::unique_ptr<Impl> impl_;
 };
 
-// The backend kAuto picks for a system of n unknowns.
+// The backend kAuto picks for a system of n unknowns: CHOLMOD above kCholmodAbove, the LDL^T
+// at and below it (the measured crossover, factorisation.cpp).
+constexpr Eigen::Index kCholmodAbove = 8000;
 Backend choose_backend(Backend requested, Eigen::Index n);
 // The ordering kAuto picks for n unknowns (by measurement, make bench).
 Ordering choose_ordering(Ordering requested, Eigen::Index n);

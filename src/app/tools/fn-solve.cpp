@@ -293,9 +293,10 @@ void add_options(Tool& tool) {
           "fill-reducing ordering of the CHOLMOD backend: amd (approximate minimum degree), metis (METIS' nested dissection), "
           "nesdis (CHOLMOD's nested dissection), or auto: by size, as measured (make bench)")
       ("threads", po::value<std::string>()->default_value("auto"),
-          "threads of the CHOLMOD backend (systems above 6000 unknowns; the small ones are single-threaded): a number, "
+          ("threads of the CHOLMOD backend (systems above " + std::to_string(kCholmodAbove) +
+           " unknowns; the small ones are single-threaded): a number, "
           "or auto: SLURM_CPUS_PER_TASK under Slurm, 1 under make -j (a solve per core), else OMP_THREAD_LIMIT if set, "
-          "else the cores this process may run on (its affinity); they wait passively (OMP_WAIT_POLICY, unless set), so that a shared machine's other jobs keep their cores")
+          "else the cores this process may run on (its affinity); they wait passively (OMP_WAIT_POLICY, unless set), so that a shared machine's other jobs keep their cores").c_str())
       ("verbose,v", "print one line per Newton iteration on stderr");
   add_parameters(tool.options, {"lambda1", "G", "nu-m", "B", "tol"});
   add_physical_options(tool.options, true);
