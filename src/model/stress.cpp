@@ -40,7 +40,7 @@ Measures measure(const Rve& rve, const Eigen::VectorXd& q, double l1) {
   double sum = 0, weighted = 0, affine = 0, L = 0;
   for (int f = 0; f < net.size(); ++f) {
     const double l0 = net.rest_length(f), stretch = fs[f].stretch;
-    const double a = (m.lambda.asDiagonal() * (net.X[net.fibres[f].b] - net.X[net.fibres[f].a])).norm() / l0;
+    const double a = affine_stretch(net, m.lambda, f);
     sum += stretch, weighted += l0 * stretch, L += l0, affine += a;
     m.tension += stretch > 1;
     m.compression += stretch < 1;

@@ -49,6 +49,10 @@ struct Measures {
 };
 
 Eigen::Matrix3d collagen_stress(const Rve& rve, const Eigen::VectorXd& q, double l1);
+// Fibre f's stretch under the affine motion at the RVE's stretches lambda, |F D_f| / |D_f|.
+inline double affine_stretch(const Network& net, const Eigen::Vector3d& lambda, int f) {
+  return (lambda.asDiagonal() * (net.X[net.fibres[f].b] - net.X[net.fibres[f].a])).norm() / net.rest_length(f);
+}
 Measures measure(const Rve& rve, const Eigen::VectorXd& q, double l1);
 
 }  // namespace fibnet

@@ -31,7 +31,7 @@ void write_fibres(const std::string& path, const Rve& rve, const Eigen::VectorXd
   const Network& net = rve.network();
   const auto x = rve.positions(q, l1);
   const auto fs = rve.fibres(q, l1);
-  const Eigen::DiagonalMatrix<double, 3> F(rve.stretches(q, l1));
+  const Eigen::Vector3d lambda = rve.stretches(q, l1);
   TableWriter out(path, header);
   out.comment("fibres = " + std::to_string(net.size()));
   out.comment("X: reference, x: deformed, both in RVE-side units; stretch = l / l0; affine_stretch = |F (Xb - Xa)| / l0,");
@@ -44,7 +44,7 @@ void write_fibres(const std::string& path, const Rve& rve, const Eigen::VectorXd
     for (const auto* v : {&net.X[a], &net.X[b], &x[a], &x[b]})
       for (int k = 0; k < 3; ++k) row.push_back(fmt((*v)[k]));
     row.push_back(fmt(fs[f].stretch));
-    row.push_back(fmt((F * (net.X[b] - net.X[a])).norm() / net.rest_length(f)));
+    row.push_back(fmt(affine_stretch(net, lambda, f)));
     row.push_back(fmt(fs[f].force * force_unit));
     out.row(row);
   }
@@ -221,9 +221,9 @@ void add_answer(Solution& s, const Measures& m, int axis, double unit) {
   s.add("affine_mean_fibre_stretch", m.affine_stretch);
   s.add("affine_compression_fraction", m.affine_compression);
   s.add("non_affinity", m.non_affinity);
-  for (int i = 0; i < 3; ++i) s.add("omega_reference_" + std::to_string(11 * (i + 1)), m.omega_reference(i, i));
-  for (int i = 0; i < 3; ++i) s.add("omega_deformed_" + std::to_string(11 * (i + 1)), m.omega_deformed(i, i));
-  for (int i = 0; i < 3; ++i) s.add("omega_affine_" + std::to_string(11 * (i + 1)), m.omega_affine(i, i));
+  for (const auto& [prefix, omega] : {std::pair<const char*, const Eigen::Matrix3d*>{"omega_reference_", &m.omega_reference},
+                                      {"omega_deformed_", &m.omega_deformed}, {"omega_affine_", &m.omega_affine}})
+    for (int i = 0; i < 3; ++i) s.add(prefix + std::to_string(11 * (i + 1)), (*omega)(i, i));
 }
 
 void add_how_found(Solution& s, const NewtonResult& r) {
