@@ -91,7 +91,7 @@ target_include_directories(fibnet_io PRIVATE ${NETTLE_INCLUDE_DIR})
 fibnet_layer(analysis LINK fibnet_io ${FIBNET_GSL} SOURCES
   src/analysis/stats.cpp src/analysis/design.cpp src/analysis/markdown.cpp src/analysis/paper_tables.cpp src/analysis/claims.cpp
   src/analysis/sensitivity.cpp src/analysis/strain_path.cpp src/analysis/minima.cpp src/analysis/calibration.cpp
-  src/analysis/rve_size.cpp src/analysis/stability.cpp src/analysis/performance.cpp src/analysis/verify.cpp)
+  src/analysis/rve_size.cpp src/analysis/boundaries.cpp src/analysis/stability.cpp src/analysis/performance.cpp src/analysis/verify.cpp)
 fibnet_layer(app LINK fibnet_io Boost::program_options SOURCES src/app/cli.cpp)
 # Everything, for the tests.
 add_library(fibnet INTERFACE)

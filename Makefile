@@ -70,6 +70,7 @@ include mk/strain-path.mk
 include mk/minima.mk
 include mk/sensitivity.mk
 include mk/rve-size.mk
+include mk/periodic.mk
 include mk/accuracy.mk
 include mk/stability.mk
 include mk/bench.mk
@@ -84,7 +85,7 @@ help:
 	@echo 'make groups | sweep the $(words $(GROUP_SOLS)) group solves | the $(words $(SWEEP_SOLS)) sweep solves, with their tables'
 	@echo 'figures (make FIG/NAME.png computes only what it needs):'
 	@$(foreach f,$(FIGURES) $(STUDY_FIGURES),echo "  $(FIG)/$(f).png: $(help.$(f))";)
-	@echo 'studies: make calibrate | sensitivity | strain-path | minima | rve-size | accuracy | stability | bench [BENCH_BASE=REV]'
+	@echo 'studies: make calibrate | sensitivity | strain-path | minima | rve-size [BC=periodic] | periodic | accuracy | stability | bench [BENCH_BASE=REV]'
 	@echo 'make array | test-slurm   on a Slurm cluster (doc/cluster.md)'
 	@echo 'make verify         regenerate make all into build/verify and compare its data with the committed tables'
 	@echo 'make verify-bytes   the same, comparing the figures byte for byte (information: fonts and versions differ)'

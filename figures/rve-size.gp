@@ -8,7 +8,7 @@
 # fn-report size-fit (block curves); cal = fn-stats --grid G_Pa,seed_density,prestretch and
 # densities = its seed densities (a word list); G_lo,
 # G_hi = the LoAg and HiAg moduli; nu = the target Poisson's ratio; paper_fibres = the paper's
-# fibre count; lo, hi = the paper's shares [%].
+# fibre count; lo, hi = the paper's shares [%]; bc = the boundary ("affine boundary" or "periodic RVE").
 load 'figures/common.gp'
 at(G, c) = column("G_Pa") == G ? column(c) : NaN
 curve(g, v, m) = strcol("group") eq g && strcol("variable") eq v && strcol("model") eq m ? column("value") : NaN
@@ -19,7 +19,7 @@ eval span(cal, "mean_nfm_share"); share_hi = 100 * HI
 array shade[4] = ["#b0b0b0", "#6f9fd8", "#1f4e9c", "#000000"]
 do for [t = 1:2] {
   eval terminal(t, 1400, 1000, 12)
-  set multiplot layout 2,2 title "Is about 700 fibres enough? The groups against the RVE size, and the calibration redone at larger sizes" font ",13"
+  set multiplot layout 2,2 title ("Is about 700 fibres enough? The groups against the RVE size, and the calibration redone at larger sizes (".bc.")") font ",13"
   set logscale x
   set xrange [0.7 * f_lo:1.4 * f_hi]
   set xlabel "fibres per network"

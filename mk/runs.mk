@@ -5,8 +5,8 @@
 field = $(patsubst $(1)%,%,$(filter $(1)%,$(subst _, ,$(2))))
 # The stem with field f's value replaced: $(call with_field,G,1,s1_d100_p2.5_G110_nu0.1) = s1_d100_p2.5_G1_nu0.1.
 with_field = $(subst $(eval) ,_,$(patsubst $(1)$(call field,$(1),$(3)),$(1)$(2),$(subst _, ,$(3))))
-# The RVE network a run's stem names.
-rve_of = $(OUT)/rve/$(subst $(eval) ,_,$(filter s% d% p%,$(subst _, ,$(1)))).net
+# The RVE network a run's stem names (bcper: its periodic equivalent, doc/model.md 2).
+rve_of = $(OUT)/rve/$(subst $(eval) ,_,$(filter s% d% p% bc%,$(subst _, ,$(1)))).net
 # $(call inputs,NAME,FILES): a manifest, $(OUT)/manifests/NAME, holding the list FILES and
 # rewritten (when the makefile is read) only when that list changes. A table or figure made
 # from a set of runs depends on its manifest, so that it is remade, and its missing runs made,
@@ -46,6 +46,16 @@ $(OUT)/points/%.pts $(OUT)/raw/%.net &: $(BIN)/fn-generate
 	  --points $(OUT)/points/$*.pts --output $(OUT)/raw/$*.net
 
 $(OUT)/rve/%.net: $(OUT)/raw/$$(word 1,$$(subst _p, ,$$*)).net $(BIN)/fn-prestretch $(MODEL)
+	@mkdir -p $(@D)
+	$(BIN)/fn-prestretch --input $< --stretch $(call field,p,$*) --config $(MODEL) --output $@
+
+# The periodic equivalent (sS_dD_pP_bcper): the periodic box (1/P, 1, 1) tessellated at the same
+# seed density, then stretched by P to the unit RVE (make's shortest stem picks these rules).
+$(OUT)/points/%_bcper.pts $(OUT)/raw/%_bcper.net &: $(BIN)/fn-generate
+	@mkdir -p $(OUT)/points $(OUT)/raw
+	$(BIN)/fn-generate --seed $(call field,s,$*) --density $(call field,d,$*) --periodic $(call field,p,$*) \
+	  --points $(OUT)/points/$*_bcper.pts --output $(OUT)/raw/$*_bcper.net
+$(OUT)/rve/%_bcper.net: $(OUT)/raw/%_bcper.net $(BIN)/fn-prestretch $(MODEL)
 	@mkdir -p $(@D)
 	$(BIN)/fn-prestretch --input $< --stretch $(call field,p,$*) --config $(MODEL) --output $@
 

@@ -8,35 +8,59 @@
 # 2. The calibration redone at larger sizes (RVE_CAL_D): the three groups over the prestretches
 #    RVE_CAL_P, the prestretch at which the NoAg Poisson's ratio is ~3 there and the matrix
 #    groups' shares at it (fn-report size-calibration).
+# 3. With BC=periodic, the same series on periodic RVEs (doc/model.md 2 and 6: no boundary layer;
+#    networks $(OUT)/rve/*_bcper.net), its tables and figure named rve-size-periodic*, and what the
+#    two series say side by side (fn-report boundary-answer; figure boundaries): is NoAg's growth
+#    with size the affine boundary's? It needs the affine series too, and makes it if absent.
 # Not part of make all: the 1e5-fibre NoAg solves take minutes each (doc/performance.md).
 .PHONY: rve-size
+BC ?= affine
+$(if $(filter-out affine periodic,$(BC)),$(error BC must be affine or periodic, not '$(BC)'))
 RVE_D ?= 16 40 120 400 1700 5000 17000
 RVE_CAL_D ?= 120 1700 5000
 RVE_CAL_P ?= 1.75 2 2.25 2.5
-# (the calibrated density among them always: the fit compares it with the fitted limit)
-RVE_SIZE_SOLS := $(foreach d,$(sort $(RVE_D) $(DENSITY)),$(call group_runs_at,d$(d)_p$(PRESTRETCH),))
-RVE_CAL_SOLS := $(foreach d,$(RVE_CAL_D),$(foreach p,$(RVE_CAL_P),$(call group_runs_at,d$(d)_p$(p),)))
 RVE_COLUMNS := fibres,poisson,sigma_tot_11_Pa,nfm_share,time_solve_s,iterations
-STUDY_FIGURES += rve-size
-help.rve-size = the RVE-size study: $(words $(sort $(RVE_SIZE_SOLS) $(RVE_CAL_SOLS))) solves, some of minutes (make rve-size)
-rve-size: $(TAB)/rve-size.md $(TAB)/rve-size-fit.md $(TAB)/rve-size-calibration.md $(FIG)/rve-size.png
-	@cat $(TAB)/rve-size-fit.md $(TAB)/rve-size-calibration.md
-$(eval $(call summarize,$(TAB)/rve-size.tsv,$(RVE_SIZE_SOLS)))
-$(TAB)/rve-size-grid.txt: $(TAB)/rve-size.tsv $(BIN)/fn-stats
-	$(BIN)/fn-stats --input $< --output $@ --grid seed_density,G_Pa --columns $(RVE_COLUMNS)
-$(TAB)/rve-size-fit.txt: $(TAB)/rve-size-grid.txt data/groups.txt data/calibration.txt $(BIN)/fn-report
-	$(REPORT) size-fit $< --groups data/groups.txt --recorded data/calibration.txt --output $@
-$(TAB)/rve-size.md: $(TAB)/rve-size-grid.txt data/groups.txt $(BIN)/fn-report
-	$(REPORT) size $< --groups data/groups.txt --output $@
-$(TAB)/rve-size-fit.md: $(TAB)/rve-size-fit.txt $(BIN)/fn-report
-	$(REPORT) size-trend $< --output $@
-$(eval $(call summarize,$(TAB)/rve-size-cal.tsv,$(RVE_CAL_SOLS)))
-$(TAB)/rve-size-cal-grid.txt: $(TAB)/rve-size-cal.tsv $(BIN)/fn-stats
-	$(BIN)/fn-stats --input $< --output $@ --grid G_Pa,seed_density,prestretch --columns fibres,poisson,nfm_share
-$(TAB)/rve-size-calibration.md: $(TAB)/rve-size-cal-grid.txt data/groups.txt data/calibration.txt $(BIN)/fn-report
-	$(REPORT) size-calibration $< --groups data/groups.txt --recorded data/calibration.txt --output $@
-$(FIG)/rve-size.png $(FIG)/rve-size.svg &: figures/rve-size.gp figures/common.gp $(TAB)/rve-size-grid.txt $(TAB)/rve-size-fit.txt $(TAB)/rve-size-cal-grid.txt data/groups.txt
-	$(call plot,rve-size,rve-size,grid='$(TAB)/rve-size-grid.txt'; fits='$(TAB)/rve-size-fit.txt'; cal='$(TAB)/rve-size-cal-grid.txt'; densities='$(RVE_CAL_D)'; \
-	  G_lo=$(group_G.$(word 2,$(GROUPS))); G_hi=$(group_G.$(STIFFEST)); nu=$(data.calibration.poisson_target); paper_fibres=$(paper.fibres_per_network); \
-	  lo=$(paper.nfm_share_loag_pct); hi=$(paper.nfm_share_hiag_pct))
-README_BLOCKS += rve-size:$(TAB)/rve-size-grid.txt rve-size-fit:$(TAB)/rve-size-fit.txt rve-size-calibration:$(TAB)/rve-size-cal-grid.txt
+STUDY_FIGURES += rve-size rve-size-periodic boundaries
+# $(eval $(call rve_size_series,TAG,SUFFIX)): the series whose networks' names end in SUFFIX
+# (empty: the paper's clipped networks; _bcper: periodic), its files named rve-size$(TAG)*.
+# (The calibrated density always among the sizes: the fit compares it with the fitted limit.)
+define rve_size_series
+RVE_SIZE_SOLS$(1) := $$(foreach d,$$(sort $$(RVE_D) $$(DENSITY)),$$(call group_runs_at,d$$(d)_p$$(PRESTRETCH)$(2),))
+RVE_CAL_SOLS$(1) := $$(foreach d,$$(RVE_CAL_D),$$(foreach p,$$(RVE_CAL_P),$$(call group_runs_at,d$$(d)_p$$(p)$(2),)))
+help.rve-size$(1) = the RVE-size study$(if $(2), on periodic RVEs): $$(words $$(sort $$(RVE_SIZE_SOLS$(1)) $$(RVE_CAL_SOLS$(1)))) solves, some of minutes (make rve-size$(if $(2), BC=periodic))
+$$(eval $$(call summarize,$(TAB)/rve-size$(1).tsv,$$(RVE_SIZE_SOLS$(1))))
+$(TAB)/rve-size$(1)-grid.txt: $(TAB)/rve-size$(1).tsv $(BIN)/fn-stats
+	$(BIN)/fn-stats --input $$< --output $$@ --grid seed_density,G_Pa --columns $(RVE_COLUMNS)
+$(TAB)/rve-size$(1)-fit.txt: $(TAB)/rve-size$(1)-grid.txt data/groups.txt data/calibration.txt $(BIN)/fn-report
+	$(REPORT) size-fit $$< --groups data/groups.txt --recorded data/calibration.txt --output $$@
+$(TAB)/rve-size$(1).md: $(TAB)/rve-size$(1)-grid.txt data/groups.txt $(BIN)/fn-report
+	$(REPORT) size $$< --groups data/groups.txt --output $$@
+$(TAB)/rve-size$(1)-fit.md: $(TAB)/rve-size$(1)-fit.txt $(BIN)/fn-report
+	$(REPORT) size-trend $$< --output $$@
+$$(eval $$(call summarize,$(TAB)/rve-size$(1)-cal.tsv,$$(RVE_CAL_SOLS$(1))))
+$(TAB)/rve-size$(1)-cal-grid.txt: $(TAB)/rve-size$(1)-cal.tsv $(BIN)/fn-stats
+	$(BIN)/fn-stats --input $$< --output $$@ --grid G_Pa,seed_density,prestretch --columns fibres,poisson,nfm_share
+$(TAB)/rve-size$(1)-calibration.md: $(TAB)/rve-size$(1)-cal-grid.txt data/groups.txt data/calibration.txt $(BIN)/fn-report
+	$(REPORT) size-calibration $$< --groups data/groups.txt --recorded data/calibration.txt --output $$@
+$(FIG)/rve-size$(1).png $(FIG)/rve-size$(1).svg &: figures/rve-size.gp figures/common.gp $(TAB)/rve-size$(1)-grid.txt $(TAB)/rve-size$(1)-fit.txt $(TAB)/rve-size$(1)-cal-grid.txt data/groups.txt
+	$$(call plot,rve-size,rve-size$(1),grid='$(TAB)/rve-size$(1)-grid.txt'; fits='$(TAB)/rve-size$(1)-fit.txt'; cal='$(TAB)/rve-size$(1)-cal-grid.txt'; densities='$$(RVE_CAL_D)'; \
+	  G_lo=$$(group_G.$$(word 2,$$(GROUPS))); G_hi=$$(group_G.$$(STIFFEST)); nu=$$(data.calibration.poisson_target); paper_fibres=$$(paper.fibres_per_network); \
+	  lo=$$(paper.nfm_share_loag_pct); hi=$$(paper.nfm_share_hiag_pct); bc='$(if $(2),periodic RVE,affine boundary)')
+RVE_SIZE_OUT$(1) := $(TAB)/rve-size$(1).md $(TAB)/rve-size$(1)-fit.md $(TAB)/rve-size$(1)-calibration.md $(FIG)/rve-size$(1).png
+README_BLOCKS += rve-size$(1):$(TAB)/rve-size$(1)-grid.txt rve-size$(1)-fit:$(TAB)/rve-size$(1)-fit.txt rve-size$(1)-calibration:$(TAB)/rve-size$(1)-cal-grid.txt
+endef
+$(eval $(call rve_size_series,,))
+$(eval $(call rve_size_series,-periodic,_bcper))
+
+# Is it the boundary: the two series side by side.
+help.boundaries = the RVE-size study under both boundaries: Poisson's ratio and the non-affinity against the size (make rve-size BC=periodic)
+$(TAB)/boundary-answer.md: $(TAB)/rve-size-grid.txt $(TAB)/rve-size-fit.txt $(TAB)/rve-size-periodic-grid.txt $(TAB)/rve-size-periodic-fit.txt data/groups.txt $(BIN)/fn-report
+	$(REPORT) boundary-answer $(wordlist 1,4,$^) --groups data/groups.txt --output $@
+$(FIG)/boundaries.png $(FIG)/boundaries.svg &: figures/boundaries.gp figures/common.gp $(TAB)/rve-size-grid.txt $(TAB)/rve-size-periodic-grid.txt data/groups.txt
+	$(call plot,boundaries,boundaries,affine='$(TAB)/rve-size-grid.txt'; periodic='$(TAB)/rve-size-periodic-grid.txt'; paper_fibres=$(paper.fibres_per_network))
+README_BLOCKS += boundary-answer:$(TAB)/rve-size-periodic-fit.txt
+
+rve-size.affine := $(RVE_SIZE_OUT)
+rve-size.periodic := $(RVE_SIZE_OUT-periodic) $(TAB)/boundary-answer.md $(FIG)/boundaries.png
+rve-size: $(rve-size.$(BC))
+	@cat $(filter %-fit.md %-calibration.md %answer.md,$^)

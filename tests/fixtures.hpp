@@ -1,4 +1,5 @@
-// Shared test inputs: small clipped networks made by the library itself from fixed seeds.
+// Shared test inputs: small clipped and periodic networks made by the library itself from fixed
+// seeds.
 #pragma once
 #include "clip.hpp"
 #include "seeds.hpp"
@@ -9,6 +10,14 @@ namespace fibnet::fixtures {
 inline Network rve_network(unsigned long seed = 7, double density = 20, double stretch = 1.5) {
   const Voronoi v = voronoi(draw_seed_points(seed, seed_count(density)));
   return prestretch_and_clip(v.network, stretch, 1e-9, nullptr);
+}
+
+// The periodic equivalent (doc/model.md 2): the periodic box (1/p, 1, 1) at the same seed
+// density, tessellated and stretched by p to the unit RVE.
+inline Network periodic_network(unsigned long seed = 7, double density = 20, double stretch = 1.5) {
+  const Eigen::Vector3d box(1 / stretch, 1, 1);
+  const Voronoi v = periodic_voronoi(draw_seed_points(seed, seed_count(density, box.prod()), box), box);
+  return prestretch_periodic(v.network, stretch, nullptr);
 }
 
 }  // namespace fibnet::fixtures

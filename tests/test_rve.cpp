@@ -1,5 +1,6 @@
 // The RVE energy's gradient and Hessian against central finite differences, on a random
-// clipped network at a random perturbed state, for the paper's law and for hard cases.
+// clipped network and a random periodic one at a random perturbed state, for the paper's law
+// and for hard cases.
 #include <gsl/gsl_rng.h>
 #include <gtest/gtest.h>
 
@@ -12,6 +13,7 @@ namespace {
 
 struct Case {
   double B, G, nu, l1;
+  bool periodic = false;
 };
 
 class RveDerivatives : public ::testing::TestWithParam<Case> {};
@@ -27,7 +29,8 @@ Eigen::VectorXd perturbed_state(const Rve& rve, double l1, unsigned long seed, d
 
 TEST_P(RveDerivatives, GradientAndHessianMatchFiniteDifferences) {
   const Case c = GetParam();
-  const Network net = fixtures::rve_network();
+  const Network net = c.periodic ? fixtures::periodic_network() : fixtures::rve_network();
+  ASSERT_EQ(net.periodic, c.periodic);
   const Rve rve(net, FibreLaw{c.B}, MatrixLaw(c.G, c.nu));
   // Perturb by a fraction of the shortest fibre, so that no fibre is inverted or overstretched.
   double lmin = 1;
@@ -57,7 +60,8 @@ TEST_P(RveDerivatives, GradientAndHessianMatchFiniteDifferences) {
 }
 
 std::string case_name(const ::testing::TestParamInfo<Case>& info) {
-  const char* names[] = {"NoAg", "WithMatrix", "LinearFibresBetaZero", "StiffNearlyIncompressible", "Compression"};
+  const char* names[] = {"NoAg", "WithMatrix", "LinearFibresBetaZero", "StiffNearlyIncompressible", "Compression",
+                         "PeriodicNoAg", "PeriodicWithMatrix", "PeriodicStiffNearlyIncompressible", "PeriodicCompression"};
   return names[info.index];
 }
 
@@ -66,16 +70,21 @@ INSTANTIATE_TEST_SUITE_P(Laws, RveDerivatives,
                                            Case{3.8, 0.05, 0.1, 1.1},  // with matrix
                                            Case{0.0, 0.02, 0.0, 1.1},  // linear fibres, beta = 0
                                            Case{30, 0.01, 0.49, 1.2},  // stiff, nearly incompressible
-                                           Case{3.8, 0.01, 0.3, 0.9}),  // compression
+                                           Case{3.8, 0.01, 0.3, 0.9},   // compression
+                                           Case{3.8, 0.0, 0.1, 1.1, true},
+                                           Case{3.8, 0.05, 0.1, 1.1, true},
+                                           Case{30, 0.01, 0.49, 1.2, true},
+                                           Case{3.8, 0.01, 0.3, 0.9, true}),
                          case_name);
 
 TEST(Rve, ZeroEnergyAndGradientAtRest) {
-  const Network net = fixtures::rve_network();
-  const Rve rve(net, FibreLaw{3.8}, MatrixLaw(0.05, 0.1));
-  Eigen::VectorXd g;
-  const Eigen::VectorXd q = rve.affine_state(1, 1, 1);
-  EXPECT_EQ(rve.evaluate(q, 1, &g, nullptr), 0.0);
-  EXPECT_LT(g.cwiseAbs().maxCoeff(), 1e-15);
+  for (const Network& net : {fixtures::rve_network(), fixtures::periodic_network()}) {
+    const Rve rve(net, FibreLaw{3.8}, MatrixLaw(0.05, 0.1));
+    Eigen::VectorXd g;
+    const Eigen::VectorXd q = rve.affine_state(1, 1, 1);
+    EXPECT_EQ(rve.evaluate(q, 1, &g, nullptr), 0.0);
+    EXPECT_LT(g.cwiseAbs().maxCoeff(), 1e-15);
+  }
 }
 
 }  // namespace

@@ -565,12 +565,9 @@ std::vector<Claim> compare(const Values& P, const Evidence& e) {
   return out;
 }
 
-std::string claims_markdown(const std::vector<Claim>& claims) {
-  Markdown md;
-  md.header = {"claim", "paper", "this reproduction", "holds", "note"};
+std::string claims_count(const std::vector<Claim>& claims) {
   int verdicts[6] = {}, aside = 0, alternatives = 0, alternatives_hold = 0, reproductions = 0;
   for (const auto& c : claims) {
-    md.rows.push_back({c.claim, c.paper, c.ours, verdict_name(c.verdict), c.note});
     if (c.kind == Kind::aside) ++aside;
     else if (c.kind == Kind::alternative) ++alternatives, alternatives_hold += c.verdict == Verdict::holds;
     else if (c.verdict == Verdict::holds || c.verdict == Verdict::fails || c.verdict == Verdict::missing) ++reproductions, ++verdicts[static_cast<int>(c.verdict)];
@@ -578,7 +575,7 @@ std::string claims_markdown(const std::vector<Claim>& claims) {
   }
   auto v = [&](Verdict k) { return verdicts[static_cast<int>(k)]; };
   auto n = [](int k, const char* one, const char* many) { return strf("%d %s", k, k == 1 ? one : many); };
-  std::string s = md.str() + "\n" + n(static_cast<int>(claims.size()), "row", "rows") + ". " + n(v(Verdict::input), "input", "inputs") + ", " +
+  std::string s = n(static_cast<int>(claims.size()), "row", "rows") + ". " + n(v(Verdict::input), "input", "inputs") + ", " +
                   n(v(Verdict::calibrated), "calibration target", "calibration targets") + " and " + n(v(Verdict::implied), "row", "rows") +
                   " by construction agree without testing the model; " + n(aside, "row compares", "rows compare") +
                   " what is not the model's (run time). Of the " + n(reproductions, "reproduction", "reproductions") +
@@ -586,7 +583,14 @@ std::string claims_markdown(const std::vector<Claim>& claims) {
                   n(v(Verdict::fails), "does not", "do not");
   if (v(Verdict::missing)) s += strf(" (%d without data)", v(Verdict::missing));
   if (alternatives) s += strf("; with the stresses per reference volume instead, %d of %d hold", alternatives_hold, alternatives);
-  return s + ".\n";
+  return s + ".";
+}
+
+std::string claims_markdown(const std::vector<Claim>& claims) {
+  Markdown md;
+  md.header = {"claim", "paper", "this reproduction", "holds", "note"};
+  for (const auto& c : claims) md.rows.push_back({c.claim, c.paper, c.ours, verdict_name(c.verdict), c.note});
+  return md.str() + "\n" + claims_count(claims) + "\n";
 }
 
 }  // namespace fibnet

@@ -54,6 +54,7 @@ std::vector<Claim> compare(const Values& paper, const Evidence& e);
 // The table, then one line that counts the verdicts: the reproductions apart from the
 // calibration targets, inputs and what holds by construction, the alternatives and asides apart.
 std::string claims_markdown(const std::vector<Claim>& claims);
+std::string claims_count(const std::vector<Claim>& claims);  // that count line alone
 const char* verdict_name(Verdict v);  // "yes", "no", "no data", "calibrated", "input", "by construction"
 
 }  // namespace fibnet

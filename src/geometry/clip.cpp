@@ -267,4 +267,23 @@ double stretch_for_alignment(const Network& raw, double target, double merge_tol
   return hi;
 }
 
+Network prestretch_periodic(const Network& raw, double p, ClipReport* report) {
+  if (!raw.periodic) throw InputError("prestretch_periodic: the network is not periodic");
+  const Eigen::Vector3d box = Eigen::Vector3d(p, 1, 1).cwiseProduct(raw.period);
+  if ((box - Eigen::Vector3d::Ones()).cwiseAbs().maxCoeff() > 1e-9)
+    throw InputError("prestretch " + std::to_string(p) + " maps the periodic box " + std::to_string(raw.period[0]) + " x " + std::to_string(raw.period[1]) + " x " +
+                     std::to_string(raw.period[2]) + " to " + std::to_string(box[0]) + " x " + std::to_string(box[1]) + " x " + std::to_string(box[2]) +
+                     ", not the unit RVE (generate it with fn-generate --periodic " + std::to_string(p) + ")");
+  Network rve = raw;
+  rve.period = Eigen::Vector3d::Ones();
+  for (auto& x : rve.X) x[0] = std::clamp(p * x[0], -0.5, 0.5);  // (p x in [-1/2, 1/2) but for rounding)
+  if (report) {
+    *report = ClipReport{};
+    report->stretch = p;
+    report->raw_nodes = report->nodes = raw.nodes();
+    report->raw_fibres = report->clipped_fibres = report->fibres = raw.size();
+  }
+  return rve;
+}
+
 }  // namespace fibnet

@@ -45,6 +45,12 @@ struct ClipReport {
 // Throws InputError if p < 1 or nothing of the network is left inside the RVE.
 Network prestretch_and_clip(const Network& raw, double p, double merge_tol, ClipReport* report);
 
+// The periodic equivalent (doc/model.md 2, "The periodic RVE"): a periodic network of box
+// (1/p, 1, 1) stretched by diag(p, 1, 1) is the periodic unit RVE, with nothing to clip or prune
+// (a periodic Voronoi network has no ends). Throws InputError if the network is not periodic or
+// its box is not (1/p, 1, 1) to 1e-9.
+Network prestretch_periodic(const Network& raw, double p, ClipReport* report);
+
 // The prestretch p in [1, p_max] whose clipped network has Omega_11 = target, by bisection.
 // Omega_11(p) jumps as fibres enter and leave the RVE, so the answer is the p where the sign
 // of Omega_11(p) - target changes, to tolerance p_tol.

@@ -14,8 +14,10 @@ namespace fibnet {
 
 using Points = std::vector<Eigen::Vector3d>;
 
-// Seed-point count in the parent box for a density given per unit RVE volume.
+// Seed-point count in the parent box for a density given per unit RVE volume (and in a box of
+// that volume, for the periodic tessellation).
 long seed_count(double density);
+long seed_count(double density, double volume);
 
 // The seeds that name distinct networks: 1 .. 2^32 - 1. GSL's mt19937 keeps the low 32 bits of
 // its seed and replaces 0 by its default 4357, so 0 would repeat seed 4357, s + 2^32 would
@@ -24,5 +26,8 @@ long seed_count(double density);
 constexpr unsigned long kMaxSeed = 4294967295UL;
 unsigned long parse_seed(const std::string& text);
 Points draw_seed_points(unsigned long seed, long count);
+// The same stream in the box of sides `box` centred on the origin: u -> (u - 1/2) box_k (the
+// periodic tessellation's, doc/model.md 2).
+Points draw_seed_points(unsigned long seed, long count, const Eigen::Vector3d& box);
 
 }  // namespace fibnet

@@ -4,6 +4,10 @@
 #include <cstdlib>
 #include <string>
 #include <unordered_map>
+#include <algorithm>
+#include <array>
+#include <map>
+#include <set>
 
 #include "error.hpp"
 
@@ -39,6 +43,16 @@ struct Qhull {
     return m.substr(0, std::min(end, m.size()));
   }
 };
+
+// The Delaunay tessellation of the points, each lower facet's circumcentre set (a Voronoi vertex).
+void tessellate(Qhull& q, std::vector<coordT>& coords) {
+  qhT* qh = &q.qh;
+  QHULL_LIB_CHECK
+  char options[] = "qhull v Qbb";
+  const int exitcode = qh_new_qhull(qh, 3, static_cast<int>(coords.size() / 3), coords.data(), False, options, nullptr, q.err);
+  if (exitcode != 0) throw NumericalError("qhull failed with exit code " + std::to_string(exitcode) + ": " + q.what());
+  qh_setvoronoi_all(qh);  // facet->center = circumcentre of each Delaunay facet
+}
 }  // namespace
 
 Voronoi voronoi(const Points& seeds) {
@@ -49,12 +63,8 @@ Voronoi voronoi(const Points& seeds) {
 
   Qhull q;
   qhT* qh = &q.qh;
-  QHULL_LIB_CHECK
-  char options[] = "qhull v Qbb";
-  const int exitcode = qh_new_qhull(qh, 3, static_cast<int>(seeds.size()), coords.data(), False, options, nullptr, q.err);
-  if (exitcode != 0) throw NumericalError("qhull failed with exit code " + std::to_string(exitcode) + ": " + q.what());
+  tessellate(q, coords);
   Voronoi out;
-  qh_setvoronoi_all(qh);  // facet->center = circumcentre of each Delaunay facet
   facetT *facet, *neighbor, **neighborp;
   vertexT *vertex, **vertexp;
   std::unordered_map<unsigned, int> node_of;  // facet id -> node index
@@ -75,6 +85,141 @@ Voronoi voronoi(const Points& seeds) {
     }
   }
   return out;
+}
+
+namespace {
+// What says that the images reach too short a way to decide every cell in the box.
+struct TooFewImages {};
+
+// The periodic tessellation from the seeds' images within `layers` boxes of the box; throws
+// TooFewImages where they do not decide it.
+Voronoi periodic_voronoi(const Points& seeds, const Eigen::Vector3d& box, int layers) {
+  const int n = static_cast<int>(seeds.size());
+  // The seeds, then their images: point k is seed k % n in the box shifted by image k / n.
+  std::vector<Shift> image{Shift::Zero()};
+  for (int i = -layers; i <= layers; ++i)
+    for (int j = -layers; j <= layers; ++j)
+      for (int k = -layers; k <= layers; ++k)
+        if (i || j || k) image.emplace_back(i, j, k);
+  std::vector<coordT> coords;
+  coords.reserve(3 * image.size() * seeds.size());
+  for (const Shift& t : image)
+    for (const auto& p : seeds) {
+      const Eigen::Vector3d x = p + box.cwiseProduct(t.cast<double>());
+      coords.insert(coords.end(), {x[0], x[1], x[2]});
+    }
+  Qhull q;
+  qhT* qh = &q.qh;
+  tessellate(q, coords);
+
+  // A Delaunay cell's generators (seed, image) in order of seed and image, and its name: the
+  // same list with every image taken relative to the first generator's, common to all copies
+  // of the cell; offset is the first generator's image, the box the copy lies in relative to
+  // the named one.
+  using Name = std::array<int, 16>;
+  struct Cell {
+    Name name;
+    Shift offset;
+  };
+  auto cell_of = [&](facetT* facet) {
+    std::array<std::array<int, 4>, 4> g;
+    int m = 0;
+    vertexT *vertex, **vertexp;
+    FOREACHvertex_(facet->vertices) {
+      if (m == 4) throw NumericalError("periodic voronoi: a Delaunay cell with more than 4 vertices (degenerate seed points)");
+      const int id = qh_pointid(qh, vertex->point);
+      const Shift& t = image[id / n];
+      g[m++] = {id % n, t[0], t[1], t[2]};
+    }
+    if (m != 4) throw NumericalError("periodic voronoi: a Delaunay cell with fewer than 4 vertices");
+    std::sort(g.begin(), g.end());
+    Cell c;
+    c.offset = Shift(g[0][1], g[0][2], g[0][3]);
+    for (int v = 0; v < 4; ++v) {
+      c.name[4 * v] = g[v][0];
+      for (int k = 0; k < 3; ++k) c.name[4 * v + 1 + k] = g[v][1 + k] - c.offset[k];
+    }
+    return c;
+  };
+  const Eigen::Vector3d lo = -0.5 * box;
+  auto in_box = [&](facetT* facet) {
+    for (int k = 0; k < 3; ++k)
+      if (!(facet->center[k] >= lo[k] && facet->center[k] < lo[k] + box[k])) return false;
+    return true;
+  };
+  // The nodes: the copy of each cell whose circumcentre lies in the box, the first one found.
+  Voronoi out;
+  Network& net = out.network;
+  net.periodic = true;
+  net.period = box;
+  struct Node {
+    int id;
+    Shift offset;  // the named cell's copy that is the node: X_node = its centre
+  };
+  std::map<Name, Node> node_of;
+  std::vector<facetT*> kept;
+  facetT* facet;
+  FORALLfacets {
+    if (facet->upperdelaunay || !in_box(facet)) continue;
+    const Cell c = cell_of(facet);
+    if (node_of.count(c.name)) continue;
+    // Every point of the periodic set within `layers` box sides of the box lies among the
+    // images, so the Delaunay cell is the periodic set's own if its circumsphere is no wider.
+    const Eigen::Vector3d centre(facet->center[0], facet->center[1], facet->center[2]);
+    vertexT* v0 = static_cast<vertexT*>(facet->vertices->e[0].p);
+    const Eigen::Vector3d p0(v0->point[0], v0->point[1], v0->point[2]);
+    if ((centre - p0).norm() >= layers * box.minCoeff()) throw TooFewImages{};
+    node_of.emplace(c.name, Node{net.nodes(), c.offset});
+    net.X.push_back(centre);
+    net.face.push_back(0);
+    std::vector<int> gen;
+    std::vector<Shift> img;
+    for (int v = 0; v < 4; ++v) {
+      gen.push_back(c.name[4 * v]);
+      img.emplace_back(c.name[4 * v + 1] + c.offset[0], c.name[4 * v + 2] + c.offset[1], c.name[4 * v + 3] + c.offset[2]);
+    }
+    out.generators.push_back(std::move(gen));
+    out.generator_image.push_back(std::move(img));
+    kept.push_back(facet);
+  }
+  // The fibres: from each node, the edge to each neighbouring cell, whose copy there lies
+  // (offset difference) boxes away from the node that names it; each edge once.
+  std::set<std::array<int, 5>> seen;
+  for (facetT* f : kept) {
+    const Node& a = node_of.at(cell_of(f).name);
+    facetT *neighbor, **neighborp;
+    FOREACHneighbor_(f) {
+      if (neighbor->upperdelaunay) throw TooFewImages{};
+      const Cell c = cell_of(neighbor);
+      auto it = node_of.find(c.name);
+      if (it == node_of.end()) throw TooFewImages{};  // a cell of the images' hull, not of the periodic set
+      const Node& b = it->second;
+      const Shift S = c.offset - b.offset - (cell_of(f).offset - a.offset);
+      if (b.id == a.id) throw InputError("periodic voronoi: " + std::to_string(n) + " seed points are too few for the box: a cell touches its own image");
+      if (S.cwiseAbs().maxCoeff() > 1) throw InputError("periodic voronoi: " + std::to_string(n) + " seed points are too few for the box: an edge spans more than a box");
+      const bool forward = a.id < b.id;
+      const Shift key = forward ? S : Shift(-S);
+      if (!seen.insert({std::min(a.id, b.id), std::max(a.id, b.id), key[0], key[1], key[2]}).second) continue;
+      net.fibres.push_back({std::min(a.id, b.id), std::max(a.id, b.id)});
+      net.shift.push_back(key);
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+Voronoi periodic_voronoi(const Points& seeds, const Eigen::Vector3d& box) {
+  const int n = static_cast<int>(seeds.size());
+  if (n < 5) throw InputError("periodic voronoi: need at least 5 seed points in 3D, got " + std::to_string(n));
+  // One layer of images (27 boxes) decides every cell unless the seeds are sparse for the box;
+  // then two, then three.
+  for (int layers = 1; layers <= 3; ++layers) try {
+      return periodic_voronoi(seeds, box, layers);
+    } catch (const TooFewImages&) {
+    }
+  throw InputError("periodic voronoi: " + std::to_string(n) + " seed points are too few for the box " + std::to_string(box[0]) + " x " +
+                   std::to_string(box[1]) + " x " + std::to_string(box[2]) + ": their images within three boxes do not decide every cell");
 }
 
 const char* qhull_version() { return qh_version; }

@@ -1,6 +1,7 @@
 #include "network_io.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cerrno>
 #include <cmath>
 #include <numeric>
@@ -80,6 +81,16 @@ NetworkFile parse(LineReader& in, const std::string& path) {
 
   std::vector<std::string> t;
   const long n = count_line(in, "nodes");  // (no reserve: memory follows the lines that are there)
+  // A periodic network names its box before the nodes (the header's leading block).
+  if (auto it = in.header().find("period"); it != in.header().end()) {
+    const auto v = split(it->second);
+    if (v.size() != 3) in.fail("'# period = " + it->second + "' needs 3 box sides");
+    for (int k = 0; k < 3; ++k) {
+      net.period[k] = in.to_double(v[k], "period");
+      if (!(net.period[k] > 0)) in.fail("'# period = " + it->second + "': a box side must be positive");
+    }
+    net.periodic = true;
+  }
   for (long i = 0; i < n; ++i) {
     expect_data(in, t, i, n, "node");
     if (t.size() != 5) in.fail("node line needs 5 columns (id x y z face), has " + std::to_string(t.size()));
@@ -92,17 +103,28 @@ NetworkFile parse(LineReader& in, const std::string& path) {
     file.node_line.push_back(in.line_number());
   }
   const long m = count_line(in, "fibres");
-  std::set<std::pair<int, int>> seen;
+  std::set<std::array<long, 5>> seen;
   for (long i = 0; i < m; ++i) {
     expect_data(in, t, i, m, "fibre");
-    if (t.size() != 3) in.fail("fibre line needs 3 columns (id a b), has " + std::to_string(t.size()));
+    if (!net.periodic && t.size() != 3) in.fail("fibre line needs 3 columns (id a b), has " + std::to_string(t.size()));
+    if (net.periodic && t.size() != 6) in.fail("fibre line of a periodic network needs 6 columns (id a b s1 s2 s3), has " + std::to_string(t.size()));
     if (in.to_long(t[0], "fibre id") != i) in.fail("fibre id " + t[0] + " out of order (expected " + std::to_string(i) + ")");
     long a = in.to_long(t[1], "node a"), b = in.to_long(t[2], "node b");
     if (a < 0 || a >= n || b < 0 || b >= n) in.fail("fibre names a node that does not exist (" + t[1] + ", " + t[2] + "; there are " + std::to_string(n) + ")");
     if (a == b) in.fail("fibre joins node " + t[1] + " to itself");
-    if (!seen.insert({std::min(a, b), std::max(a, b)}).second) in.fail("duplicate fibre between nodes " + t[1] + " and " + t[2]);
-    if ((net.X[a] - net.X[b]).norm() <= 1e-12) in.fail("zero-length fibre between nodes " + t[1] + " and " + t[2]);
+    Shift S = Shift::Zero();
+    if (net.periodic)
+      for (int k = 0; k < 3; ++k) {
+        const long v = in.to_long(t[3 + k], "shift");
+        if (v < -1 || v > 1) in.fail("fibre shift " + t[3 + k] + " is not -1, 0 or 1 (a fibre crosses at most one face of its box per axis)");
+        S[k] = static_cast<int>(v);
+      }
+    // One fibre per pair of nodes and shift, whichever way round it is written.
+    const Shift key = a < b ? S : Shift(-S);
+    if (!seen.insert({std::min(a, b), std::max(a, b), key[0], key[1], key[2]}).second) in.fail("duplicate fibre between nodes " + t[1] + " and " + t[2]);
     net.fibres.push_back({static_cast<int>(a), static_cast<int>(b)});
+    if (net.periodic) net.shift.push_back(S);
+    if (net.rest_length(net.size() - 1) <= 1e-12) in.fail("zero-length fibre between nodes " + t[1] + " and " + t[2]);
     file.fibre_line.push_back(in.line_number());
   }
   std::string s;
@@ -121,11 +143,16 @@ NetworkFile parse(LineReader& in, const std::string& path) {
 void write_network(const std::string& path, const Network& net, const Header& header) {
   AtomicFile out(path);
   header.write(out);
+  if (net.periodic) out.printf("# period = %.17g %.17g %.17g\n", net.period[0], net.period[1], net.period[2]);
   out.printf("# nodes = %d\n# columns = id x y z face\n", net.nodes());
   for (int i = 0; i < net.nodes(); ++i)
     out.printf("%d %.17g %.17g %.17g %d\n", i, net.X[i][0], net.X[i][1], net.X[i][2], net.face[i]);
-  out.printf("\n\n# fibres = %d\n# columns = id a b\n", net.size());
-  for (int f = 0; f < net.size(); ++f) out.printf("%d %d %d\n", f, net.fibres[f].a, net.fibres[f].b);
+  out.printf("\n\n# fibres = %d\n# columns = id a b%s\n", net.size(), net.periodic ? " s1 s2 s3" : "");
+  for (int f = 0; f < net.size(); ++f) {
+    out.printf("%d %d %d", f, net.fibres[f].a, net.fibres[f].b);
+    if (net.periodic) out.printf(" %d %d %d", net.shift[f][0], net.shift[f][1], net.shift[f][2]);
+    out.printf("\n");
+  }
   out.printf("# end\n");
   out.commit();
 }
@@ -135,8 +162,22 @@ void validate_rve(const Network& net, const std::string& source, const std::vect
     return source + ":" + (lines.empty() ? std::string("?") : std::to_string(lines[i])) + ": ";
   };
   if (net.size() == 0) throw InputError(source + ": empty network: no fibres");
+  if (net.periodic) {
+    // The periodic RVE is the unit box itself; every node interior, none on a face, and the
+    // network one piece (a part that is not moves rigidly against the rest: the translation
+    // that fixing one node removes is the whole network's only).
+    if ((net.period - Eigen::Vector3d::Ones()).cwiseAbs().maxCoeff() > kFaceTol)
+      throw InputError(source + ": periodic network of period " + std::to_string(net.period[0]) + " x " + std::to_string(net.period[1]) + " x " +
+                       std::to_string(net.period[2]) + ", not the unit RVE (a raw network: fn-prestretch maps it to the RVE)");
+    for (int i = 0; i < net.nodes(); ++i) {
+      if (net.X[i].cwiseAbs().maxCoeff() > 0.5 + kFaceTol)
+        throw InputError(where(node_line, i) + "node " + std::to_string(i) + " lies outside the periodic box [-0.5, 0.5]^3");
+      if (net.face[i] != 0)
+        throw InputError(where(node_line, i) + "node " + std::to_string(i) + " has face code " + std::to_string(net.face[i]) + ": a periodic network has no faces (face 0)");
+    }
+  }
   int nb = 0;
-  for (int i = 0; i < net.nodes(); ++i) {
+  for (int i = 0; i < net.nodes() && !net.periodic; ++i) {
     const auto& x = net.X[i];
     if (x.cwiseAbs().maxCoeff() > 0.5 + kFaceTol)
       throw InputError(where(node_line, i) + "node " + std::to_string(i) + " lies outside the RVE [-0.5, 0.5]^3");
@@ -146,7 +187,7 @@ void validate_rve(const Network& net, const std::string& source, const std::vect
         throw InputError(where(node_line, i) + "boundary node " + std::to_string(i) + " is not on its face " + std::to_string(f));
     }
   }
-  if (nb == 0) throw InputError(source + ": network has no boundary nodes");
+  if (nb == 0 && !net.periodic) throw InputError(source + ": network has no boundary nodes");
   // Every node must reach the boundary through fibres: breadth-first search from all boundary
   // nodes at once.
   std::vector<std::vector<int>> adj(net.nodes());
@@ -157,13 +198,14 @@ void validate_rve(const Network& net, const std::string& source, const std::vect
   std::vector<char> reached(net.nodes(), 0);
   std::vector<int> queue;
   for (int i = 0; i < net.nodes(); ++i)
-    if (net.boundary(i)) reached[i] = 1, queue.push_back(i);
+    if (net.boundary(i) || (net.periodic && i == 0)) reached[i] = 1, queue.push_back(i);
   for (size_t q = 0; q < queue.size(); ++q)
     for (int j : adj[queue[q]])
       if (!reached[j]) reached[j] = 1, queue.push_back(j);
   for (int i = 0; i < net.nodes(); ++i)
     if (!reached[i] || adj[i].empty())
-      throw InputError(where(node_line, i) + "node " + std::to_string(i) + (adj[i].empty() ? " belongs to no fibre" : " is not connected to the boundary"));
+      throw InputError(where(node_line, i) + "node " + std::to_string(i) +
+                       (adj[i].empty() ? " belongs to no fibre" : net.periodic ? " is not connected to node 0 (the network is in pieces)" : " is not connected to the boundary"));
 }
 
 }  // namespace fibnet

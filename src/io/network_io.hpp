@@ -12,6 +12,10 @@
 //   # columns = id a b
 //   0 <a> <b>                    ...M lines
 //   # end
+//
+// A periodic network (network.hpp) adds, before the nodes, "# period = <a1> <a2> <a3>" (its
+// box's sides), and its fibres carry their shifts: "# columns = id a b s1 s2 s3", each s in
+// {-1, 0, 1}. A file without the period line is read as before.
 #pragma once
 #include <map>
 #include <string>
@@ -43,6 +47,7 @@ void write_network(const std::string& path, const Network& net, const Header& he
 
 // The RVE checks the solver needs (doc/model.md 2 and 6): every node inside the RVE, every boundary
 // node on the face its code names, at least one fibre, and every node connected to the boundary
+// (for a periodic network: the unit box, no face codes, and every node connected to node 0)
 // (a part that is not is a rigid-body mode and makes the Newton matrix singular). The messages
 // name source and the node's line, where known.
 void validate_rve(const Network& net, const std::string& source = "network", const std::vector<int>& node_line = {});

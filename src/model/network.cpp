@@ -10,11 +10,11 @@ double Network::total_length() const {
   return L;
 }
 
-Eigen::Matrix3d orientation_tensor(const Network& net, const std::vector<Eigen::Vector3d>& x) {
+Eigen::Matrix3d orientation_tensor(const Network& net, const std::vector<Eigen::Vector3d>& x, const Eigen::Vector3d& lambda) {
   Eigen::Matrix3d omega = Eigen::Matrix3d::Zero();
   double L = 0;
   for (int f = 0; f < net.size(); ++f) {
-    const Eigen::Vector3d d = x[net.fibres[f].b] - x[net.fibres[f].a];
+    const Eigen::Vector3d d = net.vector(f, x, lambda);
     const double l = d.norm(), l0 = net.rest_length(f);
     omega += d * d.transpose() / l * (l0 / l);  // l0 n n^T (at the reference l0 / l is exactly 1)
     L += l0;

@@ -12,9 +12,12 @@ namespace fibnet {
 Rve::Rve(const Network& net, const FibreLaw& fibre, const MatrixLaw& matrix, int axis)
     : net_(net), fibre_(fibre), matrix_(matrix), axis_(axis) {
   coord_.resize(net.nodes());
+  pinned_.resize(net.nodes());
+  for (int i = 0; i < net.nodes(); ++i) pinned_[i] = net.boundary(i) || (net.periodic && i == 0);
+  terms_ = net.periodic ? 8 : 6;
   int interior = 0;
   for (int i = 0; i < net.nodes(); ++i) {
-    if (!net.boundary(i)) {
+    if (!pinned_[i]) {
       for (int c = 0; c < 3; ++c) coord_[i][c] = {3 * interior + c, 1.0};
       ++interior;
     }
@@ -22,7 +25,7 @@ Rve::Rve(const Network& net, const FibreLaw& fibre, const MatrixLaw& matrix, int
   n_ = 3 * interior + 2;
   const int l2 = n_ - 2, l3 = n_ - 1;
   for (int i = 0; i < net.nodes(); ++i)
-    if (net.boundary(i)) {
+    if (pinned_[i]) {
       coord_[i][axis_] = {-1, net.X[i][axis_]};
       coord_[i][free_axis(0)] = {l2, net.X[i][free_axis(0)]};
       coord_[i][free_axis(1)] = {l3, net.X[i][free_axis(1)]};
@@ -31,9 +34,12 @@ Rve::Rve(const Network& net, const FibreLaw& fibre, const MatrixLaw& matrix, int
   build_slots();
 }
 
-int Rve::fibre_dof(int f, int r) const {
+Rve::Coord Rve::term(int f, int r) const {
   const auto& fb = net_.fibres[f];
-  return coord_[r < 3 ? fb.a : fb.b][r % 3].dof;
+  if (r < 6) return coord_[r < 3 ? fb.a : fb.b][r % 3];
+  // A periodic fibre's F S along a free axis: lambda_k S_k, the stretch's dof times the shift.
+  const int k = free_axis(r - 6), S = net_.shift[f][k];
+  return S ? Coord{n_ - 8 + r, static_cast<double>(S)} : Coord{-1, 0.0};
 }
 
 // The pattern: every (dof_r, dof_s) a fibre couples, Psi's block, and the whole diagonal,
@@ -44,8 +50,8 @@ void Rve::build_pattern() {
   const int l2 = n_ - 2, l3 = n_ - 1;
   auto for_each_pair = [&](auto&& visit) {  // every (row, col) of the lower triangle, with repeats
     for (int f = 0; f < net_.size(); ++f)
-      for (int r = 0; r < 6; ++r)
-        for (int s = 0; s < 6; ++s)
+      for (int r = 0; r < terms_; ++r)
+        for (int s = 0; s < terms_; ++s)
           if (fibre_dof(f, r) >= 0 && fibre_dof(f, s) >= 0 && fibre_dof(f, r) >= fibre_dof(f, s)) visit(fibre_dof(f, r), fibre_dof(f, s));
     for (int i = 0; i < n_; ++i) visit(i, i);
     visit(l3, l2);
@@ -75,14 +81,15 @@ void Rve::build_slots() {
     const int* end = pattern_.innerIndexPtr() + pattern_.outerIndexPtr()[col + 1];
     return static_cast<int>(std::lower_bound(begin, end, row) - pattern_.innerIndexPtr());
   };
-  slot_.resize(net_.size());
+  const int T = terms_;
+  slot_.resize(static_cast<size_t>(net_.size()) * T * T);
   l0_.resize(net_.size());
   for (int f = 0; f < net_.size(); ++f) {
     l0_[f] = net_.rest_length(f);
-    for (int r = 0; r < 6; ++r)
-      for (int s = 0; s < 6; ++s) {
+    for (int r = 0; r < T; ++r)
+      for (int s = 0; s < T; ++s) {
         const int dr = fibre_dof(f, r), ds = fibre_dof(f, s);
-        slot_[f][6 * r + s] = dr >= 0 && ds >= 0 && dr >= ds ? slot(dr, ds) : -1;
+        slot_[(static_cast<size_t>(f) * T + r) * T + s] = dr >= 0 && ds >= 0 && dr >= ds ? slot(dr, ds) : -1;
       }
   }
   diag_slot_.resize(n_);
@@ -95,7 +102,7 @@ Eigen::VectorXd Rve::affine_state(double l1, double l2, double l3) const {
   Eigen::Vector3d l;
   l[axis_] = l1, l[free_axis(0)] = l2, l[free_axis(1)] = l3;
   for (int i = 0; i < net_.nodes(); ++i)
-    if (!net_.boundary(i))
+    if (!pinned_[i])
       for (int c = 0; c < 3; ++c) q[coord_[i][c].dof] = l[c] * net_.X[i][c];
   q[n_ - 2] = l2, q[n_ - 1] = l3;
   return q;
@@ -107,10 +114,11 @@ Eigen::VectorXd Rve::state(const std::vector<Eigen::Vector3d>& x, const Eigen::V
   Eigen::VectorXd q(n_);
   for (int i = 0; i < net_.nodes(); ++i)
     for (int c = 0; c < 3; ++c) {
-      if (coord_[i][c].dof >= 0 && !net_.boundary(i)) {
+      if (coord_[i][c].dof >= 0 && !pinned_[i]) {
         q[coord_[i][c].dof] = x[i][c];
       } else if (std::abs(x[i][c] - lambda[c] * net_.X[i][c]) > 1e-9 * (1 + std::abs(x[i][c]))) {
-        throw InputError(source + ": node " + std::to_string(i) + " is a boundary node of the network, and not where its stretches put it: not a state of this network");
+        throw InputError(source + ": node " + std::to_string(i) + (net_.periodic ? " is the periodic network's fixed node" : " is a boundary node of the network") +
+                         ", and not where its stretches put it: not a state of this network");
       }
     }
   q[n_ - 2] = lambda[free_axis(0)], q[n_ - 1] = lambda[free_axis(1)];
@@ -121,7 +129,7 @@ Eigen::VectorXd Rve::length_scale() const {
   Eigen::VectorXd h = Eigen::VectorXd::Constant(n_, std::numeric_limits<double>::infinity());
   for (int f = 0; f < net_.size(); ++f)
     for (int end : {net_.fibres[f].a, net_.fibres[f].b})
-      if (!net_.boundary(end))
+      if (!pinned_[end])
         for (int c = 0; c < 3; ++c) h[coord_[end][c].dof] = std::min(h[coord_[end][c].dof], l0_[f]);
   h[n_ - 2] = h[n_ - 1] = 0;
   return h;
@@ -129,7 +137,7 @@ Eigen::VectorXd Rve::length_scale() const {
 
 void Rve::rescale(Eigen::VectorXd& q, double from, double to) const {
   for (int i = 0; i < net_.nodes(); ++i)
-    if (!net_.boundary(i)) q[coord_[i][axis_].dof] *= to / from;
+    if (!pinned_[i]) q[coord_[i][axis_].dof] *= to / from;
 }
 
 std::vector<Eigen::Vector3d> Rve::positions(const Eigen::VectorXd& q, double l1) const {
@@ -141,9 +149,10 @@ std::vector<Eigen::Vector3d> Rve::positions(const Eigen::VectorXd& q, double l1)
 
 std::vector<FibreState> Rve::fibres(const Eigen::VectorXd& q, double l1) const {
   const auto x = positions(q, l1);
+  const Eigen::Vector3d l = stretches(q, l1);
   std::vector<FibreState> out(net_.size());
   for (int f = 0; f < net_.size(); ++f) {
-    const Eigen::Vector3d d = x[net_.fibres[f].b] - x[net_.fibres[f].a];
+    const Eigen::Vector3d d = net_.vector(f, x, l);
     auto& s = out[f];
     s.length = d.norm();
     s.stretch = s.length / l0_[f];
@@ -166,26 +175,28 @@ double Rve::evaluate(const Eigen::VectorXd& q, double l1, Eigen::VectorXd* grad,
   }
   const auto x = positions(q, l1);
   for (int f = 0; f < net_.size(); ++f) {
-    const auto& fb = net_.fibres[f];
-    const Eigen::Vector3d d = x[fb.b] - x[fb.a];
+    const Eigen::Vector3d d = net_.vector(f, x, l);
     const double len = d.norm(), lam = len / l0_[f];
     E += l0_[f] * fibre_.energy(lam);
     if (!grad && !H) continue;
     const double F = fibre_.force(lam);
     const Eigen::Vector3d n = d / len;
-    const Coord* c[6] = {&coord_[fb.a][0], &coord_[fb.a][1], &coord_[fb.a][2],
-                         &coord_[fb.b][0], &coord_[fb.b][1], &coord_[fb.b][2]};
+    // Term r of d (axis ax[r]): a's coordinates (sign -), b's and a periodic fibre's lambda S (+).
+    const int T = terms_;
+    Coord c[8];
+    int ax[8];
+    for (int r = 0; r < T; ++r) c[r] = term(f, r), ax[r] = r < 6 ? r % 3 : free_axis(r - 6);
     if (grad)
-      for (int r = 0; r < 6; ++r)
-        if (c[r]->dof >= 0) (*grad)[c[r]->dof] += c[r]->coeff * (r < 3 ? -F : F) * n[r % 3];
+      for (int r = 0; r < T; ++r)
+        if (c[r].dof >= 0) (*grad)[c[r].dof] += c[r].coeff * (r < 3 ? -F : F) * n[ax[r]];
     if (H) {
       Eigen::Matrix3d Kb = (fibre_.stiffness(lam) / l0_[f] - F / len) * n * n.transpose();
       Kb.diagonal().array() += F / len;
-      const auto& slots = slot_[f];
-      for (int r = 0; r < 6; ++r)
-        for (int s = 0; s < 6; ++s)
-          if (int k = slots[6 * r + s]; k >= 0)
-            H[k] += c[r]->coeff * c[s]->coeff * ((r < 3) == (s < 3) ? 1 : -1) * Kb(r % 3, s % 3);
+      const int* slots = &slot_[static_cast<size_t>(f) * T * T];
+      for (int r = 0; r < T; ++r)
+        for (int s = 0; s < T; ++s)
+          if (int k = slots[T * r + s]; k >= 0)
+            H[k] += c[r].coeff * c[s].coeff * ((r < 3) == (s < 3) ? 1 : -1) * Kb(ax[r], ax[s]);
     }
   }
   if (!std::isfinite(E)) return std::numeric_limits<double>::infinity();
@@ -207,8 +218,7 @@ double Rve::energy_change(const Eigen::VectorXd& q, const Eigen::VectorXd& q2, d
   const auto xa = positions(q, l1), xb = positions(q2, l1);
   double dE = 0;
   for (int f = 0; f < net_.size(); ++f) {
-    const auto& fb = net_.fibres[f];
-    const double a = (xa[fb.b] - xa[fb.a]).norm() / l0_[f], b = (xb[fb.b] - xb[fb.a]).norm() / l0_[f];
+    const double a = net_.vector(f, xa, la).norm() / l0_[f], b = net_.vector(f, xb, lb).norm() / l0_[f];
     dE += l0_[f] * fibre_.energy_difference(a, b);
   }
   // Psi(lb) - Psi(la) = int_0^1 grad Psi(la + t d) . d dt, by the 3-point Gauss rule when the
@@ -241,21 +251,24 @@ Rve::ResidualScale Rve::residual_scale(const Eigen::VectorXd& q, double l1) cons
   ResidualScale r;
   for (int f = 0; f < net_.size(); ++f) {
     const int ia = net_.fibres[f].a, ib = net_.fibres[f].b;
-    const Eigen::Vector3d &a = x[ia], &b = x[ib];
-    const double length = (b - a).norm(), lambda = length / l0_[f], signed_force = fibre_.force(lambda);
+    const Eigen::Vector3d &a = x[ia], &b = x[ib], d = net_.vector(f, x, l);
+    const double length = d.norm(), lambda = length / l0_[f], signed_force = fibre_.force(lambda);
     const double F = std::abs(signed_force), xab = a.cwiseAbs().maxCoeff() + b.cwiseAbs().maxCoeff();
     const double e = eps * (xab * fibre_.stiffness(lambda) / l0_[f] + F);
     r.max_force = std::max(r.max_force, F);
     node[ia] += e, node[ib] += e;
-    if (net_.boundary(ia) || net_.boundary(ib)) lateral += e;
+    const bool crosses = net_.periodic && !net_.shift[f].isZero();
+    if (pinned_[ia] || pinned_[ib] || crosses) lateral += e;
     r.energy_noise += F * xab;
-    // dU/dx_b = F n = -dU/dx_a, and a boundary node's loaded coordinate is lambda_1 X.
-    const double axial = signed_force * (b[axis_] - a[axis_]) / length;
-    pull += ((net_.boundary(ib) ? net_.X[ib][axis_] : 0.0) - (net_.boundary(ia) ? net_.X[ia][axis_] : 0.0)) * axial;
+    // dU/dx_b = F n = -dU/dx_a; a pinned node's loaded coordinate is lambda_1 X, and a periodic
+    // fibre's crossing adds lambda_1 S_1.
+    const double axial = signed_force * d[axis_] / length;
+    const double arm = (pinned_[ib] ? net_.X[ib][axis_] : 0.0) - (pinned_[ia] ? net_.X[ia][axis_] : 0.0) + (crosses ? net_.shift[f][axis_] : 0);
+    pull += arm * axial;
   }
   double worst = 0;
   for (int i = 0; i < net_.nodes(); ++i)
-    if (!net_.boundary(i)) worst = std::max(worst, node[i]);
+    if (!pinned_[i]) worst = std::max(worst, node[i]);
   worst = std::max(worst, 0.5 * lateral * l.maxCoeff() / l.prod());
   r.floor = 2 * worst + 100 * eps * matrix_.G * (1 + 2 * std::abs(matrix_.beta));
   const double psi = matrix_.energy(l);

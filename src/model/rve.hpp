@@ -11,6 +11,16 @@
 // plus Psi's 2x2 block in (lambda_2, lambda_3). dE/dx = 0 is the interior force balance and
 // dE/dlambda_k = V sigma^tot_kk / lambda_k (k = 2, 3), so a stationary point of E has free
 // lateral faces. The Hessian's pattern is fixed; assembly writes into precomputed slots of it.
+//
+// A periodic network (network.hpp; doc/model.md 6, "Periodic boundaries") has no faces: every
+// node is an unknown, x = F X + w with w periodic, and a fibre's vector is
+// d = x_b - x_a + F S (S its shift in periods of the unit box), linear in (x, lambda_2,
+// lambda_3) as before, with the crossing fibres' lambda_k S_k as two more terms. A rigid
+// translation of every node costs nothing: node 0 is pinned at F X_0, which leaves E and its
+// stationary points otherwise unchanged. At equilibrium every node's force vanishes (node 0's
+// as the sum of the others', by the translation invariance), so dE/dlambda_k
+// = sum_f F_f n_fk S_k + dPsi/dlambda_k = V sigma^tot_kk / lambda_k still, sigma^col being the
+// virial sum over every fibre (stress.hpp).
 #pragma once
 #include <Eigen/Core>
 #include <Eigen/SparseCore>
@@ -113,7 +123,10 @@ class Rve {
   double coordinate(const Coord& c, const Eigen::VectorXd& q, double l1) const {
     return c.dof < 0 ? l1 * c.coeff : c.coeff * q[c.dof];
   }
-  int fibre_dof(int f, int r) const;  // the dof of coordinate r % 3 of fibre f's end r / 3 (-1: fixed)
+  // Term r of fibre f's vector d: r < 6 coordinate r % 3 of its end r / 3; r = 6, 7 (periodic
+  // networks) lambda_k S_k along the free axis k = free_axis(r - 6), whose dof is that stretch.
+  Coord term(int f, int r) const;
+  int fibre_dof(int f, int r) const { return term(f, r).dof; }  // -1: fixed
   void build_pattern();
   void build_slots();
 
@@ -123,9 +136,11 @@ class Rve {
   int axis_ = 0;
   int n_ = 0;
   std::vector<std::array<Coord, 3>> coord_;  // per node
+  std::vector<char> pinned_;  // boundary nodes; of a periodic network, node 0 (x = F X)
+  int terms_ = 6;             // per fibre: 6, and 8 for a periodic network (term())
   std::vector<double> l0_;
   SparseMatrix pattern_;
-  std::vector<std::array<int, 36>> slot_;  // per fibre: (r, s) of its 6x6 block -> value slot
+  std::vector<int> slot_;  // per fibre: (r, s) of its terms_ x terms_ block -> value slot
   std::vector<int> diag_slot_;
   std::array<int, 3> matrix_slot_;  // (l2,l2), (l3,l2), (l3,l3)
 };

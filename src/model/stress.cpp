@@ -13,6 +13,10 @@ Eigen::Matrix3d collagen_stress(const Rve& rve, const Eigen::VectorXd& q, double
   Eigen::Matrix3d s = Eigen::Matrix3d::Zero();
   for (int f = 0; f < net.size(); ++f) {
     const Eigen::Vector3d force = fs[f].force * fs[f].direction;  // dU/dx_b; dU/dx_a = -force
+    if (net.periodic) {  // no boundary: the virial sum over every fibre, d f^T = F l n n^T
+      s += fs[f].length * fs[f].direction * force.transpose();
+      continue;
+    }
     if (net.boundary(net.fibres[f].b)) s += x[net.fibres[f].b] * force.transpose();
     if (net.boundary(net.fibres[f].a)) s -= x[net.fibres[f].a] * force.transpose();
   }
@@ -51,16 +55,21 @@ Measures measure(const Rve& rve, const Eigen::VectorXd& q, double l1) {
   m.weighted_stretch = weighted / L, m.affine_stretch = affine / n, m.affine_compression /= n;
   const auto x = rve.positions(q, l1);
   std::vector<Eigen::Vector3d> affine_x(net.X.size());
-  double off = 0;
-  int interior = 0;
+  // A periodic network's fluctuations w = x - F X are defined up to a common translation (its
+  // pinned node is arbitrary): their distance is measured from their mean.
+  Eigen::Vector3d mean_w = Eigen::Vector3d::Zero();
   for (int i = 0; i < net.nodes(); ++i) {
     affine_x[i] = m.lambda.asDiagonal() * net.X[i];
-    if (!net.boundary(i)) off += (x[i] - affine_x[i]).norm(), ++interior;
+    if (net.periodic) mean_w += (x[i] - affine_x[i]) / net.nodes();
   }
+  double off = 0;
+  int interior = 0;
+  for (int i = 0; i < net.nodes(); ++i)
+    if (!net.boundary(i)) off += (x[i] - affine_x[i] - mean_w).norm(), ++interior;
   m.non_affinity = interior ? off / interior / (L / n) : 0.0;
   m.omega_reference = orientation_tensor(net);
-  m.omega_deformed = orientation_tensor(net, x);
-  m.omega_affine = orientation_tensor(net, affine_x);
+  m.omega_deformed = orientation_tensor(net, x, m.lambda);
+  m.omega_affine = orientation_tensor(net, affine_x, m.lambda);
   return m;
 }
 

@@ -1,7 +1,8 @@
 // What a solved RVE reports (doc/model.md 6), in natural units (stress E_f A / s^2).
 //
 // Network stress, Eq. 2: sigma^col_ij = (1/V) sum over boundary nodes of x_i f_j, with f = dU/dx
-// the force the boundary applies to the node. The paper calls these "volume-averaged Cauchy
+// the force the boundary applies to the node (a periodic network, which has no boundary: the
+// virial sum over every fibre, below, to which Eq. 2 is equal at equilibrium). The paper calls these "volume-averaged Cauchy
 // stresses" with "V the RVE volume" and does not say which volume; both readings are reported
 // (doc/model.md 6): V = J V0, the current volume (Cauchy stress, sigma), and V = V0 = 1, the
 // reference volume (the same force sums per reference volume, J sigma, the Kirchhoff stress). At
@@ -19,7 +20,8 @@
 // affine stretch |F D_f| / |D_f|, D_f = X_b - X_a, as the network would stretch if every node
 // followed the RVE's own stretches; the non-affinity, the mean over interior nodes of
 // |x_i - F X_i| in units of the mean rest length (boundary nodes are affine by the boundary
-// condition, so they would only dilute it); the fibre stretch weighted by rest length,
+// condition, so they would only dilute it; a periodic network's every node, from the mean of
+// x - F X, which is the network's free translation); the fibre stretch weighted by rest length,
 // sum l0 lambda_f / sum l0, beside the unweighted mean (short boundary stubs count as much as
 // long fibres in the latter); and the orientation tensor (network.hpp, weighted by rest length)
 // before the load, after it, and under the affine motion at the same stretches: how far the
@@ -51,7 +53,7 @@ struct Measures {
 Eigen::Matrix3d collagen_stress(const Rve& rve, const Eigen::VectorXd& q, double l1);
 // Fibre f's stretch under the affine motion at the RVE's stretches lambda, |F D_f| / |D_f|.
 inline double affine_stretch(const Network& net, const Eigen::Vector3d& lambda, int f) {
-  return (lambda.asDiagonal() * (net.X[net.fibres[f].b] - net.X[net.fibres[f].a])).norm() / net.rest_length(f);
+  return (lambda.asDiagonal() * net.reference_vector(f)).norm() / net.rest_length(f);
 }
 Measures measure(const Rve& rve, const Eigen::VectorXd& q, double l1);
 

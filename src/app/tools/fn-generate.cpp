@@ -12,22 +12,28 @@
 using namespace fibnet;
 
 int main(int argc, char** argv) {
-  Tool tool("fn-generate", "--seed S --density D --points P.pts --output RAW.net",
+  Tool tool("fn-generate", "--seed S --density D [--periodic P] --points P.pts --output RAW.net",
             "Draws round(8 D) seed points uniformly in the parent box [-1,1]^3 (GSL mt19937 seeded\n"
-            "with S) and writes them, then their Voronoi tessellation (Qhull 'v Qbb') as a network.");
+            "with S) and writes them, then their Voronoi tessellation (Qhull 'v Qbb') as a network.\n"
+            "With --periodic P: round(D / P) seed points in the periodic box of sides (1/P, 1, 1), and\n"
+            "their periodic Voronoi tessellation (the seeds and their 26 images), which fn-prestretch\n"
+            "--stretch P maps to the periodic unit RVE (doc/model.md 2).");
   tool.options.add_options()
       ("seed", po::value<std::string>()->required(), "RNG seed (gsl_rng_mt19937), in [1, 4294967295]: each gives its own stream")
       ("density", real("density", {0, 6.25e6, true}), "seed points per unit RVE volume, in (0, 6.25e6]")
+      ("periodic", real("periodic", {1, 100}), "tessellate the periodic box (1/P, 1, 1) for the prestretch P, in [1, 100]")
       ("points", po::value<std::string>()->required(), "output: the seed points")
       ("output,o", po::value<std::string>()->required(), "output: the raw Voronoi network");
   return tool.main(argc, argv, [&](const po::variables_map& vm) {
     const std::string points = vm["points"].as<std::string>(), output = vm["output"].as<std::string>();
     tool.check_files({}, {{"points", points}, {"output", output}});
     const unsigned long seed = parse_seed(vm["seed"].as<std::string>());
-    const long n = seed_count(vm["density"].as<double>());
-    require(n >= 5, "density", "gives " + std::to_string(n) + " seed points in the parent box; need at least 5");
-    const Points p = draw_seed_points(seed, n);
-    const Voronoi v = voronoi(p);
+    const bool periodic = vm.count("periodic") > 0;
+    const Eigen::Vector3d box(periodic ? 1 / vm["periodic"].as<double>() : 2.0, periodic ? 1 : 2, periodic ? 1 : 2);
+    const long n = periodic ? seed_count(vm["density"].as<double>(), box.prod()) : seed_count(vm["density"].as<double>());
+    require(n >= 5, "density", "gives " + std::to_string(n) + (periodic ? " seed points in the periodic box" : " seed points in the parent box") + "; need at least 5");
+    const Points p = periodic ? draw_seed_points(seed, n, box) : draw_seed_points(seed, n);
+    const Voronoi v = periodic ? periodic_voronoi(p, box) : voronoi(p);
     Header hp = tool.header("points", vm);
     Header hn = tool.header("network", vm);
     hn.add("seed_points", std::to_string(p.size()));

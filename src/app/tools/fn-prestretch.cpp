@@ -18,7 +18,8 @@ int main(int argc, char** argv) {
             "generally, each part that reaches the faces through one node only (the biconnected\n"
             "components that do not hold the faces; doc/model.md 2). With --omega11, P is found by\n"
             "bisection so that the clipped network's length-weighted orientation tensor has\n"
-            "Omega_11 = W.");
+            "Omega_11 = W. A periodic network (fn-generate --periodic P) is stretched by diag(P,1,1)\n"
+            "to the periodic unit RVE, with nothing to clip or prune; --stretch must be its P.");
   tool.options.add_options()
       ("input,i", po::value<std::string>()->required(), "the raw network (fn-generate)")
       ("stretch", real("stretch", {1, 100}), "prestretch p along the 1-axis, in [1, 100]")
@@ -34,9 +35,11 @@ int main(int argc, char** argv) {
     tool.check_files({{"input", vm["input"].as<std::string>()}}, {{"output", vm["output"].as<std::string>()}});
     const NetworkFile input = read_network(vm["input"].as<std::string>());
     const Network& raw = input.net;
+    // (A periodic network's box is drawn for its P: --omega11 would need a new tessellation per trial.)
+    require(!raw.periodic || vm.count("stretch"), "omega11", "a periodic network is tessellated for its prestretch: give --stretch P");
     const double p = vm.count("stretch") ? vm["stretch"].as<double>() : stretch_for_alignment(raw, vm["omega11"].as<double>(), tol);
     ClipReport r;
-    const Network rve = prestretch_and_clip(raw, p, tol, &r);
+    const Network rve = raw.periodic ? prestretch_periodic(raw, p, &r) : prestretch_and_clip(raw, p, tol, &r);
     const Eigen::Matrix3d omega = orientation_tensor(rve);
     Header h = tool.header("network", vm);
     h.add("seed", input.meta_or("param.seed", "-"));

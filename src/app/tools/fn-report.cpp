@@ -8,12 +8,14 @@
 #include <map>
 #include <optional>
 
+#include "boundaries.hpp"
 #include "calibration.hpp"
 #include "claims.hpp"
 #include "cli.hpp"
 #include "error.hpp"
 #include "markdown.hpp"
 #include "minima.hpp"
+#include "network_io.hpp"
 #include "paper_tables.hpp"
 #include "performance.hpp"
 #include "rve_size.hpp"
@@ -91,14 +93,33 @@ Made sensitivity(const Run& r) {
   return text(s);
 }
 
-Made compare_claims(const Run& r) {
+
+// The claims judged on the evidence of inputs first .. first + 3 ('-': absent).
+std::vector<Claim> claims_of(const Run& r, size_t first) {
   Evidence e;
-  if (r.in[0] != "-") e.groups = r.table(0, "summary");
-  if (r.in[1] != "-") e.group_stats = r.tables(1);
-  if (r.in[2] != "-") e.sweep_grid = r.table(2);
-  if (r.in[3] != "-") e.sweep_stats = r.tables(3);
+  if (r.in[first] != "-") e.groups = r.table(first, "summary");
+  if (r.in[first + 1] != "-") e.group_stats = r.tables(first + 1);
+  if (r.in[first + 2] != "-") e.sweep_grid = r.table(first + 2);
+  if (r.in[first + 3] != "-") e.sweep_stats = r.tables(first + 3);
   e.design = read_groups(r.path("groups"));
-  return text(claims_markdown(compare(r.paper(), e)));
+  return compare(r.paper(), e);
+}
+
+// Each network's header: where it came from and its orientation tensor (fn-prestretch).
+Made alignment(const Run& r) {
+  std::vector<NetworkRecord> nets;
+  for (const auto& path : r.in) {
+    const NetworkFile f = read_network(path);
+    auto number = [&](const char* key) {
+      const std::string v = f.meta_or(key, "");
+      char* end = nullptr;
+      const double x = std::strtod(v.c_str(), &end);
+      if (v.empty() || *end != '\0') throw InputError(path + ": no number '# " + key + " = ...' in its header (not an RVE network of fn-prestretch)");
+      return x;
+    };
+    nets.push_back({number("seed_density"), number("prestretch"), f.net.periodic, number("fibre_count"), number("omega_11"), number("omega_22"), number("omega_33")});
+  }
+  return text(alignment_markdown(nets));
 }
 
 Made timing(const Run& r) {
@@ -147,7 +168,16 @@ const std::vector<Command>& commands() {
       {"tests", "GROUP_STATS", "the ANOVA and the post hoc t-tests (Markdown)", {}, [](const Run& r) { return text(tests_markdown(r.tables(0))); }},
       {"sweep", "SWEEP_GRID", "the (G, nu_m) grid: mean ± SD over the networks (Markdown)", {}, [](const Run& r) { return text(sweep_markdown(r.table(0))); }},
       {"compare", "GROUPS_SUMMARY GROUP_STATS SWEEP_GRID SWEEP_STATS", "the paper's claims against ours (Markdown; --paper); a '-' input is absent",
-       {"paper", "groups"}, compare_claims},
+       {"paper", "groups"}, [](const Run& r) { return text(claims_markdown(claims_of(r, 0))); }},
+      {"compare-boundaries", "GROUPS_SUMMARY GROUP_STATS SWEEP_GRID SWEEP_STATS PERIODIC_GROUPS_SUMMARY PERIODIC_GROUP_STATS PERIODIC_SWEEP_GRID PERIODIC_SWEEP_STATS",
+       "the paper's claims judged under the affine boundary and under periodic boundaries, side by side (Markdown; --paper, --groups)", {"paper", "groups"},
+       [](const Run& r) { return text(boundary_claims_markdown(claims_of(r, 0), claims_of(r, 4))); }},
+      {"boundaries", "GROUP_STATS PERIODIC_GROUP_STATS", "per group and variable: the affine boundary against periodic boundaries (Markdown)", {},
+       [](const Run& r) { return text(boundaries_markdown(r.tables(0), r.tables(1))); }},
+      {"alignment", "NETWORK...", "the orientation of clipped against periodic RVE networks at each seed density and prestretch (Markdown)", {}, alignment},
+      {"boundary-answer", "SIZE_GRID SIZE_FITS PERIODIC_SIZE_GRID PERIODIC_SIZE_FITS",
+       "make rve-size under both boundaries: per group, what the two series say (Markdown; --groups)", {"groups"},
+       [](const Run& r) { return text(boundary_answer_markdown(r.table(0), r.tables(1, "size-fit"), r.table(2), r.tables(3, "size-fit"), r.group_names())); }},
       {"key-numbers", "GROUP_STATS SWEEP_GRID SWEEP_STATS", "the numbers make test compares ('key value' lines)", {},
        [](const Run& r) { return text(key_numbers(r.tables(0), r.table(1), r.tables(2))); }},
       {"calibration", "CALIBRATION_GRID", "the calibration's verdict (text; --recorded)", {"recorded"},

@@ -37,11 +37,15 @@ void write_fibres(const std::string& path, const Rve& rve, const Eigen::VectorXd
   out.comment("X: reference, x: deformed, both in RVE-side units; stretch = l / l0; affine_stretch = |F (Xb - Xa)| / l0,");
   out.comment("F = diag(lambda1, lambda2, lambda3), the stretch under the affine motion; face_a, face_b:");
   out.comment("the face each end node lies on (0 interior, 1..6 the face -x, +x, -y, +y, -z, +z)");
+  if (net.periodic) out.comment("periodic network: the end b of a fibre that crosses the box is b's image there, a + d");
   out.block("", "", {"id", "a", "b", "face_a", "face_b", "Xa", "Ya", "Za", "Xb", "Yb", "Zb", "xa", "ya", "za", "xb", "yb", "zb", "stretch", "affine_stretch", "force_N"});
   for (int f = 0; f < net.size(); ++f) {
     const int a = net.fibres[f].a, b = net.fibres[f].b;
     std::vector<std::string> row{std::to_string(f), std::to_string(a), std::to_string(b), std::to_string(net.face[a]), std::to_string(net.face[b])};
-    for (const auto* v : {&net.X[a], &net.X[b], &x[a], &x[b]})
+    // A periodic fibre that crosses the box ends at b's image, a + d.
+    const Eigen::Vector3d Xb = net.periodic ? Eigen::Vector3d(net.X[a] + net.reference_vector(f)) : net.X[b];
+    const Eigen::Vector3d xb = net.periodic ? Eigen::Vector3d(x[a] + net.vector(f, x, lambda)) : x[b];
+    for (const auto* v : {&net.X[a], &Xb, &x[a], &xb})
       for (int k = 0; k < 3; ++k) row.push_back(fmt((*v)[k]));
     row.push_back(fmt(fs[f].stretch));
     row.push_back(fmt(affine_stretch(net, lambda, f)));
