@@ -40,22 +40,17 @@ solve = $(RUN) $(BIN)/fn-solve $(solve_args)
 REPORT = $(BIN)/fn-report
 
 # ---- networks: seed -> points -> raw Voronoi network -> RVE -------------------------------------
+# A raw network is named by its seed and density (sS_dD); its periodic equivalent (doc/model.md 2)
+# by the RVE's whole stem (sS_dD_pP_bcper), since the periodic box (1/P, 1, 1) that is
+# tessellated, at the same seed density, depends on P; fn-prestretch stretches it by P.
+periodic_stem = $(filter per,$(call field,bc,$(1)))
+raw_of = $(OUT)/raw/$(if $(call periodic_stem,$(1)),$(1),$(word 1,$(subst _p, ,$(1)))).net
 $(OUT)/points/%.pts $(OUT)/raw/%.net &: $(BIN)/fn-generate
 	@mkdir -p $(OUT)/points $(OUT)/raw
-	$(BIN)/fn-generate --seed $(call field,s,$*) --density $(call field,d,$*) \
+	$(BIN)/fn-generate --seed $(call field,s,$*) --density $(call field,d,$*) $(if $(call periodic_stem,$*),--periodic $(call field,p,$*)) \
 	  --points $(OUT)/points/$*.pts --output $(OUT)/raw/$*.net
 
-$(OUT)/rve/%.net: $(OUT)/raw/$$(word 1,$$(subst _p, ,$$*)).net $(BIN)/fn-prestretch $(MODEL)
-	@mkdir -p $(@D)
-	$(BIN)/fn-prestretch --input $< --stretch $(call field,p,$*) --config $(MODEL) --output $@
-
-# The periodic equivalent (sS_dD_pP_bcper): the periodic box (1/P, 1, 1) tessellated at the same
-# seed density, then stretched by P to the unit RVE (make's shortest stem picks these rules).
-$(OUT)/points/%_bcper.pts $(OUT)/raw/%_bcper.net &: $(BIN)/fn-generate
-	@mkdir -p $(OUT)/points $(OUT)/raw
-	$(BIN)/fn-generate --seed $(call field,s,$*) --density $(call field,d,$*) --periodic $(call field,p,$*) \
-	  --points $(OUT)/points/$*_bcper.pts --output $(OUT)/raw/$*_bcper.net
-$(OUT)/rve/%_bcper.net: $(OUT)/raw/%_bcper.net $(BIN)/fn-prestretch $(MODEL)
+$(OUT)/rve/%.net: $$(call raw_of,$$*) $(BIN)/fn-prestretch $(MODEL)
 	@mkdir -p $(@D)
 	$(BIN)/fn-prestretch --input $< --stretch $(call field,p,$*) --config $(MODEL) --output $@
 

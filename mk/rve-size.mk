@@ -19,7 +19,7 @@ $(if $(filter-out affine periodic,$(BC)),$(error BC must be affine or periodic, 
 RVE_D ?= 16 40 120 400 1700 5000 17000
 RVE_CAL_D ?= 120 1700 5000
 RVE_CAL_P ?= 1.75 2 2.25 2.5
-RVE_COLUMNS := fibres,poisson,sigma_tot_11_Pa,nfm_share,time_solve_s,iterations
+RVE_COLUMNS := fibres,poisson,sigma_tot_11_Pa,nfm_share,time_solve_s,iterations,non_affinity,omega_deformed_11
 STUDY_FIGURES += rve-size rve-size-periodic boundaries
 # $(eval $(call rve_size_series,TAG,SUFFIX)): the series whose networks' names end in SUFFIX
 # (empty: the paper's clipped networks; _bcper: periodic), its files named rve-size$(TAG)*.

@@ -39,6 +39,7 @@ add_test(NAME pipeline.targets COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/pipeline
 add_test(NAME pipeline.groups COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/pipeline/groups.sh ${PROJECT_SOURCE_DIR})
 add_test(NAME pipeline.warm_start COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/pipeline/warm_start.sh ${PROJECT_SOURCE_DIR})
 add_test(NAME pipeline.studies COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/pipeline/studies.sh ${PROJECT_SOURCE_DIR})
+add_test(NAME pipeline.periodic COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/pipeline/periodic.sh ${PROJECT_SOURCE_DIR})
 add_test(NAME pipeline.sweep_chain COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/pipeline/sweep_chain.sh ${PROJECT_SOURCE_DIR})
 add_test(NAME pipeline.columns COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/pipeline/columns.sh ${PROJECT_SOURCE_DIR})
 add_test(NAME pipeline.rebuild COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/pipeline/rebuild.sh ${PROJECT_SOURCE_DIR})

@@ -57,6 +57,8 @@ TEST_P(PeriodicVoronoiOf, NodesAreCircumcentresOfEmptySpheresAmongEveryImage) {
   }
   // Each cell's Voronoi vertices: 2 fibres per node (degree 4), every node's once.
   EXPECT_EQ(net.size(), 2 * net.nodes());
+  // 60 seeds are decided by one layer of images, 6 are not (the retry is what this case tests).
+  EXPECT_EQ(v.image_layers > 1, GetParam() == 6) << v.image_layers << " layers";
 }
 INSTANTIATE_TEST_SUITE_P(Seeds, PeriodicVoronoiOf, ::testing::Values(60, 6));
 
@@ -97,7 +99,12 @@ TEST(PeriodicVoronoi, TranslatedSeedsGiveTheSameFibres) {
 // A box far thinner than the seeds' spacing: circumspheres wider than the images reach.
 TEST(PeriodicVoronoi, TooFewSeedsForTheBoxAreAnError) {
   const Eigen::Vector3d box(1, 1, 0.02);
-  EXPECT_THROW(periodic_voronoi(draw_seed_points(1, 5, box), box), InputError);
+  try {
+    periodic_voronoi(draw_seed_points(1, 5, box), box);
+    ADD_FAILURE() << "accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("their images within three boxes do not decide every cell"), std::string::npos) << e.what();
+  }
 }
 
 // ---- the file format ---------------------------------------------------------------------------
@@ -283,6 +290,25 @@ TEST(PeriodicRve, RotatedCellStretchedAlongOneEqualsOriginalAlongTwo) {
 // zero at rest, and the virial sum over every fibre equal to the load the energy gives,
 // sigma^tot_11 = (lambda_1 / J) dE/dlambda_1 at fixed unknowns (central differences), which
 // nothing in the stress code computes; and a certified minimum is one (dense eigenvalues).
+// At the default tolerance: the residual bounds every node's force, the pinned node's too (the
+// sum of the others' with its sign changed), and the lateral stresses the virial gives.
+TEST(PeriodicRve, TheResidualBoundsThePinnedNodeAndTheVirialLateralStress) {
+  const Network net = fixtures::periodic_network(4, 60, 2.5);
+  for (double G : {0.0, 1.8}) {
+    const Rve rve(net, FibreLaw{3.8}, MatrixLaw(G, 0.1));
+    const NewtonResult r = solve(rve, 1.1, NewtonOptions{});
+    ASSERT_TRUE(r.converged()) << r.reason;
+    Eigen::Vector3d f0 = Eigen::Vector3d::Zero();
+    const auto fs = rve.fibres(r.q, 1.1);
+    for (int f = 0; f < net.size(); ++f)
+      if (net.fibres[f].a == 0 || net.fibres[f].b == 0) f0 += (net.fibres[f].a == 0 ? -1.0 : 1.0) * fs[f].force * fs[f].direction;
+    EXPECT_LE(f0.cwiseAbs().maxCoeff(), r.tolerance) << "G " << G;
+    const Measures m = measure(rve, r.q, 1.1);
+    EXPECT_LT(std::abs(m.sigma_tot(1, 1)), 1e-6 * std::abs(m.sigma_tot(0, 0)));
+    EXPECT_LT(std::abs(m.sigma_tot(2, 2)), 1e-6 * std::abs(m.sigma_tot(0, 0)));
+  }
+}
+
 TEST(PeriodicRve, VirialStressIsTheEnergysLoadAndTheMinimumIsCertified) {
   const Network net = fixtures::periodic_network(4, 60, 2.5);
   for (double G : {0.0, 1.8}) {

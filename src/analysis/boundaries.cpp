@@ -142,7 +142,9 @@ std::string boundary_answer_markdown(const Table& ag, const Tables& af, const Ta
     else if (!ca && !cp) s += "Periodic boundaries do not remove the growth with size: it is not the boundary layer alone.";
     else if (ca && cp) s += "Both boundaries give a converged ratio.";
     else s += "The affine boundary's ratio settles, the periodic one's does not.";
-    s += strf(" At the largest sizes periodic − affine = %+.3f ± %.3f (%s).\n\n", diff, ci, std::abs(diff) <= ci ? "within the 95% half-width" : "outside the 95% half-width");
+    s += strf(" At the largest sizes periodic − affine = %+.3f ± %.3f (%s).", diff, ci, std::abs(diff) <= ci ? "within the 95% half-width" : "outside the 95% half-width");
+    const double db = P.number(fp, "b") - A.number(fa, "b"), se = std::hypot(P.number(fp, "se_b"), A.number(fa, "se_b"));
+    s += strf(" Drift, periodic − affine: %+.3f ± %.3f per e-fold (%.1f standard errors).\n\n", db, se, se > 0 ? db / se : 0.0);
   }
   return s;
 }

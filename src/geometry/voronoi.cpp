@@ -142,9 +142,13 @@ Voronoi periodic_voronoi(const Points& seeds, const Eigen::Vector3d& box, int la
     return c;
   };
   const Eigen::Vector3d lo = -0.5 * box;
+  // In the box, to a rounding tolerance: Qhull rounds each copy's circumcentre apart, and a
+  // vertex on the box's face must not fall out of it in every copy (the name keeps one copy).
   auto in_box = [&](facetT* facet) {
-    for (int k = 0; k < 3; ++k)
-      if (!(facet->center[k] >= lo[k] && facet->center[k] < lo[k] + box[k])) return false;
+    for (int k = 0; k < 3; ++k) {
+      const double tol = 1e-12 * box[k];
+      if (!(facet->center[k] >= lo[k] - tol && facet->center[k] < lo[k] + box[k] + tol)) return false;
+    }
     return true;
   };
   // The nodes: the copy of each cell whose circumcentre lies in the box, the first one found.
@@ -215,7 +219,9 @@ Voronoi periodic_voronoi(const Points& seeds, const Eigen::Vector3d& box) {
   // One layer of images (27 boxes) decides every cell unless the seeds are sparse for the box;
   // then two, then three.
   for (int layers = 1; layers <= 3; ++layers) try {
-      return periodic_voronoi(seeds, box, layers);
+      Voronoi v = periodic_voronoi(seeds, box, layers);
+      v.image_layers = layers;
+      return v;
     } catch (const TooFewImages&) {
     }
   throw InputError("periodic voronoi: " + std::to_string(n) + " seed points are too few for the box " + std::to_string(box[0]) + " x " +

@@ -20,6 +20,7 @@ struct Voronoi {
   // test can check that a node is equidistant from them.
   std::vector<std::vector<int>> generators;
   std::vector<std::vector<Shift>> generator_image;  // periodic only: the image of each generator
+  int image_layers = 0;                              // periodic only: the layers of images it took
 };
 
 Voronoi voronoi(const Points& seeds);  // throws NumericalError if Qhull fails

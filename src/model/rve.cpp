@@ -15,6 +15,8 @@ Rve::Rve(const Network& net, const FibreLaw& fibre, const MatrixLaw& matrix, int
   pinned_.resize(net.nodes());
   for (int i = 0; i < net.nodes(); ++i) pinned_[i] = net.boundary(i) || (net.periodic && i == 0);
   terms_ = net.periodic ? 8 : 6;
+  for (int f = 0; f < net.size() && net.periodic; ++f)
+    if (net.fibres[f].a == 0 || net.fibres[f].b == 0) node0_fibres_.push_back(f);
   int interior = 0;
   for (int i = 0; i < net.nodes(); ++i) {
     if (!pinned_[i]) {
@@ -37,9 +39,10 @@ Rve::Rve(const Network& net, const FibreLaw& fibre, const MatrixLaw& matrix, int
 Rve::Coord Rve::term(int f, int r) const {
   const auto& fb = net_.fibres[f];
   if (r < 6) return coord_[r < 3 ? fb.a : fb.b][r % 3];
-  // A periodic fibre's F S along a free axis: lambda_k S_k, the stretch's dof times the shift.
+  // A periodic fibre's F S along a free axis: lambda_k S_k (in periods a_k), the stretch's dof
+  // times the shift.
   const int k = free_axis(r - 6), S = net_.shift[f][k];
-  return S ? Coord{n_ - 8 + r, static_cast<double>(S)} : Coord{-1, 0.0};
+  return S ? Coord{n_ - 8 + r, S * net_.period[k]} : Coord{-1, 0.0};
 }
 
 // The pattern: every (dof_r, dof_s) a fibre couples, Psi's block, and the whole diagonal,
@@ -237,6 +240,20 @@ double Rve::residual(const Eigen::VectorXd& q, double l1, const Eigen::VectorXd&
   const double J = l.prod();
   r = std::max(r, std::abs(grad[n_ - 2] * l[free_axis(0)] / J));  // |sigma^tot_22|
   r = std::max(r, std::abs(grad[n_ - 1] * l[free_axis(1)] / J));  // |sigma^tot_33|
+  // A periodic network's pinned node 0: its force is minus the others' sum, which the free
+  // nodes' residuals alone bound only N times over; it is checked as theirs are.
+  if (net_.periodic) {
+    Eigen::Vector3d f0 = Eigen::Vector3d::Zero();
+    for (int f : node0_fibres_) {
+      const auto& fb = net_.fibres[f];
+      Eigen::Vector3d xa, xb;
+      for (int c = 0; c < 3; ++c) xa[c] = coordinate(coord_[fb.a][c], q, l1), xb[c] = coordinate(coord_[fb.b][c], q, l1);
+      const Eigen::Vector3d d = xb - xa + l.cwiseProduct(net_.period).cwiseProduct(net_.shift[f].cast<double>());
+      const double len = d.norm();
+      f0 += (fb.a == 0 ? -1.0 : 1.0) * fibre_.force(len / l0_[f]) * d / len;  // dU/dx_0
+    }
+    r = std::max(r, f0.cwiseAbs().maxCoeff());
+  }
   return r;
 }
 
@@ -247,7 +264,7 @@ Rve::ResidualScale Rve::residual_scale(const Eigen::VectorXd& q, double l1) cons
   // A fibre's force error, e_f = eps (|x_a| + |x_b|) k_f, adds up at each of its nodes, and
   // over the boundary fibres in the lateral stresses (lever arm |X| <= 1/2, times lambda / J).
   std::vector<double> node(net_.nodes(), 0.0);
-  double lateral = 0, pull = 0;  // pull: dE/dlambda_1 at fixed q
+  double lateral = 0, crossing = 0, pull = 0;  // pull: dE/dlambda_1 at fixed q
   ResidualScale r;
   for (int f = 0; f < net_.size(); ++f) {
     const int ia = net_.fibres[f].a, ib = net_.fibres[f].b;
@@ -257,19 +274,21 @@ Rve::ResidualScale Rve::residual_scale(const Eigen::VectorXd& q, double l1) cons
     const double e = eps * (xab * fibre_.stiffness(lambda) / l0_[f] + F);
     r.max_force = std::max(r.max_force, F);
     node[ia] += e, node[ib] += e;
+    // (in the lateral stresses a boundary fibre's lever arm is |X| <= 1/2, a crossing fibre's S = 1)
     const bool crosses = net_.periodic && !net_.shift[f].isZero();
-    if (pinned_[ia] || pinned_[ib] || crosses) lateral += e;
+    if (crosses) crossing += e;
+    else if (pinned_[ia] || pinned_[ib]) lateral += e;
     r.energy_noise += F * xab;
     // dU/dx_b = F n = -dU/dx_a; a pinned node's loaded coordinate is lambda_1 X, and a periodic
     // fibre's crossing adds lambda_1 S_1.
     const double axial = signed_force * d[axis_] / length;
-    const double arm = (pinned_[ib] ? net_.X[ib][axis_] : 0.0) - (pinned_[ia] ? net_.X[ia][axis_] : 0.0) + (crosses ? net_.shift[f][axis_] : 0);
+    const double arm = (pinned_[ib] ? net_.X[ib][axis_] : 0.0) - (pinned_[ia] ? net_.X[ia][axis_] : 0.0) + (crosses ? net_.shift[f][axis_] * net_.period[axis_] : 0);
     pull += arm * axial;
   }
   double worst = 0;
   for (int i = 0; i < net_.nodes(); ++i)
     if (!pinned_[i]) worst = std::max(worst, node[i]);
-  worst = std::max(worst, 0.5 * lateral * l.maxCoeff() / l.prod());
+  worst = std::max(worst, (0.5 * lateral + crossing) * l.maxCoeff() / l.prod());
   r.floor = 2 * worst + 100 * eps * matrix_.G * (1 + 2 * std::abs(matrix_.beta));
   const double psi = matrix_.energy(l);
   r.energy_noise = 2 * eps * r.energy_noise + 4 * eps * (std::isfinite(psi) ? std::abs(psi) : 0.0);

@@ -87,8 +87,9 @@ class Rve {
   // (lambda_2, lambda_3). +inf if q' is inadmissible.
   double energy_change(const Eigen::VectorXd& q, const Eigen::VectorXd& q2, double l1) const;
 
-  // The equilibrium residual in natural units: the largest interior force component and the
-  // lateral stresses |sigma^tot_22|, |sigma^tot_33|.
+  // The equilibrium residual in natural units: the largest interior force component (of a
+  // periodic network, every node's, the pinned one's too) and the lateral stresses
+  // |sigma^tot_22|, |sigma^tot_33|.
   double residual(const Eigen::VectorXd& q, double l1, const Eigen::VectorXd& grad) const;
 
   // What residual() can resolve at q. A node's position is known only to eps |x|, so a fibre
@@ -138,6 +139,7 @@ class Rve {
   std::vector<std::array<Coord, 3>> coord_;  // per node
   std::vector<char> pinned_;  // boundary nodes; of a periodic network, node 0 (x = F X)
   int terms_ = 6;             // per fibre: 6, and 8 for a periodic network (term())
+  std::vector<int> node0_fibres_;  // a periodic network's fibres at its pinned node
   std::vector<double> l0_;
   SparseMatrix pattern_;
   std::vector<int> slot_;  // per fibre: (r, s) of its terms_ x terms_ block -> value slot
