@@ -15,7 +15,7 @@ do for [t = 1:2] {
   set logscale x
   set xrange [0.7 * f_lo:1.4 * f_hi]
   set xlabel "fibres per network"
-  set key top left font ",10"
+  set key top right font ",10"
   set arrow 1 from paper_fibres, graph 0 to paper_fibres, graph 1 nohead dt 3 lc rgb "#7f7f7f"
   set title "(a) RVE Poisson's ratio"
   set ylabel "Poisson's ratio (mean ± 95% CI)"

@@ -19,14 +19,24 @@ $(if $(filter-out affine periodic,$(BC)),$(error BC must be affine or periodic, 
 RVE_D ?= 16 40 120 400 1700 5000 17000
 RVE_CAL_D ?= 120 1700 5000
 RVE_CAL_P ?= 1.75 2 2.25 2.5
+# The periodic series: the sizes less the largest, and the calibration sizes less the largest,
+# whose periodic NoAg solves take longer than the affine ones (the size tables' time columns);
+# RVE_PER_D="$(RVE_D)" reaches ~1e5 fibres periodic too. (Its NoAg ratio is above the affine
+# target over RVE_CAL_P; at lower prestretches the periodic NoAg solves do not all converge:
+# at 1.5, 2 of the 5 networks at seed density 120 reach no equilibrium in 500 iterations.)
+RVE_PER_D ?= $(or $(filter-out $(lastword $(RVE_D)),$(RVE_D)),$(RVE_D))
+RVE_PER_CAL_D ?= $(or $(filter-out $(lastword $(RVE_CAL_D)),$(RVE_CAL_D)),$(RVE_CAL_D))
+RVE_PER_CAL_P ?= $(RVE_CAL_P)
 RVE_COLUMNS := fibres,poisson,sigma_tot_11_Pa,nfm_share,time_solve_s,iterations,non_affinity,omega_deformed_11
 STUDY_FIGURES += rve-size rve-size-periodic boundaries
-# $(eval $(call rve_size_series,TAG,SUFFIX)): the series whose networks' names end in SUFFIX
-# (empty: the paper's clipped networks; _bcper: periodic), its files named rve-size$(TAG)*.
-# (The calibrated density always among the sizes: the fit compares it with the fitted limit.)
+# $(eval $(call rve_size_series,TAG,SUFFIX,SIZES,CAL_SIZES,CAL_P)): the series whose networks'
+# names end in SUFFIX (empty: the paper's clipped networks; _bcper: periodic) at the seed
+# densities SIZES, recalibrated at CAL_SIZES over the prestretches CAL_P, its files named
+# rve-size$(TAG)*. (The calibrated density always among the sizes: the fit
+# compares it with the fitted limit.)
 define rve_size_series
-RVE_SIZE_SOLS$(1) := $$(foreach d,$$(sort $$(RVE_D) $$(DENSITY)),$$(call group_runs_at,d$$(d)_p$$(PRESTRETCH)$(2),))
-RVE_CAL_SOLS$(1) := $$(foreach d,$$(RVE_CAL_D),$$(foreach p,$$(RVE_CAL_P),$$(call group_runs_at,d$$(d)_p$$(p)$(2),)))
+RVE_SIZE_SOLS$(1) := $$(foreach d,$$(sort $(3) $$(DENSITY)),$$(call group_runs_at,d$$(d)_p$$(PRESTRETCH)$(2),))
+RVE_CAL_SOLS$(1) := $$(foreach d,$(4),$$(foreach p,$(5),$$(call group_runs_at,d$$(d)_p$$(p)$(2),)))
 help.rve-size$(1) = the RVE-size study$(if $(2), on periodic RVEs): $$(words $$(sort $$(RVE_SIZE_SOLS$(1)) $$(RVE_CAL_SOLS$(1)))) solves, some of minutes (make rve-size$(if $(2), BC=periodic))
 $$(eval $$(call summarize,$(TAB)/rve-size$(1).tsv,$$(RVE_SIZE_SOLS$(1))))
 $(TAB)/rve-size$(1)-grid.txt: $(TAB)/rve-size$(1).tsv $(BIN)/fn-stats
@@ -43,14 +53,14 @@ $(TAB)/rve-size$(1)-cal-grid.txt: $(TAB)/rve-size$(1)-cal.tsv $(BIN)/fn-stats
 $(TAB)/rve-size$(1)-calibration.md: $(TAB)/rve-size$(1)-cal-grid.txt data/groups.txt data/calibration.txt $(BIN)/fn-report
 	$(REPORT) size-calibration $$< --groups data/groups.txt --recorded data/calibration.txt --output $$@
 $(FIG)/rve-size$(1).png $(FIG)/rve-size$(1).svg &: figures/rve-size.gp figures/common.gp $(TAB)/rve-size$(1)-grid.txt $(TAB)/rve-size$(1)-fit.txt $(TAB)/rve-size$(1)-cal-grid.txt data/groups.txt
-	$$(call plot,rve-size,rve-size$(1),grid='$(TAB)/rve-size$(1)-grid.txt'; fits='$(TAB)/rve-size$(1)-fit.txt'; cal='$(TAB)/rve-size$(1)-cal-grid.txt'; densities='$$(RVE_CAL_D)'; \
+	$$(call plot,rve-size,rve-size$(1),grid='$(TAB)/rve-size$(1)-grid.txt'; fits='$(TAB)/rve-size$(1)-fit.txt'; cal='$(TAB)/rve-size$(1)-cal-grid.txt'; densities='$(4)'; \
 	  G_lo=$$(group_G.$$(word 2,$$(GROUPS))); G_hi=$$(group_G.$$(STIFFEST)); nu=$$(data.calibration.poisson_target); paper_fibres=$$(paper.fibres_per_network); \
 	  lo=$$(paper.nfm_share_loag_pct); hi=$$(paper.nfm_share_hiag_pct); bc='$(if $(2),periodic RVE,affine boundary)')
 RVE_SIZE_OUT$(1) := $(TAB)/rve-size$(1).md $(TAB)/rve-size$(1)-fit.md $(TAB)/rve-size$(1)-calibration.md $(FIG)/rve-size$(1).png
 README_BLOCKS += rve-size$(1):$(TAB)/rve-size$(1)-grid.txt rve-size$(1)-fit:$(TAB)/rve-size$(1)-fit.txt rve-size$(1)-calibration:$(TAB)/rve-size$(1)-cal-grid.txt
 endef
-$(eval $(call rve_size_series,,))
-$(eval $(call rve_size_series,-periodic,_bcper))
+$(eval $(call rve_size_series,,,$$(RVE_D),$$(RVE_CAL_D),$$(RVE_CAL_P)))
+$(eval $(call rve_size_series,-periodic,_bcper,$$(RVE_PER_D),$$(RVE_PER_CAL_D),$$(RVE_PER_CAL_P)))
 
 # Is it the boundary: the two series side by side.
 help.boundaries = the RVE-size study under both boundaries: Poisson's ratio and the non-affinity against the size (make rve-size BC=periodic)

@@ -138,13 +138,27 @@ std::string boundary_answer_markdown(const Table& ag, const Tables& af, const Ta
               change(P, fp).c_str(), P.number(fp, "b"), P.number(fp, "se_b"));
     const double diff = pg.number(rp, "mean_poisson") - ag.number(ra, "mean_poisson");
     const double ci = std::hypot(pg.number(rp, "ci95_half_poisson"), ag.number(ra, "ci95_half_poisson"));
-    if (!ca && cp) s += "The growth with size is the affine boundary's: with periodic boundaries the ratio settles.";
-    else if (!ca && !cp) s += "Periodic boundaries do not remove the growth with size: it is not the boundary layer alone.";
-    else if (ca && cp) s += "Both boundaries give a converged ratio.";
-    else s += "The affine boundary's ratio settles, the periodic one's does not.";
-    s += strf(" At the largest sizes periodic − affine = %+.3f ± %.3f (%s).", diff, ci, std::abs(diff) <= ci ? "within the 95% half-width" : "outside the 95% half-width");
+    // ("converged": the change between the two largest sizes within its 95% half-width.)
+    if (!ca && cp) s += "The change with size appears under the affine boundary only.";
+    else if (!ca && !cp) s += "Under both boundaries the ratio still changes between the two largest sizes.";
+    else if (ca && cp) s += "Under both boundaries the change between the two largest sizes is within its half-width.";
+    else s += "The ratio still changes between the two largest sizes on periodic RVEs only.";
+    s += strf(" At each series' largest size (%.0f and %.0f fibres) periodic − affine = %+.3f ± %.3f (%s).", pg.number(rp, "mean_fibres"),
+              ag.number(ra, "mean_fibres"), diff, ci, std::abs(diff) <= ci ? "within the 95% half-width" : "outside the 95% half-width");
     const double db = P.number(fp, "b") - A.number(fa, "b"), se = std::hypot(P.number(fp, "se_b"), A.number(fa, "se_b"));
-    s += strf(" Drift, periodic − affine: %+.3f ± %.3f per e-fold (%.1f standard errors).\n\n", db, se, se > 0 ? db / se : 0.0);
+    s += strf(" Drift, periodic − affine: %+.3f ± %.3f per e-fold (%.1f standard errors).", db, se, se > 0 ? db / se : 0.0);
+    // At each seed density both series have: which is larger, and by more than the CIs.
+    int sizes = 0, above = 0, apart = 0;
+    for (size_t r = 0; r < ag.rows.size(); ++r) {
+      if (ag.number(r, "G_Pa") != G) continue;
+      for (size_t q = 0; q < pg.rows.size(); ++q)
+        if (pg.number(q, "G_Pa") == G && pg.number(q, "seed_density") == ag.number(r, "seed_density")) {
+          const double d = pg.number(q, "mean_poisson") - ag.number(r, "mean_poisson");
+          ++sizes, above += d > 0, apart += std::abs(d) > std::hypot(pg.number(q, "ci95_half_poisson"), ag.number(r, "ci95_half_poisson"));
+        }
+    }
+    s += strf(" At the %d seed densities both series have, the periodic ratio is the larger at %d, and differs by more than the 95%% half-width at %d.\n\n",
+              sizes, above, apart);
   }
   return s;
 }

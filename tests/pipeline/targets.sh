@@ -11,9 +11,11 @@ trap 'rm -rf "$W"' EXIT
 reduced=(OUT="$W/out" FIG="$W/fig" SEEDS="1 2" SWEEP_G="1 110" SWEEP_NU="0 0.25" MINIMA_SEEDS=1 MINIMA_PERTURB=0.5)
 make -s -C "$ROOT" "${reduced[@]}" all >"$W/all.log" 2>&1 || { tail -n 20 "$W/all.log"; exit 1; }
 status=0
-for t in calibrate strain-path minima sensitivity rve-size accuracy stability readme verify bench; do
-  make -n -C "$ROOT" "${reduced[@]}" "$t" >"$W/n.log" 2>&1 || { echo "FAIL: make -n $t after make all:"; tail -n 3 "$W/n.log"; status=1; }
+for t in calibrate strain-path minima sensitivity rve-size periodic accuracy stability readme verify bench "rve-size BC=periodic"; do
+  make -n -C "$ROOT" "${reduced[@]}" $t >"$W/n.log" 2>&1 || { echo "FAIL: make -n $t after make all:"; tail -n 3 "$W/n.log"; status=1; }
 done
+make -n -C "$ROOT" "${reduced[@]}" rve-size BC=neither >"$W/n.log" 2>&1 && { echo "FAIL: make rve-size BC=neither was not refused"; status=1; }
+grep -q "BC must be affine or periodic, not 'neither'" "$W/n.log" || { echo "FAIL: make rve-size BC=neither: $(tail -n 1 "$W/n.log")"; status=1; }
 make -s -C "$ROOT" "${reduced[@]}" -j2 minima >"$W/minima.log" 2>&1 || { echo "FAIL: make minima after make all:"; tail -n 5 "$W/minima.log"; status=1; }
 [ -s "$W/out/tables/minima.md" ] || { echo "FAIL: make minima made no table"; status=1; }
 help=$(make -s -C "$ROOT" help)
