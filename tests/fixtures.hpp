@@ -20,4 +20,18 @@ inline Network periodic_network(unsigned long seed = 7, double density = 20, dou
   return prestretch_periodic(v.network, stretch, nullptr);
 }
 
+// Fibre f split at a fraction t of its length by a new interior node (of a periodic network,
+// a fibre that does not cross the box: both halves then have shift 0).
+inline Network split(const Network& net, int f, double t) {
+  Network out = net;
+  const auto [a, b] = net.fibres[f];
+  out.X.push_back(net.X[a] + t * (net.X[b] - net.X[a]));
+  out.face.push_back(0);
+  const int c = out.nodes() - 1;
+  out.fibres[f] = {a, c};
+  out.fibres.push_back({c, b});
+  if (net.periodic) out.shift.push_back(Shift::Zero());
+  return out;
+}
+
 }  // namespace fibnet::fixtures

@@ -106,18 +106,6 @@ TEST(Undetermined, TheMatrixDeterminesIt) {
   EXPECT_GT(r.inertia.lateral_ratio, 0.9);
 }
 
-// Fibre f split at a fraction t of its length by a new interior node.
-Network split(const Network& net, int f, double t) {
-  Network out = net;
-  const auto [a, b] = net.fibres[f];
-  out.X.push_back(net.X[a] + t * (net.X[b] - net.X[a]));
-  out.face.push_back(0);
-  const int c = out.nodes() - 1;
-  out.fibres[f] = {a, c};
-  out.fibres.push_back({c, b});
-  return out;
-}
-
 // The counts of failed positive-definiteness tests, against the solver's trace (--verbose: one
 // line per factorisation of a Newton step, a failed one saying so): the failures, and the runs
 // of consecutive failures that bound what a single shift could save. NoAg networks, whose
@@ -161,7 +149,7 @@ TEST(RoundingFloor, FibreLengthsSpanning1e8ConvergeToTheUnsplitAnswer) {
   int f = 0;
   for (int k = 0; k < net.size(); ++k)
     if (fs[k].force > fs[f].force) f = k;
-  const Network tiny = split(net, f, 1e-8);
+  const Network tiny = fixtures::split(net, f, 1e-8);
   double lmin = 1, lmax = 0;
   for (int k = 0; k < tiny.size(); ++k) lmin = std::min(lmin, tiny.rest_length(k)), lmax = std::max(lmax, tiny.rest_length(k));
   ASSERT_GE(lmax / lmin, 1e8);

@@ -429,13 +429,7 @@ TEST(PeriodicGuards, FibreLengthsSpanning1e8ConvergeToTheUnsplitAnswer) {
   int f = -1;  // the most tensioned fibre that does not cross the box
   for (int k = 0; k < net.size(); ++k)
     if (net.shift[k].isZero() && (f < 0 || fs[k].force > fs[f].force)) f = k;
-  Network tiny = net;
-  const auto [a, b] = net.fibres[f];
-  tiny.X.push_back(net.X[a] + 1e-8 * (net.X[b] - net.X[a]));
-  tiny.face.push_back(0);
-  tiny.fibres[f] = {a, tiny.nodes() - 1};
-  tiny.fibres.push_back({tiny.nodes() - 1, b});
-  tiny.shift.push_back(Shift::Zero());
+  const Network tiny = fixtures::split(net, f, 1e-8);
   const Rve rve(tiny, FibreLaw{3.8}, MatrixLaw(1.8, 0.1));
   const NewtonResult r = solve(rve, 1.1, NewtonOptions{});
   ASSERT_TRUE(r.converged()) << r.reason;

@@ -161,7 +161,7 @@ Voronoi periodic_voronoi(const Points& seeds, const Eigen::Vector3d& box, int la
     Shift offset;  // the named cell's copy that is the node: X_node = its centre
   };
   std::map<Name, Node> node_of;
-  std::vector<facetT*> kept;
+  std::vector<std::pair<facetT*, int>> kept;  // each node's cell, the copy that is the node
   facetT* facet;
   FORALLfacets {
     if (facet->upperdelaunay || !in_box(facet)) continue;
@@ -184,13 +184,12 @@ Voronoi periodic_voronoi(const Points& seeds, const Eigen::Vector3d& box, int la
     }
     out.generators.push_back(std::move(gen));
     out.generator_image.push_back(std::move(img));
-    kept.push_back(facet);
+    kept.emplace_back(facet, net.nodes() - 1);
   }
   // The fibres: from each node, the edge to each neighbouring cell, whose copy there lies
   // (offset difference) boxes away from the node that names it; each edge once.
   std::set<std::array<int, 5>> seen;
-  for (facetT* f : kept) {
-    const Node& a = node_of.at(cell_of(f).name);
+  for (const auto& [f, a] : kept) {
     facetT *neighbor, **neighborp;
     FOREACHneighbor_(f) {
       if (neighbor->upperdelaunay) throw TooFewImages{};
@@ -198,13 +197,12 @@ Voronoi periodic_voronoi(const Points& seeds, const Eigen::Vector3d& box, int la
       auto it = node_of.find(c.name);
       if (it == node_of.end()) throw TooFewImages{};  // a cell of the images' hull, not of the periodic set
       const Node& b = it->second;
-      const Shift S = c.offset - b.offset - (cell_of(f).offset - a.offset);
-      if (b.id == a.id) throw InputError("periodic voronoi: " + std::to_string(n) + " seed points are too few for the box: a cell touches its own image");
+      const Shift S = c.offset - b.offset;  // (f is the copy that is node a: its own offset is a's)
+      if (b.id == a) throw InputError("periodic voronoi: " + std::to_string(n) + " seed points are too few for the box: a cell touches its own image");
       if (S.cwiseAbs().maxCoeff() > 1) throw InputError("periodic voronoi: " + std::to_string(n) + " seed points are too few for the box: an edge spans more than a box");
-      const bool forward = a.id < b.id;
-      const Shift key = forward ? S : Shift(-S);
-      if (!seen.insert({std::min(a.id, b.id), std::max(a.id, b.id), key[0], key[1], key[2]}).second) continue;
-      net.fibres.push_back({std::min(a.id, b.id), std::max(a.id, b.id)});
+      const Shift key = a < b.id ? S : Shift(-S);
+      if (!seen.insert({std::min(a, b.id), std::max(a, b.id), key[0], key[1], key[2]}).second) continue;
+      net.fibres.push_back({std::min(a, b.id), std::max(a, b.id)});
       net.shift.push_back(key);
     }
   }
