@@ -60,18 +60,26 @@ endif()
 #   core      errors, the spelling of numbers
 #   model     units and parameters, the fibre and matrix laws, the network, the RVE problem, stress
 #   geometry  seed points, the Voronoi tessellation (Qhull), prestretch, clip and prune
-#   solver    the factorisations (Eigen; CHOLMOD as a plugin), Newton's method and its certificate
+#   solver    the factorisations (Eigen; CHOLMOD as a plugin), conjugate gradients with a kept
+#             factor, Newton's method and its certificate
 #   io        the text formats, tables, solutions, states, provenance
 #   analysis  statistics, the reports, the claims and the studies' tables
 #   app       the command line (parameters as options, the files of a run); src/app/tools/ the tools
 # A layer's headers are on the include path of that layer and those above it only, so a file that
 # includes a higher layer's header does not build (tests/CMakeLists.txt checks that it does not).
 function(fibnet_layer name)
-  cmake_parse_arguments(L "" "" "SOURCES;LINK" ${ARGN})
+  cmake_parse_arguments(L "" "BATCH" "SOURCES;LINK" ${ARGN})
   add_library(fibnet_${name} STATIC ${L_SOURCES})
   target_include_directories(fibnet_${name} PUBLIC src/${name})
   target_compile_options(fibnet_${name} PRIVATE -Wall -Wextra)
   target_link_libraries(fibnet_${name} PUBLIC ${L_LINK})
+  # A layer compiles as a few translation units (a unity build, BATCH sources each, 8 unless
+  # given): its sources share the headers (Eigen, Boost, the standard library), which were most
+  # of each file's compile time, parsed once per unit (make bench, section 2; the build).
+  if(NOT L_BATCH)
+    set(L_BATCH 8)
+  endif()
+  set_target_properties(fibnet_${name} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE ${L_BATCH})
 endfunction()
 fibnet_layer(core SOURCES src/core/format.cpp)
 target_compile_definitions(fibnet_core PUBLIC FIBNET_VERSION="${PROJECT_VERSION}")
@@ -82,17 +90,32 @@ target_include_directories(fibnet_model SYSTEM PUBLIC ${GSL_INCLUDE_DIRS})
 # (Boost.Graph is header-only; it comes with Boost's headers)
 fibnet_layer(geometry LINK fibnet_model ${FIBNET_QHULL} Boost::headers SOURCES
   src/geometry/seeds.cpp src/geometry/voronoi.cpp src/geometry/clip.cpp)
-fibnet_layer(solver LINK fibnet_model ${CMAKE_DL_LIBS} SOURCES src/solver/factorisation.cpp src/solver/newton.cpp)
+# (newton.cpp alone is the longest unit: the solver's sources compile side by side)
+fibnet_layer(solver BATCH 1 LINK fibnet_model ${CMAKE_DL_LIBS} SOURCES src/solver/factorisation.cpp src/solver/krylov.cpp
+  src/solver/newton.cpp)
 target_include_directories(fibnet_solver PRIVATE ${CHOLMOD_INCLUDE_DIR})
 fibnet_layer(io LINK fibnet_solver fibnet_geometry ${FIBNET_NETTLE} SOURCES
   src/io/textio.cpp src/io/table.cpp src/io/solution.cpp src/io/state.cpp src/io/network_io.cpp src/io/points.cpp
   src/io/config.cpp src/io/values.cpp src/io/provenance.cpp)
 target_include_directories(fibnet_io PRIVATE ${NETTLE_INCLUDE_DIR})
-fibnet_layer(analysis LINK fibnet_io ${FIBNET_GSL} SOURCES
+fibnet_layer(analysis BATCH 7 LINK fibnet_io ${FIBNET_GSL} SOURCES
   src/analysis/stats.cpp src/analysis/design.cpp src/analysis/markdown.cpp src/analysis/paper_tables.cpp src/analysis/claims.cpp
   src/analysis/sensitivity.cpp src/analysis/strain_path.cpp src/analysis/minima.cpp src/analysis/calibration.cpp
   src/analysis/rve_size.cpp src/analysis/boundaries.cpp src/analysis/stability.cpp src/analysis/performance.cpp src/analysis/verify.cpp)
+# The reports run for milliseconds, and -O1 halves the layer's compile time, the build's longest
+# (make bench, section 2; their numbers are the same at every level: no -ffast-math, SSE2).
+target_compile_options(fibnet_analysis PRIVATE -O1)
+# The command line and the tools include Boost.ProgramOptions and Eigen, whose parsing was most of
+# a 50-line tool's compile time: those headers are precompiled once (GCC) and reused by each.
+add_library(fibnet_pch OBJECT src/app/pch.cpp)
+target_link_libraries(fibnet_pch PRIVATE Eigen3::Eigen Boost::headers)
+target_compile_definitions(fibnet_pch PRIVATE FIBNET_VERSION="${PROJECT_VERSION}" BOOST_ALL_NO_LIB)
+target_compile_options(fibnet_pch PRIVATE -Wall -Wextra)
+target_precompile_headers(fibnet_pch PRIVATE <algorithm> <cmath> <functional> <map> <memory> <set> <string> <vector>
+  <Eigen/Core> <Eigen/SparseCore> <boost/program_options.hpp>)
 fibnet_layer(app LINK fibnet_io Boost::program_options SOURCES src/app/cli.cpp)
+target_precompile_headers(fibnet_app REUSE_FROM fibnet_pch)
+target_compile_definitions(fibnet_app PRIVATE BOOST_ALL_NO_LIB)
 # Everything, for the tests.
 add_library(fibnet INTERFACE)
 target_link_libraries(fibnet INTERFACE fibnet_app fibnet_analysis)
@@ -116,6 +139,8 @@ foreach(tool fn-generate fn-prestretch fn-solve fn-summarize fn-stats fn-report)
   add_executable(${tool} src/app/tools/${tool}.cpp)
   target_compile_options(${tool} PRIVATE -Wall -Wextra)
   target_link_libraries(${tool} PRIVATE fibnet_app fibnet_analysis)
+  target_precompile_headers(${tool} REUSE_FROM fibnet_pch)
+  target_compile_definitions(${tool} PRIVATE BOOST_ALL_NO_LIB)
   if(FIBNET_STATIC_LIBS AND NOT FIBNET_FUZZ)  # (AddressSanitizer wants the shared libstdc++)
     target_link_options(${tool} PRIVATE -static-libstdc++ -static-libgcc)
   endif()

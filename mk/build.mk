@@ -21,8 +21,12 @@ $(BUILD)/deps.stamp: pipeline/install-deps.sh
 tools: $(TOOLS) $(PLUGIN)
 $(if $(filter-out $(wildcard $(TOOLS) $(PLUGIN)),$(TOOLS) $(PLUGIN)),$(shell rm -f $(BUILD)/tools.stamp))
 $(TOOLS) $(PLUGIN): $(BUILD)/tools.stamp ;
+# A new build directory uses Ninja, which compiles the layers' and the tools' units in any order
+# their headers allow (Make's generator builds one target after another); one made before keeps
+# its generator.
+GENERATOR = $(if $(wildcard $(BUILD)/CMakeCache.txt),,-G Ninja)
 $(BUILD)/tools.stamp: $(SOURCES) tests/CMakeLists.txt $(BUILD)/deps.stamp
-	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release >/dev/null
+	cmake -S . -B $(BUILD) $(GENERATOR) -DCMAKE_BUILD_TYPE=Release >/dev/null
 	cmake --build $(BUILD) -j$(JOBS) $(addprefix --target ,$(TOOL_NAMES) fibnet_cholmod build_record)
 	@mkdir -p $(BIN)
 	@for t in $(TOOL_NAMES) $(notdir $(PLUGIN)); do cmp -s $(BUILD)/stage/$$t $(BIN)/$$t || { cp $(BUILD)/stage/$$t $(BIN)/$$t.tmp && mv $(BIN)/$$t.tmp $(BIN)/$$t && echo "installed $(BIN)/$$t"; }; done

@@ -6,6 +6,8 @@
 #  2. the whole paper reproduction from clean with make -j2 (tools built);
 #  3. scaling: ~1e3, 1e4, 1e5 fibres, NoAg and HiAg: time and peak memory per solve, the fitted
 #     exponent of time against fibres; the baseline where it finishes within BENCH_PCG_LIMIT s;
+# 3b. the kept factor: the large solves (BENCH_REUSE_DENSITIES) with every step factorised and
+#     with steps solved by CG preconditioned by the last factor, in turn, and their answers compared;
 #  4. the CHOLMOD backend's orderings (AMD, METIS, CHOLMOD's nested dissection) side by side at
 #     1e4 fibres (NoAg, HiAg) and 1e5 (HiAg): time, factorisation time, fill, flops, memory;
 # 4b. the two factorisation backends (Eigen's LDL^T, CHOLMOD) on the same solves at the sizes of
@@ -17,9 +19,9 @@
 # With BENCH_BASE=REV (a git revision), that revision's fn-solve is built into OUT/bench/base and
 # timed beside the current one, interleaved, in sections 1, 1b and 3 (up to 1e4 fibres): the
 # before/after pairs of one run.
-# Usage: bench.sh OUT [process|load|backends] (run by make bench, which builds the tools and
+# Usage: bench.sh OUT [process|load|backends|reuse] (run by make bench, which builds the tools and
 # networks first; "process": section 1b alone, make bench-process; "load": section 6 alone, make
-# bench-load; "backends": section 4b alone, make bench-backends).
+# bench-load; "backends": section 4b alone, make bench-backends; "reuse": 3b, make bench-reuse).
 set -eu
 OUT=$1 BIN=build/bin
 R=${BENCH_REPS:-5} PCG_LIMIT=${BENCH_PCG_LIMIT:-120} LIMIT=${BENCH_LIMIT:-1200}
@@ -142,6 +144,40 @@ backends() {
   done
   echo
 }
+# ---- 3b. the kept factor ---------------------------------------------------------------------------
+# The same large solves with every Newton step factorised (--reuse-factor off, as before) and with
+# steps solved by conjugate gradients preconditioned by the last factor (on), in turn; each pair's
+# answers compared: the energy (on - off, relative: NoAg minima are not unique) and the largest
+# relative difference of lambda_2, lambda_3, J, Poisson's ratio and sigma^tot_11.
+reuse() {
+  echo "## 3b. the kept factor (network 1, fn-solve --reuse-factor off | on; auto: on where the backend is CHOLMOD and G > 0)"
+  echo "density fibres group reuse   time_s  iters  factorisations  reused  cg_iters  status      energy_rel_diff  answer_rel_diff  off/on"
+  for d in ${BENCH_REUSE_DENSITIES:-1700 17000}; do
+    rve=$OUT/rve/s1_d${d}_p$(make -s print-prestretch).net
+    for g in $BARE $STIFFEST; do
+      for m in off on; do
+        timeout "$LIMIT" $BIN/fn-solve --network "$rve" $FLAGS --G "${g#*:}" --nu-m "$NU_M" --reuse-factor $m \
+          --output "$W/solves/reuse_d${d}_${g%:*}_$m.sol" >/dev/null 2>&1 || true
+      done
+      off=$W/solves/reuse_d${d}_${g%:*}_off.sol on=$W/solves/reuse_d${d}_${g%:*}_on.sol
+      for m in off on; do
+        sol=$W/solves/reuse_d${d}_${g%:*}_$m.sol
+        [ -f "$sol" ] || { printf "%7s %6s %-5s %-5s  >%s (not finished)\n" "$d" - "${g%:*}" $m "$LIMIT"; continue; }
+        diffs=$(awk 'NR == FNR { v[$1] = $2; next } $1 in v && $1 ~ /^(energy|lambda2|lambda3|J|poisson|sigma_tot_11_Pa)$/ {
+            d = ($2 - v[$1]) / (v[$1] == 0 ? 1 : (v[$1] < 0 ? -v[$1] : v[$1]))
+            if ($1 == "energy") e = d; else { d = d < 0 ? -d : d; if (d > a) a = d } }
+            END { printf "%.2e %.2e", e, a }' "$off" "$sol" 2>/dev/null)
+        ratio=-
+        [ $m = on ] && [ -f "$off" ] && ratio=$(awk -v a="$(field time_solve_s "$off")" -v b="$(field time_solve_s "$sol")" 'BEGIN { printf "%.2f", a / b }')
+        printf "%7s %6s %-5s %-5s %8.3f %6s  %14s  %6s  %8s  %-10s  %15s  %15s  %s\n" "$d" "$(field fibres "$sol")" "${g%:*}" $m \
+          "$(field time_solve_s "$sol")" "$(field iterations "$sol")" "$(field factorisations "$sol")" "$(field reused_steps "$sol")" \
+          "$(field cg_iterations "$sol")" "$(field status "$sol")" "${diffs% *}" "${diffs#* }" "$ratio"
+      done
+    done
+  done
+  echo
+}
+if [ "${2:-}" = reuse ]; then reuse; exit 0; fi  # make bench-reuse: this section alone
 if [ "${2:-}" = process ]; then process_times; exit 0; fi  # make bench-process: this section alone
 if [ "${2:-}" = load ]; then threads_under_load; exit 0; fi  # make bench-load: this section alone
 if [ "${2:-}" = backends ]; then backends; exit 0; fi  # make bench-backends: this section alone
@@ -189,17 +225,24 @@ echo
 process_times
 
 # ---- 2. the whole paper from clean ------------------------------------------------------------
-# What a fresh clone's make all does once the packages are there: the tools built into an empty
-# build directory (make -j2 tools), then every solve, table and figure into an empty out/.
+# What a fresh clone's make all does once the packages are there, in its parts: the tools built
+# into an empty build directory (make -j2 tools), then into an empty out/ the networks and every
+# solve (make solves), the tables (make tables: summaries, statistics, the README's), and what
+# is left of make all (the figures).
 rm -rf "$W/paper" "$W/build"
+paper=(BUILD="$W/build" OUT="$W/paper" FIG="$W/paper/figures")
 t0=$(date +%s.%N)
 make -s -j2 BUILD="$W/build" tools >/dev/null 2>"$W/build.log"
 t1=$(date +%s.%N)
-make -s -j2 BUILD="$W/build" OUT="$W/paper" FIG="$W/paper/figures" all >/dev/null 2>"$W/paper.log"
+make -s -j2 "${paper[@]}" solves >/dev/null 2>"$W/paper.log"
+ts=$(date +%s.%N)
+make -s -j2 "${paper[@]}" tables >/dev/null 2>>"$W/paper.log"
+tt=$(date +%s.%N)
+make -s -j2 "${paper[@]}" all >/dev/null 2>>"$W/paper.log"
 t2=$(date +%s.%N)
 solves=$(find "$W/paper/sol" "$W/paper/fib" -name '*.sol' | wc -l)
 secs() { awk -v a="$1" -v b="$2" 'BEGIN { printf "%.1f", b - a }'; }
-echo "## 2. the whole paper from clean, make -j2: $(secs "$t1" "$t2") s for $solves solves, every figure and table (tools built); building the tools from an empty build directory $(secs "$t0" "$t1") s before it"
+echo "## 2. the whole paper from clean, make -j2: $(secs "$t1" "$t2") s for $solves solves, every figure and table (tools built); building the tools from an empty build directory $(secs "$t0" "$t1") s before it; of make all: networks and solves $(secs "$t1" "$ts") s, tables $(secs "$ts" "$tt") s, figures $(secs "$tt" "$t2") s"
 rm -rf "$W/build"
 echo
 
@@ -235,6 +278,8 @@ done
 echo '# end' >>"$W/scaling.txt"
 $BIN/fn-report scaling "$W/scaling.txt" --output -
 echo
+
+reuse
 
 # ---- 4. orderings ---------------------------------------------------------------------------------
 echo "## 4. the CHOLMOD backend's fill-reducing orderings, side by side (network 1, fn-solve --factorisation cholmod --ordering O)"

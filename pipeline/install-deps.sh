@@ -2,7 +2,7 @@
 # Installs what fibnet needs to build, test and draw, where it is missing (Debian 12 packages).
 # Run by the Makefile before the first build; does nothing when everything is present.
 set -eu
-PACKAGES="cmake make g++ libeigen3-dev libqhull-dev libboost-dev libboost-program-options-dev \
+PACKAGES="cmake make ninja-build g++ libeigen3-dev libqhull-dev libboost-dev libboost-program-options-dev \
 libgsl-dev libgtest-dev gnuplot-nox libsuitesparse-dev libopenblas0-pthread nettle-dev git time"
 # "install-deps.sh fuzz": also what make fuzz needs (clang and its libFuzzer runtime).
 [ "${1:-}" = fuzz ] && PACKAGES="$PACKAGES clang libclang-rt-14-dev"

@@ -1,6 +1,6 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
-foreach(t fibre_law matrix_law voronoi clip rve periodic factorisation mechanics newton network_io textio cli stats report claims fuzz_corpus)
+foreach(t fibre_law matrix_law voronoi clip rve periodic factorisation krylov mechanics newton network_io textio cli stats report claims fuzz_corpus)
   add_executable(test_${t} test_${t}.cpp)
   target_compile_options(test_${t} PRIVATE -Wall -Wextra)
   target_link_libraries(test_${t} PRIVATE fibnet GTest::gtest_main)
@@ -42,6 +42,7 @@ add_test(NAME pipeline.studies COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/pipeline
 add_test(NAME pipeline.periodic COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/pipeline/periodic.sh ${PROJECT_SOURCE_DIR})
 add_test(NAME pipeline.sweep_chain COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/pipeline/sweep_chain.sh ${PROJECT_SOURCE_DIR})
 add_test(NAME pipeline.columns COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/pipeline/columns.sh ${PROJECT_SOURCE_DIR})
+add_test(NAME pipeline.reuse COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/pipeline/reuse.sh ${PROJECT_SOURCE_DIR})
 add_test(NAME pipeline.rebuild COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/pipeline/rebuild.sh ${PROJECT_SOURCE_DIR})
 # It touches a library source and rebuilds: alone, so that no other test's make builds at once.
 add_test(NAME pipeline.incremental COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/pipeline/incremental.sh ${PROJECT_SOURCE_DIR})

@@ -12,7 +12,7 @@ std::string trim(const std::string& x) {
   return a == std::string::npos ? std::string() : x.substr(a, b - a + 1);
 }
 
-Config parse(LineReader& in) {
+Config config_from(LineReader& in) {
   Config c;
   c.source = in.path();
   std::map<std::string, int> given;  // name -> its line
@@ -51,12 +51,12 @@ double Config::number(const ConfigEntry& e) const {
 
 Config read_config(const std::string& path) {
   LineReader in(path);
-  return parse(in);
+  return config_from(in);
 }
 
 Config parse_config(const std::string& name, const std::string& text) {
   LineReader in(name, text);
-  return parse(in);
+  return config_from(in);
 }
 
 }  // namespace fibnet

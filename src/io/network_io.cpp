@@ -56,21 +56,21 @@ void expect_data(LineReader& in, std::vector<std::string>& t, long i, long n, co
 }  // namespace
 
 namespace {
-NetworkFile parse(LineReader& in, const std::string& path);
+NetworkFile network_from(LineReader& in, const std::string& path);
 }
 
 NetworkFile read_network(const std::string& path) {
   LineReader in(path);
-  return parse(in, path);
+  return network_from(in, path);
 }
 
 NetworkFile parse_network(const std::string& name, const std::string& text) {
   LineReader in(name, text);
-  return parse(in, name);
+  return network_from(in, name);
 }
 
 namespace {
-NetworkFile parse(LineReader& in, const std::string& path) {
+NetworkFile network_from(LineReader& in, const std::string& path) {
   NetworkFile file;
   file.source = path;
   Network& net = file.net;

@@ -14,7 +14,7 @@ void write_points(const std::string& path, const Points& p, const Header& header
 }
 
 namespace {
-Points parse(LineReader& in) {
+Points points_from(LineReader& in) {
   std::string first;
   if (!in.raw(first)) in.fail("empty file (expected '# fibnet points 1')");
   if (first != "# fibnet points 1") in.fail("not a fibnet points file, format 1");
@@ -38,12 +38,12 @@ Points parse(LineReader& in) {
 
 Points read_points(const std::string& path) {
   LineReader in(path);
-  return parse(in);
+  return points_from(in);
 }
 
 Points parse_points(const std::string& name, const std::string& text) {
   LineReader in(name, text);
-  return parse(in);
+  return points_from(in);
 }
 
 }  // namespace fibnet

@@ -19,7 +19,7 @@ void write_solution(const std::string& path, const Solution& s, const Header& he
 }
 
 namespace {
-Solution parse(LineReader& in) {
+Solution solution_from(LineReader& in) {
   std::string first;
   if (!in.raw(first)) in.fail("empty file (expected '# fibnet solution 1')");
   if (first != "# fibnet solution 1") in.fail("not a fibnet solution file, format 1");
@@ -44,12 +44,12 @@ Solution parse(LineReader& in) {
 
 Solution read_solution(const std::string& path) {
   LineReader in(path);
-  return parse(in);
+  return solution_from(in);
 }
 
 Solution parse_solution(const std::string& name, const std::string& text) {
   LineReader in(name, text);
-  return parse(in);
+  return solution_from(in);
 }
 
 }  // namespace fibnet

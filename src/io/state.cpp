@@ -16,7 +16,7 @@ void write_state(const std::string& path, const State& s, const Header& header) 
 }
 
 namespace {
-State parse(LineReader& in) {
+State state_from(LineReader& in) {
   std::string first;
   if (!in.raw(first)) in.fail("empty file (expected '# fibnet state 1')");
   if (first != "# fibnet state 1") in.fail("not a fibnet state file, format 1");
@@ -63,12 +63,12 @@ State parse(LineReader& in) {
 
 State read_state(const std::string& path) {
   LineReader in(path);
-  return parse(in);
+  return state_from(in);
 }
 
 State parse_state(const std::string& name, const std::string& text) {
   LineReader in(name, text);
-  return parse(in);
+  return state_from(in);
 }
 
 }  // namespace fibnet

@@ -65,7 +65,7 @@ std::vector<std::string> fields(const std::string& line, LineReader& in) {
   }
 }
 
-Tables parse(LineReader& in, const std::string& kind) {
+Tables tables_from(LineReader& in, const std::string& kind) {
   Tables t;
   t.source = in.path();
   std::string line, k, v;
@@ -130,12 +130,12 @@ Table one(Tables t) {
 
 Tables read_tables(const std::string& path, const std::string& kind) {
   LineReader in(path);
-  return parse(in, kind);
+  return tables_from(in, kind);
 }
 
 Tables parse_tables(const std::string& name, const std::string& text, const std::string& kind) {
   LineReader in(name, text);
-  return parse(in, kind);
+  return tables_from(in, kind);
 }
 
 Table read_table(const std::string& path, const std::string& kind) { return one(read_tables(path, kind)); }

@@ -11,6 +11,7 @@
 #include "error.hpp"
 #include "factorisation.hpp"
 #include "format.hpp"
+#include "krylov.hpp"
 
 namespace fibnet {
 
@@ -103,7 +104,9 @@ std::string unresolved_reason(double l1, double scale, double u, double floor, d
 class Iteration {
  public:
   Iteration(const Rve& rve, const NewtonOptions& opt, NewtonResult& res)
-      : rve_(rve), opt_(opt), c_(opt.c), res_(res), factor_(opt.factorisation, rve.pattern()) {}  // analysed once
+      : rve_(rve), opt_(opt), c_(opt.c), res_(res), factor_(opt.factorisation, rve.pattern()),  // analysed once
+        reuse_(opt.reuse == FactorReuse::kOn ||
+               (opt.reuse == FactorReuse::kAuto && factor_.backend() == Backend::kCholmod && rve.matrix_law().G > 0)) {}
 
   // mu0: the first shift; c.mu0 from the reference state (singular), c.mu_min from a warm start
   // (near an equilibrium, where Newton's own step is the one to take).
@@ -123,6 +126,7 @@ class Iteration {
         // the answer must be resolved as well, else the iteration goes on (newton.hpp).
         res_.inertia = certify(factor_, H_, rve_.diagonal_slots(), c_, &g_);
         res_.factorisations += res_.inertia.factorisations;
+        kept_ = res_.inertia.negative == 0;  // (a factor of H + sigma D, or + 100 sigma D: positive definite)
         // Resolved: Poisson's ratio (u against the strain) and J and the stresses (u against each
         // lateral stretch: at a large stretch the sides may close to lambda ~ 1e-6) both to 1e-5.
         const Eigen::Vector3d l = rve_.stretches(q, l1);
@@ -253,7 +257,8 @@ class Iteration {
     const Rve::ResidualScale rs = rve_.residual_scale(q, l1);
     res_.floor = rs.floor;
     energy_noise_ = rs.energy_noise;
-    const double asked = opt_.tol * std::max(rs.max_force, std::min(1.0, rs.load));
+    scale_ = std::max(rs.max_force, std::min(1.0, rs.load));
+    const double asked = opt_.tol * scale_;
     floor_binds_ = rs.floor > asked;
     res_.tolerance = std::max(asked, rs.floor);
     return res_.residual < res_.tolerance;
@@ -270,7 +275,9 @@ class Iteration {
   // d = -(H + mu S)^-1 g; false if H + mu S is not (found) positive definite.
   bool step_direction() {
     if (opt_.linear_solver == LinearSolver::kLdlt) {
-      if (!factorise(mu_)) return false;
+      if (reuse_ && kept_ && kept_factor_step()) return true;
+      kept_ = factorise(mu_);
+      if (!kept_) return false;
       d_ = -factor_.solve(g_);
       return true;
     }
@@ -286,6 +293,30 @@ class Iteration {
     res_.cg_iterations += cg.iterations();
     res_.seconds_factorisation += since(t);
     return cg.info() == Eigen::Success && g_.dot(d_) < 0;
+  }
+
+  // d from the factor kept from an earlier step (krylov.hpp): conjugate gradients on
+  // H + mu S preconditioned by it, at most c_.reuse_iterations of them. False if they did not
+  // converge, or met a direction of non-positive curvature: then H + mu S is factorised, which
+  // also says whether it is positive definite.
+  bool kept_factor_step() {
+    auto t = Clock::now();
+    shifted(mu_);
+    // An inexact Newton step (Eisenstat and Walker's forcing term): far from the equilibrium a
+    // step to a tenth is as good as an exact one; near it the tolerance falls with the residual
+    // (relative to the load's scale), so that the convergence stays quadratic.
+    const double eta = std::min(c_.reuse_forcing, res_.residual / scale_);
+    const KrylovResult k = preconditioned_cg(
+        A_, g_, [this](const Eigen::VectorXd& r) { return factor_.solve(r); }, eta, c_.reuse_iterations, d_);
+    res_.cg_iterations += k.iterations;
+    res_.seconds_krylov += since(t);
+    if (opt_.verbose)
+      std::fprintf(stderr, "newton: mu %.1e: kept factor, %d conjugate gradient iterations, %s\n", mu_, k.iterations,
+                   k.converged ? "converged" : k.negative_curvature ? "non-positive curvature" : "not converged");
+    if (!k.converged) return false;
+    ++res_.reused_steps;
+    d_ = -d_;
+    return true;
   }
 
   // A_ = H + mu S.
@@ -338,6 +369,7 @@ class Iteration {
 
  public:
   const Factorisation& factorisation() const { return factor_; }
+  bool reuses() const { return reuse_; }
 
  private:
   const Rve& rve_;
@@ -348,10 +380,13 @@ class Iteration {
   SparseMatrix H_, A_;
   Eigen::VectorXd g_, gt_, d_, trial_;
   double energy_noise_ = 0;  // what energy_change() resolves at the current state
+  double scale_ = 1;         // the residual's scale: its bound is tol times it (converged())
   bool floor_binds_ = false;  // the residual's bound is its rounding floor, not tol (converged())
   double mu_not_pd_ = 0;  // the largest recent shift at which H + mu S was not positive definite
   double mu_ = 0;  // the shift, carried from step to step and across load steps
   bool last_pd_ = true;  // whether the last factorisation found H + mu S positive definite
+  const bool reuse_;     // a step may be solved with the kept factor (NewtonOptions::reuse)
+  bool kept_ = false;    // factor_ holds a positive definite factor of a recent matrix
 };
 
 }  // namespace
@@ -444,6 +479,7 @@ NewtonResult solve(const Rve& rve, double lambda1, const NewtonOptions& opt, con
   res.ordering = newton.factorisation().ordering();
   res.flops = newton.factorisation().flops();
   res.factor_nonzeros = newton.factorisation().factor_nonzeros();
+  res.reuse = newton.reuses();
   res.seconds = since(start);
   return res;
 }

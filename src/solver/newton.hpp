@@ -3,7 +3,8 @@
 //
 // A step is d = -(H + mu S)^-1 g, S = mean|H_ii| I, factorised by the backend
 // factorisation.hpp chooses by size (Eigen's sparse LDL^T with AMD ordering, or CHOLMOD's
-// supernodal Cholesky; symbolic analysis once per solve). mu is first raised until every pivot is
+// supernodal Cholesky; symbolic analysis once per solve), or, at CHOLMOD's sizes, solved with an
+// earlier step's factor (FactorReuse, below). mu is first raised until every pivot is
 // positive, so that d descends; then the step is judged by rho = (E - E(q + d)) / m, with m
 // the reduction the quadratic model predicts: accepted if rho >= 1e-4 (then mu / 10 if
 // rho > 0.75, mu x 2 if rho < 0.25; mu -> 0 gives Newton's quadratic convergence); otherwise
@@ -52,6 +53,13 @@ namespace fibnet {
 // The linear solver of each Newton step: the sparse LDL^T (ours), or the baseline of the
 // Barocas lab's public RVE code, conjugate gradients with a diagonal (Jacobi) preconditioner.
 enum class LinearSolver { kLdlt, kPcg };
+// Whether a Newton step may be solved with the factor of an earlier one (krylov.hpp: conjugate
+// gradients preconditioned by it, refactorising when they do not converge in
+// SolverConstants::reuse_iterations). kAuto: where the backend is CHOLMOD (large systems, where a
+// factorisation costs some twenty solves with it) and the matrix makes the minimum unique
+// (G > 0): without it the steps taken change which of a network's minima the descent reaches
+// (make bench, section 3b), and the study's NoAg answers would change with them.
+enum class FactorReuse { kAuto, kOff, kOn };
 
 // The solver's constants, each with its reason; the defaults made every result of the project.
 struct SolverConstants {
@@ -74,6 +82,13 @@ struct SolverConstants {
   double escape_first = 0.05, escape_last = 1e-8;  // (of the direction scaled to max |d_i| = 1)
   // G = 0: a lateral stretch below this ends the solve as a collapse (see newton.cpp).
   double collapse = 1e-3;
+  // A step with the kept factor (FactorReuse): conjugate gradients preconditioned by it, to the
+  // relative residual min(reuse_forcing, r / scale) in the preconditioner's norm (r the Newton
+  // residual, scale its bound's: an inexact Newton step, exact enough to converge quadratically),
+  // in at most reuse_iterations (each a multiplication by H + mu S and a solve with the factor),
+  // else a factorisation.
+  double reuse_forcing = 0.1;
+  int reuse_iterations = 8;
   // The certificate (Inertia, below).
   double certificate_shift = 1e-9;   // sigma, in units of the Jacobi-scaled Hessian
   double diagonal_floor = 1e-12;     // d0 / max |H_ii|: where a diagonal entry is zero
@@ -99,6 +114,7 @@ struct NewtonOptions {
   int max_escapes = 20;     // from saddles
   bool verbose = false;     // one line per iteration on stderr
   LinearSolver linear_solver = LinearSolver::kLdlt;
+  FactorReuse reuse = FactorReuse::kAuto;
   FactorisationOptions factorisation;  // backend, ordering, threads (factorisation.hpp)
   double cg_tolerance = 1e-10;  // relative residual of each PCG solve (baseline only)
   SolverConstants c;
@@ -168,12 +184,15 @@ struct NewtonResult {
   double floor = 0;         // the residual's rounding floor at the solution
   Inertia inertia;
   double seconds = 0, seconds_assembly = 0, seconds_factorisation = 0;  // (PCG: time in CG)
+  double seconds_krylov = 0;  // in the steps tried with the kept factor (FactorReuse)
+  int reused_steps = 0;       // Newton steps solved with the kept factor, not factorised
+  bool reuse = false;         // whether steps could be (FactorReuse, as it applied to the backend)
   Backend backend = Backend::kEigenLdlt;  // of the factorisation, as chosen by size
   int threads = 1;                        // its OpenMP thread limit (CHOLMOD), else 1
   Ordering ordering = Ordering::kAmd;     // its fill-reducing ordering
   double flops = 0;                       // per factorisation (CHOLMOD's count; 0 for the LDL^T)
   double factor_nonzeros = 0;             // in its factor
-  long cg_iterations = 0;
+  long cg_iterations = 0;     // conjugate gradient iterations (the baseline's, or with the kept factor)
 };
 
 // Where a solve starts: by default the stress-free reference (lambda_1 = 1, every node affine);

@@ -28,7 +28,7 @@ done
 sleep 1
 touch "$W/out/tables/groups.tsv" "$W/out/tables/sweep.tsv" "$W/out/fib/"*.fib
 touch "$W/stamp"
-head -n 20 "$W/out/tables/groups.tsv" | grep -q $'^cg_iterations\ttime_factorisation_s\t' || { echo "FAIL: the summary was not reversed"; exit 1; }
+head -n 20 "$W/out/tables/groups.tsv" | grep -q $'^time_krylov_s\treused_steps\t' || { echo "FAIL: the summary was not reversed"; exit 1; }
 mk
 status=0 compared=0
 for f in tables/groups-stats.txt tables/sweep-grid.txt tables/sweep-stats.txt tables/groups.md tables/stats.md tables/sweep.md \

@@ -30,17 +30,20 @@ check "CHOLMOD supernodal LL^T, 3 thread(s)" OMP_THREAD_LIMIT=3 -- --factorisati
 check "CHOLMOD supernodal LL^T, 1 thread(s)" "MAKEFLAGS= -j2 --jobserver-auth=3,4" OMP_THREAD_LIMIT=3 -- --factorisation cholmod
 check "CHOLMOD supernodal LL^T, 2 thread(s)" SLURM_CPUS_PER_TASK=2 -- --factorisation cholmod
 check "CHOLMOD supernodal LL^T, 2 thread(s)" OMP_THREAD_LIMIT=3 -- --factorisation cholmod --threads 2
-# The answer is the same with 1 and 2 threads, and with the LDL^T (the fields that say how it was
-# found aside: the factorisation's facts).
+# The answer is the same with 1 and 2 threads and with each ordering (CHOLMOD reuses its factor
+# here, --reuse-factor auto), and with the LDL^T on the same path (CHOLMOD factorising every step,
+# as the LDL^T does: the kept factor's own answers are tests/test_krylov.cpp's); the fields that
+# say how it was found aside (the factorisation's facts and counts).
 "$BIN/fn-solve" --network rve.net --G 110 --factorisation cholmod --threads 1 --output c1.sol &&
 "$BIN/fn-solve" --network rve.net --G 110 --factorisation cholmod --threads 2 --output c2.sol &&
+"$BIN/fn-solve" --network rve.net --G 110 --factorisation cholmod --threads 1 --reuse-factor off --output c0.sol &&
 "$BIN/fn-solve" --network rve.net --G 110 --factorisation ldlt --output l.sol || fail "a solve failed"
 "$BIN/fn-solve" --network rve.net --G 110 --factorisation cholmod --ordering metis --output m.sol &&
 "$BIN/fn-solve" --network rve.net --G 110 --factorisation cholmod --ordering amd --output a.sol || fail "a solve failed"
-for f in c2.sol l.sol m.sol a.sol; do
-  if awk -v how='^(#|time_|factorisation|factor_nonzeros|flops_per_factorisation)' 'NR == FNR { if ($1 !~ how) v[$1] = $2; next } $1 !~ how && ($2 + 0 == $2) {
-      d = $2 - v[$1]; if (d < 0) d = -d; m = v[$1] < 0 ? -v[$1] : v[$1]; if (d > 1e-9 * m + 1e-12) { print $1, v[$1], $2; bad = 1 } } END { exit bad }' c1.sol "$f"; then ok
-  else fail "c1.sol and $f differ beyond 1e-9"; fi
+for p in c1:c2 c1:m c1:a c0:l; do
+  if awk -v how='^(#|time_|factorisation|factor_nonzeros|flops_per_factorisation|cg_iterations|reused_steps)' 'NR == FNR { if ($1 !~ how) v[$1] = $2; next } $1 !~ how && ($2 + 0 == $2) {
+      d = $2 - v[$1]; if (d < 0) d = -d; m = v[$1] < 0 ? -v[$1] : v[$1]; if (d > 1e-9 * m + 1e-12) { print $1, v[$1], $2; bad = 1 } } END { exit bad }' "${p%:*}.sol" "${p#*:}.sol"; then ok
+  else fail "${p%:*}.sol and ${p#*:}.sol differ beyond 1e-9"; fi
 done
 # Loaded on demand: a small solve maps no CHOLMOD library; a CHOLMOD solve does.
 n=$(LD_DEBUG=files "$BIN/fn-solve" --network rve.net --G 110 --output s.sol 2>&1 | grep -c 'file=.*cholmod')

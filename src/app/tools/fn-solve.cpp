@@ -126,6 +126,9 @@ NewtonOptions solver_options(const po::variables_map& vm) {
   const std::string fa = vm["factorisation"].as<std::string>();
   require(fa == "auto" || fa == "ldlt" || fa == "cholmod", "factorisation", "must be auto, ldlt or cholmod");
   opt.factorisation.backend = fa == "ldlt" ? Backend::kEigenLdlt : fa == "cholmod" ? Backend::kCholmod : Backend::kAuto;
+  const std::string re = vm["reuse-factor"].as<std::string>();
+  require(re == "auto" || re == "on" || re == "off", "reuse-factor", "must be auto, on or off, got '" + re + "'");
+  opt.reuse = re == "on" ? FactorReuse::kOn : re == "off" ? FactorReuse::kOff : FactorReuse::kAuto;
   opt.factorisation.ordering = ordering_option(vm);
   opt.factorisation.threads = threads_option(vm);
   return opt;
@@ -241,6 +244,9 @@ void add_how_found(Solution& s, const NewtonResult& r) {
   s.add("certificate_shift", r.inertia.shift);
   s.add("lambda_min", r.inertia.lambda_min);
   s.add("lateral_stiffness", r.inertia.lateral);
+  // How far lambda_2 and lambda_3 are from the equilibrium, to first order (the lateral part of
+  // the certificate's Newton correction): what the answer is determined to.
+  s.add("lateral_correction", r.inertia.correction);
   // How it was found: the factorisation (backend, threads, ordering, its factor's size and
   // flops) and every factorisation of the solve, the certificate's included, with those found
   // not positive definite and the runs they came in (each a shift rising until it sufficed).
@@ -256,6 +262,11 @@ void add_how_found(Solution& s, const NewtonResult& r) {
   s.add("time_assembly_s", r.seconds_assembly);
   s.add("time_factorisation_s", r.seconds_factorisation);
   s.add("cg_iterations", r.cg_iterations);
+  // Steps solved with the factor of an earlier one (conjugate gradients preconditioned by it),
+  // and the time spent trying (NewtonOptions::reuse).
+  s.add("factor_reuse", r.reuse ? "on" : "off");
+  s.add("reused_steps", r.reused_steps);
+  s.add("time_krylov_s", r.seconds_krylov);
 }
 
 Solution results(const po::variables_map& vm, const Files& files, const NetworkFile& file, const Rve& rve, const NewtonResult& r,
@@ -293,6 +304,9 @@ void add_options(Tool& tool) {
           "ldlt (sparse LDL^T), or pcg: the baseline, Jacobi-preconditioned conjugate gradients")
       ("factorisation", po::value<std::string>()->default_value("auto"),
           "ldlt (Eigen's simplicial LDL^T), cholmod (CHOLMOD's supernodal LL^T), or auto: by size")
+      ("reuse-factor", po::value<std::string>()->default_value("auto"),
+          "solve a Newton step with the factorisation of an earlier one (conjugate gradients preconditioned by it), "
+          "factorising afresh when they do not converge in a few iterations: on, off, or auto: with the CHOLMOD backend only (make bench)")
       ("ordering", po::value<std::string>()->default_value("auto"),
           "fill-reducing ordering of the CHOLMOD backend: amd (approximate minimum degree), metis (METIS' nested dissection), "
           "nesdis (CHOLMOD's nested dissection), or auto: by size, as measured (make bench)")
