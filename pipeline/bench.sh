@@ -156,6 +156,9 @@ reuse() {
     rve=$OUT/rve/s1_d${d}_p$(make -s print-prestretch).net
     for g in $BARE $STIFFEST; do
       for m in off on; do
+        # (section 3's solve of this network and group, where its default was this mode: not again)
+        scale=$W/solves/scale_d${d}_${g%:*}.sol
+        if [ -f "$scale" ] && [ "$(field factor_reuse "$scale")" = $m ]; then cp "$scale" "$W/solves/reuse_d${d}_${g%:*}_$m.sol"; continue; fi
         timeout "$LIMIT" $BIN/fn-solve --network "$rve" $FLAGS --G "${g#*:}" --nu-m "$NU_M" --reuse-factor $m \
           --output "$W/solves/reuse_d${d}_${g%:*}_$m.sol" >/dev/null 2>&1 || true
       done
@@ -242,7 +245,15 @@ make -s -j2 "${paper[@]}" all >/dev/null 2>>"$W/paper.log"
 t2=$(date +%s.%N)
 solves=$(find "$W/paper/sol" "$W/paper/fib" -name '*.sol' | wc -l)
 secs() { awk -v a="$1" -v b="$2" 'BEGIN { printf "%.1f", b - a }'; }
-echo "## 2. the whole paper from clean, make -j2: $(secs "$t1" "$t2") s for $solves solves, every figure and table (tools built); building the tools from an empty build directory $(secs "$t0" "$t1") s before it; of make all: networks and solves $(secs "$t1" "$ts") s, tables $(secs "$ts" "$tt") s, figures $(secs "$tt" "$t2") s"
+before=
+if [ -n "$BASE" ]; then  # that revision's tools, built the same way from its own tree
+  rm -rf "$W/base-tree" && mkdir -p "$W/base-tree" && git archive "$rev" | tar -x -C "$W/base-tree"
+  b0=$(date +%s.%N)
+  make -s -j2 -C "$W/base-tree" tools >/dev/null 2>"$W/base-build.log"
+  before="; at $rev: $(secs "$b0" "$(date +%s.%N)") s"
+  rm -rf "$W/base-tree"
+fi
+echo "## 2. the whole paper from clean, make -j2: $(secs "$t1" "$t2") s for $solves solves, every figure and table (tools built); building the tools from an empty build directory $(secs "$t0" "$t1") s before it$before; of make all: networks and solves $(secs "$t1" "$ts") s, tables $(secs "$ts" "$tt") s, figures $(secs "$tt" "$t2") s"
 rm -rf "$W/build"
 echo
 
