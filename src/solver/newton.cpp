@@ -127,6 +127,7 @@ class Iteration {
         res_.inertia = certify(factor_, H_, rve_.diagonal_slots(), c_, &g_);
         res_.factorisations += res_.inertia.factorisations;
         kept_ = res_.inertia.negative == 0;  // (a factor of H + sigma D, or + 100 sigma D: positive definite)
+        mu_kept_ = 0;
         // Resolved: Poisson's ratio (u against the strain) and J and the stresses (u against each
         // lateral stretch: at a large stretch the sides may close to lambda ~ 1e-6) both to 1e-5.
         const Eigen::Vector3d l = rve_.stretches(q, l1);
@@ -275,8 +276,12 @@ class Iteration {
   // d = -(H + mu S)^-1 g; false if H + mu S is not (found) positive definite.
   bool step_direction() {
     if (opt_.linear_solver == LinearSolver::kLdlt) {
-      if (reuse_ && kept_ && kept_factor_step()) return true;
+      // The kept factor stands for matrices whose shift is at least 1 / reuse_shift of its own:
+      // below that the matrix is factorised, which is the test that it is positive definite, so
+      // that the shift does not fall, step by step, below what the Hessian needs untested.
+      if (reuse_ && kept_ && mu_ * c_.reuse_shift >= mu_kept_ && kept_factor_step()) return true;
       kept_ = factorise(mu_);
+      mu_kept_ = mu_;
       if (!kept_) return false;
       d_ = -factor_.solve(g_);
       return true;
@@ -302,9 +307,9 @@ class Iteration {
   bool kept_factor_step() {
     auto t = Clock::now();
     shifted(mu_);
-    // An inexact Newton step (Eisenstat and Walker's forcing term): far from the equilibrium a
-    // step to a tenth is as good as an exact one; near it the tolerance falls with the residual
-    // (relative to the load's scale), so that the convergence stays quadratic.
+    // An inexact Newton step (a forcing term in Eisenstat and Walker's sense): far from the
+    // equilibrium a step to a hundredth descends as an exact one does; near it the tolerance falls
+    // with the residual (relative to the load's scale), so that the convergence stays quadratic.
     const double eta = std::min(c_.reuse_forcing, res_.residual / scale_);
     const KrylovResult k = preconditioned_cg(
         A_, g_, [this](const Eigen::VectorXd& r) { return factor_.solve(r); }, eta, c_.reuse_iterations, d_);
@@ -386,7 +391,8 @@ class Iteration {
   double mu_ = 0;  // the shift, carried from step to step and across load steps
   bool last_pd_ = true;  // whether the last factorisation found H + mu S positive definite
   const bool reuse_;     // a step may be solved with the kept factor (NewtonOptions::reuse)
-  bool kept_ = false;    // factor_ holds a positive definite factor of a recent matrix
+  bool kept_ = false;    // factor_ holds a positive definite factor of a recent matrix ...
+  double mu_kept_ = 0;   // ... H + mu_kept_ S (the certificate's: 0)
 };
 
 }  // namespace

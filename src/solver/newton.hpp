@@ -55,10 +55,11 @@ namespace fibnet {
 enum class LinearSolver { kLdlt, kPcg };
 // Whether a Newton step may be solved with the factor of an earlier one (krylov.hpp: conjugate
 // gradients preconditioned by it, refactorising when they do not converge in
-// SolverConstants::reuse_iterations). kAuto: where the backend is CHOLMOD (large systems, where a
-// factorisation costs some twenty solves with it) and the matrix makes the minimum unique
-// (G > 0): without it the steps taken change which of a network's minima the descent reaches
-// (make bench, section 3b), and the study's NoAg answers would change with them.
+// SolverConstants::reuse_iterations, or when the shift has fallen below the factor's own / 2).
+// kAuto: where the backend is CHOLMOD (large systems, where a factorisation costs some twenty
+// solves with it) and there is a matrix (G > 0): without it the steps taken change which of a
+// network's minima the descent reaches (make bench, section 3b), and the studies' NoAg answers
+// would change with them.
 enum class FactorReuse { kAuto, kOff, kOn };
 
 // The solver's constants, each with its reason; the defaults made every result of the project.
@@ -87,8 +88,9 @@ struct SolverConstants {
   // residual, scale its bound's: an inexact Newton step, exact enough to converge quadratically),
   // in at most reuse_iterations (each a multiplication by H + mu S and a solve with the factor),
   // else a factorisation.
-  double reuse_forcing = 0.1;
+  double reuse_forcing = 0.01;
   int reuse_iterations = 8;
+  double reuse_shift = 2;  // a kept factor of H + mu S serves shifts down to mu / reuse_shift (newton.cpp)
   // The certificate (Inertia, below).
   double certificate_shift = 1e-9;   // sigma, in units of the Jacobi-scaled Hessian
   double diagonal_floor = 1e-12;     // d0 / max |H_ii|: where a diagonal entry is zero
