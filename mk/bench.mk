@@ -3,7 +3,7 @@
 .PHONY: bench bench-process bench-load bench-backends bench-reuse print-solve-flags print-net print-seeds print-prestretch print-groups print-group-labels print-nu-m
 BENCH_DENSITIES ?= 170 1700 17000
 BENCH_LOAD_DENSITY ?= 1000
-BENCH_BACKEND_DENSITIES ?= 120 400 800 1700
+BENCH_BACKEND_DENSITIES ?= 20 120 400 800 1000 1700
 BENCH_REUSE_DENSITIES ?= 1700 17000
 STUDY_FIGURES += bench-scaling work-precision
 help.bench-scaling = time and memory per solve against the fibre count (make bench)

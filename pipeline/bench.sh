@@ -130,7 +130,7 @@ best_time() {  # best_time SOL ARGS...: the least time_solve_s of 3 solves
 backends() {
   echo "## 4b. the two backends on the same solves (network 1, fn-solve --factorisation ldlt | cholmod; best of 3); auto: the one fn-solve chooses by size"
   echo "density fibres   dofs group  ldlt_s     cholmod_s  ldlt/cholmod  auto"
-  for d in ${BENCH_BACKEND_DENSITIES:-120 400 800 1700}; do
+  for d in ${BENCH_BACKEND_DENSITIES:-20 120 400 800 1000 1700}; do
     rve=$OUT/rve/s1_d${d}_p$(make -s print-prestretch).net
     for g in $BARE $STIFFEST; do
       args=(--network "$rve" $FLAGS --G "${g#*:}" --nu-m "$NU_M")
