@@ -27,7 +27,9 @@ foreach(item ${FIBNET_LAYER_CHECKS})
   target_link_libraries(${name} PRIVATE fibnet_${LAYER})
 endforeach()
 add_test(NAME layers COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/layers/check.sh ${CMAKE_BINARY_DIR} ${FIBNET_LAYER_CHECKS})
-set_tests_properties(layers PROPERTIES RUN_SERIAL TRUE)
+# (it builds in the build tree, as incremental.sh does: not beside it; beside the other tests, which
+# only run the tools, it may)
+set_tests_properties(layers PROPERTIES RESOURCE_LOCK build_tree)
 
 # Pipeline checks: the tools as a user runs them.
 foreach(t bad_input guards hostile determinism threads)
@@ -46,7 +48,7 @@ add_test(NAME pipeline.reuse COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/pipeline/r
 add_test(NAME pipeline.rebuild COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/pipeline/rebuild.sh ${PROJECT_SOURCE_DIR})
 # It touches a library source and rebuilds: alone, so that no other test's make builds at once.
 add_test(NAME pipeline.incremental COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/pipeline/incremental.sh ${PROJECT_SOURCE_DIR})
-set_tests_properties(pipeline.incremental PROPERTIES RUN_SERIAL TRUE TIMEOUT 1200)
+set_tests_properties(pipeline.incremental PROPERTIES RUN_SERIAL TRUE RESOURCE_LOCK build_tree TIMEOUT 1200)
 add_test(NAME pipeline.dispatch COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/pipeline/dispatch.sh ${PROJECT_SOURCE_DIR})
 add_test(NAME pipeline.stability COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/pipeline/stability.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(pipeline.stability PROPERTIES TIMEOUT 1200)
