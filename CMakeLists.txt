@@ -102,8 +102,8 @@ fibnet_layer(analysis BATCH 7 LINK fibnet_io ${FIBNET_GSL} SOURCES
   src/analysis/stats.cpp src/analysis/design.cpp src/analysis/markdown.cpp src/analysis/paper_tables.cpp src/analysis/claims.cpp
   src/analysis/sensitivity.cpp src/analysis/strain_path.cpp src/analysis/minima.cpp src/analysis/calibration.cpp
   src/analysis/rve_size.cpp src/analysis/boundaries.cpp src/analysis/stability.cpp src/analysis/performance.cpp src/analysis/verify.cpp)
-# The reports run for milliseconds, and -O1 halves the layer's compile time, the build's longest
-# (make bench, section 2; their numbers are the same at every level: no -ffast-math, SSE2).
+# The reports run for milliseconds, and -O1 shortens the layer's compile, the build's longest, the
+# most (measured by hand; their numbers are the same at every level: no -ffast-math, SSE2).
 target_compile_options(fibnet_analysis PRIVATE -O1)
 # The command line and the tools include Boost.ProgramOptions and Eigen, whose parsing was most of
 # a 50-line tool's compile time: those headers are precompiled once (GCC) and reused by each.

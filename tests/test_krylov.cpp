@@ -92,25 +92,33 @@ TEST(FactorReuse, TheGroupNetworksReachTheEquilibriumOfAFactorisationPerStep) {
   // The paper's five networks (120 seeds, prestretch 2.5) and its matrix groups (LoAg, HiAg: G =
   // 110 and 720 Pa, in the units of each network as fn-solve makes them). (Weaker matrices may
   // leave a network more than one minimum, and then another path may end in another: make minima.)
-  int reused = 0;
+  int reused = 0, fell_back = 0;
   const Physical phys;
   for (unsigned long seed = 1; seed <= 5; ++seed) {
     const Network net = fixtures::rve_network(seed, 120, 2.5);
     for (const double G_Pa : {110.0, 720.0}) {
       const double G = G_Pa / phys.stress_unit(phys.side(net.total_length()));
       const Rve rve(net, FibreLaw{3.8}, MatrixLaw(G, 0.1));
-      NewtonOptions fresh, kept;
+      NewtonOptions fresh, kept, short_cg;
       fresh.reuse = FactorReuse::kOff;
       kept.reuse = FactorReuse::kOn;  // (with the LDL^T: the backend does not matter to the method)
-      const NewtonResult a = solve(rve, 1.1, fresh), b = solve(rve, 1.1, kept);
+      short_cg = kept;
+      short_cg.c.reuse_iterations = 1;  // most tries fall back to a factorisation
+      const NewtonResult a = solve(rve, 1.1, fresh), b = solve(rve, 1.1, kept), c = solve(rve, 1.1, short_cg);
+      const std::string what = "seed " + std::to_string(seed) + ", G " + std::to_string(G_Pa) + " Pa";
       EXPECT_FALSE(a.reuse);
       EXPECT_TRUE(b.reuse);
       EXPECT_EQ(a.reused_steps, 0);
+      // (where the shift falls tenfold a step, each step is factorised: the shift rule)
+      EXPECT_LE(b.factorisations, a.factorisations) << what;
       reused += b.reused_steps;
-      expect_same_equilibrium(rve, a, b, "seed " + std::to_string(seed) + ", G " + std::to_string(G_Pa) + " Pa");
+      fell_back += c.cg_iterations - c.reused_steps;  // tries that fell back: one CG iteration each
+      expect_same_equilibrium(rve, a, b, what);
+      expect_same_equilibrium(rve, a, c, what + ", one CG iteration");
     }
   }
-  EXPECT_GT(reused, 10);  // the kept factor did solve steps
+  EXPECT_GT(reused, 10);
+  EXPECT_GT(fell_back, 10);
 }
 
 TEST(FactorReuse, AutoReusesOnlyWithCholmodAndAMatrix) {
@@ -119,7 +127,10 @@ TEST(FactorReuse, AutoReusesOnlyWithCholmodAndAMatrix) {
     const Rve rve(net, FibreLaw{3.8}, MatrixLaw(G, 0.1));
     NewtonOptions ldlt, cholmod;
     cholmod.factorisation.backend = Backend::kCholmod;
-    EXPECT_FALSE(solve(rve, 1.1, ldlt).reuse);
-    EXPECT_EQ(solve(rve, 1.1, cholmod).reuse, G > 0) << "G* " << G;
+    const NewtonResult l = solve(rve, 1.1, ldlt), c = solve(rve, 1.1, cholmod);
+    EXPECT_FALSE(l.reuse);
+    EXPECT_EQ(l.reused_steps, 0);
+    EXPECT_EQ(c.reuse, G > 0) << "G* " << G;
+    EXPECT_EQ(c.reused_steps > 0, G > 0) << "G* " << G;
   }
 }

@@ -126,8 +126,7 @@ class Iteration {
         // the answer must be resolved as well, else the iteration goes on (newton.hpp).
         res_.inertia = certify(factor_, H_, rve_.diagonal_slots(), c_, &g_);
         res_.factorisations += res_.inertia.factorisations;
-        kept_ = res_.inertia.negative == 0;  // (a factor of H + sigma D, or + 100 sigma D: positive definite)
-        mu_kept_ = 0;
+        kept_ = false;  // (its factor is of H + sigma D, another shift: the next step factorises afresh)
         // Resolved: Poisson's ratio (u against the strain) and J and the stresses (u against each
         // lateral stretch: at a large stretch the sides may close to lambda ~ 1e-6) both to 1e-5.
         const Eigen::Vector3d l = rve_.stretches(q, l1);
@@ -392,7 +391,7 @@ class Iteration {
   bool last_pd_ = true;  // whether the last factorisation found H + mu S positive definite
   const bool reuse_;     // a step may be solved with the kept factor (NewtonOptions::reuse)
   bool kept_ = false;    // factor_ holds a positive definite factor of a recent matrix ...
-  double mu_kept_ = 0;   // ... H + mu_kept_ S (the certificate's: 0)
+  double mu_kept_ = 0;   // ... H + mu_kept_ S
 };
 
 }  // namespace

@@ -56,10 +56,11 @@ enum class LinearSolver { kLdlt, kPcg };
 // Whether a Newton step may be solved with the factor of an earlier one (krylov.hpp: conjugate
 // gradients preconditioned by it, refactorising when they do not converge in
 // SolverConstants::reuse_iterations, or when the shift has fallen below the factor's own / 2).
-// kAuto: where the backend is CHOLMOD (large systems, where a factorisation costs some twenty
-// solves with it) and there is a matrix (G > 0): without it the steps taken change which of a
-// network's minima the descent reaches (make bench, section 3b), and the studies' NoAg answers
-// would change with them.
+// kAuto: where the backend is CHOLMOD (large systems, where a factorisation costs many solves
+// with it) and there is a matrix (G > 0): without it the steps taken change which of a network's
+// minima the descent reaches (make bench, section 3b), and the studies' NoAg answers would change
+// with them. (A weak matrix may leave several minima too; the groups' 110 and 720 Pa reach the
+// same one: tests/test_krylov.cpp, tests/pipeline/reuse.sh, section 3b.)
 enum class FactorReuse { kAuto, kOff, kOn };
 
 // The solver's constants, each with its reason; the defaults made every result of the project.

@@ -29,5 +29,5 @@ grep -q "installed" "$W/log" && { echo "FAIL: a tool was reinstalled: $(grep ins
 make -C "$ROOT" OUT="$W/out" "$sol" >"$W/log2" 2>&1 || { cat "$W/log2"; exit 1; }
 grep -q "fn-solve --network" "$W/log2" && { echo "FAIL: the solve was rerun"; status=1; }
 [ "$(stat -c %Y "$sol")" = "$made" ] || { echo "FAIL: the solution was remade"; status=1; }
-[ $status -eq 0 ] && echo "incremental: 2 passed, 0 failed (a library source touched; no tool installed, no test linked, no solve rerun)"
+[ $status -eq 0 ] && echo "incremental: 6 checks passed (a library source touched: rebuilt, no tool installed, fn-solve as it was, no test linked, no solve rerun, the solution as it was)"
 exit $status

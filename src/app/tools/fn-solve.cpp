@@ -306,7 +306,7 @@ void add_options(Tool& tool) {
           "ldlt (Eigen's simplicial LDL^T), cholmod (CHOLMOD's supernodal LL^T), or auto: by size")
       ("reuse-factor", po::value<std::string>()->default_value("auto"),
           "solve a Newton step with the factorisation of an earlier one (conjugate gradients preconditioned by it), "
-          "factorising afresh when they do not converge in a few iterations: on, off, or auto: with the CHOLMOD backend only (make bench)")
+          "factorising afresh when they do not converge in a few iterations: on, off, or auto: with the CHOLMOD backend and G > 0 only (make bench)")
       ("ordering", po::value<std::string>()->default_value("auto"),
           "fill-reducing ordering of the CHOLMOD backend: amd (approximate minimum degree), metis (METIS' nested dissection), "
           "nesdis (CHOLMOD's nested dissection), or auto: by size, as measured (make bench)")
