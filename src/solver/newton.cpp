@@ -275,11 +275,12 @@ class Iteration {
   // d = -(H + mu S)^-1 g; false if H + mu S is not (found) positive definite.
   bool step_direction() {
     if (opt_.linear_solver == LinearSolver::kLdlt) {
+      shifted(mu_);  // A_, for the kept factor's iterations and for a factorisation alike
       // The kept factor stands for matrices whose shift is at least 1 / reuse_shift of its own:
       // below that the matrix is factorised, which is the test that it is positive definite, so
       // that the shift does not fall, step by step, below what the Hessian needs untested.
       if (reuse_ && kept_ && mu_ * c_.reuse_shift >= mu_kept_ && kept_factor_step()) return true;
-      kept_ = factorise(mu_);
+      kept_ = factorise();
       mu_kept_ = mu_;
       if (!kept_) return false;
       d_ = -factor_.solve(g_);
@@ -300,12 +301,11 @@ class Iteration {
   }
 
   // d from the factor kept from an earlier step (krylov.hpp): conjugate gradients on
-  // H + mu S preconditioned by it, at most c_.reuse_iterations of them. False if they did not
+  // A_ = H + mu S preconditioned by it, at most c_.reuse_iterations of them. False if they did not
   // converge, or met a direction of non-positive curvature: then H + mu S is factorised, which
   // also says whether it is positive definite.
   bool kept_factor_step() {
     auto t = Clock::now();
-    shifted(mu_);
     // An inexact Newton step (a forcing term in Eisenstat and Walker's sense): far from the
     // equilibrium a step to a hundredth descends as an exact one does; near it the tolerance falls
     // with the residual (relative to the load's scale), so that the convergence stays quadratic.
@@ -341,9 +341,9 @@ class Iteration {
   // until it suffices. Even a shift rule that knew the needed shift exactly after a failure (a
   // single shift from the inertia) would keep the first failure of each run: the runs bound what
   // it can save (not_positive_definite - runs).
-  bool factorise(double mu) {
+  // Factorises A_ = H + mu S (shifted()).
+  bool factorise() {
     auto t = Clock::now();
-    shifted(mu);
     const bool pd = factor_.factorise(A_);
     res_.seconds_factorisation += since(t);
     ++res_.factorisations;
