@@ -1,10 +1,11 @@
 # ---- bench (make bench): the speed tables and figures of doc/performance.md ------------------------
 # BENCH_BASE=REV: that git revision's fn-solve is built and timed beside this one (before/after).
-.PHONY: bench bench-process bench-load bench-backends bench-reuse print-solve-flags print-net print-seeds print-prestretch print-groups print-group-labels print-nu-m
+.PHONY: bench bench-process bench-load bench-backends bench-reuse bench-noag print-solve-flags print-net print-seeds print-prestretch print-groups print-group-labels print-nu-m
 BENCH_DENSITIES ?= 170 1700 17000
 BENCH_LOAD_DENSITY ?= 1000
 BENCH_BACKEND_DENSITIES ?= 20 120 400 800 1000 1700
 BENCH_REUSE_DENSITIES ?= 1700 17000
+BENCH_NOAG_DENSITIES ?= 170 1700 17000
 STUDY_FIGURES += bench-scaling work-precision
 help.bench-scaling = time and memory per solve against the fibre count (make bench)
 help.work-precision = error against solve time, cold and warm (make bench)
@@ -31,10 +32,22 @@ bench-backends: $(TOOLS) $(PLUGIN) $(foreach d,$(sort $(BENCH_BACKEND_DENSITIES)
 bench-reuse: $(TOOLS) $(PLUGIN) $(foreach d,$(BENCH_REUSE_DENSITIES),$(OUT)/rve/s1_d$(d)_p$(PRESTRETCH).net)
 	@mkdir -p $(OUT)/bench/solves
 	BENCH_REUSE_DENSITIES="$(BENCH_REUSE_DENSITIES)" pipeline/bench.sh $(OUT) reuse | tee $(OUT)/bench/reuse.txt
+# make bench-noag: section 3c alone (NoAg by a continuation in G and by load steps against one
+# load step, at BENCH_NOAG_DENSITIES, by the methods BENCH_NOAG_METHODS: pipeline/bench.sh), ~20
+# minutes; its own block in doc/performance.md.
+bench-noag: $(TOOLS) $(PLUGIN) $(foreach d,$(BENCH_NOAG_DENSITIES),$(OUT)/rve/s1_d$(d)_p$(PRESTRETCH).net)
+	@mkdir -p $(OUT)/bench/solves
+	BENCH_NOAG_DENSITIES="$(BENCH_NOAG_DENSITIES)" BENCH_NOAG_METHODS="$(BENCH_NOAG_METHODS)" pipeline/bench.sh $(OUT) noag >$(OUT)/bench/noag.txt.tmp
+	mv $(OUT)/bench/noag.txt.tmp $(OUT)/bench/noag.txt && cat $(OUT)/bench/noag.txt
 $(TAB)/bench.md: $(OUT)/bench/bench.txt $(BIN)/fn-report
 	@mkdir -p $(@D)
 	$(REPORT) text $< --output $@
 README_BLOCKS += bench:$(OUT)/bench/bench.txt runtime:$(OUT)/bench/bench.txt
+# (make bench-noag's run, where it ran)
+$(TAB)/bench-noag.md: $(OUT)/bench/noag.txt $(BIN)/fn-report
+	@mkdir -p $(@D)
+	$(REPORT) text $< --output $@
+README_BLOCKS += bench-noag:$(OUT)/bench/noag.txt
 # The README's run time: section 2 of the bench (the whole paper from clean, and the build).
 $(TAB)/runtime.md: $(OUT)/bench/bench.txt
 	@mkdir -p $(@D)

@@ -8,6 +8,9 @@
 #     exponent of time against fibres; the baseline where it finishes within BENCH_PCG_LIMIT s;
 # 3b. the kept factor: the large solves (BENCH_REUSE_DENSITIES) with every step factorised and
 #     with steps solved by CG preconditioned by the last factor, in turn, and their answers compared;
+# 3c. NoAg by other paths (BENCH_NOAG_DENSITIES; make bench-noag only, not make bench): a
+#     continuation in G, more load steps, against one load step: time, iterations, and the
+#     minimum each reaches;
 #  4. the CHOLMOD backend's orderings (AMD, METIS, CHOLMOD's nested dissection) side by side at
 #     1e4 fibres (NoAg, HiAg) and 1e5 (HiAg): time, factorisation time, fill, flops, memory;
 # 4b. the two factorisation backends (Eigen's LDL^T, CHOLMOD) on the same solves at the sizes of
@@ -19,9 +22,10 @@
 # With BENCH_BASE=REV (a git revision), that revision's fn-solve is built into OUT/bench/base and
 # timed beside the current one, interleaved, in sections 1, 1b and 3 (up to 1e4 fibres): the
 # before/after pairs of one run.
-# Usage: bench.sh OUT [process|load|backends|reuse] (run by make bench, which builds the tools and
+# Usage: bench.sh OUT [process|load|backends|reuse|noag] (run by make bench, which builds the tools and
 # networks first; "process": section 1b alone, make bench-process; "load": section 6 alone, make
-# bench-load; "backends": section 4b alone, make bench-backends; "reuse": 3b, make bench-reuse).
+# bench-load; "backends": section 4b alone, make bench-backends; "reuse": 3b, make bench-reuse;
+# "noag": 3c, make bench-noag, ~20 minutes).
 set -eu
 OUT=$1 BIN=build/bin
 R=${BENCH_REPS:-5} PCG_LIMIT=${BENCH_PCG_LIMIT:-120} LIMIT=${BENCH_LIMIT:-1200}
@@ -180,17 +184,83 @@ reuse() {
   done
   echo
 }
+# ---- 3c. NoAg by other paths ------------------------------------------------------------------
+# The NoAg solve (G = 0) reached by other paths than one load step from the reference: a
+# continuation in G (solved at the stiffest group's G, then from that equilibrium at each lower G
+# in turn down to 0, fn-solve --initial) and more load steps. Each method's time, Newton iterations
+# and factorisations are summed over its solves (iters_G0: the last solve's, at G = 0); its answer
+# is compared with the one-step solve's: the energy (method - one step, relative; NoAg minima are
+# not unique, so a lower energy is a deeper minimum) and the largest relative difference of
+# lambda_2, lambda_3, J, Poisson's ratio and sigma^tot_11. Every final solve is certified (status
+# converged) or says why not.
+# "lateral" is not a method but a diagnosis: the solve at G = 0 started from the stiffest group's
+# equilibrium with its lateral coordinates scaled to the one-step answer's lambda_2, lambda_3,
+# i.e. with the lateral stretches given exactly. Were the collapse slow because of the lateral
+# mode alone, this start would converge in a few iterations: the best that a step on the two
+# lateral stretches with the interior re-equilibrated could do.
+# BENCH_NOAG_METHODS: the methods (default: one-step, G:G0,0, G:G0,G0/10,G0/100,0, steps:4,
+# lateral; the first must be one-step, the reference); above BENCH_NOAG_ALL_MAX (density 1700,
+# ~1e4 fibres) the first two only (the others cost more at each smaller size; at 1e5 steps:4 would
+# take an hour).
+noag_paths() {
+  local G0=${STIFFEST#*:}
+  echo "## 3c. NoAg by other paths (network 1; continuation in G: fn-solve --initial from the equilibrium at the G before; load steps: --load-steps)"
+  echo "density fibres method               solves  time_s  iters  iters_G0  factorisations  status      energy_rel_diff  answer_rel_diff  one-step/method"
+  for d in ${BENCH_NOAG_DENSITIES:-170 1700 17000}; do
+    rve=$OUT/rve/s1_d${d}_p$(make -s print-prestretch).net
+    ref=$W/solves/noag_d${d}_one-step.sol
+    methods=${BENCH_NOAG_METHODS:-one-step G:$G0,0 G:$G0,$(awk -v g="$G0" 'BEGIN { print g / 10 "," g / 100 }'),0 steps:4 lateral}
+    [ "$d" -le "${BENCH_NOAG_ALL_MAX:-1700}" ] || methods=$(echo $methods | cut -d' ' -f1-2)
+    for m in $methods; do
+      name=${m//,/-} name=${name//:/} sol=$W/solves/noag_d${d}_$name.sol prev="" t=0 it=0 nf=0 n=0 ok=1
+      case $m in
+        one-step) Gs=0 steps=1 ;;
+        G:*) Gs=${m#G:} Gs=${Gs//,/ } steps=1 ;;
+        steps:*) Gs=0 steps=${m#steps:} ;;
+        lateral) Gs="$G0 0" steps=1 ;;
+      esac
+      for G in $Gs; do
+        n=$((n + 1))
+        timeout "$LIMIT" $BIN/fn-solve --network "$rve" $FLAGS --G "$G" --nu-m "$NU_M" --load-steps "$steps" ${prev:+--initial "$prev"} \
+          --output "$sol.$n" --state "$sol.$n.state" >/dev/null 2>&1 || { ok=0; break; }
+        t=$(awk -v a="$t" -v b="$(field time_solve_s "$sol.$n")" 'BEGIN { print a + b }')
+        it=$((it + $(field iterations "$sol.$n"))) nf=$((nf + $(field factorisations "$sol.$n"))) prev=$sol.$n.state
+        # lateral: the equilibrium at G0 with its lateral coordinates (axes 2, 3) scaled to the
+        # one-step answer's lambda_2, lambda_3, the start of the solve at G = 0
+        if [ $m = lateral ] && [ $n = 1 ]; then
+          awk -v a="$(field lambda2 "$ref")" -v b="$(field lambda3 "$ref")" '
+            /^# lambda2 = / { a0 = $4; print "# lambda2 = " a; next } /^# lambda3 = / { b0 = $4; print "# lambda3 = " b; next }
+            /^#/ { print; next } { printf "%s %.17g %.17g %.17g\n", $1, $2, $3 * a / a0, $4 * b / b0 }' "$prev" >"$sol.lateral.state"
+          prev=$sol.lateral.state
+        fi
+      done
+      [ $ok = 1 ] || { printf "%7s %6s %-20s  failed at G = %s (or >%s s)\n" "$d" - "$m" "$G" "$LIMIT"; continue; }
+      mv "$sol.$n" "$sol"
+      diffs=$(awk 'NR == FNR { v[$1] = $2; next } $1 in v && $1 ~ /^(energy|lambda2|lambda3|J|poisson|sigma_tot_11_Pa)$/ {
+          d = ($2 - v[$1]) / (v[$1] == 0 ? 1 : (v[$1] < 0 ? -v[$1] : v[$1]))
+          if ($1 == "energy") e = d; else { d = d < 0 ? -d : d; if (d > a) a = d } }
+          END { printf "%.2e %.2e", e, a }' "$ref" "$sol" 2>/dev/null)
+      [ $m = one-step ] && tref=$t
+      printf "%7s %6s %-20s %6s %7.3f %6s  %8s  %14s  %-10s  %15s  %15s  %.2f\n" "$d" "$(field fibres "$sol")" "$m" "$n" "$t" "$it" "$(field iterations "$sol")" "$nf" \
+        "$(field status "$sol")" "${diffs% *}" "${diffs#* }" "$(awk -v a="$tref" -v b="$t" 'BEGIN { print a / b }')"
+    done
+  done
+  echo
+}
 if [ "${2:-}" = reuse ]; then reuse; exit 0; fi  # make bench-reuse: this section alone
+header() {
+  echo "# fibnet bench 1"
+  echo "# machine = $(nproc) cores, $(awk '/MemTotal/ { printf "%.0f GiB", $2 / 1048576 }' /proc/meminfo), $(lscpu | awk -F: '/Model name/ { gsub(/^ +/, "", $2); print $2; exit }')"
+  echo "# date = $(date -u +%Y-%m-%dT%H:%M:%SZ)"
+  echo "# version = $($BIN/fn-solve --version)"
+  echo
+}
+if [ "${2:-}" = noag ]; then header; noag_paths; exit 0; fi  # make bench-noag: this section alone
 if [ "${2:-}" = process ]; then process_times; exit 0; fi  # make bench-process: this section alone
 if [ "${2:-}" = load ]; then threads_under_load; exit 0; fi  # make bench-load: this section alone
 if [ "${2:-}" = backends ]; then backends; exit 0; fi  # make bench-backends: this section alone
 exec > >(tee "$W/bench.txt.tmp")
-
-echo "# fibnet bench 1"
-echo "# machine = $(nproc) cores, $(awk '/MemTotal/ { printf "%.0f GiB", $2 / 1048576 }' /proc/meminfo), $(lscpu | awk -F: '/Model name/ { gsub(/^ +/, "", $2); print $2; exit }')"
-echo "# date = $(date -u +%Y-%m-%dT%H:%M:%SZ)"
-echo "# version = $($BIN/fn-solve --version)"
-echo
+header
 
 # ---- 1. the paper's group runs ---------------------------------------------------------------
 # Each run with each solver in turn (interleaved, so that the machine's load falls on all alike):

@@ -43,7 +43,6 @@ add_test(NAME pipeline.warm_start COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/pipel
 add_test(NAME pipeline.studies COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/pipeline/studies.sh ${PROJECT_SOURCE_DIR})
 add_test(NAME pipeline.periodic COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/pipeline/periodic.sh ${PROJECT_SOURCE_DIR})
 add_test(NAME pipeline.sweep_chain COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/pipeline/sweep_chain.sh ${PROJECT_SOURCE_DIR})
-add_test(NAME pipeline.columns COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/pipeline/columns.sh ${PROJECT_SOURCE_DIR})
 add_test(NAME pipeline.reuse COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/pipeline/reuse.sh ${PROJECT_SOURCE_DIR})
 add_test(NAME pipeline.rebuild COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/pipeline/rebuild.sh ${PROJECT_SOURCE_DIR})
 # It touches a library source and rebuilds: alone, so that no other test's make builds at once.

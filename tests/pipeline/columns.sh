@@ -4,16 +4,19 @@
 # made again: the statistics and grids the figures plot, the figures (SVG) and the README's
 # tables are byte-identical. A script that took a column by its position would plot another
 # quantity, or fail.
-# Usage: columns.sh REPO_ROOT
+# Usage: columns.sh REPO_ROOT [STUDY]: STUDY, a reduced study that reproduction.sh has made with
+# the same variables (reversed in place, then remade), instead of making one (CTest runs it so,
+# from reproduction.sh: the same study is not made twice).
 set -eu
 ROOT=$1
 W=$(mktemp -d)
 trap 'rm -rf "$W"' EXIT
-ARGS=(OUT="$W/out" FIG="$W/out/figures" SEEDS="1 2" SWEEP_G="1 110 1310" SWEEP_NU="0 0.25 0.49")
+O=${2:-$W/out}
+ARGS=(OUT="$O" FIG="$O/figures" SEEDS="1 2" SWEEP_G="1 110 1310" SWEEP_NU="0 0.25 0.49")
 mk() { make -s -C "$ROOT" "${ARGS[@]}" groups sweep figures tables >"$W/log" 2>&1 || { cat "$W/log"; exit 1; }; }
-mk
+[ -n "${2:-}" ] || mk
 mkdir "$W/first"
-cp -r "$W/out/tables" "$W/out/figures" "$W/first/"
+cp -r "$O/tables" "$O/figures" "$W/first/"
 # Reverse the columns of each table (its header row and every row; '#' lines and blank lines
 # as they are), and date it after everything made from it.
 reverse() {
@@ -21,27 +24,27 @@ reverse() {
     { s = $NF; for (i = NF - 1; i >= 1; i--) s = s OFS $i; print s }' "$1" >"$1.rev" && mv "$1.rev" "$1"
 }
 n=0
-for f in "$W/out/tables/groups.tsv" "$W/out/tables/sweep.tsv" "$W/out/fib/"*.fib; do
+for f in "$O/tables/groups.tsv" "$O/tables/sweep.tsv" "$O/fib/"*.fib; do
   reverse "$f"
   n=$((n + 1))
 done
 sleep 1
-touch "$W/out/tables/groups.tsv" "$W/out/tables/sweep.tsv" "$W/out/fib/"*.fib
+touch "$O/tables/groups.tsv" "$O/tables/sweep.tsv" "$O/fib/"*.fib
 touch "$W/stamp"
-head -n 20 "$W/out/tables/groups.tsv" | grep -q $'^time_krylov_s\treused_steps\t' || { echo "FAIL: the summary was not reversed"; exit 1; }
+head -n 20 "$O/tables/groups.tsv" | grep -q $'^time_krylov_s\treused_steps\t' || { echo "FAIL: the summary was not reversed"; exit 1; }
 mk
 status=0 compared=0
 for f in tables/groups-stats.txt tables/sweep-grid.txt tables/sweep-stats.txt tables/groups.md tables/stats.md tables/sweep.md \
   figures/fig1b.svg figures/fig3.svg figures/fig4.svg figures/fig5.svg figures/fig6.svg figures/fig7.svg; do
   compared=$((compared + 1))
-  [ "$W/out/$f" -nt "$W/stamp" ] || { echo "FAIL: $f was not made again"; status=1; }
+  [ "$O/$f" -nt "$W/stamp" ] || { echo "FAIL: $f was not made again"; status=1; }
   # (a table's header records its input's SHA-256, which the reordering changes: masked)
   case $f in *.txt) same() { cmp -s <("$ROOT/build/bin/fn-report" mask "$1" --output -) <("$ROOT/build/bin/fn-report" mask "$2" --output -); } ;;
     *) same() { cmp -s "$1" "$2"; } ;; esac
-  same "$W/first/$f" "$W/out/$f" || { echo "FAIL: $f differs after the columns were reordered"; status=1; }
+  same "$W/first/$f" "$O/$f" || { echo "FAIL: $f differs after the columns were reordered"; status=1; }
 done
 # (the comparison reads the run times too: only its rows without them)
-cmp -s <(grep -v '^| run time' "$W/first/tables/comparison.md") <(grep -v '^| run time' "$W/out/tables/comparison.md") ||
+cmp -s <(grep -v '^| run time' "$W/first/tables/comparison.md") <(grep -v '^| run time' "$O/tables/comparison.md") ||
   { echo "FAIL: comparison.md differs after the columns were reordered"; status=1; }
 [ $status -eq 0 ] && echo "columns: $n tables reversed, $((compared + 1)) outputs identical; 1 passed, 0 failed"
 exit $status

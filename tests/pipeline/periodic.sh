@@ -11,8 +11,8 @@ ROOT=$1
 BIN=$ROOT/build/bin
 source "$(dirname "$0")/checks.sh"  # W (the working directory), pass, fail, expect
 R=$W/run
-make -s -C "$ROOT" OUT="$R" FIG="$R/figures" SEEDS="1 2" SWEEP_G="110 720" SWEEP_NU="0.1 0.3" RVE_D="40 120 400" RVE_CAL_D=40 RVE_CAL_P="2 2.5" \
-  RVE_PER_D="40 120 400" periodic rve-size BC=periodic >make.log 2>&1 || { cat make.log; fail "make periodic rve-size BC=periodic"; echo "periodic: $passes passed, $fails failed"; exit 1; }
+make -s -C "$ROOT" OUT="$R" FIG="$R/figures" SEEDS="1 2" SWEEP_G="110 720" SWEEP_NU="0.1 0.3" RVE_D="16 40 120" RVE_CAL_D=40 RVE_CAL_P="2 2.5" \
+  RVE_PER_D="16 40 120" periodic rve-size BC=periodic >make.log 2>&1 || { cat make.log; fail "make periodic rve-size BC=periodic"; echo "periodic: $passes passed, $fails failed"; exit 1; }
 net=$R/rve/s1_d120_p2.5_bcper.net
 grep -qx '# period = 1 1 1' "$net" && pass || fail "$net has no '# period = 1 1 1'"
 grep -qx '# columns = id a b s1 s2 s3' "$net" && pass || fail "$net's fibres have no shift columns"

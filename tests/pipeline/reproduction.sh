@@ -6,7 +6,9 @@
 #     measurements, the one thing that differs between runs);
 #  2. its key numbers match tests/reference/reduced.txt to a relative 1e-6 (absolute 1e-9), so
 #     a change that moves a result fails until the reference is updated on purpose
-#     (make reference).
+#     (make reference);
+#  3. two makes at once into one out/ rebuild the same figures without colliding;
+#  4. columns are found by name (columns.sh on the rerun).
 # Usage: reproduction.sh REPO_ROOT
 set -eu
 ROOT=$1
@@ -50,5 +52,7 @@ done
 for i in 1 2; do wait "${pids[i]}" || { echo "FAIL: concurrent make $i: $(head -c 400 "$W/concurrent$i.log")"; status=1; }; done
 if compgen -G "$W/run/figures/.*" >/dev/null; then echo "FAIL: temporaries left in figures/"; status=1; fi
 [ -s "$W/run/figures/fig3.png" ] && [ -s "$W/run/figures/fig6.svg" ] || { echo "FAIL: the figures are missing"; status=1; }
-[ $status -eq 0 ] && echo "reproduction: 3 passed, 0 failed"
+# 4. Columns are found by name (columns.sh, on this study: not made a third time).
+bash "$(dirname "$0")/columns.sh" "$ROOT" "$W/run" || status=1
+[ $status -eq 0 ] && echo "reproduction: 4 passed, 0 failed"
 exit $status
