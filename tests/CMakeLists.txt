@@ -37,7 +37,6 @@ foreach(t bad_input guards hostile determinism threads)
 endforeach()
 add_test(NAME pipeline.example COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/pipeline/example.sh ${PROJECT_SOURCE_DIR})
 add_test(NAME pipeline.verify COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/pipeline/verify.sh ${PROJECT_SOURCE_DIR})
-add_test(NAME pipeline.targets COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/pipeline/targets.sh ${PROJECT_SOURCE_DIR})
 add_test(NAME pipeline.groups COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/pipeline/groups.sh ${PROJECT_SOURCE_DIR})
 add_test(NAME pipeline.warm_start COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/pipeline/warm_start.sh ${PROJECT_SOURCE_DIR})
 add_test(NAME pipeline.studies COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/pipeline/studies.sh ${PROJECT_SOURCE_DIR})
@@ -53,6 +52,16 @@ add_test(NAME pipeline.stability COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/pipeli
 set_tests_properties(pipeline.stability PROPERTIES TIMEOUT 1200)
 add_test(NAME pipeline.reproduction COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/pipeline/reproduction.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(pipeline.reproduction PROPERTIES TIMEOUT 1200)
+# The longest first (CTest orders by COST where it has no times of an earlier run, as in a new
+# build directory; else by those times): seconds measured on 2 cores. Started last, the longest
+# would run alone at the end.
+foreach(cost reproduction:20 studies:14 reuse:7 guards:5 verify:5 periodic:5 hostile:4 bad_input:3 stability:3 sweep_chain:2)
+  string(REPLACE ":" ";" cost ${cost})
+  list(GET cost 0 t)
+  list(GET cost 1 seconds)
+  set_tests_properties(pipeline.${t} PROPERTIES COST ${seconds})
+endforeach()
+set_tests_properties(layers PROPERTIES COST 6)
 target_compile_definitions(test_fuzz_corpus PRIVATE FIBNET_FUZZ_DIR="${CMAKE_CURRENT_SOURCE_DIR}/fuzz")
 
 # make fuzz: a libFuzzer target per reader (clang only; fuzz_readers.hpp), one per folder of

@@ -147,7 +147,7 @@ absent f.fib g.pts
 for sig in TERM HUP; do
   "$BIN/fn-solve" --network big.net --output "big-$sig.sol" --fibres "big-$sig.fib" --G 0 --tol 1e-11 &
   pid=$!
-  sleep 1
+  sleep 0.3  # (within the solve, which takes seconds: the outputs are not written yet)
   kill -"$sig" "$pid"
   wait "$pid" 2>/dev/null
   code=$?

@@ -1,6 +1,6 @@
 #!/bin/bash
-# A reduced reproduction of the paper (2 networks, a 3 x 3 sweep, every figure and table), run
-# twice through the Makefile:
+# A reduced reproduction of the paper (2 networks, a 3 x 3 sweep, every figure and table: make
+# all), run twice through the Makefile:
 #  1. the rerun is byte-identical, file by file (solution files and tables without their
 #     wall-clock "time_" fields, and the comparison table without its run-time row: the
 #     measurements, the one thing that differs between runs);
@@ -8,7 +8,8 @@
 #     a change that moves a result fails until the reference is updated on purpose
 #     (make reference);
 #  3. two makes at once into one out/ rebuild the same figures without colliding;
-#  4. columns are found by name (columns.sh on the rerun).
+#  4. every study target has its rules after it (targets.sh on the rerun);
+#  5. columns are found by name (columns.sh on the rerun).
 # Usage: reproduction.sh REPO_ROOT
 set -eu
 ROOT=$1
@@ -52,7 +53,9 @@ done
 for i in 1 2; do wait "${pids[i]}" || { echo "FAIL: concurrent make $i: $(head -c 400 "$W/concurrent$i.log")"; status=1; }; done
 if compgen -G "$W/run/figures/.*" >/dev/null; then echo "FAIL: temporaries left in figures/"; status=1; fi
 [ -s "$W/run/figures/fig3.png" ] && [ -s "$W/run/figures/fig6.svg" ] || { echo "FAIL: the figures are missing"; status=1; }
-# 4. Columns are found by name (columns.sh, on this study: not made a third time).
+# 4. Every target has its rules after this make all (targets.sh), and 5. columns are found by
+# name (columns.sh), both on this study: it is not made a third time.
+bash "$(dirname "$0")/targets.sh" "$ROOT" "$W/run" || status=1
 bash "$(dirname "$0")/columns.sh" "$ROOT" "$W/run" || status=1
-[ $status -eq 0 ] && echo "reproduction: 4 passed, 0 failed"
+[ $status -eq 0 ] && echo "reproduction: 5 passed, 0 failed"
 exit $status

@@ -3,13 +3,16 @@
 # of every study's target finds a rule for each prerequisite (no "No rule to make target", no
 # file read that does not exist yet), and make minima, whose chains of solves (the continuation in
 # G, the strain path) start from nothing, runs alone to its table. make help lists every figure.
-# Usage: targets.sh REPO_ROOT
+# Usage: targets.sh REPO_ROOT [STUDY]: STUDY, a reduced make all into an empty OUT that
+# reproduction.sh has made with the same variables (CTest runs it so, from reproduction.sh: the
+# same study is not made again), instead of making one.
 set -eu
 ROOT=$1
 W=$(mktemp -d)
 trap 'rm -rf "$W"' EXIT
-reduced=(OUT="$W/out" FIG="$W/fig" SEEDS="1 2" SWEEP_G="1 110" SWEEP_NU="0 0.25" MINIMA_SEEDS=1 MINIMA_PERTURB=0.5)
-make -s -C "$ROOT" "${reduced[@]}" all >"$W/all.log" 2>&1 || { tail -n 20 "$W/all.log"; exit 1; }
+O=${2:-$W/out}
+reduced=(OUT="$O" FIG="$O/figures" SEEDS="1 2" SWEEP_G="1 110 1310" SWEEP_NU="0 0.25 0.49" MINIMA_SEEDS=1 MINIMA_PERTURB=0.5)
+[ -n "${2:-}" ] || make -s -C "$ROOT" "${reduced[@]}" all >"$W/all.log" 2>&1 || { tail -n 20 "$W/all.log"; exit 1; }
 status=0
 for t in calibrate strain-path minima sensitivity rve-size periodic accuracy stability readme verify bench "rve-size BC=periodic"; do
   make -n -C "$ROOT" "${reduced[@]}" $t >"$W/n.log" 2>&1 || { echo "FAIL: make -n $t after make all:"; tail -n 3 "$W/n.log"; status=1; }
@@ -17,7 +20,7 @@ done
 make -n -C "$ROOT" "${reduced[@]}" rve-size BC=neither >"$W/n.log" 2>&1 && { echo "FAIL: make rve-size BC=neither was not refused"; status=1; }
 grep -q "BC must be affine or periodic, not 'neither'" "$W/n.log" || { echo "FAIL: make rve-size BC=neither: $(tail -n 1 "$W/n.log")"; status=1; }
 make -s -C "$ROOT" "${reduced[@]}" -j2 minima >"$W/minima.log" 2>&1 || { echo "FAIL: make minima after make all:"; tail -n 5 "$W/minima.log"; status=1; }
-[ -s "$W/out/tables/minima.md" ] || { echo "FAIL: make minima made no table"; status=1; }
+[ -s "$O/tables/minima.md" ] || { echo "FAIL: make minima made no table"; status=1; }
 help=$(make -s -C "$ROOT" help)
 for f in $(make -s -C "$ROOT" -f Makefile -f <(printf 'print-figures:\n\t@echo $(FIGURES) $(STUDY_FIGURES)\n') print-figures); do
   grep -q "figures/$f.png: " <<<"$help" || { echo "FAIL: make help does not list $f"; status=1; }
