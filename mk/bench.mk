@@ -1,6 +1,6 @@
 # ---- bench (make bench): the speed tables and figures of doc/performance.md ------------------------
 # BENCH_BASE=REV: that git revision's fn-solve is built and timed beside this one (before/after).
-.PHONY: bench bench-process bench-load bench-backends bench-reuse bench-noag print-solve-flags print-net print-seeds print-prestretch print-groups print-group-labels print-nu-m
+.PHONY: bench bench-process bench-load bench-backends bench-reuse bench-noag bench-packages print-solve-flags print-net print-seeds print-prestretch print-groups print-group-labels print-nu-m
 BENCH_DENSITIES ?= 170 1700 17000
 BENCH_LOAD_DENSITY ?= 1000
 BENCH_BACKEND_DENSITIES ?= 20 120 400 800 1000 1700
@@ -43,6 +43,14 @@ $(TAB)/bench.md: $(OUT)/bench/bench.txt $(BIN)/fn-report
 	@mkdir -p $(@D)
 	$(REPORT) text $< --output $@
 README_BLOCKS += bench:$(OUT)/bench/bench.txt runtime:$(OUT)/bench/bench.txt
+# make bench-packages: the packages of a first make all, installed into a scratch Debian 12 root
+# and timed (root and the Debian mirror needed; ~2 minutes; pipeline/bench-packages.sh).
+bench-packages:
+	pipeline/bench-packages.sh $(OUT)
+$(TAB)/packages.md: $(OUT)/bench/packages.txt $(BIN)/fn-report
+	@mkdir -p $(@D)
+	$(REPORT) text $< --output $@
+README_BLOCKS += packages:$(OUT)/bench/packages.txt
 # (make bench-noag's run, where it ran)
 $(TAB)/bench-noag.md: $(OUT)/bench/noag.txt $(BIN)/fn-report
 	@mkdir -p $(@D)
