@@ -187,61 +187,75 @@ reuse() {
 # ---- 3c. NoAg by other paths ------------------------------------------------------------------
 # The NoAg solve (G = 0) reached by other paths than one load step from the reference: a
 # continuation in G (solved at the stiffest group's G, then from that equilibrium at each lower G
-# in turn down to 0, fn-solve --initial) and more load steps. Each method's time, Newton iterations
-# and factorisations are summed over its solves (iters_G0: the last solve's, at G = 0); its answer
-# is compared with the one-step solve's: the energy (method - one step, relative; NoAg minima are
-# not unique, so a lower energy is a deeper minimum) and the largest relative difference of
-# lambda_2, lambda_3, J, Poisson's ratio and sigma^tot_11. Every final solve is certified (status
-# converged) or says why not.
+# in turn down to 0, fn-solve --initial) and more load steps. Each method's time (the solves' own
+# time_solve_s: process start and files not counted), Newton iterations and factorisations are
+# summed over its solves, and given for its last solve alone, the one at G = 0 (the _G0 columns:
+# what the path costs where its solves at G > 0 are made anyway); its answer is compared with the
+# one-step solve's: the energy (method - one step, relative; NoAg minima are not unique, so a
+# lower energy is a deeper minimum) and the largest relative difference of lambda_2, lambda_3, J,
+# Poisson's ratio and sigma^tot_11. A solve that ends otherwise than converged (certified) is a
+# row with its status (fn-solve --outcome; "timeout" past BENCH_LIMIT).
 # "lateral" is not a method but a diagnosis: the solve at G = 0 started from the stiffest group's
-# equilibrium with its lateral coordinates scaled to the one-step answer's lambda_2, lambda_3,
-# i.e. with the lateral stretches given exactly. Were the collapse slow because of the lateral
-# mode alone, this start would converge in a few iterations: the best that a step on the two
-# lateral stretches with the interior re-equilibrated could do.
+# equilibrium with its coordinates along the free axes scaled to the one-step answer's lateral
+# stretches (which stay free in the solve). Were the count of iterations set by the lateral
+# stretches' distance from the answer, this start would need far fewer than one step.
 # BENCH_NOAG_METHODS: the methods (default: one-step, G:G0,0, G:G0,G0/10,G0/100,0, steps:4,
 # lateral; the first must be one-step, the reference); above BENCH_NOAG_ALL_MAX (density 1700,
-# ~1e4 fibres) the first two only (the others cost more at each smaller size; at 1e5 steps:4 would
-# take an hour).
+# ~1e4 fibres) the first two only (at 1e4 the others cost more again, steps:4 several times one
+# step: too long to run at 1e5 here).
 noag_paths() {
   local G0=${STIFFEST#*:}
   echo "## 3c. NoAg by other paths (network 1; continuation in G: fn-solve --initial from the equilibrium at the G before; load steps: --load-steps)"
-  echo "density fibres method               solves  time_s  iters  iters_G0  factorisations  status      energy_rel_diff  answer_rel_diff  one-step/method"
+  echo "density fibres method           solves  time_s  time_G0  iters  iters_G0  factorisations  fact_G0  status      energy_rel_diff  answer_rel_diff  one-step/method"
   for d in ${BENCH_NOAG_DENSITIES:-170 1700 17000}; do
     rve=$OUT/rve/s1_d${d}_p$(make -s print-prestretch).net
-    ref=$W/solves/noag_d${d}_one-step.sol
+    ref=$W/solves/noag_d${d}_one-step.sol tref=""
     methods=${BENCH_NOAG_METHODS:-one-step G:$G0,0 G:$G0,$(awk -v g="$G0" 'BEGIN { print g / 10 "," g / 100 }'),0 steps:4 lateral}
     [ "$d" -le "${BENCH_NOAG_ALL_MAX:-1700}" ] || methods=$(echo $methods | cut -d' ' -f1-2)
     for m in $methods; do
-      name=${m//,/-} name=${name//:/} sol=$W/solves/noag_d${d}_$name.sol prev="" t=0 it=0 nf=0 n=0 ok=1
+      name=${m//,/-} name=${name//:/} sol=$W/solves/noag_d${d}_$name.sol prev="" t=0 it=0 nf=0 n=0 failed=""
       case $m in
         one-step) Gs=0 steps=1 ;;
         G:*) Gs=${m#G:} Gs=${Gs//,/ } steps=1 ;;
         steps:*) Gs=0 steps=${m#steps:} ;;
         lateral) Gs="$G0 0" steps=1 ;;
+        *) echo "bench: BENCH_NOAG_METHODS: unknown method '$m'" >&2; exit 2 ;;
       esac
+      [ $m = one-step ] || [ -n "$tref" ] || { printf "%7s %6s %-16s  (no one-step answer to compare with)\n" "$d" - "$m"; continue; }
       for G in $Gs; do
         n=$((n + 1))
+        rc=0
         timeout "$LIMIT" $BIN/fn-solve --network "$rve" $FLAGS --G "$G" --nu-m "$NU_M" --load-steps "$steps" ${prev:+--initial "$prev"} \
-          --output "$sol.$n" --state "$sol.$n.state" >/dev/null 2>&1 || { ok=0; break; }
+          --output "$sol.$n" --state "$sol.$n.state" --outcome "$sol.$n.outcome" >/dev/null 2>&1 || rc=$?
+        if [ $rc -ne 0 ]; then
+          # (timeout's 124; else the outcome's status, or the exit code where the solve wrote none)
+          if [ $rc -eq 124 ]; then failed=timeout; elif [ -s "$sol.$n.outcome" ]; then failed=$(field status "$sol.$n.outcome"); else failed="exit $rc"; fi
+          failed="$failed at G = $G"
+          break
+        fi
         t=$(awk -v a="$t" -v b="$(field time_solve_s "$sol.$n")" 'BEGIN { print a + b }')
         it=$((it + $(field iterations "$sol.$n"))) nf=$((nf + $(field factorisations "$sol.$n"))) prev=$sol.$n.state
-        # lateral: the equilibrium at G0 with its lateral coordinates (axes 2, 3) scaled to the
-        # one-step answer's lambda_2, lambda_3, the start of the solve at G = 0
+        # lateral: the equilibrium at G0, its coordinates along the two free axes (all but the
+        # state's "# axis") scaled to the one-step answer's stretches there
         if [ $m = lateral ] && [ $n = 1 ]; then
-          awk -v a="$(field lambda2 "$ref")" -v b="$(field lambda3 "$ref")" '
-            /^# lambda2 = / { a0 = $4; print "# lambda2 = " a; next } /^# lambda3 = / { b0 = $4; print "# lambda3 = " b; next }
-            /^#/ { print; next } { printf "%s %.17g %.17g %.17g\n", $1, $2, $3 * a / a0, $4 * b / b0 }' "$prev" >"$sol.lateral.state"
+          awk -v l2="$(field lambda2 "$ref")" -v l3="$(field lambda3 "$ref")" '
+            BEGIN { want[2] = l2; want[3] = l3 }
+            /^# axis = / { axis = $4 }
+            /^# lambda[123] = / { k = substr($2, 7) + 0; if (k != axis) { f[k] = want[k] / $4; $4 = sprintf("%.17g", want[k]) } }
+            /^#/ { print; next }
+            { printf "%s %.17g %.17g %.17g\n", $1, $2 * (1 in f ? f[1] : 1), $3 * (2 in f ? f[2] : 1), $4 * (3 in f ? f[3] : 1) }' "$prev" >"$sol.lateral.state"
           prev=$sol.lateral.state
         fi
       done
-      [ $ok = 1 ] || { printf "%7s %6s %-20s  failed at G = %s (or >%s s)\n" "$d" - "$m" "$G" "$LIMIT"; continue; }
-      mv "$sol.$n" "$sol"
+      if [ -n "$failed" ]; then printf "%7s %6s %-16s %6s  %s\n" "$d" - "$m" "$n" "$failed"; continue; fi
+      cp "$sol.$n" "$sol"
+      [ $m = one-step ] && tref=$t
       diffs=$(awk 'NR == FNR { v[$1] = $2; next } $1 in v && $1 ~ /^(energy|lambda2|lambda3|J|poisson|sigma_tot_11_Pa)$/ {
           d = ($2 - v[$1]) / (v[$1] == 0 ? 1 : (v[$1] < 0 ? -v[$1] : v[$1]))
           if ($1 == "energy") e = d; else { d = d < 0 ? -d : d; if (d > a) a = d } }
-          END { printf "%.2e %.2e", e, a }' "$ref" "$sol" 2>/dev/null)
-      [ $m = one-step ] && tref=$t
-      printf "%7s %6s %-20s %6s %7.3f %6s  %8s  %14s  %-10s  %15s  %15s  %.2f\n" "$d" "$(field fibres "$sol")" "$m" "$n" "$t" "$it" "$(field iterations "$sol")" "$nf" \
+          END { printf "%.2e %.2e", e, a }' "$ref" "$sol")
+      printf "%7s %6s %-16s %6s %7.3f  %7.3f %6s  %8s  %14s  %7s  %-10s  %15s  %15s  %.2f\n" "$d" "$(field fibres "$sol")" "$m" "$n" "$t" \
+        "$(field time_solve_s "$sol")" "$it" "$(field iterations "$sol")" "$nf" "$(field factorisations "$sol")" \
         "$(field status "$sol")" "${diffs% *}" "${diffs#* }" "$(awk -v a="$tref" -v b="$t" 'BEGIN { print a / b }')"
     done
   done

@@ -10,7 +10,8 @@ endforeach()
 
 # The layers (CMakeLists.txt): a file of a layer builds with a header of its own layer or a lower
 # one, and does not with a higher layer's header (layers/check.sh). Each case is a target outside
-# the default build, built by the test, one at a time.
+# the default build, built by the test (the cases that must build in one build command, those that
+# must not in another that keeps going past their failures).
 set(FIBNET_LAYER_CHECKS
   model:network.hpp:ok model:textio.hpp:refused model:cli.hpp:refused
   geometry:rve.hpp:ok geometry:newton.hpp:refused

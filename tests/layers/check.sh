@@ -19,12 +19,14 @@ for c in "$@"; do
     find "$B" -path "*/$name.dir/*" -name '*.o' -delete
   fi
 done
-if ! cmake --build "$B" "${ok[@]}" >/dev/null 2>&1; then
+if ! all=$(cmake --build "$B" "${ok[@]}" 2>&1); then
+  status=1
   for c in "$@"; do
     name_of "$c"
     [ "$expect" = ok ] || continue
-    out=$(cmake --build "$B" --target "$name" 2>&1) || { echo "FAIL: $layer including $header does not build:"; tail -n 3 <<<"$out"; status=1; }
+    out=$(cmake --build "$B" --target "$name" 2>&1) || { echo "FAIL: $layer including $header does not build:"; tail -n 3 <<<"$out"; }
   done
+  echo "FAIL: the cases that must build did not build together:"; tail -n 3 <<<"$all"
 fi
 # (keep going past the failures: Ninja's -k 0, Make's -k)
 if [ -f "$B/build.ninja" ]; then keep=(-k 0); else keep=(-k); fi

@@ -16,8 +16,10 @@ probe=$B/stage/test_rve
 [ -x "$probe" ] || { echo "FAIL: $probe is not built (make test builds the tests first)"; exit 1; }
 sol=$W/out/sol/s1_d20_p1.5_G110_nu0.1.sol
 make -s -C "$ROOT" OUT="$W/out" "$sol" >"$W/log" 2>&1 || { cat "$W/log"; exit 1; }
-# (times to the nanosecond, which make and the build compare: the touch below is later without a pause)
+# (times to the nanosecond, which make and the build compare: the touch below is later without a
+# pause, but where the filesystem keeps seconds only)
 tool=$(stat -c %.9Y "$B/bin/fn-solve") test_made=$(stat -c %.9Y "$probe") made=$(stat -c %.9Y "$sol")
+case $made in *.000000000) sleep 1 ;; esac
 touch "$src"
 make -s -C "$ROOT" tools >"$W/log" 2>&1 || { cat "$W/log"; exit 1; }
 status=0

@@ -15,9 +15,10 @@ set -eu
 ROOT=$1
 W=$(mktemp -d)
 trap 'rm -rf "$W"' EXIT
-ARGS=(SEEDS="1 2" SWEEP_G="1 110 1310" SWEEP_NU="0 0.25 0.49")
-run() { make -s -C "$ROOT" OUT="$W/run" FIG="$W/run/figures" "${ARGS[@]}" groups sweep figures tables 2>"$W/make.log" >/dev/null ||
-  { cat "$W/make.log"; exit 1; }; }
+source "$(dirname "$0")/reduced.sh"
+# (both runs in the same folder, $W/run, its out/ and figures/: paths are recorded in the headers)
+study_args "$W/run"
+run() { make -s -C "$ROOT" "${REDUCED[@]}" all 2>"$W/make.log" >/dev/null || { cat "$W/make.log"; exit 1; }; }
 run && mv "$W/run" "$W/first"
 run
 status=0 n=0
@@ -35,7 +36,7 @@ while IFS= read -r f; do
 done < <(find "$W/first" -type f | sort)
 echo "reproduction: $n files compared between two runs"
 [ "$(find "$W/run" -type f | wc -l)" -eq "$n" ] || { echo "FAIL: the runs made different sets of files"; status=1; }
-"$ROOT/build/bin/fn-report" key-numbers "$W/run/tables/"{groups-stats.txt,sweep-grid.txt,sweep-stats.txt} --output "$W/numbers.txt"
+"$ROOT/build/bin/fn-report" key-numbers "$W/run/out/tables/"{groups-stats.txt,sweep-grid.txt,sweep-stats.txt} --output "$W/numbers.txt"
 if ! awk 'NR == FNR { ref[$1] = $2; next }
   { if (!($1 in ref)) { print "FAIL: " $1 " is not in the reference"; bad = 1; next }
     d = $2 - ref[$1]; if (d < 0) d = -d; m = ref[$1] < 0 ? -ref[$1] : ref[$1]
@@ -46,7 +47,7 @@ fi
 echo "reproduction: $(wc -l <"$W/numbers.txt") key numbers checked against tests/reference/reduced.txt"
 # Two makes at once into one out/ (say, two make all) rebuild the same figure without colliding.
 for i in 1 2; do
-  make -s -C "$ROOT" OUT="$W/run" FIG="$W/run/figures" "${ARGS[@]}" -W figures/fig3.gp -W figures/fig6.gp \
+  make -s -C "$ROOT" "${REDUCED[@]}" -W figures/fig3.gp -W figures/fig6.gp \
     "$W/run/figures/fig3.png" "$W/run/figures/fig6.png" >"$W/concurrent$i.log" 2>&1 &
   pids[i]=$!
 done

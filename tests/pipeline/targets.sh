@@ -3,15 +3,18 @@
 # of every study's target finds a rule for each prerequisite (no "No rule to make target", no
 # file read that does not exist yet), and make minima, whose chains of solves (the continuation in
 # G, the strain path) start from nothing, runs alone to its table. make help lists every figure.
-# Usage: targets.sh REPO_ROOT [STUDY]: STUDY, a reduced make all into an empty OUT that
-# reproduction.sh has made with the same variables (CTest runs it so, from reproduction.sh: the
-# same study is not made again), instead of making one.
+# Usage: targets.sh REPO_ROOT [STUDY]: STUDY, the reduced study (reduced.sh: a make all into an
+# empty OUT) that reproduction.sh has made (CTest runs it so, from reproduction.sh: the same study
+# is not made again), instead of making one.
 set -eu
 ROOT=$1
 W=$(mktemp -d)
 trap 'rm -rf "$W"' EXIT
-O=${2:-$W/out}
-reduced=(OUT="$O" FIG="$O/figures" SEEDS="1 2" SWEEP_G="1 110 1310" SWEEP_NU="0 0.25 0.49" MINIMA_SEEDS=1 MINIMA_PERTURB=0.5)
+source "$(dirname "$0")/reduced.sh"
+S=${2:-$W/study}
+study_args "$S"
+O=$S/out
+reduced=("${REDUCED[@]}" MINIMA_SEEDS=1 MINIMA_PERTURB=0.5)
 [ -n "${2:-}" ] || make -s -C "$ROOT" "${reduced[@]}" all >"$W/all.log" 2>&1 || { tail -n 20 "$W/all.log"; exit 1; }
 status=0
 for t in calibrate strain-path minima sensitivity rve-size periodic accuracy stability readme verify bench "rve-size BC=periodic"; do
