@@ -119,6 +119,22 @@ threads_under_load() {
   echo
 }
 field() { awk -v k="$1" '$1 == k { print $2 }' "$2"; }
+# answer_diffs A B: B's answer against A's: the energy (B - A, relative) and the largest relative
+# difference of lambda_2, lambda_3, J, Poisson's ratio and sigma^tot_11 (sections 3b, 3c).
+answer_diffs() {
+  awk 'NR == FNR { v[$1] = $2; next } $1 in v && $1 ~ /^(energy|lambda2|lambda3|J|poisson|sigma_tot_11_Pa)$/ {
+      d = ($2 - v[$1]) / (v[$1] == 0 ? 1 : (v[$1] < 0 ? -v[$1] : v[$1]))
+      if ($1 == "energy") e = d; else { d = d < 0 ? -d : d; if (d > a) a = d } }
+      END { printf "%.2e %.2e", e, a }' "$1" "$2"
+}
+# The header of a bench's output: the machine, the date, the solver's version.
+header() {
+  echo "# fibnet bench 1"
+  echo "# machine = $(nproc) cores, $(awk '/MemTotal/ { printf "%.0f GiB", $2 / 1048576 }' /proc/meminfo), $(lscpu | awk -F: '/Model name/ { gsub(/^ +/, "", $2); print $2; exit }')"
+  echo "# date = $(date -u +%Y-%m-%dT%H:%M:%SZ)"
+  echo "# version = $($BIN/fn-solve --version)"
+  echo
+}
 # ---- 4b. backends ---------------------------------------------------------------------------------
 # fn-solve --factorisation auto takes the LDL^T below a size and CHOLMOD above it: both on the same
 # solves around that size, each the best of 3 (the least disturbed by the machine's other load).
@@ -170,10 +186,7 @@ reuse() {
       for m in off on; do
         sol=$W/solves/reuse_d${d}_${g%:*}_$m.sol
         [ -f "$sol" ] || { printf "%7s %6s %-5s %-5s  >%s (not finished)\n" "$d" - "${g%:*}" $m "$LIMIT"; continue; }
-        diffs=$(awk 'NR == FNR { v[$1] = $2; next } $1 in v && $1 ~ /^(energy|lambda2|lambda3|J|poisson|sigma_tot_11_Pa)$/ {
-            d = ($2 - v[$1]) / (v[$1] == 0 ? 1 : (v[$1] < 0 ? -v[$1] : v[$1]))
-            if ($1 == "energy") e = d; else { d = d < 0 ? -d : d; if (d > a) a = d } }
-            END { printf "%.2e %.2e", e, a }' "$off" "$sol" 2>/dev/null)
+        diffs=$(answer_diffs "$off" "$sol" 2>/dev/null)
         ratio=-
         [ $m = on ] && [ -f "$off" ] && ratio=$(awk -v a="$(field time_solve_s "$off")" -v b="$(field time_solve_s "$sol")" 'BEGIN { printf "%.2f", a / b }')
         printf "%7s %6s %-5s %-5s %8.3f %6s  %14s  %6s  %8s  %-10s  %15s  %15s  %s\n" "$d" "$(field fibres "$sol")" "${g%:*}" $m \
@@ -250,10 +263,7 @@ noag_paths() {
       if [ -n "$failed" ]; then printf "%7s %6s %-16s %6s  %s\n" "$d" - "$m" "$n" "$failed"; continue; fi
       cp "$sol.$n" "$sol"
       [ $m = one-step ] && tref=$t
-      diffs=$(awk 'NR == FNR { v[$1] = $2; next } $1 in v && $1 ~ /^(energy|lambda2|lambda3|J|poisson|sigma_tot_11_Pa)$/ {
-          d = ($2 - v[$1]) / (v[$1] == 0 ? 1 : (v[$1] < 0 ? -v[$1] : v[$1]))
-          if ($1 == "energy") e = d; else { d = d < 0 ? -d : d; if (d > a) a = d } }
-          END { printf "%.2e %.2e", e, a }' "$ref" "$sol")
+      diffs=$(answer_diffs "$ref" "$sol")
       printf "%7s %6s %-16s %6s %7.3f  %7.3f %6s  %8s  %14s  %7s  %-10s  %15s  %15s  %.2f\n" "$d" "$(field fibres "$sol")" "$m" "$n" "$t" \
         "$(field time_solve_s "$sol")" "$it" "$(field iterations "$sol")" "$nf" "$(field factorisations "$sol")" \
         "$(field status "$sol")" "${diffs% *}" "${diffs#* }" "$(awk -v a="$tref" -v b="$t" 'BEGIN { print a / b }')"
@@ -262,13 +272,6 @@ noag_paths() {
   echo
 }
 if [ "${2:-}" = reuse ]; then reuse; exit 0; fi  # make bench-reuse: this section alone
-header() {
-  echo "# fibnet bench 1"
-  echo "# machine = $(nproc) cores, $(awk '/MemTotal/ { printf "%.0f GiB", $2 / 1048576 }' /proc/meminfo), $(lscpu | awk -F: '/Model name/ { gsub(/^ +/, "", $2); print $2; exit }')"
-  echo "# date = $(date -u +%Y-%m-%dT%H:%M:%SZ)"
-  echo "# version = $($BIN/fn-solve --version)"
-  echo
-}
 if [ "${2:-}" = noag ]; then header; noag_paths; exit 0; fi  # make bench-noag: this section alone
 if [ "${2:-}" = process ]; then process_times; exit 0; fi  # make bench-process: this section alone
 if [ "${2:-}" = load ]; then threads_under_load; exit 0; fi  # make bench-load: this section alone
