@@ -28,6 +28,7 @@ TAB := $(OUT)/tables
 RUN ?=
 JOBS ?= 2
 GNUPLOT ?= gnuplot
+include mk/variables.mk
 
 .PHONY: all help clean clean-figures
 
@@ -59,6 +60,10 @@ SWEEP_NU ?= $(data.sweep_nu_m)
 group_G = $(group_G.$(1))
 # The groups' matrix Poisson's ratio (data/groups.txt: one value, make-data checks it).
 NU_M := $(group_nu.$(BARE))
+ifneq ($(filter-out clean clean-figures deps,$(or $(MAKECMDGOALS),all)),)
+$(foreach v,SEEDS SWEEP_G SWEEP_NU,$(call check_numbers,$(v)))
+$(foreach v,DENSITY PRESTRETCH,$(call check_number,$(v)))
+endif
 NET := d$(DENSITY)_p$(PRESTRETCH)
 FIRST := $(firstword $(SEEDS))
 

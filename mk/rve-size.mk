@@ -14,8 +14,6 @@
 #    with size the affine boundary's? It needs the affine series too, and makes it if absent.
 # Not part of make all: the 1e5-fibre NoAg solves take minutes each (doc/performance.md).
 .PHONY: rve-size
-BC ?= affine
-$(if $(filter-out affine periodic,$(BC)),$(error BC must be affine or periodic, not '$(BC)'))
 RVE_D ?= 16 40 120 400 1700 5000 17000
 RVE_CAL_D ?= 120 1700 5000
 RVE_CAL_P ?= 1.75 2 2.25 2.5

@@ -19,6 +19,27 @@ if [ "$(id -u)" -ne 0 ]; then
   if command -v sudo >/dev/null 2>&1; then SUDO=sudo; else
     echo "install-deps: missing packages:$missing (run as root, or install them)" >&2; exit 1; fi
 else SUDO=""; fi
-$SUDO env DEBIAN_FRONTEND=noninteractive apt-get update -qq
+# apt_get ARGS...: apt-get, waiting while another package manager holds its lock (apt-get itself
+# fails at once, "Could not get lock ..."): up to FIBNET_LOCK_WAIT seconds (default 600), saying
+# so once, then failing with the reason.
+LOCK_WAIT=${FIBNET_LOCK_WAIT:-600}
+err=$(mktemp)
+trap 'rm -f "$err"' EXIT
+apt_get() {
+  waited=0
+  while :; do
+    $SUDO env DEBIAN_FRONTEND=noninteractive apt-get "$@" 2>"$err" && return 0
+    grep -Eq 'Could not get lock|Unable to acquire the dpkg frontend lock|Unable to lock directory' "$err" || { cat "$err" >&2; return 1; }
+    holder=$(grep -Eo 'held by process [0-9]+( \([^)]*\))?' "$err" | head -n 1)
+    if [ "$waited" -ge "$LOCK_WAIT" ]; then
+      echo "install-deps: another package manager still holds the package lock after ${LOCK_WAIT} s${holder:+ ($holder)}; run make again when it is done (FIBNET_LOCK_WAIT sets the wait)" >&2
+      return 1
+    fi
+    [ "$waited" -eq 0 ] && echo "install-deps: another package manager holds the package lock${holder:+ ($holder)}; waiting for it, up to ${LOCK_WAIT} s" >&2
+    sleep 1
+    waited=$((waited + 1))
+  done
+}
+apt_get update -qq
 # shellcheck disable=SC2086
-$SUDO env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends $missing >/dev/null
+apt_get install -y -qq --no-install-recommends $missing >/dev/null

@@ -158,7 +158,8 @@ TEST(RoundingFloor, FibreLengthsSpanning1e8ConvergeToTheUnsplitAnswer) {
   ASSERT_TRUE(r.converged()) << r.reason;
   EXPECT_TRUE(r.inertia.stable());
   EXPECT_GT(r.floor, NewtonOptions{}.tol);  // the floor is what made it converge
-  EXPECT_LE(r.residual, r.tolerance);
+  EXPECT_LE(r.residual_force, r.bound_force);
+  EXPECT_LE(r.residual_stress, r.bound_stress);
   const Measures m0 = measure(plain, r0.q, 1.1), m = measure(rve, r.q, 1.1);
   EXPECT_NEAR(m.poisson, m0.poisson, 1e-6 * std::abs(m0.poisson));
   EXPECT_NEAR(m.sigma_tot(0, 0), m0.sigma_tot(0, 0), 1e-6 * std::abs(m0.sigma_tot(0, 0)));
@@ -246,6 +247,114 @@ TEST(SmallStrain, AStrainBelowTheResolutionIsRefused) {
   EXPECT_LT(r.iterations, 50);
   EXPECT_EQ(r.halvings, 0);
 }
+
+// ---- every stretch and stiffness: a certified answer is the equilibrium (issue 31) -----------
+
+// A chain of three fibres along axis 1, at (0, y, y/2) (y = 0: on the axis): the fibres pull
+// along axis 1 only, so the lateral stretches are the matrix's alone, lambda_2 = lambda_3 =
+// lambda_1^(-nu_m) exactly, whatever the fibres carry (at lambda_1 = 4, ~6e11 E_f A, where a
+// residual bound relative to the largest force accepted the starting guess, lambda_2 = 1).
+Network axial_chain(double y) {
+  return make({{-0.5, y, y / 2, 1}, {0.5, y, y / 2, 2}, {-0.1, y, y / 2, 0}, {0.2, y, y / 2, 0}}, {{0, 2}, {2, 3}, {3, 1}});
+}
+// A few fibres meeting at one interior node, and a clipped Voronoi network of 200 fibres.
+Network star() {
+  return make({{-0.5, 0.1, 0.05, 1}, {0.5, -0.1, -0.05, 2}, {0.0, 0.02, 0.01, 0}, {0.1, -0.5, 0.2, 3}, {-0.2, 0.3, 0.5, 6}},
+              {{0, 2}, {2, 1}, {2, 3}, {2, 4}});
+}
+
+struct StretchCase {
+  const char* network;
+  bool closed_form;  // the lateral stretches are the matrix's alone
+};
+
+// The free faces in stress units, from the reported stresses (Eq. 2's boundary sum, not the
+// gradient the solver balanced): |sigma^tot_kk| against the larger of the stresses it sums and
+// the load's scale min(1, |sigma^tot_11|), to the resolution the solver promises (1e-5 of the
+// lateral stretches, so of these stresses, with a margin of 10), beside what rounding leaves of
+// any stress computed from the positions (the floor: at lambda_1 = 1 + 1e-9 a fibre's force errs
+// by ~eps |x| / l0, 1e-13, where the stresses are 1e-11).
+bool free_face(const Measures& m, int k, double floor) {
+  const double scale = std::max({std::abs(m.sigma_col(k, k)), std::abs(m.sigma_nfm(k, k)), std::min(1.0, std::abs(m.sigma_tot(0, 0)))});
+  return std::abs(m.sigma_tot(k, k)) <= 10 * kResolution * scale + floor;
+}
+
+void PrintTo(const StretchCase& c, std::ostream* os) { *os << c.network; }  // (gtest prints a parameter so)
+
+class EveryStretch : public testing::TestWithParam<StretchCase> {};
+
+// lambda_1 from 1 + 1e-9 to 10, G from 0 to its upper bound (1e10 Pa, here up to 6e7 E_f A / s^2,
+// the paper's side): every solve either ends in one of the honest refusals, or converges to a
+// certified state that is the equilibrium: its free faces free in stress units, its lateral
+// stretches the closed form's where there is one, and a solve started from it perturbed (1e-3 of
+// each interior unknown's length scale, and of each lateral stretch, times the strain up to 1)
+// returning to it.
+TEST_P(EveryStretch, ACertifiedAnswerIsTheEquilibrium) {
+  const StretchCase c = GetParam();
+  const std::string name = c.network;
+  const Network net = name == "chain on the axis" ? axial_chain(0) : name == "chain off the axis" ? axial_chain(0.1)
+                      : name == "star" ? star() : fixtures::rve_network(1, 20, 1.5);
+  int converged = 0, cases = 0;
+  for (double G : {0.0, 1e-3, 0.67, 4.4, 1e3, 6e7}) {
+    const Rve rve(net, FibreLaw{3.8}, MatrixLaw(G, 0.1));
+    for (double l1 : {1 + 1e-9, 1.1, 2.0, 4.0, 10.0}) {
+      const std::string at = name + ", G " + std::to_string(G) + ", lambda_1 " + std::to_string(l1);
+      ++cases;
+      const NewtonResult r = solve(rve, l1, NewtonOptions{});
+      if (!r.converged()) {
+        EXPECT_TRUE(r.status == Status::kUnresolved || r.status == Status::kUndetermined || r.status == Status::kCollapsed)
+            << at << ": " << status_name(r.status) << ", " << r.reason;
+        EXPECT_FALSE(r.reason.empty()) << at;
+        continue;
+      }
+      ++converged;
+      EXPECT_TRUE(r.inertia.stable()) << at;
+      const Measures m = measure(rve, r.q, l1);
+      const double h = std::abs(l1 - 1), scale = std::min({h, m.lambda[1], m.lambda[2]});
+      for (int k : {1, 2})
+        EXPECT_TRUE(free_face(m, k, r.floor)) << at << ", axis " << k + 1 << ": sigma_tot " << m.sigma_tot(k, k) << ", col " << m.sigma_col(k, k)
+                                              << ", nfm " << m.sigma_nfm(k, k) << ", floor " << r.floor;
+      if (c.closed_form)
+        for (int k : {1, 2}) EXPECT_NEAR(m.lambda[k], std::pow(l1, -0.1), kResolution * scale) << at << ", axis " << k + 1;
+      // From the answer perturbed, back to it (a loose acceptance would keep the perturbed state).
+      Start from{r.q, l1};
+      const Eigen::VectorXd length = rve.length_scale();
+      const double p = 1e-3 * std::min(h, 1.0);
+      for (int i = 0; i < rve.dofs() - 2; ++i) from.q[i] += p * length[i] * std::sin(7.0 * i + 1);
+      from.q[rve.dofs() - 2] *= 1 + p, from.q[rve.dofs() - 1] *= 1 - p;
+      const NewtonResult again = solve(rve, l1, NewtonOptions{}, &from);
+      ASSERT_TRUE(again.converged()) << at << ", from the answer perturbed: " << again.reason;
+      const Measures a = measure(rve, again.q, l1);
+      for (int k : {1, 2}) EXPECT_NEAR(a.lambda[k], m.lambda[k], 2 * kResolution * scale) << at << ", perturbed, axis " << k + 1;
+    }
+  }
+  // Not a test that passes by refusing: the chain and the networks answer most cases.
+  EXPECT_GE(converged, cases / 2) << name;
+}
+
+// n load steps are n steps, the last ending exactly at lambda_1 (summed, 100 steps of 0.001 end
+// a rounding short of 1.1, and that rounding was taken and counted as step 101).
+TEST(LoadSteps, AreTheStepsAskedFor) {
+  const Rve rve(star(), FibreLaw{3.8}, MatrixLaw(0.67, 0.1));
+  for (int n : {1, 3, 100, 1000}) {
+    NewtonOptions opt;
+    opt.load_steps = n;
+    const NewtonResult r = solve(rve, 1.1, opt);
+    ASSERT_TRUE(r.converged()) << n << ": " << r.reason;
+    EXPECT_EQ(r.load_steps, n);
+    EXPECT_EQ(r.halvings, 0);
+    EXPECT_EQ(r.lambda1, 1.1);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Networks, EveryStretch,
+                         testing::Values(StretchCase{"chain on the axis", true}, StretchCase{"chain off the axis", true},
+                                         StretchCase{"star", false}, StretchCase{"voronoi", false}),
+                         [](const testing::TestParamInfo<StretchCase>& i) {
+                           std::string n = i.param.network;
+                           for (char& ch : n) ch = ch == ' ' ? '_' : ch;
+                           return n;
+                         });
 
 }  // namespace
 

@@ -141,6 +141,22 @@ TEST(PeriodicNetwork, FileRoundTripsAndIsChecked) {
   fails(head + "0 0 1 0 0 0\n1 0 1 2 0 0\n# end\n", "is not -1, 0 or 1");
   fails(head + "0 0 1 1 0 0\n1 1 0 -1 0 0\n# end\n", "duplicate fibre");  // the same fibre, written both ways
   fails("# fibnet network 1\n# period = 1 0 1\n# nodes = 0\n# fibres = 0\n# end\n", "must be positive");
+  // The period's own line, not the count's after it; a second period is refused, not the later taken.
+  fails("# fibnet network 1\n# period = 1 x 1\n# nodes = 0\n# fibres = 0\n# end\n", "t.net:2: period is not a number: 'x'");
+  fails("# fibnet network 1\n# period = 1 1 1\n# period = 2 1 1\n# nodes = 2\n", "t.net:3: 'period' is given twice in the header (first at line 2)");
+  // A node joined to its own image is a fibre a period long; to itself with no shift, none.
+  EXPECT_NO_THROW(parse_network("ok", "# fibnet network 1\n# period = 1 1 1\n# nodes = 1\n0 0 0 0 0\n# fibres = 1\n0 0 0 1 0 0\n# end\n"));
+  fails("# fibnet network 1\n# period = 1 1 1\n# nodes = 1\n0 0 0 0 0\n# fibres = 1\n0 0 0 0 0 0\n# end\n", "joins node 0 to itself (shift 0 0 0)");
+  fails("# fibnet network 1\n# period = 1 1 1\n# nodes = 1\n0 0 0 0 0\n# fibres = 2\n0 0 0 1 0 0\n1 0 0 -1 0 0\n# end\n", "duplicate fibre");
+  // A refusal prints what decides it, to round-trip precision: the side off by 4e-8, not "1.000000".
+  Network off = net;
+  off.period[1] = 1 + 4e-8;
+  try {
+    validate_rve(off, "off.net");
+    ADD_FAILURE() << "a period 4e-8 off the unit RVE accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("1 x 1.00000004 x 1, not the unit RVE (a side off by 3.99999999"), std::string::npos) << e.what();
+  }
   Network raw = net;
   raw.period[0] = 0.5;
   EXPECT_THROW(validate_rve(raw), InputError);
@@ -302,7 +318,7 @@ TEST(PeriodicRve, TheResidualBoundsThePinnedNodeAndTheVirialLateralStress) {
     const auto fs = rve.fibres(r.q, 1.1);
     for (int f = 0; f < net.size(); ++f)
       if (net.fibres[f].a == 0 || net.fibres[f].b == 0) f0 += (net.fibres[f].a == 0 ? -1.0 : 1.0) * fs[f].force * fs[f].direction;
-    EXPECT_LE(f0.cwiseAbs().maxCoeff(), r.tolerance) << "G " << G;
+    EXPECT_LE(f0.cwiseAbs().maxCoeff(), r.bound_force) << "G " << G;
     const Measures m = measure(rve, r.q, 1.1);
     EXPECT_LT(std::abs(m.sigma_tot(1, 1)), 1e-6 * std::abs(m.sigma_tot(0, 0)));
     EXPECT_LT(std::abs(m.sigma_tot(2, 2)), 1e-6 * std::abs(m.sigma_tot(0, 0)));
@@ -407,6 +423,29 @@ Network layers() {
   }
   validate_rve(out);
   return out;
+}
+
+// The one-seed periodic tessellation: one node, its fibres to its own images along the three
+// axes, each a period long. Along axis 1 the fibre takes lambda_1; the lateral fibres take
+// lambda_2 = lambda_3 = l, and the free faces give the closed form
+//   F(l) l + G (l^2 - J^(-2 beta)) = 0,  J = lambda_1 l^2
+// (the virial stress F l / J of a fibre of length l along its axis, and Eq. 3 times J).
+TEST(PeriodicRve, AOneNodeCellMeetsItsClosedForm) {
+  const Network one = parse_network("one", "# fibnet network 1\n# period = 1 1 1\n# nodes = 1\n0 0 0 0 0\n# fibres = 3\n"
+                                           "0 0 0 1 0 0\n1 0 0 0 1 0\n2 0 0 0 0 1\n# end\n").net;
+  const FibreLaw law{3.8};
+  for (double G : {0.0, 0.67, 4.4}) {
+    const MatrixLaw m(G, 0.1);
+    const Rve rve(one, law, m);
+    const NewtonResult r = solve(rve, 1.1, tight());
+    ASSERT_TRUE(r.converged()) << "G " << G << ": " << r.reason;
+    const Eigen::Vector3d l = rve.stretches(r.q, 1.1);
+    EXPECT_EQ(l[1], l[2]);
+    auto f = [&](double x) { return law.force(x) * x + G * (x * x - std::pow(1.1 * x * x, -2 * m.beta)); };
+    double lo = 0.5, hi = 1.5;  // bisection on the closed form
+    for (int k = 0; k < 200 && hi - lo > 1e-15; ++k) (f(0.5 * (lo + hi)) > 0 ? hi : lo) = 0.5 * (lo + hi);
+    EXPECT_NEAR(l[1], 0.5 * (lo + hi), 1e-12) << "G " << G;
+  }
 }
 
 TEST(PeriodicGuards, AStretchThatNothingHoldsIsUndetermined) {

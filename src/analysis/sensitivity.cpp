@@ -13,6 +13,8 @@ std::vector<Reading> read_readings(const std::string& path) {
   std::vector<std::string> t;
   while (in.next(t)) {
     if (t.size() != 7) in.fail("expected 'name E_f_Pa B fibre_radius_nm side_um G_LoAg_Pa G_HiAg_Pa'");
+    for (const auto& r : out)
+      if (r.name == t[0]) in.fail("reading '" + t[0] + "' given twice");
     out.push_back({t[0], in.to_double(t[1], "E_f_Pa"), in.to_double(t[2], "B"), in.to_double(t[3], "fibre_radius_nm"), in.to_double(t[4], "side_um"),
                    in.to_double(t[5], "G_LoAg_Pa"), in.to_double(t[6], "G_HiAg_Pa")});
   }

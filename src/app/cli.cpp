@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cstdlib>
+#include <cstring>
 #include <cmath>
 #include <filesystem>
 #include <iostream>
@@ -26,7 +27,9 @@ int Tool::main(int argc, char** argv, const std::function<void(const po::variabl
   try {
     po::variables_map vm;
     try {
-      po::store(po::command_line_parser(argc, argv).options(options).positional(positional).run(), vm);
+      // No guessing: an option is its whole name (Boost's default takes --point for --points).
+      const int style = po::command_line_style::default_style & ~po::command_line_style::allow_guessing;
+      po::store(po::command_line_parser(argc, argv).options(options).positional(positional).style(style).run(), vm);
       // The text asked for, or exit 1 if it could not be written (as coreutils do: > /dev/full).
       auto printed = [&] {
         std::cout.flush();
@@ -221,6 +224,24 @@ void check_run_files(const std::vector<RunFile>& inputs, const std::vector<RunFi
       throw InputError("--" + o.option + ": " + e.what());
     }
   }
+}
+
+void refuse_repeated_inputs(const std::string& option, const std::vector<std::string>& paths) {
+  std::map<std::string, std::string> seen;  // sha256 -> the first path
+  for (const auto& p : paths) {
+    if (p == "-") continue;  // (standard input: read once)
+    if (const auto [it, fresh] = seen.emplace(sha256_input(p), p); !fresh)
+      throw InputError("--" + option + ": '" + p + "' is the same input as '" + it->second + "' (the same bytes): each input once");
+  }
+}
+
+void write_standard_output(const std::string& text) {
+  const bool written = std::fwrite(text.data(), 1, text.size(), stdout) == text.size();
+  const bool flushed = std::fflush(stdout) == 0;
+  const bool clean = !std::ferror(stdout);
+  const int saved = errno;
+  const bool closed = std::fclose(stdout) == 0;  // (nothing is written after the output)
+  if (!(written && flushed && clean && closed)) throw InputError(std::string("standard output: write error: ") + std::strerror(errno ? errno : saved));
 }
 
 void add_parameters(po::options_description& o, const std::vector<std::string>& names) {

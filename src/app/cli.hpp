@@ -79,4 +79,13 @@ bool valid_label(const std::string& s);
 // Throws InputError naming the option (exit 2).
 void check_run_files(const std::vector<RunFile>& inputs, const std::vector<RunFile>& outputs);
 
+// The same input given twice (by another path, a link, or a copy: the same bytes) would count
+// twice in what a summary or a report makes of its inputs. By their hashes (sha256_input: of the
+// bytes parsed where they were read, else of the file); throws InputError naming both.
+void refuse_repeated_inputs(const std::string& option, const std::vector<std::string>& paths);
+
+// Text to standard output, every write, the flush and the close checked (a long text to
+// /dev/full fails at a write, not at the flush); throws InputError if any fails.
+void write_standard_output(const std::string& text);
+
 }  // namespace fibnet

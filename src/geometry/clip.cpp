@@ -270,10 +270,11 @@ double stretch_for_alignment(const Network& raw, double target, double merge_tol
 Network prestretch_periodic(const Network& raw, double p, ClipReport* report) {
   if (!raw.periodic) throw InputError("prestretch_periodic: the network is not periodic");
   const Eigen::Vector3d box = Eigen::Vector3d(p, 1, 1).cwiseProduct(raw.period);
-  if ((box - Eigen::Vector3d::Ones()).cwiseAbs().maxCoeff() > 1e-9)
-    throw InputError("prestretch " + std::to_string(p) + " maps the periodic box " + std::to_string(raw.period[0]) + " x " + std::to_string(raw.period[1]) + " x " +
-                     std::to_string(raw.period[2]) + " to " + std::to_string(box[0]) + " x " + std::to_string(box[1]) + " x " + std::to_string(box[2]) +
-                     ", not the unit RVE (generate it with fn-generate --periodic " + std::to_string(p) + ")");
+  constexpr double kBoxTol = 1e-9;  // of a side: what the refusal below prints decides it, to round-trip precision
+  auto sides = [](const Eigen::Vector3d& v) { return shortest(v[0]) + " x " + shortest(v[1]) + " x " + shortest(v[2]); };
+  if (const double off = (box - Eigen::Vector3d::Ones()).cwiseAbs().maxCoeff(); off > kBoxTol)
+    throw InputError("prestretch " + shortest(p) + " maps the periodic box " + sides(raw.period) + " to " + sides(box) + ", not the unit RVE (a side off by " +
+                     shortest(off) + ", more than " + shortest(kBoxTol) + "; generate it with fn-generate --periodic " + shortest(p) + ")");
   Network rve = raw;
   rve.period = Eigen::Vector3d::Ones();
   for (auto& x : rve.X) x[0] = std::clamp(p * x[0], -0.5, 0.5);  // (p x in [-1/2, 1/2) but for rounding)

@@ -10,6 +10,7 @@
 #include <set>
 
 #include "error.hpp"
+#include "format.hpp"
 
 extern "C" {
 #include <libqhull_r/qhull_ra.h>
@@ -222,8 +223,8 @@ Voronoi periodic_voronoi(const Points& seeds, const Eigen::Vector3d& box) {
       return v;
     } catch (const TooFewImages&) {
     }
-  throw InputError("periodic voronoi: " + std::to_string(n) + " seed points are too few for the box " + std::to_string(box[0]) + " x " +
-                   std::to_string(box[1]) + " x " + std::to_string(box[2]) + ": their images within three boxes do not decide every cell");
+  throw InputError("periodic voronoi: " + std::to_string(n) + " seed points are too few for the box " + shortest(box[0]) + " x " + shortest(box[1]) +
+                   " x " + shortest(box[2]) + ": their images within three boxes do not decide every cell");
 }
 
 const char* qhull_version() { return qh_version; }

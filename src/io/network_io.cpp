@@ -84,10 +84,13 @@ NetworkFile network_from(LineReader& in, const std::string& path) {
   // A periodic network names its box before the nodes (the header's leading block).
   if (auto it = in.header().find("period"); it != in.header().end()) {
     const auto v = split(it->second);
-    if (v.size() != 3) in.fail("'# period = " + it->second + "' needs 3 box sides");
+    const int at = in.header_line("period");  // (the nodes' count is read: report the period's own line)
+    if (v.size() != 3) in.fail_at(at, "'# period = " + it->second + "' needs 3 box sides");
     for (int k = 0; k < 3; ++k) {
-      net.period[k] = in.to_double(v[k], "period");
-      if (!(net.period[k] > 0)) in.fail("'# period = " + it->second + "': a box side must be positive");
+      double x;
+      if (const std::string why = parse_decimal(v[k], x); !why.empty()) in.fail_at(at, "period " + why + ": '" + v[k] + "'");
+      if (!(x > 0)) in.fail_at(at, "'# period = " + it->second + "': a box side must be positive");
+      net.period[k] = x;
     }
     net.periodic = true;
   }
@@ -111,7 +114,6 @@ NetworkFile network_from(LineReader& in, const std::string& path) {
     if (in.to_long(t[0], "fibre id") != i) in.fail("fibre id " + t[0] + " out of order (expected " + std::to_string(i) + ")");
     long a = in.to_long(t[1], "node a"), b = in.to_long(t[2], "node b");
     if (a < 0 || a >= n || b < 0 || b >= n) in.fail("fibre names a node that does not exist (" + t[1] + ", " + t[2] + "; there are " + std::to_string(n) + ")");
-    if (a == b) in.fail("fibre joins node " + t[1] + " to itself");
     Shift S = Shift::Zero();
     if (net.periodic)
       for (int k = 0; k < 3; ++k) {
@@ -119,8 +121,12 @@ NetworkFile network_from(LineReader& in, const std::string& path) {
         if (v < -1 || v > 1) in.fail("fibre shift " + t[3 + k] + " is not -1, 0 or 1 (a fibre crosses at most one face of its box per axis)");
         S[k] = static_cast<int>(v);
       }
-    // One fibre per pair of nodes and shift, whichever way round it is written.
-    const Shift key = a < b ? S : Shift(-S);
+    // A periodic fibre may join a node to its own image (a one-seed tessellation's, a period long).
+    if (a == b && S.isZero()) in.fail("fibre joins node " + t[1] + " to itself" + (net.periodic ? " (shift 0 0 0)" : ""));
+    // One fibre per pair of nodes and shift, whichever way round it is written (a node to its
+    // own image: S and -S are the same fibre).
+    Shift key = a < b ? S : Shift(-S);
+    if (a == b && std::lexicographical_compare(S.data(), S.data() + 3, key.data(), key.data() + 3)) key = S;
     if (!seen.insert({std::min(a, b), std::max(a, b), key[0], key[1], key[2]}).second) in.fail("duplicate fibre between nodes " + t[1] + " and " + t[2]);
     net.fibres.push_back({static_cast<int>(a), static_cast<int>(b)});
     if (net.periodic) net.shift.push_back(S);
@@ -167,8 +173,9 @@ void validate_rve(const Network& net, const std::string& source, const std::vect
     // network one piece (a part that is not moves rigidly against the rest: the translation
     // that fixing one node removes is the whole network's only).
     if ((net.period - Eigen::Vector3d::Ones()).cwiseAbs().maxCoeff() > kFaceTol)
-      throw InputError(source + ": periodic network of period " + std::to_string(net.period[0]) + " x " + std::to_string(net.period[1]) + " x " +
-                       std::to_string(net.period[2]) + ", not the unit RVE (a raw network: fn-prestretch maps it to the RVE)");
+      throw InputError(source + ": periodic network of period " + shortest(net.period[0]) + " x " + shortest(net.period[1]) + " x " +
+                       shortest(net.period[2]) + ", not the unit RVE (a side off by " + shortest((net.period - Eigen::Vector3d::Ones()).cwiseAbs().maxCoeff()) +
+                       ", more than " + shortest(kFaceTol) + "; a raw network: fn-prestretch maps it to the RVE)");
     for (int i = 0; i < net.nodes(); ++i) {
       if (net.X[i].cwiseAbs().maxCoeff() > 0.5 + kFaceTol)
         throw InputError(where(node_line, i) + "node " + std::to_string(i) + " lies outside the periodic box [-0.5, 0.5]^3");

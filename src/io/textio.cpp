@@ -325,7 +325,12 @@ bool LineReader::raw(std::string& line) {
   // The header is the leading block of '#' lines: a "# key = value" comment further down (in a
   // data block, after the counts) is not metadata and overrides none.
   std::string k, v;
-  if (in_header_ && parse_header_item(line, k, v)) header_[k] = v;
+  if (in_header_ && parse_header_item(line, k, v)) {
+    // A key names one value: given twice, which one the file means is not known.
+    if (auto it = header_line_.find(k); it != header_line_.end())
+      fail_at(line_no_, "'" + k + "' is given twice in the header (first at line " + std::to_string(it->second) + ")");
+    header_[k] = v, header_line_[k] = line_no_;
+  }
   else if (in_header_ && !line.empty() && line[0] != '#' && line.find_first_not_of(" \t") != std::string::npos) in_header_ = false;
   return true;
 }
@@ -343,6 +348,11 @@ bool LineReader::next(std::vector<std::string>& tokens) {
 }
 
 void LineReader::fail(const std::string& what) const { fail_at(line_no_, what); }
+
+int LineReader::header_line(const std::string& key) const {
+  const auto it = header_line_.find(key);
+  return it == header_line_.end() ? 0 : it->second;
+}
 
 void LineReader::fail_at(int line, const std::string& what) const {
   throw InputError(path_ + ":" + std::to_string(line) + ": " + message_text(what));

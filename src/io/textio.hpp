@@ -122,7 +122,9 @@ class LineReader {
   // of '#' lines (not those further down: a comment in a data block is no metadata).
   bool raw(std::string& line);
 
+  // (a key given twice in the header is refused, at its second line)
   const std::map<std::string, std::string>& header() const { return header_; }
+  int header_line(const std::string& key) const;  // the line of a header key; 0 if it has none
   int line_number() const { return line_no_; }
   const std::string& path() const { return path_; }
   const Limits& limits() const { return limits_; }
@@ -145,6 +147,7 @@ class LineReader {
   bool end_ = false;
   int line_no_ = 0;
   std::map<std::string, std::string> header_;
+  std::map<std::string, int> header_line_;
   bool in_header_ = true;  // still in the leading block of '#' lines
   struct Hash;
   std::unique_ptr<Hash> hash_;

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
+#include <set>
 
 #include "config.hpp"
 #include "error.hpp"
@@ -50,13 +52,17 @@ std::vector<Group> read_groups(const std::string& path) {
 namespace {
 // The rows of a whitespace table (data/groups.txt ...), each of at least `columns` tokens, every
 // token of `numeric` a number; the tokens as written.
+// A row's first token names it (a seed, a group, a reading): given twice, refused (file:line).
 std::vector<std::vector<std::string>> rows_of(const std::string& path, size_t columns, const std::vector<size_t>& numeric, const char* expected) {
   LineReader in(path);
   std::vector<std::vector<std::string>> rows;
+  std::map<std::string, int> first;  // name -> line
   std::vector<std::string> t;
   while (in.next(t)) {
     if (t.size() < columns) in.fail(std::string("expected '") + expected + "'");
     for (size_t k : numeric) in.to_double(t[k], expected);
+    if (const auto [it, fresh] = first.emplace(t[0], in.line_number()); !fresh)
+      in.fail("'" + t[0] + "' given twice (first on line " + std::to_string(it->second) + ")");
     rows.push_back(t);
   }
   if (rows.empty()) throw InputError(path + ": no rows");
@@ -81,8 +87,12 @@ std::string make_definitions(const DataFiles& f) {
   def("data.groups", groups);
   const Config sweep = read_config(f.sweep);
   for (const auto& e : sweep.entries) {
-    for (const auto& w : split(e.value))
-      if (double x; !parse_decimal(w, x).empty()) sweep.fail(e, e.name + ": '" + w + "' is not a number");
+    std::set<double> values;  // a value twice would be the same runs twice
+    for (const auto& w : split(e.value)) {
+      double x;
+      if (!parse_decimal(w, x).empty()) sweep.fail(e, e.name + ": '" + w + "' is not a number");
+      if (!values.insert(x).second) sweep.fail(e, e.name + ": '" + w + "' given twice");
+    }
     def("data.sweep_" + e.name, e.value);
   }
   const Config paper = read_config(f.paper);

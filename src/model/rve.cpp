@@ -16,7 +16,7 @@ Rve::Rve(const Network& net, const FibreLaw& fibre, const MatrixLaw& matrix, int
   for (int i = 0; i < net.nodes(); ++i) pinned_[i] = net.boundary(i) || (net.periodic && i == 0);
   terms_ = net.periodic ? 8 : 6;
   for (int f = 0; f < net.size() && net.periodic; ++f)
-    if (net.fibres[f].a == 0 || net.fibres[f].b == 0) node0_fibres_.push_back(f);
+    if ((net.fibres[f].a == 0) != (net.fibres[f].b == 0)) node0_fibres_.push_back(f);  // (node 0 to its own image: no net force)
   int interior = 0;
   for (int i = 0; i < net.nodes(); ++i) {
     if (!pinned_[i]) {
@@ -234,12 +234,13 @@ double Rve::energy_change(const Eigen::VectorXd& q, const Eigen::VectorXd& q2, d
   return dE;
 }
 
-double Rve::residual(const Eigen::VectorXd& q, double l1, const Eigen::VectorXd& grad) const {
-  double r = n_ > 2 ? grad.head(n_ - 2).cwiseAbs().maxCoeff() : 0.0;
+Rve::Residual Rve::residual(const Eigen::VectorXd& q, double l1, const Eigen::VectorXd& grad) const {
+  Residual r;
+  r.force = n_ > 2 ? grad.head(n_ - 2).cwiseAbs().maxCoeff() : 0.0;
   const Eigen::Vector3d l = stretches(q, l1);
   const double J = l.prod();
-  r = std::max(r, std::abs(grad[n_ - 2] * l[free_axis(0)] / J));  // |sigma^tot_22|
-  r = std::max(r, std::abs(grad[n_ - 1] * l[free_axis(1)] / J));  // |sigma^tot_33|
+  r.stress = std::max(std::abs(grad[n_ - 2] * l[free_axis(0)] / J),   // |sigma^tot_22|
+                      std::abs(grad[n_ - 1] * l[free_axis(1)] / J));  // |sigma^tot_33|
   // A periodic network's pinned node 0: its force is minus the others' sum, which the free
   // nodes' residuals alone bound only N times over; it is checked as theirs are.
   if (net_.periodic) {
@@ -252,7 +253,7 @@ double Rve::residual(const Eigen::VectorXd& q, double l1, const Eigen::VectorXd&
       const double len = d.norm();
       f0 += (fb.a == 0 ? -1.0 : 1.0) * fibre_.force(len / l0_[f]) * d / len;  // dU/dx_0
     }
-    r = std::max(r, f0.cwiseAbs().maxCoeff());
+    r.force = std::max(r.force, f0.cwiseAbs().maxCoeff());
   }
   return r;
 }
@@ -265,6 +266,7 @@ Rve::ResidualScale Rve::residual_scale(const Eigen::VectorXd& q, double l1) cons
   // over the boundary fibres in the lateral stresses (lever arm |X| <= 1/2, times lambda / J).
   std::vector<double> node(net_.nodes(), 0.0);
   double lateral = 0, crossing = 0, pull = 0;  // pull: dE/dlambda_1 at fixed q
+  Eigen::Vector3d pulls = Eigen::Vector3d::Zero();  // the fibres' dE/dlambda_k at fixed q, per axis k
   ResidualScale r;
   for (int f = 0; f < net_.size(); ++f) {
     const int ia = net_.fibres[f].a, ib = net_.fibres[f].b;
@@ -281,10 +283,12 @@ Rve::ResidualScale Rve::residual_scale(const Eigen::VectorXd& q, double l1) cons
     r.energy_noise += F * xab;
     // dU/dx_b = F n = -dU/dx_a; a pinned node's loaded coordinate is lambda_1 X, and a periodic
     // fibre's crossing adds lambda_1 S_1.
-    const double axial = signed_force * d[axis_] / length;
-    const double arm = (pinned_[ib] ? net_.X[ib][axis_] : 0.0) - (pinned_[ia] ? net_.X[ia][axis_] : 0.0) + (crosses ? net_.shift[f][axis_] * net_.period[axis_] : 0);
-    pull += arm * axial;
+    for (int k = 0; k < 3; ++k) {
+      const double arm = (pinned_[ib] ? net_.X[ib][k] : 0.0) - (pinned_[ia] ? net_.X[ia][k] : 0.0) + (crosses ? net_.shift[f][k] * net_.period[k] : 0);
+      pulls[k] += arm * signed_force * d[k] / length;
+    }
   }
+  pull = pulls[axis_];
   double worst = 0;
   for (int i = 0; i < net_.nodes(); ++i)
     if (!pinned_[i]) worst = std::max(worst, node[i]);
@@ -293,6 +297,11 @@ Rve::ResidualScale Rve::residual_scale(const Eigen::VectorXd& q, double l1) cons
   const double psi = matrix_.energy(l);
   r.energy_noise = 2 * eps * r.energy_noise + 4 * eps * (std::isfinite(psi) ? std::abs(psi) : 0.0);
   r.load = std::abs(l1 / l.prod() * (pull + matrix_.gradient(l)[axis_]));
+  // What the free faces balance: the network's lateral stresses, (lambda_k / J) dE_fibres/dlambda_k,
+  // and the matrix's, Eq. 3 (at equilibrium equal and opposite).
+  const Eigen::Vector3d nfm = matrix_.cauchy(l);
+  for (int k : {free_axis(0), free_axis(1)})
+    r.lateral_stress = std::max({r.lateral_stress, std::abs(l[k] / l.prod() * pulls[k]), std::abs(nfm[k])});
   return r;
 }
 

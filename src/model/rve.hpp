@@ -24,6 +24,7 @@
 #pragma once
 #include <Eigen/Core>
 #include <Eigen/SparseCore>
+#include <algorithm>
 #include <array>
 #include <string>
 #include <vector>
@@ -87,10 +88,15 @@ class Rve {
   // (lambda_2, lambda_3). +inf if q' is inadmissible.
   double energy_change(const Eigen::VectorXd& q, const Eigen::VectorXd& q2, double l1) const;
 
-  // The equilibrium residual in natural units: the largest interior force component (of a
-  // periodic network, every node's, the pinned one's too) and the lateral stresses
-  // |sigma^tot_22|, |sigma^tot_33|.
-  double residual(const Eigen::VectorXd& q, double l1, const Eigen::VectorXd& grad) const;
+  // The equilibrium residual in natural units, in its two parts, each judged against what it
+  // balances (newton.hpp): the largest interior force component (of a periodic network, every
+  // node's, the pinned one's too), and the larger lateral stress |sigma^tot_22|, |sigma^tot_33|
+  // (the free faces).
+  struct Residual {
+    double force = 0, stress = 0;
+    double max() const { return std::max(force, stress); }
+  };
+  Residual residual(const Eigen::VectorXd& q, double l1, const Eigen::VectorXd& grad) const;
 
   // What residual() can resolve at q. A node's position is known only to eps |x|, so a fibre
   // a-b of rest length l0 and stiffness k = F'(lambda) / l0 carries a force error of up to
@@ -107,9 +113,12 @@ class Rve {
   // And the load: |sigma^tot| along the loaded axis, the stress the applied stretch produces
   // at q, = (lambda_1 / J) |dE/dlambda_1| (the derivative at fixed q: the boundary nodes' pull
   // on the loaded faces, and the matrix's), against which the solver judges the residual at
-  // small strains (newton.hpp).
+  // small strains (newton.hpp). And the lateral stresses that the free faces balance: the
+  // larger, over the free axes, of the network's |sigma^col_kk| and the matrix's |sigma^nfm_kk|
+  // (equal at equilibrium), the scale of the residual's stress part whatever the fibres carry
+  // along the loaded axis.
   struct ResidualScale {
-    double max_force = 0, floor = 0, energy_noise = 0, load = 0;
+    double max_force = 0, floor = 0, energy_noise = 0, load = 0, lateral_stress = 0;
   };
   ResidualScale residual_scale(const Eigen::VectorXd& q, double l1) const;
 

@@ -40,11 +40,23 @@ double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::
 Inertia certify(Factorisation& f, const SparseMatrix& H, const std::vector<int>& diag_slots, const SolverConstants& c, const Eigen::VectorXd* g = nullptr) {
   Inertia in;
   const Eigen::Index n = H.rows();
+  // D_i = |H_ii|, floored at diagonal_floor of the largest entry of row i (a diagonal that is
+  // zero to the rounding of its row), and a zero row at diagonal_floor of the largest diagonal.
+  // Per row, because the stiffnesses span as many decades as the fibres' forces do: at
+  // lambda_1 = 10 a fibre's stiffness reaches 1e82 E_f A, and a floor relative to it would make
+  // the matrix's lateral stiffness (~G) look like a zero row, a free stretch.
+  Eigen::VectorXd row = Eigen::VectorXd::Zero(n);
+  for (Eigen::Index j = 0; j < n; ++j)
+    for (SparseMatrix::InnerIterator it(H, j); it; ++it)
+      row[it.row()] = std::max(row[it.row()], std::abs(it.value())), row[j] = std::max(row[j], std::abs(it.value()));
   double big = 0;
   for (int k : diag_slots) big = std::max(big, std::abs(H.valuePtr()[k]));
   const double d0 = big > 0 ? c.diagonal_floor * big : 1;  // (H = 0: any scale will do)
   Eigen::VectorXd D(n);
-  for (Eigen::Index i = 0; i < n; ++i) D[i] = std::max(std::abs(H.valuePtr()[diag_slots[i]]), d0);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    D[i] = std::max(std::abs(H.valuePtr()[diag_slots[i]]), c.diagonal_floor * row[i]);
+    if (!(D[i] > 0)) D[i] = d0;
+  }
   in.shift = c.certificate_shift;
   auto shifted = [&](double sigma) {
     SparseMatrix A = H;
@@ -119,7 +131,8 @@ class Iteration {
     int stalled = 0;  // unresolved states since u last fell
     for (int it = 0;; ++it) {
       if (!std::isfinite(E)) return why = "non-finite energy", Status::kNonFinite;
-      res_.residual = rve_.residual(q, l1, g_);
+      residual_ = rve_.residual(q, l1, g_);
+      res_.residual = residual_.max(), res_.residual_force = residual_.force, res_.residual_stress = residual_.stress;
       bool unresolved = false;
       if (converged(q, l1)) {
         // Converged: certify, and leave a saddle if it is one. Where the floor is the bound,
@@ -132,7 +145,9 @@ class Iteration {
         const Eigen::Vector3d l = rve_.stretches(q, l1);
         const double strain = std::abs(l1 - 1), u = res_.inertia.correction;
         const double scale = std::min({strain, l[rve_.free_axis(0)], l[rve_.free_axis(1)]});
-        unresolved = res_.inertia.negative == 0 && floor_binds_ && u > c_.resolution * scale;
+        // Judged at every convergence, not only where the floor binds: a residual below its
+        // bound says little where the lateral stretches are soft against the forces it weighs.
+        unresolved = res_.inertia.negative == 0 && u > c_.resolution * scale;
         if (unresolved) {
           // Newton's steps shrink u until rounding dominates, where it only fluctuates: a few
           // states without a new least u are at that limit.
@@ -158,7 +173,11 @@ class Iteration {
       ++res_.iterations;
       std::string failed;
       const Status s = step(q, l1, E, it, failed);  // trial_: the accepted step
-      if (s != Status::kConverged) return unresolved ? Status::kUnresolved : (why = failed, s);
+      if (s != Status::kConverged && unresolved) {
+        why += " (no step reduces that uncertainty: " + failed + ")";
+        return Status::kUnresolved;
+      }
+      if (s != Status::kConverged) return why = failed, s;
       q = trial_;
       E = assemble(q, l1);
       const Eigen::Vector3d l = rve_.stretches(q, l1);
@@ -187,8 +206,8 @@ class Iteration {
       const double gd = g_.dot(d_);
       const Trial t = judge(q, l1, E, gd);
       if (opt_.verbose)
-        std::fprintf(stderr, "newton: lambda1 %.6f it %3d E %.17g residual %.3e (bound %.3e) mu %.1e rho %.3g%s\n", l1, it, E,
-                     res_.residual, res_.tolerance, mu_, t.rho, t.accept ? "" : " (rejected)");
+        std::fprintf(stderr, "newton: lambda1 %.6f it %3d E %.17g force %.3e (bound %.3e) stress %.3e (bound %.3e) mu %.1e rho %.3g%s\n", l1,
+                     it, E, residual_.force, res_.bound_force, residual_.stress, res_.bound_stress, mu_, t.rho, t.accept ? "" : " (rejected)");
       bool accept = t.accept;
       if (!accept && (accept = shorten(q, l1, gd, std::isfinite(t.dE)))) mu_ = std::max(c_.grow * mu_, c_.mu_min);
       if (!accept) {
@@ -216,7 +235,7 @@ class Iteration {
     bool accept = std::isfinite(dE) && rho >= c_.eta;
     if (!accept && std::isfinite(dE) && dE <= std::max(c_.noise * std::abs(E), energy_noise_)) {
       rve_.evaluate(trial_, l1, &gt_, nullptr);
-      accept = rve_.residual(trial_, l1, gt_) < res_.residual;
+      accept = relative(rve_.residual(trial_, l1, gt_)) < relative(residual_);
     }
     return {dE, rho, accept};
   }
@@ -246,24 +265,32 @@ class Iteration {
     mu_not_pd_ = mu_not_pd_ / 2 < c_.mu_min ? 0 : mu_not_pd_ / 2;
   }
 
-  // The residual bound (newton.hpp): tol times the larger of the largest fibre force and the
-  // load's stress, the latter counted up to E_f A, and never below what the residual resolves
-  // (Rve::residual_scale). floor_binds_: the floor, not tol, is the bound.
-  // The residual against tol times the load's scale, never below what it resolves at all (its
-  // rounding floor: Rve::residual_scale). One floor for both parts: a node's force imbalance at its
-  // floor reaches the boundary's forces through the fibres that carry it (a 1e-11 fibre in a chain
-  // to a face leaves the lateral stresses uncertain by its own floor).
+  // The residual's bounds (newton.hpp), one per part: the interior forces against tol times the
+  // larger of the largest fibre force and the load's stress (the latter counted up to E_f A);
+  // the lateral stresses against tol times the larger of the lateral stresses the faces
+  // balance (the network's and the matrix's) and the same load's scale, so that a face is free
+  // in stress units whatever the fibres carry along the loaded axis. Neither below what the
+  // residual resolves (its rounding floor, Rve::residual_scale). One floor for both parts: a
+  // node's force imbalance at its floor reaches the boundary's forces through the fibres that
+  // carry it (a 1e-11 fibre in a chain to a face leaves the lateral stresses uncertain by its
+  // own floor). floor_binds_: the floor, not tol, is a bound.
   bool converged(const Eigen::VectorXd& q, double l1) {
     const Rve::ResidualScale rs = rve_.residual_scale(q, l1);
     res_.floor = rs.floor;
     energy_noise_ = rs.energy_noise;
-    scale_ = std::max(rs.max_force, std::min(1.0, rs.load));
-    const double asked = opt_.tol * scale_;
-    floor_binds_ = rs.floor > asked;
-    res_.tolerance = std::max(asked, rs.floor);
-    return res_.residual < res_.tolerance;
+    const double load = std::min(1.0, rs.load);
+    asked_force_ = opt_.tol * std::max(rs.max_force, load);
+    asked_stress_ = opt_.tol * std::max(rs.lateral_stress, load);
+    floor_binds_ = rs.floor > std::min(asked_force_, asked_stress_);
+    res_.bound_force = std::max(asked_force_, rs.floor);
+    res_.bound_stress = std::max(asked_stress_, rs.floor);
+    return residual_.force < res_.bound_force && residual_.stress < res_.bound_stress;
   }
-
+  // The residual against its bounds, part by part (below 1: converged, to the residual).
+  double relative(const Rve::Residual& r) const {
+    constexpr double tiny = std::numeric_limits<double>::min();
+    return std::max(r.force / (res_.bound_force + tiny), r.stress / (res_.bound_stress + tiny));
+  }
 
   double assemble(const Eigen::VectorXd& q, double l1) {
     auto t = Clock::now();
@@ -309,7 +336,7 @@ class Iteration {
     // An inexact Newton step (a forcing term in Eisenstat and Walker's sense): far from the
     // equilibrium a step to a hundredth descends as an exact one does; near it the tolerance falls
     // with the residual (relative to the load's scale), so that the convergence stays quadratic.
-    const double eta = std::min(c_.reuse_forcing, res_.residual / scale_);
+    const double eta = std::min(c_.reuse_forcing, opt_.tol * relative(residual_));
     const KrylovResult k = preconditioned_cg(
         A_, g_, [this](const Eigen::VectorXd& r) { return factor_.solve(r); }, eta, c_.reuse_iterations, d_);
     res_.cg_iterations += k.iterations;
@@ -384,7 +411,8 @@ class Iteration {
   SparseMatrix H_, A_;
   Eigen::VectorXd g_, gt_, d_, trial_;
   double energy_noise_ = 0;  // what energy_change() resolves at the current state
-  double scale_ = 1;         // the residual's scale: its bound is tol times it (converged())
+  Rve::Residual residual_;   // at the current state
+  double asked_force_ = 1, asked_stress_ = 1;  // tol times each part's scale (converged())
   bool floor_binds_ = false;  // the residual's bound is its rounding floor, not tol (converged())
   double mu_not_pd_ = 0;  // the largest recent shift at which H + mu S was not positive definite
   double mu_ = 0;  // the shift, carried from step to step and across load steps
@@ -439,20 +467,24 @@ NewtonResult solve(const Rve& rve, double lambda1, const NewtonOptions& opt, con
   // By default lambda_1 = 1, the stress-free reference.
   Eigen::VectorXd q = from ? from->q : rve.affine_state(1, 1, 1);
   double at = from ? from->lambda1 : 1;
-  double step = (lambda1 - at) / std::max(opt.load_steps, 1);
+  // The load steps by index: step i of n ends at lambda_1 = start + (lambda1 - start) i / n, the
+  // last exactly at lambda1 (a sum of n steps would end a rounding short of it, and take that
+  // rounding as one more step); halving a step doubles both i and n.
+  const double first = at;
+  long long i = 0, n = std::max(opt.load_steps, 1);
   std::string why, why_halved;
   // The first shift: a warm start is near an equilibrium, where Newton's own step is the one.
   auto mu0 = [&] { return from && res.load_steps == 0 && res.halvings == 0 ? opt.c.mu_min : opt.c.mu0; };
   if (lambda1 == at) {
     res.status = newton.run(q, at, why, mu0());
   } else {
-    while (at != lambda1) {
-      double next = std::abs(lambda1 - at) <= std::abs(step) * (1 + 1e-12) ? lambda1 : at + step;
+    while (i < n) {
+      const double next = i + 1 == n ? lambda1 : first + (lambda1 - first) * static_cast<double>(i + 1) / static_cast<double>(n);
       Eigen::VectorXd trial = q;
       rve.rescale(trial, at, next);
       const Status s = newton.run(trial, next, why, mu0());
       if (s == Status::kConverged) {
-        q = trial, at = next;
+        q = trial, at = next, ++i;
         ++res.load_steps;
         continue;
       }
@@ -465,14 +497,14 @@ NewtonResult solve(const Rve& rve, double lambda1, const NewtonOptions& opt, con
       res.status = s;  // the last failure is the one reported
       if (s == Status::kUnresolved || ++res.halvings > opt.max_halvings) break;
       why_halved = why;
-      step *= 0.5;
+      i *= 2, n *= 2;
     }
-    if (at == lambda1) res.status = Status::kConverged;
+    if (i == n) res.status = Status::kConverged;
   }
   if (res.converged() && !res.inertia.determined(opt.c)) {
     res.status = Status::kUndetermined;
-    why = "lambda_2 or lambda_3 is undetermined: the lateral stiffness vanishes (scaled Schur complement " + fmt(res.inertia.lateral) +
-          ", proportional to the certificate's shift), so J and Poisson's ratio are not defined";
+    why = "lambda_2 or lambda_3 is undetermined: the lateral stiffness vanishes to the certificate's resolution (scaled Schur complement " +
+          fmt(res.inertia.lateral) + ", proportional to the certificate's shift), so J and Poisson's ratio are not defined";
     res.reason = why;
   } else if (!res.converged()) {
     res.reason = why + "; " + std::to_string(res.load_steps) + " load steps done, " +

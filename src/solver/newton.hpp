@@ -14,29 +14,34 @@
 // shortened, like one that does not descend. A failed load step is halved, and starts with mu
 // afresh.
 //
-// Convergence. The residual r (Rve::residual, natural units: the largest interior force and
-// the lateral stresses) must fall below
-//   bound = max(tol max(F_max, min(1, S)), floor),
+// Convergence. The residual (Rve::residual, natural units) has two parts, each with its bound:
+//   interior forces   r_f <= max(tol max(F_max, min(1, S)), floor),
+//   lateral stresses  r_s <= max(tol max(Sigma, min(1, S)), floor),
 // F_max the largest fibre force, S = |sigma^tot_11| the stress the applied stretch produces at
-// the state (the load; Rve::ResidualScale::load), floor what the residual resolves at all
-// (Rve::residual_scale: the rounding of the forces and of the matrix stress). Every force and
-// stress of the problem is of the load's size, and of the size of the strain h = lambda_1 - 1
-// when that is small (S ~ 30 h on the paper's networks): a bound absolute in the force unit
-// E_f A accepts the starting guess at h = 1e-8 (a lone fibre in the matrix). So tol is relative to the load's scale below
-// E_f A, and absolute in E_f A above it (at the paper's lambda_1 = 1.1, S = 4.1 to 13: min(1, S) = 1),
-// and relative to F_max above that (forces of hundreds, at large stretch and B, cannot balance
-// to 1e-10 absolute in double precision).
-// Where the floor is the bound (floor > tol max(F_max, min(1, S)): small strains, or a floor
-// raised by fibre lengths that span decades), r says little about the answer: the floor is
-// the worst case of rounding at the stiffest nodes, where it moves nothing, while the same
-// residual at a soft node leaves its position, and the lateral stretches, far from the
-// equilibrium. The answer is then judged itself: the lateral part of the Newton correction
+// the state (the load; Rve::ResidualScale::load), Sigma the larger lateral stress that a free
+// face balances (the network's |sigma^col_kk| or the matrix's |sigma^nfm_kk|), floor what the
+// residual resolves at all (Rve::residual_scale: the rounding of the forces and of the matrix
+// stress). Every force and stress of the problem is of the load's size, and of the size of the
+// strain h = lambda_1 - 1 when that is small (S ~ 30 h on the paper's networks): a bound
+// absolute in the force unit E_f A accepts the starting guess at h = 1e-8 (a lone fibre in the
+// matrix). So tol is relative to the load's scale below E_f A, absolute in E_f A above it (at
+// the paper's lambda_1 = 1.1, S = 4.1 to 13: min(1, S) = 1), and relative to the forces and
+// stresses each part balances above that (forces of hundreds, at large stretch and B, cannot
+// balance to 1e-10 absolute in double precision). The free faces are judged in stress units
+// apart: at lambda_1 = 4 a fibre along the loaded axis carries ~6e11 E_f A, and a bound
+// relative to it would accept the matrix's lateral stress of the starting guess (~0.05, 8 Pa)
+// as zero.
+// The answer is then judged itself: the lateral part of the Newton correction
 // (H + sigma D)^-1 g, from the certificate's factorisation, is how far lambda_2 and lambda_3 are
-// from equilibrium to first order, their uncertainty u. Converged if u <= resolution |h|;
-// else the iteration goes on, and if u stops falling (no new least u in unresolved_stall
-// states, or no step accepted) before it is that small (rounding, ~ eps |x| / l0 in a fibre of
-// rest length l0, outweighs the strain's forces), the solve ends "unresolved": the strain is
-// below what the tolerance resolves, and u / resolution is a strain that it resolves.
+// from equilibrium to first order, their uncertainty u. Converged if u <= resolution
+// min(|h|, lambda_2, lambda_3), else the iteration goes on. That matters most where the floor
+// is a bound (small strains, or a floor raised by fibre lengths that span decades): the floor
+// is the worst case of rounding at the stiffest nodes, where it moves nothing, while the same
+// residual at a soft node leaves its position, and the lateral stretches, far from the
+// equilibrium. If u stops falling (no new least u in unresolved_stall states, or no step
+// accepted) before it is that small (rounding, ~ eps |x| / l0 in a fibre of rest length l0,
+// outweighs the strain's forces), the solve ends "unresolved": the strain is below what the
+// tolerance resolves, and u / resolution is a strain that it resolves.
 // The certificate (Inertia, below) says whether the equilibrium is stable. A converged saddle
 // is left along its direction of negative curvature and the iteration goes on; a saddle is
 // never reported as an equilibrium.
@@ -94,7 +99,7 @@ struct SolverConstants {
   double reuse_shift = 2;  // a kept factor of H + mu S serves shifts down to mu / reuse_shift (newton.cpp)
   // The certificate (Inertia, below).
   double certificate_shift = 1e-9;   // sigma, in units of the Jacobi-scaled Hessian
-  double diagonal_floor = 1e-12;     // d0 / max |H_ii|: where a diagonal entry is zero
+  double diagonal_floor = 1e-12;     // of its row's largest entry: where a diagonal entry is zero
   int inverse_iterations = 12;       // for the estimate of lambda_min(Hs)
   double determined_lateral = 1e-4;  // a scaled lateral stiffness above it needs no second shift
   double second_shift = 100;         // the second shift, in units of sigma
@@ -143,8 +148,9 @@ const char* status_name(Status s);
 // The stability certificate, in the units of the problem itself. Fibre rest lengths span
 // decades (7.5e4 on the paper's networks, more at scale), so H's diagonal does too, and a shift
 // relative to its largest entry proves nothing about the soft degrees of freedom. The test is
-// therefore made on the Jacobi-scaled Hessian  Hs = D^-1/2 H D^-1/2,  D = diag(max(|H_ii|, d0)),
-// d0 = 1e-12 max|H_ii| (a zero diagonal stays a zero row, as it is in a PSD matrix):
+// therefore made on the Jacobi-scaled Hessian  Hs = D^-1/2 H D^-1/2,  D = diag(max(|H_ii|, d_i)),
+// d_i = 1e-12 max_j |H_ij| (a diagonal zero to its row's rounding), and 1e-12 max|H_ii| for a
+// row of zeros (which stays a zero row, as it is in a PSD matrix):
 //   LDL^T of H + sigma D with every pivot positive  <=>  Hs + sigma I positive definite
 //   <=>  x^T H x > -sigma x^T D x for every x,
 // i.e. no direction has negative curvature beyond sigma = 1e-9 of its own stiffness. A
@@ -182,8 +188,10 @@ struct NewtonResult {
   int factorisations = 0;   // of H + mu S (Newton steps, retries and the certificate's) ...
   int not_positive_definite = 0;  // ... of which found not positive definite (a retry with a larger shift),
   int not_positive_definite_runs = 0;  // ... in this many runs of consecutive failures (see Iteration::factorise)
-  double residual = 0, energy = 0;
-  double tolerance = 0;     // the residual bound that was met: max(tol max(1, |F|), floor)
+  double residual = 0, energy = 0;  // the residual's larger part (Rve::Residual) ...
+  double residual_force = 0, residual_stress = 0;  // ... and each part
+  double bound_force = 0;   // the bounds its parts met: max(tol max(F_max, min(1, S)), floor) ...
+  double bound_stress = 0;  // ... and max(tol max(Sigma_lat, min(1, S)), floor) (above)
   double floor = 0;         // the residual's rounding floor at the solution
   Inertia inertia;
   double seconds = 0, seconds_assembly = 0, seconds_factorisation = 0;  // (PCG: time in CG)

@@ -39,7 +39,7 @@ for f in rve-size-periodic boundaries; do [ -s "$R/figures/$f.png" ] && [ -s "$R
 # What has no periodic form is refused, with one line.
 raw=$R/raw/s1_d120_p2.5_bcper.net
 expect 2 "tessellated for its prestretch: give --stretch P" -- "$BIN/fn-prestretch" --input "$raw" --omega11 0.6 --output x.net
-expect 2 "maps the periodic box 0.4.* not the unit RVE \(generate it with fn-generate --periodic 2" -- "$BIN/fn-prestretch" --input "$raw" --stretch 2 --output x.net
+expect 2 "maps the periodic box 0.4 x 1 x 1 to 0.8 x 1 x 1, not the unit RVE \(a side off by 0.19999999999999996, more than 1e-09; generate it with fn-generate --periodic 2\)" -- "$BIN/fn-prestretch" --input "$raw" --stretch 2 --output x.net
 expect 2 "periodic network of period 0.4.*, not the unit RVE" -- "$BIN/fn-solve" --network "$raw" --output x.sol
 expect 2 "seed points are too few for the box" -- "$BIN/fn-generate" --seed 1 --density 500 --periodic 100 --points x.pts --output x.net
 [ ! -e x.net ] && [ ! -e x.sol ] && [ ! -e x.pts ] && pass || fail "a refused run left an output"

@@ -21,7 +21,7 @@ for t in calibrate strain-path minima sensitivity rve-size periodic accuracy sta
   make -n -C "$ROOT" "${reduced[@]}" $t >"$W/n.log" 2>&1 || { echo "FAIL: make -n $t after make all:"; tail -n 3 "$W/n.log"; status=1; }
 done
 make -n -C "$ROOT" "${reduced[@]}" rve-size BC=neither >"$W/n.log" 2>&1 && { echo "FAIL: make rve-size BC=neither was not refused"; status=1; }
-grep -q "BC must be affine or periodic, not 'neither'" "$W/n.log" || { echo "FAIL: make rve-size BC=neither: $(tail -n 1 "$W/n.log")"; status=1; }
+grep -q "BC='neither': one of: affine periodic" "$W/n.log" || { echo "FAIL: make rve-size BC=neither: $(tail -n 1 "$W/n.log")"; status=1; }
 make -s -C "$ROOT" "${reduced[@]}" -j2 minima >"$W/minima.log" 2>&1 || { echo "FAIL: make minima after make all:"; tail -n 5 "$W/minima.log"; status=1; }
 [ -s "$O/tables/minima.md" ] || { echo "FAIL: make minima made no table"; status=1; }
 help=$(make -s -C "$ROOT" help)

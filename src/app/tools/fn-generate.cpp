@@ -39,7 +39,10 @@ int main(int argc, char** argv) {
     hn.add("seed_points", std::to_string(p.size()));
     hn.add("voronoi_nodes", std::to_string(v.network.nodes()));
     hn.add("voronoi_fibres", std::to_string(v.network.size()));
-    // The two outputs stand or fall together.
+    // The two outputs stand or fall together, however the tool is stopped where it can be: the
+    // signals wait (a file-size limit then fails a write, EFBIG) until both are in place or
+    // neither is.
+    const DeferSignals defer;
     write_points(points, p, hp);
     try {
       write_network(output, v.network, hn);

@@ -317,6 +317,7 @@ int main(int argc, char** argv) {
     for (const char* opt : c.reads) inputs.push_back({opt, vm[opt].as<std::string>()});  // an output never overwrites one
     tool.check_files(inputs, output == "-" ? std::vector<RunFile>{} : std::vector<RunFile>{{"output", output}});
 
+    if (arity(c) == SIZE_MAX) refuse_repeated_inputs("inputs", in);
     const Made made = c.make(Run{in, vm});
     if (made.tables) {
       if (output == "-") throw InputError(cmd + ": writes a table file: give --output FILE");
@@ -329,11 +330,7 @@ int main(int argc, char** argv) {
       else write_tables(output, *made.tables, h);
       return;
     }
-    if (output == "-") {
-      std::fputs(made.text.c_str(), stdout);
-      if (std::fflush(stdout) != 0) throw InputError("standard output: write failed");
-      return;
-    }
+    if (output == "-") return write_standard_output(made.text);
     AtomicFile out(output);
     out.printf("%s", made.text.c_str());
     out.commit();

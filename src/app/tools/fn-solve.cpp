@@ -160,7 +160,10 @@ void add_progress(Solution& s, const NewtonResult& r) {
   s.add("halvings", r.halvings);
   s.add("escapes", r.escapes);
   s.add("residual", r.residual);
-  s.add("residual_bound", r.tolerance);
+  s.add("residual_force", r.residual_force);
+  s.add("residual_force_bound", r.bound_force);
+  s.add("residual_stress", r.residual_stress);
+  s.add("residual_stress_bound", r.bound_stress);
 }
 
 Solution outcome_record(const NewtonResult& r, Status status, const std::string& reason) {

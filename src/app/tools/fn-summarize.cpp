@@ -56,6 +56,7 @@ int main(int argc, char** argv) {
       for (const auto& f : s.fields) row.push_back(f.second);
       t.rows.push_back(std::move(row));
     }
+    refuse_repeated_inputs("inputs", inputs);  // a copy of a run is the run again (its bytes, hashed as read)
     Header h = tool.header("summary", vm);
     h.items.erase(std::remove_if(h.items.begin(), h.items.end(), [](const auto& kv) { return kv.first == "param.inputs"; }), h.items.end());
     h.add("runs", std::to_string(inputs.size()));
