@@ -92,7 +92,7 @@ fibnet_layer(geometry LINK fibnet_model ${FIBNET_QHULL} Boost::headers SOURCES
   src/geometry/seeds.cpp src/geometry/voronoi.cpp src/geometry/clip.cpp)
 # (newton.cpp alone is the longest unit: the solver's sources compile side by side)
 fibnet_layer(solver BATCH 1 LINK fibnet_model ${CMAKE_DL_LIBS} SOURCES src/solver/factorisation.cpp src/solver/krylov.cpp
-  src/solver/newton.cpp)
+  src/solver/cores.cpp src/solver/preconditioner.cpp src/solver/trust_region.cpp src/solver/newton.cpp)
 target_include_directories(fibnet_solver PRIVATE ${CHOLMOD_INCLUDE_DIR})
 fibnet_layer(io LINK fibnet_solver fibnet_geometry ${FIBNET_NETTLE} SOURCES
   src/io/textio.cpp src/io/table.cpp src/io/solution.cpp src/io/state.cpp src/io/network_io.cpp src/io/points.cpp

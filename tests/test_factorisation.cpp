@@ -4,6 +4,12 @@
 // matrix indefinite, and the direction of negative curvature has negative curvature.
 #include <gtest/gtest.h>
 
+#include <chrono>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include "cores.hpp"
+
 #include <Eigen/Eigenvalues>
 
 #include "factorisation.hpp"
@@ -64,6 +70,39 @@ TEST(Factorisation, PivotsCountTheNegativeEigenvalues) {
     const Eigen::VectorXd d = f.negative_curvature_direction();
     EXPECT_LT(d.dot(A.selfadjointView<Eigen::Lower>() * d), 0);
   }
+}
+
+// The adaptive rule (FactorisationOptions::adapt): one thread below kParallelFlops or where the
+// other cores are busy, the most allowed where they are free, as before where it cannot tell.
+TEST(Threads, TheAdaptiveRuleTakesFreeCoresForLargeFactorisations) {
+  EXPECT_EQ(adaptive_threads(2, 0.5 * kParallelFlops, 0, 2, 2), 1);  // small: one
+  EXPECT_EQ(adaptive_threads(2, 2 * kParallelFlops, 0, 2, 1), 2);    // large, the machine free
+  EXPECT_EQ(adaptive_threads(2, 2 * kParallelFlops, 1.0, 2, 2), 1);  // another job on a core
+  EXPECT_EQ(adaptive_threads(2, 2 * kParallelFlops, 0.1, 2, 1), 2);  // a little load is no job
+  EXPECT_EQ(adaptive_threads(4, 2 * kParallelFlops, 1.0, 4, 1), 3);  // of four cores, one busy
+  EXPECT_EQ(adaptive_threads(2, 2 * kParallelFlops, -1, 2, 1), 1);   // unknown: as before
+  EXPECT_EQ(adaptive_threads(1, 2 * kParallelFlops, 0, 2, 1), 1);    // at most one
+}
+
+// CoreWatch sees another process's busy core, and not this process's own work.
+TEST(Threads, TheWatchSeesAnotherProcessNotItsOwn) {
+  CoreWatch w;
+  const pid_t child = ::fork();
+  if (child == 0) {
+    const auto end = std::chrono::steady_clock::now() + std::chrono::milliseconds(400);
+    volatile double x = 0;
+    while (std::chrono::steady_clock::now() < end) x = x + 1;
+    ::_exit(0);
+  }
+  ::waitpid(child, nullptr, 0);
+  EXPECT_GT(w.others_busy(), 0.5);  // (the child's 0.4 s over ~0.4 s; other tests may add to it)
+  CoreWatch own;
+  const auto end = std::chrono::steady_clock::now() + std::chrono::milliseconds(200);
+  volatile double x = 0;
+  while (std::chrono::steady_clock::now() < end) x = x + 1;
+  const double others = own.others_busy();
+  EXPECT_GE(others, 0);
+  EXPECT_LT(others, 1.5);  // this process's core is not counted (another test may hold the other)
 }
 
 }  // namespace

@@ -314,8 +314,9 @@ TEST_P(EveryStretch, ACertifiedAnswerIsTheEquilibrium) {
       for (int k : {1, 2})
         EXPECT_TRUE(free_face(m, k, r.floor)) << at << ", axis " << k + 1 << ": sigma_tot " << m.sigma_tot(k, k) << ", col " << m.sigma_col(k, k)
                                               << ", nfm " << m.sigma_nfm(k, k) << ", floor " << r.floor;
-      if (c.closed_form)
+      if (c.closed_form) {
         for (int k : {1, 2}) EXPECT_NEAR(m.lambda[k], std::pow(l1, -0.1), kResolution * scale) << at << ", axis " << k + 1;
+      }
       // From the answer perturbed, back to it (a loose acceptance would keep the perturbed state).
       Start from{r.q, l1};
       const Eigen::VectorXd length = rve.length_scale();

@@ -3,6 +3,7 @@
 // and for hard cases.
 #include <gsl/gsl_rng.h>
 #include <gtest/gtest.h>
+#include <Eigen/Eigenvalues>
 
 #include "fixtures.hpp"
 #include "rve.hpp"
@@ -76,6 +77,71 @@ INSTANTIATE_TEST_SUITE_P(Laws, RveDerivatives,
                                            Case{30, 0.01, 0.49, 1.2, true},
                                            Case{3.8, 0.01, 0.3, 0.9, true}),
                          case_name);
+
+// The Hessian's convex part H+ (rve.hpp): H less each compressed fibre's transverse (geometric)
+// stiffness F / l (I - n n^T), mapped onto the unknowns. Checked against an assembly of that
+// difference of the test's own from the fibres' states; H+ = H where no fibre is compressed; and
+// H+ positive semi-definite on compressed networks (its smallest eigenvalue, dense, against the
+// rounding of its largest), where H is not.
+TEST_P(RveDerivatives, TheConvexPartIsTheHessianLessTheCompressedFibresGeometricStiffness) {
+  const Case c = GetParam();
+  const Network net = c.periodic ? fixtures::periodic_network() : fixtures::rve_network();
+  const Rve rve(net, FibreLaw{c.B}, MatrixLaw(c.G, c.nu));
+  double lmin = 1;
+  for (int f = 0; f < net.size(); ++f) lmin = std::min(lmin, net.rest_length(f));
+  const Eigen::VectorXd q = perturbed_state(rve, c.l1, 11, 0.1 * lmin);
+  Eigen::VectorXd g;
+  SparseMatrix H, Hp;
+  rve.evaluate(q, c.l1, &g, &H, &Hp);
+  const Eigen::MatrixXd Hd = Eigen::MatrixXd(H).selfadjointView<Eigen::Lower>(), Hpd = Eigen::MatrixXd(Hp).selfadjointView<Eigen::Lower>();
+  // The difference from the fibres: x is linear in q (x = P q + c), so P's columns are the
+  // positions' change per unknown, from two states; each compressed fibre adds
+  // (F / l) (P_b - P_a)^T (I - n n^T) (P_b - P_a).
+  const int n = rve.dofs();
+  const auto x0 = rve.positions(q, c.l1);
+  const Eigen::Vector3d l0 = rve.stretches(q, c.l1);
+  std::vector<std::vector<Eigen::Vector3d>> dx(n);  // d(fibre vector f)/dq_i
+  for (int i = 0; i < n; ++i) {
+    Eigen::VectorXd qi = q;
+    qi[i] += 1;
+    const auto xi = rve.positions(qi, c.l1);
+    const Eigen::Vector3d li = rve.stretches(qi, c.l1);
+    for (int f = 0; f < net.size(); ++f) dx[i].push_back(net.vector(f, xi, li) - net.vector(f, x0, l0));
+  }
+  Eigen::MatrixXd geometric = Eigen::MatrixXd::Zero(n, n);
+  int compressed = 0;
+  for (const auto& [f, s] : [&] {
+         std::vector<std::pair<int, FibreState>> v;
+         const auto st = rve.fibres(q, c.l1);
+         for (int k = 0; k < net.size(); ++k) v.push_back({k, st[k]});
+         return v;
+       }()) {
+    if (s.force >= 0) continue;
+    ++compressed;
+    const Eigen::Matrix3d T = (s.force / s.length) * (Eigen::Matrix3d::Identity() - s.direction * s.direction.transpose());
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; j < n; ++j) geometric(i, j) += dx[i][f].dot(T * dx[j][f]);
+  }
+  const double scale = Hd.cwiseAbs().maxCoeff();
+  if (c.nu >= 0) EXPECT_LT((Hd - Hpd - geometric).cwiseAbs().maxCoeff(), 1e-12 * scale) << compressed << " compressed fibres";
+  // PSD, and where fibres are compressed the Hessian itself is not always.
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> ep(Hpd, Eigen::EigenvaluesOnly);
+  EXPECT_GE(ep.eigenvalues().minCoeff(), -1e-12 * scale);
+  if (compressed == 0) EXPECT_EQ((Hd - Hpd).cwiseAbs().maxCoeff(), 0.0);
+}
+
+// The reference state of a network with every fibre stretched (lambda_1 = 1.1 on a chain along
+// axis 1): H+ is H.
+TEST(Rve, TheConvexPartOfATensionNetworkIsItsHessian) {
+  Network net;
+  for (double x : {-0.5, -0.2, 0.1, 0.5}) net.X.emplace_back(x, 0.1, 0.2), net.face.push_back(x == -0.5 ? 1 : x == 0.5 ? 2 : 0);
+  net.fibres = {{0, 1}, {1, 2}, {2, 3}};
+  const Rve rve(net, FibreLaw{3.8}, MatrixLaw(0.5, 0.1));
+  Eigen::VectorXd g;
+  SparseMatrix H, Hp;
+  rve.evaluate(rve.affine_state(1.1, 1, 1), 1.1, &g, &H, &Hp);
+  EXPECT_EQ(Eigen::MatrixXd(H), Eigen::MatrixXd(Hp));
+}
 
 TEST(Rve, ZeroEnergyAndGradientAtRest) {
   for (const Network& net : {fixtures::rve_network(), fixtures::periodic_network()}) {

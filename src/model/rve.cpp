@@ -1,5 +1,7 @@
 #include "rve.hpp"
 
+#include <Eigen/Eigenvalues>
+
 #include <algorithm>
 #include <cmath>
 #include <iterator>
@@ -165,23 +167,25 @@ std::vector<FibreState> Rve::fibres(const Eigen::VectorXd& q, double l1) const {
   return out;
 }
 
-double Rve::evaluate(const Eigen::VectorXd& q, double l1, Eigen::VectorXd* grad, SparseMatrix* hess) const {
+double Rve::evaluate(const Eigen::VectorXd& q, double l1, Eigen::VectorXd* grad, SparseMatrix* hess, SparseMatrix* convex) const {
   const Eigen::Vector3d l = stretches(q, l1);
   double E = matrix_.energy(l);
   if (!std::isfinite(E)) return std::numeric_limits<double>::infinity();
   if (grad) grad->setZero(n_);
-  double* H = nullptr;
-  if (hess) {
-    if (hess->nonZeros() != pattern_.nonZeros()) *hess = pattern_;
-    H = hess->valuePtr();
-    std::fill(H, H + hess->nonZeros(), 0.0);
-  }
+  auto values = [&](SparseMatrix* m) -> double* {  // m's values, zeroed, in the pattern
+    if (!m) return nullptr;
+    if (m->nonZeros() != pattern_.nonZeros()) *m = pattern_;
+    std::fill(m->valuePtr(), m->valuePtr() + m->nonZeros(), 0.0);
+    return m->valuePtr();
+  };
+  double* H = values(hess);
+  double* Hp = values(convex);
   const auto x = positions(q, l1);
   for (int f = 0; f < net_.size(); ++f) {
     const Eigen::Vector3d d = net_.vector(f, x, l);
     const double len = d.norm(), lam = len / l0_[f];
     E += l0_[f] * fibre_.energy(lam);
-    if (!grad && !H) continue;
+    if (!grad && !H && !Hp) continue;
     const double F = fibre_.force(lam);
     const Eigen::Vector3d n = d / len;
     // Term r of d (axis ax[r]): a's coordinates (sign -), b's and a periodic fibre's lambda S (+).
@@ -192,25 +196,37 @@ double Rve::evaluate(const Eigen::VectorXd& q, double l1, Eigen::VectorXd* grad,
     if (grad)
       for (int r = 0; r < T; ++r)
         if (c[r].dof >= 0) (*grad)[c[r].dof] += c[r].coeff * (r < 3 ? -F : F) * n[ax[r]];
-    if (H) {
-      Eigen::Matrix3d Kb = (fibre_.stiffness(lam) / l0_[f] - F / len) * n * n.transpose();
-      Kb.diagonal().array() += F / len;
+    // Kb = (dF/dl) n n^T + (F / l)(I - n n^T); its convex part keeps the transverse (geometric)
+    // term only in tension, F+ = max(F, 0): a compressed fibre's -|F| / l is what makes H
+    // indefinite, and dF/dl > 0 always (Eq. 1), so each fibre's block of H+ is PSD.
+    auto add = [&](double* M, double transverse) {
+      Eigen::Matrix3d Kb = (fibre_.stiffness(lam) / l0_[f] - transverse / len) * n * n.transpose();
+      Kb.diagonal().array() += transverse / len;
       const int* slots = &slot_[static_cast<size_t>(f) * T * T];
       for (int r = 0; r < T; ++r)
         for (int s = 0; s < T; ++s)
-          if (int k = slots[T * r + s]; k >= 0)
-            H[k] += c[r].coeff * c[s].coeff * ((r < 3) == (s < 3) ? 1 : -1) * Kb(ax[r], ax[s]);
-    }
+          if (int k = slots[T * r + s]; k >= 0) M[k] += c[r].coeff * c[s].coeff * ((r < 3) == (s < 3) ? 1 : -1) * Kb(ax[r], ax[s]);
+    };
+    if (H) add(H, F);
+    if (Hp) add(Hp, std::max(F, 0.0));
   }
   if (!std::isfinite(E)) return std::numeric_limits<double>::infinity();
   if (grad) {
     const Eigen::Vector3d g = matrix_.gradient(l);
     (*grad)[n_ - 2] += g[free_axis(0)], (*grad)[n_ - 1] += g[free_axis(1)];
   }
-  if (H) {
+  if (H || Hp) {
     const Eigen::Matrix3d h = matrix_.hessian(l);
     const int b = free_axis(0), c = free_axis(1);
-    H[matrix_slot_[0]] += h(b, b), H[matrix_slot_[1]] += h(c, b), H[matrix_slot_[2]] += h(c, c);
+    Eigen::Matrix2d m;
+    m << h(b, b), h(c, b), h(c, b), h(c, c);
+    if (H) H[matrix_slot_[0]] += m(0, 0), H[matrix_slot_[1]] += m(1, 0), H[matrix_slot_[2]] += m(1, 1);
+    if (Hp) {  // Psi's block is PSD for nu_m >= 0; where it is not, its projection onto the PSD cone
+      Eigen::Matrix2d p = m;
+      if (const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> e(m); e.eigenvalues().minCoeff() < 0)
+        p = e.eigenvectors() * e.eigenvalues().cwiseMax(0.0).asDiagonal() * e.eigenvectors().transpose();
+      Hp[matrix_slot_[0]] += p(0, 0), Hp[matrix_slot_[1]] += p(1, 0), Hp[matrix_slot_[2]] += p(1, 1);
+    }
   }
   return E;
 }

@@ -79,9 +79,13 @@ class Rve {
   std::vector<Eigen::Vector3d> positions(const Eigen::VectorXd& q, double l1) const;
   std::vector<FibreState> fibres(const Eigen::VectorXd& q, double l1) const;
 
-  // E(q); fills the gradient and the Hessian (in the fixed pattern) when asked. +inf if the
-  // state is inadmissible (lambda_2 or lambda_3 <= 0) or a fibre energy overflows.
-  double evaluate(const Eigen::VectorXd& q, double l1, Eigen::VectorXd* grad, SparseMatrix* hess) const;
+  // E(q); fills the gradient and the Hessian (in the fixed pattern) when asked, and the
+  // Hessian's convex part H+ (the same pattern): H less the compressed fibres' negative
+  // transverse stiffness F / l, with Psi's block projected onto the PSD cone where it is not
+  // (nu_m < 0), so PSD by construction (the matrix of a step that no factorisation fails,
+  // newton.hpp). +inf if the state is inadmissible (lambda_2 or lambda_3 <= 0) or a fibre energy
+  // overflows.
+  double evaluate(const Eigen::VectorXd& q, double l1, Eigen::VectorXd* grad, SparseMatrix* hess, SparseMatrix* convex = nullptr) const;
   double energy(const Eigen::VectorXd& q, double l1) const { return evaluate(q, l1, nullptr, nullptr); }
   // E(q') - E(q), accurate relative to itself: a sum of per-fibre energy differences
   // (FibreLaw::energy_difference) and the matrix's, integrated along the straight path in

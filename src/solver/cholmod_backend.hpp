@@ -1,9 +1,7 @@
 // The CHOLMOD backend of Factorisation, as a plugin: libfibnet_cholmod.so beside the tools,
 // loaded (dlopen) only when a solve is large enough to use it (factorisation.hpp). A small solve
 // then does not load SuiteSparse and its chain (OpenBLAS, LAPACK, gfortran, METIS, libgomp), and
-// the OpenMP thread limit is set before libgomp starts: CHOLMOD's parallel regions ask for a
-// number of threads compiled in (4 on Debian 12), which only OMP_THREAD_LIMIT, read when
-// libgomp loads, bounds.
+// OpenBLAS's thread pool is bounded (OPENBLAS_NUM_THREADS) before it starts.
 #pragma once
 #include <Eigen/Core>
 #include <Eigen/SparseCore>
@@ -21,13 +19,15 @@ struct SparseLLT {
   virtual double factor_nonzeros() const = 0;   // in L
   virtual bool factorise(const SparseMatrix& A) = 0;  // true if A is positive definite
   virtual Eigen::VectorXd solve(const Eigen::VectorXd& b) const = 0;
-  virtual int thread_limit() const = 0;  // OpenMP's, as libgomp applies it
+  virtual int thread_limit() const = 0;  // OpenBLAS's threads now
+  virtual void set_threads(int n) = 0;    // for the factorisations that follow
 };
 
 }  // namespace fibnet
 
-// The plugin's entry point: a new LL^T (its OpenMP thread limit set before the plugin loaded;
-// OpenBLAS under it single-threaded) with the given fill-reducing ordering: "amd" (approximate
-// minimum degree), "metis" (METIS' nested dissection of A + A^T) or "nesdis" (CHOLMOD's own
-// nested dissection, METIS on separators, then constrained minimum degree); null if unknown.
+// The plugin's entry point: a new LL^T whose factorisations use this many OpenBLAS threads (its
+// pool bounded before the plugin loaded) with the given fill-reducing ordering: "amd"
+// (approximate minimum degree), "metis" (METIS' nested dissection of A + A^T) or "nesdis"
+// (CHOLMOD's own nested dissection, METIS on separators, then constrained minimum degree); null
+// if unknown.
 extern "C" fibnet::SparseLLT* fibnet_cholmod_llt(int threads, const char* ordering);

@@ -1,6 +1,7 @@
 #include "factorisation.hpp"
 
 #include <Eigen/SparseCholesky>
+#include <cmath>
 #include <cstdlib>
 #include <dlfcn.h>
 #include <malloc.h>
@@ -11,6 +12,7 @@
 #include <unistd.h>
 
 #include "cholmod_backend.hpp"
+#include "cores.hpp"
 
 #include <cholmod.h>
 
@@ -25,9 +27,9 @@ int thread_count(int asked) {
   return 1;
 }
 
-// The plugin, loaded once, on first use, from beside the executable. Before libgomp loads with
-// it, OMP_THREAD_LIMIT is set to the chosen thread count (unless the user set it); OpenBLAS is
-// given the same count. With make -j running a solve per core, more would oversubscribe the
+// The plugin, loaded once, on first use, from beside the executable. Before OpenBLAS loads with
+// it, OPENBLAS_NUM_THREADS is set to the most threads a solve may use (unless the user set it):
+// its pool is made then, and with make -j running a solve per core, more would oversubscribe the
 // machine (measured: minutes instead of seconds for a 1e5-fibre RVE with OpenBLAS unbounded).
 using Factory = SparseLLT* (*)(int, const char*);
 Factory cholmod_factory(int asked_threads) {
@@ -38,22 +40,16 @@ Factory cholmod_factory(int asked_threads) {
     const ssize_t n = ::readlink("/proc/self/exe", exe, sizeof exe - 1);
     std::string dir = n > 0 ? std::string(exe, static_cast<size_t>(n)) : std::string();
     dir = dir.substr(0, dir.find_last_of('/') + 1);
-    // CHOLMOD allocates its update workspace afresh at every factorisation (and each solve its
-    // result): with glibc's default thresholds, blocks of that size are mapped and unmapped each
-    // time and their pages faulted in again, which cost 15-20 % of the factorisation time at 1e4
-    // fibres, depending on which blocks happened to raise glibc's adaptive threshold before.
-    // Large solves keep their freed memory in the heap instead (32 MiB is glibc's largest mmap
-    // threshold; the factor itself, far larger at 1e5 fibres, is allocated once per solve).
+    // CHOLMOD allocates the supernodal kernel's dense workspace afresh at every factorisation:
+    // with glibc's default thresholds, blocks of that size are mapped and unmapped each time and
+    // their pages faulted in again, which cost 15-20 % of the factorisation time at 1e4 fibres,
+    // depending on which blocks happened to raise glibc's adaptive threshold before. Large solves
+    // keep their freed memory in the heap instead (32 MiB is glibc's largest mmap threshold; the
+    // factor itself, far larger at 1e5 fibres, is allocated once per solve).
     ::mallopt(M_MMAP_THRESHOLD, 32 << 20);
     ::mallopt(M_TRIM_THRESHOLD, 512 << 20);
     const int threads = thread_count(asked_threads);
-    if (!std::getenv("OMP_THREAD_LIMIT") || asked_threads > 0) ::setenv("OMP_THREAD_LIMIT", std::to_string(threads).c_str(), 1);
-    // libgomp's threads wait for the next parallel region by spinning (300000 spins, then a
-    // futex), unless told otherwise: on a machine another job shares, a spinning thread takes
-    // the core that the thread it waits for needs (a 5,800-fibre solve with 2 threads beside a
-    // busy core: 11.3 s against 1.2 s with one; make bench, "threads under load"). Passive:
-    // they sleep at once. (The user's own setting stands.)
-    ::setenv("OMP_WAIT_POLICY", "passive", 0);
+    if (!std::getenv("OPENBLAS_NUM_THREADS") || asked_threads > 0) ::setenv("OPENBLAS_NUM_THREADS", std::to_string(threads).c_str(), 1);
     void* h = ::dlopen((dir + "libfibnet_cholmod.so").c_str(), RTLD_NOW | RTLD_LOCAL);
     if (!h) throw std::runtime_error(std::string("cannot load the CHOLMOD backend: ") + ::dlerror());
     factory = reinterpret_cast<Factory>(::dlsym(h, "fibnet_cholmod_llt"));
@@ -95,8 +91,13 @@ struct Factorisation::Impl {
   using LDLT = Eigen::SimplicialLDLT<SparseMatrix, Eigen::Lower>;
   LDLT ldlt;
   std::unique_ptr<SparseLLT> llt;  // the CHOLMOD backend only (the plugin)
+  int most_threads = 1;            // allowed (FactorisationOptions::threads) ...
+  bool adapt = false;              // ... or exactly these
+  int threads = 1;                 // of the last factorisation
+  CoreWatch cores;
   SparseMatrix last;         // (CHOLMOD: the matrix, for an LDL^T on demand)
   bool ldlt_current = false;
+  int threads_now(double flops);
   // The LDL^T of the last matrix factorised.
   const LDLT& current_ldlt() {
     if (!ldlt_current) {
@@ -111,7 +112,9 @@ Factorisation::Factorisation(const FactorisationOptions& o, const SparseMatrix& 
     : backend_(choose_backend(o.backend, pattern.rows())), impl_(std::make_unique<Impl>()) {
   if (backend_ == Backend::kCholmod) {
     ordering_ = choose_ordering(o.ordering, pattern.rows());
-    impl_->llt.reset(cholmod_factory(o.threads)(thread_count(o.threads), ordering_name(ordering_)));
+    impl_->most_threads = thread_count(o.threads);
+    impl_->adapt = o.adapt;
+    impl_->llt.reset(cholmod_factory(o.threads)(1, ordering_name(ordering_)));
     if (!impl_->llt) throw std::runtime_error(std::string("the CHOLMOD backend has no ordering '") + ordering_name(ordering_) + "'");
     impl_->llt->analyse(pattern);
   } else {
@@ -121,15 +124,33 @@ Factorisation::Factorisation(const FactorisationOptions& o, const SparseMatrix& 
 
 Factorisation::~Factorisation() = default;
 
-int Factorisation::thread_limit() const { return impl_->llt ? impl_->llt->thread_limit() : 1; }
+int Factorisation::thread_limit() const { return impl_->llt ? impl_->most_threads : 1; }
+int Factorisation::threads() const { return impl_->llt ? impl_->threads : 1; }
+
+// The rule (factorisation.hpp): the most threads allowed where a factorisation is large enough
+// to gain from them and the other cores are free, else one.
+int Factorisation::Impl::threads_now(double flops) {
+  if (!adapt) return most_threads;
+  const double others = most_threads > 1 && flops >= kParallelFlops ? cores.others_busy() : 0;
+  return adaptive_threads(most_threads, flops, others, static_cast<int>(std::thread::hardware_concurrency()), threads);
+}
+
+int adaptive_threads(int most, double flops, double others_busy, int cores, int previous) {
+  if (most <= 1 || flops < kParallelFlops) return 1;
+  if (others_busy < 0) return previous;  // (too soon to tell: as before)
+  const int free = cores - static_cast<int>(std::ceil(others_busy - kBusyCore));
+  return std::max(1, std::min(most, free));
+}
 double Factorisation::flops() const { return impl_->llt ? impl_->llt->flops() : 0; }
 double Factorisation::factor_nonzeros() const { return impl_->llt ? impl_->llt->factor_nonzeros() : impl_->ldlt.matrixL().nestedExpression().nonZeros(); }
 
 bool Factorisation::factorise(const SparseMatrix& A) {
   Impl& m = *impl_;
+  ++generation_;
   if (backend_ == Backend::kCholmod) {
     m.last = A;
     m.ldlt_current = false;
+    if (const int t = m.threads_now(m.llt->flops()); t != m.threads) m.llt->set_threads(m.threads = t);
     return m.llt->factorise(A);
   }
   m.ldlt.factorize(A);

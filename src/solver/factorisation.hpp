@@ -30,10 +30,12 @@ std::string cholmod_version();
 struct FactorisationOptions {
   Backend backend = Backend::kAuto;  // kAuto: by size (choose_backend)
   Ordering ordering = Ordering::kAuto;  // of the CHOLMOD backend; kAuto: by size (choose_ordering)
-  // The CHOLMOD backend's threads (its OpenMP regions; OpenBLAS under them stays single-
-  // threaded); 0: OMP_THREAD_LIMIT if set, else 1. libgomp reads its limit once, when the plugin
-  // loads: the first CHOLMOD factorisation of a process fixes it for the process.
+  // The threads of the CHOLMOD backend's factorisations (OpenBLAS's, under CHOLMOD's dense
+  // kernels; CHOLMOD's own OpenMP regions run serially: cholmod_backend.cpp); 0: OMP_THREAD_LIMIT
+  // if set, else 1. adapt: these are the most, and each factorisation takes them only where it
+  // is large enough to gain (kParallelFlops) and the other cores are free (CoreWatch), else one.
   int threads = 0;
+  bool adapt = false;
 };
 
 class Factorisation {
@@ -43,9 +45,13 @@ class Factorisation {
   Factorisation(const Factorisation&) = delete;
   Factorisation& operator=(const Factorisation&) = delete;
   bool factorise(const SparseMatrix& A);  // true if A is positive definite
+  // Counts the factorisations: a factor kept for later (a preconditioner) is still the one it
+  // was made as while this is unchanged.
+  unsigned long generation() const { return generation_; }
   Eigen::VectorXd solve(const Eigen::VectorXd& b) const;
   Backend backend() const { return backend_; }
-  int thread_limit() const;  // OpenMP's thread limit as the CHOLMOD backend sees it (1 otherwise)
+  int thread_limit() const;  // the most threads its factorisations may use (CHOLMOD; 1 otherwise)
+  int threads() const;       // those the last factorisation used
   Ordering ordering() const { return ordering_; }  // the CHOLMOD backend's (kAmd for the LDL^T)
   double flops() const;            // of one factorisation (CHOLMOD's count; 0 for the LDL^T)
   double factor_nonzeros() const;  // in the factor
@@ -61,7 +67,20 @@ class Factorisation {
   Backend backend_;
   Ordering ordering_ = Ordering::kAmd;
   std::unique_ptr<Impl> impl_;
+  unsigned long generation_ = 0;
 };
+
+// A CHOLMOD factorisation of fewer flops is single-threaded: measured (make bench, "threads"),
+// 2 threads on 2 cores were slower at 1e4 fibres (1.6e8 flops: the HiAg solve 0.35 s against
+// 0.32 s), faster at 3e4 (1.5e9: its factorisations 0.85 s against 0.97 s) and at 1e5 (1.9e10:
+// 9.9 s against 11.9 s).
+constexpr double kParallelFlops = 1e9;
+// Another process's load on a core above this (in cores) makes that core busy for the rule.
+constexpr double kBusyCore = 0.25;
+// The rule of FactorisationOptions::adapt: the threads of a factorisation of these flops, at most
+// most, on a machine of this many cores of which other processes keep others_busy busy (negative:
+// not known yet, then as the previous factorisation's).
+int adaptive_threads(int most, double flops, double others_busy, int cores, int previous);
 
 // The backend kAuto picks for a system of n unknowns: CHOLMOD above kCholmodAbove, the LDL^T
 // at and below it (the measured crossover, factorisation.cpp).

@@ -11,7 +11,7 @@
 #include "error.hpp"
 #include "factorisation.hpp"
 #include "format.hpp"
-#include "krylov.hpp"
+#include "trust_region.hpp"
 
 namespace fibnet {
 
@@ -40,23 +40,10 @@ double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::
 Inertia certify(Factorisation& f, const SparseMatrix& H, const std::vector<int>& diag_slots, const SolverConstants& c, const Eigen::VectorXd* g = nullptr) {
   Inertia in;
   const Eigen::Index n = H.rows();
-  // D_i = |H_ii|, floored at diagonal_floor of the largest entry of row i (a diagonal that is
-  // zero to the rounding of its row), and a zero row at diagonal_floor of the largest diagonal.
-  // Per row, because the stiffnesses span as many decades as the fibres' forces do: at
-  // lambda_1 = 10 a fibre's stiffness reaches 1e82 E_f A, and a floor relative to it would make
-  // the matrix's lateral stiffness (~G) look like a zero row, a free stretch.
-  Eigen::VectorXd row = Eigen::VectorXd::Zero(n);
-  for (Eigen::Index j = 0; j < n; ++j)
-    for (SparseMatrix::InnerIterator it(H, j); it; ++it)
-      row[it.row()] = std::max(row[it.row()], std::abs(it.value())), row[j] = std::max(row[j], std::abs(it.value()));
-  double big = 0;
-  for (int k : diag_slots) big = std::max(big, std::abs(H.valuePtr()[k]));
-  const double d0 = big > 0 ? c.diagonal_floor * big : 1;  // (H = 0: any scale will do)
-  Eigen::VectorXd D(n);
-  for (Eigen::Index i = 0; i < n; ++i) {
-    D[i] = std::max(std::abs(H.valuePtr()[diag_slots[i]]), c.diagonal_floor * row[i]);
-    if (!(D[i] > 0)) D[i] = d0;
-  }
+  // D (diagonal_scaling): per row, because the stiffnesses span as many decades as the fibres'
+  // forces do: at lambda_1 = 10 a fibre's stiffness reaches 1e82 E_f A, and a floor relative to
+  // the largest diagonal would make the matrix's lateral stiffness (~G) look like a zero row.
+  const Eigen::VectorXd D = diagonal_scaling(H, diag_slots, c.diagonal_floor);
   in.shift = c.certificate_shift;
   auto shifted = [&](double sigma) {
     SparseMatrix A = H;
@@ -113,111 +100,164 @@ std::string unresolved_reason(double l1, double scale, double u, double floor, d
          "); if that uncertainty does not change with the strain, a strain above about " + brief(u / resolution) + " resolves";
 }
 
+// How an iteration's step went: taken (the iteration goes on), or why none could be.
+enum class StepStatus { kTaken, kNotPositiveDefinite, kNoDescent };
+
 class Iteration {
  public:
   Iteration(const Rve& rve, const NewtonOptions& opt, NewtonResult& res)
       : rve_(rve), opt_(opt), c_(opt.c), res_(res), factor_(opt.factorisation, rve.pattern()),  // analysed once
-        reuse_(opt.reuse == FactorReuse::kOn ||
-               (opt.reuse == FactorReuse::kAuto && factor_.backend() == Backend::kCholmod && rve.matrix_law().G > 0)) {}
+        strategy_(make_strategy(opt, factor_, res, reuses(opt, factor_, rve), trace())) {}
 
-  // mu0: the first shift; c.mu0 from the reference state (singular), c.mu_min from a warm start
-  // (near an equilibrium, where Newton's own step is the one to take).
-  Status run(Eigen::VectorXd& q, double l1, std::string& why, double mu0) {
+  // One Newton solve at lambda_1 = l1, from q (mutated); warm: from near an equilibrium (a warm
+  // start), where Newton's own step is the one to take.
+  Status run(Eigen::VectorXd& q, double l1, std::string& why, bool warm) {
     double E = assemble(q, l1);
-    mu_ = mu0;  // a new load step (or a retry of a failed one) starts afresh
-    mu_not_pd_ = 0;
-    last_pd_ = true;
-    double least_u = std::numeric_limits<double>::infinity();  // the least u of the unresolved states (below)
-    int stalled = 0;  // unresolved states since u last fell
+    strategy_->start(warm);  // a new load step (or a retry of a failed one) starts afresh
+    Resolution resolution;
     for (int it = 0;; ++it) {
-      if (!std::isfinite(E)) return why = "non-finite energy", Status::kNonFinite;
+      if (!std::isfinite(E)) {
+        why = "non-finite energy";
+        return Status::kNonFinite;
+      }
       residual_ = rve_.residual(q, l1, g_);
       res_.residual = residual_.max(), res_.residual_force = residual_.force, res_.residual_stress = residual_.stress;
       bool unresolved = false;
       if (converged(q, l1)) {
-        // Converged: certify, and leave a saddle if it is one. Where the floor is the bound,
-        // the answer must be resolved as well, else the iteration goes on (newton.hpp).
-        res_.inertia = certify(factor_, H_, rve_.diagonal_slots(), c_, &g_);
-        res_.factorisations += res_.inertia.factorisations;
-        kept_ = false;  // (its factor is of H + sigma D, another shift: the next step factorises afresh)
-        // Resolved: Poisson's ratio (u against the strain) and J and the stresses (u against each
-        // lateral stretch: at a large stretch the sides may close to lambda ~ 1e-6) both to 1e-5.
-        const Eigen::Vector3d l = rve_.stretches(q, l1);
-        const double strain = std::abs(l1 - 1), u = res_.inertia.correction;
-        const double scale = std::min({strain, l[rve_.free_axis(0)], l[rve_.free_axis(1)]});
-        // Judged at every convergence, not only where the floor binds: a residual below its
-        // bound says little where the lateral stretches are soft against the forces it weighs.
-        unresolved = res_.inertia.negative == 0 && u > c_.resolution * scale;
-        if (unresolved) {
-          // Newton's steps shrink u until rounding dominates, where it only fluctuates: a few
-          // states without a new least u are at that limit.
-          if (u < least_u) least_u = u, stalled = 0;
-          why = unresolved_reason(l1, scale, least_u, res_.floor, c_.resolution);
-          if (++stalled > c_.unresolved_stall) return Status::kUnresolved;
-        } else if (res_.inertia.negative == 0) {
-          return res_.energy = E, Status::kConverged;
-        } else if (res_.inertia.negative > 0 && res_.escapes < opt_.max_escapes && escape(q, l1, E)) {
-          ++res_.escapes;
+        const Verdict v = judge_answer(q, l1, E, resolution, why);
+        if (v == Verdict::kAnswer) {
+          res_.energy = E;
+          return Status::kConverged;
+        }
+        if (v == Verdict::kEscaped) {
           E = assemble(q, l1);
           continue;
-        } else {
-          why = "converged to a saddle (" + std::to_string(res_.inertia.negative) + " eigenvalues below -" + fmt(res_.inertia.shift) + ") and could not leave it";
-          return Status::kSaddle;
         }
+        if (v == Verdict::kSaddle) return Status::kSaddle;
+        if (v == Verdict::kStalled) return Status::kUnresolved;
+        unresolved = true;  // (Verdict::kUnresolved: the iteration goes on)
       }
-      if (unresolved && it >= opt_.max_iterations) return Status::kUnresolved;
       if (it >= opt_.max_iterations) {
+        if (unresolved) return Status::kUnresolved;
         why = "no convergence in " + std::to_string(opt_.max_iterations) + " iterations (residual " + fmt(res_.residual) + ")";
         return Status::kMaxIterations;
       }
       ++res_.iterations;
       std::string failed;
-      const Status s = step(q, l1, E, it, failed);  // trial_: the accepted step
-      if (s != Status::kConverged && unresolved) {
-        why += " (no step reduces that uncertainty: " + failed + ")";
-        return Status::kUnresolved;
+      const StepStatus s = step(q, l1, E, it, failed);  // into trial_: the step taken
+      if (s != StepStatus::kTaken) {
+        if (unresolved) {
+          why += " (no step reduces that uncertainty: " + failed + ")";
+          return Status::kUnresolved;
+        }
+        why = failed;
+        return s == StepStatus::kNotPositiveDefinite ? Status::kNotPositiveDefinite : Status::kNoDescent;
       }
-      if (s != Status::kConverged) return why = failed, s;
       q = trial_;
       E = assemble(q, l1);
-      const Eigen::Vector3d l = rve_.stretches(q, l1);
-      if (rve_.matrix_law().G == 0 && std::min(l[rve_.free_axis(0)], l[rve_.free_axis(1)]) < c_.collapse) {
-        why = "lateral collapse: the free faces close (lambda_" + std::to_string(rve_.free_axis(0) + 1) + " = " +
-              fmt(l[rve_.free_axis(0)]) + ", lambda_" + std::to_string(rve_.free_axis(1) + 1) + " = " +
-              fmt(l[rve_.free_axis(1)]) + ") with E still decreasing: no equilibrium at lambda_1 = " + fmt(l1);
-        return Status::kCollapsed;
-      }
+      if (collapsed(q, l1, why)) return Status::kCollapsed;
     }
   }
 
+  const Factorisation& factorisation() const { return factor_; }
+  bool reuses() const { return strategy_->reuses(); }
+
  private:
-  // One accepted step into trial_: the direction d = -(H + mu S)^-1 g with mu large enough for a
-  // positive definite matrix, judged against the quadratic model, shortened if need be, and
-  // the shift adapted to how well the model predicted the change in E. kConverged: a step was
-  // accepted (the iteration goes on); otherwise why none can be.
-  Status step(const Eigen::VectorXd& q, double l1, double E, int it, std::string& why) {
+  // ---- at a state that meets the residual's bounds: the answer judged itself (newton.hpp) ----
+
+  // What the state is: the answer; a saddle left along its negative curvature (the iteration
+  // goes on from there), or one that could not be left; not yet resolved (the iteration goes on),
+  // or not resolved and no longer resolving (rounding's limit).
+  enum class Verdict { kAnswer, kEscaped, kSaddle, kUnresolved, kStalled };
+  // The least uncertainty reached among the unresolved states, and the states since it fell.
+  struct Resolution {
+    double least = std::numeric_limits<double>::infinity();
+    int stalled = 0;
+  };
+
+  // Certify the state; leave a saddle; judge the lateral stretches' uncertainty u (the lateral
+  // part of the Newton correction) against the resolution: Poisson's ratio (u against the
+  // strain) and J and the stresses (u against each lateral stretch: at a large stretch the
+  // sides may close to lambda ~ 1e-6) both to 1e-5. Judged at every convergence, not only where
+  // the floor binds: a residual below its bound says little where the lateral stretches are
+  // soft against the forces it weighs.
+  Verdict judge_answer(Eigen::VectorXd& q, double l1, double E, Resolution& r, std::string& why) {
+    res_.inertia = certify(factor_, H_, rve_.diagonal_slots(), c_, &g_);
+    res_.factorisations += res_.inertia.factorisations;
+    strategy_->forget_factor();  // (the certificate's factor is of H + sigma D: a later step factorises afresh)
+    if (res_.inertia.negative != 0) {
+      if (res_.inertia.negative > 0 && res_.escapes < opt_.max_escapes && escape(q, l1, E)) {
+        ++res_.escapes;
+        return Verdict::kEscaped;
+      }
+      why = "converged to a saddle (" + std::to_string(res_.inertia.negative) + " eigenvalues below -" + fmt(res_.inertia.shift) + ") and could not leave it";
+      return Verdict::kSaddle;
+    }
+    const Eigen::Vector3d l = rve_.stretches(q, l1);
+    const double strain = std::abs(l1 - 1), u = res_.inertia.correction;
+    const double scale = std::min({strain, l[rve_.free_axis(0)], l[rve_.free_axis(1)]});
+    if (u <= c_.resolution * scale) return Verdict::kAnswer;
+    // Newton's steps shrink u until rounding dominates, where it only fluctuates: a few states
+    // without a new least u are at that limit.
+    if (u < r.least) {
+      r.least = u;
+      r.stalled = 0;
+    }
+    why = unresolved_reason(l1, scale, r.least, res_.floor, c_.resolution);
+    return ++r.stalled > c_.unresolved_stall ? Verdict::kStalled : Verdict::kUnresolved;
+  }
+
+  // Without the matrix, the free faces closing with E still falling (see above).
+  bool collapsed(const Eigen::VectorXd& q, double l1, std::string& why) const {
+    const Eigen::Vector3d l = rve_.stretches(q, l1);
+    if (rve_.matrix_law().G != 0 || std::min(l[rve_.free_axis(0)], l[rve_.free_axis(1)]) >= c_.collapse) return false;
+    why = "lateral collapse: the free faces close (lambda_" + std::to_string(rve_.free_axis(0) + 1) + " = " + fmt(l[rve_.free_axis(0)]) + ", lambda_" +
+          std::to_string(rve_.free_axis(1) + 1) + " = " + fmt(l[rve_.free_axis(1)]) + ") with E still decreasing: no equilibrium at lambda_1 = " + fmt(l1);
+    return true;
+  }
+
+  // ---- a step -----------------------------------------------------------------------------
+
+  // One step taken into trial_: the strategy's step, judged against the quadratic model of the
+  // true Hessian, shortened if need be, and the region adapted to how well the model predicted
+  // the change in E.
+  StepStatus step(const Eigen::VectorXd& q, double l1, double E, int it, std::string& why) {
     for (;;) {
-      if (!step_direction()) {
-        if (opt_.verbose) std::fprintf(stderr, "newton: lambda1 %.6f it %3d mu %.1e: not positive definite\n", l1, it, mu_);
-        mu_not_pd_ = std::max(mu_not_pd_, mu_);
-        if ((mu_ = std::max(c_.up * mu_, c_.mu_min)) > c_.mu_max) return why = "Hessian could not be made positive definite", Status::kNotPositiveDefinite;
-        continue;
+      const StepInput in{H_, H_plus_, g_, rve_.diagonal_slots(), forcing()};
+      const StepOutcome o = strategy_->compute(in, d_);
+      if (o == StepOutcome::kNotPositiveDefinite) {
+        why = "Hessian could not be made positive definite";
+        return StepStatus::kNotPositiveDefinite;
+      }
+      if (o == StepOutcome::kExhausted) {
+        why = "no step decreases E (residual " + fmt(res_.residual) + ")";
+        return StepStatus::kNoDescent;
       }
       const double gd = g_.dot(d_);
       const Trial t = judge(q, l1, E, gd);
       if (opt_.verbose)
-        std::fprintf(stderr, "newton: lambda1 %.6f it %3d E %.17g force %.3e (bound %.3e) stress %.3e (bound %.3e) mu %.1e rho %.3g%s\n", l1,
-                     it, E, residual_.force, res_.bound_force, residual_.stress, res_.bound_stress, mu_, t.rho, t.accept ? "" : " (rejected)");
-      bool accept = t.accept;
-      if (!accept && (accept = shorten(q, l1, gd, std::isfinite(t.dE)))) mu_ = std::max(c_.grow * mu_, c_.mu_min);
-      if (!accept) {
-        if ((mu_ = std::max(c_.up * mu_, c_.mu_min)) > c_.mu_max) return why = "no step decreases E (residual " + fmt(res_.residual) + ")", Status::kNoDescent;
-        continue;
+        std::fprintf(stderr, "newton: lambda1 %.6f it %3d E %.17g force %.3e (bound %.3e) stress %.3e (bound %.3e) %s rho %.3g%s\n", l1, it, E,
+                     residual_.force, res_.bound_force, residual_.stress, res_.bound_stress, strategy_->state().c_str(), t.rho,
+                     t.accept ? "" : " (rejected)");
+      if (t.accept) {
+        strategy_->accepted(t.rho);
+        return StepStatus::kTaken;
       }
-      update_shift(t.rho);
-      return Status::kConverged;
+      if (const double alpha = shorten(q, l1, gd, std::isfinite(t.dE)); alpha > 0) {
+        strategy_->shortened(alpha);
+        strategy_->accepted(t.rho);
+        return StepStatus::kTaken;
+      }
+      if (!strategy_->rejected()) {
+        why = "no step decreases E (residual " + fmt(res_.residual) + ")";
+        return StepStatus::kNoDescent;
+      }
     }
   }
+
+  // The forcing term of an inexact step: min(c, tol times the residual over its bound), so that
+  // it falls with the residual and the convergence stays quadratic (Eisenstat and Walker).
+  double forcing() const { return opt_.tol * relative(residual_); }
 
   // The full step q + d: accepted if E falls by at least eta of what the model predicts, or,
   // where the change is below what even the differences resolve, if the residual shrinks.
@@ -240,30 +280,19 @@ class Iteration {
     return {dE, rho, accept};
   }
 
-  // Before a new factorisation, shorter steps along d (Armijo on E): cheaper, and the direction
-  // is usually good where the model's step is too long, or leaves the admissible set (a lateral
-  // stretch through 0, an overflowing fibre energy).
-  bool shorten(const Eigen::VectorXd& q, double l1, double gd, bool finite) {
+  // Before a narrower region, shorter steps along d (Armijo on E): cheaper, and the direction is
+  // usually good where the model's step is too long, or leaves the admissible set (a lateral
+  // stretch through 0, an overflowing fibre energy). The step length taken, or 0.
+  double shorten(const Eigen::VectorXd& q, double l1, double gd, bool finite) {
     for (double alpha = 0.5; alpha >= (finite ? c_.armijo_min : c_.armijo_min_nonfinite); alpha *= 0.5) {
       trial_ = q + alpha * d_;
       const double dEa = rve_.energy_change(q, trial_, l1);
-      if (std::isfinite(dEa) && dEa < 0 && dEa <= c_.eta * alpha * gd) return true;
+      if (std::isfinite(dEa) && dEa < 0 && dEa <= c_.eta * alpha * gd) return alpha;
     }
-    return false;
+    return 0;
   }
 
-  // The trust in the quadratic model after an accepted step, judged by rho where the full step
-  // passed the test (rho >= eta): mu -> 0 where it predicts well (Newton's quadratic
-  // convergence), more shift where it does not.
-  void update_shift(double rho) {
-    if (!(rho >= c_.eta)) {
-    } else if (rho > c_.rho_good) mu_ = mu_ / c_.down < c_.mu_min ? 0 : mu_ / c_.down;
-    else if (rho < c_.rho_poor) mu_ = std::max(c_.grow * mu_, c_.mu_min);
-    // Each failed positive-definiteness test costs a factorisation: do not fall back below
-    // the shift that recently failed one (a memory that halves every iteration).
-    if (mu_ > 0 && mu_ < c_.pd_memory * mu_not_pd_) mu_ = c_.pd_memory * mu_not_pd_;
-    mu_not_pd_ = mu_not_pd_ / 2 < c_.mu_min ? 0 : mu_not_pd_ / 2;
-  }
+  // ---- convergence ------------------------------------------------------------------------
 
   // The residual's bounds (newton.hpp), one per part: the interior forces against tol times the
   // larger of the largest fibre force and the load's stress (the latter counted up to E_f A);
@@ -273,17 +302,14 @@ class Iteration {
   // residual resolves (its rounding floor, Rve::residual_scale). One floor for both parts: a
   // node's force imbalance at its floor reaches the boundary's forces through the fibres that
   // carry it (a 1e-11 fibre in a chain to a face leaves the lateral stresses uncertain by its
-  // own floor). floor_binds_: the floor, not tol, is a bound.
+  // own floor).
   bool converged(const Eigen::VectorXd& q, double l1) {
     const Rve::ResidualScale rs = rve_.residual_scale(q, l1);
     res_.floor = rs.floor;
     energy_noise_ = rs.energy_noise;
     const double load = std::min(1.0, rs.load);
-    asked_force_ = opt_.tol * std::max(rs.max_force, load);
-    asked_stress_ = opt_.tol * std::max(rs.lateral_stress, load);
-    floor_binds_ = rs.floor > std::min(asked_force_, asked_stress_);
-    res_.bound_force = std::max(asked_force_, rs.floor);
-    res_.bound_stress = std::max(asked_stress_, rs.floor);
+    res_.bound_force = std::max(opt_.tol * std::max(rs.max_force, load), rs.floor);
+    res_.bound_stress = std::max(opt_.tol * std::max(rs.lateral_stress, load), rs.floor);
     return residual_.force < res_.bound_force && residual_.stress < res_.bound_stress;
   }
   // The residual against its bounds, part by part (below 1: converged, to the residual).
@@ -294,94 +320,14 @@ class Iteration {
 
   double assemble(const Eigen::VectorXd& q, double l1) {
     auto t = Clock::now();
-    double E = rve_.evaluate(q, l1, &g_, &H_);
+    const bool convex = opt_.step != StepKind::kDirect || opt_.matrix == StepMatrix::kConvex;
+    double E = rve_.evaluate(q, l1, &g_, &H_, convex ? &H_plus_ : nullptr);
     res_.seconds_assembly += since(t);
     return E;
   }
 
-  // d = -(H + mu S)^-1 g; false if H + mu S is not (found) positive definite.
-  bool step_direction() {
-    if (opt_.linear_solver == LinearSolver::kLdlt) {
-      shifted(mu_);  // A_, for the kept factor's iterations and for a factorisation alike
-      // The kept factor stands for matrices whose shift is at least 1 / reuse_shift of its own:
-      // below that the matrix is factorised, which is the test that it is positive definite, so
-      // that the shift does not fall, step by step, below what the Hessian needs untested.
-      if (reuse_ && kept_ && mu_ * c_.reuse_shift >= mu_kept_ && kept_factor_step()) return true;
-      kept_ = factorise();
-      mu_kept_ = mu_;
-      if (!kept_) return false;
-      d_ = -factor_.solve(g_);
-      return true;
-    }
-    // The baseline: Jacobi-preconditioned conjugate gradients, which converge only on a
-    // positive definite matrix; failure to converge is taken as "not positive definite".
-    auto t = Clock::now();
-    shifted(mu_);
-    Eigen::ConjugateGradient<SparseMatrix, Eigen::Lower, Eigen::DiagonalPreconditioner<double>> cg;
-    cg.setTolerance(opt_.cg_tolerance);
-    cg.setMaxIterations(std::max<Eigen::Index>(100, 2 * A_.rows()));
-    cg.compute(A_);
-    d_ = -cg.solve(g_);
-    res_.cg_iterations += cg.iterations();
-    res_.seconds_factorisation += since(t);
-    return cg.info() == Eigen::Success && g_.dot(d_) < 0;
-  }
-
-  // d from the factor kept from an earlier step (krylov.hpp): conjugate gradients on
-  // A_ = H + mu S preconditioned by it, at most c_.reuse_iterations of them. False if they did not
-  // converge, or met a direction of non-positive curvature: then H + mu S is factorised, which
-  // also says whether it is positive definite.
-  bool kept_factor_step() {
-    auto t = Clock::now();
-    // An inexact Newton step (a forcing term in Eisenstat and Walker's sense): far from the
-    // equilibrium a step to a hundredth descends as an exact one does; near it the tolerance falls
-    // with the residual (relative to the load's scale), so that the convergence stays quadratic.
-    const double eta = std::min(c_.reuse_forcing, opt_.tol * relative(residual_));
-    const KrylovResult k = preconditioned_cg(
-        A_, g_, [this](const Eigen::VectorXd& r) { return factor_.solve(r); }, eta, c_.reuse_iterations, d_);
-    res_.cg_iterations += k.iterations;
-    res_.seconds_krylov += since(t);
-    if (opt_.verbose)
-      std::fprintf(stderr, "newton: mu %.1e: kept factor, %d conjugate gradient iterations, %s\n", mu_, k.iterations,
-                   k.converged ? "converged" : k.negative_curvature ? "non-positive curvature" : "not converged");
-    if (!k.converged) return false;
-    ++res_.reused_steps;
-    d_ = -d_;
-    return true;
-  }
-
-  // A_ = H + mu S.
-  void shifted(double mu) {
-    A_ = H_;
-    if (mu > 0) {
-      // S = mean |H_ii| I: a Levenberg-Marquardt shift on the scale of the matrix.
-      double* v = A_.valuePtr();
-      const auto& ds = rve_.diagonal_slots();
-      double mean = 0;
-      for (int k : ds) mean += std::abs(v[k]);
-      mean = mean / ds.size() + 1e-300;
-      for (int k : ds) v[k] += mu * mean;
-    }
-  }
-
-  // The failures come in runs: the shift falls below what the Hessian needs, and rises (x c_.up)
-  // until it suffices. Even a shift rule that knew the needed shift exactly after a failure (a
-  // single shift from the inertia) would keep the first failure of each run: the runs bound what
-  // it can save (not_positive_definite - runs).
-  // Factorises A_ = H + mu S (shifted()).
-  bool factorise() {
-    auto t = Clock::now();
-    const bool pd = factor_.factorise(A_);
-    res_.seconds_factorisation += since(t);
-    ++res_.factorisations;
-    res_.not_positive_definite += !pd;
-    res_.not_positive_definite_runs += !pd && last_pd_;
-    last_pd_ = pd;
-    return pd;
-  }
-
-  // Move along the direction of most negative curvature of the unshifted LDL^T: for the most
-  // negative pivot d_i, y with L^T y = e_i gives d = P^-1 y with d^T H d = d_i < 0.
+  // Move along the direction of most negative curvature of the certificate's LDL^T: for the most
+  // negative pivot d_i, y with L^T y = e_i gives d = P^-1 y with d^T (H + sigma D) d = d_i < 0.
   // The descent is judged by energy_change() (accurate relative to itself) against what it
   // resolves here, not by two energies whose difference may be below their rounding (a small
   // strain under a stiff matrix).
@@ -393,46 +339,102 @@ class Iteration {
       Eigen::VectorXd trial = q + alpha * d;
       const double dE = rve_.energy_change(q, trial, l1);
       if (opt_.verbose) std::fprintf(stderr, "escape: alpha %g E %.17g, change %.6g (resolved to %.3g)\n", alpha, E, dE, energy_noise_);
-      if (std::isfinite(dE) && dE < -energy_noise_) return q = trial, true;
+      if (std::isfinite(dE) && dE < -energy_noise_) {
+        q = trial;
+        return true;
+      }
     }
     return false;
   }
 
- public:
-  const Factorisation& factorisation() const { return factor_; }
-  bool reuses() const { return reuse_; }
+  // Whether direct steps may use the kept factor (FactorReuse): on, or auto where the backend is
+  // CHOLMOD and there is a matrix (options.hpp).
+  static bool reuses(const NewtonOptions& opt, const Factorisation& f, const Rve& rve) {
+    return opt.reuse == FactorReuse::kOn ||
+           (opt.reuse == FactorReuse::kAuto && f.backend() == Backend::kCholmod && rve.matrix_law().G > 0);
+  }
+  TrustRegionStrategy::Trace trace() const {
+    if (!opt_.verbose) return nullptr;
+    return [](const std::string& line) { std::fprintf(stderr, "newton: %s\n", line.c_str()); };
+  }
 
- private:
   const Rve& rve_;
   const NewtonOptions& opt_;
   const SolverConstants& c_;
   NewtonResult& res_;
   Factorisation factor_;
-  SparseMatrix H_, A_;
+  std::unique_ptr<TrustRegionStrategy> strategy_;
+  SparseMatrix H_, H_plus_;
   Eigen::VectorXd g_, gt_, d_, trial_;
-  double energy_noise_ = 0;  // what energy_change() resolves at the current state
-  Rve::Residual residual_;   // at the current state
-  double asked_force_ = 1, asked_stress_ = 1;  // tol times each part's scale (converged())
-  bool floor_binds_ = false;  // the residual's bound is its rounding floor, not tol (converged())
-  double mu_not_pd_ = 0;  // the largest recent shift at which H + mu S was not positive definite
-  double mu_ = 0;  // the shift, carried from step to step and across load steps
-  bool last_pd_ = true;  // whether the last factorisation found H + mu S positive definite
-  const bool reuse_;     // a step may be solved with the kept factor (NewtonOptions::reuse)
-  bool kept_ = false;    // factor_ holds a positive definite factor of a recent matrix ...
-  double mu_kept_ = 0;   // ... H + mu_kept_ S
+  Rve::Residual residual_;    // at the current state
+  double energy_noise_ = 0;   // what energy_change() resolves at the current state
 };
 
 }  // namespace
 
+namespace {
+// The first of the checks that fails, into *why: each "name: must be ..., got x".
+struct Checks {
+  std::string* why;
+  bool ok = true;
+  void operator()(bool holds, const char* name, const std::string& rule, double got) {
+    if (ok && !holds) {
+      ok = false;
+      if (why) *why = std::string(name) + " must be " + rule + ", got " + fmt(got);
+    }
+  }
+};
+}  // namespace
+
+bool SolverConstants::validate(std::string* why) const {
+  Checks check{why};
+  check(mu0 > 0, "mu0", "> 0", mu0);
+  check(mu_min > 0 && mu_min < mu_max, "mu_min", "in (0, mu_max)", mu_min);
+  check(up > 1, "up", "> 1", up);
+  check(down > 1, "down", "> 1", down);
+  check(grow > 1, "grow", "> 1", grow);
+  check(pd_memory >= 1, "pd_memory", ">= 1", pd_memory);
+  check(mean_floor >= 0, "mean_floor", ">= 0", mean_floor);
+  check(eta > 0 && eta < rho_poor, "eta", "in (0, rho_poor)", eta);
+  check(rho_poor < rho_good && rho_good < 1, "rho_good", "in (rho_poor, 1)", rho_good);
+  check(armijo_min > 0 && armijo_min <= 0.5, "armijo_min", "in (0, 0.5]", armijo_min);
+  check(armijo_min_nonfinite > 0 && armijo_min_nonfinite <= armijo_min, "armijo_min_nonfinite", "in (0, armijo_min]", armijo_min_nonfinite);
+  check(noise >= 0 && noise < 1, "noise", "in [0, 1)", noise);
+  check(escape_last > 0 && escape_last < escape_first && escape_first <= 1, "escape_first", "in (escape_last, 1]", escape_first);
+  check(collapse > 0 && collapse < 1, "collapse", "in (0, 1)", collapse);
+  check(reuse_forcing > 0 && reuse_forcing < 1, "reuse_forcing", "in (0, 1)", reuse_forcing);
+  check(reuse_iterations >= 1, "reuse_iterations", ">= 1", reuse_iterations);
+  check(reuse_shift >= 1, "reuse_shift", ">= 1", reuse_shift);
+  check(cg_forcing > 0 && cg_forcing < 1, "cg_forcing", "in (0, 1)", cg_forcing);
+  check(cg_iterations >= 1, "cg_iterations", ">= 1", cg_iterations);
+  check(radius_grow > 1, "radius_grow", "> 1", radius_grow);
+  check(radius_shrink > 0 && radius_shrink < 1, "radius_shrink", "in (0, 1)", radius_shrink);
+  check(radius_min > 0 && radius_min < 1, "radius_min", "in (0, 1)", radius_min);
+  check(preconditioner_shift > 0, "preconditioner_shift", "> 0", preconditioner_shift);
+  check(cg_refresh >= 0, "cg_refresh", ">= 0", cg_refresh);
+  check(cg_shift_ratio >= 1, "cg_shift_ratio", ">= 1", cg_shift_ratio);
+  check(certificate_shift > 0 && certificate_shift < 1, "certificate_shift", "in (0, 1)", certificate_shift);
+  check(diagonal_floor > 0 && diagonal_floor < 1, "diagonal_floor", "in (0, 1)", diagonal_floor);
+  check(inverse_iterations >= 1, "inverse_iterations", ">= 1", inverse_iterations);
+  check(determined_lateral > 0, "determined_lateral", "> 0", determined_lateral);
+  check(second_shift > 1, "second_shift", "> 1", second_shift);
+  check(determined_ratio > 0 && determined_ratio < 1, "determined_ratio", "in (0, 1)", determined_ratio);
+  check(resolution > 0 && resolution < 1, "resolution", "in (0, 1)", resolution);
+  check(unresolved_stall >= 1, "unresolved_stall", ">= 1", unresolved_stall);
+  return check.ok;
+}
+
 bool NewtonOptions::validate(std::string* why) const {
-  auto bad = [&](const std::string& w) { return (why ? *why = w : w), false; };
-  if (!(tol > 0)) return bad("tol must be > 0, got " + fmt(tol));
-  if (max_iterations < 1) return bad("max_iterations must be >= 1, got " + std::to_string(max_iterations));
-  if (load_steps < 1) return bad("load_steps must be >= 1, got " + std::to_string(load_steps));
-  if (max_halvings < 0 || max_escapes < 0) return bad("max_halvings and max_escapes must be >= 0");
-  if (factorisation.threads < 0) return bad("threads must be >= 0 (0: OMP_THREAD_LIMIT or 1), got " + std::to_string(factorisation.threads));
-  if (!(cg_tolerance > 0 && cg_tolerance < 1)) return bad("cg_tolerance must be in (0, 1), got " + fmt(cg_tolerance));
-  return true;
+  Checks check{why};
+  check(tol > 0, "tol", "> 0", tol);
+  check(max_iterations >= 1, "max_iterations", ">= 1", max_iterations);
+  check(load_steps >= 1, "load_steps", ">= 1", load_steps);
+  check(max_halvings >= 0, "max_halvings", ">= 0", max_halvings);
+  check(max_escapes >= 0, "max_escapes", ">= 0", max_escapes);
+  check(factorisation.threads >= 0, "threads", ">= 0 (0: OMP_THREAD_LIMIT or 1)", factorisation.threads);
+  check(cg_tolerance > 0 && cg_tolerance < 1, "cg_tolerance", "in (0, 1)", cg_tolerance);
+  check(!(linear_solver == LinearSolver::kPcg && step == StepKind::kTruncatedCg), "linear_solver", "ldlt with the truncated-CG step (its own CG)", 0);
+  return check.ok && c.validate(why);
 }
 
 const char* status_name(Status s) {
@@ -474,15 +476,15 @@ NewtonResult solve(const Rve& rve, double lambda1, const NewtonOptions& opt, con
   long long i = 0, n = std::max(opt.load_steps, 1);
   std::string why, why_halved;
   // The first shift: a warm start is near an equilibrium, where Newton's own step is the one.
-  auto mu0 = [&] { return from && res.load_steps == 0 && res.halvings == 0 ? opt.c.mu_min : opt.c.mu0; };
+  auto warm = [&] { return from && res.load_steps == 0 && res.halvings == 0; };
   if (lambda1 == at) {
-    res.status = newton.run(q, at, why, mu0());
+    res.status = newton.run(q, at, why, warm());
   } else {
     while (i < n) {
       const double next = i + 1 == n ? lambda1 : first + (lambda1 - first) * static_cast<double>(i + 1) / static_cast<double>(n);
       Eigen::VectorXd trial = q;
       rve.rescale(trial, at, next);
-      const Status s = newton.run(trial, next, why, mu0());
+      const Status s = newton.run(trial, next, why, warm());
       if (s == Status::kConverged) {
         q = trial, at = next, ++i;
         ++res.load_steps;
@@ -512,7 +514,8 @@ NewtonResult solve(const Rve& rve, double lambda1, const NewtonOptions& opt, con
   }
   res.q = q;
   res.backend = newton.factorisation().backend();
-  res.threads = newton.factorisation().thread_limit();
+  res.threads = newton.factorisation().threads();
+  res.thread_limit = newton.factorisation().thread_limit();
   res.ordering = newton.factorisation().ordering();
   res.flops = newton.factorisation().flops();
   res.factor_nonzeros = newton.factorisation().factor_nonzeros();

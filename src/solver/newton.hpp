@@ -50,85 +50,11 @@
 #include <string>
 
 #include "factorisation.hpp"
-#include "parameters.hpp"
+#include "options.hpp"
 #include "rve.hpp"
+#include "trust_region.hpp"
 
 namespace fibnet {
-
-// The linear solver of each Newton step: the sparse LDL^T (ours), or the baseline of the
-// Barocas lab's public RVE code, conjugate gradients with a diagonal (Jacobi) preconditioner.
-enum class LinearSolver { kLdlt, kPcg };
-// Whether a Newton step may be solved with the factor of an earlier one (krylov.hpp: conjugate
-// gradients preconditioned by it, refactorising when they do not converge in
-// SolverConstants::reuse_iterations, or when the shift has fallen below the factor's own / 2).
-// kAuto: where the backend is CHOLMOD (large systems, where a factorisation costs many solves
-// with it) and there is a matrix (G > 0): without it the steps taken change which of a network's
-// minima the descent reaches (make bench, section 3b), and the studies' NoAg answers would change
-// with them. (A weak matrix may leave several minima too; the groups' 110 and 720 Pa reach the
-// same one: tests/test_krylov.cpp, tests/pipeline/reuse.sh, section 3b.)
-enum class FactorReuse { kAuto, kOff, kOn };
-
-// The solver's constants, each with its reason; the defaults made every result of the project.
-struct SolverConstants {
-  // The Levenberg-Marquardt shift mu (of S = mean|H_ii| I).
-  double mu0 = 0.1;          // first shift from the reference state, which is singular (slack fibres)
-  double mu_min = 1e-8;      // below it the shift is 0: Newton's own step, quadratic convergence
-  double mu_max = 1e12;      // above it the step is a vanishing gradient step: give up
-  double up = 4;             // mu x up after a rejected step or a failed positive-definiteness test
-  double down = 10;          // mu / down after a very good step ...
-  double grow = 2;           // ... and mu x grow after a poor or a shortened one
-  double pd_memory = 2;      // never back below pd_memory x the recent shift that was not positive definite
-  // Accepting a step: rho = actual / predicted decrease of E.
-  double eta = 1e-4;         // accepted if rho >= eta (a descent, not merely a non-increase)
-  double rho_good = 0.75;    // the model predicted well: trust it more (mu / down)
-  double rho_poor = 0.25;    // poorly: trust it less (mu x grow)
-  double armijo_min = 0.125; // a rejected step is shortened to 1/2, 1/4, 1/8 (Armijo) before a new factorisation
-  double armijo_min_nonfinite = 1.0 / 1024;  // further when it left the admissible set (E infinite)
-  double noise = 1e-15;      // |dE| / |E| below which energy differences are rounding: judge by the residual
-  // Leaving a saddle: steps along the direction of most negative curvature, halved from the first.
-  double escape_first = 0.05, escape_last = 1e-8;  // (of the direction scaled to max |d_i| = 1)
-  // G = 0: a lateral stretch below this ends the solve as a collapse (see newton.cpp).
-  double collapse = 1e-3;
-  // A step with the kept factor (FactorReuse): conjugate gradients preconditioned by it, to the
-  // relative residual min(reuse_forcing, r / scale) in the preconditioner's norm (r the Newton
-  // residual, scale its bound's: an inexact Newton step, exact enough to converge quadratically),
-  // in at most reuse_iterations (each a multiplication by H + mu S and a solve with the factor),
-  // else a factorisation.
-  double reuse_forcing = 0.01;
-  int reuse_iterations = 8;
-  double reuse_shift = 2;  // a kept factor of H + mu S serves shifts down to mu / reuse_shift (newton.cpp)
-  // The certificate (Inertia, below).
-  double certificate_shift = 1e-9;   // sigma, in units of the Jacobi-scaled Hessian
-  double diagonal_floor = 1e-12;     // of its row's largest entry: where a diagonal entry is zero
-  int inverse_iterations = 12;       // for the estimate of lambda_min(Hs)
-  double determined_lateral = 1e-4;  // a scaled lateral stiffness above it needs no second shift
-  double second_shift = 100;         // the second shift, in units of sigma
-  double determined_ratio = 0.1;     // lateral(sigma) / lateral(100 sigma) above it: determined
-  // Where the floor is the residual's bound, the lateral stretches' uncertainty (the Newton
-  // correction) must be below this fraction of the strain |lambda_1 - 1|: Poisson's ratio to
-  // ~1e-5 relative. (A lateral stretch is itself a double: at h = 1e-10, resolved to eps / h = 2e-6.)
-  double resolution = 1e-5;
-  int unresolved_stall = 4;  // states without a new least uncertainty: rounding's limit (unresolved)
-};
-
-// Every choice of a solve, in the style of Ceres' Solver::Options: the tools set these, and the
-// defaults are the study's (fn-solve's options take theirs from here, and tol from the
-// parameter table).
-struct NewtonOptions {
-  double tol = parameter("tol").value;  // on the residual, natural units (relative to the load's scale: above)
-  int max_iterations = 500; // per load step
-  int load_steps = 1;       // initial number of equal steps from lambda_1 = 1
-  int max_halvings = 12;    // of a failed load step
-  int max_escapes = 20;     // from saddles
-  bool verbose = false;     // one line per iteration on stderr
-  LinearSolver linear_solver = LinearSolver::kLdlt;
-  FactorReuse reuse = FactorReuse::kAuto;
-  FactorisationOptions factorisation;  // backend, ordering, threads (factorisation.hpp)
-  double cg_tolerance = 1e-10;  // relative residual of each PCG solve (baseline only)
-  SolverConstants c;
-  // True if every option is in its range; else false, with the first that is not in *why.
-  bool validate(std::string* why) const;
-};
 
 // How a solve ended: the solution's `status` field (and fn-solve --outcome's). Only kConverged
 // is an answer: a certified minimum with lambda_2 and lambda_3 determined.
@@ -175,7 +101,7 @@ struct Inertia {
   bool determined(const SolverConstants& c = {}) const { return lateral_ratio > c.determined_ratio; }
 };
 
-struct NewtonResult {
+struct NewtonResult : StepCounts {  // (the linear algebra's counts: trust_region.hpp)
   Eigen::VectorXd q;
   double lambda1 = 1;
   Status status = Status::kMaxIterations;
@@ -185,25 +111,20 @@ struct NewtonResult {
   int load_steps = 0;       // load steps completed
   int halvings = 0;
   int escapes = 0;          // saddle escapes
-  int factorisations = 0;   // of H + mu S (Newton steps, retries and the certificate's) ...
-  int not_positive_definite = 0;  // ... of which found not positive definite (a retry with a larger shift),
-  int not_positive_definite_runs = 0;  // ... in this many runs of consecutive failures (see Iteration::factorise)
   double residual = 0, energy = 0;  // the residual's larger part (Rve::Residual) ...
   double residual_force = 0, residual_stress = 0;  // ... and each part
   double bound_force = 0;   // the bounds its parts met: max(tol max(F_max, min(1, S)), floor) ...
   double bound_stress = 0;  // ... and max(tol max(Sigma_lat, min(1, S)), floor) (above)
   double floor = 0;         // the residual's rounding floor at the solution
   Inertia inertia;
-  double seconds = 0, seconds_assembly = 0, seconds_factorisation = 0;  // (PCG: time in CG)
-  double seconds_krylov = 0;  // in the steps tried with the kept factor (FactorReuse)
-  int reused_steps = 0;       // Newton steps solved with the kept factor, not factorised
-  bool reuse = false;         // whether steps could be (FactorReuse, as it applied to the backend)
+  double seconds = 0, seconds_assembly = 0;
+  bool reuse = false;         // whether direct steps could use the kept factor (FactorReuse, as it applied)
   Backend backend = Backend::kEigenLdlt;  // of the factorisation, as chosen by size
-  int threads = 1;                        // its OpenMP thread limit (CHOLMOD), else 1
+  int threads = 1;                        // the threads of its last factorisation (CHOLMOD), else 1 ...
+  int thread_limit = 1;                   // ... of at most these
   Ordering ordering = Ordering::kAmd;     // its fill-reducing ordering
   double flops = 0;                       // per factorisation (CHOLMOD's count; 0 for the LDL^T)
   double factor_nonzeros = 0;             // in its factor
-  long cg_iterations = 0;     // conjugate gradient iterations (the baseline's, or with the kept factor)
 };
 
 // Where a solve starts: by default the stress-free reference (lambda_1 = 1, every node affine);

@@ -1,9 +1,10 @@
 #!/bin/bash
 # Thread and ordering control of the CHOLMOD backend (fn-solve --threads, --ordering) and its
-# loading on demand: a small
-# solve (Eigen's LDL^T) never loads CHOLMOD's chain; a CHOLMOD solve uses the threads chosen
-# (--threads N; auto: SLURM_CPUS_PER_TASK, 1 under make -j, else OMP_THREAD_LIMIT, else every
-# core), waiting passively, and the answer depends neither on them nor on the ordering (to 1e-9).
+# loading on demand: a small solve (Eigen's LDL^T) never loads CHOLMOD's chain; a CHOLMOD solve
+# uses the threads chosen (--threads N exactly; auto: at most SLURM_CPUS_PER_TASK, 1 under make
+# -j, else OMP_THREAD_LIMIT, else every core, and one for a factorisation as small as these),
+# CHOLMOD's parallel regions run in the plugin, not through libgomp, and the answer depends
+# neither on the threads nor on the ordering (to 1e-9).
 # Usage: threads.sh BIN_DIR
 set -u
 BIN=$1
@@ -20,16 +21,16 @@ check() {  # WANT ENV... -- ARGS...
   while [ "$1" != -- ]; do envs+=("$1"); shift; done; shift; args=("$@")
   local got
   got=$(env -u MAKEFLAGS -u SLURM_CPUS_PER_TASK -u OMP_THREAD_LIMIT "${envs[@]}" "$BIN/fn-solve" --network rve.net --G 110 --verbose \
-        --output "t$pass$failed.sol" "${args[@]}" 2>&1 >/dev/null | grep '^factorisation:' | sed 's/\(thread(s)\).*/\1/')
+        --output "t$pass$failed.sol" "${args[@]}" 2>&1 >/dev/null | grep '^factorisation:' | sed 's/\(thread(s) of at most [0-9]*\).*/\1/')
   if [ "$got" = "factorisation: $want" ]; then ok; else fail "${envs[*]} ${args[*]}: '$got', want '$want'"; fi
 }
-check "Eigen simplicial LDL^T, 1 thread(s)" -- --threads 2
-check "CHOLMOD supernodal LL^T, 1 thread(s)" -- --factorisation cholmod --threads 1
-check "CHOLMOD supernodal LL^T, 2 thread(s)" -- --factorisation cholmod --threads 2
-check "CHOLMOD supernodal LL^T, 3 thread(s)" OMP_THREAD_LIMIT=3 -- --factorisation cholmod
-check "CHOLMOD supernodal LL^T, 1 thread(s)" "MAKEFLAGS= -j2 --jobserver-auth=3,4" OMP_THREAD_LIMIT=3 -- --factorisation cholmod
-check "CHOLMOD supernodal LL^T, 2 thread(s)" SLURM_CPUS_PER_TASK=2 -- --factorisation cholmod
-check "CHOLMOD supernodal LL^T, 2 thread(s)" OMP_THREAD_LIMIT=3 -- --factorisation cholmod --threads 2
+check "Eigen simplicial LDL^T, 1 thread(s) of at most 1" -- --threads 2
+check "CHOLMOD supernodal LL^T, 1 thread(s) of at most 1" -- --factorisation cholmod --threads 1
+check "CHOLMOD supernodal LL^T, 2 thread(s) of at most 2" -- --factorisation cholmod --threads 2
+check "CHOLMOD supernodal LL^T, 1 thread(s) of at most 3" OMP_THREAD_LIMIT=3 -- --factorisation cholmod
+check "CHOLMOD supernodal LL^T, 1 thread(s) of at most 1" "MAKEFLAGS= -j2 --jobserver-auth=3,4" OMP_THREAD_LIMIT=3 -- --factorisation cholmod
+check "CHOLMOD supernodal LL^T, 1 thread(s) of at most 2" SLURM_CPUS_PER_TASK=2 -- --factorisation cholmod
+check "CHOLMOD supernodal LL^T, 2 thread(s) of at most 2" OMP_THREAD_LIMIT=3 -- --factorisation cholmod --threads 2
 # The answer is the same with 1 and 2 threads and with each ordering (CHOLMOD reuses its factor
 # here, --reuse-factor auto), and with the LDL^T on the same path (CHOLMOD factorising every step,
 # as the LDL^T does: the kept factor's own answers are tests/test_krylov.cpp's); the fields that
@@ -50,12 +51,10 @@ n=$(LD_DEBUG=files "$BIN/fn-solve" --network rve.net --G 110 --output s.sol 2>&1
 [ "$n" -eq 0 ] && ok || fail "a small solve loaded CHOLMOD ($n)"
 n=$(LD_DEBUG=files "$BIN/fn-solve" --network rve.net --G 110 --factorisation cholmod --output s.sol 2>&1 | grep -c 'file=.*libcholmod')
 [ "$n" -gt 0 ] && ok || fail "a CHOLMOD solve did not load libcholmod"
-# Its threads wait passively between CHOLMOD's parallel regions (they sleep at once instead of
-# spinning on a core that another job may need), unless the user chose: libgomp's own account.
-spin() { env -u MAKEFLAGS "$@" OMP_DISPLAY_ENV=verbose "$BIN/fn-solve" --network rve.net --G 110 --factorisation cholmod --threads 2 \
-           --output w.sol 2>&1 | sed -n "s/^  GOMP_SPINCOUNT = '\(.*\)'$/\1/p"; }
-[ "$(spin)" = 0 ] && ok || fail "the OpenMP threads spin while they wait: GOMP_SPINCOUNT '$(spin)'"
-[ "$(spin OMP_WAIT_POLICY=active)" -gt 0 ] && ok || fail "OMP_WAIT_POLICY=active was overridden: GOMP_SPINCOUNT '$(spin OMP_WAIT_POLICY=active)'"
+# CHOLMOD's parallel regions run serially in the plugin (cholmod_backend.cpp): libcholmod's
+# GOMP_parallel binds to the plugin's, not to libgomp's (whose team of one costs a system call).
+b=$(LD_DEBUG=bindings "$BIN/fn-solve" --network rve.net --G 110 --factorisation cholmod --output s.sol 2>&1 | grep "normal symbol \`GOMP_parallel" | head -n 1)
+[[ "$b" == *libcholmod*"to "*libfibnet_cholmod.so* ]] && ok || fail "GOMP_parallel is not the plugin's: '$b'"
 check_bad() { "$BIN/fn-solve" --network rve.net --output x.sol --threads "$1" 2>&1 | grep -q -- "--threads: must be auto or an integer" && [ ! -e x.sol ] && ok || fail "--threads $1 accepted"; }
 check_bad 0; check_bad two; check_bad 2x
 # The ordering: CHOLMOD's nested dissection for this small system under auto, the one asked for

@@ -114,23 +114,35 @@ Ordering ordering_option(const po::variables_map& vm) {
   return Ordering::kAuto;
 }
 
+// The value of an option named by one of an enumeration's names (options.hpp), or a refusal
+// listing them.
+template <class E, size_t N>
+E named(const po::variables_map& vm, const char* option, const Names<E, N>& names) {
+  const std::string v = vm[option].as<std::string>();
+  E e{};
+  require(names.parse(v, e), option, "must be " + names.choices() + ", got '" + v + "'");
+  return e;
+}
+
 NewtonOptions solver_options(const po::variables_map& vm) {
   NewtonOptions opt;
   opt.tol = vm["tol"].as<double>();
   opt.load_steps = vm["load-steps"].as<int>();
   opt.max_iterations = vm["max-iterations"].as<int>();
   opt.verbose = vm.count("verbose") > 0;
-  const std::string ls = vm["linear-solver"].as<std::string>();
-  require(ls == "ldlt" || ls == "pcg", "linear-solver", "must be ldlt or pcg");
-  opt.linear_solver = ls == "pcg" ? LinearSolver::kPcg : LinearSolver::kLdlt;
+  opt.step = named(vm, "step", kStepKindNames);
+  opt.matrix = named(vm, "step-matrix", kStepMatrixNames);
+  opt.scaling = named(vm, "scaling", kScalingNames);
+  opt.preconditioner = named(vm, "preconditioner", kPreconditionerNames);
+  opt.linear_solver = named(vm, "linear-solver", kLinearSolverNames);
   const std::string fa = vm["factorisation"].as<std::string>();
   require(fa == "auto" || fa == "ldlt" || fa == "cholmod", "factorisation", "must be auto, ldlt or cholmod");
   opt.factorisation.backend = fa == "ldlt" ? Backend::kEigenLdlt : fa == "cholmod" ? Backend::kCholmod : Backend::kAuto;
-  const std::string re = vm["reuse-factor"].as<std::string>();
-  require(re == "auto" || re == "on" || re == "off", "reuse-factor", "must be auto, on or off, got '" + re + "'");
-  opt.reuse = re == "on" ? FactorReuse::kOn : re == "off" ? FactorReuse::kOff : FactorReuse::kAuto;
+  opt.reuse = named(vm, "reuse-factor", kFactorReuseNames);
   opt.factorisation.ordering = ordering_option(vm);
   opt.factorisation.threads = threads_option(vm);
+  opt.factorisation.adapt = vm["threads"].as<std::string>() == "auto";
+  if (std::string why; !opt.validate(&why)) throw InputError("solver options: " + why);
   return opt;
 }
 
@@ -303,21 +315,31 @@ void add_options(Tool& tool) {
       ("axis", integer("axis", 1, 1, 3), "the loaded axis, 1, 2 or 3 (the paper's: 1); the other two are free")
       ("load-steps", integer("load-steps", NewtonOptions{}.load_steps, 1, 100000), "initial number of load steps")
       ("max-iterations", integer("max-iterations", NewtonOptions{}.max_iterations, 1, 10000000), "Newton iterations per load step")
-      ("linear-solver", po::value<std::string>()->default_value("ldlt"),
-          "ldlt (sparse LDL^T), or pcg: the baseline, Jacobi-preconditioned conjugate gradients")
+      ("step", po::value<std::string>()->default_value(kStepKindNames(NewtonOptions{}.step)),
+          "the step of each iteration: direct (d = -(B + mu S)^-1 g, one factorisation), or truncated-cg (conjugate gradients on "
+          "the true Hessian in a trust region, following negative curvature to its boundary, preconditioned: --preconditioner)")
+      ("step-matrix", po::value<std::string>()->default_value(kStepMatrixNames(NewtonOptions{}.matrix)),
+          "the direct step's B: hessian (H, its shift raised until H + mu S is positive definite, each failure a factorisation), "
+          "or convex (H+: H without the compressed fibres' negative stiffness, positive definite for any shift)")
+      ("scaling", po::value<std::string>()->default_value(kScalingNames(NewtonOptions{}.scaling)),
+          "the shift's scaling S: mean (mean |B_ii| for every unknown) or diagonal (each unknown's own |B_ii|)")
+      ("preconditioner", po::value<std::string>()->default_value(kPreconditionerNames(NewtonOptions{}.preconditioner)),
+          "the truncated-CG step's preconditioner, of H+ + mu S: factor (kept while it serves), ichol (incomplete Cholesky) or jacobi")
+      ("linear-solver", po::value<std::string>()->default_value(kLinearSolverNames(NewtonOptions{}.linear_solver)),
+          "the direct step's: ldlt (the sparse factorisation), or pcg: the baseline, Jacobi-preconditioned conjugate gradients")
       ("factorisation", po::value<std::string>()->default_value("auto"),
           "ldlt (Eigen's simplicial LDL^T), cholmod (CHOLMOD's supernodal LL^T), or auto: by size")
-      ("reuse-factor", po::value<std::string>()->default_value("auto"),
+      ("reuse-factor", po::value<std::string>()->default_value(kFactorReuseNames(NewtonOptions{}.reuse)),
           "solve a Newton step with the factorisation of an earlier one (conjugate gradients preconditioned by it), "
           "factorising afresh when they do not converge in a few iterations: on, off, or auto: with the CHOLMOD backend and G > 0 only (make bench)")
       ("ordering", po::value<std::string>()->default_value("auto"),
           "fill-reducing ordering of the CHOLMOD backend: amd (approximate minimum degree), metis (METIS' nested dissection), "
           "nesdis (CHOLMOD's nested dissection), or auto: by size, as measured (make bench)")
       ("threads", po::value<std::string>()->default_value("auto"),
-          ("threads of the CHOLMOD backend (systems above " + std::to_string(kCholmodAbove) +
-           " unknowns; the small ones are single-threaded): a number, "
-          "or auto: SLURM_CPUS_PER_TASK under Slurm, 1 under make -j (a solve per core), else OMP_THREAD_LIMIT if set, "
-          "else the cores this process may run on (its affinity); they wait passively (OMP_WAIT_POLICY, unless set), so that a shared machine's other jobs keep their cores").c_str())
+          ("threads of the CHOLMOD backend's factorisations (systems above " + std::to_string(kCholmodAbove) +
+           " unknowns; the small ones are single-threaded): a number, or auto: at most SLURM_CPUS_PER_TASK under Slurm, 1 under "
+           "make -j (a solve per core), else OMP_THREAD_LIMIT if set, else the cores this process may run on (its affinity), each "
+           "factorisation taking them only where it has more than " + shortest(kParallelFlops) + " flops and the other cores are free, else one").c_str())
       ("verbose,v", "print one line per Newton iteration on stderr");
   add_parameters(tool.options, {"lambda1", "G", "nu-m", "B", "tol"});
   add_physical_options(tool.options, true);
@@ -351,9 +373,9 @@ int main(int argc, char** argv) {
     const auto start = starting_state(rve, vm, files.initial, axis);
     const NewtonResult r = solve(rve, l1, opt, start ? &*start : nullptr);
     if (opt.verbose)
-      std::fprintf(stderr, "factorisation: %s, %d thread(s), ordering %s, %.4g nonzeros in the factor, %.4g flops\n",
-                   r.backend == Backend::kCholmod ? "CHOLMOD supernodal LL^T" : "Eigen simplicial LDL^T", r.threads, ordering_name(r.ordering),
-                   r.factor_nonzeros, r.flops);
+      std::fprintf(stderr, "factorisation: %s, %d thread(s) of at most %d, ordering %s, %.4g nonzeros in the factor, %.4g flops\n",
+                   r.backend == Backend::kCholmod ? "CHOLMOD supernodal LL^T" : "Eigen simplicial LDL^T", r.threads, r.thread_limit,
+                   ordering_name(r.ordering), r.factor_nonzeros, r.flops);
     if (opt.verbose)
       std::fprintf(stderr, "certificate: pivots %d+ %d-, shift %g, lambda_min %.6g, lateral stiffness %.6g (ratio to 100x shift %.6g)\n",
                    r.inertia.positive, r.inertia.negative, r.inertia.shift, r.inertia.lambda_min, r.inertia.lateral, r.inertia.lateral_ratio);

@@ -1,0 +1,27 @@
+// How busy the machine's other work keeps its cores, for the factorisation's thread rule
+// (factorisation.hpp): between two calls, the cores' busy time (/proc/stat) less this process's
+// own CPU time, over the wall time between them. A thread of ours that waits on a core another
+// job holds slows the whole factorisation, not just itself (OpenBLAS's threads wait by yielding:
+// 2 threads beside a busy core took 70 s where one took 19 s, make bench, "threads under load").
+#pragma once
+#include <chrono>
+
+namespace fibnet {
+
+class CoreWatch {
+ public:
+  CoreWatch();  // the first sample
+  // The cores other processes kept busy since the last call (or since construction), and takes
+  // a new sample; negative if unknown (no /proc/stat, or too short an interval to tell).
+  double others_busy();
+
+ private:
+  struct Sample {
+    double busy_s = -1, own_s = 0;  // the cores' busy time and this process's CPU time, seconds
+    std::chrono::steady_clock::time_point at;
+  };
+  static Sample now();
+  Sample last_;
+};
+
+}  // namespace fibnet

@@ -1,0 +1,34 @@
+// The preconditioner M of the truncated-CG step (trust_region.hpp): made from a symmetric
+// positive definite A = H+ + mu S (its lower triangle, the Hessian's pattern), applied as
+// z = M^-1 r. Three kinds (options.hpp, PreconditionerKind):
+//  - the factor: A factorised by the solve's Factorisation (the backend chosen by size), M = A;
+//    exact for A, one triangular solve pair per application;
+//  - an incomplete Cholesky factor of A (Eigen's IncompleteCholesky, AMD ordering; its own
+//    diagonal shift until the incomplete factor exists): no fill beyond A's pattern, cheaper to
+//    make and apply, a poorer M;
+//  - Jacobi, M = diag(A): the baseline, which the fibres' stiffnesses (four decades and more)
+//    leave far from A.
+#pragma once
+#include <Eigen/Core>
+#include <memory>
+
+#include "factorisation.hpp"
+#include "options.hpp"
+
+namespace fibnet {
+
+class SpdPreconditioner {
+ public:
+  virtual ~SpdPreconditioner() = default;
+  // Makes M from A; false if A is not positive definite to it (then M is not usable).
+  virtual bool build(const SparseMatrix& A) = 0;
+  virtual void apply(const Eigen::VectorXd& r, Eigen::VectorXd& z) const = 0;
+  // Whether M is still the one build() made (a shared factorisation may have been used since).
+  virtual bool current() const = 0;
+};
+
+// A preconditioner of the kind asked for; the factor kind factorises with f (shared with the
+// solve: its generation tells whether the factor is still M).
+std::unique_ptr<SpdPreconditioner> make_preconditioner(PreconditionerKind kind, Factorisation& f);
+
+}  // namespace fibnet
