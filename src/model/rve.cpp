@@ -34,11 +34,15 @@ Rve::Rve(const Network& net, const FibreLaw& fibre, const MatrixLaw& matrix, int
       coord_[i][free_axis(0)] = {l2, net.X[i][free_axis(0)]};
       coord_[i][free_axis(1)] = {l3, net.X[i][free_axis(1)]};
     }
+  // Each fibre's terms, made once: the pattern, the slots and every evaluation read them.
+  terms_of_.resize(static_cast<size_t>(net.size()) * terms_);
+  for (int f = 0; f < net.size(); ++f)
+    for (int r = 0; r < terms_; ++r) terms_of_[static_cast<size_t>(f) * terms_ + r] = make_term(f, r);
   build_pattern();
   build_slots();
 }
 
-Rve::Coord Rve::term(int f, int r) const {
+Rve::Coord Rve::make_term(int f, int r) const {
   const auto& fb = net_.fibres[f];
   if (r < 6) return coord_[r < 3 ? fb.a : fb.b][r % 3];
   // A periodic fibre's F S along a free axis: lambda_k S_k (in periods a_k), the stretch's dof

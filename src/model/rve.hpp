@@ -139,7 +139,8 @@ class Rve {
   }
   // Term r of fibre f's vector d: r < 6 coordinate r % 3 of its end r / 3; r = 6, 7 (periodic
   // networks) lambda_k S_k along the free axis k = free_axis(r - 6), whose dof is that stretch.
-  Coord term(int f, int r) const;
+  Coord term(int f, int r) const { return terms_of_[static_cast<size_t>(f) * terms_ + r]; }
+  Coord make_term(int f, int r) const;  // (into terms_of_, once)
   int fibre_dof(int f, int r) const { return term(f, r).dof; }  // -1: fixed
   void build_pattern();
   void build_slots();
@@ -152,6 +153,7 @@ class Rve {
   std::vector<std::array<Coord, 3>> coord_;  // per node
   std::vector<char> pinned_;  // boundary nodes; of a periodic network, node 0 (x = F X)
   int terms_ = 6;             // per fibre: 6, and 8 for a periodic network (term())
+  std::vector<Coord> terms_of_;  // fibre f's term r at f * terms_ + r
   std::vector<int> node0_fibres_;  // a periodic network's fibres at its pinned node
   std::vector<double> l0_;
   SparseMatrix pattern_;

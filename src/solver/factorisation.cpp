@@ -79,9 +79,11 @@ Ordering choose_ordering(Ordering requested, Eigen::Index n) {
   return n > 30000 ? Ordering::kMetis : Ordering::kNesdis;
 }
 
-// Measured (make bench-backends, network 1 at 800-1700 seeds, NoAg and HiAg): at 6,542 unknowns
-// the LDL^T is ~1.2x faster than CHOLMOD, at 8,246 the two are even (ratios 1.02, 1.03), and
-// above CHOLMOD is faster by 1.3x (9,839 unknowns) to 1.7-1.9x (14,171).
+// Measured (make bench-backends, network 1 at 120-400 seeds, NoAg and HiAg, best of 3), with
+// CHOLMOD's parallel regions serial (cholmod_backend.cpp): at 1,091 unknowns the LDL^T is faster
+// (HiAg 8.7 ms against 17.0 ms, CHOLMOD's chain loaded for the solve), at 1,850 the two split
+// (NoAg 56 against 46 ms, HiAg 23 against 27 ms), above CHOLMOD is faster (2,549: NoAg 171
+// against 110 ms; 3,326: 290 against 155 ms).
 Backend choose_backend(Backend requested, Eigen::Index n) {
   if (requested != Backend::kAuto) return requested;
   return n > kCholmodAbove ? Backend::kCholmod : Backend::kEigenLdlt;

@@ -84,7 +84,7 @@ int adaptive_threads(int most, double flops, double others_busy, int cores, int 
 
 // The backend kAuto picks for a system of n unknowns: CHOLMOD above kCholmodAbove, the LDL^T
 // at and below it (the measured crossover, factorisation.cpp).
-constexpr Eigen::Index kCholmodAbove = 8000;
+constexpr Eigen::Index kCholmodAbove = 2000;
 Backend choose_backend(Backend requested, Eigen::Index n);
 // The ordering kAuto picks for n unknowns (by measurement, make bench).
 Ordering choose_ordering(Ordering requested, Eigen::Index n);

@@ -3,7 +3,7 @@
 // triangle stored (rve.hpp), and the preconditioner M^-1 the factor of a nearby matrix, the one
 // of an earlier step. When A is close to that matrix, M^-1 A is close to the identity and a few
 // iterations give the step, each costing a multiplication by A and a solve with the factor:
-// far less than factorising A, at the sizes where CHOLMOD factorises (above 8000 unknowns).
+// far less than factorising A, at the sizes where CHOLMOD factorises (above 2000 unknowns).
 //
 // Eigen's ConjugateGradient is not used because the step also needs what it does not report:
 // whether A showed a direction of non-positive curvature (p^T A p <= 0). Then A may not be
