@@ -99,7 +99,7 @@ fibnet_layer(io LINK fibnet_solver fibnet_geometry ${FIBNET_NETTLE} SOURCES
   src/io/config.cpp src/io/values.cpp src/io/provenance.cpp)
 target_include_directories(fibnet_io PRIVATE ${NETTLE_INCLUDE_DIR})
 fibnet_layer(analysis BATCH 7 LINK fibnet_io ${FIBNET_GSL} SOURCES
-  src/analysis/stats.cpp src/analysis/design.cpp src/analysis/markdown.cpp src/analysis/paper_tables.cpp src/analysis/claims.cpp
+  src/analysis/stats.cpp src/analysis/design.cpp src/analysis/markdown.cpp src/analysis/paper_tables.cpp src/analysis/bootstrap.cpp src/analysis/claims.cpp
   src/analysis/sensitivity.cpp src/analysis/strain_path.cpp src/analysis/minima.cpp src/analysis/calibration.cpp
   src/analysis/rve_size.cpp src/analysis/boundaries.cpp src/analysis/stability.cpp src/analysis/performance.cpp src/analysis/verify.cpp)
 # The reports run for milliseconds, and -O1 shortens the layer's compile, the build's longest, the

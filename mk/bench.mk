@@ -1,16 +1,19 @@
 # ---- bench (make bench): the speed tables and figures of doc/performance.md ------------------------
 # BENCH_BASE=REV: that git revision's fn-solve is built and timed beside this one (before/after).
-.PHONY: bench bench-process bench-load bench-backends bench-reuse bench-noag bench-packages print-solve-flags print-net print-seeds print-prestretch print-groups print-group-labels print-nu-m
+.PHONY: bench bench-process bench-load bench-backends bench-reuse bench-noag bench-steps bench-threads bench-packages print-solve-flags print-net print-seeds print-prestretch print-groups print-group-labels print-nu-m
 BENCH_DENSITIES ?= 170 1700 17000
 BENCH_LOAD_DENSITY ?= 1000
 BENCH_BACKEND_DENSITIES ?= 20 120 400 800 1000 1700
 BENCH_REUSE_DENSITIES ?= 1700 17000
 BENCH_NOAG_DENSITIES ?= 170 1700 17000
+BENCH_STEP_DENSITIES ?= 170 1700 17000
+BENCH_THREAD_DENSITIES ?= 1700 17000
 STUDY_FIGURES += bench-scaling work-precision
 help.bench-scaling = time and memory per solve against the fibre count (make bench)
 help.work-precision = error against solve time, cold and warm (make bench)
-bench: $(TOOLS) $(PLUGIN) $(foreach s,$(SEEDS),$(OUT)/rve/s$(s)_$(NET).net) $(foreach d,$(sort $(BENCH_DENSITIES) $(BENCH_LOAD_DENSITY) $(BENCH_BACKEND_DENSITIES) $(BENCH_REUSE_DENSITIES)),$(OUT)/rve/s1_d$(d)_p$(PRESTRETCH).net)
-	BENCH_DENSITIES="$(BENCH_DENSITIES)" BENCH_BACKEND_DENSITIES="$(BENCH_BACKEND_DENSITIES)" BENCH_REUSE_DENSITIES="$(BENCH_REUSE_DENSITIES)" BENCH_LOAD_DENSITY=$(BENCH_LOAD_DENSITY) BENCH_BASE="$(BENCH_BASE)" pipeline/bench.sh $(OUT)
+BENCH_STEP_NETS = $(foreach d,$(BENCH_STEP_DENSITIES),$(OUT)/rve/s1_d$(d)_p$(PRESTRETCH).net $(OUT)/rve/s1_d$(d)_p$(PRESTRETCH)_bcper.net)
+bench: $(TOOLS) $(PLUGIN) $(foreach s,$(SEEDS),$(OUT)/rve/s$(s)_$(NET).net) $(BENCH_STEP_NETS) $(foreach d,$(sort $(BENCH_DENSITIES) $(BENCH_LOAD_DENSITY) $(BENCH_BACKEND_DENSITIES) $(BENCH_REUSE_DENSITIES) $(BENCH_THREAD_DENSITIES)),$(OUT)/rve/s1_d$(d)_p$(PRESTRETCH).net)
+	BENCH_DENSITIES="$(BENCH_DENSITIES)" BENCH_BACKEND_DENSITIES="$(BENCH_BACKEND_DENSITIES)" BENCH_REUSE_DENSITIES="$(BENCH_REUSE_DENSITIES)" BENCH_LOAD_DENSITY=$(BENCH_LOAD_DENSITY) BENCH_STEP_DENSITIES="$(BENCH_STEP_DENSITIES)" BENCH_THREAD_DENSITIES="$(BENCH_THREAD_DENSITIES)" BENCH_BASE="$(BENCH_BASE)" pipeline/bench.sh $(OUT)
 	mv $(OUT)/bench/bench.txt.tmp $(OUT)/bench/bench.txt
 	$(call plot,bench-scaling,bench-scaling,scaling='$(OUT)/bench/scaling.txt')
 	$(call plot,work-precision,work-precision,wp='$(OUT)/bench/work-precision.txt')
@@ -27,6 +30,14 @@ bench-load: $(TOOLS) $(PLUGIN) $(OUT)/rve/s1_d$(BENCH_LOAD_DENSITY)_p$(PRESTRETC
 # at which fn-solve switches; BENCH_BACKEND_DENSITIES), a few minutes.
 bench-backends: $(TOOLS) $(PLUGIN) $(foreach d,$(sort $(BENCH_BACKEND_DENSITIES)),$(OUT)/rve/s1_d$(d)_p$(PRESTRETCH).net)
 	BENCH_BACKEND_DENSITIES="$(BENCH_BACKEND_DENSITIES)" pipeline/bench.sh $(OUT) backends
+# make bench-steps: section 3d alone (every step strategy at BENCH_STEP_DENSITIES, clipped and
+# periodic; an hour or more at 1e5 fibres); make bench-threads: section 6b alone (the thread rule).
+bench-steps: $(TOOLS) $(PLUGIN) $(BENCH_STEP_NETS)
+	@mkdir -p $(OUT)/bench/solves
+	BENCH_STEP_DENSITIES="$(BENCH_STEP_DENSITIES)" pipeline/bench.sh $(OUT) steps | tee $(OUT)/bench/steps.txt
+bench-threads: $(TOOLS) $(PLUGIN) $(foreach d,$(BENCH_THREAD_DENSITIES),$(OUT)/rve/s1_d$(d)_p$(PRESTRETCH).net)
+	@mkdir -p $(OUT)/bench/solves
+	BENCH_THREAD_DENSITIES="$(BENCH_THREAD_DENSITIES)" pipeline/bench.sh $(OUT) threads | tee $(OUT)/bench/threads.txt
 # make bench-reuse: section 3b alone (every step factorised against the kept factor, at
 # BENCH_REUSE_DENSITIES; at 1e5 fibres NoAg's pair takes ~15 minutes).
 bench-reuse: $(TOOLS) $(PLUGIN) $(foreach d,$(BENCH_REUSE_DENSITIES),$(OUT)/rve/s1_d$(d)_p$(PRESTRETCH).net)

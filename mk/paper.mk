@@ -136,5 +136,5 @@ $(TAB)/stats.md: $(TAB)/groups-stats.txt $(BIN)/fn-report
 	$(REPORT) tests $< --output $@
 $(TAB)/sweep.md: $(TAB)/sweep-grid.txt $(BIN)/fn-report
 	$(REPORT) sweep $< --output $@
-$(TAB)/comparison.md: $(TAB)/groups.tsv $(TAB)/groups-stats.txt $(TAB)/sweep-grid.txt $(TAB)/sweep-stats.txt data/paper.txt data/groups.txt $(BIN)/fn-report
-	$(REPORT) compare $(wordlist 1,4,$^) --paper data/paper.txt --groups data/groups.txt --output $@
+$(TAB)/comparison.md: $(TAB)/groups.tsv $(TAB)/groups-stats.txt $(TAB)/sweep-grid.txt $(TAB)/sweep-stats.txt $(TAB)/sweep.tsv data/paper.txt data/groups.txt $(BIN)/fn-report
+	$(REPORT) compare $(wordlist 1,5,$^) --paper data/paper.txt --groups data/groups.txt --output $@

@@ -26,9 +26,10 @@ $(TAB)/periodic-sweep-stats.txt: $(TAB)/periodic-sweep.tsv $(BIN)/fn-stats
 	  --columns poisson,mean_fibre_stretch --correlate poisson,mean_fibre_stretch
 $(TAB)/periodic.md: $(TAB)/groups-stats.txt $(TAB)/periodic-groups-stats.txt $(BIN)/fn-report
 	$(REPORT) boundaries $(wordlist 1,2,$^) --output $@
-$(TAB)/periodic-comparison.md: $(TAB)/groups.tsv $(TAB)/groups-stats.txt $(TAB)/sweep-grid.txt $(TAB)/sweep-stats.txt \
-  $(TAB)/periodic-groups.tsv $(TAB)/periodic-groups-stats.txt $(TAB)/periodic-sweep-grid.txt $(TAB)/periodic-sweep-stats.txt data/paper.txt data/groups.txt $(BIN)/fn-report
-	$(REPORT) compare-boundaries $(wordlist 1,8,$^) --paper data/paper.txt --groups data/groups.txt --output $@
+$(TAB)/periodic-comparison.md: $(TAB)/groups.tsv $(TAB)/groups-stats.txt $(TAB)/sweep-grid.txt $(TAB)/sweep-stats.txt $(TAB)/sweep.tsv \
+  $(TAB)/periodic-groups.tsv $(TAB)/periodic-groups-stats.txt $(TAB)/periodic-sweep-grid.txt $(TAB)/periodic-sweep-stats.txt $(TAB)/periodic-sweep.tsv \
+  data/paper.txt data/groups.txt $(BIN)/fn-report
+	$(REPORT) compare-boundaries $(wordlist 1,10,$^) --paper data/paper.txt --groups data/groups.txt --output $@
 $(TAB)/alignment.md: $(ALIGN_NETS) $(call inputs,alignment,$(ALIGN_NETS)) $(BIN)/fn-report
 	@mkdir -p $(@D)
 	$(REPORT) alignment --list $(OUT)/manifests/alignment --output $@

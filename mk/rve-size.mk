@@ -17,13 +17,12 @@
 RVE_D ?= 16 40 120 400 1700 5000 17000
 RVE_CAL_D ?= 120 1700 5000
 RVE_CAL_P ?= 1.75 2 2.25 2.5
-# The periodic series: the sizes less the largest, and the calibration sizes less the largest,
-# whose periodic NoAg solves take longer than the affine ones (the size tables' time columns);
-# RVE_PER_D="$(RVE_D)" reaches ~1e5 fibres periodic too. (Its NoAg ratio is above the affine
-# target over RVE_CAL_P; at lower prestretches the periodic NoAg solves do not all converge:
-# at 1.5, 2 of the 5 networks at seed density 120 reach no equilibrium in 500 iterations.)
-RVE_PER_D ?= $(or $(filter-out $(lastword $(RVE_D)),$(RVE_D)),$(RVE_D))
-RVE_PER_CAL_D ?= $(or $(filter-out $(lastword $(RVE_CAL_D)),$(RVE_CAL_D)),$(RVE_CAL_D))
+# The periodic series: the same sizes, to ~1e5 fibres, so that both boundaries are compared at the
+# same largest size. (Its NoAg ratio is above the affine target over RVE_CAL_P; at lower
+# prestretches the periodic NoAg solves do not all converge: at 1.5, 2 of the 5 networks at seed
+# density 120 reach no equilibrium in 500 iterations.)
+RVE_PER_D ?= $(RVE_D)
+RVE_PER_CAL_D ?= $(RVE_CAL_D)
 RVE_PER_CAL_P ?= $(RVE_CAL_P)
 RVE_COLUMNS := fibres,poisson,sigma_tot_11_Pa,nfm_share,time_solve_s,iterations,non_affinity,omega_deformed_11
 STUDY_FIGURES += rve-size rve-size-periodic boundaries

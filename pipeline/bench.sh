@@ -118,6 +118,35 @@ threads_under_load() {
   done
   echo
 }
+# ---- 6b. the thread rule --------------------------------------------------------------------------
+# --threads 1, 2 and auto (at most the cores, each factorisation taking them only where it is
+# large and the other cores are free: src/solver/factorisation.hpp) on the HiAg solve of network 1
+# at BENCH_THREAD_DENSITIES (~1e4, 1e5 fibres), alone and beside a busy loop on one core, each
+# setting in turn; solve time, the threads the last factorisation used, and auto against 1.
+threads_rule() {
+  echo "## 6b. the thread rule (network 1, ${STIFFEST%:*}; fn-solve --threads 1 | 2 | auto, in turn; a busy loop on one core for 'loaded')"
+  echo "density fibres  load    threads  time_s  factorise_s  used  auto/1"
+  for d in ${BENCH_THREAD_DENSITIES:-1700 17000}; do
+    rve=$OUT/rve/s1_d${d}_p$(make -s print-prestretch).net
+    for load in alone loaded; do
+      local busy=
+      if [ $load = loaded ]; then ( while :; do :; done ) & busy=$!; fi
+      for t in 1 2 auto; do
+        env -u MAKEFLAGS -u OMP_THREAD_LIMIT -u SLURM_CPUS_PER_TASK $BIN/fn-solve --network "$rve" $FLAGS --G "${STIFFEST#*:}" --nu-m "$NU_M" \
+          --threads $t --output "$W/solves/thr_d${d}_${load}_$t.sol" >/dev/null 2>&1
+      done
+      if [ -n "$busy" ]; then kill "$busy"; wait "$busy" 2>/dev/null || true; fi
+      for t in 1 2 auto; do
+        sol=$W/solves/thr_d${d}_${load}_$t.sol
+        ratio=-
+        [ $t = auto ] && ratio=$(awk -v a="$(field time_solve_s "$sol")" -v b="$(field time_solve_s "$W/solves/thr_d${d}_${load}_1.sol")" 'BEGIN { printf "%.2f", a / b }')
+        printf "%7s %6s  %-7s %-7s %7.2f %11.2f  %4s  %s\n" "$d" "$(field fibres "$sol")" $load $t "$(field time_solve_s "$sol")" \
+          "$(field time_factorisation_s "$sol")" "$(field factorisation_threads "$sol")" "$ratio"
+      done
+    done
+  done
+  echo
+}
 field() { awk -v k="$1" '$1 == k { print $2 }' "$2"; }
 # answer_diffs A B: B's answer against A's: the energy (B - A, relative) and the largest relative
 # difference of lambda_2, lambda_3, J, Poisson's ratio and sigma^tot_11 (sections 3b, 3c).
@@ -192,6 +221,59 @@ reuse() {
         printf "%7s %6s %-5s %-5s %8.3f %6s  %14s  %6s  %8s  %-10s  %15s  %15s  %s\n" "$d" "$(field fibres "$sol")" "${g%:*}" $m \
           "$(field time_solve_s "$sol")" "$(field iterations "$sol")" "$(field factorisations "$sol")" "$(field reused_steps "$sol")" \
           "$(field cg_iterations "$sol")" "$(field status "$sol")" "${diffs% *}" "${diffs#* }" "$ratio"
+      done
+    done
+  done
+  echo
+}
+# ---- 3d. the steps ------------------------------------------------------------------------------
+# Each step strategy (fn-solve --step, --step-matrix, --preconditioner; src/solver/trust_region.hpp)
+# on the same solves: network 1 at BENCH_STEP_DENSITIES (~1e3, 1e4, 1e5 fibres), NoAg, LoAg and
+# HiAg, clipped and periodic (its _bcper network). Per solve: time (time_solve_s), iterations,
+# factorisations and those that failed (not positive definite), conjugate gradient iterations,
+# status, and the energy against the default path's (relative: NoAg's minima are not unique, a
+# lower energy a deeper minimum). A path more than BENCH_STEP_SKIP (5) times slower than the
+# default at the size below (or that did not converge there) is not run at the next: it would
+# not end within BENCH_STEP_LIMIT (300 s) either; its row says so.
+steps() {
+  local paths="direct:--step=direct direct-convex:--step-matrix=convex regularised-cg:--step=regularised-cg truncated-cg:--step=truncated-cg truncated-cg-ichol:--step=truncated-cg,--preconditioner=ichol"
+  local limit=${BENCH_STEP_LIMIT:-300} skip=${BENCH_STEP_SKIP:-5}
+  echo "## 3d. the steps (network 1; fn-solve --step direct | regularised-cg | truncated-cg, --step-matrix convex, --preconditioner ichol; limit $limit s)"
+  echo "density bc        fibres group path                time_s  iters  factorisations  failed  cg_iters  status          energy_rel_diff  default/path"
+  declare -A slow=()
+  for d in ${BENCH_STEP_DENSITIES:-170 1700 17000}; do
+    for bc in ${BENCH_STEP_BCS:-clipped periodic}; do
+      suffix=; [ $bc = periodic ] && suffix=_bcper
+      rve=$OUT/rve/s1_d${d}_p$(make -s print-prestretch)$suffix.net
+      for g in $GROUP_LIST; do
+        ref=$W/solves/step_d${d}_${bc}_${g%:*}_direct.sol
+        for p in $paths; do
+          name=${p%%:*} flags=${p#*:} flags=${flags//,/ } flags=${flags//=/ }
+          sol=$W/solves/step_d${d}_${bc}_${g%:*}_$name.sol
+          if [ -n "${slow[$bc:${g%:*}:$name]:-}" ]; then
+            printf "%7s %-9s %6s %-5s %-18s  (not run: %s at the size below)\n" "$d" $bc - "${g%:*}" $name "${slow[$bc:${g%:*}:$name]}"
+            continue
+          fi
+          rm -f "$sol" "$sol.out"
+          timeout "$limit" $BIN/fn-solve --network "$rve" $FLAGS --G "${g#*:}" --nu-m "$NU_M" $flags --output "$sol" --outcome "$sol.out" >/dev/null 2>&1 || true
+          local rec=$sol; [ -f "$sol" ] || rec=$sol.out
+          if [ ! -f "$rec" ]; then
+            printf "%7s %-9s %6s %-5s %-18s  >%s s (not finished)\n" "$d" $bc - "${g%:*}" $name "$limit"
+            slow[$bc:${g%:*}:$name]=">$limit s"
+            continue
+          fi
+          diffs=- ratio=-
+          if [ -f "$sol" ] && [ -f "$ref" ]; then
+            diffs=$(answer_diffs "$ref" "$sol") diffs=${diffs% *}
+            ratio=$(awk -v a="$(field time_solve_s "$ref")" -v b="$(field time_solve_s "$sol")" 'BEGIN { printf "%.2f", a / b }')
+            awk -v r="$ratio" -v k="$skip" 'BEGIN { exit !(r < 1 / k) }' && slow[$bc:${g%:*}:$name]="$(awk -v r="$ratio" 'BEGIN { printf "%.1fx the default'"'"'s time", 1 / r }')"
+          elif [ ! -f "$sol" ]; then
+            slow[$bc:${g%:*}:$name]=$(field status "$rec")
+          fi
+          printf "%7s %-9s %6s %-5s %-18s %7.3f %6s  %14s  %6s  %8s  %-14s  %15s  %s\n" "$d" $bc "$(field fibres "$rec")" "${g%:*}" $name \
+            "$(field time_solve_s "$rec")" "$(field iterations "$rec")" "$(field factorisations "$rec")" "$(field not_positive_definite "$rec")" \
+            "$(field cg_iterations "$rec")" "$(field status "$rec")" "$diffs" "$ratio"
+        done
       done
     done
   done
@@ -276,6 +358,8 @@ if [ "${2:-}" = noag ]; then header; noag_paths; exit 0; fi  # make bench-noag: 
 if [ "${2:-}" = process ]; then process_times; exit 0; fi  # make bench-process: this section alone
 if [ "${2:-}" = load ]; then threads_under_load; exit 0; fi  # make bench-load: this section alone
 if [ "${2:-}" = backends ]; then backends; exit 0; fi  # make bench-backends: this section alone
+if [ "${2:-}" = steps ]; then header; steps; exit 0; fi  # make bench-steps: this section alone
+if [ "${2:-}" = threads ]; then header; threads_rule; exit 0; fi  # make bench-threads: this section alone
 exec > >(tee "$W/bench.txt.tmp")
 header
 
@@ -378,6 +462,7 @@ $BIN/fn-report scaling "$W/scaling.txt" --output -
 echo
 
 reuse
+steps
 
 # ---- 4. orderings ---------------------------------------------------------------------------------
 echo "## 4. the CHOLMOD backend's fill-reducing orderings, side by side (network 1, fn-solve --factorisation cholmod --ordering O)"
@@ -429,4 +514,5 @@ echo "## 5. work-precision: largest error over the runs against the solves at to
 $BIN/fn-report table "$W/work-precision.txt" --output -
 echo
 threads_under_load
+threads_rule
 exec >&- 2>&-

@@ -6,6 +6,7 @@
 
 #include <cmath>
 
+#include "bootstrap.hpp"
 #include "claims.hpp"
 #include "report_fixtures.hpp"
 
@@ -94,7 +95,8 @@ TEST(Claims, InsensitivityIsJudgedAtEveryGAboveTheThreshold) {
       return c == "mean_poisson" ? 1 - x : 1.05 + 0.01 * x;
     });
   };
-  const Claim& fails = find(compare(paper, sweep_only(grid(1.0))), "Poisson's ratio, fibre stretch vs nu_m");
+  const auto spread_at_1310 = compare(paper, sweep_only(grid(1.0)));
+  const Claim& fails = find(spread_at_1310, "Poisson's ratio, fibre stretch vs nu_m");
   EXPECT_EQ(fails.verdict, Verdict::fails);
   EXPECT_NE(fails.ours.find("at G = 1, 10, 110, 330, 720, 1310 Pa: nu 1.00, 0.75, 0.20, 0.02, 0.05, 0.50"), std::string::npos) << fails.ours;
   EXPECT_EQ(find(compare(paper, sweep_only(grid(0.2))), "Poisson's ratio, fibre stretch vs nu_m").verdict, Verdict::holds);
@@ -118,7 +120,7 @@ TEST(Claims, AStressClaimFlipsWithTheReadingOfEq2) {
                                     return c.find("V0") != std::string::npos ? J * cauchy : cauchy;
                                   });
   const auto claims = compare(paper, sweep_only(g));
-  EXPECT_EQ(find(claims, "sigma^col, sigma^tot vs G (sweep), per current volume").verdict, Verdict::fails);
+  EXPECT_EQ(find(claims, "sigma^col, sigma^tot vs G (sweep), per current volume").verdict, Verdict::fails);  // at no nu_m
   EXPECT_EQ(find(claims, "sigma^col, sigma^tot vs G (sweep), per reference volume (alternative)").verdict, Verdict::holds);
   EXPECT_EQ(find(claims, "sigma^col, sigma^tot vs G (sweep), per reference volume (alternative)").kind, Kind::alternative);
   EXPECT_NE(claims_markdown(claims).find("with the stresses per reference volume instead, 1 of 2 hold"), std::string::npos);
@@ -147,10 +149,14 @@ TEST(Claims, PressurisationEverywhereAndWhereTheMatrixPullsBack) {
     return Evidence{std::nullopt, st, parse_table("grid", g, "stats"), std::nullopt, design()};
   };
   const auto tensile = compare(paper, evidence(-30));
-  EXPECT_EQ(find(tensile, "the matrix is pressurised").verdict, Verdict::fails);
+  // Pressurised at LoAg and at G < 300 Pa, not above: in part, the part named.
+  EXPECT_EQ(find(tensile, "the matrix is pressurised").verdict, Verdict::partly);
+  EXPECT_NE(find(tensile, "the matrix is pressurised").ours.find("both positive in LoAg and in 15 cells"), std::string::npos)
+      << find(tensile, "the matrix is pressurised").ours;
   EXPECT_NE(find(tensile, "the matrix is pressurised").ours.find("p > 0 in 15 of 30 cells (at G <= 110 Pa), p_vol > 0 in 15 (at G <= 110 Pa)"), std::string::npos)
       << find(tensile, "the matrix is pressurised").ours;
-  EXPECT_EQ(find(tensile, "the matrix's lateral stress").verdict, Verdict::holds);
+  // Compressive everywhere, which Eq. 3 decides from the measured stretches: by construction.
+  EXPECT_EQ(find(tensile, "the matrix's lateral stress").verdict, Verdict::implied);
   // Every negative sigma_11^nfm has compressive lateral stresses too: p > 0 follows.
   EXPECT_EQ(find(tensile, "negative sigma_11^nfm and pressure").verdict, Verdict::implied);
   EXPECT_EQ(find(compare(paper, evidence(2)), "the matrix is pressurised").verdict, Verdict::holds);
@@ -248,8 +254,8 @@ TEST(Claims, TheMatrixLateralStressMustBeCompressiveInEveryCell) {
                                    "stats");
     return Evidence{std::nullopt, st, parse_table("grid", g, "stats"), std::nullopt, design()};
   };
-  EXPECT_EQ(find(compare(paper, evidence(-1)), "the matrix's lateral stress").verdict, Verdict::holds);
-  EXPECT_EQ(find(compare(paper, evidence(0.5)), "the matrix's lateral stress").verdict, Verdict::fails);  // one cell of the sweep
+  EXPECT_EQ(find(compare(paper, evidence(-1)), "the matrix's lateral stress").verdict, Verdict::implied);  // (Eq. 3 at the stretches)
+  EXPECT_EQ(find(compare(paper, evidence(0.5)), "the matrix's lateral stress").verdict, Verdict::partly);  // one cell of the sweep
 }
 
 // A negative sigma_11^nfm where p <= 0 fails; where the lateral stresses are not compressive the
@@ -280,7 +286,16 @@ TEST(Claims, TrendsInNuMAtEveryG) {
     }));
   };
   EXPECT_EQ(find(compare(paper, grid(-1)), "Poisson's ratio, fibre stretch vs nu_m", 1).verdict, Verdict::holds);
-  EXPECT_EQ(find(compare(paper, grid(720)), "Poisson's ratio, fibre stretch vs nu_m", 1).verdict, Verdict::fails);  // one G against it
+  // One G against it: the claim holds in part, at the others, and the row names them.
+  const auto against_at_720 = compare(paper, grid(720));
+  const Claim& one = find(against_at_720, "Poisson's ratio, fibre stretch vs nu_m", 1);
+  EXPECT_EQ(one.verdict, Verdict::partly);
+  EXPECT_NE(one.ours.find("both at G = 1, 10, 110, 330, 1310 Pa"), std::string::npos) << one.ours;
+  // Against it at every G: fails.
+  auto against = sweep_only(grid_text(kG, kNu, {"mean_poisson", "mean_mean_fibre_stretch", "mean_lambda1"}, [](double, double nu, const std::string& c) {
+    return c == "mean_lambda1" ? 1.1 : c == "mean_poisson" ? 1 + nu : 1.05 - 0.01 * nu;
+  }));
+  EXPECT_EQ(find(compare(paper, against), "Poisson's ratio, fibre stretch vs nu_m", 1).verdict, Verdict::fails);
 }
 
 TEST(Claims, StrongInverseCorrelation) {
@@ -291,4 +306,82 @@ TEST(Claims, StrongInverseCorrelation) {
   };
   EXPECT_EQ(find(compare(paper, stats(-0.9)), "Poisson's ratio vs mean fibre stretch").verdict, Verdict::holds);
   EXPECT_EQ(find(compare(paper, stats(-0.5)), "Poisson's ratio vs mean fibre stretch").verdict, Verdict::fails);
+}
+
+// ---- one rule for "by construction", and the verdicts over the networks (issue 30) ----------
+
+// The groups' mean fibre stretch rises with G; where the affine motion at the measured stretches
+// rises too, the order follows from the lateral stretches: by construction. Likewise Poisson's
+// ratio against the mean fibre stretch, where the affine stretch correlates as strongly.
+TEST(Claims, WhatTheAffineMotionGivesIsByConstruction) {
+  const Values paper = parse_values("paper.txt", std::string(kPaper) + "fibre_stretch_p = 0.001\nclaim.correlation.r_max = -0.7\n");
+  auto evidence = [](std::vector<double> affine) {
+    return Evidence{std::nullopt,
+                    parse_tables("stats", stats_text({{"mean_fibre_stretch", "NoAg", 1.025, 0.002}, {"mean_fibre_stretch", "LoAg", 1.047, 0.001},
+                                                      {"mean_fibre_stretch", "HiAg", 1.058, 0.001}, {"affine_mean_fibre_stretch", "NoAg", affine[0], 0.002},
+                                                      {"affine_mean_fibre_stretch", "LoAg", affine[1], 0.001},
+                                                      {"affine_mean_fibre_stretch", "HiAg", affine[2], 0.001}}),
+                                 "stats"),
+                    std::nullopt, std::nullopt, design()};
+  };
+  const std::string name = "mean fibre stretch vs G (groups)";
+  const auto affine_in_order = compare(paper, evidence({0.948, 1.029, 1.049}));
+  const Claim& same = find(affine_in_order, name);
+  EXPECT_EQ(same.verdict, Verdict::implied);
+  EXPECT_NE(same.note.find("the affine motion at the measured stretches gives the same order (0.9480, 1.0290, 1.0490)"), std::string::npos) << same.note;
+  EXPECT_EQ(find(compare(paper, evidence({1.03, 1.01, 1.05})), name).verdict, Verdict::holds);  // the network's own order
+  // The correlation: the sweep's runs, with the affine stretch beside the network's.
+  auto runs = [](double affine_slope) {
+    std::string s = "# fibnet summary 2\nrun\tnetwork\tpoisson\tmean_fibre_stretch\taffine_mean_fibre_stretch\n";
+    for (int k = 0; k < 20; ++k) {
+      const double nu = 0.3 + 0.15 * k;
+      s += "r" + std::to_string(k) + "\tn" + std::to_string(k % 5) + "\t" + fmt(nu) + "\t" + fmt(1.06 - 0.01 * nu) + "\t" +
+           fmt(1.0 + affine_slope * nu + 0.01 * std::sin(7.0 * k)) + "\n";
+    }
+    return parse_table("runs", s + "# end\n");
+  };
+  const Tables pearson = parse_tables("s", "# fibnet stats 2\n# block pearson: r\nx\ty\tn\tr\tp\npoisson\tmean_fibre_stretch\t20\t-0.99\t1e-9\n# end\n", "stats");
+  Evidence kinematic{std::nullopt, std::nullopt, std::nullopt, pearson, design(), runs(-0.03)};
+  EXPECT_EQ(find(compare(paper, kinematic), "Poisson's ratio vs mean fibre stretch").verdict, Verdict::implied);
+  Evidence own{std::nullopt, std::nullopt, std::nullopt, pearson, design(), runs(0.0)};  // the affine stretch flat: no correlation
+  EXPECT_EQ(find(compare(paper, own), "Poisson's ratio vs mean fibre stretch").verdict, Verdict::holds);
+}
+
+// A verdict over the networks: LoAg's share judged again on resamples of the five networks. Far
+// from the threshold it holds in every draw; with networks on both sides of it, in some only:
+// undecided, with the share of draws and the statistic's interval.
+TEST(Claims, AVerdictTheNetworksDoNotDecideIsUndecided) {
+  const Values paper = parse_values("paper.txt", kPaper);
+  auto evidence = [](std::vector<double> shares) {
+    std::string s = "# fibnet summary 2\nrun\tlabel\tnetwork\tnfm_share\tsigma_col_11_Pa\tsigma_nfm_11_Pa\n";
+    std::vector<double> x;
+    for (size_t k = 0; k < shares.size(); ++k) {
+      s += "r" + std::to_string(k) + "\tLoAg\tn" + std::to_string(k) + "\t" + fmt(shares[k]) + "\t280\t22.7\n";
+      x.push_back(shares[k]);
+    }
+    double m = 0;
+    for (double v : x) m += v / x.size();
+    return Evidence{parse_table("runs", s + "# end\n"),
+                    parse_tables("stats", stats_text({{"nfm_share", "LoAg", m, 0.01}, {"sigma_col_11_Pa", "LoAg", 280, 5}, {"sigma_nfm_11_Pa", "LoAg", 22.7, 0.1}}),
+                                 "stats"),
+                    std::nullopt, std::nullopt, design()};
+  };
+  Resampling rs;
+  rs.draws = 400;
+  const std::string name = "NFM share of sigma_11, LoAg";
+  // 3.8 % +- 25 %: [2.85, 4.75] holds. Every network inside: yes in every draw.
+  const auto all_inside = compare(paper, evidence({0.036, 0.038, 0.039, 0.037, 0.040}), &rs);
+  const Claim& clear = find(all_inside, name);
+  EXPECT_EQ(clear.verdict, Verdict::holds);
+  EXPECT_NE(clear.support.find("yes in 100 % of 400 resamples of the 5 networks"), std::string::npos) << clear.support;
+  // The mean inside (4.6 %), two networks far out: the draws with more of them fail.
+  const auto two_out = compare(paper, evidence({0.040, 0.041, 0.042, 0.056, 0.051}), &rs);
+  const Claim& split = find(two_out, name);
+  EXPECT_EQ(split.verdict, Verdict::undecided);
+  EXPECT_NE(split.support.find("yes at the networks, and in "), std::string::npos) << split.support;
+  EXPECT_NE(split.ours.find("the share, % 4.6, 95 % interval over the networks "), std::string::npos) << split.ours;
+  // The count says so.
+  EXPECT_NE(claims_count(compare(paper, evidence({0.040, 0.041, 0.042, 0.056, 0.051}), &rs)).find("1 is undecided over the networks"), std::string::npos);
+  // The same draws, run after run.
+  EXPECT_EQ(find(compare(paper, evidence({0.040, 0.041, 0.042, 0.056, 0.051}), &rs), name).support, split.support);
 }

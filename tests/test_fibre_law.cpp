@@ -20,7 +20,7 @@ TEST(FibreLaw, ForceIsEquationOne) {
     }
 }
 
-TEST(FibreLaw, CompressionTendsToMinusOneOverB) {
+TEST(FibreLaw, CompressionTendsToItsBoundAsTheFibreVanishes) {  // -(1 - exp(-B / 2)) / B, eps -> -1/2
   EXPECT_NEAR(FibreLaw{3.8}.force(1e-9), -(1 - std::exp(-1.9)) / 3.8, 1e-15);
   EXPECT_LT(FibreLaw{3.8}.force(0.5), 0);
 }

@@ -4,7 +4,9 @@
 #include <cmath>
 #include <functional>
 
+#include "bootstrap.hpp"
 #include "error.hpp"
+#include "stats.hpp"
 
 namespace fibnet {
 
@@ -16,6 +18,8 @@ const char* verdict_name(Verdict v) {
     case Verdict::calibrated: return "calibrated";
     case Verdict::input: return "input";
     case Verdict::implied: return "by construction";
+    case Verdict::partly: return "partly";
+    case Verdict::undecided: return "undecided";
   }
   return "?";
 }
@@ -29,6 +33,8 @@ const T& need(const std::optional<T>& x, const char* what) {
 }
 
 Verdict verdict(bool ok) { return ok ? Verdict::holds : Verdict::fails; }
+// A claim about a range, held at `held` of its `all` points: holds, partly, or fails.
+Verdict over(size_t held, size_t all) { return held == all ? Verdict::holds : held > 0 ? Verdict::partly : Verdict::fails; }
 // A calibration target or an input: what it is if met, a failure if not.
 Verdict met(bool ok, Verdict kind) { return ok ? kind : Verdict::fails; }
 
@@ -172,6 +178,8 @@ void nfm_share(const Context& x, Claim& c, const std::string& g, const std::stri
   const double col = x.stat("sigma_col_11_Pa", g), nfm = x.stat("sigma_nfm_11_Pa", g);
   c.ours = strf("%.1f ± %.1f %%", 100 * ours, 100 * h);
   c.verdict = verdict(std::abs(100 * ours - ps) <= x.P.get("claim.nfm_share.rel_tol") * ps);
+  c.statistic = 100 * ours;
+  c.statistic_name = "the share, %";
   c.note = strf("the same under either reading of Eq. 2 (J cancels). sigma_11^nfm = %.1f Pa follows from the stretches and G; the "
                 "paper's share needs sigma_11^col ~ %.0f Pa where ours is %.0f Pa (x %.2f). E_f, A, s and G enter the equilibrium only "
                 "through G* = G s^2 / (E_f A) (doc/model.md 3): a stiffer network and a softer matrix are the same computation, so the "
@@ -214,6 +222,14 @@ void groups_stretch(const Context& x, Claim& c) {
   c.ours = join(s, "%.4f") + strf("; ANOVA p = %.2g; largest post hoc p = %.2g", p, pmax);
   c.verdict = verdict(monotone(s, 1) && p < alpha && pmax < alpha);
   c.note = "one-way ANOVA, Bonferroni-corrected two-sample t-tests";
+  // The rule of "by construction": the affine motion at the measured stretches gives the same order.
+  std::vector<double> affine;
+  for (const auto& g : x.groups()) affine.push_back(x.stat("affine_mean_fibre_stretch", g));
+  if (c.verdict == Verdict::holds && monotone(affine, 1)) {
+    c.verdict = Verdict::implied;
+    c.note += "; the affine motion at the measured stretches gives the same order (" + join(affine, "%.4f") +
+              "): the order follows from the lateral stretches (the Poisson's ratio row)";
+  }
 }
 
 void nfm_negative(const Context& x, Claim& c) {
@@ -247,13 +263,16 @@ void nfm_negative(const Context& x, Claim& c) {
 void stresses_rise(const Context& x, Claim& c, const std::string& prefix) {
   const Grid g = x.sweep();
   int mc = 0, mt = 0;
+  std::vector<double> both;
   for (double nu : g.nu) {
-    mc += monotone(g.at_nu(nu, "mean_" + prefix + "col_11_Pa"), 1);
-    mt += monotone(g.at_nu(nu, "mean_" + prefix + "tot_11_Pa"), 1);
+    const bool col = monotone(g.at_nu(nu, "mean_" + prefix + "col_11_Pa"), 1), tot = monotone(g.at_nu(nu, "mean_" + prefix + "tot_11_Pa"), 1);
+    mc += col, mt += tot;
+    if (col && tot) both.push_back(nu);
   }
   const int n = static_cast<int>(g.nu.size());
   c.ours = strf("rising in G at %d of %d nu_m values (sigma^col), %d of %d (sigma^tot)", mc, n, mt, n);
-  c.verdict = verdict(mc == n && mt == n);
+  c.verdict = over(both.size(), g.nu.size());
+  if (c.verdict == Verdict::partly) c.ours += "; both at nu_m = " + join(both);
   const auto J = g.at_nu(g.nu.front(), "mean_J");
   if (prefix == "sigma_") {
     c.note = strf("Fig. 6b, c. The force sum of Eq. 2 divided by the current volume, which grows with G (J %.2f to %.2f from G = %g to %g Pa "
@@ -295,14 +314,18 @@ void stresses_nu_m(const Context& x, Claim& c, const std::string& prefix) {
   const double threshold = x.P.get("insensitive_G_Pa"), ratio = x.P.get("claim.insensitive.ratio");
   at_or_above(g, threshold);
   std::string parts, failing;
+  double worst = 0;
   for (const char* s : {"nfm", "col", "tot"}) {
     const auto r = spread_ratios(g, "mean_" + prefix + s + "_11_Pa");
     const double w = worst_above(g, r, threshold);
+    worst = std::max(worst, w);
     if (!(w < ratio)) failing += strf("%ssigma^%s (%.2f)", failing.empty() ? "" : ", ", s, w);
     parts += strf("%s%s %s", parts.empty() ? "" : "; ", s, join(r, "%.2f").c_str());
   }
   c.ours = strf("spread over nu_m against G = %g Pa's, at G = %s Pa: %s", g.G.front(), join(g.G).c_str(), parts.c_str());
   c.verdict = verdict(failing.empty());
+  c.statistic = worst;
+  c.statistic_name = strf("the largest ratio at G >= %g Pa (threshold %g)", threshold, ratio);
   if (prefix != "sigma_") {
     c.note = "the same force sums per reference volume (the row above's alternative)";
     return;
@@ -327,6 +350,8 @@ void insensitive(const Context& x, Claim& c) {
   c.ours = strf("spread over nu_m against G = %g Pa's, at G = %s Pa: nu %s; mean lambda_f %s", g.G.front(), join(g.G).c_str(), join(rn, "%.2f").c_str(),
                 join(rf, "%.2f").c_str());
   c.verdict = verdict(wn < ratio && wf < ratio);
+  c.statistic = std::max(wn, wf);
+  c.statistic_name = strf("the largest ratio at G >= %g Pa (threshold %g)", threshold, ratio);
   // Where the trend in nu_m changes sign (falls at low G, rises at high G), the spread passes a minimum.
   std::vector<double> rising;
   for (double G : g.G)
@@ -351,7 +376,11 @@ void nu_m_trends(const Context& x, Claim& c) {
     if (monotone(g.at_G(G, "mean_mean_fibre_stretch"), 1)) gf.push_back(G);
   }
   c.ours = strf("nu falls with nu_m at G = %s Pa; lambda_f rises at G = %s Pa (of %zu G values)", join(gn).c_str(), join(gf).c_str(), g.G.size());
-  c.verdict = verdict(gn.size() == g.G.size() && gf.size() == g.G.size());
+  std::vector<double> both;
+  for (double G : gn)
+    if (std::find(gf.begin(), gf.end(), G) != gf.end()) both.push_back(G);
+  c.verdict = over(both.size(), g.G.size());
+  if (c.verdict == Verdict::partly) c.ours += "; both at G = " + join(both) + " Pa";
   // The matrix alone: lambda_2 = lambda_1^(-nu_m), an engineering Poisson's ratio (1 - l1^-nu_m) / (l1 - 1) that rises with nu_m.
   const double Gm = g.G.back(), num = g.nu.back(), l1 = g.at_G(Gm, "mean_lambda1").back();
   c.note = strf("Fig. 7a, b. Where the matrix dominates, nu_RVE rises with nu_m towards the matrix alone (lambda_2 = lambda_1^(-nu_m)): "
@@ -362,10 +391,22 @@ void nu_m_trends(const Context& x, Claim& c) {
 void correlation(const Context& x, Claim& c) {
   const Table& p = need(x.e.sweep_stats, "sweep statistics").block("pearson");
   if (p.rows.empty() || p.at(0, "r") == "-") throw InputError(p.source + ": Pearson's r is undefined");
-  const double r = p.number(0, "r");
+  const double r = p.number(0, "r"), r_max = x.P.get("claim.correlation.r_max");
   c.ours = strf("Pearson r = %.3f over %s runs", r, p.at(0, "n").c_str());
-  c.verdict = verdict(r < x.P.get("claim.correlation.r_max"));
+  c.verdict = verdict(r < r_max);
+  c.statistic = r;
+  c.statistic_name = strf("r (threshold %g)", r_max);
   c.note = "Fig. 7c";
+  // The rule of "by construction": the affine motion's fibre stretch at the measured stretches,
+  // against the same Poisson's ratios, correlates as strongly.
+  if (c.verdict == Verdict::holds && x.e.sweep_runs && x.e.sweep_runs->has("affine_mean_fibre_stretch")) {
+    const Correlation a = pearson(x.e.sweep_runs->numbers("poisson"), x.e.sweep_runs->numbers("affine_mean_fibre_stretch"));
+    if (a.defined && a.r < r_max) {
+      c.verdict = Verdict::implied;
+      c.note += strf("; the affine motion's mean fibre stretch at the measured stretches gives r = %.3f: the correlation follows from the "
+                     "lateral stretches (kinematic)", a.r);
+    }
+  }
 }
 
 // Fig. 8: the matrix's mean stress p = -tr(sigma^nfm) / 3, in the matrix groups and every cell.
@@ -396,7 +437,14 @@ void pressurised(const Context& x, Claim& c) {
                 join(groups, "%.2f").c_str(), join(matrix, " p").c_str(), join(matrix, " p_vol").c_str(), n, cells, Gn, v, Gv);
   // (Each network's p > 0 needs its J < 1, below; a mean over networks need not follow.)
   if (nd || vd) c.ours += strf("; of them with a mean J > 1: %d, %d", nd, vd);
-  c.verdict = verdict(ok && n == cells && v == cells);
+  // Partly: in the groups and cells where both are positive (where the RVE loses volume).
+  int both = 0;
+  for (size_t r = 0; r < g.cells(); ++r) both += g.at(r, "mean_pressure_nfm_Pa") > 0 && g.at(r, "mean_pressure_vol_nfm_Pa") > 0;
+  std::vector<std::string> pressed;
+  for (const auto& k : matrix)
+    if (x.stat("pressure_nfm_Pa", k) > 0 && x.stat("pressure_vol_nfm_Pa", k) > 0) pressed.push_back(k);
+  c.verdict = ok && n == cells && v == cells ? Verdict::holds : both > 0 || !pressed.empty() ? Verdict::partly : Verdict::fails;
+  if (c.verdict == Verdict::partly) c.ours += strf("; both positive in %s and in %d cells", join(pressed).c_str(), both);
   c.note = strf("p = -tr(sigma^nfm) / 3, the mean stress; p_vol = (G / J)(J^(-2 beta) - 1), Eq. 3's part that resists the volume change "
                 "(doc/model.md 6; out/tables/pressure.md). By Eq. 3 either is positive only where J < 1 (p_vol by its form; p since "
                 "tr B / 3 >= J^(2/3)), so the row asks whether the RVE loses volume: %s's is dilated (J = %.3f), its pressure negative. "
@@ -419,8 +467,13 @@ void lateral_compression(const Context& x, Claim& c) {
   }
   c.ours = strf("in %d of %zu cells; sigma_22^nfm = %s Pa (%s), balancing the network's lateral tension", comp, g.cells(), join(s, "%.1f").c_str(),
                 join(matrix).c_str());
-  c.verdict = verdict(groups && comp == static_cast<int>(g.cells()));
-  c.note = "with free faces sigma_22^col = -sigma_22^nfm (sigma_col_lateral_Pa)";
+  // The rule of "by construction": Eq. 3 at the measured stretches decides it, sigma_kk^nfm < 0
+  // exactly where lambda_k^2 < J^(-2 beta) (lambda_k < lambda_1^(-nu_m) where lambda_2 = lambda_3):
+  // the lateral compression is the Poisson's ratio row's lateral stretches, far below the matrix's own.
+  c.verdict = groups && comp == static_cast<int>(g.cells()) ? Verdict::implied : over(static_cast<size_t>(comp), g.cells());
+  c.note = "with free faces sigma_22^col = -sigma_22^nfm (sigma_col_lateral_Pa). By Eq. 3 at the measured stretches, sigma_kk^nfm < 0 "
+           "exactly where lambda_k^2 < J^(-2 beta) (lambda_k < lambda_1^(-nu_m) at equal lateral stretches): it follows from the lateral "
+           "stretches, the Poisson's ratio row, far above the matrix's own nu_m";
 }
 
 // A negative sigma_11^nfm where the matrix is pressurised. Where its lateral stresses are
@@ -544,7 +597,8 @@ std::vector<Rule> rules(const Context& x) {
 
 }  // namespace
 
-std::vector<Claim> compare(const Values& P, const Evidence& e) {
+namespace {
+std::vector<Claim> judge(const Values& P, const Evidence& e) {
   const Context x{P, e};
   std::vector<Claim> out;
   // Each claim is judged on its own: what it lacks makes it "no data", not the report wrong.
@@ -565,12 +619,59 @@ std::vector<Claim> compare(const Values& P, const Evidence& e) {
   return out;
 }
 
+// A verdict the networks' resampling can move: the model's own (not an input, a calibration
+// target or what follows by construction, whose rows say what they follow from).
+bool tested(const Claim& c) {
+  return c.kind != Kind::aside && (c.verdict == Verdict::holds || c.verdict == Verdict::fails || c.verdict == Verdict::partly);
+}
+}  // namespace
+
+std::vector<Claim> compare(const Values& P, const Evidence& e, const Resampling* rs) {
+  std::vector<Claim> out = judge(P, e);
+  if (!rs || rs->draws < 1) return out;
+  const std::vector<std::string> nets = networks_of(e);
+  if (nets.size() < 2) return out;
+  // Each draw judged afresh; per row, the draws that gave its verdict, and its statistic's values.
+  std::vector<int> same(out.size(), 0);
+  std::vector<std::vector<double>> values(out.size());
+  const Resampler resampler(e);
+  for (const auto& pick : draws(nets, *rs)) {
+    const std::vector<Claim> d = judge(P, resampler.draw(pick));
+    for (size_t k = 0; k < out.size() && k < d.size(); ++k) {
+      same[k] += d[k].verdict == out[k].verdict;
+      if (std::isfinite(d[k].statistic)) values[k].push_back(d[k].statistic);
+    }
+  }
+  for (size_t k = 0; k < out.size(); ++k) {
+    Claim& c = out[k];
+    if (!tested(c)) continue;
+    const double share = static_cast<double>(same[k]) / rs->draws;
+    std::string interval;
+    if (std::isfinite(c.statistic) && values[k].size() > 1) {
+      std::vector<double> v = values[k];
+      std::sort(v.begin(), v.end());
+      const double tail = (1 - rs->level) / 2;
+      auto at = [&](double q) { return v[static_cast<size_t>(std::min<double>(v.size() - 1, std::max(0.0, q * v.size())))]; };
+      interval = strf("; %s %.3g, %.0f %% interval over the networks %.3g-%.3g", c.statistic_name.c_str(), c.statistic, 100 * rs->level, at(tail), at(1 - tail));
+    }
+    c.support = strf("%s in %.0f %% of %d resamples of the %zu networks", verdict_name(c.verdict), 100 * share, rs->draws, nets.size());
+    if (share < rs->level) {
+      c.support = strf("%s at the networks, and in %.0f %% of %d resamples of them", verdict_name(c.verdict), 100 * share, rs->draws);
+      c.verdict = Verdict::undecided;
+    }
+    c.ours += interval;
+  }
+  return out;
+}
+
 std::string claims_count(const std::vector<Claim>& claims) {
-  int verdicts[6] = {}, aside = 0, alternatives = 0, alternatives_hold = 0, reproductions = 0;
+  int verdicts[8] = {}, aside = 0, alternatives = 0, alternatives_hold = 0, reproductions = 0;
   for (const auto& c : claims) {
+    const bool own = c.verdict == Verdict::holds || c.verdict == Verdict::fails || c.verdict == Verdict::missing ||
+                     c.verdict == Verdict::partly || c.verdict == Verdict::undecided;
     if (c.kind == Kind::aside) ++aside;
     else if (c.kind == Kind::alternative) ++alternatives, alternatives_hold += c.verdict == Verdict::holds;
-    else if (c.verdict == Verdict::holds || c.verdict == Verdict::fails || c.verdict == Verdict::missing) ++reproductions, ++verdicts[static_cast<int>(c.verdict)];
+    else if (own) ++reproductions, ++verdicts[static_cast<int>(c.verdict)];
     else ++verdicts[static_cast<int>(c.verdict)];
   }
   auto v = [&](Verdict k) { return verdicts[static_cast<int>(k)]; };
@@ -579,8 +680,9 @@ std::string claims_count(const std::vector<Claim>& claims) {
                   n(v(Verdict::calibrated), "calibration target", "calibration targets") + " and " + n(v(Verdict::implied), "row", "rows") +
                   " by construction agree without testing the model; " + n(aside, "row compares", "rows compare") +
                   " what is not the model's (run time). Of the " + n(reproductions, "reproduction", "reproductions") +
-                  " (the stresses as the paper defines them, per current volume), " + n(v(Verdict::holds), "holds", "hold") + " and " +
-                  n(v(Verdict::fails), "does not", "do not");
+                  " (the stresses as the paper defines them, per current volume), " + n(v(Verdict::holds), "holds", "hold") + ", " +
+                  n(v(Verdict::partly), "holds in part", "hold in part") + ", " + n(v(Verdict::fails), "does not", "do not") + " and " +
+                  n(v(Verdict::undecided), "is undecided", "are undecided") + " over the networks";
   if (v(Verdict::missing)) s += strf(" (%d without data)", v(Verdict::missing));
   if (alternatives) s += strf("; with the stresses per reference volume instead, %d of %d hold", alternatives_hold, alternatives);
   return s + ".";
@@ -589,7 +691,7 @@ std::string claims_count(const std::vector<Claim>& claims) {
 std::string claims_markdown(const std::vector<Claim>& claims) {
   Markdown md;
   md.header = {"claim", "paper", "this reproduction", "holds", "note"};
-  for (const auto& c : claims) md.rows.push_back({c.claim, c.paper, c.ours, verdict_name(c.verdict), c.note});
+  for (const auto& c : claims) md.rows.push_back({c.claim, c.paper, c.ours, verdict_name(c.verdict), c.support.empty() ? c.note : c.note + (c.note.empty() ? "" : ". ") + c.support});
   return md.str() + "\n" + claims_count(claims) + "\n";
 }
 

@@ -5,11 +5,18 @@
 //
 // A verdict says what kind of evidence the row is:
 //   holds / fails     the model could have disagreed, and did not / did;
+//   partly            a claim about a range (groups, values of G or nu_m, cells) that holds on a
+//                     part of it only: the row names the part;
+//   undecided         the verdict does not survive the networks' resampling (bootstrap.hpp): it
+//                     is held in fewer than 95 % of the draws (the row says in how many);
 //   calibrated        a target the study's inputs were tuned to reach (make calibrate), or what
 //                     follows from such a target, so that agreeing tests nothing (fails if the
 //                     calibration missed it);
 //   input             a value the study sets;
-//   by construction   what follows from another row or from the equations (fails if it does not);
+//   by construction   what follows from another row or from the equations, by one rule: the same
+//                     verdict given by the affine motion at the measured stretches, or by the
+//                     measured stretches through the matrix's law, or by another row, named
+//                     (fails if the claim does not hold);
 //   missing           a table, block, column or value it needs is absent: said so, never guessed.
 // And each row is one of three kinds: a reproduction of the paper as its text defines the
 // quantities (stresses are Cauchy stresses: the paper says so); an alternative, the same claim
@@ -18,6 +25,7 @@
 // is not a claim of the model (the run time). A claim about a range (every G above a threshold,
 // every cell of the sweep) is judged at every point of the range, and the row reports each point.
 #pragma once
+#include <cmath>
 #include <optional>
 #include <string>
 #include <vector>
@@ -28,7 +36,7 @@
 
 namespace fibnet {
 
-enum class Verdict { holds, fails, missing, calibrated, input, implied };
+enum class Verdict { holds, fails, missing, calibrated, input, implied, partly, undecided };
 enum class Kind { reproduction, alternative, aside };
 
 struct Claim {
@@ -36,6 +44,11 @@ struct Claim {
   Verdict verdict = Verdict::missing;
   std::string note;
   Kind kind = Kind::reproduction;
+  // The number the verdict turns on, where there is one (a ratio against its threshold, a
+  // share), with what it is called: the networks' resampling gives its interval.
+  double statistic = NAN;
+  std::string statistic_name;
+  std::string support;  // how the verdict fared over the resampled networks (compare, with a Resampling)
 };
 
 // What the claims are judged on: the group runs (fn-summarize), their statistics (fn-stats),
@@ -48,13 +61,17 @@ struct Evidence {
   // The groups themselves (data/groups.txt): which label has no matrix (G = 0, the paper's
   // NoAg), which have one, and their order by G. A claim about the groups without them has no data.
   std::vector<Group> design;
+  std::optional<Table> sweep_runs;  // the sweep's per-run summary: for the affine correlation and the resampling
 };
 
-std::vector<Claim> compare(const Values& paper, const Evidence& e);
+struct Resampling;
+// The claims judged on e; with a Resampling, each reproduction's verdict again on resamples of
+// the networks (bootstrap.hpp): undecided where it is held in fewer than its level of the draws.
+std::vector<Claim> compare(const Values& paper, const Evidence& e, const Resampling* resampling = nullptr);
 // The table, then one line that counts the verdicts: the reproductions apart from the
 // calibration targets, inputs and what holds by construction, the alternatives and asides apart.
 std::string claims_markdown(const std::vector<Claim>& claims);
 std::string claims_count(const std::vector<Claim>& claims);  // that count line alone
-const char* verdict_name(Verdict v);  // "yes", "no", "no data", "calibrated", "input", "by construction"
+const char* verdict_name(Verdict v);  // "yes", "no", "no data", "calibrated", "input", "by construction", "partly", "undecided"
 
 }  // namespace fibnet

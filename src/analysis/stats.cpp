@@ -1,5 +1,8 @@
 #include "stats.hpp"
 
+#include <map>
+#include <mutex>
+
 #include <algorithm>
 #include <cmath>
 #include <gsl/gsl_cdf.h>
@@ -27,6 +30,19 @@ double largest(const std::vector<std::vector<double>>& groups) {
 }
 }  // namespace
 
+namespace {
+// t_{0.975, dof}, each dof computed once (the networks' resampling asks for the same few
+// thousands of times; GSL's inverse is a continued fraction).
+double t_quantile(int dof) {
+  static std::map<int, double> known;
+  static std::mutex m;
+  std::lock_guard<std::mutex> lock(m);
+  const auto it = known.find(dof);
+  if (it != known.end()) return it->second;
+  return known[dof] = gsl_cdf_tdist_Qinv(0.025, dof);
+}
+}  // namespace
+
 Describe describe(const std::vector<double>& x) {
   Describe d;
   d.n = static_cast<int>(x.size());
@@ -34,7 +50,7 @@ Describe describe(const std::vector<double>& x) {
   d.mean = gsl_stats_mean(x.data(), 1, x.size());
   if (d.n > 1) {
     d.sd = gsl_stats_sd_m(x.data(), 1, x.size(), d.mean);
-    d.ci_half = gsl_cdf_tdist_Qinv(0.025, d.n - 1) * d.sd / std::sqrt(d.n);
+    d.ci_half = t_quantile(d.n - 1) * d.sd / std::sqrt(d.n);
   }
   return d;
 }

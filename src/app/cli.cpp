@@ -39,7 +39,7 @@ int Tool::main(int argc, char** argv, const std::function<void(const po::variabl
       };
       if (vm.count("help")) {
         std::cout << "Usage: " << name_ << " " << synopsis_ << "\n\n" << description_ << "\n\n" << options << "\n"
-                  << "Exit status: 0 success, 2 bad usage or input, 1 numerical failure.\n";
+                  << "Exit status: 0 success, 2 bad usage or input, 1 numerical failure (or differences found), 3 an output the system refused.\n";
         return printed();
       }
       if (vm.count("version")) {
@@ -59,6 +59,12 @@ int Tool::main(int argc, char** argv, const std::function<void(const po::variabl
   } catch (const NumericalError& e) {
     std::cerr << name_ << ": numerical failure: " << e.what() << "\n";
     return 1;
+  } catch (const DifferenceError& e) {
+    std::cerr << name_ << ": " << e.what() << "\n";
+    return 1;
+  } catch (const OutputError& e) {
+    std::cerr << name_ << ": output failed: " << e.what() << "\n";
+    return 3;
   } catch (const std::exception& e) {
     std::cerr << name_ << ": error: " << e.what() << "\n";
     return 1;
@@ -241,7 +247,7 @@ void write_standard_output(const std::string& text) {
   const bool clean = !std::ferror(stdout);
   const int saved = errno;
   const bool closed = std::fclose(stdout) == 0;  // (nothing is written after the output)
-  if (!(written && flushed && clean && closed)) throw InputError(std::string("standard output: write error: ") + std::strerror(errno ? errno : saved));
+  if (!(written && flushed && clean && closed)) throw OutputError(std::string("standard output: write error: ") + std::strerror(errno ? errno : saved));
 }
 
 void add_parameters(po::options_description& o, const std::vector<std::string>& names) {

@@ -1,5 +1,6 @@
 // The shape every tool shares: Boost.Program_options command line, --help and --version, the
-// exit codes (0 success, 2 bad usage or input, 1 numerical failure) and one-line errors.
+// exit codes (0 success, 2 bad usage or input, 1 numerical failure or differences found, 3 an
+// output the system refused: error.hpp) and one-line errors.
 #pragma once
 #include <boost/program_options.hpp>
 #include <functional>

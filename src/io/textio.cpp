@@ -178,9 +178,9 @@ void AtomicFile::commit() {
   bool bad = std::ferror(f_) != 0;
   bad |= std::fclose(f_) != 0;
   f_ = nullptr;
-  if (bad) throw InputError(path_ + ": write failed");
+  if (bad) throw OutputError(path_ + ": write failed");
   if (std::rename(tmp_.c_str(), path_.c_str()) != 0)
-    throw InputError(path_ + ": cannot rename temporary file: " + std::strerror(errno));
+    throw OutputError(path_ + ": cannot rename temporary file: " + std::strerror(errno));
   done_ = true;
 }
 

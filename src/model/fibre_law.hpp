@@ -1,7 +1,7 @@
 // The fibre law (Eq. 1, doc/model.md 4), in natural units (force E_f A, length l0).
 //
 //   F(lambda) = (exp(B eps) - 1) / B,   eps = (lambda^2 - 1) / 2,   lambda = l / l0,
-// the same law in compression (F -> -1/B as lambda -> 0). B -> 0 is the linear law F = eps.
+// the same law in compression (F -> -(1 - exp(-B/2)) / B as lambda -> 0, where eps -> -1/2). B -> 0 is the linear law F = eps.
 // The stored energy is U = l0 u(lambda), u(lambda) = int_1^lambda F(t) dt, so dU/dl = F.
 //
 // With a = B/2 and w = lambda^2 - 1,

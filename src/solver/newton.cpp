@@ -28,7 +28,7 @@ double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::
 // Without the matrix (G = 0), a lateral stretch below SolverConstants::collapse ends the solve:
 // the RVE's free sides have closed to a thousandth of their width and still E decreases. Under
 // a stretch large enough for the fibres' exponential stiffness to dominate the compressed
-// fibres' bounded resistance (|F| < 1/B), shortening the sides shortens every fibre, and the
+// fibres' bounded resistance (|F| < (1 - exp(-B/2)) / B), shortening the sides shortens every fibre, and the
 // network's energy, bounded at J = 0, falls all the way there: there is no equilibrium with free
 // faces to report. (With a matrix, J -> 0 costs infinite energy and an equilibrium exists; for
 // the stiff cases of make stability it has lambda_2 ~ G^0.4 -> 0 as G -> 0, the evidence that
@@ -182,7 +182,9 @@ class Iteration {
   // the floor binds: a residual below its bound says little where the lateral stretches are
   // soft against the forces it weighs.
   Verdict judge_answer(Eigen::VectorXd& q, double l1, double E, Resolution& r, std::string& why) {
+    const auto t = Clock::now();
     res_.inertia = certify(factor_, H_, rve_.diagonal_slots(), c_, &g_);
+    res_.seconds_certificate += since(t);
     res_.factorisations += res_.inertia.factorisations;
     strategy_->forget_factor();  // (the certificate's factor is of H + sigma D: a later step factorises afresh)
     if (res_.inertia.negative != 0) {
@@ -266,6 +268,12 @@ class Iteration {
     bool accept;
   };
   Trial judge(const Eigen::VectorXd& q, double l1, double E, double gd) {
+    const auto t0 = Clock::now();
+    const Trial t = judge_untimed(q, l1, E, gd);
+    res_.seconds_trial += since(t0);
+    return t;
+  }
+  Trial judge_untimed(const Eigen::VectorXd& q, double l1, double E, double gd) {
     const double dHd = d_.dot(H_.selfadjointView<Eigen::Lower>() * d_);
     double predicted = -(gd + 0.5 * dHd);
     if (!(predicted > 0)) predicted = -0.5 * gd;
@@ -284,6 +292,12 @@ class Iteration {
   // usually good where the model's step is too long, or leaves the admissible set (a lateral
   // stretch through 0, an overflowing fibre energy). The step length taken, or 0.
   double shorten(const Eigen::VectorXd& q, double l1, double gd, bool finite) {
+    const auto t = Clock::now();
+    const double alpha = shortened_step(q, l1, gd, finite);
+    res_.seconds_trial += since(t);
+    return alpha;
+  }
+  double shortened_step(const Eigen::VectorXd& q, double l1, double gd, bool finite) {
     for (double alpha = 0.5; alpha >= (finite ? c_.armijo_min : c_.armijo_min_nonfinite); alpha *= 0.5) {
       trial_ = q + alpha * d_;
       const double dEa = rve_.energy_change(q, trial_, l1);
@@ -304,7 +318,9 @@ class Iteration {
   // carry it (a 1e-11 fibre in a chain to a face leaves the lateral stresses uncertain by its
   // own floor).
   bool converged(const Eigen::VectorXd& q, double l1) {
+    const auto t = Clock::now();
     const Rve::ResidualScale rs = rve_.residual_scale(q, l1);
+    res_.seconds_scale += since(t);
     res_.floor = rs.floor;
     energy_noise_ = rs.energy_noise;
     const double load = std::min(1.0, rs.load);

@@ -99,7 +99,7 @@ check "! compgen -G 'xfsz.*.tmp.*' >/dev/null" "a temporary was left: $(ls xfsz.
 # ---- 7. a report longer than a stream's buffer, to a full device ----
 awk 'BEGIN { for (i = 0; i < 20000; i++) print "line " i }' >long.txt
 "$BIN/fn-report" text long.txt --output - >/dev/full 2>err.txt; code=$?
-check "[ $code -ne 0 ] && grep -q '^fn-report: standard output: write error' err.txt" "fn-report text --output - >/dev/full: exit $code, $(head -c 200 err.txt)"
+check "[ $code -eq 3 ] && grep -q '^fn-report: output failed: standard output: write error' err.txt" "fn-report text --output - >/dev/full: exit $code, $(head -c 200 err.txt)"
 
 # ---- 8. an option is its whole name, in every tool ----
 expect 2 "unrecognised option '--point'|unrecognized option '--point'" -- "$BIN/fn-generate" --seed 1 --density 20 --point x.pts --output x.net

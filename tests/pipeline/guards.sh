@@ -87,7 +87,7 @@ absent x.sol x.net
 
 # fn-report: its output is never one of the data files it reads, given or by default.
 mkdir -p data && printf 'noag_poisson 3\n' >data/paper.txt && printf 'NoAg 0 0.1\n' >data/groups.txt
-expect 2 "is the input --paper" -- "$BIN/fn-report" compare - - - - --output data/paper.txt
+expect 2 "is the input --paper" -- "$BIN/fn-report" compare - - - - - --output data/paper.txt
 expect 2 "is the input --groups" -- "$BIN/fn-report" path x.tsv --output data/groups.txt
 if [ "$(cat data/paper.txt)" = "noag_poisson 3" ]; then pass; else fail "data/paper.txt was overwritten"; fi
 

@@ -8,6 +8,7 @@
 #include <map>
 #include <optional>
 
+#include "bootstrap.hpp"
 #include "boundaries.hpp"
 #include "calibration.hpp"
 #include "claims.hpp"
@@ -101,8 +102,11 @@ std::vector<Claim> claims_of(const Run& r, size_t first) {
   if (r.in[first + 1] != "-") e.group_stats = r.tables(first + 1);
   if (r.in[first + 2] != "-") e.sweep_grid = r.table(first + 2);
   if (r.in[first + 3] != "-") e.sweep_stats = r.tables(first + 3);
+  if (r.in[first + 4] != "-") e.sweep_runs = r.table(first + 4, "summary");
   e.design = read_groups(r.path("groups"));
-  return compare(r.paper(), e);
+  Resampling rs;
+  rs.draws = r.vm["draws"].as<int>();
+  return compare(r.paper(), e, &rs);
 }
 
 // Each network's header: where it came from and its orientation tensor (fn-prestretch).
@@ -140,7 +144,7 @@ Made differences(std::vector<std::string> d, const Run& r) {
   for (const auto& line : d) s += line + "\n";
   if (!d.empty()) {
     std::fputs(s.c_str(), stderr);
-    throw NumericalError(std::to_string(d.size()) + " difference(s) between " + r.in[1] + " and " + r.in[0]);
+    throw DifferenceError(std::to_string(d.size()) + " difference(s) between " + r.in[1] + " and " + r.in[0]);
   }
   return text(s);
 }
@@ -167,11 +171,14 @@ const std::vector<Command>& commands() {
        [](const Run& r) { return text(kinematics_markdown(r.tables(0))); }},
       {"tests", "GROUP_STATS", "the ANOVA and the post hoc t-tests (Markdown)", {}, [](const Run& r) { return text(tests_markdown(r.tables(0))); }},
       {"sweep", "SWEEP_GRID", "the (G, nu_m) grid: mean ± SD over the networks (Markdown)", {}, [](const Run& r) { return text(sweep_markdown(r.table(0))); }},
-      {"compare", "GROUPS_SUMMARY GROUP_STATS SWEEP_GRID SWEEP_STATS", "the paper's claims against ours (Markdown; --paper); a '-' input is absent",
+      {"compare", "GROUPS_SUMMARY GROUP_STATS SWEEP_GRID SWEEP_STATS SWEEP_SUMMARY",
+       "the paper's claims against ours, each verdict again over --draws resamples of the networks (Markdown; --paper); a '-' input is absent",
        {"paper", "groups"}, [](const Run& r) { return text(claims_markdown(claims_of(r, 0))); }},
-      {"compare-boundaries", "GROUPS_SUMMARY GROUP_STATS SWEEP_GRID SWEEP_STATS PERIODIC_GROUPS_SUMMARY PERIODIC_GROUP_STATS PERIODIC_SWEEP_GRID PERIODIC_SWEEP_STATS",
+      {"compare-boundaries",
+       "GROUPS_SUMMARY GROUP_STATS SWEEP_GRID SWEEP_STATS SWEEP_SUMMARY PERIODIC_GROUPS_SUMMARY PERIODIC_GROUP_STATS PERIODIC_SWEEP_GRID PERIODIC_SWEEP_STATS "
+       "PERIODIC_SWEEP_SUMMARY",
        "the paper's claims judged under the affine boundary and under periodic boundaries, side by side (Markdown; --paper, --groups)", {"paper", "groups"},
-       [](const Run& r) { return text(boundary_claims_markdown(claims_of(r, 0), claims_of(r, 4))); }},
+       [](const Run& r) { return text(boundary_claims_markdown(claims_of(r, 0), claims_of(r, 5))); }},
       {"boundaries", "GROUP_STATS PERIODIC_GROUP_STATS", "per group and variable: the affine boundary against periodic boundaries (Markdown)", {},
        [](const Run& r) { return text(boundaries_markdown(r.tables(0), r.tables(1))); }},
       {"alignment", "NETWORK...", "the orientation of clipped against periodic RVE networks at each seed density and prestretch (Markdown)", {}, alignment},
@@ -295,6 +302,7 @@ int main(int argc, char** argv) {
       ("reference", po::value<std::string>(), "accuracy: the setting the others are compared with")
       ("lambda1", real("lambda1", 1.1, Range(0, 10, true)), "path-vs-one-step: the strain path's last lambda_1")
       ("rtol", real("rtol", 1e-6, Range(0, 1)), "diff-data: the relative tolerance")
+      ("draws", integer("draws", Resampling{}.draws, 0, 100000), "compare: resamples of the networks each verdict is judged on again (0: none)")
       ("exact", po::value<std::string>()->default_value(""), "diff-table: comma-separated columns compared as text");
   tool.positional.add("command", 1).add("inputs", -1);
   return tool.main(argc, argv, [&](const po::variables_map& vm) {

@@ -275,6 +275,9 @@ void add_how_found(Solution& s, const NewtonResult& r) {
   s.add("not_positive_definite_runs", r.not_positive_definite_runs);
   s.add("time_solve_s", r.seconds);
   s.add("time_assembly_s", r.seconds_assembly);
+  s.add("time_trial_s", r.seconds_trial);
+  s.add("time_scale_s", r.seconds_scale);
+  s.add("time_certificate_s", r.seconds_certificate);
   s.add("time_factorisation_s", r.seconds_factorisation);
   s.add("cg_iterations", r.cg_iterations);
   // Steps solved with the factor of an earlier one (conjugate gradients preconditioned by it),
