@@ -1,9 +1,14 @@
 # ---- tests, the reproducibility check, fuzzing (doc/testing.md) ----------------------------------
 .PHONY: test reference verify verify-bytes fuzz fuzz-merge
-test: $(TOOLS)
+test: $(TOOLS) $(BUILD)/deps-test.stamp
 	cmake --build $(BUILD) -j$(JOBS)
 	cd $(BUILD) && ctest --output-on-failure -j$(JOBS)
 	@echo "make test: unit and pipeline tests passed"
+
+# What the tests need beside the tools (pipeline/install-deps.sh test: VTK's Python reader).
+$(BUILD)/deps-test.stamp: pipeline/install-deps.sh $(BUILD)/deps.stamp
+	pipeline/install-deps.sh test
+	@touch $@
 
 # The reduced study's key numbers, which make test checks: update them only on purpose.
 reference: $(TOOLS)

@@ -10,6 +10,7 @@
 //             report that takes one, and the claims judged on it
 #pragma once
 #include <algorithm>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -132,6 +133,7 @@ struct Reader {
   const char* name;
   void (*read)(const std::string&, const std::string&);
 };
+inline void PrintTo(const Reader& r, std::ostream* os) { *os << r.name; }  // (gtest prints a parameter so)
 inline const std::vector<Reader>& readers() {
   static const std::vector<Reader> all{{"points", points}, {"network", network}, {"solution", solution}, {"state", state},
                                        {"summary", summary}, {"stats", stats}, {"report", report}, {"config", config}};

@@ -17,6 +17,11 @@ struct Case {
   bool periodic = false;
 };
 
+// (gtest prints a parameter so, not as its bytes)
+void PrintTo(const Case& c, std::ostream* os) {
+  *os << "B " << c.B << ", G " << c.G << ", nu_m " << c.nu << ", lambda_1 " << c.l1 << (c.periodic ? ", periodic" : "");
+}
+
 class RveDerivatives : public ::testing::TestWithParam<Case> {};
 
 Eigen::VectorXd perturbed_state(const Rve& rve, double l1, unsigned long seed, double amp) {

@@ -21,6 +21,7 @@
 #include "state.hpp"
 #include "stress.hpp"
 #include "table.hpp"
+#include "vtk.hpp"
 
 using namespace fibnet;
 
@@ -66,7 +67,7 @@ void perturb_interior(const Rve& rve, Eigen::VectorXd& q, double fraction, int s
 
 // The run's files, by option.
 struct Files {
-  std::string network, output, fibres, state, initial, outcome;
+  std::string network, output, fibres, state, initial, outcome, vtp;
   std::vector<RunFile> inputs() const {
     std::vector<RunFile> in{{"network", network}};
     if (!initial.empty()) in.push_back({"initial", initial});
@@ -74,7 +75,7 @@ struct Files {
   }
   std::vector<RunFile> outputs() const {
     std::vector<RunFile> out{{"output", output}};
-    for (const auto& [option, path] : {std::pair<const char*, const std::string&>{"outcome", outcome}, {"fibres", fibres}, {"state", state}})
+    for (const auto& [option, path] : {std::pair<const char*, const std::string&>{"outcome", outcome}, {"fibres", fibres}, {"state", state}, {"vtp", vtp}})
       if (!path.empty()) out.push_back({option, path});
     return out;
   }
@@ -82,7 +83,7 @@ struct Files {
 
 Files run_files(const po::variables_map& vm) {
   auto opt = [&](const char* name) { return vm.count(name) ? vm[name].as<std::string>() : std::string(); };
-  return {opt("network"), opt("output"), opt("fibres"), opt("state"), opt("initial"), opt("outcome")};
+  return {opt("network"), opt("output"), opt("fibres"), opt("state"), opt("initial"), opt("outcome"), opt("vtp")};
 }
 
 // --threads auto: what the situation calls for (see --help).
@@ -306,6 +307,9 @@ void add_options(Tool& tool) {
       ("output,o", po::value<std::string>()->required(), "output: the solution")
       ("fibres", po::value<std::string>(), "output: per-fibre stretch and deformed coordinates")
       ("state", po::value<std::string>(), "output: the equilibrium state (every node's position, the stretches), for --initial")
+      ("vtp", po::value<std::string>(), "output: the network and its solution as VTK XML PolyData, for ParaView: deformed nodes (um) with their "
+          "reference positions, displacements and boundary flag, fibres with their stretch, force, rest length and compression flag "
+          "(a periodic network's crossing fibres cut at the cell's faces; doc/tools.md)")
       ("outcome", po::value<std::string>(), "output: how the solve ended ('key value': status, reason, iterations, residual, time ...), "
           "written also when it fails (exit 1): status converged, max_iterations, no_descent, not_positive_definite, saddle, "
           "nonfinite, collapsed, undetermined or unresolved")
@@ -400,6 +404,12 @@ int main(int argc, char** argv) {
       if (!files.fibres.empty()) {
         write_fibres(files.fibres, rve, r.q, l1, tool.header("fibres", vm), phys.fibre_modulus * phys.area());
         written.push_back(files.fibres);
+      }
+      if (!files.vtp.empty()) {
+        std::vector<VtkFibre> fd;
+        for (const FibreState& f : rve.fibres(r.q, l1)) fd.push_back({f.stretch, f.force * phys.fibre_modulus * phys.area()});
+        write_vtp(files.vtp, rve.network(), rve.positions(r.q, l1), m.lambda, side * 1e6, fd, tool.header("vtp", vm));
+        written.push_back(files.vtp);
       }
       if (!files.state.empty()) {
         write_state(files.state, State{axis, m.lambda, rve.positions(r.q, l1)}, tool.header("state", vm));

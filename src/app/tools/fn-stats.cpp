@@ -6,6 +6,8 @@
 #include <limits>
 #include <map>
 
+#include <cstdio>
+
 #include "cli.hpp"
 #include "error.hpp"
 #include "design.hpp"
@@ -90,6 +92,11 @@ void write_anova(TableWriter& out, const Design& d, const std::string& test, con
                  const std::vector<std::vector<double>>& paired) {
   out.block("anova", "ANOVA of " + test + " across groups (oneway: the paper's; repeated: paired by " + pair_by + ")",
             {"test", "variable", "F", "df1", "df2", "p"});
+  if (d.groups.size() < 2) {  // (one group: nothing to compare; a row that says so)
+    why_undefined(out, false, "oneway " + test, "one group (" + d.groups.front() + "): an ANOVA compares two or more");
+    out.row({"oneway", test, "-", "-", "-", "-"});
+    return;
+  }
   const FTest a = anova_oneway(d.by_group(test));
   why_undefined(out, a.defined, "oneway " + test, a.why);
   out.row({"oneway", test, num(a.F, a.defined), fmt(a.df1), fmt(a.df2), num(a.p, a.defined)});
@@ -164,6 +171,8 @@ int main(int argc, char** argv) {
     write_describe(out, d, csv(vm["columns"].as<std::string>()));
     write_anova(out, d, test, pairing ? t.columns[d.pcol] : "none", paired);
     write_posthoc(out, d, test, paired);
+    if (d.groups.size() < 2)
+      std::fprintf(stderr, "fn-stats: one group (%s): its ANOVA and post hoc tests need two or more, and are left undefined\n", d.groups.front().c_str());
     if (vm.count("correlate")) write_pearson(out, t, vm["correlate"].as<std::string>());
     out.commit();
   });
