@@ -43,6 +43,9 @@ ifeq ($(filter-out clean clean-figures deps,$(or $(MAKECMDGOALS),all)),)
 else
 include $(BUILD)/data.mk
 endif
+# Empty in make's first pass in a new build directory, which makes data.mk and reads the
+# makefiles again: that pass judges no number and writes nothing (mk/runs.mk's manifests).
+DATA_READ := $(wildcard $(BUILD)/data.mk)
 $(BUILD)/data.mk: $(DATA) $(BUILD)/bin/fn-report
 	@mkdir -p $(@D)
 	$(BUILD)/bin/fn-report make-data $(DATA) --output $@
@@ -61,8 +64,10 @@ group_G = $(group_G.$(1))
 # The groups' matrix Poisson's ratio (data/groups.txt: one value, make-data checks it).
 NU_M := $(group_nu.$(BARE))
 ifneq ($(filter-out clean clean-figures deps,$(or $(MAKECMDGOALS),all)),)
+ifneq ($(DATA_READ),)
 $(foreach v,SEEDS SWEEP_G SWEEP_NU,$(call check_numbers,$(v)))
 $(foreach v,DENSITY PRESTRETCH,$(call check_number,$(v)))
+endif
 endif
 NET := d$(DENSITY)_p$(PRESTRETCH)
 FIRST := $(firstword $(SEEDS))

@@ -118,7 +118,8 @@ $(FIG)/kinematics.png $(FIG)/kinematics.svg &: figures/kinematics.gp figures/com
 
 # ---- tables for the README ---------------------------------------------------------------------
 # (make verify compares each with its block in README.md or doc/*.md: make print-tables)
-TABLES := $(TAB)/groups.md $(TAB)/pressure.md $(TAB)/kinematics.md $(TAB)/stats.md $(TAB)/sweep.md $(TAB)/comparison.md $(TAB)/parameters.md
+TABLES := $(TAB)/groups.md $(TAB)/pressure.md $(TAB)/kinematics.md $(TAB)/stats.md $(TAB)/sweep.md $(TAB)/comparison.md $(TAB)/comparison-brief.md \
+  $(TAB)/headline.md $(TAB)/parameters.md
 tables: $(TABLES)
 .PHONY: print-tables
 print-tables:
@@ -138,3 +139,6 @@ $(TAB)/sweep.md: $(TAB)/sweep-grid.txt $(BIN)/fn-report
 	$(REPORT) sweep $< --output $@
 $(TAB)/comparison.md: $(TAB)/groups.tsv $(TAB)/groups-stats.txt $(TAB)/sweep-grid.txt $(TAB)/sweep-stats.txt $(TAB)/sweep.tsv data/paper.txt data/groups.txt $(BIN)/fn-report
 	$(REPORT) compare $(wordlist 1,5,$^) --paper data/paper.txt --groups data/groups.txt --output $@
+# The same comparison with short cells (the README's table) and its headline (the README's first screen).
+$(TAB)/comparison-brief.md $(TAB)/headline.md: $(TAB)/%.md: $(TAB)/groups.tsv $(TAB)/groups-stats.txt $(TAB)/sweep-grid.txt $(TAB)/sweep-stats.txt $(TAB)/sweep.tsv data/paper.txt data/groups.txt $(BIN)/fn-report
+	$(REPORT) compare $(wordlist 1,5,$^) --paper data/paper.txt --groups data/groups.txt --form $(if $(filter headline,$*),headline,brief) --output $@

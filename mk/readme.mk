@@ -8,8 +8,8 @@ STUDY_BLOCKS = $(foreach b,$(README_BLOCKS),$(if $(wildcard $(call block_input,$
 readme: $(TABLES) $(TAB)/example.md $$(STUDY_BLOCKS)
 	pipeline/update-readme.sh $(TAB) README.md $(wildcard doc/*.md)
 
-# The worked example (README, "By hand"): the tools on one network, the commands and what they
-# print (tests/pipeline/example.sh checks the README's block against a rerun).
+# The worked example (README, "By hand"): the tools on one network, each command as pasted and
+# what it prints (tests/pipeline/example.sh runs the README's block itself in a clean shell).
 $(TAB)/example.md: pipeline/example.sh $(TOOLS) data/model.txt data/groups.txt data/calibration.txt
 	@mkdir -p $(@D)
 	pipeline/example.sh $(OUT) $@

@@ -14,12 +14,12 @@ rve_of = $(OUT)/rve/$(subst $(eval) ,_,$(filter s% d% p% bc%,$(subst _, ,$(1))))
 # intermediate, and make does not remake a missing intermediate for a target that is otherwise
 # up to date: without the manifest such a table would silently stay stale.
 # A manifest holds one path per line (fn-report --list reads it: more than a command line holds).
-$(shell mkdir -p $(OUT)/manifests)
+$(if $(DATA_READ),$(shell mkdir -p $(OUT)/manifests))
 define newline
 
 
 endef
-manifest_write = $(if $(filter-out $(2),$(3))$(filter-out $(3),$(2)),$(file >$(1),$(subst $(eval) ,$(newline),$(2))))
+manifest_write = $(if $(DATA_READ),$(if $(filter-out $(2),$(3))$(filter-out $(3),$(2)),$(file >$(1),$(subst $(eval) ,$(newline),$(2)))))
 inputs = $(call manifest_write,$(OUT)/manifests/$(1),$(strip $(2)),$(strip $(file <$(OUT)/manifests/$(1))))$(OUT)/manifests/$(1)
 # The stem of a run of network S of the study with the given G and nu_m.
 run_stem = s$(1)_$(NET)_G$(2)_nu$(3)

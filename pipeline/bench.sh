@@ -385,9 +385,10 @@ echo
 echo "sparse LDL^T (ours), then the baseline: Jacobi-preconditioned CG for each Newton step (fn-solve --linear-solver pcg)"
 $BIN/fn-report timing "$W/ldlt.tsv" "$W/pcg.tsv" --output -
 if [ -n "$BASE" ]; then
-  # The answers first: the same solves must give the same numbers (times and headers aside).
+  # The answers first: the same solves must give the same numbers (times, headers and the
+  # residual's report aside: since Issue 31 it is written in two parts, forces and stresses).
   for f in "$W"/solves/ldlt_r1_*.sol; do
-    cmp -s <(grep -v -e '^#' -e '^time_' "$f") <(grep -v -e '^#' -e '^time_' "${f/ldlt_/before_}") ||
+    cmp -s <(grep -v -e '^#' -e '^time_' -e '^residual_' "$f") <(grep -v -e '^#' -e '^time_' -e '^residual_' "${f/ldlt_/before_}") ||
       echo "bench: ${f##*/}: the answer differs from fn-solve at $rev's" >&2
   done
   echo

@@ -1,35 +1,45 @@
 #!/bin/bash
 # example.sh OUT OUTPUT: the README's worked example, the tools by hand on one network (seed 1,
 # the calibrated density and prestretch of data/calibration.txt, the groups of data/groups.txt):
-# generate -> prestretch -> solve (each group) -> summarize -> stats. Runs each command from the
-# repository's root with its files in OUT/example/, and writes OUTPUT, a Markdown code block of
-# the commands and what they print or write (a few fields of each file). make readme puts it in
-# the README (block "example"); tests/pipeline/example.sh runs it and checks it.
+# generate -> prestretch -> solve (each group) -> summarize -> stats, and a look at what each
+# wrote. Writes OUTPUT, a Markdown code block of the commands, each line as a user types it from
+# the repository's root ("$ ..."), and what each prints, run as written in a clean shell (files in
+# OUT/example/; in the block, out/example/). make readme puts it in the README (block "example");
+# tests/pipeline/example.sh runs the README's block itself, as text, and checks it.
 set -eu
 OUT=$1 OUTPUT=$2
-BIN=build/bin
-E=$OUT/example
 value() { awk -v k="$1" '$1 == k && $2 == "=" { print $3 }' data/calibration.txt; }
 density=$(value seed_density) p=$(value prestretch)
-rm -rf "$E" && mkdir -p "$E"
-run() { echo "\$ $*"; PATH="$BIN:$PATH" "$@"; }
-# The fields of a file of 'key value' lines, in the order given.
-fields() { local f=$1; shift; for k in "$@"; do awk -v k="$k" '$1 == k { printf "  %-19s %s\n", $1, $2 }' "$f"; done; }
+E=out/example
+# The commands, as the README shows them.
+commands=(
+  'export PATH="$PWD/build/bin:$PATH"'
+  "mkdir -p $E"
+  "fn-generate --seed 1 --density $density --points $E/s1.pts --output $E/s1-raw.net"
+  "fn-prestretch --config data/model.txt --input $E/s1-raw.net --stretch $p --output $E/s1.net"
+  "grep -E '^# (fibres|side_um) = ' $E/s1.net"
+)
+sols=
+while read -r name G nu _; do
+  commands+=("fn-solve --config data/model.txt --network $E/s1.net --G $G --nu-m $nu --label $name --output $E/$name.sol")
+  commands+=("grep -E '^(poisson|sigma_tot_11_Pa|nfm_share|mean_fibre_stretch|stable) ' $E/$name.sol")
+  sols="$sols $E/$name.sol"
+done < <(awk '!/^#/ && NF' data/groups.txt)
+commands+=("fn-summarize --output $E/runs.tsv$sols")
+commands+=("fn-stats --input $E/runs.tsv --pair-by none --columns poisson,nfm_share --output $E/stats.txt")
+# (the describe block: one network a group, so its SD and CI are '-', undefined)
+commands+=("sed -n '/^# block describe/,/^\$/p' $E/stats.txt | grep -v '^# undefined' | cut -f 1-5")
+# Run as written, in a clean shell, in a scratch root whose build/ and data/ are the repository's
+# and whose out/ is OUT.
+root=$(pwd) scratch=$(mktemp -d)
+trap 'rm -rf "$scratch"' EXIT
+ln -s "$root/build" "$scratch/build" && ln -s "$root/data" "$scratch/data" && mkdir -p "$OUT" && ln -s "$(cd "$OUT" && pwd)" "$scratch/out"
+rm -rf "$OUT/example"
 {
   echo '```'
-  run fn-generate --seed 1 --density "$density" --points "$E/s1.pts" --output "$E/s1-raw.net"
-  run fn-prestretch --config data/model.txt --input "$E/s1-raw.net" --stretch "$p" --output "$E/s1.net"
-  echo "$(grep -E '^# (fibres|side_um) = ' "$E/s1.net" | sed 's/^# /  /')"
-  sols=()
-  while read -r name G nu _; do
-    run fn-solve --config data/model.txt --network "$E/s1.net" --G "$G" --nu-m "$nu" --label "$name" --output "$E/$name.sol"
-    fields "$E/$name.sol" poisson sigma_tot_11_Pa nfm_share mean_fibre_stretch stable
-    sols+=("$E/$name.sol")
-  done < <(awk '!/^#/ && NF' data/groups.txt)
-  run fn-summarize --output "$E/runs.tsv" "${sols[@]}"
-  run fn-stats --input "$E/runs.tsv" --pair-by none --columns poisson,nfm_share --output "$E/stats.txt"
-  # The describe block's first columns (one network a group: its SD and CI are '-', undefined).
-  awk -F'\t' '/^# block describe/ { on = 1; next } on && /^$/ { exit } on && !/^#/ { printf "  %-10s %-6s %-3s %-22s %s\n", $1, $2, $3, $4, $5 }' "$E/stats.txt"
+  script=
+  for c in "${commands[@]}"; do script+="printf '%s\\n' $(printf '%q' "\$ $c"); $c"$'\n'; done
+  (cd "$scratch" && env -i HOME="$scratch" PATH=/usr/bin:/bin bash -e -c "$script")
   echo '```'
 } >"$OUTPUT.tmp.$$"
 mv "$OUTPUT.tmp.$$" "$OUTPUT"

@@ -385,3 +385,25 @@ TEST(Claims, AVerdictTheNetworksDoNotDecideIsUndecided) {
   // The same draws, run after run.
   EXPECT_EQ(find(compare(paper, evidence({0.040, 0.041, 0.042, 0.056, 0.051}), &rs), name).support, split.support);
 }
+
+// The brief table keeps each value's first clause (a "; " inside parentheses is not a clause's
+// end) and drops the notes; the headline lists only the reproductions that fail or hold in part.
+TEST(Claims, TheBriefFormsKeepTheFirstClause) {
+  const Values paper = parse_values("paper.txt", kPaper);
+  const Tables st = parse_tables("stats", stats_text({{"poisson", "NoAg", 3.1, 0.3}, {"poisson_log", "NoAg", 3.9, 0.4}, {"poisson_green", "NoAg", 2.5, 0.2},
+                                                      {"nfm_share", "LoAg", 0.075, 0.002}, {"sigma_col_11_Pa", "LoAg", 280, 5},
+                                                      {"sigma_nfm_11_Pa", "LoAg", 22.7, 0.1}}),
+                                 "stats");
+  auto claims = compare(paper, Evidence{std::nullopt, st, std::nullopt, std::nullopt, design()});
+  for (auto& c : claims)
+    if (c.claim == "NFM share of sigma_11, LoAg") c.ours += "; the second clause";
+  const std::string brief = claims_brief_markdown(claims);
+  EXPECT_NE(brief.find("| NoAg RVE Poisson's ratio | ~3 | 3.10 ± 0.30 (engineering strain; logarithmic 3.90, Green 2.50) |"), std::string::npos) << brief;
+  EXPECT_NE(brief.find("| NFM share of sigma_11, LoAg | 3.8 % | 7.5 ± 0.2 % | no |"), std::string::npos) << brief;
+  EXPECT_EQ(brief.find("the second clause"), std::string::npos);
+  EXPECT_EQ(brief.find(find(claims, "NFM share of sigma_11, LoAg").note), std::string::npos);  // no notes
+  const std::string head = claims_headline(claims);
+  EXPECT_NE(head.find("- **NFM share of sigma_11, LoAg** (no): paper 3.8 %; here 7.5 ± 0.2 %\n"), std::string::npos) << head;
+  EXPECT_EQ(head.find("NoAg RVE Poisson's ratio"), std::string::npos) << head;  // a calibration target
+  EXPECT_EQ(head.find("HiAg"), std::string::npos) << head;                     // no data is not a difference
+}

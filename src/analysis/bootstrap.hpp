@@ -15,7 +15,7 @@
 namespace fibnet {
 
 struct Resampling {
-  int draws = 1000;
+  int draws = 400;   // (a share near 95 % known to about 1 %)
   unsigned long seed = 1;  // gsl_rng_mt19937: the same draws, run after run
   double level = 0.95;     // a verdict held in at least this share of the draws is the verdict
 };

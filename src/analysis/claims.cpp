@@ -688,6 +688,35 @@ std::string claims_count(const std::vector<Claim>& claims) {
   return s + ".";
 }
 
+namespace {
+// A value's first clause (to the first "; " outside parentheses), at most `most` characters (cut
+// at a space, "...").
+std::string first_clause(const std::string& s, size_t most = 110) {
+  size_t end = 0;
+  for (int depth = 0; end < s.size() && !(depth == 0 && s.compare(end, 2, "; ") == 0); ++end)
+    depth += (s[end] == '(') - (s[end] == ')');
+  std::string f = s.substr(0, end);
+  if (f.size() <= most) return f;
+  const size_t cut = f.rfind(' ', most);
+  return f.substr(0, cut == std::string::npos ? most : cut) + " ...";
+}
+}  // namespace
+
+std::string claims_brief_markdown(const std::vector<Claim>& claims) {
+  Markdown md;
+  md.header = {"claim", "paper", "this reproduction", "holds"};
+  for (const auto& c : claims) md.rows.push_back({c.claim, c.paper, first_clause(c.ours), verdict_name(c.verdict)});
+  return md.str() + "\n" + claims_count(claims) + "\n";
+}
+
+std::string claims_headline(const std::vector<Claim>& claims) {
+  std::string s = claims_count(claims) + "\n\nWhere this reproduction and the paper differ, or agree in part:\n\n";
+  for (const auto& c : claims)
+    if (c.kind == Kind::reproduction && (c.verdict == Verdict::fails || c.verdict == Verdict::partly || c.verdict == Verdict::undecided))
+      s += "- **" + c.claim + "** (" + verdict_name(c.verdict) + "): paper " + c.paper + "; here " + first_clause(c.ours) + "\n";
+  return s;
+}
+
 std::string claims_markdown(const std::vector<Claim>& claims) {
   Markdown md;
   md.header = {"claim", "paper", "this reproduction", "holds", "note"};

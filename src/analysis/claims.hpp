@@ -61,7 +61,7 @@ struct Evidence {
   // The groups themselves (data/groups.txt): which label has no matrix (G = 0, the paper's
   // NoAg), which have one, and their order by G. A claim about the groups without them has no data.
   std::vector<Group> design;
-  std::optional<Table> sweep_runs;  // the sweep's per-run summary: for the affine correlation and the resampling
+  std::optional<Table> sweep_runs = std::nullopt;  // the sweep's per-run summary: for the affine correlation and the resampling
 };
 
 struct Resampling;
@@ -71,6 +71,12 @@ std::vector<Claim> compare(const Values& paper, const Evidence& e, const Resampl
 // The table, then one line that counts the verdicts: the reproductions apart from the
 // calibration targets, inputs and what holds by construction, the alternatives and asides apart.
 std::string claims_markdown(const std::vector<Claim>& claims);
+// The same table with short cells for the README's first screens: the claim, the paper, the
+// first clause of this reproduction's value, the verdict (the notes stay in the full table).
+std::string claims_brief_markdown(const std::vector<Claim>& claims);
+// The headline: the count line, then a line for each reproduction that does not hold whole (no,
+// partly, undecided), the paper's value beside this reproduction's.
+std::string claims_headline(const std::vector<Claim>& claims);
 std::string claims_count(const std::vector<Claim>& claims);  // that count line alone
 const char* verdict_name(Verdict v);  // "yes", "no", "no data", "calibrated", "input", "by construction", "partly", "undecided"
 

@@ -89,6 +89,14 @@ done
 for v in "SEEDS=" "SEEDS=1 two" "DENSITY=120 40"; do
   expect 2 "^Makefile:[0-9]+: \*\*\* ${v%%=*}='.*': " -- make -s -C "$ROOT" OUT="$W/mk-out/o" "$v" all
 done
+# A new build directory (the tools in it, as a fresh clone's first make leaves them, but no
+# data.mk yet): make's first pass, before data.mk, must not judge the numbers read from it.
+mkdir nb && cp -a "$ROOT/build/bin" "$ROOT/build/deps.stamp" "$ROOT/build/tools.stamp" nb/
+seeds=$(make -s -C "$ROOT" print-seeds)
+expect 0 "" -- make -s -C "$ROOT" BUILD="$W/nb" print-seeds
+check "[ \"\$(cat out.txt)\" = '$seeds' ] && [ -s nb/data.mk ]" "a new build directory: make print-seeds printed '$(cat out.txt)', not '$seeds'"
+rm nb/data.mk
+expect 2 "^Makefile:[0-9]+: \*\*\* SEEDS='': " -- make -s -C "$ROOT" BUILD="$W/nb" OUT="$W/mk-out/o" SEEDS= all
 check "[ -z \"\$(ls -A mk-out)\" ] && [ ! -e '$ROOT/runs' ] && [ ! -e '$ROOT/my' ]" "a refused make created: $(ls -A mk-out; ls -d "$ROOT/runs" "$ROOT/my" 2>/dev/null)"
 
 # ---- 6. two outputs, both or neither, when a file-size limit stops the tool ----

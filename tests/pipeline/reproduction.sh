@@ -24,7 +24,7 @@ run
 status=0 n=0
 strip_time() {
   case ${1##*/} in
-    comparison.md) grep -v '^| run time' "$1" ;;  # its median solve time is a measurement
+    comparison.md | comparison-brief.md) grep -v '^| run time' "$1" ;;  # its median solve time is a measurement
     *.md | *.png | *.svg) cat "$1" ;;
     *) "$ROOT/build/bin/fn-report" mask "$1" --output - ;;  # time_ fields masked
   esac

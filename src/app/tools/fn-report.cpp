@@ -173,7 +173,15 @@ const std::vector<Command>& commands() {
       {"sweep", "SWEEP_GRID", "the (G, nu_m) grid: mean ± SD over the networks (Markdown)", {}, [](const Run& r) { return text(sweep_markdown(r.table(0))); }},
       {"compare", "GROUPS_SUMMARY GROUP_STATS SWEEP_GRID SWEEP_STATS SWEEP_SUMMARY",
        "the paper's claims against ours, each verdict again over --draws resamples of the networks (Markdown; --paper); a '-' input is absent",
-       {"paper", "groups"}, [](const Run& r) { return text(claims_markdown(claims_of(r, 0))); }},
+       {"paper", "groups"},
+       [](const Run& r) {
+         const std::string form = r.vm["form"].as<std::string>();
+         const auto claims = claims_of(r, 0);
+         if (form == "brief") return text(claims_brief_markdown(claims));
+         if (form == "headline") return text(claims_headline(claims));
+         require(form == "full", "form", "must be full, brief or headline, got '" + form + "'");
+         return text(claims_markdown(claims));
+       }},
       {"compare-boundaries",
        "GROUPS_SUMMARY GROUP_STATS SWEEP_GRID SWEEP_STATS SWEEP_SUMMARY PERIODIC_GROUPS_SUMMARY PERIODIC_GROUP_STATS PERIODIC_SWEEP_GRID PERIODIC_SWEEP_STATS "
        "PERIODIC_SWEEP_SUMMARY",
@@ -303,6 +311,7 @@ int main(int argc, char** argv) {
       ("lambda1", real("lambda1", 1.1, Range(0, 10, true)), "path-vs-one-step: the strain path's last lambda_1")
       ("rtol", real("rtol", 1e-6, Range(0, 1)), "diff-data: the relative tolerance")
       ("draws", integer("draws", Resampling{}.draws, 0, 100000), "compare: resamples of the networks each verdict is judged on again (0: none)")
+      ("form", po::value<std::string>()->default_value("full"), "compare: full (every note), brief (short cells) or headline (the count and the differences)")
       ("exact", po::value<std::string>()->default_value(""), "diff-table: comma-separated columns compared as text");
   tool.positional.add("command", 1).add("inputs", -1);
   return tool.main(argc, argv, [&](const po::variables_map& vm) {
