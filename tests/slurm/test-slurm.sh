@@ -55,7 +55,7 @@ a=$(now); for _ in $(seq 10); do srun -N1 -n1 -c1 --quiet true; done; step=$(awk
 strip() {
   case ${1##*/} in
     *.png) cat "$1"; return ;;
-    comparison.md) grep -v '^| run time' "$1" ;;
+    comparison.md | comparison-brief.md) grep -v '^| run time' "$1" ;;
     *.md | *.svg) cat "$1" ;;
     *) "$ROOT/build/bin/fn-report" mask "$1" --output - ;;  # time_ fields, the tool version, the Slurm job
   esac | sed "s|$W/[a-z0-9]*/|OUT/|g"
@@ -80,15 +80,15 @@ done
 jobs=$(grep -ohE '^# slurm_job = [0-9]+' "$W"/srun/sol/*.sol "$W"/srun/fib/*.sol | sort -u | wc -l)
 [ "$jobs" -eq "$n" ] || fail "srun: $n solves ran in $jobs jobs, not one each"
 
-# A solve killed by Slurm leaves nothing; the rerun completes. A ~10,000-fibre RVE takes seconds.
+# A solve killed by Slurm leaves nothing; the rerun completes. The bare ~30,000-fibre RVE takes
+# ~10 s: cancelled once its fn-solve is running.
 K=$W/kill
 mkdir -p "$K"
-big=$K/sol/s1_d1700_p2.5_G0_nu0.1.sol
-mk "$K" "$K/rve/s1_d1700_p2.5.net"
+big=$K/sol/s1_d5000_p2.5_G0_nu0.1.sol
+mk "$K" "$K/rve/s1_d5000_p2.5.net"
 make -s -C "$ROOT" OUT="$K" RUN="srun -N1 -n1 -c1 --quiet -J fibnet-kill" "$big" >"$K.log" 2>&1 &
 pid=$!
-for _ in $(seq 100); do [ -n "$(squeue -h -n fibnet-kill -t R -o %i)" ] && break; sleep 0.1; done
-sleep 1
+for _ in $(seq 300); do [ -n "$(squeue -h -n fibnet-kill -t R -o %i)" ] && pgrep -f "fn-solve .*$K/rve" >/dev/null && break; sleep 0.1; done
 scancel -n fibnet-kill
 if wait "$pid"; then fail "make succeeded although its solve was cancelled"; fi
 [ ! -e "$big" ] && ! compgen -G "$big.tmp.*" >/dev/null || fail "the cancelled solve left $(ls "$K/sol")"
