@@ -11,7 +11,7 @@
 # Parameters: data/model.txt, data/calibration.txt, data/seeds.txt, data/groups.txt, data/sweep.txt,
 # data/paper.txt, data/readings.txt. The study is mk/paper.mk (make all); each further study, the
 # build and the tests are an include of their own in mk/. make help lists the targets.
-# Solves run through $(RUN), empty by default: make -j200 RUN='srun -N1 -n1' runs them on Slurm.
+# Solves run through $(RUN), empty by default: make -j64 RUN='srun -N1 -n1 -c1' runs them on Slurm.
 # A reduced study: make OUT=out-small FIG=out-small/figures SEEDS='1 2' SWEEP_G='1 110' ...
 
 SHELL := /bin/bash
@@ -30,7 +30,7 @@ JOBS ?= 2
 GNUPLOT ?= gnuplot
 include mk/variables.mk
 
-.PHONY: all help clean clean-figures
+.PHONY: all clean clean-figures
 
 # ---- parameters from data/ ------------------------------------------------------------------
 # The model parameters go to the tools as they are (--config data/model.txt, which the command
@@ -38,18 +38,23 @@ include mk/variables.mk
 # parser (fn-report make-data, src/io/values.hpp), into one generated makefile of ':='
 # definitions, remade when a data file changes (the tools are built first for it; make clean and
 # make deps need no data).
-DATA := data/calibration.txt data/seeds.txt data/groups.txt data/sweep.txt data/paper.txt data/readings.txt
+# MODEL and GROUPS_FILE, the model's parameters and the groups, are data/'s unless given (make
+# variant gives them); another groups file has its own data.mk.
+MODEL := data/model.txt
+GROUPS_FILE := data/groups.txt
+$(foreach v,MODEL GROUPS_FILE,$(call check_path,$(v))$(if $(wildcard $($(v))),,$(call refuse,$(v),no such file)))
+DATA := data/calibration.txt data/seeds.txt $(GROUPS_FILE) data/sweep.txt data/paper.txt data/readings.txt
+DATA_MK := $(BUILD)/data$(if $(filter-out data/groups.txt,$(GROUPS_FILE)),-$(subst /,_,$(abspath $(GROUPS_FILE)))).mk
 ifeq ($(filter-out clean clean-figures deps,$(or $(MAKECMDGOALS),all)),)
 else
-include $(BUILD)/data.mk
+include $(DATA_MK)
 endif
 # Empty in make's first pass in a new build directory, which makes data.mk and reads the
 # makefiles again: that pass judges no number and writes nothing (mk/runs.mk's manifests).
-DATA_READ := $(wildcard $(BUILD)/data.mk)
-$(BUILD)/data.mk: $(DATA) $(BUILD)/bin/fn-report
+DATA_READ := $(wildcard $(DATA_MK))
+$(DATA_MK): $(DATA) $(BUILD)/bin/fn-report
 	@mkdir -p $(@D)
 	$(BUILD)/bin/fn-report make-data $(DATA) --output $@
-MODEL := data/model.txt
 DENSITY ?= $(data.seed_density)
 PRESTRETCH ?= $(data.prestretch)
 SEEDS ?= $(data.seeds)
@@ -73,6 +78,7 @@ NET := d$(DENSITY)_p$(PRESTRETCH)
 FIRST := $(firstword $(SEEDS))
 
 include mk/build.mk
+include mk/progress.mk
 include mk/runs.mk
 include mk/paper.mk
 include mk/calibrate.mk
@@ -85,25 +91,12 @@ include mk/accuracy.mk
 include mk/stability.mk
 include mk/bench.mk
 include mk/cluster.mk
+include mk/variant.mk
 include mk/test.mk
 include mk/readme.mk
-
-# ---- make help: the targets, each figure with the runs it needs, the variables -----------------
-help:
-	@echo 'make all            every figure and table of the paper: $(words $(GROUP_SOLS) $(SWEEP_SOLS)) solves'
-	@echo 'make test           unit tests, pipeline checks and a reduced reproduction (CTest)'
-	@echo 'make groups | sweep the $(words $(GROUP_SOLS)) group solves | the $(words $(SWEEP_SOLS)) sweep solves, with their tables'
-	@echo 'figures (make FIG/NAME.png computes only what it needs):'
-	@$(foreach f,$(FIGURES) $(STUDY_FIGURES),echo "  $(FIG)/$(f).png: $(help.$(f))";)
-	@echo 'studies: make calibrate | sensitivity | strain-path | minima | rve-size [BC=periodic] | periodic | accuracy | stability | bench [BENCH_BASE=REV]'
-	@echo 'make array | test-slurm   on a Slurm cluster (doc/cluster.md)'
-	@echo 'make verify         regenerate make all into build/verify and compare its data with the committed tables'
-	@echo 'make verify-bytes   the same, comparing the figures byte for byte (information: fonts and versions differ)'
-	@echo 'make readme | reference | fuzz | fuzz-merge | clean | clean-figures'
-	@echo 'variables: OUT=$(OUT) FIG=$(FIG) SEEDS="$(SEEDS)" SWEEP_G="$(SWEEP_G)"'
-	@echo '           SWEEP_NU="$(SWEEP_NU)" RUN="$(RUN)" JOBS=$(JOBS) ARRAY_CHUNK=$(ARRAY_CHUNK)'
+include mk/help.mk
 
 clean:
 	rm -rf $(OUT) $(BUILD)
 clean-figures:
-	rm -f $(foreach f,$(FIGURES) calibration accuracy bench-scaling work-precision,$(FIG)/$(f).png $(FIG)/$(f).svg)
+	rm -f $(foreach f,$(FIGURES) $(STUDY_FIGURES),$(FIG)/$(f).png $(FIG)/$(f).svg)

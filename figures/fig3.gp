@@ -23,8 +23,10 @@ do for [t = 1:2] {
        with boxerrorbars lc rgb variable
   set title "(c) share of {/Symbol s}_{11}^{tot}"
   set ylabel "share [%]"
-  set yrange [0:105]
-  set key top right opaque box
+  # (the key above the bars' 100 %, not over them)
+  set yrange [0:122]
+  set ytics 0, 20, 100
+  set key top center horizontal opaque box samplen 1.5 width -1
   plot stats index "block describe" using (@g):(strcol("variable") eq "nfm_share" ? 100 : NaN) with boxes lc rgb "#c8a064" title "collagen (COL)", \
        '' index "block describe" using (@g):(@share):(where("variable", "nfm_share", "ci95_half") * 100) with boxerrorbars lc rgb "#3c8c3c" title "matrix (NFM)", \
        '' index "block describe" using (@g):(@share + 6):(sprintf("%.1f%%", @share)) with labels

@@ -17,24 +17,25 @@ STUDY_FIGURES += accuracy
 help.accuracy = error against run time: $(words $(sort $(ACC_TOL_SOLS) $(ACC_SIZE_SOLS) $(ACC_K_SOLS))) solves (make accuracy)
 accuracy: $(ACC)/tolerance.txt $(ACC)/size.txt $(ACC)/load-steps.txt $(FIG)/accuracy.png
 	@cat $(ACC)/tolerance.txt $(ACC)/size.txt $(ACC)/load-steps.txt | grep -v '^# [a-z]* = '
+	$(progress_end)
 $(eval $(call summarize,$(ACC)/tolerance.tsv,$(ACC_TOL_SOLS)))
 $(ACC)/tolerance.txt: $(ACC)/tolerance.tsv $(BIN)/fn-report
-	$(REPORT) accuracy $< --reference $(ACC_REF) --output $@
+	$(fn-report) accuracy $< --reference $(ACC_REF) --output $@
 $(eval $(call summarize,$(ACC)/size.tsv,$(ACC_SIZE_SOLS)))
 $(ACC)/size.txt: $(ACC)/size.tsv $(BIN)/fn-stats
-	$(BIN)/fn-stats --input $< --output $@ --grid seed_density,G_Pa --columns fibres,poisson,sigma_tot_11_Pa,time_solve_s,iterations
+	$(fn-stats) --input $< --output $@ --grid seed_density,G_Pa --columns fibres,poisson,sigma_tot_11_Pa,time_solve_s,iterations
 $(eval $(call summarize,$(ACC)/load-steps.tsv,$(ACC_K_SOLS)))
 $(ACC)/load-steps.txt: $(ACC)/load-steps.tsv $(BIN)/fn-report
-	$(REPORT) accuracy $< --reference 1 --output $@
+	$(fn-report) accuracy $< --reference 1 --output $@
 $(FIG)/accuracy.png $(FIG)/accuracy.svg &: figures/accuracy.gp figures/common.gp $(ACC)/tolerance.txt $(ACC)/size.txt $(ACC)/load-steps.txt
 	$(call plot,accuracy,accuracy,tol='$(ACC)/tolerance.txt'; size='$(ACC)/size.txt'; steps='$(ACC)/load-steps.txt')
 $(TAB)/accuracy-tolerance.md: $(ACC)/tolerance.txt $(BIN)/fn-report
 	@mkdir -p $(@D)
-	$(REPORT) table $< --output $@
+	$(fn-report) table $< --output $@
 $(TAB)/accuracy-load-steps.md: $(ACC)/load-steps.txt $(BIN)/fn-report
 	@mkdir -p $(@D)
-	$(REPORT) table $< --output $@
+	$(fn-report) table $< --output $@
 $(TAB)/accuracy-size.md: $(ACC)/size.txt $(BIN)/fn-report
 	@mkdir -p $(@D)
-	$(REPORT) size $< --output $@
+	$(fn-report) size $< --output $@
 README_BLOCKS += accuracy-tolerance:$(ACC)/tolerance.txt accuracy-load-steps:$(ACC)/load-steps.txt accuracy-size:$(ACC)/size.txt

@@ -9,6 +9,14 @@ BENCH_NOAG_DENSITIES ?= 170 1700 17000
 BENCH_STEP_DENSITIES ?= 170 1700 17000
 BENCH_THREAD_DENSITIES ?= 1700 17000
 STUDY_FIGURES += bench-scaling work-precision
+help.bench-process = section 1b: the whole-process time of the group solves (a minute)
+help.bench-load = section 6: the threads beside a busy core (a minute or two)
+help.bench-backends = section 4b: LDL^T against CHOLMOD around the switch (a few minutes)
+help.bench-reuse = section 3b: every step factorised against the kept factor (~15 min at 1e5 fibres)
+help.bench-noag = section 3c: NoAg by continuation and load steps against one step (~20 min)
+help.bench-steps = section 3d: every step strategy, clipped and periodic (an hour or more)
+help.bench-threads = section 6b: the thread rule at 1e4 and 1e5 fibres
+help.bench-packages = the packages of a first make all, into a scratch Debian 12 root (~2 min; root)
 help.bench-scaling = time and memory per solve against the fibre count (make bench)
 help.work-precision = error against solve time, cold and warm (make bench)
 BENCH_STEP_NETS = $(foreach d,$(BENCH_STEP_DENSITIES),$(OUT)/rve/s1_d$(d)_p$(PRESTRETCH).net $(OUT)/rve/s1_d$(d)_p$(PRESTRETCH)_bcper.net)
@@ -52,7 +60,7 @@ bench-noag: $(TOOLS) $(PLUGIN) $(foreach d,$(BENCH_NOAG_DENSITIES),$(OUT)/rve/s1
 	mv $(OUT)/bench/noag.txt.tmp $(OUT)/bench/noag.txt && cat $(OUT)/bench/noag.txt
 $(TAB)/bench.md: $(OUT)/bench/bench.txt $(BIN)/fn-report
 	@mkdir -p $(@D)
-	$(REPORT) text $< --output $@
+	$(fn-report) text $< --output $@
 README_BLOCKS += bench:$(OUT)/bench/bench.txt runtime:$(OUT)/bench/bench.txt
 # make bench-packages: the packages of a first make all, installed into a scratch Debian 12 root
 # and timed (root and the Debian mirror needed; ~2 minutes; pipeline/bench-packages.sh).
@@ -60,12 +68,12 @@ bench-packages:
 	pipeline/bench-packages.sh $(OUT)
 $(TAB)/packages.md: $(OUT)/bench/packages.txt $(BIN)/fn-report
 	@mkdir -p $(@D)
-	$(REPORT) text $< --output $@
+	$(fn-report) text $< --output $@
 README_BLOCKS += packages:$(OUT)/bench/packages.txt
 # (make bench-noag's run, where it ran)
 $(TAB)/bench-noag.md: $(OUT)/bench/noag.txt $(BIN)/fn-report
 	@mkdir -p $(@D)
-	$(REPORT) text $< --output $@
+	$(fn-report) text $< --output $@
 README_BLOCKS += bench-noag:$(OUT)/bench/noag.txt
 # The README's run time: section 2 of the bench (the whole paper from clean, and the build).
 $(TAB)/runtime.md: $(OUT)/bench/bench.txt

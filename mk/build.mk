@@ -20,7 +20,8 @@ $(BUILD)/deps.stamp: pipeline/install-deps.sh
 # up to date).
 tools: $(TOOLS) $(PLUGIN)
 $(if $(filter-out $(wildcard $(TOOLS) $(PLUGIN)),$(TOOLS) $(PLUGIN)),$(shell rm -f $(BUILD)/tools.stamp))
-$(TOOLS) $(PLUGIN): $(BUILD)/tools.stamp ;
+# (In make's progress count, a dry run, the tools as they are: mk/progress.mk.)
+$(TOOLS) $(PLUGIN): $(if $(PROGRESS_COUNT),,$(BUILD)/tools.stamp) ;
 # A new build directory uses Ninja, which compiles the layers' and the tools' units in any order
 # their headers allow (Make's generator builds one target after another); one made before keeps
 # its generator.

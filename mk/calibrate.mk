@@ -11,14 +11,15 @@ STUDY_FIGURES += calibration
 help.calibration = the calibration: $(words $(CAL_SOLS)) NoAg solves (make calibrate)
 calibrate: $(OUT)/calibrate/verdict.txt $(FIG)/calibration.png
 	@cat $<
+	$(progress_end)
 $(eval $(call summarize,$(OUT)/calibrate/runs.tsv,$(CAL_SOLS)))
 $(OUT)/calibrate/grid.txt: $(OUT)/calibrate/runs.tsv $(BIN)/fn-stats
-	$(BIN)/fn-stats --input $< --output $@ --grid seed_density,prestretch --columns fibres,poisson,side_um,omega_11,poisson_log,poisson_green
+	$(fn-stats) --input $< --output $@ --grid seed_density,prestretch --columns fibres,poisson,side_um,omega_11,poisson_log,poisson_green
 $(OUT)/calibrate/verdict.txt: $(OUT)/calibrate/grid.txt data/calibration.txt $(BIN)/fn-report
-	$(REPORT) calibration $< --recorded data/calibration.txt --output $@
+	$(fn-report) calibration $< --recorded data/calibration.txt --output $@
 $(TAB)/calibration.md: $(OUT)/calibrate/verdict.txt $(BIN)/fn-report
 	@mkdir -p $(@D)
-	$(REPORT) text $< --output $@
+	$(fn-report) text $< --output $@
 README_BLOCKS += calibration:$(OUT)/calibrate/verdict.txt
 $(FIG)/calibration.png $(FIG)/calibration.svg &: figures/calibration.gp figures/common.gp $(OUT)/calibrate/grid.txt data/calibration.txt
 	$(call plot,calibration,calibration,grid='$(OUT)/calibrate/grid.txt'; density=$(DENSITY); prestretch=$(PRESTRETCH); densities='$(CAL_D)'; \

@@ -25,10 +25,11 @@ STUDY_FIGURES += minima
 help.minima = the NoAg minima: $(words $(sort $(MINIMA_SOLS) $(MINIMA_CHAINS))) solves (make minima)
 minima: $(TAB)/minima.md $(FIG)/minima.png
 	@cat $<
+	$(progress_end)
 $(FIG)/minima.png $(FIG)/minima.svg &: figures/minima.gp figures/common.gp $(TAB)/minima.tsv $(TAB)/groups-stats.txt
 	$(call plot,minima,minima,runs='$(TAB)/minima.tsv'; stats='$(TAB)/groups-stats.txt')
 $(TAB)/minima.tsv: $(MINIMA_CHAINS)
 $(eval $(call summarize,$(TAB)/minima.tsv,$(MINIMA_SOLS)))
 $(TAB)/minima.md: $(TAB)/minima.tsv $(TAB)/groups-stats.txt $(BIN)/fn-report
-	$(REPORT) minima $(TAB)/minima.tsv $(TAB)/groups-stats.txt --output $@
+	$(fn-report) minima $(TAB)/minima.tsv $(TAB)/groups-stats.txt --output $@
 README_BLOCKS += minima:$(TAB)/minima.tsv

@@ -1,8 +1,9 @@
 # ---- the paper's study (make all): the groups (Figs. 3-5), the sweep (Figs. 6-7), their tables -----
 .PHONY: groups sweep figures tables solves
 all: groups sweep figures tables
+	$(progress_end)
 
-# The three groups: every network x NoAg/LoAg/HiAg (data/groups.txt), with per-fibre output.
+# The groups: every network x NoAg/LoAg/HiAg (data/groups.txt, or GROUPS_FILE), with per-fibre output.
 group_stem = s$(2)_$(NET)_G$(call group_G,$(1))_nu$(group_nu.$(1))
 # The groups on network $(1) (e.g. d120_p2.5) of every seed, as out/sol runs with the stem suffix $(2).
 group_runs_at = $(foreach g,$(GROUPS),$(foreach s,$(SEEDS),$(OUT)/sol/s$(s)_$(1)_G$(call group_G,$(g))_nu$(NU_M)$(2).sol))
@@ -17,9 +18,10 @@ GROUP_COLUMNS := $(GROUP_COLUMNS),sigma_nfm_22_Pa,sigma_nfm_33_Pa,sigma_col_late
 GROUP_COLUMNS := $(GROUP_COLUMNS),mean_fibre_stretch_weighted,affine_mean_fibre_stretch,compression_fraction
 GROUP_COLUMNS := $(GROUP_COLUMNS),affine_compression_fraction,non_affinity,omega_reference_11,omega_deformed_11,omega_affine_11
 groups: $(TAB)/groups.tsv $(TAB)/groups-stats.txt
+	$(progress_end)
 $(eval $(call summarize,$(TAB)/groups.tsv,$(GROUP_SOLS)))
 $(TAB)/groups-stats.txt: $(TAB)/groups.tsv $(BIN)/fn-stats
-	$(BIN)/fn-stats --input $< --output $@ --group-by label --pair-by network --test mean_fibre_stretch --columns $(GROUP_COLUMNS)
+	$(fn-stats) --input $< --output $@ --group-by label --pair-by network --test mean_fibre_stretch --columns $(GROUP_COLUMNS)
 
 # The sweep: every network x G x nu_m (data/sweep.txt). SWEEP_CHAIN=1 chains its solves along
 # nu_m: each (network, G) solved at the first nu_m from the stress-free reference, and at each next
@@ -38,20 +40,23 @@ SWEEP_COLUMNS := $(SWEEP_COLUMNS),sigmaV0_nfm_11_Pa,sigmaV0_col_11_Pa,sigmaV0_to
 SWEEP_COLUMNS := $(SWEEP_COLUMNS),sigma_nfm_33_Pa,sigma_col_lateral_Pa,poisson_log,poisson_green,lambda1
 SWEEP_COLUMNS := $(SWEEP_COLUMNS),non_affinity,affine_mean_fibre_stretch,omega_reference_11,omega_deformed_11,omega_affine_11
 sweep: $(TAB)/sweep.tsv $(TAB)/sweep-grid.txt $(TAB)/sweep-stats.txt
+	$(progress_end)
 $(eval $(call summarize,$(TAB)/sweep.tsv,$(SWEEP_SOLS)))
 $(TAB)/sweep-grid.txt: $(TAB)/sweep.tsv $(BIN)/fn-stats
-	$(BIN)/fn-stats --input $< --output $@ --grid G_Pa,nu_m --columns $(SWEEP_COLUMNS)
+	$(fn-stats) --input $< --output $@ --grid G_Pa,nu_m --columns $(SWEEP_COLUMNS)
 $(TAB)/sweep-stats.txt: $(TAB)/sweep.tsv $(BIN)/fn-stats
-	$(BIN)/fn-stats --input $< --output $@ --group-by G_Pa --pair-by none --test poisson \
+	$(fn-stats) --input $< --output $@ --group-by G_Pa --pair-by none --test poisson \
 	  --columns poisson,mean_fibre_stretch --correlate poisson,mean_fibre_stretch
 SOLVES := $(GROUP_SOLS) $(SWEEP_SOLS)
 solves: $(SOLVES)
+	$(progress_end)
 
 # ---- figures (gnuplot; PNG for the README, SVG as the vector format) ---------------------------
 # Figs. 6-8 zoom on G up to the softer matrix group's (the paper's G <= 110 Pa panels).
 FIG6_ZOOM_G = $(group_G.$(word 2,$(GROUPS)))
 FIGURES := fig1b fig3 fig4 fig5 fig6 fig6-v0 fig7 pressure kinematics
 figures: $(foreach f,$(FIGURES),$(FIG)/$(f).png)
+	$(progress_end)
 FIG4_FIBS := $(foreach g,$(GROUPS),$(OUT)/fib/$(call group_stem,$(g),$(FIRST)).fib)
 fibs_of = $(foreach s,$(SEEDS),$(OUT)/fib/$(call group_stem,$(1),$(s)).fib)
 # What each figure shows and the runs it needs (make help).
@@ -80,7 +85,7 @@ FIGURE_DATA = $(sort $(foreach f,$(FIGURES),$(plots.$(f))))
 .PHONY: figure-data print-figure-data
 figure-data: $(FIGURE_DATA)
 	@mkdir -p figures/data
-	@for f in $(FIGURE_DATA); do $(REPORT) mask $$f --output figures/data/$${f##*/}.tmp && mv figures/data/$${f##*/}.tmp figures/data/$${f##*/}; done
+	@for f in $(FIGURE_DATA); do $(fn-report) mask $$f --output figures/data/$${f##*/}.tmp && mv figures/data/$${f##*/}.tmp figures/data/$${f##*/}; done
 	@echo "figure-data: $(words $(FIGURE_DATA)) tables in figures/data"
 print-figure-data:
 	@echo $(FIGURE_DATA)
@@ -121,24 +126,25 @@ $(FIG)/kinematics.png $(FIG)/kinematics.svg &: figures/kinematics.gp figures/com
 TABLES := $(TAB)/groups.md $(TAB)/pressure.md $(TAB)/kinematics.md $(TAB)/stats.md $(TAB)/sweep.md $(TAB)/comparison.md $(TAB)/comparison-brief.md \
   $(TAB)/headline.md $(TAB)/parameters.md
 tables: $(TABLES)
+	$(progress_end)
 .PHONY: print-tables
 print-tables:
 	@echo $(notdir $(basename $(TABLES)))
 $(TAB)/parameters.md: $(BIN)/fn-report
 	@mkdir -p $(@D)
-	$(REPORT) parameters --output $@
+	$(fn-report) parameters --output $@
 $(TAB)/groups.md: $(TAB)/groups-stats.txt $(BIN)/fn-report
-	$(REPORT) groups $< --output $@
+	$(fn-report) groups $< --output $@
 $(TAB)/pressure.md: $(TAB)/groups-stats.txt $(BIN)/fn-report
-	$(REPORT) pressure $< --output $@
+	$(fn-report) pressure $< --output $@
 $(TAB)/kinematics.md: $(TAB)/groups-stats.txt $(BIN)/fn-report
-	$(REPORT) kinematics $< --output $@
+	$(fn-report) kinematics $< --output $@
 $(TAB)/stats.md: $(TAB)/groups-stats.txt $(BIN)/fn-report
-	$(REPORT) tests $< --output $@
+	$(fn-report) tests $< --output $@
 $(TAB)/sweep.md: $(TAB)/sweep-grid.txt $(BIN)/fn-report
-	$(REPORT) sweep $< --output $@
-$(TAB)/comparison.md: $(TAB)/groups.tsv $(TAB)/groups-stats.txt $(TAB)/sweep-grid.txt $(TAB)/sweep-stats.txt $(TAB)/sweep.tsv data/paper.txt data/groups.txt $(BIN)/fn-report
-	$(REPORT) compare $(wordlist 1,5,$^) --paper data/paper.txt --groups data/groups.txt --output $@
+	$(fn-report) sweep $< --output $@
+$(TAB)/comparison.md: $(TAB)/groups.tsv $(TAB)/groups-stats.txt $(TAB)/sweep-grid.txt $(TAB)/sweep-stats.txt $(TAB)/sweep.tsv data/paper.txt $(GROUPS_FILE) $(BIN)/fn-report
+	$(fn-report) compare $(wordlist 1,5,$^) --paper data/paper.txt --groups $(GROUPS_FILE) --output $@
 # The same comparison with short cells (the README's table) and its headline (the README's first screen).
-$(TAB)/comparison-brief.md $(TAB)/headline.md: $(TAB)/%.md: $(TAB)/groups.tsv $(TAB)/groups-stats.txt $(TAB)/sweep-grid.txt $(TAB)/sweep-stats.txt $(TAB)/sweep.tsv data/paper.txt data/groups.txt $(BIN)/fn-report
-	$(REPORT) compare $(wordlist 1,5,$^) --paper data/paper.txt --groups data/groups.txt --form $(if $(filter headline,$*),headline,brief) --output $@
+$(TAB)/comparison-brief.md $(TAB)/headline.md: $(TAB)/%.md: $(TAB)/groups.tsv $(TAB)/groups-stats.txt $(TAB)/sweep-grid.txt $(TAB)/sweep-stats.txt $(TAB)/sweep.tsv data/paper.txt $(GROUPS_FILE) $(BIN)/fn-report
+	$(fn-report) compare $(wordlist 1,5,$^) --paper data/paper.txt --groups $(GROUPS_FILE) --form $(if $(filter headline,$*),headline,brief) --output $@

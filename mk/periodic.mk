@@ -15,22 +15,23 @@ ALIGN_PER := $(foreach d,$(sort $(RVE_CAL_D) $(DENSITY)),$(foreach p,$(RVE_CAL_P
 ALIGN_NETS := $(ALIGN_PER:_bcper.net=.net) $(ALIGN_PER)
 periodic: $(TAB)/periodic.md $(TAB)/periodic-comparison.md $(TAB)/alignment.md
 	@cat $(TAB)/alignment.md
+	$(progress_end)
 $(eval $(call summarize,$(TAB)/periodic-groups.tsv,$(PER_GROUP_SOLS)))
 $(TAB)/periodic-groups-stats.txt: $(TAB)/periodic-groups.tsv $(BIN)/fn-stats
-	$(BIN)/fn-stats --input $< --output $@ --group-by label --pair-by network --test mean_fibre_stretch --columns $(GROUP_COLUMNS)
+	$(fn-stats) --input $< --output $@ --group-by label --pair-by network --test mean_fibre_stretch --columns $(GROUP_COLUMNS)
 $(eval $(call summarize,$(TAB)/periodic-sweep.tsv,$(PER_SWEEP_SOLS)))
 $(TAB)/periodic-sweep-grid.txt: $(TAB)/periodic-sweep.tsv $(BIN)/fn-stats
-	$(BIN)/fn-stats --input $< --output $@ --grid G_Pa,nu_m --columns $(SWEEP_COLUMNS)
+	$(fn-stats) --input $< --output $@ --grid G_Pa,nu_m --columns $(SWEEP_COLUMNS)
 $(TAB)/periodic-sweep-stats.txt: $(TAB)/periodic-sweep.tsv $(BIN)/fn-stats
-	$(BIN)/fn-stats --input $< --output $@ --group-by G_Pa --pair-by none --test poisson \
+	$(fn-stats) --input $< --output $@ --group-by G_Pa --pair-by none --test poisson \
 	  --columns poisson,mean_fibre_stretch --correlate poisson,mean_fibre_stretch
 $(TAB)/periodic.md: $(TAB)/groups-stats.txt $(TAB)/periodic-groups-stats.txt $(BIN)/fn-report
-	$(REPORT) boundaries $(wordlist 1,2,$^) --output $@
+	$(fn-report) boundaries $(wordlist 1,2,$^) --output $@
 $(TAB)/periodic-comparison.md: $(TAB)/groups.tsv $(TAB)/groups-stats.txt $(TAB)/sweep-grid.txt $(TAB)/sweep-stats.txt $(TAB)/sweep.tsv \
   $(TAB)/periodic-groups.tsv $(TAB)/periodic-groups-stats.txt $(TAB)/periodic-sweep-grid.txt $(TAB)/periodic-sweep-stats.txt $(TAB)/periodic-sweep.tsv \
-  data/paper.txt data/groups.txt $(BIN)/fn-report
-	$(REPORT) compare-boundaries $(wordlist 1,10,$^) --paper data/paper.txt --groups data/groups.txt --output $@
+  data/paper.txt $(GROUPS_FILE) $(BIN)/fn-report
+	$(fn-report) compare-boundaries $(wordlist 1,10,$^) --paper data/paper.txt --groups $(GROUPS_FILE) --output $@
 $(TAB)/alignment.md: $(ALIGN_NETS) $(call inputs,alignment,$(ALIGN_NETS)) $(BIN)/fn-report
 	@mkdir -p $(@D)
-	$(REPORT) alignment --list $(OUT)/manifests/alignment --output $@
+	$(fn-report) alignment --list $(OUT)/manifests/alignment --output $@
 README_BLOCKS += periodic:$(TAB)/periodic-groups-stats.txt periodic-comparison:$(TAB)/periodic-sweep-stats.txt alignment:$(TAB)/alignment.md

@@ -35,9 +35,11 @@ SOLVE_FLAGS = --config $(MODEL) $(call override_if,E,fibre-modulus)
 solve_args = --network $< $(SOLVE_FLAGS) --G $(call field,G,$*) --nu-m $(call field,nu,$*) \
   $(call override_if,L,lambda1) $(call override_if,B,B) $(call override_if,R,fibre-radius) $(call override_if,S,side) $(call override_if,t,tol) --load-steps $(or $(call field,k,$*),1) \
   --label $(call label_of,$(call field,G,$*),$(call field,nu,$*)) \
-  $(if $(call field,r,$*),--perturb $(call field,a,$*) --perturb-seed $(call field,r,$*))
-solve = $(RUN) $(BIN)/fn-solve $(solve_args)
-REPORT = $(BIN)/fn-report
+  $(if $(call field,r,$*),--perturb $(call field,a,$*) --perturb-seed $(call field,r,$*)) $(if $(SOLVE_VERBOSE),--verbose)
+# The tools as the recipes run them: each run is a line of make's progress (mk/progress.mk;
+# $(call step,TOOL) prints it as the recipe starts, and is empty otherwise).
+solve = $(call step,fn-solve)$(RUN) $(BIN)/fn-solve $(solve_args)
+$(foreach t,fn-generate fn-prestretch fn-summarize fn-stats fn-report,$(eval $(t) = $$(call step,$(t))$$(BIN)/$(t)))
 
 # ---- networks: seed -> points -> raw Voronoi network -> RVE -------------------------------------
 # A raw network is named by its seed and density (sS_dD); its periodic equivalent (doc/model.md 2)
@@ -47,20 +49,20 @@ periodic_stem = $(filter per,$(call field,bc,$(1)))
 raw_of = $(OUT)/raw/$(if $(call periodic_stem,$(1)),$(1),$(word 1,$(subst _p, ,$(1)))).net
 $(OUT)/points/%.pts $(OUT)/raw/%.net &: $(BIN)/fn-generate
 	@mkdir -p $(OUT)/points $(OUT)/raw
-	$(BIN)/fn-generate --seed $(call field,s,$*) --density $(call field,d,$*) $(if $(call periodic_stem,$*),--periodic $(call field,p,$*)) \
+	$(fn-generate) --seed $(call field,s,$*) --density $(call field,d,$*) $(if $(call periodic_stem,$*),--periodic $(call field,p,$*)) \
 	  --points $(OUT)/points/$*.pts --output $(OUT)/raw/$*.net
 
 $(OUT)/rve/%.net: $$(call raw_of,$$*) $(BIN)/fn-prestretch $(MODEL)
 	@mkdir -p $(@D)
-	$(BIN)/fn-prestretch --input $< --stretch $(call field,p,$*) --config $(MODEL) --output $@
+	$(fn-prestretch) --input $< --stretch $(call field,p,$*) --config $(MODEL) --output $@
 
 # ---- solves: out/sol without, out/fib with per-fibre output -----------------------------------
 # A solve's recipe is the solve alone (its directory made once, order-only): at ~20 ms a solve,
 # a shell or a mkdir per recipe is a measurable part of make all.
-$(OUT)/sol/%.sol: $$(call rve_of,$$*) $(SOLVER) data/model.txt data/groups.txt | $(OUT)/sol
+$(OUT)/sol/%.sol: $$(call rve_of,$$*) $(SOLVER) $(MODEL) $(GROUPS_FILE) | $(OUT)/sol
 	$(solve) --output $@
 
-$(OUT)/fib/%.sol $(OUT)/fib/%.fib &: $$(call rve_of,$$*) $(SOLVER) data/model.txt data/groups.txt | $(OUT)/fib
+$(OUT)/fib/%.sol $(OUT)/fib/%.fib &: $$(call rve_of,$$*) $(SOLVER) $(MODEL) $(GROUPS_FILE) | $(OUT)/fib
 	$(solve) --output $(OUT)/fib/$*.sol --fibres $(OUT)/fib/$*.fib
 
 $(OUT)/sol $(OUT)/fib:
@@ -72,7 +74,7 @@ $(OUT)/sol $(OUT)/fib:
 define summarize
 $(1): $(2) $(call inputs,$(subst /,-,$(patsubst $(OUT)/%,%,$(1))),$(2)) $(BIN)/fn-summarize
 	@mkdir -p $$(@D)
-	$(BIN)/fn-summarize --output $$@ $(2)
+	$$(fn-summarize) --output $$@ $(2)
 endef
 
 # $(eval $(call chain,DIR,FIELD,VALUES)): the solves $(OUT)/DIR/<stem>.sol and .state, each started
@@ -82,7 +84,7 @@ endef
 # last solution (a state that is named "ought to exist", and its own rule is then found for it).
 define chain
 $(foreach pair,$(join $(3),$(addprefix =,- $(wordlist 1,$(words $(wordlist 2,$(words $(3)),$(3))),$(3)))),$(eval prev.$(1).$(pair)))
-$(OUT)/$(1)/%.sol $(OUT)/$(1)/%.state &: $$$$(call rve_of,$$$$*) $$$$(call chain_from,$(1),$(2),$$$$*) $(SOLVER) data/model.txt data/groups.txt
+$(OUT)/$(1)/%.sol $(OUT)/$(1)/%.state &: $$$$(call rve_of,$$$$*) $$$$(call chain_from,$(1),$(2),$$$$*) $(SOLVER) $(MODEL) $(GROUPS_FILE)
 	@mkdir -p $$(@D)
 	$$(solve) $$(if $$(call chain_from,$(1),$(2),$$*),--initial $$(call chain_from,$(1),$(2),$$*)) --output $(OUT)/$(1)/$$*.sol --state $(OUT)/$(1)/$$*.state
 endef
@@ -94,5 +96,5 @@ chain_steps = $(foreach v,$(3),$(addprefix $(OUT)/$(1)/$(call with_field,$(2),$(
 
 # $(call plot,SCRIPT,NAME,VARIABLES): run gnuplot to temporary names, then rename both outputs.
 # The temporaries carry the shell's pid ($$$$), so that two makes into one FIG never share one.
-plot = mkdir -p $(FIG) && t=$(FIG)/.$(2).tmp.$$$$ && $(GNUPLOT) -e "out='$$t'; groups='$(GROUPS)'; groups_G='$(foreach g,$(GROUPS),$(group_G.$(g)))'; $(3)" figures/$(1).gp && \
+plot = $(call step,gnuplot)mkdir -p $(FIG) && t=$(FIG)/.$(2).tmp.$$$$ && $(GNUPLOT) -e "out='$$t'; groups='$(GROUPS)'; groups_G='$(foreach g,$(GROUPS),$(group_G.$(g)))'; $(3)" figures/$(1).gp && \
   mv $$t.png $(FIG)/$(2).png && mv $$t.svg $(FIG)/$(2).svg

@@ -37,19 +37,19 @@ RVE_CAL_SOLS$(1) := $$(foreach d,$(4),$$(foreach p,$(5),$$(call group_runs_at,d$
 help.rve-size$(1) = the RVE-size study$(if $(2), on periodic RVEs): $$(words $$(sort $$(RVE_SIZE_SOLS$(1)) $$(RVE_CAL_SOLS$(1)))) solves, some of minutes (make rve-size$(if $(2), BC=periodic))
 $$(eval $$(call summarize,$(TAB)/rve-size$(1).tsv,$$(RVE_SIZE_SOLS$(1))))
 $(TAB)/rve-size$(1)-grid.txt: $(TAB)/rve-size$(1).tsv $(BIN)/fn-stats
-	$(BIN)/fn-stats --input $$< --output $$@ --grid seed_density,G_Pa --columns $(RVE_COLUMNS)
-$(TAB)/rve-size$(1)-fit.txt: $(TAB)/rve-size$(1)-grid.txt data/groups.txt data/calibration.txt $(BIN)/fn-report
-	$(REPORT) size-fit $$< --groups data/groups.txt --recorded data/calibration.txt --output $$@
-$(TAB)/rve-size$(1).md: $(TAB)/rve-size$(1)-grid.txt data/groups.txt $(BIN)/fn-report
-	$(REPORT) size $$< --groups data/groups.txt --output $$@
+	$$(fn-stats) --input $$< --output $$@ --grid seed_density,G_Pa --columns $(RVE_COLUMNS)
+$(TAB)/rve-size$(1)-fit.txt: $(TAB)/rve-size$(1)-grid.txt $(GROUPS_FILE) data/calibration.txt $(BIN)/fn-report
+	$$(fn-report) size-fit $$< --groups $(GROUPS_FILE) --recorded data/calibration.txt --output $$@
+$(TAB)/rve-size$(1).md: $(TAB)/rve-size$(1)-grid.txt $(GROUPS_FILE) $(BIN)/fn-report
+	$$(fn-report) size $$< --groups $(GROUPS_FILE) --output $$@
 $(TAB)/rve-size$(1)-fit.md: $(TAB)/rve-size$(1)-fit.txt $(BIN)/fn-report
-	$(REPORT) size-trend $$< --output $$@
+	$$(fn-report) size-trend $$< --output $$@
 $$(eval $$(call summarize,$(TAB)/rve-size$(1)-cal.tsv,$$(RVE_CAL_SOLS$(1))))
 $(TAB)/rve-size$(1)-cal-grid.txt: $(TAB)/rve-size$(1)-cal.tsv $(BIN)/fn-stats
-	$(BIN)/fn-stats --input $$< --output $$@ --grid G_Pa,seed_density,prestretch --columns fibres,poisson,nfm_share
-$(TAB)/rve-size$(1)-calibration.md: $(TAB)/rve-size$(1)-cal-grid.txt data/groups.txt data/calibration.txt $(BIN)/fn-report
-	$(REPORT) size-calibration $$< --groups data/groups.txt --recorded data/calibration.txt --output $$@
-$(FIG)/rve-size$(1).png $(FIG)/rve-size$(1).svg &: figures/rve-size.gp figures/common.gp $(TAB)/rve-size$(1)-grid.txt $(TAB)/rve-size$(1)-fit.txt $(TAB)/rve-size$(1)-cal-grid.txt data/groups.txt
+	$$(fn-stats) --input $$< --output $$@ --grid G_Pa,seed_density,prestretch --columns fibres,poisson,nfm_share
+$(TAB)/rve-size$(1)-calibration.md: $(TAB)/rve-size$(1)-cal-grid.txt $(GROUPS_FILE) data/calibration.txt $(BIN)/fn-report
+	$$(fn-report) size-calibration $$< --groups $(GROUPS_FILE) --recorded data/calibration.txt --output $$@
+$(FIG)/rve-size$(1).png $(FIG)/rve-size$(1).svg &: figures/rve-size.gp figures/common.gp $(TAB)/rve-size$(1)-grid.txt $(TAB)/rve-size$(1)-fit.txt $(TAB)/rve-size$(1)-cal-grid.txt $(GROUPS_FILE)
 	$$(call plot,rve-size,rve-size$(1),grid='$(TAB)/rve-size$(1)-grid.txt'; fits='$(TAB)/rve-size$(1)-fit.txt'; cal='$(TAB)/rve-size$(1)-cal-grid.txt'; densities='$(4)'; \
 	  G_lo=$$(group_G.$$(word 2,$$(GROUPS))); G_hi=$$(group_G.$$(STIFFEST)); nu=$$(data.calibration.poisson_target); paper_fibres=$$(paper.fibres_per_network); \
 	  lo=$$(paper.nfm_share_loag_pct); hi=$$(paper.nfm_share_hiag_pct); bc='$(if $(2),periodic RVE,affine boundary)')
@@ -61,9 +61,9 @@ $(eval $(call rve_size_series,-periodic,_bcper,$$(RVE_PER_D),$$(RVE_PER_CAL_D),$
 
 # Is it the boundary: the two series side by side.
 help.boundaries = the RVE-size study under both boundaries: Poisson's ratio and the non-affinity against the size (make rve-size BC=periodic)
-$(TAB)/boundary-answer.md: $(TAB)/rve-size-grid.txt $(TAB)/rve-size-fit.txt $(TAB)/rve-size-periodic-grid.txt $(TAB)/rve-size-periodic-fit.txt data/groups.txt $(BIN)/fn-report
-	$(REPORT) boundary-answer $(wordlist 1,4,$^) --groups data/groups.txt --output $@
-$(FIG)/boundaries.png $(FIG)/boundaries.svg &: figures/boundaries.gp figures/common.gp $(TAB)/rve-size-grid.txt $(TAB)/rve-size-periodic-grid.txt data/groups.txt
+$(TAB)/boundary-answer.md: $(TAB)/rve-size-grid.txt $(TAB)/rve-size-fit.txt $(TAB)/rve-size-periodic-grid.txt $(TAB)/rve-size-periodic-fit.txt $(GROUPS_FILE) $(BIN)/fn-report
+	$(fn-report) boundary-answer $(wordlist 1,4,$^) --groups $(GROUPS_FILE) --output $@
+$(FIG)/boundaries.png $(FIG)/boundaries.svg &: figures/boundaries.gp figures/common.gp $(TAB)/rve-size-grid.txt $(TAB)/rve-size-periodic-grid.txt $(GROUPS_FILE)
 	$(call plot,boundaries,boundaries,affine='$(TAB)/rve-size-grid.txt'; periodic='$(TAB)/rve-size-periodic-grid.txt'; paper_fibres=$(paper.fibres_per_network))
 README_BLOCKS += boundary-answer:$(TAB)/rve-size-periodic-fit.txt
 
@@ -71,3 +71,4 @@ rve-size.affine := $(RVE_SIZE_OUT)
 rve-size.periodic := $(RVE_SIZE_OUT-periodic) $(TAB)/boundary-answer.md $(FIG)/boundaries.png
 rve-size: $(rve-size.$(BC))
 	@cat $(filter %-fit.md %-calibration.md %answer.md,$^)
+	$(progress_end)

@@ -29,18 +29,19 @@ STUDY_FIGURES += sensitivity
 help.sensitivity = the scans of G*, B, p and the seed density: $(words $(sort $(foreach p,$(SENS_PARAMS),$(SENS_$(p)_SOLS)) $(READING_SOLS))) solves (make sensitivity)
 sensitivity: $(TAB)/sensitivity.md $(TAB)/readings.md $(TAB)/strain-measures.md $(FIG)/sensitivity.png
 	@cat $(filter %.md,$^) | grep -v '^\(|\|$$\)' || true
+	$(progress_end)
 $(foreach p,$(SENS_PARAMS),$(eval $(call summarize,$(TAB)/sens-$(p).tsv,$(SENS_$(p)_SOLS))))
 $(TAB)/sens-%-grid.txt: $(TAB)/sens-%.tsv $(BIN)/fn-stats
-	$(BIN)/fn-stats --input $< --output $@ --grid G_Pa,$(SENS_COLUMN_$*) --columns $(SENS_COLUMNS)
-$(TAB)/sensitivity.md: $(foreach p,$(SENS_PARAMS),$(TAB)/sens-$(p)-grid.txt) data/paper.txt data/groups.txt data/readings.txt $(BIN)/fn-report
-	$(REPORT) sensitivity $(foreach p,$(SENS_PARAMS),$(TAB)/sens-$(p)-grid.txt) --paper data/paper.txt --groups data/groups.txt --readings data/readings.txt --output $@
+	$(fn-stats) --input $< --output $@ --grid G_Pa,$(SENS_COLUMN_$*) --columns $(SENS_COLUMNS)
+$(TAB)/sensitivity.md: $(foreach p,$(SENS_PARAMS),$(TAB)/sens-$(p)-grid.txt) data/paper.txt $(GROUPS_FILE) data/readings.txt $(BIN)/fn-report
+	$(fn-report) sensitivity $(foreach p,$(SENS_PARAMS),$(TAB)/sens-$(p)-grid.txt) --paper data/paper.txt --groups $(GROUPS_FILE) --readings data/readings.txt --output $@
 $(eval $(call summarize,$(TAB)/readings.tsv,$(READING_SOLS)))
 $(TAB)/readings-grid.txt: $(TAB)/readings.tsv $(BIN)/fn-stats
-	$(BIN)/fn-stats --input $< --output $@ --grid E_f_Pa,B,fibre_radius_nm,side_given_um,G_Pa --columns $(SENS_COLUMNS)
+	$(fn-stats) --input $< --output $@ --grid E_f_Pa,B,fibre_radius_nm,side_given_um,G_Pa --columns $(SENS_COLUMNS)
 $(TAB)/readings.md: $(TAB)/readings-grid.txt data/paper.txt data/readings.txt $(BIN)/fn-report
-	$(REPORT) readings $< --paper data/paper.txt --readings data/readings.txt --output $@
-$(TAB)/strain-measures.md: $(TAB)/sens-P-grid.txt data/paper.txt data/groups.txt $(BIN)/fn-report
-	$(REPORT) strain-measures $< --paper data/paper.txt --groups data/groups.txt --output $@
+	$(fn-report) readings $< --paper data/paper.txt --readings data/readings.txt --output $@
+$(TAB)/strain-measures.md: $(TAB)/sens-P-grid.txt data/paper.txt $(GROUPS_FILE) $(BIN)/fn-report
+	$(fn-report) strain-measures $< --paper data/paper.txt --groups $(GROUPS_FILE) --output $@
 $(FIG)/sensitivity.png $(FIG)/sensitivity.svg &: figures/sensitivity.gp figures/common.gp $(foreach p,$(SENS_PARAMS),$(TAB)/sens-$(p)-grid.txt) data/paper.txt data/readings.txt
 	$(call plot,sensitivity,sensitivity,e='$(TAB)/sens-E-grid.txt'; b='$(TAB)/sens-B-grid.txt'; p='$(TAB)/sens-P-grid.txt'; d='$(TAB)/sens-D-grid.txt'; \
 	  lo=$(paper.nfm_share_loag_pct); hi=$(paper.nfm_share_hiag_pct); nu=$(paper.noag_poisson); E_ref=$(word 1,$(reading.$(word 1,$(data.readings)))); \

@@ -13,19 +13,20 @@ STAB_CASES := $(foreach s,$(STAB_SEEDS),$(foreach B,$(STAB_B),$(foreach L,$(STAB
   $(foreach nu,$(if $(filter 0,$(G)),0.1,$(STAB_NU)),$(OUT)/stability/s$(s)_$(NET)_B$(B)_L$(L)_G$(G)_nu$(nu).case)))))
 stability: $(TAB)/stability.tsv $(TAB)/stability.md $(TAB)/stability-collapse.md
 	@head -n 1 $(TAB)/stability.md
-$(OUT)/stability/%.case: $$(call rve_of,$$*) $(SOLVER) pipeline/case.sh data/model.txt
+	$(progress_end)
+$(OUT)/stability/%.case: $$(call rve_of,$$*) $(SOLVER) pipeline/case.sh $(MODEL)
 	@mkdir -p $(@D)
-	pipeline/case.sh $@ -- $(RUN) $(BIN)/fn-solve $(solve_args)
+	$(call step,fn-solve)pipeline/case.sh $@ -- $(RUN) $(BIN)/fn-solve $(solve_args)
 	@echo "stability: $$(ls $(@D) | grep -c '\.case$$')/$(words $(STAB_CASES)) cases done" >&2
 # (the cases' list is their manifest, written when the makefile is read: more than a command line holds)
 $(TAB)/stability.tsv: $(STAB_CASES) $(call inputs,stability,$(STAB_CASES)) $(BIN)/fn-report
 	@mkdir -p $(@D)
-	$(REPORT) cases --list $(OUT)/manifests/stability --output $@
+	$(fn-report) cases --list $(OUT)/manifests/stability --output $@
 $(TAB)/stability.md: $(TAB)/stability.tsv $(BIN)/fn-report
-	$(REPORT) stability $< --output $@
+	$(fn-report) stability $< --output $@
 # The cases that collapsed without matrix, again with a weak one (G = 100, 10, 1 Pa).
 $(TAB)/stability-collapse.tsv: $(TAB)/stability.tsv pipeline/collapse-evidence.sh $(SOLVER) $(BIN)/fn-summarize $(BIN)/fn-report
-	pipeline/collapse-evidence.sh $< $(OUT)/rve $(NET) $@ $(BIN) -- $(RUN) $(BIN)/fn-solve $(SOLVE_FLAGS) --nu-m $(NU_M)
+	$(call step,fn-solve)pipeline/collapse-evidence.sh $< $(OUT)/rve $(NET) $@ $(BIN) -- $(RUN) $(BIN)/fn-solve $(SOLVE_FLAGS) --nu-m $(NU_M)
 $(TAB)/stability-collapse.md: $(TAB)/stability-collapse.tsv $(BIN)/fn-report
-	$(REPORT) table $< --output $@
+	$(fn-report) table $< --output $@
 README_BLOCKS += stability:$(TAB)/stability.tsv stability-collapse:$(TAB)/stability-collapse.tsv

@@ -15,7 +15,7 @@ reference: $(TOOLS)
 	rm -rf $(OUT)/reduced
 	$(MAKE) -s OUT=$(OUT)/reduced FIG=$(OUT)/reduced/figures SEEDS="1 2" SWEEP_G="1 110 1310" SWEEP_NU="0 0.25 0.49" groups sweep tables
 	@mkdir -p tests/reference
-	$(REPORT) key-numbers $(addprefix $(OUT)/reduced/tables/,groups-stats.txt sweep-grid.txt sweep-stats.txt) --output tests/reference/reduced.txt
+	$(fn-report) key-numbers $(addprefix $(OUT)/reduced/tables/,groups-stats.txt sweep-grid.txt sweep-stats.txt) --output tests/reference/reduced.txt
 
 # make verify: the whole study regenerated from raw seeds into a scratch folder and compared
 # with what the repository holds (pipeline/verify.sh), as a user's CI runs it: the figures' data
@@ -47,7 +47,7 @@ fuzz: $(BUILD)/deps.stamp
 	done | tee $(OUT)/fuzz/summary.txt
 $(TAB)/fuzz.md: $(OUT)/fuzz/summary.txt $(BIN)/fn-report
 	@mkdir -p $(@D)
-	$(REPORT) text $< --output $@
+	$(fn-report) text $< --output $@
 README_BLOCKS += fuzz:$(OUT)/fuzz/summary.txt
 fuzz-merge: $(BUILD)/deps.stamp
 	pipeline/install-deps.sh fuzz

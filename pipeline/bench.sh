@@ -3,7 +3,7 @@
 #  1. per-solve wall time of the paper's group runs (BENCH_REPS repetitions each): median, min,
 #     max per group, Newton iterations, and the share of time in assembly and factorisation;
 #     the same solves with the baseline linear solver (Jacobi-PCG), and the ratio;
-#  2. the whole paper reproduction from clean with make -j2 (tools built);
+#  2. the whole paper reproduction from clean, as the README runs it, and with make -j2;
 #  3. scaling: ~1e3, 1e4, 1e5 fibres, NoAg and HiAg: time and peak memory per solve, the fitted
 #     exponent of time against fibres; the baseline where it finishes within BENCH_PCG_LIMIT s;
 # 3b. the kept factor: the large solves (BENCH_REUSE_DENSITIES) with every step factorised and
@@ -51,6 +51,7 @@ GROUP_LIST=$(make -s print-groups) NU_M=$(make -s print-nu-m)
 BARE=${GROUP_LIST%% *} STIFFEST=${GROUP_LIST##* } MATRIX=${GROUP_LIST#* }
 NET=$(make -s print-net)
 SEEDS=$(make -s print-seeds)
+PRESTRETCH=$(make -s print-prestretch)
 # ---- 1b. the whole process, as make runs it ------------------------------------------------------
 # Wall time of each fn-solve process (bash's EPOCHREALTIME: no process of its own) over the 15
 # group runs x R, each run timed twice in turn: as it is, and with CHOLMOD's chain preloaded
@@ -92,7 +93,7 @@ process_times() {
 # loop occupies one core; each run in turn (with BENCH_BASE, that revision's fn-solve too), the
 # solve time (time_solve_s), median and range over BENCH_LOAD_REPS (5) runs.
 threads_under_load() {
-  local rve=$OUT/rve/s1_d${BENCH_LOAD_DENSITY:-1000}_p$(make -s print-prestretch).net reps=${BENCH_LOAD_REPS:-5}
+  local rve=$OUT/rve/s1_d${BENCH_LOAD_DENSITY:-1000}_p$PRESTRETCH.net reps=${BENCH_LOAD_REPS:-5}
   : >"$W/load.txt"
   ( while :; do :; done ) &
   local busy=$!
@@ -127,7 +128,7 @@ threads_rule() {
   echo "## 6b. the thread rule (network 1, ${STIFFEST%:*}; fn-solve --threads 1 | 2 | auto, in turn; a busy loop on one core for 'loaded')"
   echo "density fibres  load    threads  time_s  factorise_s  used  auto/1"
   for d in ${BENCH_THREAD_DENSITIES:-1700 17000}; do
-    rve=$OUT/rve/s1_d${d}_p$(make -s print-prestretch).net
+    rve=$OUT/rve/s1_d${d}_p$PRESTRETCH.net
     for load in alone loaded; do
       local busy=
       if [ $load = loaded ]; then ( while :; do :; done ) & busy=$!; fi
@@ -180,7 +181,7 @@ backends() {
   echo "## 4b. the two backends on the same solves (network 1, fn-solve --factorisation ldlt | cholmod; best of 3); auto: the one fn-solve chooses by size"
   echo "density fibres   dofs group  ldlt_s     cholmod_s  ldlt/cholmod  auto"
   for d in ${BENCH_BACKEND_DENSITIES:-20 120 400 800 1000 1700}; do
-    rve=$OUT/rve/s1_d${d}_p$(make -s print-prestretch).net
+    rve=$OUT/rve/s1_d${d}_p$PRESTRETCH.net
     for g in $BARE $STIFFEST; do
       args=(--network "$rve" $FLAGS --G "${g#*:}" --nu-m "$NU_M")
       tl=$(best_time "$W/solves/backend_d${d}_${g%:*}_ldlt.sol" "${args[@]}" --factorisation ldlt)
@@ -202,7 +203,7 @@ reuse() {
   echo "## 3b. the kept factor (network 1, fn-solve --reuse-factor off | on; auto: on where the backend is CHOLMOD and G > 0)"
   echo "density fibres group reuse   time_s  iters  factorisations  reused  cg_iters  status      energy_rel_diff  answer_rel_diff  off/on"
   for d in ${BENCH_REUSE_DENSITIES:-1700 17000}; do
-    rve=$OUT/rve/s1_d${d}_p$(make -s print-prestretch).net
+    rve=$OUT/rve/s1_d${d}_p$PRESTRETCH.net
     for g in $BARE $STIFFEST; do
       for m in off on; do
         # (section 3's solve of this network and group, where its default was this mode: not again)
@@ -244,7 +245,7 @@ steps() {
   for d in ${BENCH_STEP_DENSITIES:-170 1700 17000}; do
     for bc in ${BENCH_STEP_BCS:-clipped periodic}; do
       suffix=; [ $bc = periodic ] && suffix=_bcper
-      rve=$OUT/rve/s1_d${d}_p$(make -s print-prestretch)$suffix.net
+      rve=$OUT/rve/s1_d${d}_p$PRESTRETCH$suffix.net
       for g in $GROUP_LIST; do
         ref=$W/solves/step_d${d}_${bc}_${g%:*}_direct.sol
         for p in $paths; do
@@ -303,7 +304,7 @@ noag_paths() {
   echo "## 3c. NoAg by other paths (network 1; continuation in G: fn-solve --initial from the equilibrium at the G before; load steps: --load-steps)"
   echo "density fibres method           solves  time_s  time_G0  iters  iters_G0  factorisations  fact_G0  status      energy_rel_diff  answer_rel_diff  one-step/method"
   for d in ${BENCH_NOAG_DENSITIES:-170 1700 17000}; do
-    rve=$OUT/rve/s1_d${d}_p$(make -s print-prestretch).net
+    rve=$OUT/rve/s1_d${d}_p$PRESTRETCH.net
     ref=$W/solves/noag_d${d}_one-step.sol tref=""
     methods=${BENCH_NOAG_METHODS:-one-step G:$G0,0 G:$G0,$(awk -v g="$G0" 'BEGIN { print g / 10 "," g / 100 }'),0 steps:4 lateral}
     [ "$d" -le "${BENCH_NOAG_ALL_MAX:-1700}" ] || methods=$(echo $methods | cut -d' ' -f1-2)
@@ -400,41 +401,44 @@ echo
 process_times
 
 # ---- 2. the whole paper from clean ------------------------------------------------------------
-# What a fresh clone's make all does once the packages are there, in its parts: the tools built
-# into an empty build directory (make -j2 tools), then into an empty out/ the networks and every
-# solve (make solves), the tables (make tables: summaries, statistics, the README's), and what
-# is left of make all (the figures).
-rm -rf "$W/paper" "$W/build"
+# What a fresh clone's make all does once the packages are there, as the README runs it (make
+# all: one solve at a time; the build itself runs JOBS=2 compilers), in its parts: the tools
+# built into an empty build directory, then into an empty out/ the networks and every solve (make
+# solves), the tables (make tables: summaries, statistics, the README's), and what is left of
+# make all (the figures); then the same make all with make -j2 into another empty out/.
+rm -rf "$W/paper" "$W/paper-j2" "$W/build"
 paper=(BUILD="$W/build" OUT="$W/paper" FIG="$W/paper/figures")
 t0=$(date +%s.%N)
-make -s -j2 BUILD="$W/build" tools >/dev/null 2>"$W/build.log"
+make -s BUILD="$W/build" tools >/dev/null 2>"$W/build.log"
 t1=$(date +%s.%N)
-make -s -j2 "${paper[@]}" solves >/dev/null 2>"$W/paper.log"
+make -s "${paper[@]}" solves >/dev/null 2>"$W/paper.log"
 ts=$(date +%s.%N)
-make -s -j2 "${paper[@]}" tables >/dev/null 2>>"$W/paper.log"
+make -s "${paper[@]}" tables >/dev/null 2>>"$W/paper.log"
 tt=$(date +%s.%N)
-make -s -j2 "${paper[@]}" all >/dev/null 2>>"$W/paper.log"
+make -s "${paper[@]}" all >/dev/null 2>>"$W/paper.log"
 t2=$(date +%s.%N)
+make -s -j2 BUILD="$W/build" OUT="$W/paper-j2" FIG="$W/paper-j2/figures" all >/dev/null 2>>"$W/paper.log"
+t3=$(date +%s.%N)
 solves=$(find "$W/paper/sol" "$W/paper/fib" -name '*.sol' | wc -l)
 secs() { awk -v a="$1" -v b="$2" 'BEGIN { printf "%.1f", b - a }'; }
 before=
 if [ -n "$BASE" ]; then  # that revision's tools, built the same way from its own tree
   rm -rf "$W/base-tree" && mkdir -p "$W/base-tree" && git archive "$rev" | tar -x -C "$W/base-tree"
   b0=$(date +%s.%N)
-  make -s -j2 -C "$W/base-tree" tools >/dev/null 2>"$W/base-build.log"
-  before="; at $rev: $(secs "$b0" "$(date +%s.%N)") s"
+  make -s -C "$W/base-tree" tools >/dev/null 2>"$W/base-build.log"
+  before=" ($rev's tools, built the same way: $(secs "$b0" "$(date +%s.%N)") s)"
   rm -rf "$W/base-tree"
 fi
-echo "## 2. the whole paper from clean, make -j2: $(secs "$t1" "$t2") s for $solves solves, every figure and table (tools built); building the tools from an empty build directory $(secs "$t0" "$t1") s before it$before; of make all: networks and solves $(secs "$t1" "$ts") s, tables $(secs "$ts" "$tt") s, figures $(secs "$tt" "$t2") s"
-rm -rf "$W/build"
+echo "## 2. make all from clean, as the README runs it: $(secs "$t1" "$t2") s for $solves solves, every figure and table (networks and solves $(secs "$t1" "$ts") s, tables $(secs "$ts" "$tt") s, figures $(secs "$tt" "$t2") s); with make -j2: $(secs "$t2" "$t3") s. Before it, the tools built from an empty build directory: $(secs "$t0" "$t1") s$before"
+rm -rf "$W/build" "$W/paper-j2"
 echo
 
 # ---- 3. scaling -----------------------------------------------------------------------------
-echo "## 3. scaling (network 1, prestretch $(make -s print-prestretch)): time and peak memory per solve"
+echo "## 3. scaling (network 1, prestretch $PRESTRETCH): time and peak memory per solve"
 echo "density fibres   dofs group    time_s  iters  factorisations (not PD in runs)  peak_MiB  pcg_time_s${BASE:+  before_s (at $rev)}"
 printf '# fibnet scaling 2\nfibres\ttime_s\tpeak_MiB\tgroup\n' >"$W/scaling.txt"
 for d in ${BENCH_DENSITIES:-170 1700 17000}; do
-  rve=$OUT/rve/s1_d${d}_p$(make -s print-prestretch).net
+  rve=$OUT/rve/s1_d${d}_p$PRESTRETCH.net
   for g in $BARE $STIFFEST; do
     sol=$W/solves/scale_d${d}_${g%:*}.sol
     mem=$( { /usr/bin/time -f "%M" timeout "$LIMIT" $BIN/fn-solve --network "$rve" $FLAGS --G "${g#*:}" --nu-m "$NU_M" --output "$sol" >/dev/null; } 2>&1 | tail -n 1)
@@ -470,7 +474,7 @@ echo "## 4. the CHOLMOD backend's fill-reducing orderings, side by side (network
 echo "density fibres group ordering  time_s  factorise_s  iters  nnz(L)      flops/factorisation  peak_MiB"
 for run in ${BENCH_ORDERING_RUNS:-1700:$BARE 1700:$STIFFEST 17000:$STIFFEST}; do
   d=${run%%:*} g=${run#*:}; G=${g#*:} g=${g%:*}
-  rve=$OUT/rve/s1_d${d}_p$(make -s print-prestretch).net
+  rve=$OUT/rve/s1_d${d}_p$PRESTRETCH.net
   for o in amd metis nesdis; do
     sol=$W/solves/order_d${d}_${g}_$o.sol
     mem=$( { /usr/bin/time -f "%M" timeout "$LIMIT" $BIN/fn-solve --network "$rve" $FLAGS --G "$G" --nu-m "$NU_M" --factorisation cholmod --ordering $o \

@@ -6,6 +6,7 @@
 set -eu
 queue=$(realpath "$1") chunk=$2
 shift 2
+command -v sbatch >/dev/null || { echo "slurm-array: no sbatch here: make array needs a Slurm cluster (doc/cluster.md)" >&2; exit 2; }
 n=$(wc -l <"$queue")
 [ "$n" -gt 0 ] || { echo "slurm-array: nothing to run" >&2; exit 0; }
 d=$queue.d
@@ -23,4 +24,6 @@ chmod +x "$d/task.sh"
 echo "slurm-array: $n commands in $tasks array tasks of up to $chunk" >&2
 sbatch --wait --parsable --job-name=fibnet-array --array="0-$((tasks - 1))" --ntasks=1 --cpus-per-task=1 \
   --output="$d/%a.log" --chdir="$PWD" "$@" "$d/task.sh" "$d" >"$d/job" || {
-  echo "slurm-array: job $(cat "$d/job" 2>/dev/null) failed: see $d/*.log" >&2; exit 1; }
+  if compgen -G "$d/*.log" >/dev/null; then echo "slurm-array: job $(cat "$d/job" 2>/dev/null) failed: see $d/*.log" >&2
+  else echo "slurm-array: sbatch failed before any task ran (its message above)" >&2; fi
+  exit 1; }

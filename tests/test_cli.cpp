@@ -115,9 +115,49 @@ TEST(Cli, TheStudysModelFileIsTheParameterTable) {
   std::ifstream in(FIBNET_DATA_DIR "/model.txt");
   std::stringstream s;
   s << in.rdbuf();
-  EXPECT_EQ(s.str(), config_text()) << "regenerate it: build/bin/fn-report model-config --output data/model.txt";
+  EXPECT_EQ(s.str(), config_text()) << "data/model.txt is not the parameter table's defaults: the committed study must be the table's. "
+                                        "To run the study with other values, use a variant (make variant VARIANT=NAME SET='KEY=VALUE', "
+                                        "doc/variants.md); restore the file with build/bin/fn-report model-config --output data/model.txt";
   // ... and it is a config every tool reads: each value in its range.
   const Config c = read_config(FIBNET_DATA_DIR "/model.txt");
   for (const auto& e : c.entries) EXPECT_TRUE(parameter(e.name).range.contains(c.number(e))) << e.name;
   EXPECT_EQ(c.entries.size(), parameters().size() - 1);  // all but G
+}
+
+// make variant's model file: the table's text with the changed values marked, each with the
+// table's default beside it; every other line the table's.
+TEST(Cli, AVariantModelMarksWhatChanged) {
+  const std::string v = config_text({{"B", 5}});
+  EXPECT_NE(v.find("\nB                = 5       # changed (the table's: 3.8; "), std::string::npos) << v;
+  std::istringstream a(config_text()), b(v);
+  std::string la, lb;
+  int differ = 0;
+  while (std::getline(b, lb)) {
+    if (lb.rfind("# A variant", 0) == 0) continue;
+    ASSERT_TRUE(std::getline(a, la));
+    differ += la != lb;
+  }
+  EXPECT_EQ(differ, 1);
+  const Config c = parse_config("variant", v);
+  EXPECT_EQ(c.number(*c.find("B")), 5);
+  EXPECT_THROW(config_text({{"G", 1}}), std::out_of_range);
+  EXPECT_THROW(config_text({{"no-such", 1}}), std::out_of_range);
+}
+
+// One check for a parameter's value wherever it is given: its name in the table, a number, in
+// its range, each refusal naming where.
+TEST(Cli, AParameterIsCheckedWhereverItIsGiven) {
+  EXPECT_EQ(checked_parameter("--set B=5", "B", "5"), 5);
+  auto error_of = [](const std::string& name, const std::string& text) {
+    try {
+      checked_parameter("--set x", name, text);
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_EQ(error_of("no-such", "1").rfind("--set x: unknown parameter 'no-such' (parameters: ", 0), 0u) << error_of("no-such", "1");
+  EXPECT_EQ(error_of("B", "five").rfind("--set x: B ", 0), 0u) << error_of("B", "five");
+  EXPECT_EQ(error_of("B", "-1").rfind("--set x: B: must be in ", 0), 0u) << error_of("B", "-1");
+  EXPECT_EQ(error_of("B", "nan").rfind("--set x: B", 0), 0u);
 }

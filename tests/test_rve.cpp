@@ -128,11 +128,15 @@ TEST_P(RveDerivatives, TheConvexPartIsTheHessianLessTheCompressedFibresGeometric
       for (int j = 0; j < n; ++j) geometric(i, j) += dx[i][f].dot(T * dx[j][f]);
   }
   const double scale = Hd.cwiseAbs().maxCoeff();
-  if (c.nu >= 0) EXPECT_LT((Hd - Hpd - geometric).cwiseAbs().maxCoeff(), 1e-12 * scale) << compressed << " compressed fibres";
+  if (c.nu >= 0) {
+    EXPECT_LT((Hd - Hpd - geometric).cwiseAbs().maxCoeff(), 1e-12 * scale) << compressed << " compressed fibres";
+  }
   // PSD, and where fibres are compressed the Hessian itself is not always.
   const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> ep(Hpd, Eigen::EigenvaluesOnly);
   EXPECT_GE(ep.eigenvalues().minCoeff(), -1e-12 * scale);
-  if (compressed == 0) EXPECT_EQ((Hd - Hpd).cwiseAbs().maxCoeff(), 0.0);
+  if (compressed == 0) {
+    EXPECT_EQ((Hd - Hpd).cwiseAbs().maxCoeff(), 0.0);
+  }
 }
 
 // The reference state of a network with every fibre stretched (lambda_1 = 1.1 on a chain along

@@ -1,6 +1,7 @@
 #include "boundaries.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <set>
 #include <tuple>
@@ -11,7 +12,7 @@
 
 namespace fibnet {
 
-std::string boundaries_markdown(const Tables& affine, const Tables& periodic) {
+std::string boundaries_markdown(const Tables& affine, const Tables& periodic, const Settings& names) {
   const std::vector<Described> vars = {{"poisson", "Poisson's ratio"},
                                        {"J", "J"},
                                        {"sigma_tot_11_Pa", "σ11 tot [Pa]"},
@@ -21,10 +22,10 @@ std::string boundaries_markdown(const Tables& affine, const Tables& periodic) {
                                        {"non_affinity", "non-affinity"},
                                        {"omega_deformed_11", "Ω11 after"}};
   Markdown md;
-  md.header = {"group", "variable", "affine boundary (mean ± 95% CI)", "periodic (mean ± 95% CI)", "periodic − affine", "in standard errors"};
+  md.header = {"group", "variable", names.first + " (mean ± 95% CI)", names.second + " (mean ± 95% CI)", names.second + " − " + names.first, "in standard errors"};
   for (const auto& g : stat_groups(affine)) {
     const auto pg = stat_groups(periodic);
-    if (std::find(pg.begin(), pg.end(), g) == pg.end()) throw InputError(periodic.source + ": no group '" + g + "' (the affine boundary's file has it)");
+    if (std::find(pg.begin(), pg.end(), g) == pg.end()) throw InputError(periodic.source + ": no group '" + g + "' (the " + names.first + "'s file has it)");
     for (const auto& v : vars) {
       const bool pa = v.variable.size() > 3 && v.variable.compare(v.variable.size() - 3, 3, "_Pa") == 0;
       const char* f = pa ? "%.1f" : "%.4f";
@@ -38,19 +39,20 @@ std::string boundaries_markdown(const Tables& affine, const Tables& periodic) {
   return md.str();
 }
 
-std::string boundary_claims_markdown(const std::vector<Claim>& affine, const std::vector<Claim>& periodic) {
-  if (affine.size() != periodic.size()) throw InputError("compare-boundaries: the two boundaries give different claims");
+std::string boundary_claims_markdown(const std::vector<Claim>& affine, const std::vector<Claim>& periodic, const Settings& names) {
+  if (affine.size() != periodic.size()) throw InputError("the two settings give different claims");
   Markdown md;
-  md.header = {"claim", "paper", "affine boundary (the paper's)", "holds", "periodic", "holds"};
+  md.header = {"claim", "paper", names.first + names.first_note, "holds", names.second, "holds"};
   std::vector<std::string> differ;
   for (size_t i = 0; i < affine.size(); ++i) {
     const Claim &a = affine[i], &p = periodic[i];
-    if (a.claim != p.claim) throw InputError("compare-boundaries: the claims are not in the same order");
+    if (a.claim != p.claim) throw InputError("the two settings' claims are not in the same order");
     md.rows.push_back({a.claim, a.paper, a.ours, verdict_name(a.verdict), p.ours, verdict_name(p.verdict)});
     if (a.verdict != p.verdict) differ.push_back(a.claim + " (" + verdict_name(a.verdict) + " → " + verdict_name(p.verdict) + ")");
   }
-  std::string s = md.str() + "\nAffine boundary: " + claims_count(affine) + "\n\nPeriodic: " + claims_count(periodic) + "\n\n";
-  if (differ.empty()) return s + "No verdict differs between the two boundaries.\n";
+  auto capital = [](std::string n) { return n.empty() ? n : static_cast<char>(std::toupper(static_cast<unsigned char>(n[0]))) + n.substr(1); };
+  std::string s = md.str() + "\n" + capital(names.first) + ": " + claims_count(affine) + "\n\n" + capital(names.second) + ": " + claims_count(periodic) + "\n\n";
+  if (differ.empty()) return s + "No verdict differs between the two.\n";
   s += strf("%zu verdict%s differ%s: ", differ.size(), differ.size() == 1 ? "" : "s", differ.size() == 1 ? "s" : "");
   for (size_t i = 0; i < differ.size(); ++i) s += (i ? "; " : "") + differ[i];
   return s + ".\n";

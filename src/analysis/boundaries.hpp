@@ -12,13 +12,21 @@
 
 namespace fibnet {
 
-// Per group and variable: mean ± 95% CI under each boundary (fn-stats' block 'describe' of the
-// same groups), the difference and that difference in standard errors, sqrt(se_a^2 + se_p^2).
-std::string boundaries_markdown(const Tables& affine, const Tables& periodic);
+// Two settings of the same study, side by side: the affine boundary and periodic RVEs (make
+// periodic), or the committed study and a variant of it (make variant). Their names head the
+// columns and the count lines.
+struct Settings {
+  std::string first = "affine boundary", second = "periodic";
+  std::string first_note = " (the paper's)";  // beside the first's name in the claims' header
+};
 
-// The claims (compare()) judged on each boundary's evidence, a row per claim: what each gives
-// and its verdict; beneath, each boundary's count line and the rows whose verdicts differ.
-std::string boundary_claims_markdown(const std::vector<Claim>& affine, const std::vector<Claim>& periodic);
+// Per group and variable: mean ± 95% CI under each setting (fn-stats' block 'describe' of the
+// same groups), the difference and that difference in standard errors, sqrt(se_a^2 + se_p^2).
+std::string boundaries_markdown(const Tables& affine, const Tables& periodic, const Settings& names = {});
+
+// The claims (compare()) judged on each setting's evidence, a row per claim: what each gives
+// and its verdict; beneath, each setting's count line and the rows whose verdicts differ.
+std::string boundary_claims_markdown(const std::vector<Claim>& affine, const std::vector<Claim>& periodic, const Settings& names = {});
 
 // The orientation of the RVE networks, clipped and periodic, at the same seed density and
 // prestretch: one record per network file (its header: seed_density, prestretch, fibre_count,

@@ -158,7 +158,7 @@ void side(const Context& x, Claim& c) {
   std::vector<double> v;
   for (double a : s) v.push_back(a * a * a);
   const double target = x.P.get("rve_side_um");
-  c.ours = strf("%.2f um / %.0f um^3", mean(s), mean(v));
+  c.ours = strf("%.2f um / %.0f um^3 (means over the networks of s and of s^3)", mean(s), mean(v));
   // Not a target of make calibrate: the side is computed from the calibrated network (model.md 3).
   c.verdict = met(std::abs(mean(s) - target) <= x.P.get("claim.side.rel_tol") * target, Verdict::implied);
   c.note = "follows from the inputs (c, rho, r) and the calibrated network's fibre length: s = sqrt(A L / phi), doc/model.md 3";

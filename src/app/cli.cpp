@@ -38,8 +38,13 @@ int Tool::main(int argc, char** argv, const std::function<void(const po::variabl
         return 1;
       };
       if (vm.count("help")) {
-        std::cout << "Usage: " << name_ << " " << synopsis_ << "\n\n" << description_ << "\n\n" << options << "\n"
-                  << "Exit status: 0 success, 2 bad usage or input, 1 numerical failure (or differences found), 3 an output the system refused.\n";
+        std::cout << "Usage: " << name_ << " " << synopsis_ << "\n\n" << description_ << "\n\n" << options << "\n";
+        if (!examples.empty()) {
+          std::cout << (examples.size() == 1 ? "Example:\n" : "Examples:\n");
+          for (const auto& e : examples) std::cout << "  " << e << "\n";
+          std::cout << "\n";
+        }
+        std::cout << "Exit status: 0 success, 2 bad usage or input, 1 numerical failure (or differences found), 3 an output the system refused.\n";
         return printed();
       }
       if (vm.count("version")) {
@@ -48,8 +53,17 @@ int Tool::main(int argc, char** argv, const std::function<void(const po::variabl
       }
       if (config_ && vm.count("config")) read_config(config_path_ = vm["config"].as<std::string>(), vm);
       po::notify(vm);
-    } catch (const po::error& e) {
+    } catch (const po::unknown_option& e) {
+      const std::string near = nearest_option(e.get_option_name());
+      throw InputError("usage: " + message_text(std::string(e.what())) + (near.empty() ? "" : " (did you mean " + near + "?)") + " (see --help)");
+    } catch (const po::required_option& e) {
+      // A positional argument is an option to Boost ('--inputs'): named as the usage line does.
+      for (unsigned i = 0; i < positional.max_total_count() && i < 8; ++i)
+        if (e.get_option_name() == "--" + positional.name_for_position(i))
+          throw InputError("usage: no " + positional.name_for_position(i) + " given: " + name_ + " " + synopsis_ + " (see --help)");
       throw InputError(std::string("usage: ") + e.what() + " (see --help)");
+    } catch (const po::error& e) {
+      throw InputError(std::string("usage: ") + message_text(e.what()) + " (see --help)");
     }
     body(vm);
     return 0;
@@ -71,25 +85,61 @@ int Tool::main(int argc, char** argv, const std::function<void(const po::variabl
   }
 }
 
+// The option a mistyped one was most likely meant as: the nearest long name by edit distance,
+// within a third of its length (at least 1, at most 3 edits), or "".
+std::string Tool::nearest_option(const std::string& given) const {
+  std::string word = given;
+  while (!word.empty() && word[0] == '-') word.erase(0, 1);
+  word = word.substr(0, word.find('='));
+  auto distance = [](const std::string& a, const std::string& b) {
+    std::vector<size_t> row(b.size() + 1);
+    for (size_t j = 0; j <= b.size(); ++j) row[j] = j;
+    for (size_t i = 1; i <= a.size(); ++i) {
+      size_t diagonal = row[0];
+      row[0] = i;
+      for (size_t j = 1; j <= b.size(); ++j) {
+        const size_t up = row[j];
+        row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] != b[j - 1])});
+        diagonal = up;
+      }
+    }
+    return row[b.size()];
+  };
+  std::string best;
+  size_t best_d = std::clamp<size_t>(word.size() / 3, 1, 3) + 1;
+  for (const auto& o : options.options()) {
+    const std::string name = o->long_name();
+    if (name.empty() || name == "inputs" || name == "command") continue;  // (positional)
+    if (const size_t d = distance(word, name); d < best_d) best_d = d, best = "--" + name;
+  }
+  return best;
+}
+
 void Tool::enable_config() {
   config_ = true;
   options.add_options()("config", po::value<std::string>(), "read model parameters from this file ('name = value' lines, e.g. "
                                                             "data/model.txt); the command line overrides it");
 }
 
+double checked_parameter(const std::string& where, const std::string& name, const std::string& text) {
+  const Parameter* p = nullptr;
+  for (const auto& q : parameters())
+    if (name == q.name) p = &q;
+  if (!p) {
+    std::string names;
+    for (const auto& q : parameters()) names += (names.empty() ? "" : ", ") + std::string(q.name);
+    throw InputError(where + ": " + message_text("unknown parameter '" + name + "' (parameters: " + names + ")"));
+  }
+  double x;
+  if (const std::string why = parse_decimal(text, x); !why.empty()) throw InputError(where + ": " + message_text(name + " " + why + ": '" + text + "'"));
+  if (!p->range.contains(x)) throw InputError(where + ": " + message_text(name + ": " + p->range.refusal(text)));
+  return x;
+}
+
 void Tool::read_config(const std::string& path, po::variables_map& vm) const {
   const Config config = fibnet::read_config(path);
   for (const ConfigEntry& e : config.entries) {
-    const Parameter* p = nullptr;
-    for (const auto& q : parameters())
-      if (e.name == q.name) p = &q;
-    if (!p) {
-      std::string names;
-      for (const auto& q : parameters()) names += (names.empty() ? "" : ", ") + std::string(q.name);
-      config.fail(e, "unknown parameter '" + e.name + "' (parameters: " + names + ")");
-    }
-    const double x = config.number(e);
-    if (!p->range.contains(x)) config.fail(e, e.name + ": " + p->range.refusal(e.value));
+    const double x = checked_parameter(config.source + ":" + std::to_string(e.line), e.name, e.value);
     if (!options.find_nothrow(e.name, false)) continue;       // another tool's parameter
     if (vm.count(e.name) && !vm[e.name].defaulted()) continue;  // given on the command line
     vm.erase(e.name);
@@ -174,7 +224,7 @@ bool valid_label(const std::string& s) {
 
 po::typed_value<std::string>* label_option(const std::string& name, const std::string& default_value) {
   return po::value<std::string>()->default_value(default_value)->notifier([name](const std::string& s) {
-    require(valid_label(s), name, "must be 1 to 64 characters from A-Z a-z 0-9 . _ + - (one token in every file), got '" + encode_token(s) + "'");
+    require(valid_label(s), name, "must be 1 to 64 characters from A-Z a-z 0-9 . _ + - (one token in every file), got '" + message_text(s, 80) + "'");
   });
 }
 

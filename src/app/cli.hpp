@@ -24,6 +24,7 @@ class Tool {
   Tool(std::string name, std::string synopsis, std::string description);
   po::options_description options{"Options"};
   po::positional_options_description positional;
+  std::vector<std::string> examples;  // command lines that --help shows, each as run from the repository
 
   // Parses, then runs body; maps exceptions to exit codes with one line on stderr.
   int main(int argc, char** argv, const std::function<void(const po::variables_map&)>& body);
@@ -43,12 +44,18 @@ class Tool {
 
  private:
   void read_config(const std::string& path, po::variables_map& vm) const;
+  std::string nearest_option(const std::string& given) const;
   std::string name_, synopsis_, description_;
   bool config_ = false;
   std::string config_path_;
   std::vector<std::pair<std::string, std::vector<std::string>>> inputs_;  // by option
   mutable std::vector<std::pair<std::string, std::string>> hashes_;      // computed once
 };
+
+// The model's parameter `name` given as `text` at `where` ("data/model.txt:7", "--set B=5"):
+// a parameter of the table (parameters.hpp) and a number in its range, or InputError
+// "where: what is wrong". A config file's lines and make variant's --set are read by it.
+double checked_parameter(const std::string& where, const std::string& name, const std::string& text);
 
 // Checks for options: throw InputError("--name: ...") unless the condition holds.
 void require(bool ok, const std::string& option, const std::string& what);

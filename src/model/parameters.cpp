@@ -38,16 +38,27 @@ const std::vector<Parameter>& parameters() {
   return table;
 }
 
-std::string config_text() {
+std::string config_text() { return config_text({}); }
+
+std::string config_text(const std::map<std::string, double>& changed) {
+  for (const auto& c : changed) {
+    if (c.first == "G") throw std::out_of_range("G is each group's (a groups file), not the model's");
+    parameter(c.first);  // throws for a name the table does not hold
+  }
   std::string s =
       "# fibnet data: the model parameters of the study, read by fn-prestretch and fn-solve with\n"
       "# --config data/model.txt (\"name = value\"; the command line overrides a value). Generated from\n"
       "# the parameter table, src/model/parameters.cpp, by fn-report model-config: the study's values\n"
       "# are the table's defaults (test_cli checks it). G is each group's (data/groups.txt).\n";
+  if (!changed.empty()) s += "# A variant (make variant): the values marked 'changed' are not the table's.\n";
   for (const auto& p : parameters()) {
     if (std::string(p.name) == "G") continue;
     const std::string unit = std::string(p.unit) == "-" ? "" : std::string(p.unit) + "; ";
-    s += strf("%-16s = %-7s # %s%s\n", p.name, shortest(p.value).c_str(), unit.c_str(), p.source);
+    const auto c = changed.find(p.name);
+    if (c == changed.end())
+      s += strf("%-16s = %-7s # %s%s\n", p.name, shortest(p.value).c_str(), unit.c_str(), p.source);
+    else
+      s += strf("%-16s = %-7s # %schanged (the table's: %s; %s)\n", p.name, shortest(c->second).c_str(), unit.c_str(), shortest(p.value).c_str(), p.source);
   }
   return s;
 }

@@ -5,6 +5,7 @@
 // test).
 #pragma once
 #include <cmath>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -43,5 +44,9 @@ const Parameter& parameter(const std::string& name);
 // every parameter but G, which is a group's (data/groups.txt). data/model.txt is this text, so
 // that the study's values are the table's (test_cli fails on drift; fn-report model-config).
 std::string config_text();
+// The same with some values changed (make variant): each changed line gives its default in its
+// comment. A name that is not a parameter, or G, throws std::out_of_range; the values are the
+// caller's to check against each range.
+std::string config_text(const std::map<std::string, double>& changed);
 
 }  // namespace fibnet

@@ -126,7 +126,7 @@ else fail "seeds 4294967295, 4357 and 1 do not give distinct points"; fi
 
 # ---- 8. what one tool writes, the next reads: labels are tokens, any path works ----
 expect 2 "--label: must be 1 to 64 characters" -- "$BIN/fn-solve" --network rve.net --output x.sol --label "a b"
-expect 2 "--label: must be 1 to 64 characters.*got 'A%0AG_Pa%20999'" -- "$BIN/fn-solve" --network rve.net --output x.sol --label $'A\nG_Pa 999'
+expect 2 "--label: must be 1 to 64 characters.*got 'A%0AG_Pa 999'" -- "$BIN/fn-solve" --network rve.net --output x.sol --label $'A\nG_Pa 999'
 expect 2 "--label: must be 1 to 64 characters" -- "$BIN/fn-solve" --network rve.net --output x.sol --label ""
 mkdir "my dir" && cp rve.net "my dir/rve 1.net" && cp rve.net $'my dir/line\nbreak.net'
 for G in 110 120; do expect 0 "" -- "$BIN/fn-solve" --network "my dir/rve 1.net" --output "my dir/run A $G.sol" --G $G --label A; done

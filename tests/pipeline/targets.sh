@@ -2,7 +2,8 @@
 # Every target works from a fresh make all: after a reduced make all into an empty OUT, make -n
 # of every study's target finds a rule for each prerequisite (no "No rule to make target", no
 # file read that does not exist yet), and make minima, whose chains of solves (the continuation in
-# G, the strain path) start from nothing, runs alone to its table. make help lists every figure.
+# G, the strain path) start from nothing, runs alone to its table. make help lists every figure,
+# and every target and variable of a make command in README.md and doc/*.md.
 # Usage: targets.sh REPO_ROOT [STUDY]: STUDY, the reduced study (reduced.sh: a make all into an
 # empty OUT) that reproduction.sh has made (CTest runs it so, from reproduction.sh: the same study
 # is not made again), instead of making one.
@@ -28,5 +29,22 @@ help=$(make -s -C "$ROOT" help)
 for f in $(make -s -C "$ROOT" -f Makefile -f <(printf 'print-figures:\n\t@echo $(FIGURES) $(STUDY_FIGURES)\n') print-figures); do
   grep -q "figures/$f.png: " <<<"$help" || { echo "FAIL: make help does not list $f"; status=1; }
 done
-[ $status -eq 0 ] && echo "targets: every study target has its rules after make all; make minima runs from there"
+# make clean-figures removes every figure the repository holds (make all's and the studies').
+cleaned=$(make -n -s -C "$ROOT" clean-figures)
+for f in "$ROOT"/figures/*.png "$ROOT"/figures/*.svg; do
+  grep -q " figures/${f##*/}\( \|\$\)" <<<"$cleaned" || { echo "FAIL: make clean-figures leaves figures/${f##*/}"; status=1; }
+done
+# ... and every target and variable that the documentation's make commands name.
+docs=$(cd "$ROOT" && { grep -ohE '`make [^`]*`' README.md doc/*.md; grep -hE '^ +(\$ )?make ' README.md doc/*.md | sed 's/#.*//'; } | tr -d '`')
+named=0
+for t in $(tr ' ' '\n' <<<"$docs" | grep -E '^[a-z][a-z0-9-]*$' | grep -vx make | sort -u); do
+  named=$((named + 1))
+  grep -qE "^  $t( |\$)" <<<"$help" || { echo "FAIL: the docs name make $t; make help does not list it"; status=1; }
+done
+for v in $(grep -oE '(^| )[A-Z][A-Z_]*=' <<<"$docs" | tr -d ' =' | sort -u); do
+  named=$((named + 1))
+  grep -qE "^  $v " <<<"$help" || { echo "FAIL: the docs name make $v=; make help does not list it"; status=1; }
+done
+[ $named -ge 30 ] || { echo "FAIL: only $named targets and variables found in the docs"; status=1; }
+[ $status -eq 0 ] && echo "targets: every study target has its rules after make all; make minima runs from there; make help lists the $named targets and variables the docs name"
 exit $status

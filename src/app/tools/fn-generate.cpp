@@ -12,7 +12,7 @@
 using namespace fibnet;
 
 int main(int argc, char** argv) {
-  Tool tool("fn-generate", "--seed S --density D [--periodic P] --points P.pts --output RAW.net",
+  Tool tool("fn-generate", "--seed S --density D [--periodic P] --points POINTS.pts --output RAW.net",
             "Draws round(8 D) seed points uniformly in the parent box [-1,1]^3 (GSL mt19937 seeded\n"
             "with S) and writes them, then their Voronoi tessellation (Qhull 'v Qbb') as a network.\n"
             "With --periodic P: round(D / P) seed points in the periodic box of sides (1/P, 1, 1), and\n"
@@ -24,6 +24,7 @@ int main(int argc, char** argv) {
       ("periodic", real("periodic", {1, 100}), "tessellate the periodic box (1/P, 1, 1) for the prestretch P, in [1, 100]")
       ("points", po::value<std::string>()->required(), "output: the seed points")
       ("output,o", po::value<std::string>()->required(), "output: the raw Voronoi network");
+  tool.examples = {"fn-generate --seed 1 --density 120 --points s1.pts --output s1-raw.net", "fn-generate --seed 1 --density 120 --periodic 2.5 --points s1p.pts --output s1p-raw.net"};
   return tool.main(argc, argv, [&](const po::variables_map& vm) {
     const std::string points = vm["points"].as<std::string>(), output = vm["output"].as<std::string>();
     tool.check_files({}, {{"points", points}, {"output", output}});

@@ -11,7 +11,7 @@
 using namespace fibnet;
 
 int main(int argc, char** argv) {
-  Tool tool("fn-prestretch", "--input RAW.net (--stretch P | --omega11 W) --output RVE.net",
+  Tool tool("fn-prestretch", "--input RAW.net (--stretch P | --omega11 W) [--config MODEL.txt] --output RVE.net",
             "Stretches the raw network by diag(P,1,1), clips it to the RVE [-1/2,1/2]^3, keeps the\n"
             "largest connected component, merges near-duplicate nodes and drops zero-length and\n"
             "duplicate fibres, and prunes every part that carries no load: dangling ends and, more\n"
@@ -28,6 +28,7 @@ int main(int argc, char** argv) {
       ("output,o", po::value<std::string>()->required(), "output: the RVE network");
   add_physical_options(tool.options, false);
   tool.enable_config();
+  tool.examples = {"fn-prestretch --input s1-raw.net --stretch 2.5 --config data/model.txt --output s1.net"};
   return tool.main(argc, argv, [&](const po::variables_map& vm) {
     require(vm.count("stretch") + vm.count("omega11") == 1, "stretch", "give exactly one of --stretch and --omega11");
     const Physical phys = physical_options(vm, false);

@@ -13,6 +13,7 @@
 #include "calibration.hpp"
 #include "claims.hpp"
 #include "cli.hpp"
+#include "config.hpp"
 #include "error.hpp"
 #include "markdown.hpp"
 #include "minima.hpp"
@@ -95,18 +96,53 @@ Made sensitivity(const Run& r) {
 }
 
 
-// The claims judged on the evidence of inputs first .. first + 3 ('-': absent).
-std::vector<Claim> claims_of(const Run& r, size_t first) {
+// The claims judged on the evidence of inputs first .. first + 4 ('-': absent), with the groups
+// of the option `groups` names.
+std::vector<Claim> claims_of(const Run& r, size_t first, const char* groups = "groups") {
   Evidence e;
   if (r.in[first] != "-") e.groups = r.table(first, "summary");
   if (r.in[first + 1] != "-") e.group_stats = r.tables(first + 1);
   if (r.in[first + 2] != "-") e.sweep_grid = r.table(first + 2);
   if (r.in[first + 3] != "-") e.sweep_stats = r.tables(first + 3);
   if (r.in[first + 4] != "-") e.sweep_runs = r.table(first + 4, "summary");
-  e.design = read_groups(r.path("groups"));
+  e.design = read_groups(r.path(groups));
   Resampling rs;
   rs.draws = r.vm["draws"].as<int>();
   return compare(r.paper(), e, &rs);
+}
+
+// make variant's model: the parameter table's defaults, or --base's values (each checked against
+// the table), with --set's KEY=VALUE on top; a value equal to the table's is not a change.
+Made model_config(const Run& r) {
+  std::map<std::string, double> changed;
+  auto take = [&](const std::string& name, double x) {
+    if (x == parameter(name).value) changed.erase(name);
+    else changed[name] = x;
+  };
+  if (r.vm.count("base")) {
+    const Config base = read_config(r.path("base"));
+    for (const auto& e : base.entries) take(e.name, checked_parameter(base.source + ":" + std::to_string(e.line), e.name, e.value));
+  }
+  if (r.vm.count("set"))
+    for (const auto& kv : r.vm["set"].as<std::vector<std::string>>()) {
+      const size_t eq = kv.find('=');
+      if (eq == std::string::npos) throw InputError("--set " + message_text(kv) + ": not KEY=VALUE");
+      const std::string name = kv.substr(0, eq);
+      if (name == "G") throw InputError("--set " + message_text(kv) + ": G is each group's (give a groups file: make variant GROUPS_FILE=...)");
+      take(name, checked_parameter("--set " + message_text(kv), name, kv.substr(eq + 1)));
+    }
+  return text(config_text(changed));
+}
+
+// make variant: this study (inputs 0-4) against a variant of it (5-9), named by --names.
+Made variant(const Run& r) {
+  std::string names = r.path("names");
+  const size_t comma = names.find(',');
+  if (comma == std::string::npos) throw InputError("--names: two names, comma-separated, got '" + message_text(names) + "'");
+  const Settings settings{names.substr(0, comma), names.substr(comma + 1), ""};
+  std::string s = "### The paper's claims\n\n" + boundary_claims_markdown(claims_of(r, 0), claims_of(r, 5, "variant-groups"), settings);
+  if (r.in[1] != "-" && r.in[6] != "-") s += "\n### The groups\n\n" + boundaries_markdown(r.tables(1), r.tables(6), settings);
+  return text(s);
 }
 
 // Each network's header: where it came from and its orientation tensor (fn-prestretch).
@@ -163,7 +199,11 @@ const std::vector<Command>& commands() {
   static const std::vector<Command> all = {
       {"parameters", "", "the model's parameters: unit, default, range and why it ends there, source (Markdown)", {},
        [](const Run&) { return text(parameters_markdown()); }},
-      {"model-config", "", "the parameter table's defaults as a config file (data/model.txt is this)", {}, [](const Run&) { return text(config_text()); }},
+      {"model-config", "", "the parameter table's defaults as a config file (data/model.txt is this); --base FILE's values and --set KEY=VALUE... on top (make variant)",
+       {"base"}, model_config},
+      {"variant", "GROUPS_SUMMARY GROUP_STATS SWEEP_GRID SWEEP_STATS SWEEP_SUMMARY VARIANT_GROUPS_SUMMARY VARIANT_GROUP_STATS VARIANT_SWEEP_GRID VARIANT_SWEEP_STATS VARIANT_SWEEP_SUMMARY",
+       "make variant: the paper's claims judged on this study and on a variant ('-': a table it does not have), and the groups side by side (Markdown; --names, --paper, --groups, --variant-groups)",
+       {"paper", "groups", "variant-groups"}, variant},
       {"groups", "GROUP_STATS", "per group: mean ± 95% CI of each variable (Markdown)", {}, [](const Run& r) { return text(groups_markdown(r.tables(0))); }},
       {"pressure", "GROUP_STATS", "per group: the matrix's pressure and lateral stresses, the network's lateral stress (Markdown)", {},
        [](const Run& r) { return text(pressure_markdown(r.tables(0))); }},
@@ -312,8 +352,13 @@ int main(int argc, char** argv) {
       ("rtol", real("rtol", 1e-6, Range(0, 1)), "diff-data: the relative tolerance")
       ("draws", integer("draws", Resampling{}.draws, 0, 100000), "compare: resamples of the networks each verdict is judged on again (0: none)")
       ("form", po::value<std::string>()->default_value("full"), "compare: full (every note), brief (short cells) or headline (the count and the differences)")
-      ("exact", po::value<std::string>()->default_value(""), "diff-table: comma-separated columns compared as text");
+      ("exact", po::value<std::string>()->default_value(""), "diff-table: comma-separated columns compared as text")
+      ("base", po::value<std::string>(), "model-config: a model file whose values start from")
+      ("set", po::value<std::vector<std::string>>()->multitoken(), "model-config: KEY=VALUE ... on top (each a parameter in its range)")
+      ("names", po::value<std::string>()->default_value("this study,the variant"), "variant: the two settings' names, comma-separated")
+      ("variant-groups", po::value<std::string>()->default_value("data/groups.txt"), "variant: the variant's groups");
   tool.positional.add("command", 1).add("inputs", -1);
+  tool.examples = {"fn-report table stats.txt --output -", "fn-report model-config --set B=5 --output my-model.txt"};
   return tool.main(argc, argv, [&](const po::variables_map& vm) {
     const std::string cmd = vm["command"].as<std::string>();
     const Command& c = find_command(cmd);
@@ -331,7 +376,8 @@ int main(int argc, char** argv) {
     for (const auto& p : in)
       if (p != "-") inputs.push_back({"inputs", p});
     if (vm.count("list")) inputs.push_back({"list", vm["list"].as<std::string>()});
-    for (const char* opt : c.reads) inputs.push_back({opt, vm[opt].as<std::string>()});  // an output never overwrites one
+    for (const char* opt : c.reads)
+      if (vm.count(opt)) inputs.push_back({opt, vm[opt].as<std::string>()});  // an output never overwrites one
     tool.check_files(inputs, output == "-" ? std::vector<RunFile>{} : std::vector<RunFile>{{"output", output}});
 
     if (arity(c) == SIZE_MAX) refuse_repeated_inputs("inputs", in);

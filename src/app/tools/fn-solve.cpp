@@ -360,6 +360,7 @@ int main(int argc, char** argv) {
             "(Eq. 3) by Newton's method with the exact sparse Hessian and a trust region.\n"
             "Exit 1, with the reason, if it cannot.");
   add_options(tool);
+  tool.examples = {"fn-solve --network s1.net --config data/model.txt --G 720 --label HiAg --output s1-HiAg.sol", "fn-solve --network s1.net --config data/model.txt --G 0 --label NoAg --fibres s1-NoAg.fib --vtp s1-NoAg.vtp --output s1-NoAg.sol"};
   return tool.main(argc, argv, [&](const po::variables_map& vm) {
     const Files files = run_files(vm);
     tool.check_files(files.inputs(), files.outputs());

@@ -155,6 +155,7 @@ int main(int argc, char** argv) {
       ("correlate", po::value<std::string>(), "X,Y: also Pearson's r of two columns over all rows")
       ("grid", po::value<std::string>(), "A,B[,C...]: instead, a table over the grid of two or more numeric columns "
           "(a row per (A, B) with n and mean, SD, CI half-width of each column; a blank line after each A, for gnuplot)");
+  tool.examples = {"fn-stats --input runs.tsv --pair-by none --columns poisson,nfm_share --output stats.txt"};
   return tool.main(argc, argv, [&](const po::variables_map& vm) {
     tool.check_files({{"input", vm["input"].as<std::string>()}}, {{"output", vm["output"].as<std::string>()}});
     const Table t = read_table(vm["input"].as<std::string>());

@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
       ("output,o", po::value<std::string>()->required(), "output: the summary table")
       ("inputs", po::value<std::vector<std::string>>()->required(), "solution files");
   tool.positional.add("inputs", -1);
+  tool.examples = {"fn-summarize --output runs.tsv s1-NoAg.sol s1-HiAg.sol"};
   return tool.main(argc, argv, [&](const po::variables_map& vm) {
     const auto& inputs = vm["inputs"].as<std::vector<std::string>>();
     std::vector<RunFile> in;
