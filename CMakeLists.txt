@@ -59,12 +59,13 @@ endif()
 # The library in layers, a target each (src/<layer>/), each linking only the layers below it:
 #   core      errors, the spelling of numbers
 #   model     units and parameters, the fibre and matrix laws, the network, the RVE problem, stress
-#   geometry  seed points, the Voronoi tessellation (Qhull), prestretch, clip and prune
-#   solver    the factorisations (Eigen; CHOLMOD as a plugin), conjugate gradients with a kept
-#             factor, Newton's method and its certificate
-#   io        the text formats, tables, solutions, states, provenance
-#   analysis  statistics, the reports, the claims and the studies' tables
-#   app       the command line (parameters as options, the files of a run); src/app/tools/ the tools
+#   geometry  seed points, the Voronoi tessellation (Qhull), prestretch, clip and prune  } each on
+#   solver    the factorisations (Eigen; CHOLMOD as a plugin), conjugate gradients with a } model,
+#             kept factor, Newton's method and its certificate                          } beside
+#   io        the text formats, tables, solutions, states, provenance                   } the others
+#   analysis  statistics, the reports, the claims and the studies' tables (on io)
+#   app       the command line (parameters as options, the files of a run, the libraries'
+#             versions), on all of them; src/app/tools/ the tools
 # A layer's headers are on the include path of that layer and those above it only, so a file that
 # includes a higher layer's header does not build (tests/CMakeLists.txt checks that it does not).
 function(fibnet_layer name)
@@ -94,7 +95,7 @@ fibnet_layer(geometry LINK fibnet_model ${FIBNET_QHULL} Boost::headers SOURCES
 fibnet_layer(solver BATCH 1 LINK fibnet_model ${CMAKE_DL_LIBS} SOURCES src/solver/factorisation.cpp src/solver/krylov.cpp
   src/solver/cores.cpp src/solver/preconditioner.cpp src/solver/trust_region.cpp src/solver/newton.cpp)
 target_include_directories(fibnet_solver PRIVATE ${CHOLMOD_INCLUDE_DIR})
-fibnet_layer(io LINK fibnet_solver fibnet_geometry ${FIBNET_NETTLE} SOURCES
+fibnet_layer(io LINK fibnet_model ${FIBNET_NETTLE} SOURCES
   src/io/textio.cpp src/io/table.cpp src/io/solution.cpp src/io/state.cpp src/io/network_io.cpp src/io/points.cpp
   src/io/config.cpp src/io/values.cpp src/io/provenance.cpp src/io/vtk.cpp)
 target_include_directories(fibnet_io PRIVATE ${NETTLE_INCLUDE_DIR})
@@ -113,12 +114,12 @@ target_compile_definitions(fibnet_pch PRIVATE FIBNET_VERSION="${PROJECT_VERSION}
 target_compile_options(fibnet_pch PRIVATE -Wall -Wextra)
 target_precompile_headers(fibnet_pch PRIVATE <algorithm> <cmath> <functional> <map> <memory> <set> <string> <vector>
   <Eigen/Core> <Eigen/SparseCore> <boost/program_options.hpp>)
-fibnet_layer(app LINK fibnet_io Boost::program_options SOURCES src/app/cli.cpp)
+fibnet_layer(app LINK fibnet_analysis fibnet_geometry fibnet_solver Boost::program_options SOURCES src/app/cli.cpp)
 target_precompile_headers(fibnet_app REUSE_FROM fibnet_pch)
 target_compile_definitions(fibnet_app PRIVATE BOOST_ALL_NO_LIB)
 # Everything, for the tests.
 add_library(fibnet INTERFACE)
-target_link_libraries(fibnet INTERFACE fibnet_app fibnet_analysis)
+target_link_libraries(fibnet INTERFACE fibnet_app)
 # CHOLMOD as a plugin beside the tools, loaded only for a large system (src/solver/cholmod_backend.hpp):
 # a small solve does not load SuiteSparse's chain, and its OpenMP thread limit is set first.
 add_library(fibnet_cholmod MODULE src/solver/cholmod_backend.cpp)
@@ -138,7 +139,7 @@ add_custom_target(build_record ALL
 foreach(tool fn-generate fn-prestretch fn-solve fn-summarize fn-stats fn-report)
   add_executable(${tool} src/app/tools/${tool}.cpp)
   target_compile_options(${tool} PRIVATE -Wall -Wextra)
-  target_link_libraries(${tool} PRIVATE fibnet_app fibnet_analysis)
+  target_link_libraries(${tool} PRIVATE fibnet_app)
   target_precompile_headers(${tool} REUSE_FROM fibnet_pch)
   target_compile_definitions(${tool} PRIVATE BOOST_ALL_NO_LIB)
   if(FIBNET_STATIC_LIBS AND NOT FIBNET_FUZZ)  # (AddressSanitizer wants the shared libstdc++)

@@ -12,12 +12,15 @@ endforeach()
 # one, and does not with a higher layer's header (layers/check.sh). Each case is a target outside
 # the default build, built by the test (the cases that must build in one build command, those that
 # must not in another that keeps going past their failures).
+# Each layer: a header below it builds, and one of each layer beside or above it is refused (geometry,
+# solver and io stand side by side on model). check.sh refuses a case whose header exists nowhere.
 set(FIBNET_LAYER_CHECKS
-  model:network.hpp:ok model:textio.hpp:refused model:cli.hpp:refused
-  geometry:rve.hpp:ok geometry:newton.hpp:refused
-  solver:rve.hpp:ok solver:table.hpp:refused
-  io:newton.hpp:ok io:report.hpp:refused
-  analysis:table.hpp:ok analysis:cli.hpp:refused)
+  model:format.hpp:ok model:seeds.hpp:refused model:newton.hpp:refused model:textio.hpp:refused model:cli.hpp:refused
+  geometry:rve.hpp:ok geometry:newton.hpp:refused geometry:textio.hpp:refused geometry:claims.hpp:refused
+  solver:rve.hpp:ok solver:voronoi.hpp:refused solver:table.hpp:refused solver:claims.hpp:refused
+  io:network.hpp:ok io:newton.hpp:refused io:seeds.hpp:refused io:claims.hpp:refused
+  analysis:table.hpp:ok analysis:newton.hpp:refused analysis:voronoi.hpp:refused analysis:cli.hpp:refused
+  app:newton.hpp:ok app:voronoi.hpp:ok app:claims.hpp:ok)
 foreach(item ${FIBNET_LAYER_CHECKS})
   string(REPLACE ":" ";" check ${item})
   list(GET check 0 LAYER)

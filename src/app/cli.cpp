@@ -12,9 +12,15 @@
 #include <climits>
 #include <unistd.h>
 
+#include <Eigen/Core>
+#include <boost/version.hpp>
+#include <gsl/gsl_version.h>
+
 #include "error.hpp"
+#include "factorisation.hpp"  // cholmod_version
 #include "parameters.hpp"
 #include "provenance.hpp"
+#include "voronoi.hpp"  // qhull_version
 
 namespace fibnet {
 
@@ -156,6 +162,14 @@ void Tool::check_files(const std::vector<RunFile>& given_inputs, const std::vect
     if (it == inputs_.end()) inputs_.push_back({f.option, {f.path}});
     else it->second.push_back(f.path);
   }
+}
+
+std::string library_versions() {
+  char buf[256];
+  std::snprintf(buf, sizeof buf, "Eigen %d.%d.%d, Qhull %s, GSL %s, Boost %d.%d.%d, CHOLMOD %s, %s", EIGEN_WORLD_VERSION, EIGEN_MAJOR_VERSION,
+                EIGEN_MINOR_VERSION, qhull_version(), GSL_VERSION, BOOST_VERSION / 100000, BOOST_VERSION / 100 % 1000, BOOST_VERSION % 100,
+                cholmod_version().c_str(), nettle_version().c_str());
+  return buf;
 }
 
 Header Tool::header(const std::string& kind, const po::variables_map& vm) const {

@@ -57,6 +57,10 @@ class Tool {
 // "where: what is wrong". A config file's lines and make variant's --set are read by it.
 double checked_parameter(const std::string& where, const std::string& name, const std::string& text);
 
+// "Eigen 3.4.0, Qhull 2020.2..., GSL 2.7.1, Boost 1.74, CHOLMOD 3.0.14, nettle 3.8": the versions
+// the tools were compiled against, each from the layer that uses the library.
+std::string library_versions();
+
 // Checks for options: throw InputError("--name: ...") unless the condition holds.
 void require(bool ok, const std::string& option, const std::string& what);
 

@@ -10,9 +10,9 @@
 #include <string>
 #include <vector>
 
-namespace fibnet {
+#include "network.hpp"  // Points
 
-using Points = std::vector<Eigen::Vector3d>;
+namespace fibnet {
 
 // Seed-point count in the parent box for a density given per unit RVE volume (and in a box of
 // that volume, for the periodic tessellation).

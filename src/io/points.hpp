@@ -1,4 +1,5 @@
-// The seed points' text format (geometry/seeds.hpp draws them):
+// The seed points' text format (geometry/seeds.hpp draws them; io stands beside geometry, below
+// the tools that join the two):
 //
 //   # fibnet points 1
 //   # tool = fn-generate 1.0.0  ... parameters
@@ -9,7 +10,7 @@
 #pragma once
 #include <string>
 
-#include "seeds.hpp"
+#include "network.hpp"  // Points
 #include "textio.hpp"
 
 namespace fibnet {

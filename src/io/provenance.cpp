@@ -1,19 +1,14 @@
 #include "provenance.hpp"
 
-#include <Eigen/Core>
-#include <boost/version.hpp>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
-#include <gsl/gsl_version.h>
 #include <nettle/sha2.h>
 #include <nettle/version.h>
 #include <unistd.h>
 
 #include "error.hpp"
-#include "factorisation.hpp"
-#include "voronoi.hpp"
 #include "textio.hpp"
 
 namespace fibnet {
@@ -30,13 +25,7 @@ std::string build_description() {
   return line;
 }
 
-std::string library_versions() {
-  char buf[256];
-  std::snprintf(buf, sizeof buf, "Eigen %d.%d.%d, Qhull %s, GSL %s, Boost %d.%d.%d, CHOLMOD %s, nettle %d.%d", EIGEN_WORLD_VERSION,
-                EIGEN_MAJOR_VERSION, EIGEN_MINOR_VERSION, qhull_version(), GSL_VERSION, BOOST_VERSION / 100000, BOOST_VERSION / 100 % 1000,
-                BOOST_VERSION % 100, cholmod_version().c_str(), NETTLE_VERSION_MAJOR, NETTLE_VERSION_MINOR);
-  return buf;
-}
+std::string nettle_version() { return "nettle " + std::to_string(NETTLE_VERSION_MAJOR) + "." + std::to_string(NETTLE_VERSION_MINOR); }
 
 namespace {
 std::string hex(const uint8_t* d, size_t n) {

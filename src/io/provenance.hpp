@@ -12,9 +12,9 @@ namespace fibnet {
 // when it was built from a tarball, or "unknown (no build record beside the tool)".
 std::string build_description();
 
-// "Eigen 3.4.0, Qhull 2020.2..., GSL 2.7.1, Boost 1.74, CHOLMOD 3.0.14, nettle 3.8": the
-// versions the tools were compiled against.
-std::string library_versions();
+// "nettle 3.8": the version of io's own library (the SHA-256), as compiled against. The tools'
+// whole list (app/cli.hpp, library_versions) takes each layer's own.
+std::string nettle_version();
 
 // The SHA-256 of a file's bytes, in hex (nettle); throws InputError if it cannot be read.
 std::string sha256_file(const std::string& path);

@@ -17,13 +17,17 @@
 
 namespace fibnet {
 
+// Points in space: seed points (geometry/seeds.hpp draws them; io/points.hpp is their format) and
+// a network's positions.
+using Points = std::vector<Eigen::Vector3d>;
+
 struct Fibre {
   int a, b;
 };
 using Shift = Eigen::Vector3i;  // a fibre's period shift, in periods (zero for a non-periodic network)
 
 struct Network {
-  std::vector<Eigen::Vector3d> X;  // reference positions
+  Points X;                        // reference positions
   std::vector<int> face;           // 0 interior, 1..6 boundary face
   std::vector<Fibre> fibres;
   // A periodic network's box and, per fibre, its shift (which stays empty when not periodic).

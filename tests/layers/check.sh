@@ -11,9 +11,12 @@ B=$1
 shift
 status=0 n=0 ok=() refused=()
 name_of() { IFS=: read -r layer header expect <<<"$1"; name=layer_${layer}_${header//./_}; }
+SRC=$(cd "$(dirname "$0")/../../src" && pwd)
 for c in "$@"; do
   name_of "$c"
   n=$((n + 1))
+  # A refused case is "No such file" for a header that exists nowhere, whatever the layering.
+  [ -n "$(find "$SRC" -name "$header" -print -quit)" ] || { echo "FAIL: case $c names $header, which is in no layer"; status=1; }
   if [ "$expect" = ok ]; then ok+=(--target "$name"); else
     refused+=(--target "$name")
     find "$B" -path "*/$name.dir/*" -name '*.o' -delete
