@@ -143,8 +143,7 @@ $(TAB)/stats.md: $(TAB)/groups-stats.txt $(BIN)/fn-report
 	$(fn-report) tests $< --output $@
 $(TAB)/sweep.md: $(TAB)/sweep-grid.txt $(BIN)/fn-report
 	$(fn-report) sweep $< --output $@
-$(TAB)/comparison.md: $(TAB)/groups.tsv $(TAB)/groups-stats.txt $(TAB)/sweep-grid.txt $(TAB)/sweep-stats.txt $(TAB)/sweep.tsv data/paper.txt $(GROUPS_FILE) $(BIN)/fn-report
-	$(fn-report) compare $(wordlist 1,5,$^) --paper data/paper.txt --groups $(GROUPS_FILE) --output $@
-# The same comparison with short cells (the README's table) and its headline (the README's first screen).
-$(TAB)/comparison-brief.md $(TAB)/headline.md: $(TAB)/%.md: $(TAB)/groups.tsv $(TAB)/groups-stats.txt $(TAB)/sweep-grid.txt $(TAB)/sweep-stats.txt $(TAB)/sweep.tsv data/paper.txt $(GROUPS_FILE) $(BIN)/fn-report
-	$(fn-report) compare $(wordlist 1,5,$^) --paper data/paper.txt --groups $(GROUPS_FILE) --form $(if $(filter headline,$*),headline,brief) --output $@
+# The comparison in full (doc/results.md), with short cells (the README's table) and its headline
+# (the README's first screen): one run, its resampled verdicts computed once.
+$(TAB)/comparison.md $(TAB)/comparison-brief.md $(TAB)/headline.md &: $(TAB)/groups.tsv $(TAB)/groups-stats.txt $(TAB)/sweep-grid.txt $(TAB)/sweep-stats.txt $(TAB)/sweep.tsv data/paper.txt $(GROUPS_FILE) $(BIN)/fn-report
+	$(fn-report) compare $(wordlist 1,5,$^) --paper data/paper.txt --groups $(GROUPS_FILE) --brief $(TAB)/comparison-brief.md --headline $(TAB)/headline.md --output $(TAB)/comparison.md

@@ -26,10 +26,11 @@ double Table::number(size_t r, const std::string& name) const {
   const std::string& s = at(r, name);
   char* end = nullptr;
   const double x = std::strtod(s.c_str(), &end);
+  if (end != s.c_str() && *end == '\0' && std::isfinite(x)) return x;
+  // (the place named only for the refusal: a report reads many thousands of cells)
   const std::string where = source + ":" + std::to_string(row_line.empty() ? 0 : row_line[r]) + ": column '" + name + "' ";
   if (end == s.c_str() || *end != '\0') throw InputError(where + "is not a number: '" + s + "'");
-  if (!std::isfinite(x)) throw InputError(where + "is not finite: '" + s + "'");
-  return x;
+  throw InputError(where + "is not finite: '" + s + "'");
 }
 
 std::vector<double> Table::numbers(const std::string& name) const {

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <functional>
 #include <map>
+#include <memory>
 #include <optional>
 
 #include "bootstrap.hpp"
@@ -56,9 +57,10 @@ struct Made {
   std::string text;
   std::optional<Tables> tables;
   std::string kind;
+  std::vector<std::pair<std::string, std::string>> more;  // further outputs: (option, text)
 };
-Made text(std::string s) { return {std::move(s), std::nullopt, ""}; }
-Made table(const std::string& kind, Table t) { return {"", Tables{"", {}, {std::move(t)}}, kind}; }
+Made text(std::string s) { return {std::move(s), std::nullopt, "", {}}; }
+Made table(const std::string& kind, Table t) { return {"", Tables{"", {}, {std::move(t)}}, kind, {}}; }
 
 // The kind a file says it is on its first line ("# fibnet <kind> <format>"), or "?".
 std::string file_kind(const std::string& path) {
@@ -216,11 +218,16 @@ const std::vector<Command>& commands() {
        {"paper", "groups"},
        [](const Run& r) {
          const std::string form = r.vm["form"].as<std::string>();
+         require(form == "full" || form == "brief" || form == "headline", "form", "must be full, brief or headline, got '" + form + "'");
+         // (the resampled verdicts computed once for every form asked for)
          const auto claims = claims_of(r, 0);
-         if (form == "brief") return text(claims_brief_markdown(claims));
-         if (form == "headline") return text(claims_headline(claims));
-         require(form == "full", "form", "must be full, brief or headline, got '" + form + "'");
-         return text(claims_markdown(claims));
+         auto of = [&](const std::string& f) {
+           return f == "brief" ? claims_brief_markdown(claims) : f == "headline" ? claims_headline(claims) : claims_markdown(claims);
+         };
+         Made m = text(of(form));
+         for (const char* f : {"brief", "headline"})
+           if (r.vm.count(f)) m.more.push_back({f, of(f)});
+         return m;
        }},
       {"compare-boundaries",
        "GROUPS_SUMMARY GROUP_STATS SWEEP_GRID SWEEP_STATS SWEEP_SUMMARY PERIODIC_GROUPS_SUMMARY PERIODIC_GROUP_STATS PERIODIC_SWEEP_GRID PERIODIC_SWEEP_STATS "
@@ -257,7 +264,7 @@ const std::vector<Command>& commands() {
       {"size-fit", "SIZE_GRID", "make rve-size: the trend in the fibre count fitted per group and variable, and the calibrated size against it (table; --groups, --recorded)",
        {"groups", "recorded"},
        [](const Run& r) {
-         return Made{"", size_fit_tables(r.table(0), r.group_names(), read_values(r.path("recorded")).get("seed_density")), "size-fit"};
+         return Made{"", size_fit_tables(r.table(0), r.group_names(), read_values(r.path("recorded")).get("seed_density")), "size-fit", {}};
        }},
       {"size-trend", "SIZE_FITS", "make rve-size: the fits, a row per group and variable (Markdown)", {},
        [](const Run& r) { return text(size_fit_markdown(r.tables(0, "size-fit"))); }},
@@ -352,6 +359,8 @@ int main(int argc, char** argv) {
       ("rtol", real("rtol", 1e-6, Range(0, 1)), "diff-data: the relative tolerance")
       ("draws", integer("draws", Resampling{}.draws, 0, 100000), "compare: resamples of the networks each verdict is judged on again (0: none)")
       ("form", po::value<std::string>()->default_value("full"), "compare: full (every note), brief (short cells) or headline (the count and the differences)")
+      ("brief", po::value<std::string>(), "compare: the brief form as well, into this file")
+      ("headline", po::value<std::string>(), "compare: the headline as well, into this file")
       ("exact", po::value<std::string>()->default_value(""), "diff-table: comma-separated columns compared as text")
       ("base", po::value<std::string>(), "model-config: a model file whose values start from")
       ("set", po::value<std::vector<std::string>>()->multitoken(), "model-config: KEY=VALUE ... on top (each a parameter in its range)")
@@ -378,7 +387,14 @@ int main(int argc, char** argv) {
     if (vm.count("list")) inputs.push_back({"list", vm["list"].as<std::string>()});
     for (const char* opt : c.reads)
       if (vm.count(opt)) inputs.push_back({opt, vm[opt].as<std::string>()});  // an output never overwrites one
-    tool.check_files(inputs, output == "-" ? std::vector<RunFile>{} : std::vector<RunFile>{{"output", output}});
+    std::vector<RunFile> outputs;
+    if (output != "-") outputs.push_back({"output", output});
+    for (const char* extra : {"brief", "headline"})
+      if (vm.count(extra)) {
+        if (cmd != "compare") throw InputError(std::string("--") + extra + ": an output of compare only");
+        outputs.push_back({extra, vm[extra].as<std::string>()});
+      }
+    tool.check_files(inputs, outputs);
 
     if (arity(c) == SIZE_MAX) refuse_repeated_inputs("inputs", in);
     const Made made = c.make(Run{in, vm});
@@ -393,9 +409,17 @@ int main(int argc, char** argv) {
       else write_tables(output, *made.tables, h);
       return;
     }
-    if (output == "-") return write_standard_output(made.text);
-    AtomicFile out(output);
-    out.printf("%s", made.text.c_str());
-    out.commit();
+    // Every output written under its temporary name first, then each renamed.
+    std::vector<std::unique_ptr<AtomicFile>> files;
+    for (const auto& [option, text] : made.more) {
+      files.push_back(std::make_unique<AtomicFile>(vm[option].as<std::string>()));
+      files.back()->printf("%s", text.c_str());
+    }
+    if (output != "-") {
+      files.push_back(std::make_unique<AtomicFile>(output));
+      files.back()->printf("%s", made.text.c_str());
+    }
+    for (auto& f : files) f->commit();
+    if (output == "-") write_standard_output(made.text);
   });
 }
