@@ -148,7 +148,7 @@ threads_rule() {
   done
   echo
 }
-field() { awk -v k="$1" '$1 == k { print $2 }' "$2"; }
+field() { "$BIN/fn-report" fields "$2" --fields "$1" --output -; }  # FIELD FILE: a solution's field, as fn-report reads it
 # answer_diffs A B: B's answer against A's: the energy (B - A, relative) and the largest relative
 # difference of lambda_2, lambda_3, J, Poisson's ratio and sigma^tot_11 (sections 3b, 3c).
 answer_diffs() {

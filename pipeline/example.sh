@@ -8,7 +8,7 @@
 # tests/pipeline/example.sh runs the README's block itself, as text, and checks it.
 set -eu
 OUT=$1 OUTPUT=$2
-value() { awk -v k="$1" '$1 == k && $2 == "=" { print $3 }' data/calibration.txt; }
+value() { build/bin/fn-report fields data/calibration.txt --fields "$1" --output -; }
 density=$(value seed_density) p=$(value prestretch)
 E=out/example
 # The commands, as the README shows them.

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <map>
 #include <set>
 #include "markdown.hpp"
@@ -130,6 +131,32 @@ Table collapse_table(const Table& runs, const Table& refused) {
     t.rows.push_back(row);
   }
   return t;
+}
+
+Table collapse_table(const std::vector<std::string>& files) {
+  Table runs, refused;
+  runs.source = refused.source = files.empty() ? "collapse" : files.front();
+  runs.columns = {"run", "G_Pa", "lambda2", "lambda3"};
+  refused.columns = {"run", "G_Pa", "status"};
+  for (const auto& path : files) {
+    LineReader first(path);
+    std::string line;
+    first.raw(line);
+    const bool solved = line == "# fibnet solution 1";
+    const Solution s = read_solution(path, solved ? "solution" : "outcome");
+    auto field = [&](const std::string& k) -> const std::string& {
+      for (const auto& kv : s.fields)
+        if (kv.first == k) return kv.second;
+      throw InputError(path + ": no field '" + k + "'");
+    };
+    const std::string run = std::filesystem::path(path).stem().string();
+    const size_t u = run.rfind("_G");
+    if (u == std::string::npos) throw InputError(path + ": not named <case>_G<G>");
+    const std::string G = run.substr(u + 2);
+    if (solved) runs.rows.push_back({encode_token(run), G, field("lambda2"), field("lambda3")});
+    else refused.rows.push_back({encode_token(run), G, field("status")});
+  }
+  return collapse_table(runs, refused);
 }
 
 }  // namespace fibnet

@@ -19,5 +19,8 @@ Table cases_table(const std::vector<std::string>& case_files);
 // run, G_Pa, status: a lateral stretch below what the tolerance resolves is "unresolved") are
 // '-' at their G, named in the column "refused"; the exponent needs both ends.
 Table collapse_table(const Table& runs, const Table& refused);
+// The same from the runs' files (make stability): each a solution, or the outcome (fn-solve
+// --outcome) of a solve it refused, named <case>_G<G>.<ext>; none: an empty table.
+Table collapse_table(const std::vector<std::string>& files);
 
 }  // namespace fibnet

@@ -19,10 +19,10 @@ void write_solution(const std::string& path, const Solution& s, const Header& he
 }
 
 namespace {
-Solution solution_from(LineReader& in) {
+Solution solution_from(LineReader& in, const std::string& kind) {
   std::string first;
-  if (!in.raw(first)) in.fail("empty file (expected '# fibnet solution 1')");
-  if (first != "# fibnet solution 1") in.fail("not a fibnet solution file, format 1");
+  if (!in.raw(first)) in.fail("empty file (expected '# fibnet " + kind + " 1')");
+  if (first != "# fibnet " + kind + " 1") in.fail("not a fibnet " + kind + " file, format 1");
   Solution s;
   std::set<std::string> seen;
   std::string line;
@@ -42,14 +42,14 @@ Solution solution_from(LineReader& in) {
 }
 }  // namespace
 
-Solution read_solution(const std::string& path) {
+Solution read_solution(const std::string& path, const std::string& kind) {
   LineReader in(path);
-  return solution_from(in);
+  return solution_from(in, kind);
 }
 
-Solution parse_solution(const std::string& name, const std::string& text) {
+Solution parse_solution(const std::string& name, const std::string& text, const std::string& kind) {
   LineReader in(name, text);
-  return solution_from(in);
+  return solution_from(in, kind);
 }
 
 }  // namespace fibnet

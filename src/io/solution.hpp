@@ -32,7 +32,9 @@ struct Solution {
 };
 
 void write_solution(const std::string& path, const Solution& s, const Header& header);
-Solution read_solution(const std::string& path);
-Solution parse_solution(const std::string& name, const std::string& text);  // the same, in memory
+// kind: the same format under another first line, "# fibnet <kind> 1": an outcome (fn-solve
+// --outcome), a stability case (make stability).
+Solution read_solution(const std::string& path, const std::string& kind = "solution");
+Solution parse_solution(const std::string& name, const std::string& text, const std::string& kind = "solution");  // the same, in memory
 
 }  // namespace fibnet

@@ -12,7 +12,7 @@ ROOT=$1
 BIN=$ROOT/build/bin
 source "$(dirname "$0")/checks.sh"  # a scratch folder W, entered; pass, fail, expect
 check() { if eval "$1"; then pass; else fail "$2"; fi; }
-field() { awk -v k="$1" '$1 == k { print $2 }' "$2"; }
+field() { "$BIN/fn-report" fields "$2" --fields "$1" --output -; }  # FIELD FILE: a solution's field, as fn-report reads it
 near() { awk -v a="$1" -v b="$2" -v t="$3" 'BEGIN { d = a - b; exit !(d <= t && d >= -t) }'; }
 
 # ---- 1. lambda_1 = 4: three fibres along axis 1 in the matrix have the matrix's lateral stretches ----

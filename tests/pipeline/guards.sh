@@ -67,7 +67,7 @@ expect 2 "--nu-m: must be in \(-1, 0.4999\], got 0.49999999999999994 \(the law n
 expect 2 "--tol: must be in \(0, 0.01\], got inf" -- "$BIN/fn-solve" --network rve.net --output x.sol --tol inf
 expect 2 "--tol: must be in \(0, 0.01\], got 1 \(a looser tolerance would accept the starting guess\)" -- "$BIN/fn-solve" --network rve.net --output x.sol --tol 1
 expect 0 "" -- "$BIN/fn-solve" --network rve.net --output nu.sol --G 720 --nu-m 0.4999
-J=$(awk '$1 == "J" { print $2 }' nu.sol)
+J=$("$BIN/fn-report" fields nu.sol --fields J --output -)
 if awk -v J="$J" 'BEGIN { exit !(J > 0.999 && J < 1.001) }'; then pass; else fail "nu_m = 0.4999 gives J = $J, not ~1"; fi
 absent x.sol
 

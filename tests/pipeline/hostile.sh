@@ -11,7 +11,7 @@ BIN=$1
 source "$(dirname "$0")/checks.sh"  # a scratch folder W, entered; pass, fail, expect
 # check CONDITION WHAT: the condition (evaluated) holds, else WHAT failed.
 check() { if eval "$1"; then pass; else fail "$2"; fi; }
-field() { awk -v k="$1" '$1 == k { print $2 }' "$2"; }
+field() { "$BIN/fn-report" fields "$2" --fields "$1" --output -; }  # FIELD FILE: a solution's field, as fn-report reads it
 # no_temporaries FILE...: no temporary of these was left
 no_temporaries() { local f; for f in "$@"; do if compgen -G "$f.tmp.*" >/dev/null; then fail "a temporary of $f was left"; else pass; fi; done; }
 

@@ -3,4 +3,4 @@
 BIN=$ROOT/build/bin
 W=$(mktemp -d)
 trap 'rm -rf "$W"' EXIT
-value() { awk -v k="$1" '$1 == k && $2 == "=" { print $3 }' "$ROOT/data/calibration.txt"; }
+value() { "$BIN/fn-report" fields "$ROOT/data/calibration.txt" --fields "$1" --output -; }

@@ -13,7 +13,7 @@ trap 'rm -rf "$W"' EXIT
 BIN=$ROOT/build/bin
 rve=$W/out/rve/s1_d1700_p2.5.net
 make -s -C "$ROOT" OUT="$W/out" "$rve" >"$W/log" 2>&1 || { cat "$W/log"; exit 1; }
-field() { awk -v k="$1" '$1 == k { print $2 }' "$2"; }
+field() { "$BIN/fn-report" fields "$2" --fields "$1" --output -; }  # FIELD FILE: a solution's field, as fn-report reads it
 pass=0 failed=0
 ok() { pass=$((pass + 1)); }
 fail() { echo "FAIL: $*"; failed=$((failed + 1)); }

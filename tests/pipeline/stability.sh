@@ -12,16 +12,22 @@ trap 'rm -rf "$W"' EXIT
 make -s -C "$ROOT" -j2 OUT="$W/out" SEEDS=1 STAB_SEEDS=1 STAB_B="0 30" STAB_L="1.001 1.5 0.9" STAB_G="0 1e5" \
   STAB_NU="0 0.499" stability >"$W/log" 2>&1 || { cat "$W/log"; exit 1; }
 T=$W/out/tables/stability.tsv
-# The table's rows, each field by its column name (c["status"]).
-byname() { awk -F'\t' '/^#/ { next } !h++ { for (i = 1; i <= NF; i++) c[$i] = i; next } '"$1" "$T"; }
-cases=$(byname '{ n++ } END { print n + 0 }')
+# The table's rows, the named columns as fn-report reads them: status G_Pa lambda1 B lambda_min.
+rows=$("$ROOT/build/bin/fn-report" fields "$T" --fields status,G_Pa,lambda1,B,lambda_min --output -) || exit 1
+cases=$(grep -c . <<<"$rows")
 status=0
 [ "$cases" -eq 18 ] || { echo "FAIL: $cases cases, expected 18"; status=1; }
-byname '{ s = $c["status"] } s != "converged" && s != "undetermined" && s != "collapsed" { print "FAIL: " $0; bad = 1 } END { exit bad }' || status=1
-# The two model answers where they are expected, and only there.
-byname '{ want = $c["G_Pa"] != 0 ? "converged" : $c["lambda1"] == 1.001 ? "undetermined" : ($c["B"] == 30 && $c["lambda1"] == 1.5) ? "collapsed" : "converged"
-  if ($c["status"] != want) { print "FAIL: expected " want ": " $0; bad = 1 } } END { exit bad }' || status=1
+# Each case converged or gave one of the model's answers, and these where they are expected only.
+awk '{ want = $2 != 0 ? "converged" : $3 == 1.001 ? "undetermined" : ($4 == 30 && $3 == 1.5) ? "collapsed" : "converged"
+  if ($1 != want) { print "FAIL: expected " want ": " $0; bad = 1 } } END { exit bad }' <<<"$rows" || status=1
 if grep -v '^#' "$T" | grep -Eqi $'(^|\t)[-+]?(nan|inf)(\t|$)'; then echo "FAIL: a non-finite number in the table"; status=1; fi
-byname '$c["status"] == "converged" && $c["lambda_min"] != "-" && $c["lambda_min"] + 0 < -1e-6 { print "FAIL: negative lambda_min: " $0; bad = 1 } END { exit bad }' || status=1
+awk '$1 == "converged" && $5 != "-" && $5 + 0 < -1e-6 { print "FAIL: negative lambda_min: " $0; bad = 1 } END { exit bad }' <<<"$rows" || status=1
+# The collapsed cases again with weak matrices (pipeline/collapse-evidence.sh): a row each, the
+# lateral stretch at each G solved or the solve's refusal named.
+collapsed=$(grep -c '^collapsed' <<<"$rows")
+again=$("$ROOT/build/bin/fn-report" fields "$W/out/tables/stability-collapse.tsv" --fields case,lat_G100,lat_G1,refused --output -) || exit 1
+[ "$collapsed" -gt 0 ] && [ "$(grep -c . <<<"$again")" -eq "$collapsed" ] ||
+  { echo "FAIL: $collapsed collapsed cases, the collapse table has: $again"; status=1; }
+awk -F'\t' '($2 == "-" || $3 == "-") && $4 == "none" { print "FAIL: a lateral stretch missing and no refusal: " $0; bad = 1 } END { exit bad }' <<<"$again" || status=1
 [ $status -eq 0 ] && echo "stability: $cases cases, each converged and certified or the expected model answer; 1 passed, 0 failed"
 exit $status

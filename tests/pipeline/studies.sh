@@ -27,10 +27,10 @@ for f in strain-path.tsv strain-path-grid.txt strain-path-final.tsv strain-path.
 done
 steps=$(($(grep -vc '^#' "$W/a/tables/strain-path.tsv") - 1))  # (less the header row)
 [ "$steps" -eq 24 ] || { echo "FAIL: $steps path solves, expected 24 (2 networks x 3 groups x 4 steps)"; status=1; }
-awk -F'\t' '/^#/ { next } !h++ { for (i = 1; i <= NF; i++) c[$i] = i; next }
-  $(c["group"]) != "NoAg" { ds = $(c["d_sigma_rel"]); dp = $(c["d_poisson"]); if (ds < 0) ds = -ds; if (dp < 0) dp = -dp
-    if (ds > 1e-8 || dp > 1e-8) { print "FAIL: " $(c["group"]) ": the path ends elsewhere than the one-step solve: " $0; bad = 1 } }
-  END { exit bad }' "$W/a/tables/strain-path-final.tsv" || status=1
+final=$("$ROOT/build/bin/fn-report" fields "$W/a/tables/strain-path-final.tsv" --fields group,d_sigma_rel,d_poisson --output -) || status=1
+awk '$1 != "NoAg" { ds = $2 < 0 ? -$2 : $2; dp = $3 < 0 ? -$3 : $3
+    if (ds > 1e-8 || dp > 1e-8) { print "FAIL: " $1 ": the path ends elsewhere than the one-step solve: " $0; bad = 1 } }
+  END { exit bad }' <<<"$final" || status=1
 [ -s "$W/a/figures/strain-path.png" ] || { echo "FAIL: no figure"; status=1; }
 grep -q '^| s1 | [0-9]*, from 7 starts | ' "$W/a/tables/minima.md" || { echo "FAIL: network 1 has not 7 NoAg starts in minima.md"; status=1; }
 grep -q '^| 0.2 | 2 | ' "$W/a/tables/minima.md" || { echo "FAIL: minima.md has no row for the perturbations by 0.2 (2 starts)"; status=1; }

@@ -18,7 +18,7 @@ status=0
 [ -n "$(ls "$W/1/chain"/*.state 2>/dev/null)" ] || { echo "FAIL: no chained solve"; status=1; }
 awk 'NR == FNR { v[$1] = $2; next } $1 ~ /^sweep\.G/ && substr($1, 8) + 0 < 110 { next } { d = $2 - v[$1]; if (d < 0) d = -d; m = v[$1] < 0 ? -v[$1] : v[$1]
   if (!($1 in v) || d > 1e-8 * m + 1e-12) { print "FAIL: " $1 " = " $2 " chained, " v[$1] " cold"; bad = 1 } } END { exit bad }' "$W/0.keys" "$W/1.keys" || status=1
-its() { awk -F'\t' '/^#/ { next } !h++ { for (i = 1; i <= NF; i++) if ($i == "iterations") c = i; next } { n += $c } END { print n }' "$1"; }
+its() { "$ROOT/build/bin/fn-report" fields "$1" --fields iterations --output - | awk '{ n += $1 } END { print n }'; }  # the Newton iterations of a summary
 cold=$(its "$W/0/tables/sweep.tsv") warm=$(its "$W/1/tables/sweep.tsv")
 [ "$warm" -lt "$cold" ] || { echo "FAIL: chained $warm Newton iterations, cold $cold"; status=1; }
 [ $status -eq 0 ] && echo "sweep_chain: the key numbers at G >= 110 Pa (and the groups) equal to 1e-8; $warm Newton iterations chained, $cold cold; 1 passed, 0 failed"

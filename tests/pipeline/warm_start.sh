@@ -22,7 +22,7 @@ for s in $(awk '!/^#/ && NF { print $1 }' "$ROOT/data/seeds.txt"); do
         d = $2 - a[$1]; if (d < 0) d = -d; m = a[$1] < 0 ? -a[$1] : a[$1]
         if (d > 1e-8 * m + 1e-12) { printf "FAIL: %s: warm %.17g, cold %.17g\n", $1, $2, a[$1]; bad = 1 } }
       END { exit bad }' "$W/cold.sol" "$W/warm.sol"; then echo "  (network $s, G = $G Pa)"; status=1; fi
-    c=$(awk '$1 == "iterations" { print $2 }' "$W/cold.sol") w=$(awk '$1 == "iterations" { print $2 }' "$W/warm.sol")
+    c=$("$BIN/fn-report" fields "$W/cold.sol" --fields iterations --output -) w=$("$BIN/fn-report" fields "$W/warm.sol" --fields iterations --output -)
     [ "$w" -lt "$c" ] || { echo "FAIL: network $s, G = $G Pa: warm start took $w iterations, cold $c"; status=1; }
     n=$((n + 1)) cold_it=$((cold_it + c)) warm_it=$((warm_it + w))
   done

@@ -20,6 +20,7 @@
 #include "minima.hpp"
 #include "network_io.hpp"
 #include "paper_tables.hpp"
+#include "solution.hpp"
 #include "performance.hpp"
 #include "rve_size.hpp"
 #include "sensitivity.hpp"
@@ -187,6 +188,49 @@ Made differences(std::vector<std::string> d, const Run& r) {
   return text(s);
 }
 
+// What a script reads from a file, through the file's own reader (so that no script knows a
+// format): a solution's fields or a configuration file's values, one a line, as the file writes
+// them; a table's columns, a row a line, tab-separated (every block's rows, in order).
+Made fields(const Run& r) {
+  if (!r.vm.count("fields")) throw InputError("fields: --fields NAME,... is required");
+  std::vector<std::string> names;
+  for (std::string rest = r.vm["fields"].as<std::string>(), name; !rest.empty();) {
+    const size_t comma = rest.find(',');
+    name = rest.substr(0, comma);
+    rest = comma == std::string::npos ? "" : rest.substr(comma + 1);
+    if (name.empty()) throw InputError("--fields '" + message_text(r.vm["fields"].as<std::string>()) + "': an empty name");
+    names.push_back(name);
+  }
+  const std::string& path = r.in[0];
+  const std::string kind = file_kind(path);
+  std::string s;
+  if (kind == "network" || kind == "points" || kind == "state")
+    throw InputError(path + ": a " + kind + " file: fields reads solutions, outcomes, configuration files and tables");
+  if (kind == "solution" || kind == "outcome") {
+    const Solution sol = read_solution(path, kind);
+    for (const auto& name : names) {
+      const auto it = std::find_if(sol.fields.begin(), sol.fields.end(), [&](const auto& kv) { return kv.first == name; });
+      if (it == sol.fields.end()) throw InputError(path + ": no field '" + message_text(name) + "'");
+      s += it->second + "\n";
+    }
+  } else if (kind == "?" || kind.rfind("data:", 0) == 0) {  // a configuration file (config.hpp): data/*.txt, a --config
+    const Config c = read_config(path);
+    for (const auto& name : names) {
+      const ConfigEntry* e = c.find(name);
+      if (!e) throw InputError(path + ": no value '" + message_text(name) + "'");
+      s += e->value + "\n";
+    }
+  } else {
+    for (const Table& t : read_tables(path, kind).blocks) {
+      std::vector<int> at;
+      for (const auto& name : names) at.push_back(t.column(name));
+      for (const auto& row : t.rows)
+        for (size_t i = 0; i < at.size(); ++i) s += row[at[i]] + (i + 1 < at.size() ? "\t" : "\n");
+    }
+  }
+  return text(s);
+}
+
 struct Command {
   const char* name;
   const char* inputs;  // for --help and the arity check: the inputs, in order ("..." many)
@@ -276,8 +320,9 @@ const std::vector<Command>& commands() {
       {"stability", "CASES_TABLE", "the stability grid: counts, and every case that did not converge (Markdown)", {},
        [](const Run& r) { return text(stability_markdown(r.table(0, "stability"))); }},
       {"cases", "CASE...", "the stability grid's case records as one table (table)", {}, [](const Run& r) { return table("stability", cases_table(r.in)); }},
-      {"collapse", "RUNS_SUMMARY REFUSED", "make stability: the collapsed cases with weak matrices, lambda_lat ~ G^k; REFUSED the runs fn-solve refused (table)", {},
-       [](const Run& r) { return table("collapse", collapse_table(r.table(0, "summary"), r.table(1, "summary"))); }},
+      {"collapse", "[RUN...]",
+       "make stability: the collapsed cases solved with weak matrices, lambda_lat ~ G^k; each RUN a solution or the outcome of a solve fn-solve refused, named <case>_G<G> (table)",
+       {}, [](const Run& r) { return table("collapse", collapse_table(r.in)); }},
       {"accuracy", "SUMMARY", "errors per solver setting against the runs at --reference (table)", {},
        [](const Run& r) { return table("accuracy", accuracy_table(r.table(0, "summary"), reference(r, "accuracy"))); }},
       {"work-precision", "SUMMARY...", "make bench: each summary one repetition; errors against --reference and the median time with its spread (table)", {},
@@ -299,6 +344,8 @@ const std::vector<Command>& commands() {
            if (line.rfind("# fibnet ", 0) != 0) s += line + "\n";
          return text(s + "```\n");
        }},
+      {"fields", "FILE", "what a script reads (--fields NAME,...): a solution's fields or a configuration file's values, one a line; a table's columns, a row a line, tab-separated (text)",
+       {}, fields},
       {"mask", "FILE", "the file with run times and tool versions masked, for comparing two runs (text)", {},
        [](const Run& r) { return text(masked(r.in[0])); }},
       {"make-data", "CALIBRATION SEEDS GROUPS SWEEP PAPER READINGS", "the data files as the Makefile's definitions (':=' lines)", {},
@@ -325,7 +372,8 @@ const Command& find_command(const std::string& name) {
   throw InputError("unknown command '" + name + "' (see --help)");
 }
 
-// How many inputs a command takes, from its synopsis: "" none, "A B" two, "A..." one or more (SIZE_MAX).
+// How many inputs a command takes, from its synopsis: "" none, "A B" two, "A..." one or more,
+// "[A...]" any number (SIZE_MAX both).
 size_t arity(const Command& c) {
   const std::string s = c.inputs;
   if (s.find("...") != std::string::npos) return SIZE_MAX;
@@ -362,6 +410,7 @@ int main(int argc, char** argv) {
       ("brief", po::value<std::string>(), "compare: the brief form as well, into this file")
       ("headline", po::value<std::string>(), "compare: the headline as well, into this file")
       ("exact", po::value<std::string>()->default_value(""), "diff-table: comma-separated columns compared as text")
+      ("fields", po::value<std::string>(), "fields: the comma-separated names to read")
       ("base", po::value<std::string>(), "model-config: a model file whose values start from")
       ("set", po::value<std::vector<std::string>>()->multitoken(), "model-config: KEY=VALUE ... on top (each a parameter in its range)")
       ("names", po::value<std::string>()->default_value("this study,the variant"), "variant: the two settings' names, comma-separated")
@@ -378,7 +427,7 @@ int main(int argc, char** argv) {
       while (list.next(t)) in.insert(in.end(), t.begin(), t.end());
     }
     const size_t n = arity(c);
-    if (n == SIZE_MAX ? in.empty() : in.size() != n)
+    if (n == SIZE_MAX ? in.empty() && c.inputs[0] != '[' : in.size() != n)
       throw InputError(cmd + ": expected " + (n ? c.inputs : "no input") + ", got " + std::to_string(in.size()) + " input(s)");
     const std::string output = vm["output"].as<std::string>();
     std::vector<RunFile> inputs;

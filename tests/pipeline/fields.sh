@@ -1,0 +1,51 @@
+#!/bin/bash
+# fn-report fields, what the scripts read from the project's files through the files' own readers
+# (no script knows a format): a solution's fields and a configuration file's values one a line, as
+# the file writes them; a table's columns by name, a row a line, every block's rows; fn-report
+# collapse from the runs' own files (solutions, and the outcomes of refused solves). Refused with
+# one line and exit 2: a field that is not there, an empty name, no --fields, a file that is none
+# of these.
+# Usage: fields.sh BIN
+set -u
+BIN=$1
+source "$(dirname "$0")/checks.sh"  # a scratch folder W, entered; pass, fail, expect
+check() { if eval "$1"; then pass; else fail "$2"; fi; }
+fields() { "$BIN/fn-report" fields "$1" --fields "$2" --output -; }
+
+"$BIN/fn-generate" --seed 1 --density 20 --points p.pts --output raw.net && "$BIN/fn-prestretch" --input raw.net --stretch 1.5 --output rve.net || exit 1
+"$BIN/fn-solve" --network rve.net --G 110 --label LoAg --output a_G110.sol --outcome a_G110.out && "$BIN/fn-solve" --network rve.net --G 720 --output a_G720.sol || exit 1
+# A solution's fields, in the order asked, each as the file has it (a label as given).
+got=$(fields a_G110.sol J,status,label | tr '\n' ' ')
+want="$(grep '^J ' a_G110.sol | cut -d' ' -f2) converged $(grep '^label ' a_G110.sol | cut -d' ' -f2) "
+check "[ \"$got\" = \"$want\" ]" "the solution's J,status,label: '$got', the file's '$want'"
+check "[ \"\$(fields a_G110.out status)\" = converged ]" "an outcome's status: $(fields a_G110.out status 2>&1)"
+# A configuration file's values, as written (0.1, not 0.10000000000000001).
+printf '# a study\nB = 5   # nonlinearity\nnu_m = 0.1\nwords = a b\n' >my.cfg
+check "[ \"\$(fields my.cfg nu_m,B,words | tr '\n' ' ')\" = '0.1 5 a b ' ]" "a config's values: $(fields my.cfg nu_m,B,words 2>&1 | tr '\n' ' ')"
+# A table's columns by name, a row a line, tab-separated; every block's rows.
+"$BIN/fn-summarize" --output runs.tsv a_G110.sol a_G720.sol || exit 1
+check "[ \"\$(fields runs.tsv G_Pa,run | tr '\t\n' ': ')\" = '110:a_G110 720:a_G720 ' ]" "a summary's G_Pa,run: $(fields runs.tsv G_Pa,run 2>&1 | tr '\t\n' ': ')"
+# Refusals: one line, exit 2, naming the file or the option.
+expect 2 "^fn-report: a_G110.sol: no field 'nope'$" -- "$BIN/fn-report" fields a_G110.sol --fields J,nope --output -
+expect 2 "^fn-report: my.cfg: no value 'nope'$" -- "$BIN/fn-report" fields my.cfg --fields nope --output -
+expect 2 "runs.tsv.*nope" -- "$BIN/fn-report" fields runs.tsv --fields nope --output -
+expect 2 "an empty name" -- "$BIN/fn-report" fields a_G110.sol --fields J,,status --output -
+expect 2 "--fields NAME,... is required" -- "$BIN/fn-report" fields a_G110.sol --output -
+expect 2 "^fn-report: rve.net: " -- "$BIN/fn-report" fields rve.net --fields x --output -
+
+# fn-report collapse from the runs' files: a solved run's smaller lateral stretch at its G, a
+# refused one's status (made-up: fn-solve's files with the status, or the stretches / 100 at G / 100:
+# lambda_lat ~ G^1), none: no rows.
+cp a_G110.sol c1_B30_G100.sol
+l2=$(fields a_G110.sol lambda2) l3=$(fields a_G110.sol lambda3)
+sed "s/^lambda2 .*/lambda2 $(awk -v a="$l2" 'BEGIN { printf "%.17g", a / 100 }')/; s/^lambda3 .*/lambda3 $(awk -v a="$l3" 'BEGIN { printf "%.17g", a / 100 }')/" a_G110.sol >c1_B30_G1.sol
+sed 's/^status converged$/status unresolved/' a_G110.out >c1_B30_G10.out
+expect 0 "" -- "$BIN/fn-report" collapse c1_B30_G100.sol c1_B30_G10.out c1_B30_G1.sol --output collapse.tsv
+lat=$(awk -v a="$l2" -v b="$l3" 'BEGIN { printf "%.4g", a < b ? a : b }')
+check "[ \"\$(fields collapse.tsv case,lat_G100,lat_G10,exponent,refused | tr '\t' ' ')\" = 'c1_B30 $lat - 1.000 G10:unresolved' ]" \
+  "the collapse row: $(fields collapse.tsv case,lat_G100,lat_G10,exponent,refused 2>&1 | tr '\t' ' ') (lateral $lat)"
+expect 0 "" -- "$BIN/fn-report" collapse --output none.tsv
+check "[ -z \"\$(fields none.tsv case)\" ]" "no runs: rows $(fields none.tsv case 2>&1)"
+
+echo "fields: $passes passed, $fails failed"
+[ "$fails" -eq 0 ]
