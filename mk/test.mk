@@ -11,11 +11,12 @@ $(BUILD)/deps-test.stamp: pipeline/install-deps.sh $(BUILD)/deps.stamp
 	@touch $@
 
 # The reduced study's key numbers, which make test checks: update them only on purpose.
+# (the study of tests/pipeline/reduced.sh, declared there once; its OUT is $(OUT)/reduced/out)
 reference: $(TOOLS)
 	rm -rf $(OUT)/reduced
-	$(MAKE) -s OUT=$(OUT)/reduced FIG=$(OUT)/reduced/figures SEEDS="1 2" SWEEP_G="1 110 1310" SWEEP_NU="0 0.25 0.49" groups sweep tables
+	bash -c 'source tests/pipeline/reduced.sh && study_args $(OUT)/reduced && $(MAKE) -s "$${REDUCED[@]}" groups sweep tables'
 	@mkdir -p tests/reference
-	$(fn-report) key-numbers $(addprefix $(OUT)/reduced/tables/,groups-stats.txt sweep-grid.txt sweep-stats.txt) --output tests/reference/reduced.txt
+	$(fn-report) key-numbers $(addprefix $(OUT)/reduced/out/tables/,groups-stats.txt sweep-grid.txt sweep-stats.txt) --output tests/reference/reduced.txt
 
 # make verify: the whole study regenerated from raw seeds into a scratch folder and compared
 # with what the repository holds (pipeline/verify.sh), as a user's CI runs it: the figures' data

@@ -62,7 +62,7 @@ set_tests_properties(pipeline.reproduction PROPERTIES TIMEOUT 1200)
 # The longest first (CTest orders by COST where it has no times of an earlier run, as in a new
 # build directory; else by those times): seconds measured on 2 cores. Started last, the longest
 # would run alone at the end.
-foreach(cost reproduction:20 studies:14 reuse:7 guards:5 verify:5 periodic:5 hostile:4 bad_input:3 stability:3 sweep_chain:2)
+foreach(cost reproduction:10 studies:6 reuse:7 guards:5 verify:5 periodic:5 hostile:4 bad_input:3 stability:3 sweep_chain:2)
   string(REPLACE ":" ";" cost ${cost})
   list(GET cost 0 t)
   list(GET cost 1 seconds)

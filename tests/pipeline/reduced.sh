@@ -1,4 +1,5 @@
-# The reduced study (sourced by reproduction.sh, targets.sh and columns.sh): its variables, once,
+# The reduced study (sourced by reproduction.sh, targets.sh, columns.sh, sweep_chain.sh and make
+# reference): its variables, once,
 # so that the checks that reproduction.sh runs on its study check that study. A study folder S
 # holds its OUT and its FIG side by side, as the repository holds out/ and figures/ (FIG outside
 # OUT, so that a rule that writes a figure under $(OUT) instead of $(FIG) is caught).

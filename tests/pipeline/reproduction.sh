@@ -1,41 +1,30 @@
 #!/bin/bash
 # A reduced reproduction of the paper (2 networks, a 3 x 3 sweep, every figure and table: make
-# all), run twice through the Makefile:
-#  1. the rerun is byte-identical, file by file (solution files and tables without their
-#     wall-clock "time_" fields, and the comparison table without its run-time row: the
-#     measurements, the one thing that differs between runs);
+# all), run once through the Makefile (that a rerun gives the same files is determinism.sh's for
+# the tools, and make verify's for the whole study from its seeds):
+#  1. every file it makes is there: the tables and both forms of every figure;
 #  2. its key numbers match tests/reference/reduced.txt to a relative 1e-6 (absolute 1e-9), so
 #     a change that moves a result fails until the reference is updated on purpose
-#     (make reference);
+#     (make reference, which makes this study: reduced.sh);
 #  3. two makes at once into one out/ rebuild the same figures without colliding;
-#  4. every study target has its rules after it (targets.sh on the rerun);
-#  5. columns are found by name (columns.sh on the rerun).
+#  4. every study target has its rules after it (targets.sh);
+#  5. columns are found by name (columns.sh).
 # Usage: reproduction.sh REPO_ROOT
 set -eu
 ROOT=$1
 W=$(mktemp -d)
 trap 'rm -rf "$W"' EXIT
 source "$(dirname "$0")/reduced.sh"
-# (both runs in the same folder, $W/run, its out/ and figures/: paths are recorded in the headers)
 study_args "$W/run"
-run() { make -s -C "$ROOT" "${REDUCED[@]}" all 2>"$W/make.log" >/dev/null || { cat "$W/make.log"; exit 1; }; }
-run && mv "$W/run" "$W/first"
-run
-status=0 n=0
-strip_time() {
-  case ${1##*/} in
-    comparison.md | comparison-brief.md) grep -v '^| run time' "$1" ;;  # its median solve time is a measurement
-    *.md | *.png | *.svg) cat "$1" ;;
-    *) "$ROOT/build/bin/fn-report" mask "$1" --output - ;;  # time_ fields masked
-  esac
-}
-while IFS= read -r f; do
-  rel=${f#"$W/first/"}
-  n=$((n + 1))
-  if ! cmp -s <(strip_time "$f") <(strip_time "$W/run/$rel"); then echo "FAIL: rerun differs: $rel"; status=1; fi
-done < <(find "$W/first" -type f | sort)
-echo "reproduction: $n files compared between two runs"
-[ "$(find "$W/run" -type f | wc -l)" -eq "$n" ] || { echo "FAIL: the runs made different sets of files"; status=1; }
+make -s -C "$ROOT" "${REDUCED[@]}" all 2>"$W/make.log" >/dev/null || { cat "$W/make.log"; exit 1; }
+status=0
+for f in groups-stats.txt sweep-grid.txt sweep-stats.txt comparison.md headline.md; do
+  [ -s "$W/run/out/tables/$f" ] || { echo "FAIL: no table $f"; status=1; }
+done
+# (every figure of make all, both forms: the Makefile's FIGURES)
+figs=$(make -s -C "$ROOT" -f Makefile -f <(printf 'print-figures:\n\t@echo $(FIGURES)\n') print-figures)
+[ -n "$figs" ] || { echo "FAIL: no FIGURES"; status=1; }
+for f in $figs; do [ -s "$W/run/figures/$f.png" ] && [ -s "$W/run/figures/$f.svg" ] || { echo "FAIL: make all made no figure $f"; status=1; }; done
 "$ROOT/build/bin/fn-report" key-numbers "$W/run/out/tables/"{groups-stats.txt,sweep-grid.txt,sweep-stats.txt} --output "$W/numbers.txt"
 if ! awk 'NR == FNR { ref[$1] = $2; next }
   { if (!($1 in ref)) { print "FAIL: " $1 " is not in the reference"; bad = 1; next }

@@ -1,29 +1,21 @@
 #!/bin/bash
 # make strain-path, make minima, make sensitivity and make rve-size, reduced (networks 1 and 2;
 # two perturbation amplitudes, one seed each; two values per scan; three sizes, one size
-# recalibrated): run twice, the
-# tables are identical (time_ columns aside; rve-size.md, which shows times, is made from
-# rve-size-grid.txt), every step converged, with a matrix (LoAg, HiAg:
-# a unique minimum) the path ends where the one-step solve does (sigma_11^tot and Poisson's
-# ratio to 1e-8), and every NoAg start ends in a certified minimum.
+# recalibrated), once (that a rerun gives the same files is determinism.sh's, and make verify's
+# for the whole study): every step converged, with a matrix (LoAg, HiAg: a unique minimum) the
+# path ends where the one-step solve does (sigma_11^tot and Poisson's ratio to 1e-8), every NoAg
+# start ends in a certified minimum, and each study's tables and figures are there.
 # Usage: studies.sh REPO_ROOT
 set -eu
 ROOT=$1
 W=$(mktemp -d)
 trap '[ -n "${KEEP:-}" ] || rm -rf "$W"' EXIT
-# Both runs in the same folder (paths are recorded in the headers): the first is moved aside.
-for run in a b; do
-  make -s -C "$ROOT" OUT="$W/run" FIG="$W/run/figures" SEEDS="1 2" MINIMA_SEEDS=1 MINIMA_PERTURB="0.2 0.5" SENS_E="6.5e6 13e6" SENS_B="3.8 6" SENS_P="2.5 3" SENS_D="120 150" \
-    RVE_D="16 40 120" RVE_CAL_D=40 RVE_CAL_P="2 2.5" strain-path minima sensitivity rve-size >"$W/$run.log" 2>&1 || { cat "$W/$run.log"; exit 1; }
-  mv "$W/run" "$W/$run"
-done
+make -s -C "$ROOT" OUT="$W/a" FIG="$W/a/figures" SEEDS="1 2" MINIMA_SEEDS=1 MINIMA_PERTURB="0.2 0.5" SENS_E="6.5e6 13e6" SENS_B="3.8 6" SENS_P="2.5 3" SENS_D="120 150"   RVE_D="16 40 120" RVE_CAL_D=40 RVE_CAL_P="2 2.5" strain-path minima sensitivity rve-size >"$W/a.log" 2>&1 || { cat "$W/a.log"; exit 1; }
 status=0
-notime() { case $1 in *.md) cat "$1" ;; *) "$ROOT/build/bin/fn-report" mask "$1" --output - ;; esac; }
 for f in strain-path.tsv strain-path-grid.txt strain-path-final.tsv strain-path.md strain-path-increments.tsv strain-path-increments.md \
   minima.tsv minima.md sens-E.tsv sens-B-grid.txt sens-P-grid.txt sens-D-grid.txt sensitivity.md readings-grid.txt readings.md \
-  strain-measures.md rve-size-grid.txt rve-size-fit.txt rve-size-fit.md \
-  rve-size-cal-grid.txt rve-size-calibration.md; do
-  cmp -s <(notime "$W/a/tables/$f") <(notime "$W/b/tables/$f") || { echo "FAIL: $f differs between two runs"; status=1; }
+  strain-measures.md rve-size-grid.txt rve-size-fit.txt rve-size-fit.md rve-size-cal-grid.txt rve-size-calibration.md; do
+  [ -s "$W/a/tables/$f" ] || { echo "FAIL: no table $f"; status=1; }
 done
 steps=$(($(grep -vc '^#' "$W/a/tables/strain-path.tsv") - 1))  # (less the header row)
 [ "$steps" -eq 24 ] || { echo "FAIL: $steps path solves, expected 24 (2 networks x 3 groups x 4 steps)"; status=1; }

@@ -9,17 +9,19 @@ set -eu
 ROOT=$1
 W=$(mktemp -d)
 trap 'rm -rf "$W"' EXIT
+source "$(dirname "$0")/reduced.sh"
 for chain in 0 1; do
-  make -s -C "$ROOT" OUT="$W/$chain" SEEDS="1 2" SWEEP_G="1 110 1310" SWEEP_NU="0 0.25 0.49" SWEEP_CHAIN=$chain \
-    "$W/$chain/tables/sweep-grid.txt" "$W/$chain/tables/sweep-stats.txt" "$W/$chain/tables/groups-stats.txt" >"$W/log" 2>&1 || { cat "$W/log"; exit 1; }
-  "$ROOT/build/bin/fn-report" key-numbers "$W/$chain/tables/"{groups-stats.txt,sweep-grid.txt,sweep-stats.txt} --output "$W/$chain.keys"
+  study_args "$W/$chain"  # (its OUT is $W/$chain/out)
+  make -s -C "$ROOT" "${REDUCED[@]}" SWEEP_CHAIN=$chain \
+    "$W/$chain/out/tables/sweep-grid.txt" "$W/$chain/out/tables/sweep-stats.txt" "$W/$chain/out/tables/groups-stats.txt" >"$W/log" 2>&1 || { cat "$W/log"; exit 1; }
+  "$ROOT/build/bin/fn-report" key-numbers "$W/$chain/out/tables/"{groups-stats.txt,sweep-grid.txt,sweep-stats.txt} --output "$W/$chain.keys"
 done
 status=0
-[ -n "$(ls "$W/1/chain"/*.state 2>/dev/null)" ] || { echo "FAIL: no chained solve"; status=1; }
+[ -n "$(ls "$W/1/out/chain"/*.state 2>/dev/null)" ] || { echo "FAIL: no chained solve"; status=1; }
 awk 'NR == FNR { v[$1] = $2; next } $1 ~ /^sweep\.G/ && substr($1, 8) + 0 < 110 { next } { d = $2 - v[$1]; if (d < 0) d = -d; m = v[$1] < 0 ? -v[$1] : v[$1]
   if (!($1 in v) || d > 1e-8 * m + 1e-12) { print "FAIL: " $1 " = " $2 " chained, " v[$1] " cold"; bad = 1 } } END { exit bad }' "$W/0.keys" "$W/1.keys" || status=1
 its() { "$ROOT/build/bin/fn-report" fields "$1" --fields iterations --output - | awk '{ n += $1 } END { print n }'; }  # the Newton iterations of a summary
-cold=$(its "$W/0/tables/sweep.tsv") warm=$(its "$W/1/tables/sweep.tsv")
+cold=$(its "$W/0/out/tables/sweep.tsv") warm=$(its "$W/1/out/tables/sweep.tsv")
 [ "$warm" -lt "$cold" ] || { echo "FAIL: chained $warm Newton iterations, cold $cold"; status=1; }
 [ $status -eq 0 ] && echo "sweep_chain: the key numbers at G >= 110 Pa (and the groups) equal to 1e-8; $warm Newton iterations chained, $cold cold; 1 passed, 0 failed"
 exit $status
