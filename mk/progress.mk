@@ -41,6 +41,6 @@ progress.runs = $(subst @, ,$(subst $(space),$(comma)$(space),$(foreach t,$(sort
 progress_end = $(if $(filter $@,$(lastword $(or $(MAKECMDGOALS),all))),@echo "make $@: $(if $(progress.done),$(progress.k) runs \
   ($(progress.runs)) in $(call progress.time,1,1),nothing to do$(comma) everything up to date); results in $(OUT)/$(if \
   $(filter-out $(OUT)/%,$(FIG)/),$(comma) figures in $(FIG)/)"$(if $(progress.done), && mkdir -p $(OUT)/times && \
-  awk -v t0=$(progress.t0) -v t=$$(date +%s.%N) -v k=$(progress.k) -v d=$$(date +%F) 'BEGIN { printf "%.1f %d %s\n", t - t0, k, d }' >$(OUT)/times/$@))
+  awk -v t0=$(progress.t0) -v t=$$(date +%s.%N) -v k=$(progress.k) -v d=$$(date +%F) 'BEGIN { print t - t0 " " k " " d }' >$(OUT)/times/$@))
 endif
 endif

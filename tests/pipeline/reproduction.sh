@@ -2,7 +2,8 @@
 # A reduced reproduction of the paper (2 networks, a 3 x 3 sweep, every figure and table: make
 # all), run once through the Makefile (that a rerun gives the same files is determinism.sh's for
 # the tools, and make verify's for the whole study from its seeds):
-#  1. every file it makes is there: the tables and both forms of every figure;
+#  1. every file it makes is there: the tables and both forms of every figure; make printed a
+#     running count of every run and a closing line (mk/progress.mk);
 #  2. its key numbers match tests/reference/reduced.txt to a relative 1e-6 (absolute 1e-9), so
 #     a change that moves a result fails until the reference is updated on purpose
 #     (make reference, which makes this study: reduced.sh);
@@ -16,8 +17,13 @@ W=$(mktemp -d)
 trap 'rm -rf "$W"' EXIT
 source "$(dirname "$0")/reduced.sh"
 study_args "$W/run"
-make -s -C "$ROOT" "${REDUCED[@]}" all 2>"$W/make.log" >/dev/null || { cat "$W/make.log"; exit 1; }
+# (as a user runs it, not under make test's make: its running count and closing line, mk/progress.mk)
+env -u MAKEFLAGS -u MFLAGS -u MAKELEVEL make -C "$ROOT" --no-print-directory "${REDUCED[@]}" all >"$W/make.out" 2>"$W/make.log" || { cat "$W/make.log"; exit 1; }
 status=0
+n=$(grep -o '^\[1/[0-9]*\]' "$W/make.out" | tr -dc 0-9 | cut -c2-) counted=$(grep -c '^\[[0-9]*/[0-9]*\] ' "$W/make.out")
+if [ -z "$n" ] || [ "$counted" -ne "$n" ] || ! grep -Eq "^make all: $n runs \(.*[0-9]+ fn-solve.*\) in [0-9.]+ s; results in $W/run/out/, figures in $W/run/figures/\$" "$W/make.out"; then
+  echo "FAIL: make all's count and closing line: $counted lines of ${n:-?}, $(tail -n 1 "$W/make.out")"; status=1
+fi
 for f in groups-stats.txt sweep-grid.txt sweep-stats.txt comparison.md headline.md; do
   [ -s "$W/run/out/tables/$f" ] || { echo "FAIL: no table $f"; status=1; }
 done
