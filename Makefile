@@ -72,6 +72,8 @@ ifneq ($(filter-out clean clean-figures deps,$(or $(MAKECMDGOALS),all)),)
 ifneq ($(DATA_READ),)
 $(foreach v,SEEDS SWEEP_G SWEEP_NU,$(call check_numbers,$(v)))
 $(foreach v,DENSITY PRESTRETCH,$(call check_number,$(v)))
+# The paper's tables are statistics over the networks: one network has no interval, no test, no verdict.
+$(if $(and $(filter all tables readme,$(or $(MAKECMDGOALS),all)),$(filter 1,$(words $(SEEDS)))),$(call refuse,SEEDS,one network: the tables of make all (between-network intervals$(comma) tests$(comma) the claims' verdicts) need two or more (make groups figures SEEDS=$(SEEDS) runs one)))
 endif
 endif
 NET := d$(DENSITY)_p$(PRESTRETCH)

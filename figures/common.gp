@@ -19,7 +19,7 @@ group_index(g) = (_gi = sum [_k = 1:words(groups)] (word(groups, _k) eq g ? _k :
 g0 = word(groups, 1); g1 = word(groups, 2); g2 = word(groups, 3)  # (the paper's three, by G)
 # @group_xtics: the x tics at 0, 1, ... named by the groups.
 group_xtics = '_x = ""; do for [_k = 1:words(groups)] { _x = _x . (_k > 1 ? ", " : "") . sprintf("\"%s\" %d", word(groups, _k), _k - 1) }; eval "set xtics (" . _x . ")"' 
-stars(p) = p < 0.001 ? "***" : p < 0.01 ? "**" : p < 0.05 ? "*" : "n.s."
+stars(p) = p != p ? "-" : p < 0.001 ? "***" : p < 0.01 ? "**" : p < 0.05 ? "*" : "n.s."  # (NaN: no test, '-')
 # A filter: column c of the rows whose (string) column k is v, NaN elsewhere.
 where(k, v, c) = strcol(k) eq v ? column(c) : NaN
 # eval describe(STATS, VARIABLE, GROUP, FIELD) sets VALUE to fn-stats' per-group statistic.
@@ -28,3 +28,7 @@ describe(f, v, g, c) = sprintf("stats [*:*][*:*] '%s' index 'block describe' usi
 span(f, c) = sprintf("stats [*:*][*:*] '%s' using (column('%s')) nooutput; LO = STATS_min; HI = STATS_max", f, c)
 # Fibre stretch: blue in compression, grey unstretched, red in tension.
 set palette defined (0 "#1f3fbf", 0.5 "#b0b0b0", 1 "#d01010")
+# The sweep's maps, full range (z = 0) and the low-G zoom G <= zoom (z = 1), over G in [G0, G1]:
+# a sweep with no G below zoom draws its full range in both, and says so.
+zoom_hi(z) = z == 0 || zoom <= G0 ? G1 : zoom
+zoom_title(z) = z == 0 ? "full range" : zoom > G0 ? sprintf("G <= %g Pa", zoom) : sprintf("full range (no swept G below %g Pa)", zoom)

@@ -30,15 +30,21 @@ do for [i = 1:3] {
 }
 centre(j) = (b0 + j - 0.5) * w
 # The corrected p of a pair of groups (block posthoc, two-sample tests).
-p(a, b) = sprintf("stats stats index 'block posthoc' using (strcol('test') eq 'two_sample' && strcol('group_a') eq '%s' && strcol('group_b') eq '%s' ? column('p_bonferroni') : NaN) nooutput; P = STATS_max", a, b)
+# (undefined, '-', where the networks are too few for a test: NaN, drawn as '-')
+p(a, b) = sprintf("undefine STATS_*; stats stats index 'block posthoc' using (strcol('test') eq 'two_sample' && strcol('group_a') eq '%s' && strcol('group_b') eq '%s' ? column('p_bonferroni') : NaN) nooutput; P = exists('STATS_max') ? STATS_max : NaN", a, b)
 eval p(word(groups, 1), word(groups, 2)); p01 = P
 eval p(word(groups, 1), word(groups, 3)); p02 = P
 eval p(word(groups, 2), word(groups, 3)); p12 = P
+# The means' range with their intervals (one network a group: the means alone, their CI '-').
+stats stats index "block describe" using (where("variable", "mean_fibre_stretch", "mean")) nooutput
+top = STATS_max; bottom = STATS_min
+undefine STATS_*
 stats stats index "block describe" using (where("variable", "mean_fibre_stretch", "ci95_high")) nooutput
-top = STATS_max
+if (exists("STATS_max")) { top = STATS_max }
+undefine STATS_*
 stats stats index "block describe" using (where("variable", "mean_fibre_stretch", "ci95_low")) nooutput
-bottom = STATS_min
-span = top - bottom
+if (exists("STATS_min")) { bottom = STATS_min }
+span = top > bottom ? top - bottom : 0.01
 do for [t = 1:2] {
   eval terminal(t, 1300, 500, 12)
   set multiplot layout 1,2 title "Fig. 5" font ",13"
@@ -66,7 +72,7 @@ do for [t = 1:2] {
   set label 2 stars(p12) at 1.5, y2 + 0.03 * span center
   set arrow 3 from 0, y3 to 2, y3 nohead
   set label 3 stars(p02) at 1, y3 + 0.03 * span center
-  plot stats index "block describe" using (group_index(strcol("group"))):(where("variable", "mean_fibre_stretch", "mean")):(where("variable", "mean_fibre_stretch", "ci95_half")):(group_colour(group_index(strcol("group")))) \
+  plot stats index "block describe" using (group_index(strcol("group"))):(where("variable", "mean_fibre_stretch", "mean")):(_h = where("variable", "mean_fibre_stretch", "ci95_half"), _h == _h ? _h : 0):(group_colour(group_index(strcol("group")))) \
        with yerrorbars pt 7 ps 1.5 lw 2 lc rgb variable
   unset arrow; unset label
   unset multiplot

@@ -27,8 +27,8 @@ do for [t = 1:2] {
   do for [k = 1:3] {
     c = columns[k]
     do for [z = 0:1] {
-      set xrange [G0:(z == 0 ? G1 : zoom)]
-      set title sprintf("(%s) %s, %s", k == 1 ? "a" : k == 2 ? "b" : "c", names[k], z == 0 ? "full range" : sprintf("G <= %g Pa", zoom))
+      set xrange [G0:zoom_hi(z)]
+      set title sprintf("(%s) %s, %s", k == 1 ? "a" : k == 2 ? "b" : "c", names[k], zoom_title(z))
       if (k == 1) {
         # sigma^nfm spans a fraction of a Pa below zero to hundreds above: a symmetric-log
         # colour scale, asinh(sigma / s0), keeps both signs visible; white is zero.

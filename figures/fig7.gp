@@ -20,8 +20,8 @@ do for [t = 1:2] {
   set yrange [nu0:nu1]
   do for [k = 1:2] {
     do for [z = 0:1] {
-      set xrange [G0:(z == 0 ? G1 : zoom)]
-      set title sprintf("(%s) %s, %s", k == 1 ? "a" : "b", k == 1 ? "RVE Poisson's ratio" : "mean fibre stretch", z == 0 ? "full range" : sprintf("G <= %g Pa", zoom))
+      set xrange [G0:zoom_hi(z)]
+      set title sprintf("(%s) %s, %s", k == 1 ? "a" : "b", k == 1 ? "RVE Poisson's ratio" : "mean fibre stretch", zoom_title(z))
       set cbrange [*:*]
       splot grid using "G_Pa":"nu_m":(column(columns[k])) with pm3d
     }

@@ -35,8 +35,8 @@ do for [t = 1:2] {
     m = asinh(STATS_max / s0)
     set cbrange [-m:m]
     do for [z = 0:1] {
-      set xrange [G0:(z == 0 ? G1 : zoom)]
-      set title sprintf("(%s) %s, %s", k == 1 ? "a" : "b", names[k], z == 0 ? "full range" : sprintf("G <= %g Pa", zoom))
+      set xrange [G0:zoom_hi(z)]
+      set title sprintf("(%s) %s, %s", k == 1 ? "a" : "b", names[k], zoom_title(z))
       splot grid using "G_Pa":"nu_m":(asinh(column(c) / s0)) with pm3d nocontours, \
             grid using "G_Pa":"nu_m":c nosurface with lines lw 2 lc rgb "black" title "zero", \
             grid using "G_Pa":"nu_m":"mean_sigma_nfm_11_Pa" nosurface with lines dt 2 lw 2 lc rgb "#555555" title "{/Symbol s}_{11}^{nfm} = 0"

@@ -86,7 +86,7 @@ done
 for v in "BC=" "BC=periodic affine" "BC=clipped"; do
   expect 2 "^mk/variables.mk:[0-9]+: \*\*\* BC='${v#BC=}': one of: affine periodic" -- make -s -C "$ROOT" OUT="$W/mk-out/o" "$v" rve-size
 done
-for v in "SEEDS=" "SEEDS=1 two" "DENSITY=120 40"; do
+for v in "SEEDS=" "SEEDS=1 two" "DENSITY=120 40" "SEEDS=1"; do
   expect 2 "^Makefile:[0-9]+: \*\*\* ${v%%=*}='.*': " -- make -s -C "$ROOT" OUT="$W/mk-out/o" "$v" all
 done
 # A new build directory (the tools in it, as a fresh clone's first make leaves them, but no

@@ -3,8 +3,8 @@
 # make: MAKEFLAGS and MAKELEVEL cleared): a running count "[k/N] TOOL TARGET" with N what is to
 # be made, a closing line with what was made and where the results are (and "nothing to do" on a
 # rerun), the time kept for make help; V=1 make's own output, every command; one group alone
-# (GROUPS=HiAg) runs, its statistics that need two groups left undefined with a note. (make
-# all's count and closing line: reproduction.sh, on its study.)
+# (GROUPS=HiAg) runs, its statistics that need two groups left undefined with a note; one network
+# (SEEDS=1) draws every figure. (make all's count and closing line: reproduction.sh, on its study.)
 # Usage: progress.sh REPO_ROOT
 set -u
 ROOT=$1
@@ -29,6 +29,13 @@ check "grep -q '^make groups: nothing to do, everything up to date; results in $
 rm "$W/out/tables/groups-stats.txt"
 user_make GROUPS=HiAg V=1 groups >out.txt 2>&1
 check "grep -q '^build/bin/fn-stats --input $W/out/tables/groups.tsv ' out.txt && ! grep -q '^\[' out.txt" "V=1: $(head -c 300 out.txt)"
+
+# One network, and a sweep with no G below the zoom of Figs. 6-8: every figure is drawn (the
+# intervals and tests one network lacks as '-'; the zoom panels on the full range, said so).
+env -u MAKEFLAGS -u MFLAGS -u MAKELEVEL make -s -C "$ROOT" OUT="$W/one" FIG="$W/one/fig" SEEDS=1 SWEEP_G="110 720" SWEEP_NU="0.1 0.3" groups figures >one.txt 2>&1
+code=$? missing=
+for f in $(make -s -C "$ROOT" -f Makefile -f <(printf 'print-figures:\n\t@echo $(FIGURES)\n') print-figures); do [ -s "$W/one/fig/$f.png" ] || missing="$missing $f"; done
+check "[ $code -eq 0 ] && [ -z '$missing' ]" "one network, G from 110 Pa: exit $code, no figure$missing, $(grep -v 'No valid data' one.txt | tail -c 300)"
 
 echo "progress: $passes passed, $fails failed"
 [ "$fails" -eq 0 ]
