@@ -2,7 +2,8 @@
 # fn-report fields, what the scripts read from the project's files through the files' own readers
 # (no script knows a format): a solution's fields and a configuration file's values one a line, as
 # the file writes them; a table's columns by name, a row a line, every block's rows; fn-report
-# collapse from the runs' own files (solutions, and the outcomes of refused solves). Refused with
+# collapse from the runs' own files (solutions, and the outcomes of refused solves); fn-report
+# diff-fields, two files' fields within a tolerance (what the checks compare). Refused with
 # one line and exit 2: a field that is not there, an empty name, no --fields, a file that is none
 # of these.
 # Usage: fields.sh BIN
@@ -46,6 +47,18 @@ check "[ \"\$(fields collapse.tsv case,lat_G100,lat_G10,exponent,refused | tr '\
   "the collapse row: $(fields collapse.tsv case,lat_G100,lat_G10,exponent,refused 2>&1 | tr '\t' ' ') (lateral $lat)"
 expect 0 "" -- "$BIN/fn-report" collapse --output none.tsv
 check "[ -z \"\$(fields none.tsv case)\" ]" "no runs: rows $(fields none.tsv case 2>&1)"
+
+# fn-report diff-fields: each number within rtol |A| + atol, a field in one file only a difference.
+expect 0 "" -- "$BIN/fn-report" diff-fields a_G110.sol a_G110.sol --rtol 0 --output -
+J=$(fields a_G110.sol J)
+sed "s/^J .*/J $(awk -v J="$J" 'BEGIN { printf "%.17g", J * (1 + 1e-7) }')/" a_G110.sol >near.sol
+expect 0 "" -- "$BIN/fn-report" diff-fields a_G110.sol near.sol --rtol 1e-6 --output -
+"$BIN/fn-report" diff-fields a_G110.sol near.sol --rtol 1e-8 --output - 2>err.txt; code=$?
+check "[ $code -eq 1 ] && grep -q '^J: $J in a_G110.sol, ' err.txt && [ \"\$(grep -c ': ' err.txt)\" -eq 2 ]" "J x (1 + 1e-7) at rtol 1e-8: exit $code, $(head -c 300 err.txt)"
+expect 0 "" -- "$BIN/fn-report" diff-fields a_G110.sol near.sol --fields poisson,status --rtol 0 --output -
+printf 'a 1\nb 2\n' >k1.txt && printf 'a 1.0000001\nc 2\n' >k2.txt
+"$BIN/fn-report" diff-fields k1.txt k2.txt --rtol 1e-6 --output - 2>err.txt; code=$?
+check "[ $code -eq 1 ] && grep -q '^b: only in k1.txt' err.txt && grep -q '^c: only in k2.txt' err.txt && ! grep -q '^a:' err.txt" "key files: exit $code, $(head -c 300 err.txt)"
 
 echo "fields: $passes passed, $fails failed"
 [ "$fails" -eq 0 ]

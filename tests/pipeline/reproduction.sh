@@ -32,13 +32,8 @@ figs=$(make -s -C "$ROOT" -f Makefile -f <(printf 'print-figures:\n\t@echo $(FIG
 [ -n "$figs" ] || { echo "FAIL: no FIGURES"; status=1; }
 for f in $figs; do [ -s "$W/run/figures/$f.png" ] && [ -s "$W/run/figures/$f.svg" ] || { echo "FAIL: make all made no figure $f"; status=1; }; done
 "$ROOT/build/bin/fn-report" key-numbers "$W/run/out/tables/"{groups-stats.txt,sweep-grid.txt,sweep-stats.txt} --output "$W/numbers.txt"
-if ! awk 'NR == FNR { ref[$1] = $2; next }
-  { if (!($1 in ref)) { print "FAIL: " $1 " is not in the reference"; bad = 1; next }
-    d = $2 - ref[$1]; if (d < 0) d = -d; m = ref[$1] < 0 ? -ref[$1] : ref[$1]
-    if (d > 1e-6 * m + 1e-9) { printf "FAIL: %s = %.12g, reference %.12g\n", $1, $2, ref[$1]; bad = 1 }; seen[$1] = 1 }
-  END { for (k in ref) if (!(k in seen)) { print "FAIL: " k " missing"; bad = 1 } exit bad }' "$ROOT/tests/reference/reduced.txt" "$W/numbers.txt"; then
-  status=1
-fi
+"$ROOT/build/bin/fn-report" diff-fields "$ROOT/tests/reference/reduced.txt" "$W/numbers.txt" --rtol 1e-6 --atol 1e-9 --output - 2>&1 | sed 's/^/FAIL: /'
+[ "${PIPESTATUS[0]}" -eq 0 ] || status=1
 echo "reproduction: $(wc -l <"$W/numbers.txt") key numbers checked against tests/reference/reduced.txt"
 # Two makes at once into one out/ (say, two make all) rebuild the same figure without colliding.
 for i in 1 2; do

@@ -17,11 +17,8 @@ for s in $(awk '!/^#/ && NF { print $1 }' "$ROOT/data/seeds.txt"); do
     "$BIN/fn-solve" --network "$W/rve$s.net" --output "$W/a.sol" --G "$G" --nu-m 0.1 --state "$W/a.state"
     "$BIN/fn-solve" --network "$W/rve$s.net" --output "$W/cold.sol" --G "$G" --nu-m 0.15
     "$BIN/fn-solve" --network "$W/rve$s.net" --output "$W/warm.sol" --G "$G" --nu-m 0.15 --initial "$W/a.state"
-    if ! awk 'FNR == NR { a[$1] = $2; next }
-      $1 ~ /^(poisson|sigma_tot_11_Pa|sigma_col_11_Pa|mean_fibre_stretch)$/ {
-        d = $2 - a[$1]; if (d < 0) d = -d; m = a[$1] < 0 ? -a[$1] : a[$1]
-        if (d > 1e-8 * m + 1e-12) { printf "FAIL: %s: warm %.17g, cold %.17g\n", $1, $2, a[$1]; bad = 1 } }
-      END { exit bad }' "$W/cold.sol" "$W/warm.sol"; then echo "  (network $s, G = $G Pa)"; status=1; fi
+    if ! "$BIN/fn-report" diff-fields "$W/cold.sol" "$W/warm.sol" --fields poisson,sigma_tot_11_Pa,sigma_col_11_Pa,mean_fibre_stretch \
+      --rtol 1e-8 --atol 1e-12 --output - 2>"$W/diff.txt"; then echo "FAIL: warm against cold (network $s, G = $G Pa): $(cat "$W/diff.txt")"; status=1; fi
     c=$("$BIN/fn-report" fields "$W/cold.sol" --fields iterations --output -) w=$("$BIN/fn-report" fields "$W/warm.sol" --fields iterations --output -)
     [ "$w" -lt "$c" ] || { echo "FAIL: network $s, G = $G Pa: warm start took $w iterations, cold $c"; status=1; }
     n=$((n + 1)) cold_it=$((cold_it + c)) warm_it=$((warm_it + w))

@@ -191,8 +191,8 @@ Made differences(std::vector<std::string> d, const Run& r) {
 // What a script reads from a file, through the file's own reader (so that no script knows a
 // format): a solution's fields or a configuration file's values, one a line, as the file writes
 // them; a table's columns, a row a line, tab-separated (every block's rows, in order).
-Made fields(const Run& r) {
-  if (!r.vm.count("fields")) throw InputError("fields: --fields NAME,... is required");
+// --fields NAME,...: the names, each one non-empty.
+std::vector<std::string> field_names(const Run& r) {
   std::vector<std::string> names;
   for (std::string rest = r.vm["fields"].as<std::string>(), name; !rest.empty();) {
     const size_t comma = rest.find(',');
@@ -201,6 +201,12 @@ Made fields(const Run& r) {
     if (name.empty()) throw InputError("--fields '" + message_text(r.vm["fields"].as<std::string>()) + "': an empty name");
     names.push_back(name);
   }
+  return names;
+}
+
+Made fields(const Run& r) {
+  if (!r.vm.count("fields")) throw InputError("fields: --fields NAME,... is required");
+  const std::vector<std::string> names = field_names(r);
   const std::string& path = r.in[0];
   const std::string kind = file_kind(path);
   std::string s;
@@ -229,6 +235,50 @@ Made fields(const Run& r) {
     }
   }
   return text(s);
+}
+
+// A file's "key value" fields by name, in order: a solution's or an outcome's (their reader), or
+// a file of such lines (key-numbers).
+std::vector<std::pair<std::string, std::string>> key_values(const std::string& path) {
+  const std::string kind = file_kind(path);
+  if (kind == "solution" || kind == "outcome") return read_solution(path, kind).fields;
+  if (kind != "?") throw InputError(path + ": a " + kind + " file: diff-fields compares solutions, outcomes and 'key value' files");
+  LineReader in(path);
+  std::vector<std::pair<std::string, std::string>> kv;
+  std::vector<std::string> t;
+  while (in.next(t)) {
+    if (t.size() != 2) in.fail("expected 'key value', found " + std::to_string(t.size()) + " tokens");
+    kv.emplace_back(t[0], t[1]);
+  }
+  return kv;
+}
+
+// Two files' numeric fields within |b - a| <= rtol |a| + atol: the --fields named (in both), or
+// every field of either (a field in one only is a difference); text fields equal as text.
+Made diff_fields(const Run& r) {
+  const auto a = key_values(r.in[0]), b = key_values(r.in[1]);
+  const double rtol = r.vm["rtol"].as<double>(), atol = r.vm["atol"].as<double>();
+  std::map<std::string, std::string> va(a.begin(), a.end()), vb(b.begin(), b.end());
+  std::vector<std::string> names;
+  if (r.vm.count("fields")) names = field_names(r);
+  else {
+    for (const auto& [k, v] : a) names.push_back(k);
+    for (const auto& [k, v] : b)
+      if (!va.count(k)) names.push_back(k);
+  }
+  std::vector<std::string> d;
+  for (const auto& k : names) {
+    if (!va.count(k) || !vb.count(k)) {
+      d.push_back(k + ": only in " + (va.count(k) ? r.in[0] : vb.count(k) ? r.in[1] : "neither"));
+      continue;
+    }
+    char *ea = nullptr, *eb = nullptr;
+    const double x = std::strtod(va[k].c_str(), &ea), y = std::strtod(vb[k].c_str(), &eb);
+    const bool numbers = *ea == '\0' && *eb == '\0' && !va[k].empty() && !vb[k].empty();
+    if (numbers ? !(std::abs(y - x) <= rtol * std::abs(x) + atol) : va[k] != vb[k])
+      d.push_back(k + ": " + va[k] + " in " + r.in[0] + ", " + vb[k] + " in " + r.in[1]);
+  }
+  return differences(d, r);
 }
 
 struct Command {
@@ -355,6 +405,9 @@ const std::vector<Command>& commands() {
          const std::string kind = file_kind(r.in[0]);  // (the committed file's: both must be one)
          return differences(diff_tables(read_tables(r.in[0], kind), read_tables(r.in[1], kind), r.vm["rtol"].as<double>()), r);
        }},
+      {"diff-fields", "A B",
+       "two files' fields (solutions, outcomes, 'key value' files: key-numbers), each number within --rtol x |A| + --atol, the --fields named or every one; the differences (text), exit 1 if any",
+       {}, diff_fields},
       {"diff-table", "COMMITTED MADE",
        "make verify: two Markdown tables, each number within a unit of its last digit, the --exact columns as text; the differences (text), exit 1 if any", {},
        [](const Run& r) {
@@ -404,13 +457,14 @@ int main(int argc, char** argv) {
       ("readings", po::value<std::string>()->default_value("data/readings.txt"), "the readings of the paper (the first: this project's)")
       ("reference", po::value<std::string>(), "accuracy: the setting the others are compared with")
       ("lambda1", real("lambda1", 1.1, Range(0, 10, true)), "path-vs-one-step: the strain path's last lambda_1")
-      ("rtol", real("rtol", 1e-6, Range(0, 1)), "diff-data: the relative tolerance")
+      ("rtol", real("rtol", 1e-6, Range(0, 1)), "diff-data, diff-fields: the relative tolerance")
+      ("atol", real("atol", 0, Range(0, 1e300)), "diff-fields: the absolute tolerance")
       ("draws", integer("draws", Resampling{}.draws, 0, 100000), "compare: resamples of the networks each verdict is judged on again (0: none)")
       ("form", po::value<std::string>()->default_value("full"), "compare: full (every note), brief (short cells) or headline (the count and the differences)")
       ("brief", po::value<std::string>(), "compare: the brief form as well, into this file")
       ("headline", po::value<std::string>(), "compare: the headline as well, into this file")
       ("exact", po::value<std::string>()->default_value(""), "diff-table: comma-separated columns compared as text")
-      ("fields", po::value<std::string>(), "fields: the comma-separated names to read")
+      ("fields", po::value<std::string>(), "fields, diff-fields: the comma-separated names to read")
       ("base", po::value<std::string>(), "model-config: a model file whose values start from")
       ("set", po::value<std::vector<std::string>>()->multitoken(), "model-config: KEY=VALUE ... on top (each a parameter in its range)")
       ("names", po::value<std::string>()->default_value("this study,the variant"), "variant: the two settings' names, comma-separated")
