@@ -94,6 +94,7 @@ include mk/stability.mk
 include mk/bench.mk
 include mk/cluster.mk
 include mk/variant.mk
+include mk/compression.mk
 include mk/test.mk
 include mk/readme.mk
 include mk/help.mk

@@ -27,7 +27,8 @@ help:
 	@$(call help_line,periodic,the paper's study on periodic RVEs: $(words $(sort $(PER_GROUP_SOLS) $(PER_SWEEP_SOLS))) solves)
 	@$(call help_line,accuracy,$(help.accuracy))
 	@$(call help_line,stability,stiff and extreme cases: $(words $(STAB_CASES)) solves$(comma) each converged or failed with why)
-	@$(call help_line,variant,a study with changed parameters into $(VARIANTS)/NAME (NAME= SET='KEY=VALUE ...' [TARGET=all]: doc/variants.md))
+	@$(call help_line,variant,a study with changed parameters into $(VARIANTS)/NAME (VARIANT=NAME SET='KEY=VALUE ...' [STUDY=all]: doc/variants.md))
+	@$(call help_line,compression-control,the study again with fibres that carry COMPRESSION of Eq. 1 in compression (a variant; doc/results.md))
 	@echo 'Checks:'
 	@$(call help_line,verify,make all again from the raw seeds into $(VERIFY_DIR)$(comma) compared with the committed data)
 	@$(call help_line,verify-bytes,the same$(comma) the figures compared byte for byte)
@@ -52,10 +53,11 @@ help:
 	@$(foreach v,$(HELP_VARIABLES),$(call help_var,$(v),$(help.var.$(v))))
 	@echo 'make prints a line per tool run and a closing line; V=1 prints every command instead.'
 
-HELP_VARIABLES := OUT FIG BUILD MODEL GROUPS_FILE GROUPS VARIANT SET STUDY VARIANTS SEEDS DENSITY PRESTRETCH SWEEP_G SWEEP_NU SWEEP_CHAIN BC RUN JOBS ARRAY_CHUNK BENCH_BASE V SOLVE_VERBOSE
+HELP_VARIABLES := OUT FIG BUILD MODEL GROUPS_FILE GROUPS VARIANT SET STUDY VARIANTS COMPRESSION SEEDS DENSITY PRESTRETCH SWEEP_G SWEEP_NU SWEEP_CHAIN BC RUN JOBS ARRAY_CHUNK BENCH_BASE V SOLVE_VERBOSE
 help.var.OUT = where the intermediate files go (kept for inspection)
 help.var.FIG = where the figures go
 help.var.BUILD = the build directory (the tools in BUILD/bin)
+help.var.COMPRESSION = make compression-control: the fraction of Eq. 1 the fibres carry in compression
 help.var.MODEL = the model's parameters (a config file; make variant writes one)
 help.var.GROUPS_FILE = the groups: each one's G and nu_m (a file like data/groups.txt)
 help.var.GROUPS = the groups run, a subset of GROUPS_FILE's (e.g. GROUPS=HiAg)

@@ -106,3 +106,52 @@ TEST(FibreLaw, LinearLimitAsBVanishes) {
 }
 
 }  // namespace
+
+// The compression control (doc/model.md 4): in compression c F, c u and c dF/dlambda, in tension
+// Eq. 1 itself; c = 1 is Eq. 1 bit for bit; the energy's derivative is the force on both sides and
+// across lambda = 1, and energy_difference across it is the difference of the energies.
+TEST(FibreLawCompression, ScalesTheCompressedSideOnly) {
+  for (double B : {0.0, 3.8, 30.0})
+    for (double c : {0.0, 0.1, 0.5}) {
+      const FibreLaw eq1{B}, law{B, c};
+      for (double lam : {0.2, 0.7, 0.999, 1.0, 1.001, 1.3, 2.5}) {
+        const double s = lam < 1 ? c : 1;
+        EXPECT_EQ(law.force(lam), s * eq1.force(lam)) << B << " " << c << " " << lam;
+        EXPECT_EQ(law.stiffness(lam), s * eq1.stiffness(lam));
+        EXPECT_EQ(law.energy(lam), s * eq1.energy(lam));
+      }
+    }
+  const FibreLaw paper{3.8}, one{3.8, 1.0};
+  for (double a : {0.5, 0.99, 0.999999})
+    for (double b : {0.9999995, 1.000001, 1.2}) EXPECT_EQ(one.energy_difference(a, b), paper.energy_difference(a, b));
+}
+
+TEST(FibreLawCompression, EnergyDerivativeIsForceOnBothSides) {
+  for (double B : {0.0, 3.8, 30.0})
+    for (double c : {0.0, 0.1, 0.5}) {
+      const FibreLaw law{B, c};
+      for (double lam = 0.3; lam <= 2.0; lam += 0.0137) {
+        const double h = 1e-5 / (1 + B * lam * lam);
+        if (std::abs(lam - 1) < 2 * h) continue;  // (the kink of the second derivative)
+        const double fd = (law.energy(lam + h) - law.energy(lam - h)) / (2 * h);
+        EXPECT_NEAR(fd, law.force(lam), 1e-8 * std::max(1.0, std::abs(law.force(lam))) + 1e-9) << B << " " << c << " " << lam;
+        const double h2 = 1e-6;
+        const double fk = (law.force(lam + h2) - law.force(lam - h2)) / (2 * h2);
+        EXPECT_NEAR(fk, law.stiffness(lam), 1e-7 * std::max(1.0, law.stiffness(lam))) << B << " " << c << " " << lam;
+      }
+    }
+}
+
+TEST(FibreLawCompression, EnergyDifferenceAcrossRestIsTheDifferenceOfEnergies) {
+  for (double c : {0.0, 0.1, 0.5}) {
+    const FibreLaw law{3.8, c};
+    for (double a : {0.9, 0.99, 0.9999})
+      for (double b : {1.0001, 1.01, 1.1}) {
+        const double exact = law.energy(b) - law.energy(a);
+        EXPECT_NEAR(law.energy_difference(a, b), exact, 1e-15 + 1e-12 * std::abs(exact)) << c << " " << a << " " << b;
+        EXPECT_NEAR(law.energy_difference(b, a), -exact, 1e-15 + 1e-12 * std::abs(exact));
+      }
+    // Short intervals on one side: the quadrature, c times Eq. 1's on the compressed side.
+    EXPECT_NEAR(law.energy_difference(0.9, 0.9 + 1e-7), c * FibreLaw{3.8}.energy_difference(0.9, 0.9 + 1e-7), 1e-25);
+  }
+}

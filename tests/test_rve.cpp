@@ -15,11 +15,13 @@ namespace {
 struct Case {
   double B, G, nu, l1;
   bool periodic = false;
+  double compression = 1;  // the fibres' compressive fraction (FibreLaw): 1, Eq. 1
 };
 
 // (gtest prints a parameter so, not as its bytes)
 void PrintTo(const Case& c, std::ostream* os) {
-  *os << "B " << c.B << ", G " << c.G << ", nu_m " << c.nu << ", lambda_1 " << c.l1 << (c.periodic ? ", periodic" : "");
+  *os << "B " << c.B << ", G " << c.G << ", nu_m " << c.nu << ", lambda_1 " << c.l1 << (c.periodic ? ", periodic" : "")
+      << (c.compression != 1 ? ", compression " + std::to_string(c.compression) : "");
 }
 
 class RveDerivatives : public ::testing::TestWithParam<Case> {};
@@ -37,7 +39,7 @@ TEST_P(RveDerivatives, GradientAndHessianMatchFiniteDifferences) {
   const Case c = GetParam();
   const Network net = c.periodic ? fixtures::periodic_network() : fixtures::rve_network();
   ASSERT_EQ(net.periodic, c.periodic);
-  const Rve rve(net, FibreLaw{c.B}, MatrixLaw(c.G, c.nu));
+  const Rve rve(net, FibreLaw{c.B, c.compression}, MatrixLaw(c.G, c.nu));
   // Perturb by a fraction of the shortest fibre, so that no fibre is inverted or overstretched.
   double lmin = 1;
   for (int f = 0; f < net.size(); ++f) lmin = std::min(lmin, net.rest_length(f));
@@ -67,7 +69,8 @@ TEST_P(RveDerivatives, GradientAndHessianMatchFiniteDifferences) {
 
 std::string case_name(const ::testing::TestParamInfo<Case>& info) {
   const char* names[] = {"NoAg", "WithMatrix", "LinearFibresBetaZero", "StiffNearlyIncompressible", "Compression",
-                         "PeriodicNoAg", "PeriodicWithMatrix", "PeriodicStiffNearlyIncompressible", "PeriodicCompression"};
+                         "PeriodicNoAg", "PeriodicWithMatrix", "PeriodicStiffNearlyIncompressible", "PeriodicCompression",
+                         "CompressionControl", "PeriodicNoAgCompressionControl"};
   return names[info.index];
 }
 
@@ -80,7 +83,9 @@ INSTANTIATE_TEST_SUITE_P(Laws, RveDerivatives,
                                            Case{3.8, 0.0, 0.1, 1.1, true},
                                            Case{3.8, 0.05, 0.1, 1.1, true},
                                            Case{30, 0.01, 0.49, 1.2, true},
-                                           Case{3.8, 0.01, 0.3, 0.9, true}),
+                                           Case{3.8, 0.01, 0.3, 0.9, true},
+                                           Case{3.8, 0.01, 0.3, 0.9, false, 0.2},  // fibres that carry a fifth in compression
+                                           Case{3.8, 0.0, 0.1, 1.1, true, 0.2}),
                          case_name);
 
 // The Hessian's convex part H+ (rve.hpp): H less each compressed fibre's transverse (geometric)
@@ -91,7 +96,7 @@ INSTANTIATE_TEST_SUITE_P(Laws, RveDerivatives,
 TEST_P(RveDerivatives, TheConvexPartIsTheHessianLessTheCompressedFibresGeometricStiffness) {
   const Case c = GetParam();
   const Network net = c.periodic ? fixtures::periodic_network() : fixtures::rve_network();
-  const Rve rve(net, FibreLaw{c.B}, MatrixLaw(c.G, c.nu));
+  const Rve rve(net, FibreLaw{c.B, c.compression}, MatrixLaw(c.G, c.nu));
   double lmin = 1;
   for (int f = 0; f < net.size(); ++f) lmin = std::min(lmin, net.rest_length(f));
   const Eigen::VectorXd q = perturbed_state(rve, c.l1, 11, 0.1 * lmin);

@@ -6,7 +6,7 @@
 
 namespace fibnet {
 
-FibreLaw::FibreLaw(double B_) : B(B_) {
+FibreLaw::FibreLaw(double B_, double compression_) : B(B_), compression(compression_) {
   // c_m = sum over n + k + 1 = m of a^(n-1) / (2 n!) C(n,k) 2^(n-k) / m.
   const double a = 0.5 * B;
   double an = 0.5;  // a^(n-1) / (2 n!)
@@ -20,19 +20,23 @@ FibreLaw::FibreLaw(double B_) : B(B_) {
   }
 }
 
-double FibreLaw::force(double lambda) const {
+double FibreLaw::eq1_force(double lambda) const {
   const double eps = 0.5 * (lambda - 1) * (lambda + 1);
   return B == 0 ? eps : std::expm1(B * eps) / B;
 }
 
-double FibreLaw::stiffness(double lambda) const {
-  return std::exp(0.5 * B * (lambda - 1) * (lambda + 1)) * lambda;
-}
-
-double FibreLaw::energy(double lambda) const {
+double FibreLaw::eq1_energy(double lambda) const {
   const double w = (lambda - 1) * (lambda + 1);
   return std::abs(0.5 * B * w) <= kSwitch ? energy_series(lambda) : energy_closed(lambda);
 }
+
+double FibreLaw::force(double lambda) const { return side(lambda) * eq1_force(lambda); }
+
+double FibreLaw::stiffness(double lambda) const {
+  return side(lambda) * (std::exp(0.5 * B * (lambda - 1) * (lambda + 1)) * lambda);
+}
+
+double FibreLaw::energy(double lambda) const { return side(lambda) * eq1_energy(lambda); }
 
 namespace {
 // 5-point Gauss-Legendre on [-1, 1]: exact for polynomials of degree 9.
@@ -41,11 +45,17 @@ constexpr double kGLw[5] = {0.2369268850561891, 0.4786286704993665, 0.5688888888
 }  // namespace
 
 double FibreLaw::energy_difference(double a, double b) const {
+  // Each side of lambda = 1 on its own where the law's second derivative jumps there (c < 1).
+  if (compression != 1 && (a < 1) != (b < 1)) return side(a) * eq1_difference(a, 1) + side(b) * eq1_difference(1, b);
+  return side(a) * eq1_difference(a, b);
+}
+
+double FibreLaw::eq1_difference(double a, double b) const {
   const double h = b - a, m = 0.5 * (a + b);
   // F is entire; on an interval of length h its Taylor terms fall like (h B lambda)^k / k!.
-  if (std::abs(h) * (1 + B * std::max(std::abs(a), std::abs(b))) > 0.05) return energy(b) - energy(a);
+  if (std::abs(h) * (1 + B * std::max(std::abs(a), std::abs(b))) > 0.05) return eq1_energy(b) - eq1_energy(a);
   double sum = 0;
-  for (int i = 0; i < 5; ++i) sum += kGLw[i] * force(m + 0.5 * h * kGLx[i]);
+  for (int i = 0; i < 5; ++i) sum += kGLw[i] * eq1_force(m + 0.5 * h * kGLx[i]);
   return 0.5 * h * sum;
 }
 

@@ -26,6 +26,8 @@ const std::vector<Parameter>& parameters() {
       {"side", "um", 0, {0, 1e6}, "the RVE's physical side s; 0: from the collagen volume fraction, s = sqrt(A L / phi)",
        "this project (doc/model.md 3; the paper: ~20 um, from the same relation)"},
       {"B", "-", 3.8, {0, 200}, "fibre nonlinearity B (Eq. 1)", "paper, Model Formulation: B = 3.8 (from ref. 55)"},
+      {"compression", "-", 1, {0, 1}, "fibres' compressive stiffness c, a fraction of Eq. 1's (1: the same law in compression; 0: fibres that buckle, no force)",
+       "paper: Eq. 1 in tension and compression; c < 1, this project's control (doc/model.md 4)"},
       {"lambda1", "-", 1.1, {0.1, 10, false, false, "at most a tenfold compression or extension; 1, no strain, is refused: Poisson's ratio 0/0", 1},
        "applied stretch lambda_1", "paper, Model Solution: 10% strain"},
       {"G", "Pa", 0, {0, 1e10}, "matrix shear modulus G (Eq. 3)", "paper: 0, 110, 720 Pa for NoAg, LoAg, HiAg (data/groups.txt)"},

@@ -202,7 +202,8 @@ double Rve::evaluate(const Eigen::VectorXd& q, double l1, Eigen::VectorXd* grad,
         if (c[r].dof >= 0) (*grad)[c[r].dof] += c[r].coeff * (r < 3 ? -F : F) * n[ax[r]];
     // Kb = (dF/dl) n n^T + (F / l)(I - n n^T); its convex part keeps the transverse (geometric)
     // term only in tension, F+ = max(F, 0): a compressed fibre's -|F| / l is what makes H
-    // indefinite, and dF/dl > 0 always (Eq. 1), so each fibre's block of H+ is PSD.
+    // indefinite, and dF/dl >= 0 always (Eq. 1, and its compressive fraction c >= 0), so each
+    // fibre's block of H+ is PSD.
     auto add = [&](double* M, double transverse) {
       Eigen::Matrix3d Kb = (fibre_.stiffness(lam) / l0_[f] - transverse / len) * n * n.transpose();
       Kb.diagonal().array() += transverse / len;

@@ -42,6 +42,7 @@ refused() {
 refused "^fn-report: --set no-such=1: unknown parameter 'no-such'" SET='no-such=1'
 refused "^fn-report: --set B=-1: B: must be in " SET='B=-1'
 refused "^fn-report: --set G=5: G is each group's" SET='G=5'
+refused "^fn-report: --set compression=2: compression: must be in \[0, 1\]" SET='compression=2'
 expect 2 "VARIANT=NAME is required" -- make "${args[@]}" variant SET='B=5'
 expect 2 "nothing varies" -- make "${args[@]}" variant VARIANT=same
 check "[ ! -e '$W/variants/bad/out' ] && [ ! -e '$W/variants/same' ]" "a refused variant made: $(ls "$W/variants")"

@@ -348,7 +348,7 @@ void add_options(Tool& tool) {
            "make -j (a solve per core), else OMP_THREAD_LIMIT if set, else the cores this process may run on (its affinity), each "
            "factorisation taking them only where it has more than " + shortest(kParallelFlops) + " flops and the other cores are free, else one").c_str())
       ("verbose,v", "print one line per Newton iteration on stderr");
-  add_parameters(tool.options, {"lambda1", "G", "nu-m", "B", "tol"});
+  add_parameters(tool.options, {"lambda1", "G", "nu-m", "B", "compression", "tol"});
   add_physical_options(tool.options, true);
   tool.enable_config();
 }
@@ -377,7 +377,7 @@ int main(int argc, char** argv) {
     if (!std::isnormal(side) || !std::isnormal(unit) || !std::isnormal(vm["G"].as<double>() / unit + 1))
       throw InputError("--fibre-radius, --concentration, --collagen-density, --side, --fibre-modulus: the RVE's side " + shortest(side) +
                        " m and the stress unit E_f A / s^2 = " + shortest(unit) + " Pa under- or overflow a double");
-    const Rve rve(net, FibreLaw{vm["B"].as<double>()}, MatrixLaw(vm["G"].as<double>() / unit, vm["nu-m"].as<double>()), axis);
+    const Rve rve(net, FibreLaw{vm["B"].as<double>(), vm["compression"].as<double>()}, MatrixLaw(vm["G"].as<double>() / unit, vm["nu-m"].as<double>()), axis);
     const auto start = starting_state(rve, vm, files.initial, axis);
     const NewtonResult r = solve(rve, l1, opt, start ? &*start : nullptr);
     if (opt.verbose)
