@@ -95,6 +95,7 @@ include mk/bench.mk
 include mk/cluster.mk
 include mk/variant.mk
 include mk/compression.mk
+include mk/readings-control.mk
 include mk/test.mk
 include mk/readme.mk
 include mk/help.mk

@@ -28,6 +28,7 @@ help:
 	@$(call help_line,accuracy,$(help.accuracy))
 	@$(call help_line,stability,stiff and extreme cases: $(words $(STAB_CASES)) solves$(comma) each converged or failed with why)
 	@$(call help_line,variant,a study with changed parameters into $(VARIANTS)/NAME (VARIANT=NAME SET='KEY=VALUE ...' [STUDY=all]: doc/variants.md))
+	@$(call help_line,readings-control,the study again under each reading of the paper (data/readings.txt): which verdicts depend on the reading)
 	@$(call help_line,compression-control,the study again with fibres that carry COMPRESSION of Eq. 1 in compression (a variant; doc/results.md))
 	@echo 'Checks:'
 	@$(call help_line,verify,make all again from the raw seeds into $(VERIFY_DIR)$(comma) compared with the committed data)

@@ -12,7 +12,7 @@
 # make execs it directly when its recipe has no shell syntax).
 # Goals that print their own progress, or nothing to count:
 PROGRESS_QUIET_GOALS := help clean clean-figures deps tools test test-slurm verify verify-bytes reference fuzz fuzz-merge \
-  readme figure-data print-% bench bench-% variant compression-control
+  readme figure-data print-% bench bench-% variant compression-control readings-control
 make_flags := $(if $(filter -%,$(firstword $(MAKEFLAGS))),,$(firstword $(MAKEFLAGS)))
 PROGRESS := $(if $(or $(V),$(if $(PROGRESS_SUB),,$(filter-out 0,$(MAKELEVEL))),$(findstring n,$(make_flags)),$(findstring s,$(make_flags)),$(findstring q,$(make_flags)),\
   $(filter $(PROGRESS_QUIET_GOALS),$(or $(MAKECMDGOALS),all)),$(PROGRESS_COUNT)),,on)
