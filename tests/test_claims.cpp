@@ -79,7 +79,7 @@ TEST(Claims, CalibrationTargetsAndInputsAreNotReproductions) {
   // The count keeps them apart from the reproductions.
   const std::string md = claims_markdown(ok);
   EXPECT_NE(md.find("1 input, 2 calibration targets and 1 row by construction agree without testing the model; 1 row compares what is "
-                    "not the model's (run time). Of the 14 reproductions"),
+                    "not the model's (run time). Of the 15 reproductions"),
             std::string::npos)
       << md;
 }
@@ -296,6 +296,28 @@ TEST(Claims, TrendsInNuMAtEveryG) {
     return c == "mean_lambda1" ? 1.1 : c == "mean_poisson" ? 1 + nu : 1.05 - 0.01 * nu;
   }));
   EXPECT_EQ(find(compare(paper, against), "Poisson's ratio, fibre stretch vs nu_m", 1).verdict, Verdict::fails);
+}
+
+// Fig. 4: fewer compressed fibres as the matrix grows. Holds where the groups' fractions fall with
+// G; by construction where the affine motion's fall too; fails where they do not fall.
+TEST(Claims, FewerCompressedFibresWithTheMatrix) {
+  const Values paper = parse_values("paper.txt", kPaper);
+  auto evidence = [](std::vector<double> network, std::vector<double> affine) {
+    return Evidence{std::nullopt,
+                    parse_tables("stats", stats_text({{"compression_fraction", "NoAg", network[0], 0.01}, {"compression_fraction", "LoAg", network[1], 0.01},
+                                                      {"compression_fraction", "HiAg", network[2], 0.01}, {"affine_compression_fraction", "NoAg", affine[0], 0.01},
+                                                      {"affine_compression_fraction", "LoAg", affine[1], 0.01},
+                                                      {"affine_compression_fraction", "HiAg", affine[2], 0.01}}),
+                                 "stats"),
+                    std::nullopt, std::nullopt, design()};
+  };
+  const std::string name = "compressed fibres vs G (groups)";
+  const auto claims = compare(paper, evidence({0.217, 0.030, 0.006}, {0.3, 0.05, 0.01}));
+  const Claim& implied = find(claims, name);
+  EXPECT_EQ(implied.verdict, Verdict::implied);
+  EXPECT_EQ(implied.ours, "fraction of fibres in compression 0.217, 0.030, 0.006");
+  EXPECT_EQ(find(compare(paper, evidence({0.217, 0.030, 0.006}, {0.05, 0.3, 0.01})), name).verdict, Verdict::holds);
+  EXPECT_EQ(find(compare(paper, evidence({0.217, 0.030, 0.040}, {0.3, 0.05, 0.01})), name).verdict, Verdict::fails);
 }
 
 TEST(Claims, StrongInverseCorrelation) {

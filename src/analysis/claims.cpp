@@ -232,6 +232,23 @@ void groups_stretch(const Context& x, Claim& c) {
   }
 }
 
+// Fig. 4's colours: fewer compressed (blue) fibres as the matrix grows. The fraction of each
+// network's fibres shorter than at rest (mean over the networks); by construction where the
+// affine motion at the measured lateral stretches compresses fewer fibres in the same order.
+// (Fig. 4's grey, "unstretched", is no stretch interval the paper gives: not judged.)
+void groups_compressed(const Context& x, Claim& c) {
+  std::vector<double> s, affine;
+  for (const auto& g : x.groups()) s.push_back(x.stat("compression_fraction", g)), affine.push_back(x.stat("affine_compression_fraction", g));
+  c.ours = "fraction of fibres in compression " + join(s, "%.3f");
+  c.verdict = verdict(monotone(s, -1));
+  c.note = "each network's fibres shorter than at rest, mean over the networks; Fig. 4's grey (unstretched) is no stretch interval the paper gives, and is not judged";
+  if (c.verdict == Verdict::holds && monotone(affine, -1)) {
+    c.verdict = Verdict::implied;
+    c.note += "; the affine motion at the measured stretches compresses " + join(affine, "%.3f") +
+              " of the fibres, in the same order: the order follows from the lateral stretches (the Poisson's ratio row)";
+  }
+}
+
 void nfm_negative(const Context& x, Claim& c) {
   const Grid g = x.sweep();
   const double Gmax = x.P.get("claim.nfm_negative.G_max_Pa"), lo = x.P.get("claim.nfm_negative.nu_min"), hi = x.P.get("claim.nfm_negative.nu_max");
@@ -575,6 +592,7 @@ std::vector<Rule> rules(const Context& x) {
   const std::vector<Rule> rest = {
       {"Poisson's ratio, volume change vs G (groups)", is("decrease as G grows"), groups_poisson},
       {"mean fibre stretch vs G (groups)", [](const Context& x) { return "increases; groups differ, p < " + x.value("fibre_stretch_p", "%g"); }, groups_stretch},
+      {"compressed fibres vs G (groups)", is("fewer as the matrix grows (Fig. 4's blue fibres)"), groups_compressed},
       {"sigma_11^nfm over (G, nu_m)", is("negative at low G and moderate nu_m; a zero contour crosses the map"), nfm_negative},
       {"sigma^col, sigma^tot vs G (sweep), per current volume", is("increase with G"), [](const Context& x, Claim& c) { stresses_rise(x, c, "sigma_"); }},
       {"sigma^col, sigma^tot vs G (sweep), per reference volume (alternative)", is("increase with G"), [](const Context& x, Claim& c) { stresses_rise(x, c, "sigmaV0_"); },
