@@ -19,7 +19,12 @@ define newline
 
 
 endef
-manifest_write = $(if $(DATA_READ),$(if $(filter-out $(2),$(3))$(filter-out $(3),$(2)),$(file >$(1),$(subst $(eval) ,$(newline),$(2)))))
+# Goals that make nothing of this study themselves write none: make variant's (and the controls')
+# variables are the variant's, whose sub-makes write their own OUT's, and this OUT's manifests
+# must keep this study's lists.
+NO_MANIFEST_GOALS := variant compression-control readings-control help print-% clean clean-figures
+write_manifests := $(if $(filter-out $(NO_MANIFEST_GOALS),$(or $(MAKECMDGOALS),all)),$(DATA_READ))
+manifest_write = $(if $(write_manifests),$(if $(filter-out $(2),$(3))$(filter-out $(3),$(2)),$(file >$(1),$(subst $(eval) ,$(newline),$(2)))))
 inputs = $(call manifest_write,$(OUT)/manifests/$(1),$(strip $(2)),$(strip $(file <$(OUT)/manifests/$(1))))$(OUT)/manifests/$(1)
 # The stem of a run of network S of the study with the given G and nu_m.
 run_stem = s$(1)_$(NET)_G$(2)_nu$(3)

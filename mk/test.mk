@@ -1,9 +1,18 @@
 # ---- tests, the reproducibility check, fuzzing (doc/testing.md) ----------------------------------
 .PHONY: test reference verify verify-bytes fuzz fuzz-merge
+# (its time, kept in $(OUT)/times/test as make help's other times are, is the README's)
 test: $(TOOLS) $(BUILD)/deps-test.stamp
+	@date +%s.%N >$(BUILD)/test.start
 	cmake --build $(BUILD) -j$(JOBS)
 	cd $(BUILD) && ctest --output-on-failure -j$(JOBS)
+	@mkdir -p $(OUT)/times && awk -v t0=$$(cat $(BUILD)/test.start) -v t=$$(date +%s.%N) -v n=$$(cd $(BUILD) && ctest -N | sed -n 's/^Total Tests: //p') -v d=$$(date +%F) \
+	  'BEGIN { print t - t0 " " n " " d }' >$(OUT)/times/test.tmp && mv $(OUT)/times/test.tmp $(OUT)/times/test
 	@echo "make test: unit and pipeline tests passed"
+# The README's line: how long the last make test took here.
+$(TAB)/test-time.md: $(OUT)/times/test
+	@mkdir -p $(@D)
+	awk '{ printf "make test: %.0f s for its %d tests (2 cores; the tools built; %s)\n", $$1, $$2, $$3 }' $< >$@.tmp && mv $@.tmp $@
+README_BLOCKS += test-time:$(OUT)/times/test
 
 # What the tests need beside the tools (pipeline/install-deps.sh test: VTK's Python reader).
 $(BUILD)/deps-test.stamp: pipeline/install-deps.sh $(BUILD)/deps.stamp

@@ -505,10 +505,13 @@ for rep in $(seq 1 "$R"); do
     for g in $GROUP_LIST; do
       for s in $SEEDS; do
         stem=s${s}_${NET}_G${g#*:}_nu$NU_M
-        $BIN/fn-solve --network "$OUT/rve/s${s}_$NET.net" $FLAGS --G "${g#*:}" --nu-m "$NU_M" --tol "$t" --output "$W/wp/r_${stem}_c$t.sol"
+        # (a solve refused, exit 1, at a tolerance too loose to resolve its answer is no run of
+        # the table, whose column 'runs' counts those that gave one; any other failure stops)
+        $BIN/fn-solve --network "$OUT/rve/s${s}_$NET.net" $FLAGS --G "${g#*:}" --nu-m "$NU_M" --tol "$t" --output "$W/wp/r_${stem}_c$t.sol" 2>/dev/null ||
+          [ $? -eq 1 ]
         [ "$g" = "$BARE" ] || [ "$t" = $REF ] ||
           $BIN/fn-solve --network "$OUT/rve/s${s}_$NET.net" $FLAGS --G "${g#*:}" --nu-m "$NU_M" --tol "$t" --initial "$W/wp/n_s${s}_${g%:*}.state" \
-            --output "$W/wp/r_${stem}_w$t.sol"
+            --output "$W/wp/r_${stem}_w$t.sol" 2>/dev/null || [ $? -eq 1 ]
       done
     done
   done
