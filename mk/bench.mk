@@ -1,6 +1,6 @@
 # ---- bench (make bench): the speed tables and figures of doc/performance.md ------------------------
 # BENCH_BASE=REV: that git revision's fn-solve is built and timed beside this one (before/after).
-.PHONY: bench bench-process bench-load bench-backends bench-reuse bench-noag bench-steps bench-threads bench-packages print-solve-flags print-net print-seeds print-prestretch print-groups print-group-labels print-nu-m
+.PHONY: bench bench-process bench-load bench-backends bench-reuse bench-noag bench-steps bench-threads bench-million bench-packages print-solve-flags print-net print-seeds print-prestretch print-groups print-group-labels print-nu-m
 BENCH_DENSITIES ?= 170 1700 17000
 BENCH_LOAD_DENSITY ?= 1000
 BENCH_BACKEND_DENSITIES ?= 20 120 400 800 1000 1700
@@ -8,6 +8,7 @@ BENCH_REUSE_DENSITIES ?= 1700 17000
 BENCH_NOAG_DENSITIES ?= 170 1700 17000
 BENCH_STEP_DENSITIES ?= 170 1700 17000
 BENCH_THREAD_DENSITIES ?= 1700 17000
+BENCH_MILLION_DENSITY ?= 170000
 STUDY_FIGURES += bench-scaling work-precision
 help.bench-process = section 1b: the whole-process time of the group solves (a minute)
 help.bench-load = section 6: the threads beside a busy core (a minute or two)
@@ -16,6 +17,7 @@ help.bench-reuse = section 3b: every step factorised against the kept factor (~1
 help.bench-noag = section 3c: NoAg by continuation and load steps against one step (~20 min)
 help.bench-steps = section 3d: every step strategy, clipped and periodic (an hour or more)
 help.bench-threads = section 6b: the thread rule at 1e4 and 1e5 fibres
+help.bench-million = section 7: one HiAg solve of a ~1e6-fibre RVE, its time and peak memory (~half an hour)
 help.bench-packages = the packages of a first make all, into a scratch Debian 12 root (~2 min; root)
 help.bench-scaling = time and memory per solve against the fibre count (make bench)
 help.work-precision = error against solve time, cold and warm (make bench)
@@ -46,6 +48,16 @@ bench-steps: $(TOOLS) $(PLUGIN) $(BENCH_STEP_NETS)
 bench-threads: $(TOOLS) $(PLUGIN) $(foreach d,$(BENCH_THREAD_DENSITIES),$(OUT)/rve/s1_d$(d)_p$(PRESTRETCH).net)
 	@mkdir -p $(OUT)/bench/solves
 	BENCH_THREAD_DENSITIES="$(BENCH_THREAD_DENSITIES)" pipeline/bench.sh $(OUT) threads | tee $(OUT)/bench/threads.txt
+# make bench-million: section 7 alone (one HiAg solve at BENCH_MILLION_DENSITY, ~1e6 fibres: its
+# network's generation and prestretch, and the solve's time and peak memory; not in make bench).
+bench-million: $(TOOLS) $(PLUGIN) $(OUT)/rve/s1_d$(BENCH_MILLION_DENSITY)_p$(PRESTRETCH).net
+	@mkdir -p $(OUT)/bench/solves
+	BENCH_MILLION_DENSITY=$(BENCH_MILLION_DENSITY) pipeline/bench.sh $(OUT) million >$(OUT)/bench/million.txt.tmp && mv $(OUT)/bench/million.txt.tmp $(OUT)/bench/million.txt
+	cat $(OUT)/bench/million.txt
+$(TAB)/bench-million.md: $(OUT)/bench/million.txt $(BIN)/fn-report
+	@mkdir -p $(@D)
+	$(fn-report) text $< --output $@
+README_BLOCKS += bench-million:$(OUT)/bench/million.txt
 # make bench-reuse: section 3b alone (every step factorised against the kept factor, at
 # BENCH_REUSE_DENSITIES; at 1e5 fibres NoAg's pair takes ~15 minutes).
 bench-reuse: $(TOOLS) $(PLUGIN) $(foreach d,$(BENCH_REUSE_DENSITIES),$(OUT)/rve/s1_d$(d)_p$(PRESTRETCH).net)

@@ -119,6 +119,28 @@ threads_under_load() {
   done
   echo
 }
+# ---- 7. a million fibres (make bench-million only) -----------------------------------------------
+# One HiAg solve of network 1 at BENCH_MILLION_DENSITY (~1e6 fibres), the network made by make
+# before (its generation and prestretch are not timed here): the solve's time, iterations,
+# factorisations, the factor's size, and the process's peak memory (/usr/bin/time).
+million() {
+  local d=${BENCH_MILLION_DENSITY:-170000}
+  local rve=$OUT/rve/s1_d${d}_p$PRESTRETCH.net sol=$W/solves/million_d${d}.sol
+  echo "## 7. a million fibres (network 1, ${STIFFEST%:*}, density $d; one solve, limit $LIMIT s)"
+  echo "density fibres    dofs group   time_s  iters  factorisations  factorise_s  nnz(L)        status      peak_MiB"
+  local mem
+  /usr/bin/time -f "%M" -o "$sol.mem" timeout "$LIMIT" $BIN/fn-solve --network "$rve" $FLAGS --G "${STIFFEST#*:}" --nu-m "$NU_M" \
+    --output "$sol" --outcome "$sol.out" >/dev/null 2>&1 || true
+  mem=$(tail -n 1 "$sol.mem")
+  if [ -f "$sol" ]; then
+    printf "%7s %7s %7s %-5s %8.1f %6s  %14s  %11.1f  %-12.6g  %-10s  %8.0f\n" "$d" "$(field fibres "$sol")" "$(field dofs "$sol")" "${STIFFEST%:*}" \
+      "$(field time_solve_s "$sol")" "$(field iterations "$sol")" "$(field factorisations "$sol")" "$(field time_factorisation_s "$sol")" \
+      "$(field factor_nonzeros "$sol")" "$(field status "$sol")" "$((mem / 1024))"
+  else
+    printf "%7s %7s %7s %-5s  not solved: %s (peak %s MiB)\n" "$d" - - "${STIFFEST%:*}" "$( [ -f "$sol.out" ] && field status "$sol.out" || echo "timeout or killed at $LIMIT s")" "$((mem / 1024))"
+  fi
+  echo
+}
 # ---- 6b. the thread rule --------------------------------------------------------------------------
 # --threads 1, 2 and auto (at most the cores, each factorisation taking them only where it is
 # large and the other cores are free: src/solver/factorisation.hpp) on the HiAg solve of network 1
@@ -361,6 +383,7 @@ if [ "${2:-}" = load ]; then threads_under_load; exit 0; fi  # make bench-load: 
 if [ "${2:-}" = backends ]; then backends; exit 0; fi  # make bench-backends: this section alone
 if [ "${2:-}" = steps ]; then header; steps; exit 0; fi  # make bench-steps: this section alone
 if [ "${2:-}" = threads ]; then header; threads_rule; exit 0; fi  # make bench-threads: this section alone
+if [ "${2:-}" = million ]; then header; million; exit 0; fi  # make bench-million: this section alone (not in make bench)
 exec > >(tee "$W/bench.txt.tmp")
 header
 

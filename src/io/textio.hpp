@@ -99,10 +99,11 @@ struct Header {
 // read to its end records its SHA-256 (sha256_as_read), the record of the input being the
 // bytes that were parsed, whatever the file is or becomes (a pipe, a file replaced later).
 struct ReadLimits {
-  // A --list of 1e5 paths on one line is ~6 MB; 256 MiB is 40 times the largest network of
-  // the studies (1e5 fibres, ~6 MB), and one that large would need far more memory to solve.
+  // A --list of 1e5 paths on one line is ~6 MB; 4 GiB holds the raw network of a 1e6-fibre
+  // RVE (make bench-million: ~1.1 GB before the prestretch clips it to the cube), the largest
+  // the project solves.
   size_t line = size_t(16) << 20;
-  size_t bytes = size_t(256) << 20;
+  size_t bytes = size_t(4) << 30;
 };
 class LineReader {
  public:

@@ -20,7 +20,8 @@ while IFS= read -r line; do
   case "$line" in '$ '*) c=${line#\$ }; script+="printf '%s\\n' $(printf '%q' "$line"); $c"$'\n' ;; esac
 done <"$W/readme.md"
 [ -n "$script" ] || { echo "FAIL: the README's example has no commands"; exit 1; }
-{ echo '```'; (cd "$W/root" && env -i HOME="$W/root" PATH=/usr/bin:/bin bash -e -c "$script") 2>&1; echo '```'; } >"$W/made.md" ||
+# (the block's commands' exit status is the check's, not the closing fence's)
+( echo '```'; (cd "$W/root" && env -i HOME="$W/root" PATH=/usr/bin:/bin bash -e -c "$script") 2>&1; rc=$?; echo '```'; exit $rc ) >"$W/made.md" ||
   { echo "FAIL: the README's example did not run as pasted:"; tail -n 5 "$W/made.md"; exit 1; }
 if ! diff "$W/readme.md" "$W/made.md" >"$W/diff.txt"; then
   echo "FAIL: the README's example, run as pasted, prints otherwise (make readme):"; head -n 20 "$W/diff.txt"; exit 1

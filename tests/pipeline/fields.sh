@@ -46,7 +46,7 @@ lat=$(awk -v a="$l2" -v b="$l3" 'BEGIN { printf "%.4g", a < b ? a : b }')
 check "[ \"\$(fields collapse.tsv case,lat_G100,lat_G10,exponent,refused | tr '\t' ' ')\" = 'c1_B30 $lat - 1.000 G10:unresolved' ]" \
   "the collapse row: $(fields collapse.tsv case,lat_G100,lat_G10,exponent,refused 2>&1 | tr '\t' ' ') (lateral $lat)"
 expect 0 "" -- "$BIN/fn-report" collapse --output none.tsv
-check "[ -z \"\$(fields none.tsv case)\" ]" "no runs: rows $(fields none.tsv case 2>&1)"
+check "out=\$(fields none.tsv case) && [ -z \"\$out\" ]" "no runs: rows $(fields none.tsv case 2>&1)"
 
 # fn-report diff-fields: each number within rtol |A| + atol, a field in one file only a difference.
 expect 0 "" -- "$BIN/fn-report" diff-fields a_G110.sol a_G110.sol --rtol 0 --output -

@@ -37,7 +37,12 @@ same stiffer softer 2
 same radius as-read 1
 same denser softer 2
 # Not vacuous: a G* other than the as-read one is another solution.
-if "$BIN/fn-report" diff-fields "$W/as-read.sol" "$W/softer.sol" --fields poisson --rtol 0 --atol 1e-3 --output - 2>/dev/null; then
-  echo "FAIL: G / 2 gives the as-read Poisson's ratio: the comparison above proves nothing"; status=1; fi
+rc=0
+"$BIN/fn-report" diff-fields "$W/as-read.sol" "$W/softer.sol" --fields poisson --rtol 0 --atol 1e-3 --output - 2>/dev/null || rc=$?
+case $rc in
+  1) ;;  # (they differ: the comparison above can fail)
+  0) echo "FAIL: G / 2 gives the as-read Poisson's ratio: the comparison above proves nothing"; status=1 ;;
+  *) echo "FAIL: fn-report diff-fields could not compare as-read.sol and softer.sol"; status=1 ;;
+esac
 [ $status -eq 0 ] && echo "groups: E_f x 2 = G / 2 = concentration x 2 (stresses x 2), radius x 2 = as read, on network $s (LoAg)"
 exit $status

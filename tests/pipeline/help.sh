@@ -21,7 +21,7 @@ for t in fn-generate fn-prestretch fn-solve fn-summarize fn-stats fn-report; do
     [ -n "$line" ] || continue
     ran=$((ran + 1))
     read -ra argv <<<"$line"
-    check "[ '${argv[0]}' = '$t' ] && '${argv[0]}' ${argv[*]:1} >ex.out 2>ex.err" "$t's example '$line' failed: $(head -c 300 ex.err 2>/dev/null)"
+    if [ "${argv[0]}" = "$t" ] && "${argv[@]}" >ex.out 2>ex.err; then pass; else fail "$t's example '$line' failed: $(head -c 300 ex.err 2>/dev/null)"; fi
   done <<<"$examples"
   # Every option the usage line names is one the tool has.
   usage=$(head -n 1 <<<"$help")

@@ -124,7 +124,7 @@ code=$?
 check "[ $code -eq 2 ] && grep -q 'endless.net:1: a line longer than 16777216 bytes' err.txt" "an endless line: exit $code, $(head -c 200 err.txt)"
 # A count no file can hold is refused, not allocated.
 printf '# fibnet network 1\n# nodes = 999999999999\n0 0 0 0 0\n' >huge.net
-expect 2 "huge.net:2: '# nodes = 999999999999': more lines than a file of at most 268435456 bytes holds" -- "$BIN/fn-solve" --network huge.net --output x.sol
+expect 2 "huge.net:2: '# nodes = 999999999999': more lines than a file of at most 4294967296 bytes holds" -- "$BIN/fn-solve" --network huge.net --output x.sol
 
 # ---- 8. the smaller items ----
 # A grid cell of one run: its SD and CI are undefined, not 0.

@@ -34,7 +34,9 @@ check "grep -q '^build/bin/fn-stats --input $W/out/tables/groups.tsv ' out.txt &
 # intervals and tests one network lacks as '-'; the zoom panels on the full range, said so).
 env -u MAKEFLAGS -u MFLAGS -u MAKELEVEL make -s -C "$ROOT" OUT="$W/one" FIG="$W/one/fig" SEEDS=1 SWEEP_G="110 720" SWEEP_NU="0.1 0.3" groups figures >one.txt 2>&1
 code=$? missing=
-for f in $(make -s -C "$ROOT" -f Makefile -f <(printf 'print-figures:\n\t@echo $(FIGURES)\n') print-figures); do [ -s "$W/one/fig/$f.png" ] || missing="$missing $f"; done
+figs=$(make -s -C "$ROOT" -f Makefile -f <(printf 'print-figures:\n\t@echo $(FIGURES)\n') print-figures)
+[ -n "$figs" ] || missing=" (no FIGURES)"
+for f in $figs; do [ -s "$W/one/fig/$f.png" ] || missing="$missing $f"; done
 check "[ $code -eq 0 ] && [ -z '$missing' ]" "one network, G from 110 Pa: exit $code, no figure$missing, $(grep -v 'No valid data' one.txt | tail -c 300)"
 
 echo "progress: $passes passed, $fails failed"
