@@ -90,7 +90,7 @@ fibnet_layer(model LINK fibnet_core Eigen3::Eigen ${FIBNET_GSL} SOURCES
 target_include_directories(fibnet_model SYSTEM PUBLIC ${GSL_INCLUDE_DIRS})
 # (Boost.Graph is header-only; it comes with Boost's headers)
 fibnet_layer(geometry LINK fibnet_model ${FIBNET_QHULL} Boost::headers SOURCES
-  src/geometry/seeds.cpp src/geometry/voronoi.cpp src/geometry/clip.cpp)
+  src/geometry/seeds.cpp src/geometry/voronoi.cpp src/geometry/clip.cpp src/geometry/cell.cpp)
 # (newton.cpp alone is the longest unit: the solver's sources compile side by side)
 fibnet_layer(solver BATCH 1 LINK fibnet_model ${CMAKE_DL_LIBS} SOURCES src/solver/factorisation.cpp src/solver/krylov.cpp
   src/solver/cores.cpp src/solver/preconditioner.cpp src/solver/trust_region.cpp src/solver/newton.cpp)

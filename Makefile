@@ -76,7 +76,11 @@ $(foreach v,DENSITY PRESTRETCH,$(call check_number,$(v)))
 $(if $(and $(filter all tables readme,$(or $(MAKECMDGOALS),all)),$(filter 1,$(words $(SEEDS)))),$(call refuse,SEEDS,one network: the tables of make all (between-network intervals$(comma) tests$(comma) the claims' verdicts) need two or more (make groups figures SEEDS=$(SEEDS) runs one)))
 endif
 endif
-NET := d$(DENSITY)_p$(PRESTRETCH)
+# The networks' tessellation: voronoi (the paper's) or delaunay (make connectivity-control), the
+# latter named by the field _Cdelaunay of every run.
+TESSELLATION ?= voronoi
+$(call check_choice,TESSELLATION,voronoi delaunay)
+NET := d$(DENSITY)_p$(PRESTRETCH)$(if $(filter delaunay,$(TESSELLATION)),_Cdelaunay)
 FIRST := $(firstword $(SEEDS))
 
 include mk/build.mk
@@ -95,6 +99,7 @@ include mk/bench.mk
 include mk/cluster.mk
 include mk/variant.mk
 include mk/compression.mk
+include mk/connectivity.mk
 include mk/readings-control.mk
 include mk/test.mk
 include mk/readme.mk

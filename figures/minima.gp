@@ -1,6 +1,7 @@
 # make minima: each NoAg network's certified minima from its several starts (Poisson's ratio and
 # sigma_11^tot), beside the group's mean and 95% CI over the networks (the tables' one-step runs).
-# Inputs: runs = out/tables/minima.tsv (fn-summarize); stats = groups-stats.txt (block describe).
+# Inputs: runs = out/tables/minima[-periodic].tsv (fn-summarize); stats = [periodic-]groups-stats.txt
+# (block describe); boundary = its name, for the title.
 load 'figures/common.gp'
 eval span(runs, "seed")
 set xrange [LO - 0.5:HI + 0.5]
@@ -10,7 +11,7 @@ array vars[2] = ["poisson", "sigma_tot_11_Pa"]
 array labels[2] = ["RVE Poisson's ratio", "{/Symbol s}_{11}^{tot} [Pa]"]
 do for [t = 1:2] {
   eval terminal(t, 1400, 550, 12)
-  set multiplot layout 1,2 title (g0.": the minima each network reaches from several starts, against the spread between networks") font ",13"
+  set multiplot layout 1,2 title (g0." (".boundary."): the minima each network reaches from several starts, against the spread between networks") font ",13"
   do for [k = 1:2] {
     eval describe(stats, vars[k], g0, "mean"); m = VALUE
     eval describe(stats, vars[k], g0, "ci95_half"); h = VALUE

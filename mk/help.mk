@@ -22,6 +22,7 @@ help:
 	@$(call help_line,sensitivity,$(help.sensitivity))
 	@$(call help_line,strain-path,$(help.strain-path))
 	@$(call help_line,minima,$(help.minima))
+	@$(call help_line,minima BC=periodic,$(help.minima-periodic))
 	@$(call help_line,rve-size,$(help.rve-size))
 	@$(call help_line,rve-size BC=periodic,$(help.rve-size-periodic))
 	@$(call help_line,periodic,the paper's study on periodic RVEs: $(words $(sort $(PER_GROUP_SOLS) $(PER_SWEEP_SOLS))) solves)
@@ -30,6 +31,7 @@ help:
 	@$(call help_line,variant,a study with changed parameters into $(VARIANTS)/NAME (VARIANT=NAME SET='KEY=VALUE ...' [STUDY=all]: doc/variants.md))
 	@$(call help_line,readings-control,the study again under each reading of the paper (data/readings.txt): which verdicts depend on the reading)
 	@$(call help_line,compression-control,the study again with fibres that carry COMPRESSION of Eq. 1 in compression (a variant; doc/results.md))
+	@$(call help_line,connectivity-control,the study again on the Delaunay networks of the same seeds (higher connectivity; doc/results.md))
 	@echo 'Checks:'
 	@$(call help_line,verify,make all again from the raw seeds into $(VERIFY_DIR)$(comma) compared with the committed data)
 	@$(call help_line,verify-bytes,the same$(comma) the figures compared byte for byte)
@@ -54,11 +56,12 @@ help:
 	@$(foreach v,$(HELP_VARIABLES),$(call help_var,$(v),$(help.var.$(v))))
 	@echo 'make prints a line per tool run and a closing line; V=1 prints every command instead.'
 
-HELP_VARIABLES := OUT FIG BUILD MODEL GROUPS_FILE GROUPS VARIANT SET STUDY VARIANTS COMPRESSION SEEDS DENSITY PRESTRETCH SWEEP_G SWEEP_NU SWEEP_CHAIN BC RUN JOBS ARRAY_CHUNK BENCH_BASE V SOLVE_VERBOSE
+HELP_VARIABLES := OUT FIG BUILD MODEL GROUPS_FILE GROUPS VARIANT SET STUDY VARIANTS COMPRESSION TESSELLATION SEEDS DENSITY PRESTRETCH SWEEP_G SWEEP_NU SWEEP_CHAIN BC RUN JOBS ARRAY_CHUNK BENCH_BASE V SOLVE_VERBOSE
 help.var.OUT = where the intermediate files go (kept for inspection)
 help.var.FIG = where the figures go
 help.var.BUILD = the build directory (the tools in BUILD/bin)
 help.var.COMPRESSION = make compression-control: the fraction of Eq. 1 the fibres carry in compression
+help.var.TESSELLATION = the networks: voronoi (the paper's) or delaunay (make connectivity-control's)
 help.var.MODEL = the model's parameters (a config file; make variant writes one)
 help.var.GROUPS_FILE = the groups: each one's G and nu_m (a file like data/groups.txt)
 help.var.GROUPS = the groups run, a subset of GROUPS_FILE's (e.g. GROUPS=HiAg)
@@ -72,7 +75,7 @@ help.var.PRESTRETCH = the prestretch that aligns the network (data/calibration.t
 help.var.SWEEP_G = the sweep's matrix shear moduli, Pa (data/sweep.txt)
 help.var.SWEEP_NU = the sweep's matrix Poisson's ratios (data/sweep.txt)
 help.var.SWEEP_CHAIN = 1: the sweep's solves chained along nu_m (fewer iterations)
-help.var.BC = make rve-size's boundary: affine or periodic
+help.var.BC = make rve-size's and make minima's boundary: affine or periodic
 help.var.RUN = a prefix for every solve (e.g. srun -N1 -n1 -c1)
 help.var.JOBS = the build's parallel jobs
 help.var.ARRAY_CHUNK = make array: solves per Slurm task

@@ -5,8 +5,9 @@
 field = $(patsubst $(1)%,%,$(filter $(1)%,$(subst _, ,$(2))))
 # The stem with field f's value replaced: $(call with_field,G,1,s1_d100_p2.5_G110_nu0.1) = s1_d100_p2.5_G1_nu0.1.
 with_field = $(subst $(eval) ,_,$(patsubst $(1)$(call field,$(1),$(3)),$(1)$(2),$(subst _, ,$(3))))
-# The RVE network a run's stem names (bcper: its periodic equivalent, doc/model.md 2).
-rve_of = $(OUT)/rve/$(subst $(eval) ,_,$(filter s% d% p% bc%,$(subst _, ,$(1)))).net
+# The RVE network a run's stem names (bcper: its periodic equivalent, doc/model.md 2; T and N: the
+# same cell translated and renumbered, make minima; C: the tessellation, Cdelaunay).
+rve_of = $(OUT)/rve/$(subst $(eval) ,_,$(filter s% d% p% bc% T% N% C%,$(subst _, ,$(1)))).net
 # $(call inputs,NAME,FILES): a manifest, $(OUT)/manifests/NAME, holding the list FILES and
 # rewritten (when the makefile is read) only when that list changes. A table or figure made
 # from a set of runs depends on its manifest, so that it is remade, and its missing runs made,
@@ -22,7 +23,7 @@ endef
 # Goals that make nothing of this study themselves write none: make variant's (and the controls')
 # variables are the variant's, whose sub-makes write their own OUT's, and this OUT's manifests
 # must keep this study's lists.
-NO_MANIFEST_GOALS := variant compression-control readings-control help print-% clean clean-figures
+NO_MANIFEST_GOALS := variant compression-control readings-control connectivity-control help print-% clean clean-figures
 write_manifests := $(if $(filter-out $(NO_MANIFEST_GOALS),$(or $(MAKECMDGOALS),all)),$(DATA_READ))
 manifest_write = $(if $(write_manifests),$(if $(filter-out $(2),$(3))$(filter-out $(3),$(2)),$(file >$(1),$(subst $(eval) ,$(newline),$(2)))))
 inputs = $(call manifest_write,$(OUT)/manifests/$(1),$(strip $(2)),$(strip $(file <$(OUT)/manifests/$(1))))$(OUT)/manifests/$(1)
@@ -47,19 +48,20 @@ solve = $(call step,fn-solve)$(RUN) $(BIN)/fn-solve $(solve_args)
 $(foreach t,fn-generate fn-prestretch fn-summarize fn-stats fn-report,$(eval $(t) = $$(call step,$(t))$$(BIN)/$(t)))
 
 # ---- networks: seed -> points -> raw Voronoi network -> RVE -------------------------------------
-# A raw network is named by its seed and density (sS_dD); its periodic equivalent (doc/model.md 2)
+# A raw network is named by its seed and density (sS_dD, and its tessellation if not Voronoi's:
+# sS_dD_Cdelaunay); its periodic equivalent (doc/model.md 2)
 # by the RVE's whole stem (sS_dD_pP_bcper), since the periodic box (1/P, 1, 1) that is
 # tessellated, at the same seed density, depends on P; fn-prestretch stretches it by P.
 periodic_stem = $(filter per,$(call field,bc,$(1)))
-raw_of = $(OUT)/raw/$(if $(call periodic_stem,$(1)),$(1),$(word 1,$(subst _p, ,$(1)))).net
+raw_of = $(OUT)/raw/$(subst $(eval) ,_,$(filter s% d% $(if $(call periodic_stem,$(1)),p% bc%) C%,$(subst _, ,$(1)))).net
 $(OUT)/points/%.pts $(OUT)/raw/%.net &: $(BIN)/fn-generate
 	@mkdir -p $(OUT)/points $(OUT)/raw
-	$(fn-generate) --seed $(call field,s,$*) --density $(call field,d,$*) $(if $(call periodic_stem,$*),--periodic $(call field,p,$*)) \
+	$(fn-generate) --seed $(call field,s,$*) --density $(call field,d,$*) $(if $(call periodic_stem,$*),--periodic $(call field,p,$*)) $(call override_if,C,tessellation) \
 	  --points $(OUT)/points/$*.pts --output $(OUT)/raw/$*.net
 
 $(OUT)/rve/%.net: $$(call raw_of,$$*) $(BIN)/fn-prestretch $(MODEL)
 	@mkdir -p $(@D)
-	$(fn-prestretch) --input $< --stretch $(call field,p,$*) --config $(MODEL) --output $@
+	$(fn-prestretch) --input $< --stretch $(call field,p,$*) --config $(MODEL) $(call override_if,T,translate-seed) $(call override_if,N,renumber-seed) --output $@
 
 # ---- solves: out/sol without, out/fib with per-fibre output -----------------------------------
 # A solve's recipe is the solve alone (its directory made once, order-only): at ~20 ms a solve,

@@ -96,7 +96,7 @@ inline void report(const std::string& name, const std::string& text) {
     quietly([&] { path_markdown(b, {{0, "NoAg"}}); });
     quietly([&] { stability_markdown(b); });
     quietly([&] { accuracy_table(b, "1"); });
-    quietly([&] { minima_markdown(b, t); });
+    quietly([&] { minima_markdown(b, t, b); });
     quietly([&] { path_increments(b); });
     quietly([&] { increments_markdown(b, {{0, "NoAg"}}); });
     const Values p = parse_values("paper", "noag_poisson = 3\nnfm_share_loag_pct = 3.8\nnfm_share_hiag_pct = 18.6\nsensitivity.share_points = 1\n"

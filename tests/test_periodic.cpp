@@ -13,6 +13,7 @@
 #include <cstdio>
 #include <Eigen/Eigenvalues>
 
+#include "cell.hpp"
 #include "clip.hpp"
 #include "error.hpp"
 #include "fixtures.hpp"
@@ -241,31 +242,15 @@ TEST(PeriodicRve, AnAffineLatticeMatchesItsClippedCopy) {
     }
 }
 
-// The cell translated by t (each node wrapped back into the box, its fibres' shifts adjusted so
-// that every fibre vector is unchanged) and its nodes renumbered, so that another node is the
-// pinned one: the same material, the same answer.
-Network translated(const Network& net, const Eigen::Vector3d& t, int rotate) {
-  Network out = net;
-  const int n = net.nodes();
-  std::vector<Shift> wrap(n);
-  for (int i = 0; i < n; ++i) {
-    const Eigen::Vector3d y = net.X[i] + t;
-    for (int k = 0; k < 3; ++k) wrap[i][k] = static_cast<int>(std::floor(y[k] + 0.5));
-    out.X[(i + rotate) % n] = y - wrap[i].cast<double>();
-  }
-  for (int f = 0; f < net.size(); ++f) {
-    const auto [a, b] = net.fibres[f];
-    out.fibres[f] = {(a + rotate) % n, (b + rotate) % n};
-    out.shift[f] = net.shift[f] + wrap[b] - wrap[a];
-  }
-  return out;
-}
-
+// The cell translated (its nodes wrapped back into the box, its fibres' shifts adjusted so that
+// every fibre vector is unchanged) and renumbered, so that another node is the pinned one
+// (geometry/cell.hpp): the same material; where its minimum is unique (G > 0), the same answer.
 TEST(PeriodicRve, ATranslatedRenumberedCellGivesTheSameAnswer) {
   const Network net = fixtures::periodic_network(3, 60, 2.0);
-  const Network moved = translated(net, Eigen::Vector3d(0.31, -0.12, 0.47), 17);
+  const Network shifted = translate_cell(net, Eigen::Vector3d(0.31, -0.12, 0.47)), moved = renumber(shifted, 17);
   ASSERT_NO_THROW(validate_rve(moved));
-  for (int f = 0; f < net.size(); ++f) ASSERT_NEAR(moved.rest_length(f), net.rest_length(f), 1e-14);
+  for (int f = 0; f < net.size(); ++f) ASSERT_NEAR(shifted.rest_length(f), net.rest_length(f), 1e-14);
+  ASSERT_NE(moved.X[0], net.X[0]);  // another node pinned
   const Rve a(net, FibreLaw{3.8}, MatrixLaw(1.8, 0.1)), b(moved, FibreLaw{3.8}, MatrixLaw(1.8, 0.1));
   const NewtonResult ra = solve(a, 1.1, tight()), rb = solve(b, 1.1, tight());
   ASSERT_TRUE(ra.converged() && rb.converged()) << ra.reason << rb.reason;

@@ -14,6 +14,7 @@
 #include "error.hpp"
 #include "calibration.hpp"
 #include "markdown.hpp"
+#include "minima.hpp"
 #include "paper_tables.hpp"
 #include "performance.hpp"
 #include "rve_size.hpp"
@@ -184,6 +185,41 @@ TEST(Report, CollapseKeepsTheRefusedSolvesAsRefused) {
   EXPECT_EQ(t.at(2, "case"), "s2_B30_L2");  // (in order of case)
   EXPECT_EQ(t.at(2, "refused"), "G100:unresolved,G10:unresolved,G1:unresolved");
   EXPECT_THROW(collapse_table(parse_table("runs", runs), parse_table("refused", "# fibnet summary 2\nrun\tG_Pa\tstatus\n# end\n")), InputError);
+}
+
+// make minima: the starts' kinds from their runs' names (the cells' T and N included), minima the
+// same within 1e-9 of energy, the starts that found none counted per kind with their status, and
+// a refused one-step start (the tables' run) an error.
+TEST(Report, MinimaCountsEveryStartAndTheOnesThatFoundNone) {
+  const std::string head = "# fibnet summary 2\nrun\tseed\tstable\tenergy\tpoisson\tsigma_tot_11_Pa\tmean_fibre_stretch\n";
+  const std::string rows = "s1_d1_G0_nu0.1\t1\t1\t2\t3.0\t300\t1.02\n"
+                           "s1_d1_T1_G0_nu0.1\t1\t1\t2.0000000001\t3.0\t300\t1.02\n"     // the one-step minimum
+                           "s1_d1_N1_G0_nu0.1\t1\t1\t1.9\t3.2\t310\t1.03\n"             // a lower one
+                           "s1_d1_T1_N1_G0_nu0.1\t1\t1\t2.1\t2.9\t290\t1.01\n"          // a higher one
+                           "s1_d1_G0_nu0.1_a0.5_r1\t1\t1\t2\t3.0\t300\t1.02\n"
+                           "s2_d1_G0_nu0.1\t2\t1\t3\t3.5\t320\t1.04\n";
+  const Tables gs = parse_tables("gs", fixtures::stats_text({{"poisson", "NoAg", 3.2, 0.3}, {"sigma_tot_11_Pa", "NoAg", 310, 12},
+                                                              {"mean_fibre_stretch", "NoAg", 1.03, 0.01}}), "stats");
+  const Table refused = parse_table("refused", "# fibnet summary 2\nrun\tstatus\ns1_d1_G0_nu0.1_k4\tmax_iterations\n"
+                                               "s2_d1_G0_nu0.1_k4\tmax_iterations\ns2_d1_T1_G0_nu0.1\tundetermined\n# end\n");
+  const std::string md = minima_markdown(parse_table("m", head + rows + "# end\n"), gs, refused);
+  EXPECT_NE(md.find("| s1 | 3, from 6 starts (1 max_iterations: none) | 0.3000 | 20.00 | 0.02000 | renumbered cell | 5.3 % |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| s2 | 1, from 3 starts (1 max_iterations, 1 undetermined: none) |"), std::string::npos) << md;
+  // Pooled over the networks' solved starts: s1's variances (0.012, 50, 5e-5) and s2's none.
+  EXPECT_NE(md.find("| SD within a network (pooled over the starts) |  | 0.0775 | 5.00 | 0.00500 | between networks, SD: 0.1000, 0.1 Pa, 0.10000; "
+                    "the variance within, of it: 60 %"), std::string::npos) << md;
+  EXPECT_NE(md.find("| translated cell | 2 | 1 | 0 | 0 | 1 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("Of the 7 starts other than the one step, 2 ended in another minimum than the one-step solve's and 3 in none. The largest range "
+                    "within a network is 0.3000 in Poisson's ratio and 20.00 Pa in σ11 tot, 1.00 and 1.67 of the between-network 95 % half-widths"),
+            std::string::npos) << md;
+  EXPECT_NE(md.find("| renumbered cell | 1 | 0 | 1 | 1 | 0 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| translated, renumbered cell | 1 | 0 | 1 | 0 | 0 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| perturbed by 0.5 | 1 | 1 | 0 | 0 | 0 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| 4 load steps | 2 | 0 | 0 | 0 | 2 |"), std::string::npos) << md;
+  const Table one = parse_table("refused", "# fibnet summary 2\nrun\tstatus\ns1_d1_G0_nu0.1\tmax_iterations\n# end\n");
+  EXPECT_THROW(minima_markdown(parse_table("m", head + rows + "# end\n"), gs, one), InputError);
+  const Table stranger = parse_table("refused", "# fibnet summary 2\nrun\tstatus\ns3_d1_G0_nu0.1_k2\tmax_iterations\n# end\n");
+  EXPECT_THROW(minima_markdown(parse_table("m", head + rows + "# end\n"), gs, stranger), InputError);
 }
 
 // A size grid (fn-stats --grid seed_density,G_Pa) whose means follow y = a + b n^(-1/3) exactly.

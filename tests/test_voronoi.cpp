@@ -1,6 +1,8 @@
 // The Voronoi network (doc/model.md 1) and the RVE made from it (doc/model.md 2): geometric invariants.
 #include <gtest/gtest.h>
 
+#include <set>
+
 #include "clip.hpp"
 #include "network_io.hpp"
 #include "error.hpp"
@@ -48,6 +50,35 @@ TEST(Voronoi, InteriorNodesHaveDegreeFour) {
       ++deep;
     }
   EXPECT_GT(deep, 100);
+}
+
+// The Delaunay network is the Voronoi network's dual: a fibre for each pair of seeds that share a
+// Delaunay cell (a Voronoi node's generators), and no other; its interior connectivity is far above
+// the Voronoi network's 4.
+TEST(Delaunay, FibresAreThePairsOfSeedsThatShareADelaunayCell) {
+  const Points p = draw_seed_points(5, seed_count(30));
+  const Voronoi v = voronoi(p);
+  const Network d = delaunay(p);
+  ASSERT_EQ(d.nodes(), static_cast<int>(p.size()));
+  std::set<std::pair<int, int>> pairs, fibres;
+  for (const auto& g : v.generators)
+    for (size_t i = 0; i < g.size(); ++i)
+      for (size_t j = i + 1; j < g.size(); ++j) pairs.emplace(std::min(g[i], g[j]), std::max(g[i], g[j]));
+  for (const auto& f : d.fibres) {
+    EXPECT_NE(f.a, f.b);
+    EXPECT_TRUE(fibres.emplace(std::min(f.a, f.b), std::max(f.a, f.b)).second) << "a fibre twice";
+  }
+  EXPECT_EQ(fibres, pairs);
+  for (int i = 0; i < d.nodes(); ++i) EXPECT_EQ(d.X[i], p[i]);
+  // Raw networks (every node interior): Voronoi's hull vertices lose their unbounded edges.
+  EXPECT_GT(v.network.mean_interior_degree(), 3.5);
+  EXPECT_LE(v.network.mean_interior_degree(), 4.0);
+  EXPECT_GT(d.mean_interior_degree(), 12.0);
+  // Clipped to the RVE, the interior nodes keep their connectivity: a seed's every edge.
+  const Network rd = prestretch_and_clip(d, 2.5, 1e-9, nullptr), rv = prestretch_and_clip(v.network, 2.5, 1e-9, nullptr);
+  EXPECT_NO_THROW(validate_rve(rd));
+  EXPECT_GT(rd.mean_interior_degree(), 12.0);
+  EXPECT_LE(rv.mean_interior_degree(), 4.0);
 }
 
 class RveNetwork : public ::testing::TestWithParam<double> {};

@@ -20,7 +20,8 @@ std::string boundaries_markdown(const Tables& affine, const Tables& periodic, co
                                        {"mean_fibre_stretch", "mean fibre stretch"},
                                        {"mean_fibre_stretch_weighted", "length-weighted fibre stretch"},
                                        {"non_affinity", "non-affinity"},
-                                       {"omega_deformed_11", "Ω11 after"}};
+                                       {"omega_deformed_11", "Ω11 after"},
+                                       {"interior_degree", "mean interior degree"}};
   Markdown md;
   md.header = {"group", "variable", names.first + " (mean ± 95% CI)", names.second + " (mean ± 95% CI)", names.second + " − " + names.first, "in standard errors"};
   for (const auto& g : stat_groups(affine)) {

@@ -88,6 +88,31 @@ Voronoi voronoi(const Points& seeds) {
   return out;
 }
 
+Network delaunay(const Points& seeds) {
+  if (seeds.size() < 5) throw InputError("delaunay: need at least 5 seed points in 3D, got " + std::to_string(seeds.size()));
+  std::vector<coordT> coords;
+  coords.reserve(3 * seeds.size());
+  for (const auto& p : seeds) coords.insert(coords.end(), {p[0], p[1], p[2]});
+  Qhull q;
+  qhT* qh = &q.qh;
+  tessellate(q, coords);
+  std::set<std::pair<int, int>> edges;  // each tetrahedron's six, each once
+  facetT* facet;
+  vertexT *vertex, **vertexp;
+  FORALLfacets {
+    if (facet->upperdelaunay) continue;
+    std::vector<int> v;
+    FOREACHvertex_(facet->vertices) v.push_back(qh_pointid(qh, vertex->point));
+    for (size_t i = 0; i < v.size(); ++i)
+      for (size_t j = i + 1; j < v.size(); ++j) edges.emplace(std::min(v[i], v[j]), std::max(v[i], v[j]));
+  }
+  Network net;
+  net.X = seeds;
+  net.face.assign(seeds.size(), 0);
+  for (const auto& [a, b] : edges) net.fibres.push_back({a, b});
+  return net;
+}
+
 namespace {
 // What says that the images reach too short a way to decide every cell in the box.
 struct TooFewImages {};

@@ -39,6 +39,12 @@ Voronoi voronoi(const Points& seeds);  // throws NumericalError if Qhull fails
 // decide every cell, or so few that a cell touches its own image.
 Voronoi periodic_voronoi(const Points& seeds, const Eigen::Vector3d& box);
 
+// The Delaunay network of the seeds (the connectivity control, make connectivity): a node per seed
+// point and a fibre per edge of the Delaunay tetrahedra (the lower facets of the same Qhull run),
+// the Voronoi network's dual, whose interior nodes have a mean degree of about 15.5 where the
+// Voronoi network's have 4. Throws NumericalError if Qhull fails.
+Network delaunay(const Points& seeds);
+
 const char* qhull_version();  // the Qhull this was compiled against
 
 }  // namespace fibnet

@@ -30,4 +30,11 @@ int face_of(const Eigen::Vector3d& x, double tol) {
   return 0;
 }
 
+double Network::mean_interior_degree() const {
+  long ends = 0, interior = 0;
+  for (const Fibre& f : fibres) ends += !boundary(f.a) + !boundary(f.b);
+  for (int i = 0; i < nodes(); ++i) interior += !boundary(i);
+  return interior ? static_cast<double>(ends) / interior : 0.0;
+}
+
 }  // namespace fibnet

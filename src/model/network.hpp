@@ -48,6 +48,10 @@ struct Network {
   Eigen::Vector3d reference_vector(int f) const { return vector(f, X, Eigen::Vector3d::Ones()); }
   double rest_length(int f) const { return reference_vector(f).norm(); }
   double total_length() const;
+  // The mean number of fibres at an interior node (a fibre to a node's own image counted at both
+  // ends): the network's connectivity (4 for a Voronoi network's generic vertex, about 15.5 for a
+  // Delaunay network's); 0 if no node is interior.
+  double mean_interior_degree() const;
 };
 
 // Length-weighted orientation tensor Omega = sum_f l0_f n_f n_f^T / sum_f l0_f (doc/model.md 2),

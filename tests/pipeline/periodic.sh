@@ -26,7 +26,7 @@ same again.net "$R/raw/s1_d120_p2.5_bcper.net" && same again-rve.net "$net" && p
 bad=$(grep -L '^status converged' "$R"/sol/*_bcper_*.sol | wc -l)
 [ "$bad" -eq 0 ] && pass || fail "$bad periodic solves did not converge"
 rows=$(grep -c '^| \(NoAg\|LoAg\|HiAg\) | ' "$R/tables/periodic.md")
-[ "$rows" -eq 24 ] && pass || fail "$rows rows in periodic.md, expected 24 (3 groups x 8 variables)"
+[ "$rows" -eq 27 ] && pass || fail "$rows rows in periodic.md, expected 27 (3 groups x 9 variables)"
 grep -q '^Affine boundary: ' "$R/tables/periodic-comparison.md" && grep -q '^Periodic: ' "$R/tables/periodic-comparison.md" && pass ||
   fail "periodic-comparison.md has not both count lines"
 rows=$(grep -c '^| \(40\|120\) | \(2\|2.5\) | 2, ' "$R/tables/alignment.md")

@@ -18,13 +18,20 @@ O=$S/out
 reduced=("${REDUCED[@]}" MINIMA_SEEDS=1 MINIMA_PERTURB=0.5)
 [ -n "${2:-}" ] || make -s -C "$ROOT" "${reduced[@]}" all >"$W/all.log" 2>&1 || { tail -n 20 "$W/all.log"; exit 1; }
 status=0
-for t in calibrate strain-path minima sensitivity rve-size periodic accuracy stability readme verify bench "rve-size BC=periodic"; do
+for t in calibrate strain-path minima sensitivity rve-size periodic accuracy stability readme verify bench "rve-size BC=periodic" "minima BC=periodic" connectivity-control; do
   make -n -C "$ROOT" "${reduced[@]}" $t >"$W/n.log" 2>&1 || { echo "FAIL: make -n $t after make all:"; tail -n 3 "$W/n.log"; status=1; }
 done
 make -n -C "$ROOT" "${reduced[@]}" rve-size BC=neither >"$W/n.log" 2>&1 && { echo "FAIL: make rve-size BC=neither was not refused"; status=1; }
 grep -q "BC='neither': one of: affine periodic" "$W/n.log" || { echo "FAIL: make rve-size BC=neither: $(tail -n 1 "$W/n.log")"; status=1; }
 make -s -C "$ROOT" "${reduced[@]}" -j2 minima >"$W/minima.log" 2>&1 || { echo "FAIL: make minima after make all:"; tail -n 5 "$W/minima.log"; status=1; }
 [ -s "$O/tables/minima.md" ] || { echo "FAIL: make minima made no table"; status=1; }
+# The connectivity control: the study again on Delaunay networks of the same seeds, beside this one.
+make -s -C "$ROOT" "${reduced[@]}" connectivity-control >"$W/conn.log" 2>&1 || { echo "FAIL: make connectivity-control after make all:"; tail -n 5 "$W/conn.log"; status=1; }
+c=$O/variants/delaunay/changes.md
+grep -qE '^\| NoAg \| mean interior degree \| 4\.0000 ± 0\.0000 \| 1[2-9]\.[0-9]+ ± ' "$c" ||
+  { echo "FAIL: $c: no NoAg row of the interior degree, 4 on the Voronoi networks and 12-19 on the Delaunay ones"; status=1; }
+grep -qE '^([0-9]+ verdicts? differs?|No verdict)' "$c" || { echo "FAIL: $c says no count of the verdicts that differ"; status=1; }
+[ -s "$O/variants/delaunay/out/rve/s1_d120_p2.5_Cdelaunay.net" ] || { echo "FAIL: no Delaunay RVE of network 1"; status=1; }
 help=$(make -s -C "$ROOT" help)
 for f in $(make -s -C "$ROOT" -f Makefile -f <(printf 'print-figures:\n\t@echo $(FIGURES) $(STUDY_FIGURES)\n') print-figures); do
   grep -q "figures/$f.png: " <<<"$help" || { echo "FAIL: make help does not list $f"; status=1; }

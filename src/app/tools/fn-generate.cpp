@@ -17,11 +17,14 @@ int main(int argc, char** argv) {
             "with S) and writes them, then their Voronoi tessellation (Qhull 'v Qbb') as a network.\n"
             "With --periodic P: round(D / P) seed points in the periodic box of sides (1/P, 1, 1), and\n"
             "their periodic Voronoi tessellation (the seeds and their 26 images), which fn-prestretch\n"
-            "--stretch P maps to the periodic unit RVE (doc/model.md 2).");
+            "--stretch P maps to the periodic unit RVE (doc/model.md 2). With --tessellation delaunay,\n"
+            "the Delaunay network of the same seed points instead (a node per seed, a fibre per edge of\n"
+            "the Delaunay tetrahedra: the connectivity control, make connectivity).");
   tool.options.add_options()
       ("seed", po::value<std::string>()->required(), "RNG seed (gsl_rng_mt19937), in [1, 4294967295]: each gives its own stream")
       ("density", real("density", {0, 6.25e6, true}), "seed points per unit RVE volume, in (0, 6.25e6]")
       ("periodic", real("periodic", {1, 100}), "tessellate the periodic box (1/P, 1, 1) for the prestretch P, in [1, 100]")
+      ("tessellation", po::value<std::string>()->default_value("voronoi"), "the network: voronoi (the paper's) or delaunay (its dual, of higher connectivity)")
       ("points", po::value<std::string>()->required(), "output: the seed points")
       ("output,o", po::value<std::string>()->required(), "output: the raw Voronoi network");
   tool.examples = {"fn-generate --seed 1 --density 120 --points s1.pts --output s1-raw.net", "fn-generate --seed 1 --density 120 --periodic 2.5 --points s1p.pts --output s1p-raw.net"};
@@ -30,16 +33,21 @@ int main(int argc, char** argv) {
     tool.check_files({}, {{"points", points}, {"output", output}});
     const unsigned long seed = parse_seed(vm["seed"].as<std::string>());
     const bool periodic = vm.count("periodic") > 0;
+    const std::string kind = vm["tessellation"].as<std::string>();
+    require(kind == "voronoi" || kind == "delaunay", "tessellation", "must be voronoi or delaunay, got '" + message_text(kind, 40) + "'");
+    require(kind == "voronoi" || !periodic, "tessellation", "the periodic tessellation is Voronoi's only");
     const Eigen::Vector3d box(periodic ? 1 / vm["periodic"].as<double>() : 2.0, periodic ? 1 : 2, periodic ? 1 : 2);
     const long n = periodic ? seed_count(vm["density"].as<double>(), box.prod()) : seed_count(vm["density"].as<double>());
     require(n >= 5, "density", "gives " + std::to_string(n) + (periodic ? " seed points in the periodic box" : " seed points in the parent box") + "; need at least 5");
     const Points p = periodic ? draw_seed_points(seed, n, box) : draw_seed_points(seed, n);
-    const Voronoi v = periodic ? periodic_voronoi(p, box) : voronoi(p);
+    Voronoi v;
+    if (kind == "delaunay") v.network = delaunay(p);
+    else v = periodic ? periodic_voronoi(p, box) : voronoi(p);
     Header hp = tool.header("points", vm);
     Header hn = tool.header("network", vm);
     hn.add("seed_points", std::to_string(p.size()));
-    hn.add("voronoi_nodes", std::to_string(v.network.nodes()));
-    hn.add("voronoi_fibres", std::to_string(v.network.size()));
+    hn.add(kind + "_nodes", std::to_string(v.network.nodes()));
+    hn.add(kind + "_fibres", std::to_string(v.network.size()));
     // The two outputs stand or fall together, however the tool is stopped where it can be: the
     // signals wait (a file-size limit then fails a write, EFBIG) until both are in place or
     // neither is.

@@ -2,6 +2,7 @@
 // network (doc/model.md 2), recording its orientation tensor, what was removed, and its side s.
 #include <cmath>
 
+#include "cell.hpp"
 #include "clip.hpp"
 #include "cli.hpp"
 #include "parameters.hpp"
@@ -19,12 +20,19 @@ int main(int argc, char** argv) {
             "components that do not hold the faces; doc/model.md 2). With --omega11, P is found by\n"
             "bisection so that the clipped network's length-weighted orientation tensor has\n"
             "Omega_11 = W. A periodic network (fn-generate --periodic P) is stretched by diag(P,1,1)\n"
-            "to the periodic unit RVE, with nothing to clip or prune; --stretch must be its P.");
+            "to the periodic unit RVE, with nothing to clip or prune; --stretch must be its P.\n"
+            "--translate-seed and --renumber-seed describe the same RVE otherwise, another start for\n"
+            "the solver (make minima BC=periodic): the periodic cell's origin moved by a random\n"
+            "vector, the nodes and fibres numbered in a random order.");
   tool.options.add_options()
       ("input,i", po::value<std::string>()->required(), "the raw network (fn-generate)")
       ("stretch", real("stretch", {1, 100}), "prestretch p along the 1-axis, in [1, 100]")
       ("omega11", real("omega11", {0, 1, true, true}), "target Omega_11, in (0, 1) (reachable: (1/3, 1)): find p")
       ("merge-tol", real("merge-tol", 1e-9, {0, 0.01, false, true}), "merge nodes closer than this [RVE side], in [0, 0.01)")
+      ("translate-seed", integer("translate-seed", 0, 0, 2147483647),
+       "a periodic RVE only: move the cell's origin by a vector uniform in [0, 1)^3 periods drawn with this seed (gsl_rng_mt19937; 0: not moved)")
+      ("renumber-seed", integer("renumber-seed", 0, 0, 2147483647),
+       "number the nodes and fibres in a random order drawn with this seed, each fibre's ends swapped with probability 1/2 (0: as they come)")
       ("output,o", po::value<std::string>()->required(), "output: the RVE network");
   add_physical_options(tool.options, false);
   tool.enable_config();
@@ -40,7 +48,11 @@ int main(int argc, char** argv) {
     require(!raw.periodic || vm.count("stretch"), "omega11", "a periodic network is tessellated for its prestretch: give --stretch P");
     const double p = vm.count("stretch") ? vm["stretch"].as<double>() : stretch_for_alignment(raw, vm["omega11"].as<double>(), tol);
     ClipReport r;
-    const Network rve = raw.periodic ? prestretch_periodic(raw, p, &r) : prestretch_and_clip(raw, p, tol, &r);
+    Network rve = raw.periodic ? prestretch_periodic(raw, p, &r) : prestretch_and_clip(raw, p, tol, &r);
+    const int translate = vm["translate-seed"].as<int>(), order = vm["renumber-seed"].as<int>();
+    require(!translate || rve.periodic, "translate-seed", "only a periodic RVE translates (a clipped RVE's faces would move)");
+    if (translate) rve = translate_cell(rve, random_translation(translate));
+    if (order) rve = renumber(rve, order);
     const Eigen::Matrix3d omega = orientation_tensor(rve);
     Header h = tool.header("network", vm);
     h.add("seed", input.meta_or("param.seed", "-"));

@@ -4,6 +4,7 @@
 // function that makes it.
 #include <algorithm>
 #include <cstdio>
+#include <filesystem>
 #include <functional>
 #include <map>
 #include <memory>
@@ -191,6 +192,23 @@ Made differences(std::vector<std::string> d, const Run& r) {
 // What a script reads from a file, through the file's own reader (so that no script knows a
 // format): a solution's fields or a configuration file's values, one a line, as the file writes
 // them; a table's columns, a row a line, tab-separated (every block's rows, in order).
+// make minima: the solved starts' summary, the groups' statistics, and the outcomes (fn-solve
+// --outcome) of the starts that found no minimum, each a row (run: its file's stem, status).
+Made minima(const Run& r) {
+  if (r.in.size() < 2) throw InputError("minima: expected MINIMA_SUMMARY GROUP_STATS [OUTCOME...], got " + std::to_string(r.in.size()) + " input(s)");
+  Table refused;
+  refused.source = r.in.size() > 2 ? r.in[2] : "minima";
+  refused.columns = {"run", "status"};
+  for (size_t i = 2; i < r.in.size(); ++i) {
+    const Solution s = read_solution(r.in[i], "outcome");
+    const auto st = std::find_if(s.fields.begin(), s.fields.end(), [](const auto& kv) { return kv.first == "status"; });
+    if (st == s.fields.end()) throw InputError(r.in[i] + ": an outcome without a status");
+    if (st->second == "converged") throw InputError(r.in[i] + ": a converged start's outcome: give its solution in the summary");
+    refused.rows.push_back({encode_token(std::filesystem::path(r.in[i]).stem().string()), st->second});
+  }
+  return text(minima_markdown(r.table(0, "summary"), r.tables(1), refused));
+}
+
 // --fields NAME,...: the names, each one non-empty.
 std::vector<std::string> field_names(const Run& r) {
   std::vector<std::string> names;
@@ -352,8 +370,8 @@ const std::vector<Command>& commands() {
        [](const Run& r) { return text(increments_markdown(r.table(0), r.group_names())); }},
       {"path-vs-one-step", "PATH_SUMMARY GROUPS_SUMMARY", "the strain path's end against the one-step solves (table; --lambda1)", {},
        [](const Run& r) { return table("path-vs-one-step", path_vs_one_step(r.table(0, "summary"), r.table(1, "summary"), r.vm["lambda1"].as<double>())); }},
-      {"minima", "MINIMA_SUMMARY GROUP_STATS", "the NoAg minima per network and their spread (Markdown)", {},
-       [](const Run& r) { return text(minima_markdown(r.table(0, "summary"), r.tables(1))); }},
+      {"minima", "MINIMA_SUMMARY GROUP_STATS [OUTCOME...]", "the NoAg minima per network and their spread; the outcomes of the starts that found none (Markdown)", {},
+       minima},
       {"size", "SIZE_GRID", "the RVE-size study (Markdown; --groups)", {"groups"}, [](const Run& r) { return text(size_markdown(r.table(0), r.group_names())); }},
       {"size-fit", "SIZE_GRID", "make rve-size: the trend in the fibre count fitted per group and variable, and the calibrated size against it (table; --groups, --recorded)",
        {"groups", "recorded"},

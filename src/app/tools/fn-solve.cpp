@@ -204,6 +204,7 @@ void add_run(Solution& s, const po::variables_map& vm, const Files& files, const
   }
   s.add("fibres", net.size());
   s.add("nodes", net.nodes());
+  s.add("interior_degree", net.mean_interior_degree());
   s.add("dofs", rve.dofs());
   s.add("side_um", side * 1e6);
   s.add("G_Pa", vm["G"].as<double>());
