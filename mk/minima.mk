@@ -60,6 +60,10 @@ cell_starts = $(foreach c,$(CELL_SEEDS),_T$(c) _N$(c) _T$(c)_N$(c))
 $(eval $(call minima_study,,$$(NET),$$(foreach c,$$(CELL_SEEDS),_N$$(c)),$$(TAB)/groups-stats.txt,path))
 $(eval $(call minima_study,-periodic,$$(NET)_bcper,$$(cell_starts),$$(TAB)/periodic-groups-stats.txt,))
 STUDY_FIGURES += minima minima-periodic
+# (the README's: what each boundary's minima say, a sentence each)
+$(TAB)/minima-brief.md: $(TAB)/minima.md $(TAB)/minima-periodic.md
+	{ printf -- '- **Affine boundary.** '; grep '^Of the ' $(TAB)/minima.md; printf -- '- **Periodic RVEs.** '; grep '^Of the ' $(TAB)/minima-periodic.md; } >$@.tmp && mv $@.tmp $@
+README_BLOCKS += minima-brief:$(TAB)/minima-periodic.tsv
 minima: $(minima.$(BC))
 	@cat $<
 	$(progress_end)
