@@ -7,16 +7,16 @@
 .PHONY: readings-control
 READING_VARIANTS = $(filter-out $(firstword $(data.readings)),$(data.readings))
 reading_dir = $(OUT)/variants/reading-$(1)
-reading_set = fibre-modulus=$(word 1,$(reading.$(1))) B=$(word 2,$(reading.$(1))) fibre-radius=$(word 3,$(reading.$(1))) side=$(word 4,$(reading.$(1)))
+reading_set = fibre-modulus=$(reading.$(1).E_f_Pa) B=$(reading.$(1).B) fibre-radius=$(reading.$(1).fibre_radius_nm) side=$(reading.$(1).side_um)
 readings-control: $(TAB)/readings-control.md
 	@cat $<
 $(TAB)/readings-control.md: $(foreach r,$(READING_VARIANTS),$(call reading_dir,$(r))/changes.md)
 	@mkdir -p $(@D)
-	{ $(foreach r,$(READING_VARIANTS),printf -- '- **%s** (%s): ' $(r) '$(call reading_set,$(r)), G = $(word 5,$(reading.$(r))), $(word 6,$(reading.$(r))) Pa'; \
+	{ $(foreach r,$(READING_VARIANTS),printf -- '- **%s** (%s): ' $(r) '$(call reading_set,$(r)), G = $(reading.$(r).G_LoAg_Pa), $(reading.$(r).G_HiAg_Pa) Pa'; \
 	  grep -E '^([0-9]+ verdicts? differs?|No verdict)' $(call reading_dir,$(r))/changes.md;) } >$@.tmp && mv $@.tmp $@
 # (each reading's groups file: NoAg without matrix, LoAg and HiAg at the reading's G, this study's nu_m)
 $(OUT)/variants/reading-%/changes.md: $(TOOLS) data/readings.txt $(MODEL) $(GROUPS_FILE)
 	@mkdir -p $(OUT)/variants
-	printf '%s %s %s\n' $(BARE) 0 $(NU_M) $(word 2,$(GROUPS)) $(word 5,$(reading.$*)) $(NU_M) $(STIFFEST) $(word 6,$(reading.$*)) $(NU_M) >$(OUT)/variants/reading-$*.groups
+	printf '%s %s %s\n' $(BARE) 0 $(NU_M) $(word 2,$(GROUPS)) $(reading.$*.G_LoAg_Pa) $(NU_M) $(STIFFEST) $(reading.$*.G_HiAg_Pa) $(NU_M) >$(OUT)/variants/reading-$*.groups
 	+$(MAKE) --no-print-directory variant VARIANTS=$(OUT)/variants VARIANT=reading-$* SET='$(call reading_set,$*)' GROUPS_FILE=$(OUT)/variants/reading-$*.groups
 README_BLOCKS += readings-control:$(TAB)/readings-control.md

@@ -16,8 +16,8 @@ SENS_B_SOLS := $(foreach v,$(SENS_B),$(call group_runs_at,$(NET),_B$(v)))
 SENS_P_SOLS := $(foreach v,$(SENS_P),$(call group_runs_at,d$(DENSITY)_p$(v),))
 SENS_D_SOLS := $(foreach v,$(SENS_D),$(call group_runs_at,d$(v)_p$(PRESTRETCH),))
 # A reading's runs: NoAg and its two matrix groups on every network, with its E_f, B, radius and side.
-READING_SOLS := $(sort $(foreach r,$(data.readings),$(foreach s,$(SEEDS),$(foreach G,0 $(word 5,$(reading.$(r))) $(word 6,$(reading.$(r))),\
-  $(OUT)/sol/s$(s)_$(NET)_G$(G)_nu$(NU_M)_E$(word 1,$(reading.$(r)))_B$(word 2,$(reading.$(r)))_R$(word 3,$(reading.$(r)))_S$(word 4,$(reading.$(r))).sol))))
+READING_SOLS := $(sort $(foreach r,$(data.readings),$(foreach s,$(SEEDS),$(foreach G,0 $(reading.$(r).G_LoAg_Pa) $(reading.$(r).G_HiAg_Pa),\
+  $(OUT)/sol/s$(s)_$(NET)_G$(G)_nu$(NU_M)_E$(reading.$(r).E_f_Pa)_B$(reading.$(r).B)_R$(reading.$(r).fibre_radius_nm)_S$(reading.$(r).side_um).sol))))
 SENS_COLUMN_E := E_f_Pa
 SENS_COLUMN_B := B
 SENS_COLUMN_P := prestretch
@@ -44,6 +44,6 @@ $(TAB)/strain-measures.md: $(TAB)/sens-P-grid.txt data/paper.txt $(GROUPS_FILE) 
 	$(fn-report) strain-measures $< --paper data/paper.txt --groups $(GROUPS_FILE) --output $@
 $(FIG)/sensitivity.png $(FIG)/sensitivity.svg &: figures/sensitivity.gp figures/common.gp $(foreach p,$(SENS_PARAMS),$(TAB)/sens-$(p)-grid.txt) data/paper.txt data/readings.txt
 	$(call plot,sensitivity,sensitivity,e='$(TAB)/sens-E-grid.txt'; b='$(TAB)/sens-B-grid.txt'; p='$(TAB)/sens-P-grid.txt'; d='$(TAB)/sens-D-grid.txt'; \
-	  lo=$(paper.nfm_share_loag_pct); hi=$(paper.nfm_share_hiag_pct); nu=$(paper.noag_poisson); E_ref=$(word 1,$(reading.$(word 1,$(data.readings)))); \
+	  lo=$(paper.nfm_share_loag_pct); hi=$(paper.nfm_share_hiag_pct); nu=$(paper.noag_poisson); E_ref=$(reading.$(firstword $(data.readings)).E_f_Pa); \
 	  G_lo=$(group_G.$(word 2,$(GROUPS))); G_hi=$(group_G.$(STIFFEST)); params='$(foreach p,$(SENS_PARAMS),$(SENS_COLUMN_$(p)))')
 README_BLOCKS += sensitivity:$(TAB)/sens-E-grid.txt readings:$(TAB)/readings-grid.txt strain-measures:$(TAB)/sens-P-grid.txt

@@ -97,10 +97,13 @@ std::string make_definitions(const DataFiles& f) {
   }
   const Config paper = read_config(f.paper);
   for (const auto& e : paper.entries) paper.number(e), def("paper." + e.name, e.value);
+  // A reading's values by their columns' names (reading.NAME.E_f_Pa ...), not by position.
   std::string readings;
-  for (const auto& r : rows_of(f.readings, 7, {1, 2, 3, 4, 5, 6}, "name E_f_Pa B fibre_radius_nm side_um G_LoAg_Pa G_HiAg_Pa")) {
+  const char* columns = "name E_f_Pa B fibre_radius_nm side_um G_LoAg_Pa G_HiAg_Pa";
+  const std::vector<std::string> names = split(columns);
+  for (const auto& r : rows_of(f.readings, names.size(), {1, 2, 3, 4, 5, 6}, columns)) {
     readings += (readings.empty() ? "" : " ") + r[0];
-    def("reading." + r[0], r[1] + " " + r[2] + " " + r[3] + " " + r[4] + " " + r[5] + " " + r[6]);
+    for (size_t k = 1; k < names.size(); ++k) def("reading." + r[0] + "." + names[k], r[k]);
   }
   def("data.readings", readings);
   return out;
