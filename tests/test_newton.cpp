@@ -138,17 +138,20 @@ TEST(Counts, FailedFactorisationsAndTheirRunsMatchTheTrace) {
   EXPECT_GT(longer, 0) << "no network had a run of two or more failures";
 }
 
-TEST(RoundingFloor, FibreLengthsSpanning1e8ConvergeToTheUnsplitAnswer) {
-  const Network net = fixtures::rve_network(3, 60, 2.0);
+// On a clipped and on a periodic RVE (the fibre split is one that does not cross the periodic box).
+class RoundingFloor : public testing::TestWithParam<bool> {};
+
+TEST_P(RoundingFloor, FibreLengthsSpanning1e8ConvergeToTheUnsplitAnswer) {
+  const Network net = GetParam() ? fixtures::periodic_network(3, 60, 2.0) : fixtures::rve_network(3, 60, 2.0);
   const Rve plain(net, FibreLaw{3.8}, MatrixLaw(1.8, 0.1));
   const NewtonResult r0 = solve(plain, 1.1, NewtonOptions{});
   ASSERT_TRUE(r0.converged()) << r0.reason;
   // The fibre in the most tension: split at 1e-8 of its length, two fibres in series carry the
   // same force at the same stretch, so the network's answer is unchanged.
   const auto fs = plain.fibres(r0.q, 1.1);
-  int f = 0;
+  int f = -1;
   for (int k = 0; k < net.size(); ++k)
-    if (fs[k].force > fs[f].force) f = k;
+    if ((!net.periodic || net.shift[k].isZero()) && (f < 0 || fs[k].force > fs[f].force)) f = k;
   const Network tiny = fixtures::split(net, f, 1e-8);
   double lmin = 1, lmax = 0;
   for (int k = 0; k < tiny.size(); ++k) lmin = std::min(lmin, tiny.rest_length(k)), lmax = std::max(lmax, tiny.rest_length(k));
@@ -164,6 +167,9 @@ TEST(RoundingFloor, FibreLengthsSpanning1e8ConvergeToTheUnsplitAnswer) {
   EXPECT_NEAR(m.poisson, m0.poisson, 1e-6 * std::abs(m0.poisson));
   EXPECT_NEAR(m.sigma_tot(0, 0), m0.sigma_tot(0, 0), 1e-6 * std::abs(m0.sigma_tot(0, 0)));
 }
+
+INSTANTIATE_TEST_SUITE_P(Rve, RoundingFloor, testing::Bool(),
+                         [](const testing::TestParamInfo<bool>& i) { return i.param ? "periodic" : "clipped"; });
 
 // ---- small strains: the residual judged against the load's own scale (newton.hpp) ----------
 

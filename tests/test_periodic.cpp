@@ -442,25 +442,6 @@ TEST(PeriodicGuards, AStretchThatNothingHoldsIsUndetermined) {
   EXPECT_TRUE(held.inertia.determined());
 }
 
-// The rounding floor: a fibre split at 1e-8 of its length, two fibres in series carrying the
-// same force, converges at the default tolerance to the unsplit answer.
-TEST(PeriodicGuards, FibreLengthsSpanning1e8ConvergeToTheUnsplitAnswer) {
-  const Network net = fixtures::periodic_network(3, 60, 2.0);
-  const Rve plain(net, FibreLaw{3.8}, MatrixLaw(1.8, 0.1));
-  const NewtonResult r0 = solve(plain, 1.1, NewtonOptions{});
-  ASSERT_TRUE(r0.converged()) << r0.reason;
-  const auto fs = plain.fibres(r0.q, 1.1);
-  int f = -1;  // the most tensioned fibre that does not cross the box
-  for (int k = 0; k < net.size(); ++k)
-    if (net.shift[k].isZero() && (f < 0 || fs[k].force > fs[f].force)) f = k;
-  const Network tiny = fixtures::split(net, f, 1e-8);
-  const Rve rve(tiny, FibreLaw{3.8}, MatrixLaw(1.8, 0.1));
-  const NewtonResult r = solve(rve, 1.1, NewtonOptions{});
-  ASSERT_TRUE(r.converged()) << r.reason;
-  EXPECT_GT(r.floor, NewtonOptions{}.tol);
-  const Measures m0 = measure(plain, r0.q, 1.1), m = measure(rve, r.q, 1.1);
-  EXPECT_NEAR(m.poisson, m0.poisson, 1e-6 * std::abs(m0.poisson));
-  EXPECT_NEAR(m.sigma_tot(0, 0), m0.sigma_tot(0, 0), 1e-6 * std::abs(m0.sigma_tot(0, 0)));
-}
+// (The rounding floor on a periodic RVE: test_newton.cpp, RoundingFloor/periodic.)
 
 }  // namespace
