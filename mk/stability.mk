@@ -1,7 +1,8 @@
 # ---- stability (make stability): stiff and extreme cases, each converged or failed with why ---------
 # A grid over the networks, B, lambda_1, G and nu_m; each case's record is the solver's own
-# (fn-solve --outcome, kept by pipeline/case.sh), and the table lists every case that did not
-# converge (doc/accuracy.md).
+# outcome (fn-solve --outcome: status, reason, iterations, residual, time, the certificate, and a
+# converged case's headline numbers), and the table lists every case that did not converge
+# (doc/accuracy.md).
 .PHONY: stability
 STAB_B ?= 0 0.01 3.8 10 30
 STAB_L ?= 1.001 1.1 1.5 2.0 0.9
@@ -14,9 +15,11 @@ STAB_CASES := $(foreach s,$(STAB_SEEDS),$(foreach B,$(STAB_B),$(foreach L,$(STAB
 stability: $(TAB)/stability.tsv $(TAB)/stability.md $(TAB)/stability-collapse.md
 	@head -n 1 $(TAB)/stability.md
 	$(progress_end)
-$(OUT)/stability/%.case: $$(call rve_of,$$*) $(SOLVER) pipeline/case.sh $(MODEL)
+# (The case is its outcome; the solution itself is not kept. Exit 1 is a case that found no
+# minimum, recorded as such; anything else, bad usage or input, is an error of the grid.)
+$(OUT)/stability/%.case: $$(call rve_of,$$*) $(SOLVER) $(MODEL)
 	@mkdir -p $(@D)
-	$(call step,fn-solve)pipeline/case.sh $@ -- $(RUN) $(BIN)/fn-solve $(solve_args)
+	$(solve) --output $@.sol.tmp --outcome $@ 2>$@.err || { s=$$?; [ $$s -eq 1 ] || { cat $@.err >&2; rm -f $@.err $@.sol.tmp; exit $$s; }; }; rm -f $@.err $@.sol.tmp
 	@echo "stability: $$(ls $(@D) | grep -c '\.case$$')/$(words $(STAB_CASES)) cases done" >&2
 # (the cases' list is their manifest, written when the makefile is read: more than a command line holds)
 $(TAB)/stability.tsv: $(STAB_CASES) $(call inputs,stability,$(STAB_CASES)) $(BIN)/fn-report

@@ -54,17 +54,11 @@ Table cases_table(const std::vector<std::string>& files) {
   t.columns = {"network", "B", "lambda1", "G_Pa", "nu_m", "status", "iterations", "load_steps", "halvings", "residual", "time_solve_s", "lambda_min",
                "poisson", "sigma_tot_11_Pa", "reason"};
   for (const auto& path : files) {
-    LineReader in(path);
-    std::string line;
-    if (!in.raw(line) || line != "# fibnet case 1") in.fail("not a fibnet case file, format 1");
-    std::map<std::string, std::string> v;
-    while (in.raw(line)) {
-      if (line.empty() || line[0] == '#') continue;
-      const size_t sp = line.find(' ');
-      if (sp == std::string::npos) in.fail("expected 'key value'");
-      v[line.substr(0, sp)] = line.substr(sp + 1);
-    }
-    if (!v.count("status")) in.fail("no status");
+    // The case's record is its solve's outcome (fn-solve --outcome), a converged one's with its
+    // headline numbers.
+    const Solution o = read_solution(path, "outcome");
+    std::map<std::string, std::string> v(o.fields.begin(), o.fields.end());
+    if (!v.count("status")) throw InputError(path + ": an outcome without a status");
     // The case's parameters are the fields of its name: s1_d120_p2.5_B3.8_L1.1_G0_nu0.1.case
     std::string stem = path.substr(path.find_last_of('/') + 1);
     stem = stem.substr(0, stem.rfind('.'));

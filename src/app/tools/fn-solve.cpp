@@ -179,7 +179,9 @@ void add_progress(Solution& s, const NewtonResult& r) {
   s.add("residual_stress_bound", r.bound_stress);
 }
 
-Solution outcome_record(const NewtonResult& r, Status status, const std::string& reason) {
+// A converged solve's outcome ends with the answer's headline numbers (the solution's own), so
+// that a grid of outcomes (make stability) is its own record; a failed one's are absent.
+Solution outcome_record(const NewtonResult& r, Status status, const std::string& reason, const Solution* answer = nullptr) {
   Solution o;
   o.add("status", status_name(status));
   o.add("reason", encode_token(reason.empty() ? "-" : reason));
@@ -187,6 +189,9 @@ Solution outcome_record(const NewtonResult& r, Status status, const std::string&
   o.add("inertia_negative", r.inertia.negative);
   o.add("lambda_min", r.inertia.lambda_min);
   o.add("time_solve_s", r.seconds);
+  if (answer)
+    for (const auto& kv : answer->fields)
+      if (kv.first == "poisson" || kv.first == "sigma_tot_11_Pa" || kv.first == "mean_fibre_stretch") o.fields.push_back(kv);
   return o;
 }
 
@@ -420,7 +425,7 @@ int main(int argc, char** argv) {
       const Header h = tool.header("solution", vm);
       write_solution(files.output, s, h);
       written.push_back(files.output);
-      if (!files.outcome.empty()) write_solution(files.outcome, outcome_record(r, r.status, ""), tool.header("outcome", vm));
+      if (!files.outcome.empty()) write_solution(files.outcome, outcome_record(r, r.status, "", &s), tool.header("outcome", vm));
     } catch (...) {
       for (const auto& f : written) std::remove(f.c_str());
       throw;
