@@ -106,8 +106,8 @@ TEST(Undetermined, TheMatrixDeterminesIt) {
   EXPECT_GT(r.inertia.lateral_ratio, 0.9);
 }
 
-// The counts of failed positive-definiteness tests, against the solver's trace (--verbose: one
-// line per factorisation of a Newton step, a failed one saying so): the failures, and the runs
+// The counts of failed positive-definiteness tests, against the solver's trace (NewtonOptions::trace,
+// fn-solve --verbose's lines: one line per factorisation of a Newton step, a failed one saying so): the failures, and the runs
 // of consecutive failures that bound what a single shift could save. NoAg networks, whose
 // descent is indefinite; over a few, so that a run longer than one failure occurs.
 TEST(Counts, FailedFactorisationsAndTheirRunsMatchTheTrace) {
@@ -116,10 +116,9 @@ TEST(Counts, FailedFactorisationsAndTheirRunsMatchTheTrace) {
     const Network net = fixtures::rve_network(seed, 60, 2.0);
     const Rve rve(net, FibreLaw{3.8}, MatrixLaw(0.0, 0.1));
     NewtonOptions opt;
-    opt.verbose = true;
-    testing::internal::CaptureStderr();
+    std::string trace;
+    opt.trace = [&](const std::string& line) { trace += line + "\n"; };
     const NewtonResult r = solve(rve, 1.1, opt);
-    const std::string trace = testing::internal::GetCapturedStderr();
     ASSERT_TRUE(r.converged()) << r.reason;
     std::istringstream in(trace);
     int steps = 0, failed = 0, runs = 0;

@@ -237,10 +237,10 @@ class Iteration {
       }
       const double gd = g_.dot(d_);
       const Trial t = judge(q, l1, E, gd);
-      if (opt_.verbose)
-        std::fprintf(stderr, "newton: lambda1 %.6f it %3d E %.17g force %.3e (bound %.3e) stress %.3e (bound %.3e) %s rho %.3g%s\n", l1, it, E,
-                     residual_.force, res_.bound_force, residual_.stress, res_.bound_stress, strategy_->state().c_str(), t.rho,
-                     t.accept ? "" : " (rejected)");
+      if (opt_.trace)
+        opt_.trace(strf("newton: lambda1 %.6f it %3d E %.17g force %.3e (bound %.3e) stress %.3e (bound %.3e) %s rho %.3g%s", l1, it, E,
+                        residual_.force, res_.bound_force, residual_.stress, res_.bound_stress, strategy_->state().c_str(), t.rho,
+                        t.accept ? "" : " (rejected)"));
       if (t.accept) {
         strategy_->accepted(t.rho);
         return StepStatus::kTaken;
@@ -354,7 +354,7 @@ class Iteration {
     for (double alpha = c_.escape_first; alpha > c_.escape_last; alpha *= 0.5) {
       Eigen::VectorXd trial = q + alpha * d;
       const double dE = rve_.energy_change(q, trial, l1);
-      if (opt_.verbose) std::fprintf(stderr, "escape: alpha %g E %.17g, change %.6g (resolved to %.3g)\n", alpha, E, dE, energy_noise_);
+      if (opt_.trace) opt_.trace(strf("escape: alpha %g E %.17g, change %.6g (resolved to %.3g)", alpha, E, dE, energy_noise_));
       if (std::isfinite(dE) && dE < -energy_noise_) {
         q = trial;
         return true;
@@ -370,8 +370,8 @@ class Iteration {
            (opt.reuse == FactorReuse::kAuto && f.backend() == Backend::kCholmod && rve.matrix_law().G > 0);
   }
   TrustRegionStrategy::Trace trace() const {
-    if (!opt_.verbose) return nullptr;
-    return [](const std::string& line) { std::fprintf(stderr, "newton: %s\n", line.c_str()); };
+    if (!opt_.trace) return nullptr;
+    return [this](const std::string& line) { opt_.trace("newton: " + line); };
   }
 
   const Rve& rve_;

@@ -3,6 +3,7 @@
 // the defaults are the study's (fn-solve's options take theirs from here, tol from the
 // parameter table); validate() checks every field before anything is solved.
 #pragma once
+#include <functional>
 #include <string>
 
 #include "factorisation.hpp"
@@ -121,7 +122,10 @@ struct NewtonOptions {
   int load_steps = 1;       // initial number of equal steps from lambda_1 = 1
   int max_halvings = 12;    // of a failed load step
   int max_escapes = 20;     // from saddles
-  bool verbose = false;     // one line per iteration on stderr
+  // The trace: called with a line for each Newton iteration and trust-region event (a step taken
+  // or refused, a shift that failed its factorisation, an escape from a saddle), empty for none
+  // (fn-solve --verbose prints each line on stderr; a test reads them).
+  std::function<void(const std::string&)> trace;
   StepKind step = StepKind::kDirect;
   StepMatrix matrix = StepMatrix::kHessian;    // of the direct step
   Scaling scaling = Scaling::kMean;            // of the shift (direct) or the preconditioner's shift (truncated CG)

@@ -130,7 +130,7 @@ NewtonOptions solver_options(const po::variables_map& vm) {
   opt.tol = vm["tol"].as<double>();
   opt.load_steps = vm["load-steps"].as<int>();
   opt.max_iterations = vm["max-iterations"].as<int>();
-  opt.verbose = vm.count("verbose") > 0;
+  if (vm.count("verbose")) opt.trace = [](const std::string& line) { std::fprintf(stderr, "%s\n", line.c_str()); };
   opt.step = named(vm, "step", kStepKindNames);
   opt.matrix = named(vm, "step-matrix", kStepMatrixNames);
   opt.scaling = named(vm, "scaling", kScalingNames);
@@ -386,11 +386,11 @@ int main(int argc, char** argv) {
     const Rve rve(net, FibreLaw{vm["B"].as<double>(), vm["compression"].as<double>()}, MatrixLaw(vm["G"].as<double>() / unit, vm["nu-m"].as<double>()), axis);
     const auto start = starting_state(rve, vm, files.initial, axis);
     const NewtonResult r = solve(rve, l1, opt, start ? &*start : nullptr);
-    if (opt.verbose)
+    if (opt.trace)
       std::fprintf(stderr, "factorisation: %s, %d thread(s) of at most %d, ordering %s, %.4g nonzeros in the factor, %.4g flops\n",
                    r.backend == Backend::kCholmod ? "CHOLMOD supernodal LL^T" : "Eigen simplicial LDL^T", r.threads, r.thread_limit,
                    ordering_name(r.ordering), r.factor_nonzeros, r.flops);
-    if (opt.verbose)
+    if (opt.trace)
       std::fprintf(stderr, "certificate: pivots %d+ %d-, shift %g, lambda_min %.6g, lateral stiffness %.6g (ratio to 100x shift %.6g)\n",
                    r.inertia.positive, r.inertia.negative, r.inertia.shift, r.inertia.lambda_min, r.inertia.lateral, r.inertia.lateral_ratio);
     // The outcome as data (--outcome), whether or not the solve gave an answer; then exit 1
