@@ -60,15 +60,6 @@ Factory cholmod_factory(int asked_threads) {
 }
 }  // namespace
 
-const char* ordering_name(Ordering o) {
-  switch (o) {
-    case Ordering::kAmd: return "amd";
-    case Ordering::kMetis: return "metis";
-    case Ordering::kNesdis: return "nesdis";
-    default: return "auto";
-  }
-}
-
 // Measured (make bench, section 4): at 1e4 fibres (~1.4e4 unknowns) the nested dissections need
 // 1.7x fewer flops per factorisation than AMD, and CHOLMOD's (NESDIS) solved the NoAg network
 // the fastest in each of four runs, by 7-31 % over AMD (HiAg, with a quarter of the

@@ -13,15 +13,19 @@
 #include <string>
 #include <memory>
 
+#include "names.hpp"
 #include "rve.hpp"
 
 namespace fibnet {
 
 enum class Backend { kAuto, kEigenLdlt, kCholmod };
+inline constexpr auto kBackendNames = names(std::pair{Backend::kAuto, "auto"}, std::pair{Backend::kEigenLdlt, "ldlt"}, std::pair{Backend::kCholmod, "cholmod"});
 // The CHOLMOD backend's fill-reducing ordering (the Eigen LDL^T's is AMD): approximate minimum
 // degree, METIS' nested dissection, or CHOLMOD's (METIS on separators, constrained AMD).
 enum class Ordering { kAuto, kAmd, kMetis, kNesdis };
-const char* ordering_name(Ordering o);  // "auto", "amd", "metis", "nesdis"
+inline constexpr auto kOrderingNames = names(std::pair{Ordering::kAuto, "auto"}, std::pair{Ordering::kAmd, "amd"}, std::pair{Ordering::kMetis, "metis"},
+                                             std::pair{Ordering::kNesdis, "nesdis"});
+inline const char* ordering_name(Ordering o) { return kOrderingNames(o); }
 
 // The CHOLMOD the plugin is compiled against (its header's version; nothing is loaded).
 std::string cholmod_version();

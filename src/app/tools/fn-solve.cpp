@@ -107,14 +107,6 @@ int threads_option(const po::variables_map& vm) {
   return static_cast<int>(n);
 }
 
-Ordering ordering_option(const po::variables_map& vm) {
-  const std::string o = vm["ordering"].as<std::string>();
-  for (Ordering k : {Ordering::kAuto, Ordering::kAmd, Ordering::kMetis, Ordering::kNesdis})
-    if (o == ordering_name(k)) return k;
-  require(false, "ordering", "must be auto, amd, metis or nesdis, got '" + o + "'");
-  return Ordering::kAuto;
-}
-
 // The value of an option named by one of an enumeration's names (options.hpp), or a refusal
 // listing them.
 template <class E, size_t N>
@@ -136,11 +128,9 @@ NewtonOptions solver_options(const po::variables_map& vm) {
   opt.scaling = named(vm, "scaling", kScalingNames);
   opt.preconditioner = named(vm, "preconditioner", kPreconditionerNames);
   opt.linear_solver = named(vm, "linear-solver", kLinearSolverNames);
-  const std::string fa = vm["factorisation"].as<std::string>();
-  require(fa == "auto" || fa == "ldlt" || fa == "cholmod", "factorisation", "must be auto, ldlt or cholmod");
-  opt.factorisation.backend = fa == "ldlt" ? Backend::kEigenLdlt : fa == "cholmod" ? Backend::kCholmod : Backend::kAuto;
+  opt.factorisation.backend = named(vm, "factorisation", kBackendNames);
   opt.reuse = named(vm, "reuse-factor", kFactorReuseNames);
-  opt.factorisation.ordering = ordering_option(vm);
+  opt.factorisation.ordering = named(vm, "ordering", kOrderingNames);
   opt.factorisation.threads = threads_option(vm);
   opt.factorisation.adapt = vm["threads"].as<std::string>() == "auto";
   if (std::string why; !opt.validate(&why)) throw InputError("solver options: " + why);
@@ -272,7 +262,7 @@ void add_how_found(Solution& s, const NewtonResult& r) {
   // How it was found: the factorisation (backend, threads, ordering, its factor's size and
   // flops) and every factorisation of the solve, the certificate's included, with those found
   // not positive definite and the runs they came in (each a shift rising until it sufficed).
-  s.add("factorisation", r.backend == Backend::kCholmod ? "cholmod" : "ldlt");
+  s.add("factorisation", kBackendNames(r.backend));
   s.add("factorisation_threads", r.threads);
   s.add("ordering", r.backend == Backend::kCholmod ? ordering_name(r.ordering) : "amd");
   s.add("factor_nonzeros", r.factor_nonzeros);
