@@ -56,6 +56,11 @@ expect 0 "" -- "$BIN/fn-report" diff-fields a_G110.sol near.sol --rtol 1e-6 --ou
 "$BIN/fn-report" diff-fields a_G110.sol near.sol --rtol 1e-8 --output - 2>err.txt; code=$?
 check "[ $code -eq 1 ] && grep -q '^J: $J in a_G110.sol, ' err.txt && [ \"\$(grep -c ': ' err.txt)\" -eq 2 ]" "J x (1 + 1e-7) at rtol 1e-8: exit $code, $(head -c 300 err.txt)"
 expect 0 "" -- "$BIN/fn-report" diff-fields a_G110.sol near.sol --fields poisson,status --rtol 0 --output -
+# --skip: the fields named, and with a final '*' every field they begin, left out.
+expect 0 "" -- "$BIN/fn-report" diff-fields a_G110.sol near.sol --skip poisson,J --rtol 0 --output -
+expect 0 "" -- "$BIN/fn-report" diff-fields a_G110.sol near.sol --skip 'J*' --rtol 0 --output -
+"$BIN/fn-report" diff-fields a_G110.sol near.sol --skip 'Jx*,poisson' --rtol 1e-8 --output - 2>err.txt; code=$?
+check "[ $code -eq 1 ] && grep -q '^J: ' err.txt" "--skip 'Jx*' left J out: exit $code, $(head -c 300 err.txt)"
 printf 'a 1\nb 2\n' >k1.txt && printf 'a 1.0000001\nc 2\n' >k2.txt
 "$BIN/fn-report" diff-fields k1.txt k2.txt --rtol 1e-6 --output - 2>err.txt; code=$?
 check "[ $code -eq 1 ] && grep -q '^b: only in k1.txt' err.txt && grep -q '^c: only in k2.txt' err.txt && ! grep -q '^a:' err.txt" "key files: exit $code, $(head -c 300 err.txt)"

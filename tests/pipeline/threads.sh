@@ -42,9 +42,9 @@ check "CHOLMOD supernodal LL^T, 2 thread(s) of at most 2" OMP_THREAD_LIMIT=3 -- 
 "$BIN/fn-solve" --network rve.net --G 110 --factorisation cholmod --ordering metis --output m.sol &&
 "$BIN/fn-solve" --network rve.net --G 110 --factorisation cholmod --ordering amd --output a.sol || fail "a solve failed"
 for p in c1:c2 c1:m c1:a c0:l; do
-  if awk -v how='^(#|time_|factorisation|factor_nonzeros|flops_per_factorisation|cg_iterations|reused_steps)' 'NR == FNR { if ($1 !~ how) v[$1] = $2; next } $1 !~ how && ($2 + 0 == $2) {
-      d = $2 - v[$1]; if (d < 0) d = -d; m = v[$1] < 0 ? -v[$1] : v[$1]; if (d > 1e-9 * m + 1e-12) { print $1, v[$1], $2; bad = 1 } } END { exit bad }' "${p%:*}.sol" "${p#*:}.sol"; then ok
-  else fail "${p%:*}.sol and ${p#*:}.sol differ beyond 1e-9"; fi
+  if "$BIN/fn-report" diff-fields "${p%:*}.sol" "${p#*:}.sol" --skip 'time_*,factorisation*,factor_nonzeros,flops_per_factorisation,cg_iterations,reused_steps,ordering,factor_reuse' \
+      --rtol 1e-9 --atol 1e-12 --output - >diff.txt 2>&1; then ok
+  else fail "${p%:*}.sol and ${p#*:}.sol differ beyond 1e-9: $(head -n 3 diff.txt)"; fi
 done
 # Loaded on demand: a small solve maps no CHOLMOD library; a CHOLMOD solve does.
 n=$(LD_DEBUG=files "$BIN/fn-solve" --network rve.net --G 110 --output s.sol 2>&1 | grep -c 'file=.*cholmod')
@@ -59,7 +59,7 @@ check_bad() { "$BIN/fn-solve" --network rve.net --output x.sol --threads "$1" 2>
 check_bad 0; check_bad two; check_bad 2x
 # The ordering: CHOLMOD's nested dissection for this small system under auto, the one asked for
 # otherwise, in the solution's fields.
-facts() { awk '$1 == "factorisation" || $1 == "factorisation_threads" || $1 == "ordering" { printf "%s ", $2 }' "$1"; }
+facts() { "$BIN/fn-report" fields "$1" --fields factorisation,factorisation_threads,ordering --output - | tr '\n' ' '; }
 [ "$(facts c1.sol)" = "cholmod 1 nesdis " ] && ok || fail "c1.sol: not cholmod, 1 thread, NESDIS: $(facts c1.sol)"
 [[ "$(facts m.sol)" =~ ^cholmod\ [0-9]+\ metis\ $ ]] && ok || fail "m.sol: no METIS ordering: $(facts m.sol)"
 [[ "$(facts a.sol)" =~ ^cholmod\ [0-9]+\ amd\ $ ]] && ok || fail "a.sol: no AMD ordering: $(facts a.sol)"

@@ -210,13 +210,13 @@ Made minima(const Run& r) {
 }
 
 // --fields NAME,...: the names, each one non-empty.
-std::vector<std::string> field_names(const Run& r) {
+std::vector<std::string> field_names(const Run& r, const char* option = "fields") {
   std::vector<std::string> names;
-  for (std::string rest = r.vm["fields"].as<std::string>(), name; !rest.empty();) {
+  for (std::string rest = r.vm[option].as<std::string>(), name; !rest.empty();) {
     const size_t comma = rest.find(',');
     name = rest.substr(0, comma);
     rest = comma == std::string::npos ? "" : rest.substr(comma + 1);
-    if (name.empty()) throw InputError("--fields '" + message_text(r.vm["fields"].as<std::string>()) + "': an empty name");
+    if (name.empty()) throw InputError(std::string("--") + option + " '" + message_text(r.vm[option].as<std::string>()) + "': an empty name");
     names.push_back(name);
   }
   return names;
@@ -284,8 +284,17 @@ Made diff_fields(const Run& r) {
     for (const auto& [k, v] : b)
       if (!va.count(k)) names.push_back(k);
   }
+  // --skip NAME,...: fields left out, a name ending in '*' every field it begins.
+  std::vector<std::string> skip;
+  if (r.vm.count("skip")) skip = field_names(r, "skip");
+  auto skipped = [&](const std::string& k) {
+    for (const auto& p : skip)
+      if (p.back() == '*' ? k.compare(0, p.size() - 1, p, 0, p.size() - 1) == 0 : k == p) return true;
+    return false;
+  };
   std::vector<std::string> d;
   for (const auto& k : names) {
+    if (skipped(k)) continue;
     if (!va.count(k) || !vb.count(k)) {
       d.push_back(k + ": only in " + (va.count(k) ? r.in[0] : vb.count(k) ? r.in[1] : "neither"));
       continue;
@@ -483,6 +492,7 @@ int main(int argc, char** argv) {
       ("headline", po::value<std::string>(), "compare: the headline as well, into this file")
       ("exact", po::value<std::string>()->default_value(""), "diff-table: comma-separated columns compared as text")
       ("fields", po::value<std::string>(), "fields, diff-fields: the comma-separated names to read")
+      ("skip", po::value<std::string>(), "diff-fields: the comma-separated names left out (NAME* : every name that begins NAME)")
       ("base", po::value<std::string>(), "model-config: a model file whose values start from")
       ("set", po::value<std::vector<std::string>>()->multitoken(), "model-config: KEY=VALUE ... on top (each a parameter in its range)")
       ("names", po::value<std::string>()->default_value("this study,the variant"), "variant: the two settings' names, comma-separated")
