@@ -19,22 +19,22 @@ const std::vector<Parameter>& parameters() {
   // Ranges: physically meaningful, and far enough from overflow that the stress unit E_f A / s^2
   // and the side s stay normal doubles.
   static const std::vector<Parameter> table = {
-      {"fibre-modulus", "Pa", 6.5e6, {0, 1e15, true}, "fibre modulus E_f", "paper, Model Formulation: E_f = 6.5 MPa"},
-      {"fibre-radius", "nm", 35, {0, 1e4, true}, "fibre radius r", "paper: fibre diameter 70 nm"},
-      {"concentration", "mg/mL", 1.0, {0, 1e3, true}, "collagen concentration c", "paper: collagen concentration 1.0 mg/mL"},
-      {"collagen-density", "g/mL", 1.34, {0, 100, true}, "collagen density rho", "paper: collagen density 1.34 g/mL"},
-      {"side", "um", 0, {0, 1e6}, "the RVE's physical side s; 0: from the collagen volume fraction, s = sqrt(A L / phi)",
+      {"fibre-modulus", "Pa", 6.5e6, Range::above(0, 1e15), "fibre modulus E_f", "paper, Model Formulation: E_f = 6.5 MPa"},
+      {"fibre-radius", "nm", 35, Range::above(0, 1e4), "fibre radius r", "paper: fibre diameter 70 nm"},
+      {"concentration", "mg/mL", 1.0, Range::above(0, 1e3), "collagen concentration c", "paper: collagen concentration 1.0 mg/mL"},
+      {"collagen-density", "g/mL", 1.34, Range::above(0, 100), "collagen density rho", "paper: collagen density 1.34 g/mL"},
+      {"side", "um", 0, Range::closed(0, 1e6), "the RVE's physical side s; 0: from the collagen volume fraction, s = sqrt(A L / phi)",
        "this project (doc/model.md 3; the paper: ~20 um, from the same relation)"},
-      {"B", "-", 3.8, {0, 200}, "fibre nonlinearity B (Eq. 1)", "paper, Model Formulation: B = 3.8 (from ref. 55)"},
-      {"compression", "-", 1, {0, 1}, "fibres' compressive stiffness c, a fraction of Eq. 1's (1: the same law in compression; 0: fibres that buckle, no force)",
+      {"B", "-", 3.8, Range::closed(0, 200), "fibre nonlinearity B (Eq. 1)", "paper, Model Formulation: B = 3.8 (from ref. 55)"},
+      {"compression", "-", 1, Range::closed(0, 1), "fibres' compressive stiffness c, a fraction of Eq. 1's (1: the same law in compression; 0: fibres that buckle, no force)",
        "paper: Eq. 1 in tension and compression; c < 1, this project's control (doc/model.md 4)"},
-      {"lambda1", "-", 1.1, {0.1, 10, false, false, "at most a tenfold compression or extension; 1, no strain, is refused: Poisson's ratio 0/0", 1},
+      {"lambda1", "-", 1.1, Range::closed(0.1, 10, "at most a tenfold compression or extension; 1, no strain, is refused: Poisson's ratio 0/0").except_value(1),
        "applied stretch lambda_1", "paper, Model Solution: 10% strain"},
-      {"G", "Pa", 0, {0, 1e10}, "matrix shear modulus G (Eq. 3)", "paper: 0, 110, 720 Pa for NoAg, LoAg, HiAg (data/groups.txt)"},
+      {"G", "Pa", 0, Range::closed(0, 1e10), "matrix shear modulus G (Eq. 3)", "paper: 0, 110, 720 Pa for NoAg, LoAg, HiAg (data/groups.txt)"},
       {"nu-m", "-", 0.1,
-       {-1, kMaxNuM, true, false, "the law needs nu_m < 0.5; nearer 0.5 its volumetric stiffness hides equilibrium below rounding"},
+       Range::above(-1, kMaxNuM, "the law needs nu_m < 0.5; nearer 0.5 its volumetric stiffness hides equilibrium below rounding"),
        "matrix Poisson's ratio nu_m (Eq. 3)", "paper: nu_m = 0.1 for the three groups (ref. 45)"},
-      {"tol", "natural", 1e-10, {0, 1e-2, true, false, "a looser tolerance would accept the starting guess"},
+      {"tol", "natural", 1e-10, Range::above(0, 1e-2, "a looser tolerance would accept the starting guess"),
        "residual tolerance of the solve; never below the rounding floor", "this project (doc/model.md 6)"},
   };
   return table;

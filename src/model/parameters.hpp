@@ -11,8 +11,19 @@
 
 namespace fibnet {
 
-// An admissible interval for a parameter; a value outside it (or NaN) is refused.
+// An admissible interval for a parameter; a value outside it (or NaN) is refused. Made by name:
+// Range::closed(0, 1) is [0, 1], Range::above(0, 1e3) is (0, 1e3], Range::below(0, 0.01) is
+// [0, 0.01), Range::open(0, 1) is (0, 1); each with a reason, and .except(x) refuses x inside.
 struct Range {
+  static Range closed(double lo, double hi, std::string why = "") { return Range(lo, hi, false, false, std::move(why)); }
+  static Range above(double lo, double hi, std::string why = "") { return Range(lo, hi, true, false, std::move(why)); }
+  static Range below(double lo, double hi, std::string why = "") { return Range(lo, hi, false, true, std::move(why)); }
+  static Range open(double lo, double hi, std::string why = "") { return Range(lo, hi, true, true, std::move(why)); }
+  Range except_value(double x) const {
+    Range r = *this;
+    r.except = x;
+    return r;
+  }
   Range(double lo_, double hi_, bool lo_open_ = false, bool hi_open_ = false, std::string why_ = "", double except_ = NAN)
       : lo(lo_), hi(hi_), lo_open(lo_open_), hi_open(hi_open_), why(std::move(why_)), except(except_) {}
   double lo, hi;

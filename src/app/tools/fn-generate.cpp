@@ -22,8 +22,8 @@ int main(int argc, char** argv) {
             "the Delaunay tetrahedra: the connectivity control, make connectivity).");
   tool.options.add_options()
       ("seed", po::value<std::string>()->required(), "RNG seed (gsl_rng_mt19937), in [1, 4294967295]: each gives its own stream")
-      ("density", real("density", {0, 6.25e6, true}), "seed points per unit RVE volume, in (0, 6.25e6]")
-      ("periodic", real("periodic", {1, 100}), "tessellate the periodic box (1/P, 1, 1) for the prestretch P, in [1, 100]")
+      ("density", real("density", Range::above(0, 6.25e6)), "seed points per unit RVE volume, in (0, 6.25e6]")
+      ("periodic", real("periodic", Range::closed(1, 100)), "tessellate the periodic box (1/P, 1, 1) for the prestretch P, in [1, 100]")
       ("tessellation", po::value<std::string>()->default_value("voronoi"), "the network: voronoi (the paper's) or delaunay (its dual, of higher connectivity)")
       ("points", po::value<std::string>()->required(), "output: the seed points")
       ("output,o", po::value<std::string>()->required(), "output: the raw Voronoi network");

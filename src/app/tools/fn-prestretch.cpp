@@ -26,9 +26,9 @@ int main(int argc, char** argv) {
             "vector, the nodes and fibres numbered in a random order.");
   tool.options.add_options()
       ("input,i", po::value<std::string>()->required(), "the raw network (fn-generate)")
-      ("stretch", real("stretch", {1, 100}), "prestretch p along the 1-axis, in [1, 100]")
-      ("omega11", real("omega11", {0, 1, true, true}), "target Omega_11, in (0, 1) (reachable: (1/3, 1)): find p")
-      ("merge-tol", real("merge-tol", 1e-9, {0, 0.01, false, true}), "merge nodes closer than this [RVE side], in [0, 0.01)")
+      ("stretch", real("stretch", Range::closed(1, 100)), "prestretch p along the 1-axis, in [1, 100]")
+      ("omega11", real("omega11", Range::open(0, 1)), "target Omega_11, in (0, 1) (reachable: (1/3, 1)): find p")
+      ("merge-tol", real("merge-tol", 1e-9, Range::below(0, 0.01)), "merge nodes closer than this [RVE side], in [0, 0.01)")
       ("translate-seed", integer("translate-seed", 0, 0, 2147483647),
        "a periodic RVE only: move the cell's origin by a vector uniform in [0, 1)^3 periods drawn with this seed (gsl_rng_mt19937; 0: not moved)")
       ("renumber-seed", integer("renumber-seed", 0, 0, 2147483647),

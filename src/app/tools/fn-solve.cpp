@@ -311,7 +311,7 @@ void add_options(Tool& tool) {
           "nonfinite, collapsed, undetermined or unresolved")
       ("initial", po::value<std::string>(), "start from this state (fn-solve --state of the same network and axis, at any lambda_1) "
           "instead of the stress-free reference: a warm start, or the next step of a strain path")
-      ("perturb", real("perturb", 0.0, {0, 0.5}), "displace every interior node of the start (the reference, or --initial) by a "
+      ("perturb", real("perturb", 0.0, Range::closed(0, 0.5)), "displace every interior node of the start (the reference, or --initial) by a "
           "uniform random amount, along each axis up to this fraction of its shortest fibre, in [0, 0.5]: another start, to find other minima")
       ("perturb-seed", integer("perturb-seed", 1, 1, 2147483647), "RNG seed of --perturb (gsl_rng_mt19937)")
       ("label", label_option("label", "-"), "a name for the run (e.g. its group): 1-64 of A-Z a-z 0-9 . _ + -")
