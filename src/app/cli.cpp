@@ -330,12 +330,13 @@ void add_physical_options(po::options_description& o, bool with_modulus) {
 
 Physical physical_options(const po::variables_map& vm, bool with_modulus) {
   Physical p;
-  p.fibre_radius = vm["fibre-radius"].as<double>() * 1e-9;
-  p.concentration = vm["concentration"].as<double>();
-  p.collagen_density = vm["collagen-density"].as<double>() * 1e3;
-  p.side_given = vm["side"].as<double>() * 1e-6;
+  auto si = [&](const char* name) { return parameter(name).to_si(vm[name].as<double>()); };
+  p.fibre_radius = si("fibre-radius");
+  p.concentration = si("concentration");
+  p.collagen_density = si("collagen-density");
+  p.side_given = si("side");
   require(p.volume_fraction() < 1, "concentration", "must be below the collagen density (volume fraction c / rho < 1)");
-  if (with_modulus) p.fibre_modulus = vm["fibre-modulus"].as<double>();
+  if (with_modulus) p.fibre_modulus = si("fibre-modulus");
   return p;
 }
 

@@ -15,6 +15,12 @@ std::string Range::refusal(const std::string& got) const {
   return "must be in " + text() + ", got " + got + (why.empty() ? "" : " (" + why + ")");
 }
 
+const UnitFactors& unit_factors(const std::string& unit) {
+  static const std::map<std::string, UnitFactors> si = {{"Pa", {1, 1}},         {"nm", {1e-9, 1e9}}, {"um", {1e-6, 1e6}}, {"mg/mL", {1, 1}},
+                                                        {"g/mL", {1e3, 1e-3}}, {"-", {1, 1}},       {"natural", {1, 1}}};
+  return si.at(unit);
+}
+
 const std::vector<Parameter>& parameters() {
   // Ranges: physically meaningful, and far enough from overflow that the stress unit E_f A / s^2
   // and the side s stay normal doubles.

@@ -38,6 +38,14 @@ struct Range {
 };
 
 
+// One of the table's units in SI, and SI in it (each factor written as a decimal, so that a
+// conversion rounds as the literal would): Pa 1, nm 1e-9 m, um 1e-6 m, mg/mL 1 kg/m^3, g/mL 1e3
+// kg/m^3, and 1 for the dimensionless ("-", "natural"). Throws std::out_of_range for another.
+struct UnitFactors {
+  double to_si, from_si;
+};
+const UnitFactors& unit_factors(const std::string& unit);
+
 struct Parameter {
   const char* name;     // the option: "fibre-modulus"
   const char* unit;     // "Pa", "nm", "-"
@@ -45,6 +53,9 @@ struct Parameter {
   Range range;          // admissible values, and why they end there
   const char* doc;      // "fibre modulus E_f"
   const char* source;   // "paper, Model Formulation: E_f = 6.5 MPa"
+  // A value in the parameter's unit in SI, and back (the model computes in SI: units.hpp).
+  double to_si(double x) const { return x * unit_factors(unit).to_si; }
+  double from_si(double x) const { return x * unit_factors(unit).from_si; }
 };
 
 // The table (parameters.cpp). Throws std::out_of_range for a name it does not hold.

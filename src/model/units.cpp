@@ -6,11 +6,18 @@
 
 namespace fibnet {
 
+namespace {
+double default_si(const char* name) {
+  const Parameter& p = parameter(name);
+  return p.to_si(p.value);
+}
+}  // namespace
+
 Physical::Physical()
-    : fibre_modulus(parameter("fibre-modulus").value),
-      fibre_radius(parameter("fibre-radius").value * 1e-9),
-      concentration(parameter("concentration").value),
-      collagen_density(parameter("collagen-density").value * 1e3) {}
+    : fibre_modulus(default_si("fibre-modulus")),
+      fibre_radius(default_si("fibre-radius")),
+      concentration(default_si("concentration")),
+      collagen_density(default_si("collagen-density")) {}
 
 double Physical::area() const { return M_PI * fibre_radius * fibre_radius; }
 

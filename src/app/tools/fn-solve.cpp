@@ -201,13 +201,13 @@ void add_run(Solution& s, const po::variables_map& vm, const Files& files, const
   s.add("nodes", net.nodes());
   s.add("interior_degree", net.mean_interior_degree());
   s.add("dofs", rve.dofs());
-  s.add("side_um", side * 1e6);
+  s.add("side_um", parameter("side").from_si(side));
   s.add("G_Pa", vm["G"].as<double>());
   s.add("nu_m", vm["nu-m"].as<double>());
   s.add("B", vm["B"].as<double>());
   s.add("E_f_Pa", phys.fibre_modulus);
-  s.add("fibre_radius_nm", phys.fibre_radius * 1e9);
-  s.add("side_given_um", phys.side_given * 1e6);
+  s.add("fibre_radius_nm", parameter("fibre-radius").from_si(phys.fibre_radius));
+  s.add("side_given_um", parameter("side").from_si(phys.side_given));
   s.add("G_star", rve.matrix_law().G);
 }
 
@@ -405,7 +405,7 @@ int main(int argc, char** argv) {
       if (!files.vtp.empty()) {
         std::vector<VtkFibre> fd;
         for (const FibreState& f : rve.fibres(r.q, l1)) fd.push_back({f.stretch, f.force * phys.fibre_modulus * phys.area()});
-        write_vtp(files.vtp, rve.network(), rve.positions(r.q, l1), m.lambda, side * 1e6, fd, tool.header("vtp", vm));
+        write_vtp(files.vtp, rve.network(), rve.positions(r.q, l1), m.lambda, parameter("side").from_si(side), fd, tool.header("vtp", vm));
         written.push_back(files.vtp);
       }
       if (!files.state.empty()) {
