@@ -17,7 +17,7 @@ GROUP_COLUMNS := $(GROUP_COLUMNS),sigma_nfm_22_Pa,sigma_nfm_33_Pa,sigma_col_late
 # ... and the kinematics against the affine motion, the orientation before and after (model.md 6)
 GROUP_COLUMNS := $(GROUP_COLUMNS),mean_fibre_stretch_weighted,affine_mean_fibre_stretch,compression_fraction
 GROUP_COLUMNS := $(GROUP_COLUMNS),affine_compression_fraction,non_affinity,omega_reference_11,omega_deformed_11,omega_affine_11
-GROUP_COLUMNS := $(GROUP_COLUMNS),interior_degree
+GROUP_COLUMNS := $(GROUP_COLUMNS),interior_degree,unstretched_fraction,affine_unstretched_fraction
 groups: $(TAB)/groups.tsv $(TAB)/groups-stats.txt
 	$(progress_end)
 $(eval $(call summarize,$(TAB)/groups.tsv,$(GROUP_SOLS)))

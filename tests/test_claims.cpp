@@ -298,26 +298,34 @@ TEST(Claims, TrendsInNuMAtEveryG) {
   EXPECT_EQ(find(compare(paper, against), "Poisson's ratio, fibre stretch vs nu_m", 1).verdict, Verdict::fails);
 }
 
-// Fig. 4: fewer compressed fibres as the matrix grows. Holds where the groups' fractions fall with
-// G; by construction where the affine motion's fall too; fails where they do not fall.
-TEST(Claims, FewerCompressedFibresWithTheMatrix) {
+// Fig. 4: fewer compressed (blue) and unstretched (grey) fibres as the matrix grows. Holds where
+// both of the groups' fractions fall with G; by construction where the affine motion's fall too;
+// partly where one falls only; fails where neither does.
+TEST(Claims, FewerCompressedAndUnstretchedFibresWithTheMatrix) {
   const Values paper = parse_values("paper.txt", kPaper);
-  auto evidence = [](std::vector<double> network, std::vector<double> affine) {
-    return Evidence{std::nullopt,
-                    parse_tables("stats", stats_text({{"compression_fraction", "NoAg", network[0], 0.01}, {"compression_fraction", "LoAg", network[1], 0.01},
-                                                      {"compression_fraction", "HiAg", network[2], 0.01}, {"affine_compression_fraction", "NoAg", affine[0], 0.01},
-                                                      {"affine_compression_fraction", "LoAg", affine[1], 0.01},
-                                                      {"affine_compression_fraction", "HiAg", affine[2], 0.01}}),
-                                 "stats"),
-                    std::nullopt, std::nullopt, design()};
+  auto evidence = [](std::vector<double> network, std::vector<double> affine, std::vector<double> grey = {0.05, 0.02, 0.01},
+                     std::vector<double> affine_grey = {0.04, 0.02, 0.01}) {
+    std::vector<std::tuple<std::string, std::string, double, double>> rows;
+    const char* g[3] = {"NoAg", "LoAg", "HiAg"};
+    for (int k = 0; k < 3; ++k) {
+      rows.emplace_back("compression_fraction", g[k], network[k], 0.01), rows.emplace_back("affine_compression_fraction", g[k], affine[k], 0.01);
+      rows.emplace_back("unstretched_fraction", g[k], grey[k], 0.01), rows.emplace_back("affine_unstretched_fraction", g[k], affine_grey[k], 0.01);
+    }
+    return Evidence{std::nullopt, parse_tables("stats", stats_text(rows), "stats"), std::nullopt, std::nullopt, design()};
   };
   const std::string name = "compressed fibres vs G (groups)";
   const auto claims = compare(paper, evidence({0.217, 0.030, 0.006}, {0.3, 0.05, 0.01}));
   const Claim& implied = find(claims, name);
   EXPECT_EQ(implied.verdict, Verdict::implied);
-  EXPECT_EQ(implied.ours, "fraction of fibres in compression 0.217, 0.030, 0.006");
+  EXPECT_EQ(implied.ours, "fraction of fibres in compression 0.217, 0.030, 0.006; unstretched (grey) 0.050, 0.020, 0.010");
   EXPECT_EQ(find(compare(paper, evidence({0.217, 0.030, 0.006}, {0.05, 0.3, 0.01})), name).verdict, Verdict::holds);
-  EXPECT_EQ(find(compare(paper, evidence({0.217, 0.030, 0.040}, {0.3, 0.05, 0.01})), name).verdict, Verdict::fails);
+  const Claim own = find(compare(paper, evidence({0.217, 0.030, 0.006}, {0.3, 0.05, 0.01}, {0.05, 0.02, 0.01}, {0.01, 0.02, 0.04})), name);
+  EXPECT_EQ(own.verdict, Verdict::holds);
+  EXPECT_NE(own.note.find("the grey fibres' fall is the network's own"), std::string::npos) << own.note;
+  const Claim partly = find(compare(paper, evidence({0.217, 0.030, 0.006}, {0.3, 0.05, 0.01}, {0.01, 0.02, 0.03})), name);
+  EXPECT_EQ(partly.verdict, Verdict::partly);
+  EXPECT_NE(partly.note.find("the compressed fall, the grey do not"), std::string::npos) << partly.note;
+  EXPECT_EQ(find(compare(paper, evidence({0.217, 0.030, 0.040}, {0.3, 0.05, 0.01}, {0.01, 0.02, 0.03})), name).verdict, Verdict::fails);
 }
 
 TEST(Claims, StrongInverseCorrelation) {

@@ -79,12 +79,15 @@ TEST(Mechanics, AffineKinematicsAndReorientation) {
   EXPECT_NEAR(a.non_affinity, 0.0, 1e-15);
   EXPECT_NEAR(a.affine_stretch, a.mean_stretch, 1e-14);
   EXPECT_EQ(a.affine_compression, a.compression);
+  EXPECT_EQ(a.affine_unstretched, a.unstretched);
   EXPECT_LT((a.omega_affine - a.omega_deformed).cwiseAbs().maxCoeff(), 1e-15);
   // At rest the deformed orientation is the reference one, a trace-1 tensor.
   const Measures rest = measure(rve, rve.affine_state(1, 1, 1), 1);
   EXPECT_LT((rest.omega_deformed - rest.omega_reference).cwiseAbs().maxCoeff(), 1e-15);
   EXPECT_NEAR(rest.omega_reference.trace(), 1, 1e-14);
   EXPECT_NEAR(rest.weighted_stretch, 1.0, 1e-15);
+  EXPECT_EQ(rest.unstretched, 1.0);  // at rest every fibre is grey, none blue
+  EXPECT_EQ(rest.compression, 0.0);
 
   const NewtonResult r = solve(rve, 1.1, NewtonOptions{});
   ASSERT_TRUE(r.converged()) << r.reason;

@@ -7,6 +7,7 @@
 #include "bootstrap.hpp"
 #include "error.hpp"
 #include "stats.hpp"
+#include "stress.hpp"
 
 namespace fibnet {
 
@@ -236,16 +237,30 @@ void groups_stretch(const Context& x, Claim& c) {
 // network's fibres shorter than at rest (mean over the networks); by construction where the
 // affine motion at the measured lateral stretches compresses fewer fibres in the same order.
 // (Fig. 4's grey, "unstretched", is no stretch interval the paper gives: not judged.)
+// Fig. 4: "the number of blue and gray fibers decreased" as the matrix grows: the compressed
+// fibres (lambda_f < 1) and the unstretched, grey ones (within kUnstretchedBand of rest: the
+// paper gives no interval, stress.hpp). Each fraction judged; partly where one falls only.
 void groups_compressed(const Context& x, Claim& c) {
-  std::vector<double> s, affine;
-  for (const auto& g : x.groups()) s.push_back(x.stat("compression_fraction", g)), affine.push_back(x.stat("affine_compression_fraction", g));
-  c.ours = "fraction of fibres in compression " + join(s, "%.3f");
-  c.verdict = verdict(monotone(s, -1));
-  c.note = "each network's fibres shorter than at rest, mean over the networks; Fig. 4's grey (unstretched) is no stretch interval the paper gives, and is not judged";
-  if (c.verdict == Verdict::holds && monotone(affine, -1)) {
+  std::vector<double> s, grey, affine, affine_grey;
+  for (const auto& g : x.groups()) {
+    s.push_back(x.stat("compression_fraction", g)), affine.push_back(x.stat("affine_compression_fraction", g));
+    grey.push_back(x.stat("unstretched_fraction", g)), affine_grey.push_back(x.stat("affine_unstretched_fraction", g));
+  }
+  c.ours = "fraction of fibres in compression " + join(s, "%.3f") + "; unstretched (grey) " + join(grey, "%.3f");
+  const bool blue = monotone(s, -1), grey_falls = monotone(grey, -1);
+  c.verdict = blue && grey_falls ? Verdict::holds : blue || grey_falls ? Verdict::partly : Verdict::fails;
+  c.note = strf("each network's fibres shorter than at rest, and within %g of rest (|lambda_f - 1| < %g: Fig. 4's grey, which the paper "
+                "gives no interval for, is this project's band), means over the networks",
+                kUnstretchedBand, kUnstretchedBand);
+  if (c.verdict == Verdict::partly) c.note += blue ? "; the compressed fall, the grey do not" : "; the grey fall, the compressed do not";
+  if (c.verdict == Verdict::holds && monotone(affine, -1) && monotone(affine_grey, -1)) {
     c.verdict = Verdict::implied;
-    c.note += "; the affine motion at the measured stretches compresses " + join(affine, "%.3f") +
-              " of the fibres, in the same order: the order follows from the lateral stretches (the Poisson's ratio row)";
+    c.note += "; the affine motion at the measured stretches compresses " + join(affine, "%.3f") + " of the fibres and leaves " +
+              join(affine_grey, "%.3f") + " unstretched, in the same order: the order follows from the lateral stretches (the Poisson's ratio row)";
+  } else if (c.verdict == Verdict::holds) {
+    c.note += "; the affine motion at the measured stretches compresses " + join(affine, "%.3f") + " of the fibres and leaves " +
+              join(affine_grey, "%.3f") + " unstretched, not both in the network's order: " +
+              (monotone(affine_grey, -1) ? "the compressed fibres'" : "the grey fibres'") + " fall is the network's own, not the lateral stretches'";
   }
 }
 
@@ -592,7 +607,7 @@ std::vector<Rule> rules(const Context& x) {
   const std::vector<Rule> rest = {
       {"Poisson's ratio, volume change vs G (groups)", is("decrease as G grows"), groups_poisson},
       {"mean fibre stretch vs G (groups)", [](const Context& x) { return "increases; groups differ, p < " + x.value("fibre_stretch_p", "%g"); }, groups_stretch},
-      {"compressed fibres vs G (groups)", is("fewer as the matrix grows (Fig. 4's blue fibres)"), groups_compressed},
+      {"compressed fibres vs G (groups)", is("fewer blue (compressed) and grey (unstretched) fibres as the matrix grows (Fig. 4)"), groups_compressed},
       {"sigma_11^nfm over (G, nu_m)", is("negative at low G and moderate nu_m; a zero contour crosses the map"), nfm_negative},
       {"sigma^col, sigma^tot vs G (sweep), per current volume", is("increase with G"), [](const Context& x, Claim& c) { stresses_rise(x, c, "sigma_"); }},
       {"sigma^col, sigma^tot vs G (sweep), per reference volume (alternative)", is("increase with G"), [](const Context& x, Claim& c) { stresses_rise(x, c, "sigmaV0_"); },

@@ -49,10 +49,13 @@ Measures measure(const Rve& rve, const Eigen::VectorXd& q, double l1) {
     m.tension += stretch > 1;
     m.compression += stretch < 1;
     m.affine_compression += a < 1;
+    m.unstretched += std::abs(stretch - 1) < kUnstretchedBand;
+    m.affine_unstretched += std::abs(a - 1) < kUnstretchedBand;
   }
   const double n = static_cast<double>(fs.size());
   m.mean_stretch = sum / n, m.tension /= n, m.compression /= n;
   m.weighted_stretch = weighted / L, m.affine_stretch = affine / n, m.affine_compression /= n;
+  m.unstretched /= n, m.affine_unstretched /= n;
   const auto x = rve.positions(q, l1);
   std::vector<Eigen::Vector3d> affine_x(net.X.size());
   // A periodic network's fluctuations w = x - F X are defined up to a common translation (its

@@ -33,6 +33,11 @@
 
 namespace fibnet {
 
+// Fig. 4 colours a fibre grey when it is "unstretched relative to the undeformed case
+// (lambda_f = 1)": a stretch no fibre has exactly, and the paper gives no interval. This
+// project's: within 1 % of rest, |lambda_f - 1| < 0.01 (doc/results.md, the compressed-fibres row).
+constexpr double kUnstretchedBand = 0.01;
+
 struct Measures {
   Eigen::Vector3d lambda;              // in the RVE's axes
   double J = 1;
@@ -44,6 +49,8 @@ struct Measures {
   double mean_stretch = 1;             // mean over fibres of lambda_f
   double weighted_stretch = 1;         // sum l0 lambda_f / sum l0
   double tension = 0, compression = 0; // fractions of fibres with lambda_f > 1, < 1
+  double unstretched = 0;              // fraction with |lambda_f - 1| < kUnstretchedBand: Fig. 4's grey
+  double affine_unstretched = 0;       // the same of the affine stretches
   double affine_stretch = 1;           // mean over fibres of the affine stretch |F D| / |D|
   double affine_compression = 0;       // fraction of fibres whose affine stretch is < 1
   double non_affinity = 0;             // mean |x - F X| over interior nodes / mean l0

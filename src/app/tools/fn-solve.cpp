@@ -235,10 +235,12 @@ void add_answer(Solution& s, const Measures& m, int axis, double unit) {
   s.add("mean_fibre_stretch", m.mean_stretch);
   s.add("tension_fraction", m.tension);
   s.add("compression_fraction", m.compression);
+  s.add("unstretched_fraction", m.unstretched);
   // Against the affine motion, and the fibres' orientation before and after (stress.hpp).
   s.add("mean_fibre_stretch_weighted", m.weighted_stretch);
   s.add("affine_mean_fibre_stretch", m.affine_stretch);
   s.add("affine_compression_fraction", m.affine_compression);
+  s.add("affine_unstretched_fraction", m.affine_unstretched);
   s.add("non_affinity", m.non_affinity);
   for (const auto& [prefix, omega] : {std::pair<const char*, const Eigen::Matrix3d*>{"omega_reference_", &m.omega_reference},
                                       {"omega_deformed_", &m.omega_deformed}, {"omega_affine_", &m.omega_affine}})
