@@ -52,10 +52,11 @@ minima.$(if $(1),periodic,affine) := $$(TAB)/minima$(1).md $$(FIG)/minima$(1).pn
 endef
 # A start that may end in no minimum: its outcome (fn-solve --outcome: the status), and its
 # solution when it found one (a solution of an earlier make that this one does not find is
-# removed first). Exit 1 is the solver's "no minimum"; anything else is an error.
+# removed first). Exit 1 with its outcome written is the solver's "no minimum"; anything else
+# (bad usage or input, exit 2; an exit 1 that wrote no outcome) is an error.
 $(OUT)/starts/%.out: $$(call rve_of,$$*) $(SOLVER) $(MODEL) $(GROUPS_FILE)
 	@mkdir -p $(@D) && rm -f $(OUT)/starts/$*.sol
-	$(solve) --output $(OUT)/starts/$*.sol --outcome $@ 2>$@.err || { s=$$?; [ $$s -eq 1 ] && rm -f $@.err || { cat $@.err >&2; rm -f $@.err; exit $$s; }; }; rm -f $@.err
+	$(solve) --output $(OUT)/starts/$*.sol --outcome $@ 2>$@.err || { s=$$?; [ $$s -eq 1 ] && [ -f $@ ] || { cat $@.err >&2; rm -f $@.err; exit $$(( s > 1 ? s : 2 )); }; }; rm -f $@.err
 cell_starts = $(foreach c,$(CELL_SEEDS),_T$(c) _N$(c) _T$(c)_N$(c))
 $(eval $(call minima_study,,$$(NET),$$(foreach c,$$(CELL_SEEDS),_N$$(c)),$$(TAB)/groups-stats.txt,path))
 $(eval $(call minima_study,-periodic,$$(NET)_bcper,$$(cell_starts),$$(TAB)/periodic-groups-stats.txt,))

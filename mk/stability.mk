@@ -15,11 +15,12 @@ STAB_CASES := $(foreach s,$(STAB_SEEDS),$(foreach B,$(STAB_B),$(foreach L,$(STAB
 stability: $(TAB)/stability.tsv $(TAB)/stability.md $(TAB)/stability-collapse.md
 	@head -n 1 $(TAB)/stability.md
 	$(progress_end)
-# (The case is its outcome; the solution itself is not kept. Exit 1 is a case that found no
-# minimum, recorded as such; anything else, bad usage or input, is an error of the grid.)
+# (The case is its outcome; the solution itself is not kept. Exit 1 with the outcome written is a
+# case that found no minimum, recorded as such; anything else, bad usage or input or an exit 1
+# that wrote no outcome, is an error of the grid.)
 $(OUT)/stability/%.case: $$(call rve_of,$$*) $(SOLVER) $(MODEL)
 	@mkdir -p $(@D)
-	$(solve) --output $@.sol.tmp --outcome $@ 2>$@.err || { s=$$?; [ $$s -eq 1 ] || { cat $@.err >&2; rm -f $@.err $@.sol.tmp; exit $$s; }; }; rm -f $@.err $@.sol.tmp
+	$(solve) --output $@.sol.tmp --outcome $@ 2>$@.err || { s=$$?; [ $$s -eq 1 ] && [ -f $@ ] || { cat $@.err >&2; rm -f $@.err $@.sol.tmp; exit $$(( s > 1 ? s : 2 )); }; }; rm -f $@.err $@.sol.tmp
 	@echo "stability: $$(ls $(@D) | grep -c '\.case$$')/$(words $(STAB_CASES)) cases done" >&2
 # (the cases' list is their manifest, written when the makefile is read: more than a command line holds)
 $(TAB)/stability.tsv: $(STAB_CASES) $(call inputs,stability,$(STAB_CASES)) $(BIN)/fn-report

@@ -250,7 +250,7 @@ TEST(PeriodicRve, ATranslatedRenumberedCellGivesTheSameAnswer) {
   const Network shifted = translate_cell(net, Eigen::Vector3d(0.31, -0.12, 0.47)), moved = renumber(shifted, 17);
   ASSERT_NO_THROW(validate_rve(moved));
   for (int f = 0; f < net.size(); ++f) ASSERT_NEAR(shifted.rest_length(f), net.rest_length(f), 1e-14);
-  ASSERT_NE(moved.X[0], net.X[0]);  // another node pinned
+  ASSERT_NE(moved.X[0], shifted.X[0]);  // another node pinned (the translation keeps the order)
   const Rve a(net, FibreLaw{3.8}, MatrixLaw(1.8, 0.1)), b(moved, FibreLaw{3.8}, MatrixLaw(1.8, 0.1));
   const NewtonResult ra = solve(a, 1.1, tight()), rb = solve(b, 1.1, tight());
   ASSERT_TRUE(ra.converged() && rb.converged()) << ra.reason << rb.reason;

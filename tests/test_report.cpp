@@ -205,9 +205,10 @@ TEST(Report, MinimaCountsEveryStartAndTheOnesThatFoundNone) {
   const std::string md = minima_markdown(parse_table("m", head + rows + "# end\n"), gs, refused);
   EXPECT_NE(md.find("| s1 | 3, from 6 starts (1 max_iterations: none) | 0.3000 | 20.00 | 0.02000 | renumbered cell | 5.3 % |"), std::string::npos) << md;
   EXPECT_NE(md.find("| s2 | 1, from 3 starts (1 max_iterations, 1 undetermined: none) |"), std::string::npos) << md;
-  // Pooled over the networks' solved starts: s1's variances (0.012, 50, 5e-5) and s2's none.
-  EXPECT_NE(md.find("| SD within a network (pooled over the starts) |  | 0.0775 | 5.00 | 0.00500 | between networks, SD: 0.1000, 0.1 Pa, 0.10000; "
-                    "the variance within, of it: 60 %"), std::string::npos) << md;
+  // Pooled over the networks' solved starts, sum (n_i - 1) s_i^2 / sum (n_i - 1): s1's variances
+  // (0.012, 50, 5e-5) over 4 degrees of freedom, s2's single solved start none.
+  EXPECT_NE(md.find("| SD within a network (pooled over the starts) |  | 0.1095 | 7.07 | 0.00707 | between networks, SD: 0.1000, 0.1 Pa, 0.10000; "
+                    "the variance within, of it: 120 %"), std::string::npos) << md;
   EXPECT_NE(md.find("| translated cell | 2 | 1 | 0 | 0 | 1 |"), std::string::npos) << md;
   EXPECT_NE(md.find("Of the 7 starts other than the one step, 2 ended in another minimum than the one-step solve's and 3 in none. The largest range "
                     "within a network is 0.3000 in Poisson's ratio and 20.00 Pa in σ11 tot, 1.00 and 1.67 of the between-network 95 % half-widths"),

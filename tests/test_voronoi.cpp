@@ -70,6 +70,14 @@ TEST(Delaunay, FibresAreThePairsOfSeedsThatShareADelaunayCell) {
   }
   EXPECT_EQ(fibres, pairs);
   for (int i = 0; i < d.nodes(); ++i) EXPECT_EQ(d.X[i], p[i]);
+  // Independently of Qhull's facets: each seed's nearest seed is a Delaunay neighbour (the
+  // nearest-neighbour graph is a subgraph of the Delaunay triangulation).
+  for (int i = 0; i < d.nodes(); ++i) {
+    int nearest = -1;
+    for (int j = 0; j < d.nodes(); ++j)
+      if (j != i && (nearest < 0 || (p[j] - p[i]).squaredNorm() < (p[nearest] - p[i]).squaredNorm())) nearest = j;
+    EXPECT_TRUE(fibres.count({std::min(i, nearest), std::max(i, nearest)})) << "seed " << i << " and its nearest, " << nearest;
+  }
   // Raw networks (every node interior): Voronoi's hull vertices lose their unbounded edges.
   EXPECT_GT(v.network.mean_interior_degree(), 3.5);
   EXPECT_LE(v.network.mean_interior_degree(), 4.0);

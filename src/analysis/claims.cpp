@@ -233,13 +233,11 @@ void groups_stretch(const Context& x, Claim& c) {
   }
 }
 
-// Fig. 4's colours: fewer compressed (blue) fibres as the matrix grows. The fraction of each
-// network's fibres shorter than at rest (mean over the networks); by construction where the
-// affine motion at the measured lateral stretches compresses fewer fibres in the same order.
-// (Fig. 4's grey, "unstretched", is no stretch interval the paper gives: not judged.)
 // Fig. 4: "the number of blue and gray fibers decreased" as the matrix grows: the compressed
-// fibres (lambda_f < 1) and the unstretched, grey ones (within kUnstretchedBand of rest: the
-// paper gives no interval, stress.hpp). Each fraction judged; partly where one falls only.
+// fibres (lambda_f < 1) and the unstretched, grey ones (within kUnstretchedBand of rest, on
+// either side: the paper gives no interval, stress.hpp; a fibre just short of rest is both), each
+// a mean over the networks. Each fraction judged; partly where one falls only; by construction
+// where the affine motion at the measured lateral stretches gives both in the same order.
 void groups_compressed(const Context& x, Claim& c) {
   std::vector<double> s, grey, affine, affine_grey;
   for (const auto& g : x.groups()) {

@@ -127,6 +127,7 @@ std::string minima_markdown(const Table& m, const Tables& gs, const Table& refus
     if (!by.count(net)) throw InputError(refused.source + ": network " + net + " has starts that found no minimum and no solved start");
   double pm_ = 0, tm = 0, lm = 0;
   std::array<double, 3> pooled{0, 0, 0};
+  double pooled_dof = 0;
   for (const auto& net : nets) {
     const auto& v = by[net];
     auto one = std::find_if(v.begin(), v.end(), [](const Run& x) { return x.start.kind == "one step"; });
@@ -151,7 +152,9 @@ std::string minima_markdown(const Table& m, const Tables& gs, const Table& refus
       for (const auto& x : v) q += (x.*f - m) * (x.*f - m);
       return v.size() > 1 ? q / (v.size() - 1) : 0.0;
     };
-    pooled[0] += variance(&Run::nu), pooled[1] += variance(&Run::sigma), pooled[2] += variance(&Run::stretch);
+    // (pooled: sum (n_i - 1) s_i^2 / sum (n_i - 1), a network of one solved start adding nothing)
+    const double dof = v.size() - 1.0;
+    pooled[0] += dof * variance(&Run::nu), pooled[1] += dof * variance(&Run::sigma), pooled[2] += dof * variance(&Run::stretch), pooled_dof += dof;
     const double pr = range(&Run::nu), tr = range(&Run::sigma), lr = range(&Run::stretch);
     pm_ = std::max(pm_, pr), tm = std::max(tm, tr), lm = std::max(lm, lr);
     const Run* lo = minima.front().first;
@@ -172,7 +175,7 @@ std::string minima_markdown(const Table& m, const Tables& gs, const Table& refus
   // between networks already holds the spread within one once; the share says how much of it.
   const char* var[3] = {"poisson", "sigma_tot_11_Pa", "mean_fibre_stretch"};
   std::array<double, 3> within, between;
-  for (int k = 0; k < 3; ++k) within[k] = std::sqrt(pooled[k] / nets.size()), between[k] = group_stat(gs, var[k], "NoAg", "sd");
+  for (int k = 0; k < 3; ++k) within[k] = pooled_dof > 0 ? std::sqrt(pooled[k] / pooled_dof) : 0.0, between[k] = group_stat(gs, var[k], "NoAg", "sd");
   auto share = [&](int k) { return between[k] > 0 ? strf("%.0f %%", 100 * within[k] * within[k] / (between[k] * between[k])) : std::string("-"); };
   spread.rows.push_back({"SD within a network (pooled over the starts)", "", strf("%.4f", within[0]), strf("%.2f", within[1]), strf("%.5f", within[2]),
                          strf("between networks, SD: %.4f, %.1f Pa, %.5f; the variance within, of it: %s, %s, %s", between[0], between[1], between[2],

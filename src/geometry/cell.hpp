@@ -1,6 +1,7 @@
 // The same RVE, described otherwise (make minima BC=periodic): the network is the same body, so
 // every equilibrium of one is an equilibrium of the other, but a solve sees another problem --
-// another node pinned, other unknowns' order, other rounding -- and may reach another of a
+// other positions and other fibres crossing the cell's faces (a translation), another node pinned
+// and another order of the unknowns (a renumbering), other rounding -- and may reach another of a
 // network's minima where these are not unique (NoAg, doc/studies.md).
 //
 // Translation of a periodic cell (doc/model.md 2): the cell's origin moved by t (in periods). Each

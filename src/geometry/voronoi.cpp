@@ -104,6 +104,7 @@ Network delaunay(const Points& seeds) {
     if (facet->upperdelaunay) continue;
     std::vector<int> v;
     FOREACHvertex_(facet->vertices) v.push_back(qh_pointid(qh, vertex->point));
+    if (v.size() != 4) throw NumericalError("delaunay: a Delaunay cell with " + std::to_string(v.size()) + " vertices, not 4 (degenerate seed points)");
     for (size_t i = 0; i < v.size(); ++i)
       for (size_t j = i + 1; j < v.size(); ++j) edges.emplace(std::min(v[i], v[j]), std::max(v[i], v[j]));
   }
