@@ -32,7 +32,7 @@ expect 2 "^fn-report: my.cfg: no value 'nope'$" -- "$BIN/fn-report" fields my.cf
 expect 2 "runs.tsv.*nope" -- "$BIN/fn-report" fields runs.tsv --fields nope --output -
 expect 2 "an empty name" -- "$BIN/fn-report" fields a_G110.sol --fields J,,status --output -
 expect 2 "--fields NAME,... is required" -- "$BIN/fn-report" fields a_G110.sol --output -
-expect 2 "^fn-report: rve.net: " -- "$BIN/fn-report" fields rve.net --fields x --output -
+expect 2 "^fn-report: p.pts: " -- "$BIN/fn-report" fields p.pts --fields x --output -
 
 # fn-report collapse from the runs' files: a solved run's smaller lateral stretch at its G, a
 # refused one's status (made-up: fn-solve's files with the status, or the stretches / 100 at G / 100:
@@ -47,6 +47,16 @@ check "[ \"\$(fields collapse.tsv case,lat_G100,lat_G10,exponent,refused | tr '\
   "the collapse row: $(fields collapse.tsv case,lat_G100,lat_G10,exponent,refused 2>&1 | tr '\t' ' ') (lateral $lat)"
 expect 0 "" -- "$BIN/fn-report" collapse --output none.tsv
 check "out=\$(fields none.tsv case) && [ -z \"\$out\" ]" "no runs: rows $(fields none.tsv case 2>&1)"
+
+# A network's node and fibre columns, a row a line, as the file has them; names of both kinds, or
+# the id alone, refused.
+printf '# fibnet network 1\n# tool = test\n\n# nodes = 3\n# columns = id x y z face\n0 -0.5 0 0 1\n1 0.5 0 0 2\n2 0.1 0.2 -0.25 0\n\n\n# fibres = 2\n# columns = id a b\n0 0 2\n1 2 1\n# end\n' >n.net
+check "[ \"\$(fields n.net id,face | tr '\t\n' ' ;')\" = '0 1;1 2;2 0;' ]" "the nodes' faces: $(fields n.net id,face 2>&1 | tr '\t\n' ' ;')"
+check "[ \"\$(fields n.net a,b | tr '\t\n' ' ;')\" = '0 2;2 1;' ]" "the fibres' ends: $(fields n.net a,b 2>&1 | tr '\t\n' ' ;')"
+check "[ \"\$(fields n.net z)\" = \"\$(printf '0\n0\n-0.25')\" ]" "the nodes' z: $(fields n.net z 2>&1 | tr '\n' ' ')"
+expect 2 "of one kind" -- "$BIN/fn-report" fields n.net --fields face,a --output -
+expect 2 "of one kind" -- "$BIN/fn-report" fields n.net --fields id --output -
+expect 2 "of one kind" -- "$BIN/fn-report" fields n.net --fields s1 --output -
 
 # fn-report diff-fields: each number within rtol |A| + atol, a field in one file only a difference.
 expect 0 "" -- "$BIN/fn-report" diff-fields a_G110.sol a_G110.sol --rtol 0 --output -

@@ -16,8 +16,8 @@ make -s -C "$ROOT" OUT="$R" FIG="$R/figures" SEEDS="1 2" SWEEP_G="110 720" SWEEP
 net=$R/rve/s1_d120_p2.5_bcper.net
 grep -qx '# period = 1 1 1' "$net" && pass || fail "$net has no '# period = 1 1 1'"
 grep -qx '# columns = id a b s1 s2 s3' "$net" && pass || fail "$net's fibres have no shift columns"
-awk '/^# fibres/ { exit } !/^#/ && NF == 5 && $5 != 0 { bad = 1 } END { exit bad }' "$net" && pass || fail "$net has a node on a face"
-awk '!/^#/ && NF == 6 && ($4 != 0 || $5 != 0 || $6 != 0) { n++ } END { exit !(n > 0) }' "$net" && pass || fail "no fibre of $net crosses the box"
+faces=$("$BIN/fn-report" fields "$net" --fields face --output -) && [ -n "$faces" ] && ! grep -qvx 0 <<<"$faces" && pass || fail "$net has a node on a face"
+shifts=$("$BIN/fn-report" fields "$net" --fields s1,s2,s3 --output -) && grep -qvx $'0\t0\t0' <<<"$shifts" && pass || fail "no fibre of $net crosses the box"
 # (the same but for the header lines that name the files and hash the inputs)
 "$BIN/fn-generate" --seed 1 --density 120 --periodic 2.5 --points again.pts --output again.net &&
   "$BIN/fn-prestretch" --input again.net --stretch 2.5 --config "$ROOT/data/model.txt" --output again-rve.net

@@ -222,14 +222,46 @@ std::vector<std::string> field_names(const Run& r, const char* option = "fields"
   return names;
 }
 
+std::string join_words(const std::vector<std::string>& w) {
+  std::string s;
+  for (const auto& x : w) s += (s.empty() ? "" : " ") + x;
+  return s;
+}
+
 Made fields(const Run& r) {
   if (!r.vm.count("fields")) throw InputError("fields: --fields NAME,... is required");
   const std::vector<std::string> names = field_names(r);
   const std::string& path = r.in[0];
   const std::string kind = file_kind(path);
   std::string s;
-  if (kind == "network" || kind == "points" || kind == "state")
-    throw InputError(path + ": a " + kind + " file: fields reads solutions, outcomes, configuration files and tables");
+  if (kind == "points" || kind == "state")
+    throw InputError(path + ": a " + kind + " file: fields reads solutions, outcomes, networks, configuration files and tables");
+  if (kind == "network") {
+    // A network's nodes (id x y z face) or its fibres (id a b, and s1 s2 s3 if periodic), a row a
+    // line, as its reader has them: the names all of one kind.
+    const Network net = read_network(path).net;
+    const std::vector<std::string> node_columns = {"id", "x", "y", "z", "face"};
+    const std::vector<std::string> fibre_columns = net.periodic ? std::vector<std::string>{"id", "a", "b", "s1", "s2", "s3"}
+                                                                : std::vector<std::string>{"id", "a", "b"};
+    auto all_in = [&](const std::vector<std::string>& cols) {
+      return std::all_of(names.begin(), names.end(), [&](const std::string& n) { return std::find(cols.begin(), cols.end(), n) != cols.end(); });
+    };
+    const bool nodes = all_in(node_columns), fibres = all_in(fibre_columns);  // (id alone is both: refused)
+    if (nodes == fibres)
+      throw InputError(path + ": --fields " + message_text(r.vm["fields"].as<std::string>()) + ": name the nodes' columns (" + join_words(node_columns) +
+                       ") or the fibres' (" + join_words(fibre_columns) + "), of one kind");
+    const int rows = nodes ? net.nodes() : net.size();
+    for (int i = 0; i < rows; ++i)
+      for (size_t k = 0; k < names.size(); ++k) {
+        const std::string& n = names[k];
+        std::string v;
+        if (n == "id") v = std::to_string(i);
+        else if (nodes) v = n == "face" ? std::to_string(net.face[i]) : fmt(net.X[i][n[0] - 'x']);
+        else v = n == "a" ? std::to_string(net.fibres[i].a) : n == "b" ? std::to_string(net.fibres[i].b) : std::to_string(net.shift[i][n[1] - '1']);
+        s += v + (k + 1 < names.size() ? "\t" : "\n");
+      }
+    return text(s);
+  }
   if (kind == "solution" || kind == "outcome") {
     const Solution sol = read_solution(path, kind);
     for (const auto& name : names) {
@@ -421,7 +453,7 @@ const std::vector<Command>& commands() {
            if (line.rfind("# fibnet ", 0) != 0) s += line + "\n";
          return text(s + "```\n");
        }},
-      {"fields", "FILE", "what a script reads (--fields NAME,...): a solution's fields or a configuration file's values, one a line; a table's columns, a row a line, tab-separated (text)",
+      {"fields", "FILE", "what a script reads (--fields NAME,...): a solution's fields or a configuration file's values, one a line; a table's columns, or a network's node or fibre columns, a row a line, tab-separated (text)",
        {}, fields},
       {"mask", "FILE", "the file with run times and tool versions masked, for comparing two runs (text)", {},
        [](const Run& r) { return text(masked(r.in[0])); }},
