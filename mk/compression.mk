@@ -11,12 +11,5 @@ endif
 compression_dir = $(OUT)/variants/compression-$(COMPRESSION)
 compression-control: $(TOOLS)
 	+$(MAKE) --no-print-directory variant VARIANTS=$(OUT)/variants VARIANT=compression-$(COMPRESSION) SET='compression=$(COMPRESSION)'
-$(TAB)/compression-control.md: $(compression_dir)/changes.md
-	@mkdir -p $(@D)
-	cp $< $@.tmp && mv $@.tmp $@
-# (the README's: the verdicts that differ, and each group's Poisson's ratio under both laws)
-$(TAB)/compression-control-brief.md: $(compression_dir)/changes.md
-	@mkdir -p $(@D)
-	{ grep -E '^([0-9]+ verdicts? differs?|No verdict)' $<; echo; grep -E '^\| group \| variable \||^\|---' $< | tail -n 2; \
-	  grep -E "^\| [A-Za-z]+ \| (Poisson's ratio|σ11 tot \[Pa\]) \|" $<; } >$@.tmp && mv $@.tmp $@
-README_BLOCKS += compression-control:$(compression_dir)/changes.md compression-control-brief:$(compression_dir)/changes.md
+# (the README's brief: the verdicts that differ, and each group's Poisson's ratio under both laws)
+$(eval $(call control_blocks,compression-control,$$(compression_dir)/changes.md,Poisson's ratio|σ11 tot \[Pa\]))

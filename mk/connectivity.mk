@@ -17,12 +17,5 @@ connectivity-control: $(TOOLS) $(MODEL) $(GROUPS_FILE)
 	  --names "Voronoi networks (this study),Delaunay networks" --output $(connectivity_dir)/changes.md
 	@grep -E '^(No verdict|[0-9]+ verdicts? differ)' $(connectivity_dir)/changes.md
 	@echo "make connectivity-control: the comparison in $(connectivity_dir)/changes.md"
-$(TAB)/connectivity-control.md: $(connectivity_dir)/changes.md
-	@mkdir -p $(@D)
-	cp $< $@.tmp && mv $@.tmp $@
-# (the README's: the verdicts that differ, and each group's connectivity and Poisson's ratio on both networks)
-$(TAB)/connectivity-control-brief.md: $(connectivity_dir)/changes.md
-	@mkdir -p $(@D)
-	{ grep -E '^([0-9]+ verdicts? differs?|No verdict)' $<; echo; grep -E '^\| group \| variable \||^\|---' $< | tail -n 2; \
-	  grep -E "^\| [A-Za-z]+ \| (mean interior degree|Poisson's ratio|σ11 tot \[Pa\]) \|" $<; } >$@.tmp && mv $@.tmp $@
-README_BLOCKS += connectivity-control:$(connectivity_dir)/changes.md connectivity-control-brief:$(connectivity_dir)/changes.md
+# (the README's brief: the verdicts that differ, and each group's connectivity and Poisson's ratio on both networks)
+$(eval $(call control_blocks,connectivity-control,$$(connectivity_dir)/changes.md,mean interior degree|Poisson's ratio|σ11 tot \[Pa\]))

@@ -41,3 +41,18 @@ variant: $(TOOLS) $(MODEL) $(GROUPS_FILE)
 	  --names "this study,variant $(VARIANT)" --output $(VDIR)/changes.md
 	@grep -E '^(This study|Variant|No verdict|[0-9]+ verdicts? differ)' $(VDIR)/changes.md
 	@echo "make variant: the comparison in $(VDIR)/changes.md; the variant's tables in $(VDIR)/out/tables, its figures in $(VDIR)/figures"
+
+# $(eval $(call control_blocks,NAME,CHANGES,ROWS)): a control's blocks from its variant's
+# CHANGES (changes.md): NAME, the whole comparison, and NAME-brief for the README, the count of
+# the verdicts that differ and the groups' rows of the variables ROWS (an alternation, as grep -E
+# reads it: Poisson's ratio|σ11 tot \[Pa\]).
+define control_blocks
+$$(TAB)/$(1).md: $(2)
+	@mkdir -p $$(@D)
+	cp $$< $$@.tmp && mv $$@.tmp $$@
+$$(TAB)/$(1)-brief.md: $(2)
+	@mkdir -p $$(@D)
+	{ grep -E '^([0-9]+ verdicts? differs?|No verdict)' $$<; echo; grep -E '^\| group \| variable \||^\|---' $$< | tail -n 2; \
+	  grep -E "^\| [A-Za-z]+ \| ($(3)) \|" $$<; } >$$@.tmp && mv $$@.tmp $$@
+README_BLOCKS += $(1):$(2) $(1)-brief:$(2)
+endef

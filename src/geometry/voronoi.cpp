@@ -55,13 +55,19 @@ void tessellate(Qhull& q, std::vector<coordT>& coords) {
   if (exitcode != 0) throw NumericalError("qhull failed with exit code " + std::to_string(exitcode) + ": " + q.what());
   qh_setvoronoi_all(qh);  // facet->center = circumcentre of each Delaunay facet
 }
-}  // namespace
 
-Voronoi voronoi(const Points& seeds) {
-  if (seeds.size() < 5) throw InputError("voronoi: need at least 5 seed points in 3D, got " + std::to_string(seeds.size()));
+// The seeds as Qhull's coordinates; who (the tessellation) refuses fewer than 5.
+std::vector<coordT> coordinates(const Points& seeds, const char* who) {
+  if (seeds.size() < 5) throw InputError(std::string(who) + ": need at least 5 seed points in 3D, got " + std::to_string(seeds.size()));
   std::vector<coordT> coords;
   coords.reserve(3 * seeds.size());
   for (const auto& p : seeds) coords.insert(coords.end(), {p[0], p[1], p[2]});
+  return coords;
+}
+}  // namespace
+
+Voronoi voronoi(const Points& seeds) {
+  std::vector<coordT> coords = coordinates(seeds, "voronoi");
 
   Qhull q;
   qhT* qh = &q.qh;
@@ -90,10 +96,7 @@ Voronoi voronoi(const Points& seeds) {
 }
 
 Network delaunay(const Points& seeds) {
-  if (seeds.size() < 5) throw InputError("delaunay: need at least 5 seed points in 3D, got " + std::to_string(seeds.size()));
-  std::vector<coordT> coords;
-  coords.reserve(3 * seeds.size());
-  for (const auto& p : seeds) coords.insert(coords.end(), {p[0], p[1], p[2]});
+  std::vector<coordT> coords = coordinates(seeds, "delaunay");
   Qhull q;
   qhT* qh = &q.qh;
   tessellate(q, coords);
