@@ -40,6 +40,10 @@ find_package(Boost 1.70 REQUIRED COMPONENTS program_options)
 # CHOLMOD (SuiteSparse) has no CMake package on Debian 12: its header and library directly.
 find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
 find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
+# hypre (BoomerAMG) for the AMG preconditioner's plugin, and the MPI it is built on.
+find_path(HYPRE_INCLUDE_DIR HYPRE.h PATH_SUFFIXES hypre REQUIRED)
+find_library(HYPRE_LIBRARY HYPRE REQUIRED)
+find_package(MPI REQUIRED COMPONENTS CXX)
 # nettle: SHA-256 of every input, recorded in every output (src/io/provenance.cpp).
 find_path(NETTLE_INCLUDE_DIR nettle/sha2.h REQUIRED)
 if(FIBNET_STATIC_LIBS)
@@ -92,7 +96,7 @@ target_include_directories(fibnet_model SYSTEM PUBLIC ${GSL_INCLUDE_DIRS})
 fibnet_layer(geometry LINK fibnet_model ${FIBNET_QHULL} Boost::headers SOURCES
   src/geometry/seeds.cpp src/geometry/voronoi.cpp src/geometry/clip.cpp src/geometry/cell.cpp)
 # (newton.cpp alone is the longest unit: the solver's sources compile side by side)
-fibnet_layer(solver BATCH 1 LINK fibnet_model ${CMAKE_DL_LIBS} SOURCES src/solver/factorisation.cpp src/solver/krylov.cpp
+fibnet_layer(solver BATCH 1 LINK fibnet_model ${CMAKE_DL_LIBS} SOURCES src/solver/plugin.cpp src/solver/factorisation.cpp src/solver/krylov.cpp
   src/solver/cores.cpp src/solver/preconditioner.cpp src/solver/trust_region.cpp src/solver/newton.cpp)
 target_include_directories(fibnet_solver PRIVATE ${CHOLMOD_INCLUDE_DIR})
 fibnet_layer(io LINK fibnet_model ${FIBNET_NETTLE} SOURCES
@@ -128,6 +132,14 @@ target_include_directories(fibnet_cholmod PRIVATE src/solver ${CHOLMOD_INCLUDE_D
 target_compile_options(fibnet_cholmod PRIVATE -Wall -Wextra)
 target_link_libraries(fibnet_cholmod PRIVATE Eigen3::Eigen ${CHOLMOD_LIBRARY})
 add_dependencies(fibnet_solver fibnet_cholmod)
+# BoomerAMG as a plugin too (src/solver/hypre_backend.hpp): only a solve with --preconditioner amg
+# loads hypre and MPI.
+add_library(fibnet_hypre MODULE src/solver/hypre_backend.cpp)
+set_target_properties(fibnet_hypre PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_RUNTIME_OUTPUT_DIRECTORY})
+target_include_directories(fibnet_hypre PRIVATE src/solver ${HYPRE_INCLUDE_DIR})
+target_compile_options(fibnet_hypre PRIVATE -Wall -Wextra)
+target_link_libraries(fibnet_hypre PRIVATE Eigen3::Eigen ${HYPRE_LIBRARY} MPI::MPI_CXX)
+add_dependencies(fibnet_solver fibnet_hypre)
 
 # The build record beside the tools: what the sources were (git describe), at every build.
 add_custom_target(build_record ALL

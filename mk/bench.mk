@@ -1,6 +1,6 @@
 # ---- bench (make bench): the speed tables and figures of doc/performance.md ------------------------
 # BENCH_BASE=REV: that git revision's fn-solve is built and timed beside this one (before/after).
-.PHONY: bench bench-process bench-load bench-backends bench-reuse bench-noag bench-steps bench-threads bench-million bench-packages print-solve-flags print-net print-seeds print-prestretch print-groups print-group-labels print-nu-m
+.PHONY: bench bench-process bench-load bench-backends bench-reuse bench-noag bench-steps bench-amg bench-threads bench-million bench-packages print-seeds print-group-labels
 BENCH_DENSITIES ?= 170 1700 17000
 BENCH_LOAD_DENSITY ?= 1000
 BENCH_BACKEND_DENSITIES ?= 20 120 400 800 1000 1700
@@ -16,14 +16,19 @@ help.bench-backends = section 4b: LDL^T against CHOLMOD around the switch (a few
 help.bench-reuse = section 3b: every step factorised against the kept factor (~15 min at 1e5 fibres)
 help.bench-noag = section 3c: NoAg by continuation and load steps against one step (~20 min)
 help.bench-steps = section 3d: every step strategy, clipped and periodic (an hour or more)
+help.bench-amg = section 3d for algebraic multigrid: its paths at ~1e3 and 1e4 fibres, and HiAg at 1e5 (~half an hour)
 help.bench-threads = section 6b: the thread rule at 1e4 and 1e5 fibres
 help.bench-million = section 7: one HiAg solve of a ~1e6-fibre RVE, its time and peak memory (~half an hour)
 help.bench-packages = the packages of a first make all, into a scratch Debian 12 root (~2 min; root)
 help.bench-scaling = time and memory per solve against the fibre count (make bench)
 help.work-precision = error against solve time, cold and warm (make bench)
+# pipeline/bench.sh as the targets run it, with the study's values in its environment (it reads
+# them there, not by calling make back: a make that rebuilt the tools meanwhile would print into them).
+BENCH = BENCH_SOLVE_FLAGS="$(SOLVE_FLAGS)" BENCH_GROUPS="$(foreach g,$(GROUPS),$(g):$(group_G.$(g)))" BENCH_NU_M=$(NU_M) \
+  BENCH_NET=$(NET) BENCH_SEEDS="$(SEEDS)" BENCH_PRESTRETCH=$(PRESTRETCH) pipeline/bench.sh
 BENCH_STEP_NETS = $(foreach d,$(BENCH_STEP_DENSITIES),$(OUT)/rve/s1_d$(d)_p$(PRESTRETCH).net $(OUT)/rve/s1_d$(d)_p$(PRESTRETCH)_bcper.net)
 bench: $(TOOLS) $(PLUGIN) $(foreach s,$(SEEDS),$(OUT)/rve/s$(s)_$(NET).net) $(BENCH_STEP_NETS) $(foreach d,$(sort $(BENCH_DENSITIES) $(BENCH_LOAD_DENSITY) $(BENCH_BACKEND_DENSITIES) $(BENCH_REUSE_DENSITIES) $(BENCH_THREAD_DENSITIES)),$(OUT)/rve/s1_d$(d)_p$(PRESTRETCH).net)
-	BENCH_DENSITIES="$(BENCH_DENSITIES)" BENCH_BACKEND_DENSITIES="$(BENCH_BACKEND_DENSITIES)" BENCH_REUSE_DENSITIES="$(BENCH_REUSE_DENSITIES)" BENCH_LOAD_DENSITY=$(BENCH_LOAD_DENSITY) BENCH_STEP_DENSITIES="$(BENCH_STEP_DENSITIES)" BENCH_THREAD_DENSITIES="$(BENCH_THREAD_DENSITIES)" BENCH_BASE="$(BENCH_BASE)" pipeline/bench.sh $(OUT)
+	BENCH_DENSITIES="$(BENCH_DENSITIES)" BENCH_BACKEND_DENSITIES="$(BENCH_BACKEND_DENSITIES)" BENCH_REUSE_DENSITIES="$(BENCH_REUSE_DENSITIES)" BENCH_LOAD_DENSITY=$(BENCH_LOAD_DENSITY) BENCH_STEP_DENSITIES="$(BENCH_STEP_DENSITIES)" BENCH_THREAD_DENSITIES="$(BENCH_THREAD_DENSITIES)" BENCH_BASE="$(BENCH_BASE)" $(BENCH) $(OUT)
 	mv $(OUT)/bench/bench.txt.tmp $(OUT)/bench/bench.txt
 	$(call plot,bench-scaling,bench-scaling,scaling='$(OUT)/bench/scaling.txt')
 	$(call plot,work-precision,work-precision,wp='$(OUT)/bench/work-precision.txt')
@@ -31,28 +36,44 @@ bench: $(TOOLS) $(PLUGIN) $(foreach s,$(SEEDS),$(OUT)/rve/s$(s)_$(NET).net) $(BE
 # without CHOLMOD's chain, and with BENCH_BASE=REV that revision's), a minute.
 bench-process: $(TOOLS) $(PLUGIN) $(foreach s,$(SEEDS),$(OUT)/rve/s$(s)_$(NET).net)
 	@mkdir -p $(OUT)/bench/solves
-	BENCH_BASE="$(BENCH_BASE)" pipeline/bench.sh $(OUT) process
+	BENCH_BASE="$(BENCH_BASE)" $(BENCH) $(OUT) process
 # make bench-load: section 6 alone (threads under load; with BENCH_BASE=REV that revision's
 # fn-solve beside), a minute or two.
 bench-load: $(TOOLS) $(PLUGIN) $(OUT)/rve/s1_d$(BENCH_LOAD_DENSITY)_p$(PRESTRETCH).net
-	BENCH_LOAD_DENSITY=$(BENCH_LOAD_DENSITY) BENCH_BASE="$(BENCH_BASE)" pipeline/bench.sh $(OUT) load
+	BENCH_LOAD_DENSITY=$(BENCH_LOAD_DENSITY) BENCH_BASE="$(BENCH_BASE)" $(BENCH) $(OUT) load
 # make bench-backends: section 4b alone (LDL^T against CHOLMOD on the same solves around the size
 # at which fn-solve switches; BENCH_BACKEND_DENSITIES), a few minutes.
 bench-backends: $(TOOLS) $(PLUGIN) $(foreach d,$(sort $(BENCH_BACKEND_DENSITIES)),$(OUT)/rve/s1_d$(d)_p$(PRESTRETCH).net)
-	BENCH_BACKEND_DENSITIES="$(BENCH_BACKEND_DENSITIES)" pipeline/bench.sh $(OUT) backends
+	BENCH_BACKEND_DENSITIES="$(BENCH_BACKEND_DENSITIES)" $(BENCH) $(OUT) backends
 # make bench-steps: section 3d alone (every step strategy at BENCH_STEP_DENSITIES, clipped and
 # periodic; an hour or more at 1e5 fibres); make bench-threads: section 6b alone (the thread rule).
 bench-steps: $(TOOLS) $(PLUGIN) $(BENCH_STEP_NETS)
 	@mkdir -p $(OUT)/bench/solves
-	BENCH_STEP_DENSITIES="$(BENCH_STEP_DENSITIES)" pipeline/bench.sh $(OUT) steps | tee $(OUT)/bench/steps.txt
+	BENCH_STEP_DENSITIES="$(BENCH_STEP_DENSITIES)" BENCH_STEP_PATHS="$(BENCH_STEP_PATHS)" $(BENCH) $(OUT) steps >$(OUT)/bench/steps.txt.tmp
+	mv $(OUT)/bench/steps.txt.tmp $(OUT)/bench/steps.txt && cat $(OUT)/bench/steps.txt
+# make bench-amg: section 3d for the multigrid preconditioner (--preconditioner amg): its two
+# paths beside the direct step and the factor-preconditioned ones, every solve run (no path
+# skipped for its time at the size below: multigrid's cost grows more slowly with the size than a
+# factor's), at ~1e3 and 1e4 fibres, clipped and periodic; then HiAg clipped at 1e5 (limit 600 s).
+BENCH_AMG_PATHS = regularised-cg regularised-cg-amg truncated-cg truncated-cg-amg
+bench-amg: $(TOOLS) $(PLUGIN) $(foreach d,170 1700,$(OUT)/rve/s1_d$(d)_p$(PRESTRETCH).net $(OUT)/rve/s1_d$(d)_p$(PRESTRETCH)_bcper.net) $(OUT)/rve/s1_d17000_p$(PRESTRETCH).net
+	@mkdir -p $(OUT)/bench/solves
+	{ BENCH_STEP_DENSITIES="170 1700" BENCH_STEP_SKIP=1e9 BENCH_STEP_PATHS="$(BENCH_AMG_PATHS)" $(BENCH) $(OUT) steps && \
+	  BENCH_STEP_DENSITIES=17000 BENCH_STEP_BCS=clipped BENCH_STEP_GROUPS=HiAg BENCH_STEP_LIMIT=600 BENCH_STEP_PATHS="regularised-cg-amg truncated-cg-amg" \
+	    $(BENCH) $(OUT) steps | sed -n '/^## /,$$p'; } >$(OUT)/bench/amg.txt.tmp
+	mv $(OUT)/bench/amg.txt.tmp $(OUT)/bench/amg.txt && cat $(OUT)/bench/amg.txt
+$(TAB)/bench-amg.md: $(OUT)/bench/amg.txt $(BIN)/fn-report
+	@mkdir -p $(@D)
+	$(fn-report) text $< --output $@
+README_BLOCKS += bench-amg:$(OUT)/bench/amg.txt
 bench-threads: $(TOOLS) $(PLUGIN) $(foreach d,$(BENCH_THREAD_DENSITIES),$(OUT)/rve/s1_d$(d)_p$(PRESTRETCH).net)
 	@mkdir -p $(OUT)/bench/solves
-	BENCH_THREAD_DENSITIES="$(BENCH_THREAD_DENSITIES)" pipeline/bench.sh $(OUT) threads | tee $(OUT)/bench/threads.txt
+	BENCH_THREAD_DENSITIES="$(BENCH_THREAD_DENSITIES)" $(BENCH) $(OUT) threads | tee $(OUT)/bench/threads.txt
 # make bench-million: section 7 alone (one HiAg solve at BENCH_MILLION_DENSITY, ~1e6 fibres: its
 # network's generation and prestretch, and the solve's time and peak memory; not in make bench).
 bench-million: $(TOOLS) $(PLUGIN) $(OUT)/rve/s1_d$(BENCH_MILLION_DENSITY)_p$(PRESTRETCH).net
 	@mkdir -p $(OUT)/bench/solves
-	BENCH_MILLION_DENSITY=$(BENCH_MILLION_DENSITY) pipeline/bench.sh $(OUT) million >$(OUT)/bench/million.txt.tmp && mv $(OUT)/bench/million.txt.tmp $(OUT)/bench/million.txt
+	BENCH_MILLION_DENSITY=$(BENCH_MILLION_DENSITY) $(BENCH) $(OUT) million >$(OUT)/bench/million.txt.tmp && mv $(OUT)/bench/million.txt.tmp $(OUT)/bench/million.txt
 	cat $(OUT)/bench/million.txt
 $(TAB)/bench-million.md: $(OUT)/bench/million.txt $(BIN)/fn-report
 	@mkdir -p $(@D)
@@ -62,13 +83,13 @@ README_BLOCKS += bench-million:$(OUT)/bench/million.txt
 # BENCH_REUSE_DENSITIES; at 1e5 fibres NoAg's pair takes ~15 minutes).
 bench-reuse: $(TOOLS) $(PLUGIN) $(foreach d,$(BENCH_REUSE_DENSITIES),$(OUT)/rve/s1_d$(d)_p$(PRESTRETCH).net)
 	@mkdir -p $(OUT)/bench/solves
-	BENCH_REUSE_DENSITIES="$(BENCH_REUSE_DENSITIES)" pipeline/bench.sh $(OUT) reuse | tee $(OUT)/bench/reuse.txt
+	BENCH_REUSE_DENSITIES="$(BENCH_REUSE_DENSITIES)" $(BENCH) $(OUT) reuse | tee $(OUT)/bench/reuse.txt
 # make bench-noag: section 3c alone (NoAg by a continuation in G and by load steps against one
 # load step, at BENCH_NOAG_DENSITIES, by the methods BENCH_NOAG_METHODS: pipeline/bench.sh), ~20
 # minutes; its own block in doc/performance.md.
 bench-noag: $(TOOLS) $(PLUGIN) $(foreach d,$(BENCH_NOAG_DENSITIES),$(OUT)/rve/s1_d$(d)_p$(PRESTRETCH).net)
 	@mkdir -p $(OUT)/bench/solves
-	BENCH_NOAG_DENSITIES="$(BENCH_NOAG_DENSITIES)" BENCH_NOAG_METHODS="$(BENCH_NOAG_METHODS)" pipeline/bench.sh $(OUT) noag >$(OUT)/bench/noag.txt.tmp
+	BENCH_NOAG_DENSITIES="$(BENCH_NOAG_DENSITIES)" BENCH_NOAG_METHODS="$(BENCH_NOAG_METHODS)" $(BENCH) $(OUT) noag >$(OUT)/bench/noag.txt.tmp
 	mv $(OUT)/bench/noag.txt.tmp $(OUT)/bench/noag.txt && cat $(OUT)/bench/noag.txt
 $(TAB)/bench.md: $(OUT)/bench/bench.txt $(BIN)/fn-report
 	@mkdir -p $(@D)
@@ -91,18 +112,8 @@ README_BLOCKS += bench-noag:$(OUT)/bench/noag.txt
 $(TAB)/runtime.md: $(OUT)/bench/bench.txt
 	@mkdir -p $(@D)
 	sed -n 's/^## 2\. //p' $< >$@.tmp && [ -s $@.tmp ] && mv $@.tmp $@
-# (what pipeline/bench.sh and the tests ask of the study: print-groups is "label:G ..." in order of G)
-print-solve-flags:
-	@echo $(SOLVE_FLAGS)
-print-net:
-	@echo $(NET)
+# (what the tests ask of the study)
 print-seeds:
 	@echo $(SEEDS)
-print-prestretch:
-	@echo $(PRESTRETCH)
-print-groups:
-	@echo $(foreach g,$(GROUPS),$(g):$(group_G.$(g)))
 print-group-labels:
 	@echo $(GROUPS)
-print-nu-m:
-	@echo $(NU_M)

@@ -1,9 +1,10 @@
 # ---- the build: what the tools need (installed where missing), then the tools ---------------------
 TOOL_NAMES := fn-generate fn-prestretch fn-solve fn-summarize fn-stats fn-report
 TOOLS := $(addprefix $(BIN)/,$(TOOL_NAMES))
-# fn-solve's CHOLMOD backend, a plugin beside it (loaded for large systems only)
-PLUGIN := $(BIN)/libfibnet_cholmod.so
-SOLVER := $(BIN)/fn-solve $(PLUGIN)
+# fn-solve's plugins beside it: the CHOLMOD backend (loaded for large systems only), which every
+# solve depends on, and BoomerAMG (loaded for --preconditioner amg only), which no study asks for.
+PLUGIN := $(BIN)/libfibnet_cholmod.so $(BIN)/libfibnet_hypre.so
+SOLVER := $(BIN)/fn-solve $(BIN)/libfibnet_cholmod.so
 SOURCES := CMakeLists.txt cmake/build-record.cmake $(wildcard src/*.hpp src/*.cpp src/*/*.hpp src/*/*.cpp src/*/*/*.cpp)
 .PHONY: tools deps
 
@@ -28,7 +29,7 @@ $(TOOLS) $(PLUGIN): $(if $(PROGRESS_COUNT),,$(BUILD)/tools.stamp) ;
 GENERATOR = $(if $(wildcard $(BUILD)/CMakeCache.txt),,-G Ninja)
 $(BUILD)/tools.stamp: $(SOURCES) tests/CMakeLists.txt $(BUILD)/deps.stamp
 	cmake -S . -B $(BUILD) $(GENERATOR) -DCMAKE_BUILD_TYPE=Release >/dev/null
-	cmake --build $(BUILD) -j$(JOBS) $(addprefix --target ,$(TOOL_NAMES) fibnet_cholmod build_record)
+	cmake --build $(BUILD) -j$(JOBS) $(addprefix --target ,$(TOOL_NAMES) fibnet_cholmod fibnet_hypre build_record)
 	@mkdir -p $(BIN)
 	@for t in $(TOOL_NAMES) $(notdir $(PLUGIN)); do cmp -s $(BUILD)/stage/$$t $(BIN)/$$t || { cp $(BUILD)/stage/$$t $(BIN)/$$t.tmp && mv $(BIN)/$$t.tmp $(BIN)/$$t && echo "installed $(BIN)/$$t"; }; done
 	@cp $(BUILD)/stage/fibnet-build.txt $(BIN)/fibnet-build.txt.tmp && mv $(BIN)/fibnet-build.txt.tmp $(BIN)/fibnet-build.txt

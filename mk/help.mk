@@ -41,7 +41,7 @@ help:
 	@$(call help_line,reference,record the reduced study's key numbers that make test checks (on purpose only))
 	@echo 'Speed (doc/performance.md; BENCH_BASE=REV times that revision beside):'
 	@$(call help_line,bench,every section below and more: some hours)
-	@$(foreach b,process load backends reuse noag steps threads million packages,$(call help_line,bench-$(b),$(help.bench-$(b))))
+	@$(foreach b,process load backends reuse noag steps amg threads million packages,$(call help_line,bench-$(b),$(help.bench-$(b))))
 	@echo 'The cluster (doc/cluster.md): make -j64 RUN="srun -N1 -n1 -c1" all, or'
 	@$(call help_line,array,the solves as one Slurm job array of ARRAY_CHUNK per task)
 	@echo 'The repository:'
@@ -56,7 +56,7 @@ help:
 	@$(foreach v,$(HELP_VARIABLES),$(call help_var,$(v),$(help.var.$(v))))
 	@echo 'make prints a line per tool run and a closing line; V=1 prints every command instead.'
 
-HELP_VARIABLES := OUT FIG BUILD MODEL GROUPS_FILE GROUPS VARIANT SET STUDY VARIANTS COMPRESSION TESSELLATION SEEDS DENSITY PRESTRETCH SWEEP_G SWEEP_NU SWEEP_CHAIN BC RUN JOBS ARRAY_CHUNK BENCH_BASE V SOLVE_VERBOSE
+HELP_VARIABLES := OUT FIG BUILD MODEL GROUPS_FILE GROUPS VARIANT SET STUDY VARIANTS COMPRESSION TESSELLATION SEEDS DENSITY PRESTRETCH SWEEP_G SWEEP_NU SWEEP_CHAIN BC RVE_PER_CAL_D RUN JOBS ARRAY_CHUNK BENCH_BASE V SOLVE_VERBOSE
 help.var.OUT = where the intermediate files go (kept for inspection)
 help.var.FIG = where the figures go
 help.var.BUILD = the build directory (the tools in BUILD/bin)
@@ -76,6 +76,7 @@ help.var.SWEEP_G = the sweep's matrix shear moduli, Pa (data/sweep.txt)
 help.var.SWEEP_NU = the sweep's matrix Poisson's ratios (data/sweep.txt)
 help.var.SWEEP_CHAIN = 1: the sweep's solves chained along nu_m (fewer iterations)
 help.var.BC = make rve-size's and make minima's boundary: affine or periodic
+help.var.RVE_PER_CAL_D = make rve-size BC=periodic: the seed densities it recalibrates at (120 1700; at 5000 a NoAg solve ends in a saddle: doc/studies.md)
 help.var.RUN = a prefix for every solve (e.g. srun -N1 -n1 -c1)
 help.var.JOBS = the build's parallel jobs
 help.var.ARRAY_CHUNK = make array: solves per Slurm task

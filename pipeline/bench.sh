@@ -44,14 +44,13 @@ if [ -n "$BASE" ]; then
   fi
   BASE_BIN=$W/base/$rev/stage/fn-solve
 fi
-FLAGS=$(make -s print-solve-flags)
-# The groups (data/groups.txt, "label:G" in order of G) and their nu_m; the first has no matrix,
-# the last the stiffest; the scaling and orderings take those two, the warm starts the matrix groups.
-GROUP_LIST=$(make -s print-groups) NU_M=$(make -s print-nu-m)
+# The study's values, from make (mk/bench.mk's BENCH): fn-solve's flags, the groups
+# (data/groups.txt, "label:G" in order of G) and their nu_m (the first has no matrix, the last the
+# stiffest; the scaling and orderings take those two, the warm starts the matrix groups), the
+# network's name, the seeds, the prestretch.
+: "${BENCH_SOLVE_FLAGS:?is not set: bench.sh is run by make bench (mk/bench.mk), which gives it the values of the study}"
+FLAGS=$BENCH_SOLVE_FLAGS GROUP_LIST=$BENCH_GROUPS NU_M=$BENCH_NU_M NET=$BENCH_NET SEEDS=$BENCH_SEEDS PRESTRETCH=$BENCH_PRESTRETCH
 BARE=${GROUP_LIST%% *} STIFFEST=${GROUP_LIST##* } MATRIX=${GROUP_LIST#* }
-NET=$(make -s print-net)
-SEEDS=$(make -s print-seeds)
-PRESTRETCH=$(make -s print-prestretch)
 # ---- 1b. the whole process, as make runs it ------------------------------------------------------
 # Wall time of each fn-solve process (bash's EPOCHREALTIME: no process of its own) over the 15
 # group runs x R, each run timed twice in turn: as it is, and with CHOLMOD's chain preloaded
@@ -91,32 +90,26 @@ process_times() {
 # A shared machine: a ~6,000-fibre network (network 1 at seed density BENCH_LOAD_DENSITY, 1000,
 # p 2.5: ~8,000 unknowns, the CHOLMOD backend), the group without a matrix, solved with --threads 1 and 2 while a busy
 # loop occupies one core; each run in turn (with BENCH_BASE, that revision's fn-solve too), the
-# solve time (time_solve_s), median and range over BENCH_LOAD_REPS (5) runs.
+# solve time (time_solve_s), median and range over BENCH_LOAD_REPS (5) runs (fn-report timing).
 threads_under_load() {
-  local rve=$OUT/rve/s1_d${BENCH_LOAD_DENSITY:-1000}_p$PRESTRETCH.net reps=${BENCH_LOAD_REPS:-5}
-  : >"$W/load.txt"
+  local rve=$OUT/rve/s1_d${BENCH_LOAD_DENSITY:-1000}_p$PRESTRETCH.net reps=${BENCH_LOAD_REPS:-5} sols=()
   ( while :; do :; done ) &
   local busy=$!
   for rep in $(seq 1 "$reps"); do
-    for mode in now ${BASE:+before}; do
+    for mode in now ${BASE:+$rev}; do
       for t in 1 2; do
-        local solver=$BIN/fn-solve sol=$W/solves/load_${mode}_t$t.sol
-        [ $mode = before ] && solver=$BASE_BIN
-        env -u MAKEFLAGS "$solver" --network "$rve" $FLAGS --G "${BARE#*:}" --nu-m "$NU_M" --threads $t --output "$sol"
-        echo "$mode $t $(field time_solve_s "$sol") $(field fibres "$sol") $(field dofs "$sol")" >>"$W/load.txt"
+        local solver=$BIN/fn-solve sol=$W/solves/load_${mode}_t${t}_$rep.sol
+        [ $mode = now ] || solver=$BASE_BIN
+        env -u MAKEFLAGS "$solver" --network "$rve" $FLAGS --G "${BARE#*:}" --nu-m "$NU_M" --threads $t --label "$mode-threads$t" --output "$sol"
+        sols+=("$sol")
       done
     done
   done
   kill "$busy"
   wait "$busy" 2>/dev/null || true  # (killed: its status is 143)
-  echo "## 6. threads under load: network 1 at density ${BENCH_LOAD_DENSITY:-1000} ($(awk 'NR == 1 { print $4 " fibres, " $5 " unknowns" }' "$W/load.txt")), ${BARE%:*}, beside a busy loop on one of the $(nproc) cores ($reps runs each, interleaved)"
-  echo "fn-solve  threads  median_s    min_s    max_s"
-  for mode in now ${BASE:+before}; do
-    for t in 1 2; do
-      awk -v m=$mode -v t=$t '$1 == m && $2 == t { print $3 }' "$W/load.txt" | sort -g | awk -v m=$mode -v t=$t -v b="$BASE" '{ a[NR] = $1 } END {
-        printf "%-8s %8s %9.2f %8.2f %8.2f\n", m == "now" ? "now" : b, t, NR % 2 ? a[(NR + 1) / 2] : (a[NR / 2] + a[NR / 2 + 1]) / 2, a[1], a[NR] }'
-    done
-  done
+  "$BIN/fn-summarize" --output "$W/load.tsv" "${sols[@]}"
+  echo "## 6. threads under load: network 1 at density ${BENCH_LOAD_DENSITY:-1000} ($(field fibres "${sols[0]}") fibres, $(field dofs "${sols[0]}") unknowns), ${BARE%:*}, beside a busy loop on one of the $(nproc) cores ($reps runs each, interleaved; a group per fn-solve and thread count)"
+  "$BIN/fn-report" timing "$W/load.tsv" --output -
   echo
 }
 # ---- 7. a million fibres (make bench-million only) -----------------------------------------------
@@ -173,11 +166,13 @@ threads_rule() {
 field() { "$BIN/fn-report" fields "$2" --fields "$1" --output -; }  # FIELD FILE: a solution's field, as fn-report reads it
 # answer_diffs A B: B's answer against A's: the energy (B - A, relative) and the largest relative
 # difference of lambda_2, lambda_3, J, Poisson's ratio and sigma^tot_11 (sections 3b, 3c).
+# The fields read by fn-report (a solution's reader), the arithmetic in awk.
+ANSWER_FIELDS=energy,lambda2,lambda3,J,poisson,sigma_tot_11_Pa
 answer_diffs() {
-  awk 'NR == FNR { v[$1] = $2; next } $1 in v && $1 ~ /^(energy|lambda2|lambda3|J|poisson|sigma_tot_11_Pa)$/ {
-      d = ($2 - v[$1]) / (v[$1] == 0 ? 1 : (v[$1] < 0 ? -v[$1] : v[$1]))
-      if ($1 == "energy") e = d; else { d = d < 0 ? -d : d; if (d > a) a = d } }
-      END { printf "%.2e %.2e", e, a }' "$1" "$2"
+  paste <(tr , '\n' <<<"$ANSWER_FIELDS") <(field "$ANSWER_FIELDS" "$1") <(field "$ANSWER_FIELDS" "$2") | awk '
+      { d = ($3 - $2) / ($2 == 0 ? 1 : ($2 < 0 ? -$2 : $2))
+        if ($1 == "energy") e = d; else { d = d < 0 ? -d : d; if (d > a) a = d } }
+      END { printf "%.2e %.2e", e, a }'
 }
 # The header of a bench's output: the machine, the date, the solver's version.
 header() {
@@ -257,11 +252,22 @@ reuse() {
 # status, and the energy against the default path's (relative: NoAg's minima are not unique, a
 # lower energy a deeper minimum). A path more than BENCH_STEP_SKIP (5) times slower than the
 # default at the size below (or that did not converge there) is not run at the next: it would
-# not end within BENCH_STEP_LIMIT (300 s) either; its row says so.
+# not end within BENCH_STEP_LIMIT (300 s) either; its row says so. BENCH_STEP_PATHS names the
+# paths to run (the default: all; direct always, the reference), BENCH_STEP_GROUPS the groups
+# (all), BENCH_STEP_BCS the boundaries (clipped periodic).
 steps() {
-  local paths="direct:--step=direct direct-convex:--step-matrix=convex regularised-cg:--step=regularised-cg truncated-cg:--step=truncated-cg truncated-cg-ichol:--step=truncated-cg,--preconditioner=ichol"
+  local all="direct:--step=direct direct-convex:--step-matrix=convex regularised-cg:--step=regularised-cg regularised-cg-amg:--step=regularised-cg,--preconditioner=amg
+    truncated-cg:--step=truncated-cg truncated-cg-ichol:--step=truncated-cg,--preconditioner=ichol truncated-cg-amg:--step=truncated-cg,--preconditioner=amg"
+  local paths=$all
+  if [ -n "${BENCH_STEP_PATHS:-}" ]; then  # (by name, direct first: every row's reference)
+    paths=
+    for n in direct $BENCH_STEP_PATHS; do
+      local p; p=$(printf '%s\n' $all | grep "^$n:") || { echo "bench: BENCH_STEP_PATHS: no path named $n" >&2; return 2; }
+      [[ " $paths " == *" $p "* ]] || paths="$paths $p"
+    done
+  fi
   local limit=${BENCH_STEP_LIMIT:-300} skip=${BENCH_STEP_SKIP:-5}
-  echo "## 3d. the steps (network 1; fn-solve --step direct | regularised-cg | truncated-cg, --step-matrix convex, --preconditioner ichol; limit $limit s)"
+  echo "## 3d. the steps (network 1; fn-solve --step direct | regularised-cg | truncated-cg, --step-matrix convex, --preconditioner ichol | amg; limit $limit s)"
   echo "density bc        fibres group path                time_s  iters  factorisations  failed  cg_iters  status          energy_rel_diff  default/path"
   declare -A slow=()
   for d in ${BENCH_STEP_DENSITIES:-170 1700 17000}; do
@@ -269,6 +275,7 @@ steps() {
       suffix=; [ $bc = periodic ] && suffix=_bcper
       rve=$OUT/rve/s1_d${d}_p$PRESTRETCH$suffix.net
       for g in $GROUP_LIST; do
+        [ -n "${BENCH_STEP_GROUPS:-}" ] && [[ " $BENCH_STEP_GROUPS " != *" ${g%:*} "* ]] && continue
         ref=$W/solves/step_d${d}_${bc}_${g%:*}_direct.sol
         for p in $paths; do
           name=${p%%:*} flags=${p#*:} flags=${flags//,/ } flags=${flags//=/ }
@@ -466,7 +473,7 @@ for d in ${BENCH_DENSITIES:-170 1700 17000}; do
     sol=$W/solves/scale_d${d}_${g%:*}.sol
     mem=$( { /usr/bin/time -f "%M" timeout "$LIMIT" $BIN/fn-solve --network "$rve" $FLAGS --G "${g#*:}" --nu-m "$NU_M" --output "$sol" >/dev/null; } 2>&1 | tail -n 1)
     if [ ! -f "$sol" ]; then
-      printf "%7s %6s %6s %-5s %9s\n" "$d" "$(grep '^# fibre_count' "$rve" | awk '{ print $4 }')" - "${g%:*}" ">$LIMIT (not finished)"
+      printf "%7s %6s %6s %-5s %9s\n" "$d" "$("$BIN/fn-report" fields "$rve" --fields a --output - | wc -l)" - "${g%:*}" ">$LIMIT (not finished)"
       continue
     fi
     fib=$(field fibres "$sol") dofs=$(field dofs "$sol") t=$(field time_solve_s "$sol") it=$(field iterations "$sol")

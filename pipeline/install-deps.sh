@@ -3,7 +3,7 @@
 # Run by the Makefile before the first build; does nothing when everything is present.
 set -eu
 PACKAGES="cmake make ninja-build g++ libeigen3-dev libqhull-dev libboost-dev libboost-program-options-dev \
-libgsl-dev libgtest-dev gnuplot-nox libsuitesparse-dev libopenblas0-pthread nettle-dev git time"
+libgsl-dev libgtest-dev gnuplot-nox libsuitesparse-dev libopenblas0-pthread libhypre-dev nettle-dev git time"
 # "install-deps.sh test": also what make test needs beside the tools (VTK's Python reader, which
 # reads fn-solve --vtp back: tests/pipeline/vtk.sh).
 [ "${1:-}" = test ] && PACKAGES="$PACKAGES python3-vtk9"

@@ -25,7 +25,9 @@ const Path kPaths[] = {{"direct, H", StepKind::kDirect, StepMatrix::kHessian, Pr
                        {"direct, H+", StepKind::kDirect, StepMatrix::kConvex, PreconditionerKind::kFactor},
                        {"regularised CG", StepKind::kRegularisedCg, StepMatrix::kHessian, PreconditionerKind::kFactor},
                        {"truncated CG, factor", StepKind::kTruncatedCg, StepMatrix::kHessian, PreconditionerKind::kFactor},
-                       {"truncated CG, ichol", StepKind::kTruncatedCg, StepMatrix::kHessian, PreconditionerKind::kIncompleteCholesky}};
+                       {"truncated CG, ichol", StepKind::kTruncatedCg, StepMatrix::kHessian, PreconditionerKind::kIncompleteCholesky},
+                       {"truncated CG, amg", StepKind::kTruncatedCg, StepMatrix::kHessian, PreconditionerKind::kAmg},
+                       {"regularised CG, amg", StepKind::kRegularisedCg, StepMatrix::kHessian, PreconditionerKind::kAmg}};
 
 NewtonOptions options(const Path& p) {
   NewtonOptions o;
@@ -117,6 +119,8 @@ TEST(Steps, OptionsAndConstantsAreValidatedByName) {
   refused(o, "radius_shrink");
   o = NewtonOptions{}, o.c.cg_iterations = 0;
   refused(o, "cg_iterations");
+  o = NewtonOptions{}, o.c.amg_strong_threshold = 1;
+  refused(o, "amg_strong_threshold");
   o = NewtonOptions{}, o.c.rho_good = 0.2;
   refused(o, "rho_good");
   o = NewtonOptions{}, o.c.resolution = 0;

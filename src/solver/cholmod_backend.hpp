@@ -4,11 +4,10 @@
 // OpenBLAS's thread pool is bounded (OPENBLAS_NUM_THREADS) before it starts.
 #pragma once
 #include <Eigen/Core>
-#include <Eigen/SparseCore>
+
+#include "plugin.hpp"
 
 namespace fibnet {
-
-using SparseMatrix = Eigen::SparseMatrix<double>;  // lower triangle of the symmetric Hessian (rve.hpp)
 
 // A supernodal LL^T: the pattern analysed once (its fill-reducing ordering chosen then), then
 // factorised many times.

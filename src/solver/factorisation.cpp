@@ -3,16 +3,15 @@
 #include <Eigen/SparseCholesky>
 #include <cmath>
 #include <cstdlib>
-#include <dlfcn.h>
 #include <malloc.h>
 #include <mutex>
 #include <stdexcept>
 #include <string>
 #include <thread>
-#include <unistd.h>
 
 #include "cholmod_backend.hpp"
 #include "cores.hpp"
+#include "plugin.hpp"
 
 #include <cholmod.h>
 
@@ -27,7 +26,7 @@ int thread_count(int asked) {
   return 1;
 }
 
-// The plugin, loaded once, on first use, from beside the executable. Before OpenBLAS loads with
+// The plugin (plugin.hpp), loaded once, on first use. Before OpenBLAS loads with
 // it, OPENBLAS_NUM_THREADS is set to the most threads a solve may use (unless the user set it):
 // its pool is made then, and with make -j running a solve per core, more would oversubscribe the
 // machine (measured: minutes instead of seconds for a 1e5-fibre RVE with OpenBLAS unbounded).
@@ -36,10 +35,6 @@ Factory cholmod_factory(int asked_threads) {
   static Factory factory = nullptr;
   static std::once_flag once;
   std::call_once(once, [asked_threads] {
-    char exe[4096];
-    const ssize_t n = ::readlink("/proc/self/exe", exe, sizeof exe - 1);
-    std::string dir = n > 0 ? std::string(exe, static_cast<size_t>(n)) : std::string();
-    dir = dir.substr(0, dir.find_last_of('/') + 1);
     // CHOLMOD allocates the supernodal kernel's dense workspace afresh at every factorisation:
     // with glibc's default thresholds, blocks of that size are mapped and unmapped each time and
     // their pages faulted in again, which cost 15-20 % of the factorisation time at 1e4 fibres,
@@ -50,10 +45,7 @@ Factory cholmod_factory(int asked_threads) {
     ::mallopt(M_TRIM_THRESHOLD, 512 << 20);
     const int threads = thread_count(asked_threads);
     if (!std::getenv("OPENBLAS_NUM_THREADS") || asked_threads > 0) ::setenv("OPENBLAS_NUM_THREADS", std::to_string(threads).c_str(), 1);
-    void* h = ::dlopen((dir + "libfibnet_cholmod.so").c_str(), RTLD_NOW | RTLD_LOCAL);
-    if (!h) throw std::runtime_error(std::string("cannot load the CHOLMOD backend: ") + ::dlerror());
-    factory = reinterpret_cast<Factory>(::dlsym(h, "fibnet_cholmod_llt"));
-    if (!factory) throw std::runtime_error(std::string("the CHOLMOD backend has no entry point: ") + ::dlerror());
+    factory = reinterpret_cast<Factory>(plugin_entry("libfibnet_cholmod.so", "fibnet_cholmod_llt"));
   });
   if (!factory) throw std::runtime_error("the CHOLMOD backend could not be loaded");
   return factory;

@@ -429,6 +429,7 @@ bool SolverConstants::validate(std::string* why) const {
   check(preconditioner_shift > 0, "preconditioner_shift", "> 0", preconditioner_shift);
   check(cg_refresh >= 0, "cg_refresh", ">= 0", cg_refresh);
   check(cg_shift_ratio >= 1, "cg_shift_ratio", ">= 1", cg_shift_ratio);
+  check(amg_strong_threshold > 0 && amg_strong_threshold < 1, "amg_strong_threshold", "in (0, 1)", amg_strong_threshold);
   check(certificate_shift > 0 && certificate_shift < 1, "certificate_shift", "in (0, 1)", certificate_shift);
   check(diagonal_floor > 0 && diagonal_floor < 1, "diagonal_floor", "in (0, 1)", diagonal_floor);
   check(inverse_iterations >= 1, "inverse_iterations", ">= 1", inverse_iterations);

@@ -36,11 +36,13 @@ inline constexpr auto kStepMatrixNames = names(std::pair{StepMatrix::kHessian, "
 enum class Scaling { kMean, kDiagonal };
 inline constexpr auto kScalingNames = names(std::pair{Scaling::kMean, "mean"}, std::pair{Scaling::kDiagonal, "diagonal"});
 
-// The truncated-CG step's preconditioner M (preconditioner.hpp): a factor of H+ + mu S, kept
-// while it serves; an incomplete Cholesky factor of it; its diagonal (Jacobi).
-enum class PreconditionerKind { kFactor, kIncompleteCholesky, kJacobi };
+// The CG steps' preconditioner M (preconditioner.hpp): a factor of H+ + mu S, kept
+// while it serves; an incomplete Cholesky factor of it; a V-cycle of algebraic multigrid
+// (hypre's BoomerAMG); its diagonal (Jacobi).
+enum class PreconditionerKind { kFactor, kIncompleteCholesky, kAmg, kJacobi };
 inline constexpr auto kPreconditionerNames = names(std::pair{PreconditionerKind::kFactor, "factor"},
                                                    std::pair{PreconditionerKind::kIncompleteCholesky, "ichol"},
+                                                   std::pair{PreconditionerKind::kAmg, "amg"},
                                                    std::pair{PreconditionerKind::kJacobi, "jacobi"});
 
 // The direct step's linear solver: the sparse factorisation (ours), or the baseline of the
@@ -99,6 +101,7 @@ struct SolverConstants {
   double radius_min = 1e-14;  // of the first radius: below it no step descends (no_descent)
   double preconditioner_shift = 1e-6;
   int cg_refresh = 10;
+  double amg_strong_threshold = 0.5;  // BoomerAMG's strength of connection (of a row's largest): hypre's advice in 3D
   double cg_shift_ratio = 10;  // the regularised step's factor of H+ + mu' S serves shifts down to mu' / cg_shift_ratio
   // The certificate (Inertia, newton.hpp).
   double certificate_shift = 1e-9;   // sigma, in units of the Jacobi-scaled Hessian
@@ -129,7 +132,7 @@ struct NewtonOptions {
   StepKind step = StepKind::kDirect;
   StepMatrix matrix = StepMatrix::kHessian;    // of the direct step
   Scaling scaling = Scaling::kMean;            // of the shift (direct) or the preconditioner's shift (truncated CG)
-  PreconditionerKind preconditioner = PreconditionerKind::kFactor;  // of the truncated-CG step
+  PreconditionerKind preconditioner = PreconditionerKind::kFactor;  // of the truncated- and regularised-CG steps
   LinearSolver linear_solver = LinearSolver::kLdlt;          // of the direct step
   FactorReuse reuse = FactorReuse::kAuto;                    // of the direct step
   FactorisationOptions factorisation;  // backend, ordering, threads (factorisation.hpp)

@@ -1,6 +1,10 @@
 #include "preconditioner.hpp"
 
 #include <Eigen/IterativeLinearSolvers>
+#include <mutex>
+
+#include "hypre_backend.hpp"
+#include "plugin.hpp"
 
 namespace fibnet {
 
@@ -54,13 +58,33 @@ class JacobiPreconditioner : public SpdPreconditioner {
   bool ok_ = false;
 };
 
+// BoomerAMG from the plugin (hypre_backend.hpp), loaded on the first AMG preconditioner.
+class AmgPreconditioner : public SpdPreconditioner {
+ public:
+  explicit AmgPreconditioner(double strong_threshold) {
+    using Factory = SpdAmg* (*)(double);
+    static Factory factory = nullptr;
+    static std::once_flag once;
+    std::call_once(once, [] { factory = reinterpret_cast<Factory>(plugin_entry("libfibnet_hypre.so", "fibnet_hypre_amg")); });
+    amg_.reset(factory(strong_threshold));
+  }
+  bool build(const SparseMatrix& A) override { return ok_ = amg_->setup(A); }
+  void apply(const Eigen::VectorXd& r, Eigen::VectorXd& z) const override { amg_->vcycle(r, z); }
+  bool current() const override { return ok_; }
+
+ private:
+  std::unique_ptr<SpdAmg> amg_;
+  bool ok_ = false;
+};
+
 }  // namespace
 
-std::unique_ptr<SpdPreconditioner> make_preconditioner(PreconditionerKind kind, Factorisation& f) {
+std::unique_ptr<SpdPreconditioner> make_preconditioner(PreconditionerKind kind, Factorisation& f, const SolverConstants& c) {
   switch (kind) {
     case PreconditionerKind::kFactor: return std::make_unique<FactorPreconditioner>(f);
     case PreconditionerKind::kIncompleteCholesky: return std::make_unique<IncompleteCholeskyPreconditioner>();
     case PreconditionerKind::kJacobi: return std::make_unique<JacobiPreconditioner>();
+    case PreconditionerKind::kAmg: return std::make_unique<AmgPreconditioner>(c.amg_strong_threshold);
   }
   return nullptr;
 }

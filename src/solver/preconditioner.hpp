@@ -1,11 +1,14 @@
 // The preconditioner M of the truncated-CG step (trust_region.hpp): made from a symmetric
 // positive definite A = H+ + mu S (its lower triangle, the Hessian's pattern), applied as
-// z = M^-1 r. Three kinds (options.hpp, PreconditionerKind):
+// z = M^-1 r. Four kinds (options.hpp, PreconditionerKind):
 //  - the factor: A factorised by the solve's Factorisation (the backend chosen by size), M = A;
 //    exact for A, one triangular solve pair per application;
 //  - an incomplete Cholesky factor of A (Eigen's IncompleteCholesky, AMD ordering; its own
 //    diagonal shift until the incomplete factor exists): no fill beyond A's pattern, cheaper to
 //    make and apply, a poorer M;
+//  - algebraic multigrid: one V-cycle of hypre's BoomerAMG set up on A (a plugin,
+//    hypre_backend.hpp), made in about the time of a few matrix products and applied in about
+//    as many, its quality independent of the fill a factor would need;
 //  - Jacobi, M = diag(A): the baseline, which the fibres' stiffnesses (four decades and more)
 //    leave far from A.
 #pragma once
@@ -29,6 +32,6 @@ class SpdPreconditioner {
 
 // A preconditioner of the kind asked for; the factor kind factorises with f (shared with the
 // solve: its generation tells whether the factor is still M).
-std::unique_ptr<SpdPreconditioner> make_preconditioner(PreconditionerKind kind, Factorisation& f);
+std::unique_ptr<SpdPreconditioner> make_preconditioner(PreconditionerKind kind, Factorisation& f, const SolverConstants& c);
 
 }  // namespace fibnet

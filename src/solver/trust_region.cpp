@@ -61,7 +61,9 @@ class CountedFactor {
 class LevenbergMarquardt : public TrustRegionStrategy {
  public:
   LevenbergMarquardt(const NewtonOptions& opt, Factorisation& f, StepCounts& n, bool reuse, Trace trace)
-      : opt_(opt), c_(opt.c), factor_(f, n), n_(n), reuse_(reuse), trace_(std::move(trace)) {}
+      : opt_(opt), c_(opt.c), factor_(f, n), n_(n), reuse_(reuse), trace_(std::move(trace)),
+        other_(opt.step == StepKind::kRegularisedCg && opt.preconditioner != PreconditionerKind::kFactor
+                   ? make_preconditioner(opt.preconditioner, f, opt.c) : nullptr) {}
 
   void start(bool warm) override {
     mu_ = warm ? c_.mu_min : c_.mu0;
@@ -149,7 +151,7 @@ class LevenbergMarquardt : public TrustRegionStrategy {
   }
 
   // (H + mu S) d = -g by conjugate gradients preconditioned by the factor of H+ + mu_M S (never
-  // indefinite), made afresh where there is none (or the certificate used the factorisation),
+  // indefinite; or another preconditioner of it, opt.preconditioner), made afresh where there is none (or the certificate used the factorisation),
   // where the shift fell below mu_M / cg_shift_ratio, where the last step needed more than
   // cg_refresh iterations (the state has moved on from the factor's), or where the iterations
   // did not converge with it. Truncated where they meet non-positive curvature (H + mu S is not
@@ -162,13 +164,19 @@ class LevenbergMarquardt : public TrustRegionStrategy {
       if (!kept_ || f.generation() != kept_generation_ || mu_ * c_.cg_shift_ratio < mu_kept_ || stale_ || attempt > 0) {
         mu_kept_ = std::max(mu_, c_.mu_min);
         shift(M_, in.H_plus, in.diagonal_slots, mu_kept_, s_);
-        kept_ = factor_(M_);  // (positive definite: H+ is PSD and mu_kept > 0)
+        kept_ = other_ ? build_other() : factor_(M_);  // (positive definite: H+ is PSD and mu_kept > 0)
         kept_generation_ = f.generation();
         stale_ = false;
         if (!kept_) return false;
       }
+      const auto precondition = [this, &f](const Eigen::VectorXd& r) {
+        if (!other_) return Eigen::VectorXd(f.solve(r));
+        Eigen::VectorXd z;
+        other_->apply(r, z);
+        return z;
+      };
       const auto t = Clock::now();
-      const KrylovResult k = preconditioned_cg(A_, in.g, [&f](const Eigen::VectorXd& r) { return f.solve(r); }, eta, c_.cg_iterations, d);
+      const KrylovResult k = preconditioned_cg(A_, in.g, precondition, eta, c_.cg_iterations, d);
       n_.cg_iterations += k.iterations;
       n_.seconds_krylov += since(t);
       stale_ = k.iterations > c_.cg_refresh;  // (the state has moved from the factor's: the next step refactorises)
@@ -178,7 +186,7 @@ class LevenbergMarquardt : public TrustRegionStrategy {
       if (k.negative_curvature) {
         // Truncated where the curvature is not positive: the iterate so far (it lowers the model),
         // or at the first iteration the convex part's step, -(H+ + mu_M S)^-1 g.
-        if (k.iterations <= 1) d = f.solve(in.g);
+        if (k.iterations <= 1) d = precondition(in.g);
         d = -d;
         return true;
       }
@@ -187,6 +195,16 @@ class LevenbergMarquardt : public TrustRegionStrategy {
         return k.converged || in.g.dot(d) < 0;
       }
     }
+  }
+
+  // M_'s preconditioner of another kind than the factor, made as a factorisation is counted.
+  bool build_other() {
+    const auto t = Clock::now();
+    const bool ok = other_->build(M_);
+    n_.seconds_factorisation += since(t);
+    ++n_.factorisations;
+    if (!ok) ++n_.not_positive_definite;
+    return ok;
   }
 
   // The baseline: Jacobi-preconditioned conjugate gradients, which converge only on a positive
@@ -211,8 +229,9 @@ class LevenbergMarquardt : public TrustRegionStrategy {
   const bool reuse_;
   Trace trace_;
   SparseMatrix A_;          // B + mu S
-  SparseMatrix M_;          // H+ + mu S, the regularised step's preconditioner
+  SparseMatrix M_;          // H+ + mu S, the regularised step's preconditioner's matrix
   Eigen::VectorXd s_;       // S
+  std::unique_ptr<SpdPreconditioner> other_;  // its preconditioner if not the factor
   unsigned long kept_generation_ = 0;  // the factorisation's generation when the kept factor was made
   bool stale_ = false;      // the kept factor needed more than cg_refresh iterations: made afresh next
   double mu_ = 0;           // the shift, carried from step to step
@@ -226,7 +245,7 @@ class LevenbergMarquardt : public TrustRegionStrategy {
 class SteihaugCg : public TrustRegionStrategy {
  public:
   SteihaugCg(const NewtonOptions& opt, Factorisation& f, StepCounts& n, Trace trace)
-      : opt_(opt), c_(opt.c), n_(n), trace_(std::move(trace)), M_(make_preconditioner(opt.preconditioner, f)) {}
+      : opt_(opt), c_(opt.c), n_(n), trace_(std::move(trace)), M_(make_preconditioner(opt.preconditioner, f, opt.c)) {}
 
   void start(bool) override {
     radius_ = 0;  // set from the first step's preconditioned gradient (compute)

@@ -4,7 +4,8 @@
 # uses the threads chosen (--threads N exactly; auto: at most SLURM_CPUS_PER_TASK, 1 under make
 # -j, else OMP_THREAD_LIMIT, else every core, and one for a factorisation as small as these),
 # CHOLMOD's parallel regions run in the plugin, not through libgomp, and the answer depends
-# neither on the threads nor on the ordering (to 1e-9).
+# neither on the threads nor on the ordering (to 1e-9); the multigrid plugin (hypre, MPI) is
+# loaded by the solves that ask for it alone.
 # Usage: threads.sh BIN_DIR
 set -u
 BIN=$1
@@ -51,6 +52,14 @@ n=$(LD_DEBUG=files "$BIN/fn-solve" --network rve.net --G 110 --output s.sol 2>&1
 [ "$n" -eq 0 ] && ok || fail "a small solve loaded CHOLMOD ($n)"
 n=$(LD_DEBUG=files "$BIN/fn-solve" --network rve.net --G 110 --factorisation cholmod --output s.sol 2>&1 | grep -c 'file=.*libcholmod')
 [ "$n" -gt 0 ] && ok || fail "a CHOLMOD solve did not load libcholmod"
+# The multigrid plugin likewise: no other solve (a CHOLMOD one included) maps hypre or MPI; a
+# solve preconditioned by it does, and reaches the same equilibrium (G > 0: it is unique).
+n=$(LD_DEBUG=files "$BIN/fn-solve" --network rve.net --G 110 --factorisation cholmod --output s.sol 2>&1 | grep -c 'file=.*\(libHYPRE\|libmpi\)')
+[ "$n" -eq 0 ] && ok || fail "a solve without multigrid loaded hypre or MPI ($n)"
+n=$(LD_DEBUG=files "$BIN/fn-solve" --network rve.net --G 110 --step regularised-cg --preconditioner amg --output g.sol 2>&1 | grep -c 'file=.*libHYPRE')
+[ "$n" -gt 0 ] && ok || fail "a multigrid solve did not load libHYPRE"
+"$BIN/fn-report" diff-fields l.sol g.sol --fields lambda2,lambda3,poisson,sigma_tot_11_Pa --rtol 1e-9 --output - >diff.txt 2>&1 && ok ||
+  fail "the multigrid solve's answer differs from the direct one's: $(head -n 3 diff.txt)"
 # CHOLMOD's parallel regions run serially in the plugin (cholmod_backend.cpp): libcholmod's
 # GOMP_parallel binds to the plugin's, not to libgomp's (whose team of one costs a system call).
 b=$(LD_DEBUG=bindings "$BIN/fn-solve" --network rve.net --G 110 --factorisation cholmod --output s.sol 2>&1 | grep "normal symbol \`GOMP_parallel" | head -n 1)

@@ -321,15 +321,16 @@ void add_options(Tool& tool) {
       ("load-steps", integer("load-steps", NewtonOptions{}.load_steps, 1, 100000), "initial number of load steps")
       ("max-iterations", integer("max-iterations", NewtonOptions{}.max_iterations, 1, 10000000), "Newton iterations per load step")
       ("step", po::value<std::string>()->default_value(kStepKindNames(NewtonOptions{}.step)),
-          "the step of each iteration: direct (d = -(B + mu S)^-1 g, one factorisation), or truncated-cg (conjugate gradients on "
-          "the true Hessian in a trust region, following negative curvature to its boundary, preconditioned: --preconditioner)")
+          "the step of each iteration: direct (d = -(B + mu S)^-1 g, one factorisation), regularised-cg ((H + mu S) d = -g by "
+          "conjugate gradients preconditioned by H+ + mu' S, truncated at negative curvature: --preconditioner), or truncated-cg "
+          "(conjugate gradients on the true Hessian in a trust region, following negative curvature to its boundary, preconditioned: --preconditioner)")
       ("step-matrix", po::value<std::string>()->default_value(kStepMatrixNames(NewtonOptions{}.matrix)),
           "the direct step's B: hessian (H, its shift raised until H + mu S is positive definite, each failure a factorisation), "
           "or convex (H+: H without the compressed fibres' negative stiffness, positive definite for any shift)")
       ("scaling", po::value<std::string>()->default_value(kScalingNames(NewtonOptions{}.scaling)),
           "the shift's scaling S: mean (mean |B_ii| for every unknown) or diagonal (each unknown's own |B_ii|)")
       ("preconditioner", po::value<std::string>()->default_value(kPreconditionerNames(NewtonOptions{}.preconditioner)),
-          "the truncated-CG step's preconditioner, of H+ + mu S: factor (kept while it serves), ichol (incomplete Cholesky) or jacobi")
+          "the CG steps' preconditioner, of H+ + mu S: factor (kept while it serves), ichol (incomplete Cholesky), amg (a V-cycle of hypre's BoomerAMG, a plugin) or jacobi")
       ("linear-solver", po::value<std::string>()->default_value(kLinearSolverNames(NewtonOptions{}.linear_solver)),
           "the direct step's: ldlt (the sparse factorisation), or pcg: the baseline, Jacobi-preconditioned conjugate gradients")
       ("factorisation", po::value<std::string>()->default_value("auto"),

@@ -1,0 +1,27 @@
+// Algebraic multigrid (hypre's BoomerAMG) as the CG steps' preconditioner, a plugin:
+// libfibnet_hypre.so beside the tools, loaded (dlopen) only when a solve asks for it
+// (fn-solve --preconditioner amg; preconditioner.hpp). hypre is built on MPI, so the plugin
+// brings MPI in (a singleton, one rank on MPI_COMM_SELF) and no other solve loads either.
+#pragma once
+#include <Eigen/Core>
+
+#include "plugin.hpp"
+
+namespace fibnet {
+
+// One V-cycle of BoomerAMG, set up on a symmetric positive definite A, as M^-1: a symmetric
+// smoother (l1-scaled symmetric Gauss-Seidel) before and after each coarse level, so that M is
+// symmetric and conjugate gradients may use it.
+struct SpdAmg {
+  virtual ~SpdAmg() = default;
+  // The hierarchy of A (its lower triangle); false if hypre reported an error in the setup:
+  // then vcycle() must not be called.
+  virtual bool setup(const SparseMatrix& lower) = 0;
+  virtual void vcycle(const Eigen::VectorXd& r, Eigen::VectorXd& z) const = 0;
+};
+
+}  // namespace fibnet
+
+// The plugin's entry point: a new BoomerAMG whose coarsening keeps a connection strong above
+// strong_threshold (of the row's largest; 0.5 is hypre's advice for 3D problems).
+extern "C" fibnet::SpdAmg* fibnet_hypre_amg(double strong_threshold);

@@ -1,0 +1,112 @@
+// The truncated- and regularised-CG steps' preconditioners (preconditioner.hpp): each kind is a
+// symmetric positive definite M^-1 on a symmetric positive definite A (conjugate gradients need
+// both), on a 3D Laplacian and on a network's H+ + mu S; and algebraic multigrid, on the problem
+// it is made for (the Laplacian), solves in a number of iterations that does not grow with the
+// grid, where Jacobi's grows with its side.
+#include <gtest/gtest.h>
+
+#include <Eigen/SparseCholesky>
+#include <random>
+
+#include "fixtures.hpp"
+#include "krylov.hpp"
+#include "preconditioner.hpp"
+#include "rve.hpp"
+#include "units.hpp"
+
+using namespace fibnet;
+
+namespace {
+
+// The 7-point Laplacian on an m^3 grid, Dirichlet boundary (its lower triangle).
+SparseMatrix laplacian(int m) {
+  const int n = m * m * m;
+  auto at = [m](int i, int j, int k) { return (i * m + j) * m + k; };
+  std::vector<Eigen::Triplet<double>> t;
+  for (int i = 0; i < m; ++i)
+    for (int j = 0; j < m; ++j)
+      for (int k = 0; k < m; ++k) {
+        const int r = at(i, j, k);
+        t.emplace_back(r, r, 6.0);
+        if (i > 0) t.emplace_back(r, at(i - 1, j, k), -1.0);
+        if (j > 0) t.emplace_back(r, at(i, j - 1, k), -1.0);
+        if (k > 0) t.emplace_back(r, at(i, j, k - 1), -1.0);
+      }
+  SparseMatrix A(n, n);
+  A.setFromTriplets(t.begin(), t.end());
+  return A;
+}
+
+// H+ + mu mean|diag| I of a NoAg network stretched to lambda_1 = 1.1 (the state the affine map
+// gives: fibres in tension and in compression), as the truncated-CG step builds it.
+SparseMatrix network_matrix() {
+  const Network net = fixtures::rve_network(1, 60, 2.0);
+  const Rve rve(net, FibreLaw{3.8}, MatrixLaw(0.0, 0.1));
+  const Eigen::VectorXd q = rve.affine_state(1.1, 1, 1);
+  SparseMatrix H, Hp;
+  rve.evaluate(q, 1.1, nullptr, &H, &Hp);
+  const double mean = Hp.diagonal().cwiseAbs().mean();
+  SparseMatrix S(Hp.rows(), Hp.cols());
+  S.setIdentity();
+  return Hp + 1e-6 * mean * S;
+}
+
+const PreconditionerKind kKinds[] = {PreconditionerKind::kFactor, PreconditionerKind::kIncompleteCholesky, PreconditionerKind::kAmg,
+                                     PreconditionerKind::kJacobi};
+
+Eigen::VectorXd apply(const SpdPreconditioner& M, const Eigen::VectorXd& r) {
+  Eigen::VectorXd z;
+  M.apply(r, z);
+  return z;
+}
+
+}  // namespace
+
+TEST(Preconditioner, EveryKindIsSymmetricAndPositive) {
+  const SolverConstants c;
+  for (const SparseMatrix& A : {laplacian(8), network_matrix()}) {
+    std::mt19937 rng(3);
+    std::normal_distribution<double> g;
+    Eigen::VectorXd u(A.rows()), v(A.rows());
+    for (Eigen::Index i = 0; i < A.rows(); ++i) u[i] = g(rng), v[i] = g(rng);
+    for (PreconditionerKind kind : kKinds) {
+      const char* name = kPreconditionerNames(kind);
+      Factorisation f(FactorisationOptions{}, A);
+      const auto M = make_preconditioner(kind, f, c);
+      ASSERT_TRUE(M->build(A)) << name;
+      EXPECT_TRUE(M->current()) << name;
+      const double uMv = u.dot(apply(*M, v)), vMu = v.dot(apply(*M, u));
+      EXPECT_NEAR(uMv, vMu, 1e-9 * (std::abs(uMv) + u.norm() * apply(*M, v).norm())) << name << ", " << A.rows() << " unknowns";
+      EXPECT_GT(u.dot(apply(*M, u)), 0) << name;
+      EXPECT_GT(v.dot(apply(*M, v)), 0) << name;
+    }
+  }
+}
+
+// PCG to 1e-8 on the Laplacian at two grid sizes: with AMG the iterations stay few (5 here) as the
+// side doubles and the answer is the direct solve's; with Jacobi they grow with the side (the
+// condition number ~ side^2).
+TEST(Preconditioner, MultigridSolvesTheLaplacianInIterationsThatDoNotGrowWithTheGrid) {
+  const SolverConstants c;
+  int amg_iterations[2], jacobi_iterations[2];
+  for (int which : {0, 1}) {
+    const SparseMatrix A = laplacian(which == 0 ? 12 : 24);
+    const Eigen::VectorXd b = Eigen::VectorXd::LinSpaced(A.rows(), -1, 2);
+    Eigen::SimplicialLDLT<SparseMatrix, Eigen::Lower> direct(A);
+    const Eigen::VectorXd exact = direct.solve(b);
+    Factorisation f(FactorisationOptions{}, A);
+    for (PreconditionerKind kind : {PreconditionerKind::kAmg, PreconditionerKind::kJacobi}) {
+      const auto M = make_preconditioner(kind, f, c);
+      ASSERT_TRUE(M->build(A));
+      Eigen::VectorXd x;
+      const KrylovResult k = preconditioned_cg(A, b, [&M](const Eigen::VectorXd& r) { return apply(*M, r); }, 1e-8, 1000, x);
+      ASSERT_TRUE(k.converged) << kPreconditionerNames(kind);
+      EXPECT_LT((x - exact).norm(), 1e-6 * exact.norm()) << kPreconditionerNames(kind);
+      (kind == PreconditionerKind::kAmg ? amg_iterations : jacobi_iterations)[which] = k.iterations;
+    }
+  }
+  EXPECT_LE(amg_iterations[0], 10);
+  EXPECT_LE(amg_iterations[1], amg_iterations[0] + 3);
+  EXPECT_GE(jacobi_iterations[1], 1.7 * jacobi_iterations[0]);
+  EXPECT_GE(jacobi_iterations[0], 2 * amg_iterations[0]);
+}
