@@ -24,7 +24,7 @@ while read -r name G nu _; do
   commands+=("fn-solve --config data/model.txt --network $E/s1.net --G $G --nu-m $nu --label $name --output $E/$name.sol")
   commands+=("grep -E '^(poisson|sigma_tot_11_Pa|nfm_share|mean_fibre_stretch|stable) ' $E/$name.sol")
   sols="$sols $E/$name.sol"
-done < <(awk '!/^#/ && NF' data/groups.txt)
+done < <(build/bin/fn-report fields data/groups.txt --fields label,G_Pa,nu_m --output -)
 commands+=("fn-summarize --output $E/runs.tsv$sols")
 commands+=("fn-stats --input $E/runs.tsv --pair-by none --columns poisson,nfm_share --output $E/stats.txt")
 # (the describe block: one network a group, so its SD and CI are '-', undefined)

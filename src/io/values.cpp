@@ -49,6 +49,22 @@ std::vector<Group> read_groups(const std::string& path) {
   return out;
 }
 
+std::optional<DataTable> read_data_table(const std::string& path) {
+  LineReader in(path);
+  DataTable d;
+  std::vector<std::string> t;
+  bool more = in.next(t);  // (the header is read by then)
+  const auto it = in.header().find("columns");
+  if (it == in.header().end()) return std::nullopt;
+  d.columns = split(it->second);
+  for (; more; more = in.next(t)) {
+    if (t.size() != d.columns.size())
+      in.fail(std::to_string(t.size()) + " columns, the header names " + std::to_string(d.columns.size()) + " (" + it->second + ")");
+    d.rows.push_back(t);
+  }
+  return d;
+}
+
 namespace {
 // The rows of a whitespace table (data/groups.txt ...), each of at least `columns` tokens, every
 // token of `numeric` a number; the tokens as written.

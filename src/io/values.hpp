@@ -3,6 +3,7 @@
 // the definitions the Makefile reads from all of them (fn-report make-data).
 #pragma once
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -27,6 +28,16 @@ struct Group {
   double G, nu;
 };
 std::vector<Group> read_groups(const std::string& path);
+
+// A data table (data/seeds.txt, groups.txt, readings.txt): whitespace columns named by its header
+// line "# columns = NAME ...", a row a line, each with as many tokens as there are names (a row
+// of another length refused: file:line). Nullopt for a file without that line ("name = value":
+// config.hpp). What a script reads of them, it reads through this (fn-report fields).
+struct DataTable {
+  std::vector<std::string> columns;
+  std::vector<std::vector<std::string>> rows;
+};
+std::optional<DataTable> read_data_table(const std::string& path);
 
 // The data files as make definitions (":=" lines), each value as the file writes it (the runs'
 // names are made of them): data.<name> of the calibration, data.seeds, the groups (data.groups,

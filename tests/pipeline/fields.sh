@@ -1,7 +1,8 @@
 #!/bin/bash
 # fn-report fields, what the scripts read from the project's files through the files' own readers
 # (no script knows a format): a solution's fields and a configuration file's values one a line, as
-# the file writes them; a table's columns by name, a row a line, every block's rows; fn-report
+# the file writes them; a table's columns by name, a row a line, every block's rows, and a data
+# table's (data/groups.txt) by its header's names; fn-report
 # collapse from the runs' own files (solutions, and the outcomes of refused solves); fn-report
 # diff-fields, two files' fields within a tolerance (what the checks compare). Refused with
 # one line and exit 2: a field that is not there, an empty name, no --fields, a file that is none
@@ -26,6 +27,13 @@ check "[ \"\$(fields my.cfg nu_m,B,words | tr '\n' ' ')\" = '0.1 5 a b ' ]" "a c
 # A table's columns by name, a row a line, tab-separated; every block's rows.
 "$BIN/fn-summarize" --output runs.tsv a_G110.sol a_G720.sol || exit 1
 check "[ \"\$(fields runs.tsv G_Pa,run | tr '\t\n' ': ')\" = '110:a_G110 720:a_G720 ' ]" "a summary's G_Pa,run: $(fields runs.tsv G_Pa,run 2>&1 | tr '\t\n' ': ')"
+# A data table's columns by the names of its "# columns =" line (data/groups.txt's kind), a row a
+# line; a row of another length, or a column it has not, refused.
+printf '# fibnet data: groups\n# columns = label G_Pa nu_m\nNoAg 0 0.1\nHiAg 720 0.1\n' >groups.txt
+check "[ \"\$(fields groups.txt G_Pa,label | tr '\t\n' ': ')\" = '0:NoAg 720:HiAg ' ]" "a data table's G_Pa,label: $(fields groups.txt G_Pa,label 2>&1 | tr '\t\n' ': ')"
+printf '# fibnet data: groups\n# columns = label G_Pa nu_m\nNoAg 0 0.1\nHiAg 720\n' >short.txt
+expect 2 "^fn-report: short.txt:4: 2 columns, the header names 3 \(label G_Pa nu_m\)$" -- "$BIN/fn-report" fields short.txt --fields label --output -
+expect 2 "^fn-report: groups.txt: no column 'G' \(its columns: label G_Pa nu_m\)$" -- "$BIN/fn-report" fields groups.txt --fields G --output -
 # Refusals: one line, exit 2, naming the file or the option.
 expect 2 "^fn-report: a_G110.sol: no field 'nope'$" -- "$BIN/fn-report" fields a_G110.sol --fields J,nope --output -
 expect 2 "^fn-report: my.cfg: no value 'nope'$" -- "$BIN/fn-report" fields my.cfg --fields nope --output -

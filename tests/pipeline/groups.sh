@@ -9,7 +9,7 @@
 set -eu
 ROOT=$1
 . "$(dirname "$0")/repo.sh"
-s=$(awk '!/^#/ && NF { print $1; exit }' "$ROOT/data/seeds.txt")
+s=$("$BIN/fn-report" fields "$ROOT/data/seeds.txt" --fields seed --output - | head -n 1)
 "$BIN/fn-generate" --seed "$s" --density "$(value seed_density)" --points "$W/p.pts" --output "$W/raw.net"
 "$BIN/fn-prestretch" --input "$W/raw.net" --stretch "$(value prestretch)" --output "$W/rve.net"
 solve() { out=$1; shift; "$BIN/fn-solve" --network "$W/rve.net" --config "$ROOT/data/model.txt" --nu-m 0.1 --output "$W/$out.sol" "$@"; }
@@ -20,18 +20,17 @@ solve radius --G 110 --fibre-radius 70
 solve denser --G 110 --concentration 2
 status=0
 # same A B RATIO: every dimensionless field of A and B equal to 1e-9 (relative), and every stress
-# field of A equal to RATIO times B's.
+# field of A equal to RATIO times B's, the fields read by fn-report.
+DIMENSIONLESS=lambda1,lambda2,lambda3,J,poisson,poisson_log,poisson_green,mean_fibre_stretch,nfm_share,G_star
+STRESSES=$(for v in "" V0; do for p in col nfm tot; do for c in 11 22 33; do printf 'sigma%s_%s_%s_Pa,' "$v" $p $c; done; done; done)pressure_nfm_Pa
+read_fields() { "$BIN/fn-report" fields "$W/$1.sol" --fields "$2" --output -; }
 same() {
-  awk -v ratio="$3" -v what="$1 against $2" '
-    function bad(k, a, b) { printf "FAIL: %s: %s %.17g, %.17g\n", what, k, a, b; fail = 1 }
-    FNR == NR { v[$1] = $2; next }
-    $1 ~ /^(lambda[123]|J|poisson|poisson_log|poisson_green|mean_fibre_stretch|nfm_share|G_star)$/ {
-      d = $2 - v[$1]; m = v[$1] < 0 ? -v[$1] : v[$1]; if (d < 0) d = -d
-      if (d > 1e-9 * m + 1e-12) bad($1, v[$1], $2); n++ }
-    $1 ~ /^sigma(V0)?_(col|nfm|tot)_(11|22|33)_Pa$|^pressure_nfm_Pa$/ {
-      d = v[$1] - ratio * $2; m = v[$1] < 0 ? -v[$1] : v[$1]; if (d < 0) d = -d
-      if (d > 1e-9 * m + 1e-9) bad($1, v[$1], ratio * $2); n++ }
-    END { if (n < 29) { print "FAIL: " what ": only " n " fields compared"; fail = 1 } exit fail }' "$W/$1.sol" "$W/$2.sol" || status=1
+  "$BIN/fn-report" diff-fields "$W/$1.sol" "$W/$2.sol" --fields $DIMENSIONLESS --rtol 1e-9 --atol 1e-12 --output - >"$W/diff" 2>&1 ||
+    { echo "FAIL: $1 against $2: $(head -n 3 "$W/diff")"; status=1; }
+  paste <(tr , '\n' <<<"$STRESSES") <(read_fields "$1" "$STRESSES") <(read_fields "$2" "$STRESSES") | awk -v ratio="$3" -v what="$1 against $2" '
+    { d = $2 - ratio * $3; m = $2 < 0 ? -$2 : $2; if (d < 0) d = -d
+      if (d > 1e-9 * m + 1e-9) { printf "FAIL: %s: %s %.17g, %.17g\n", what, $1, $2, ratio * $3; fail = 1 } n++ }
+    END { if (n != 19) { print "FAIL: " what ": " n " stresses compared, not 19"; fail = 1 } exit fail }' || status=1
 }
 same stiffer softer 2
 same radius as-read 1

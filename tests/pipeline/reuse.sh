@@ -25,11 +25,12 @@ for G in 110 720; do
   [ "$(field status "$W/off.sol")" = converged ] && [ "$(field status "$W/auto.sol")" = converged ] && ok || fail "G $G: not converged"
   [ "$(field reused_steps "$W/auto.sol")" -gt 0 ] && [ "$(field factorisations "$W/auto.sol")" -lt "$(field factorisations "$W/off.sol")" ] && ok ||
     fail "G $G: reused $(field reused_steps "$W/auto.sol") steps, $(field factorisations "$W/auto.sol") factorisations against $(field factorisations "$W/off.sol")"
-  if awk 'NR == FNR { v[$1] = $2; next } { w[$1] = $2 } END {
-        u = v["lateral_correction"] + w["lateral_correction"] + 1e-14
-        for (k = 2; k <= 3; k++) { d = w["lambda" k] - v["lambda" k]; if (d < 0) d = -d; if (d > u) { print "lambda" k, v["lambda" k], w["lambda" k], "beyond", u; bad = 1 } }
-        e = (w["energy"] - v["energy"]) / v["energy"]; if (e < 0) e = -e; if (e > 1e-12) { print "energy", v["energy"], w["energy"]; bad = 1 }
-        exit bad }' "$W/off.sol" "$W/auto.sol"; then ok; else fail "G $G: the kept factor's answer is not the fresh one's"; fi
+  # The lateral stretches within the two answers' own uncertainty (lateral_correction, summed),
+  # the energy to 1e-12, as fn-report compares them.
+  u=$(awk -v a="$(field lateral_correction "$W/off.sol")" -v b="$(field lateral_correction "$W/auto.sol")" 'BEGIN { printf "%.17g", a + b + 1e-14 }')
+  if "$BIN/fn-report" diff-fields "$W/off.sol" "$W/auto.sol" --fields lambda2,lambda3 --rtol 0 --atol "$u" --output - >"$W/diff" &&
+     "$BIN/fn-report" diff-fields "$W/off.sol" "$W/auto.sol" --fields energy --rtol 1e-12 --output - >>"$W/diff"; then ok
+  else fail "G $G: the kept factor's answer is not the fresh one's: $(head -n 3 "$W/diff")"; fi
 done
 echo "reuse: $pass passed, $failed failed"
 [ "$failed" -eq 0 ]

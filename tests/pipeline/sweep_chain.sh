@@ -18,8 +18,15 @@ for chain in 0 1; do
 done
 status=0
 [ -n "$(ls "$W/1/out/chain"/*.state 2>/dev/null)" ] || { echo "FAIL: no chained solve"; status=1; }
-awk 'NR == FNR { v[$1] = $2; next } $1 ~ /^sweep\.G/ && substr($1, 8) + 0 < 110 { next } { d = $2 - v[$1]; if (d < 0) d = -d; m = v[$1] < 0 ? -v[$1] : v[$1]
-  if (!($1 in v) || d > 1e-8 * m + 1e-12) { print "FAIL: " $1 " = " $2 " chained, " v[$1] " cold"; bad = 1 } } END { exit bad }' "$W/0.keys" "$W/1.keys" || status=1
+# Every key number to 1e-8, but the sweep's below the matrix groups' G (the study's SWEEP_G < 110).
+below=
+for v in "${REDUCED[@]}"; do
+  [ "${v%%=*}" = SWEEP_G ] || continue
+  for g in ${v#*=}; do awk -v g="$g" 'BEGIN { exit !(g < 110) }' && below="$below,sweep.G$g.*"; done
+done
+"$ROOT/build/bin/fn-report" diff-fields "$W/0.keys" "$W/1.keys" ${below:+--skip "${below#,}"} --rtol 1e-8 --atol 1e-12 --output - >"$W/diff" 2>&1 ||
+  { echo "FAIL: chained against cold: $(head -n 5 "$W/diff")"; status=1; }
+[ -n "$below" ] || { echo "FAIL: no sweep G below 110 in the reduced study: the skip above is untested"; status=1; }
 its() { "$ROOT/build/bin/fn-report" fields "$1" --fields iterations --output - | awk '{ n += $1 } END { print n }'; }  # the Newton iterations of a summary
 cold=$(its "$W/0/out/tables/sweep.tsv") warm=$(its "$W/1/out/tables/sweep.tsv")
 [ "$warm" -lt "$cold" ] || { echo "FAIL: chained $warm Newton iterations, cold $cold"; status=1; }

@@ -23,8 +23,10 @@ check "grep -q '^# param.config = $V/model.txt\$' '$V'/out/fib/s1_*_G720_*.sol" 
   "the variant's solutions were not made with its model"
 check "grep -q '^This study: ' '$V/changes.md' && grep -q '^Variant b5: ' '$V/changes.md' && grep -q '| this study (mean ± 95% CI) | variant b5 (mean ± 95% CI) |' '$V/changes.md'" \
   "changes.md does not name both: $(head -c 300 "$V/changes.md")"
-# The stiffest group's total stress moves by many standard errors under B = 5.
-moved=$(awk -F'|' '$2 ~ /HiAg/ && $3 ~ /tot/ { gsub(/ /, "", $7); print $7 }' "$V/changes.md")
+# The stiffest group's total stress moves by many standard errors under B = 5: the two studies'
+# group statistics (their describe blocks, read by fn-report), (mean_v - mean) / sqrt(sd^2/n + sd_v^2/n_v).
+hiag() { "$ROOT/build/bin/fn-report" fields "$1/groups-stats.txt" --block describe --fields variable,group,n,mean,sd --output - | grep -P '^sigma_tot_11_Pa\tHiAg\t'; }
+moved=$(paste <(hiag "$W/base/tables") <(hiag "$V/out/tables") | awk '{ printf "%.1f", ($9 - $4) / sqrt($5 * $5 / $3 + $10 * $10 / $8) }')
 check "awk -v z='$moved' 'BEGIN { exit !(z + 0 > 3 || z + 0 < -3) }'" "HiAg sigma_tot under B = 5 moved by '$moved' standard errors"
 check "[ -z \"\$(find '$ROOT/out' '$ROOT/figures' '$ROOT/data' -newer marker -print -quit 2>/dev/null)\" ]" \
   "the variant changed the repository: $(find "$ROOT/out" "$ROOT/figures" "$ROOT/data" -newer marker 2>/dev/null | head -3)"

@@ -10,10 +10,12 @@ ROOT=$1
 . "$(dirname "$0")/repo.sh"
 density=$(value seed_density) p=$(value prestretch)
 status=0 n=0 cold_it=0 warm_it=0
-for s in $(awk '!/^#/ && NF { print $1 }' "$ROOT/data/seeds.txt"); do
+column() { "$BIN/fn-report" fields "$ROOT/data/$1.txt" --fields "$2" --output -; }  # FILE COLUMN: a data table's column
+for s in $(column seeds seed); do
   "$BIN/fn-generate" --seed "$s" --density "$density" --points "$W/p$s.pts" --output "$W/raw$s.net"
   "$BIN/fn-prestretch" --input "$W/raw$s.net" --stretch "$p" --output "$W/rve$s.net"
-  for G in $(awk '!/^#/ && NF && $2 > 0 { print $2 }' "$ROOT/data/groups.txt"); do
+  for G in $(column groups G_Pa); do
+    [ "$G" = 0 ] && continue  # (the group without a matrix: its minima are not unique)
     "$BIN/fn-solve" --network "$W/rve$s.net" --output "$W/a.sol" --G "$G" --nu-m 0.1 --state "$W/a.state"
     "$BIN/fn-solve" --network "$W/rve$s.net" --output "$W/cold.sol" --G "$G" --nu-m 0.15
     "$BIN/fn-solve" --network "$W/rve$s.net" --output "$W/warm.sol" --G "$G" --nu-m 0.15 --initial "$W/a.state"

@@ -269,6 +269,15 @@ Made fields(const Run& r) {
       if (it == sol.fields.end()) throw InputError(path + ": no field '" + message_text(name) + "'");
       s += it->second + "\n";
     }
+  } else if (const auto d = kind.rfind("data:", 0) == 0 ? read_data_table(path) : std::nullopt) {  // data/seeds.txt, groups.txt ...
+    std::vector<size_t> at;
+    for (const auto& name : names) {
+      const auto c = std::find(d->columns.begin(), d->columns.end(), name);
+      if (c == d->columns.end()) throw InputError(path + ": no column '" + message_text(name) + "' (its columns: " + join_words(d->columns) + ")");
+      at.push_back(static_cast<size_t>(c - d->columns.begin()));
+    }
+    for (const auto& row : d->rows)
+      for (size_t i = 0; i < at.size(); ++i) s += row[at[i]] + (i + 1 < at.size() ? "\t" : "\n");
   } else if (kind == "?" || kind.rfind("data:", 0) == 0) {  // a configuration file (config.hpp): data/*.txt, a --config
     const Config c = read_config(path);
     for (const auto& name : names) {
@@ -277,12 +286,17 @@ Made fields(const Run& r) {
       s += e->value + "\n";
     }
   } else {
+    const std::string block = r.vm.count("block") ? r.vm["block"].as<std::string>() : "";
+    bool found = block.empty();
     for (const Table& t : read_tables(path, kind).blocks) {
+      if (!block.empty() && t.name != block) continue;
+      found = true;
       std::vector<int> at;
       for (const auto& name : names) at.push_back(t.column(name));
       for (const auto& row : t.rows)
         for (size_t i = 0; i < at.size(); ++i) s += row[at[i]] + (i + 1 < at.size() ? "\t" : "\n");
     }
+    if (!found) throw InputError(path + ": no block '" + message_text(block) + "'");
   }
   return text(s);
 }
@@ -453,7 +467,7 @@ const std::vector<Command>& commands() {
            if (line.rfind("# fibnet ", 0) != 0) s += line + "\n";
          return text(s + "```\n");
        }},
-      {"fields", "FILE", "what a script reads (--fields NAME,...): a solution's fields or a configuration file's values, one a line; a table's columns, or a network's node or fibre columns, a row a line, tab-separated (text)",
+      {"fields", "FILE", "what a script reads (--fields NAME,...): a solution's fields or a configuration file's values, one a line; a table's or a data table's columns (data/groups.txt), or a network's node or fibre columns, a row a line, tab-separated (text)",
        {}, fields},
       {"mask", "FILE", "the file with run times and tool versions masked, for comparing two runs (text)", {},
        [](const Run& r) { return text(masked(r.in[0])); }},
@@ -524,6 +538,7 @@ int main(int argc, char** argv) {
       ("headline", po::value<std::string>(), "compare: the headline as well, into this file")
       ("exact", po::value<std::string>()->default_value(""), "diff-table: comma-separated columns compared as text")
       ("fields", po::value<std::string>(), "fields, diff-fields: the comma-separated names to read")
+      ("block", po::value<std::string>(), "fields: the table's block to read (its '# block NAME' line), not every block")
       ("skip", po::value<std::string>(), "diff-fields: the comma-separated names left out (NAME* : every name that begins NAME)")
       ("base", po::value<std::string>(), "model-config: a model file whose values start from")
       ("set", po::value<std::vector<std::string>>()->multitoken(), "model-config: KEY=VALUE ... on top (each a parameter in its range)")
