@@ -20,9 +20,11 @@ RVE_CAL_P ?= 1.75 2 2.25 2.5
 # The periodic series: the same sizes, to ~1e5 fibres, so that both boundaries are compared at the
 # same largest size. (Its NoAg ratio is above the affine target over RVE_CAL_P; at lower
 # prestretches the periodic NoAg solves do not all converge: at 1.5, 2 of the 5 networks at seed
-# density 120 reach no equilibrium in 500 iterations.)
+# density 120 reach no equilibrium in 500 iterations.) Its recalibration stops below the affine
+# one's largest density: at 5000, network 2's NoAg solve at prestretch 1.75 ends in a saddle it
+# cannot leave (doc/studies.md), so the table there would lack a network.
 RVE_PER_D ?= $(RVE_D)
-RVE_PER_CAL_D ?= $(RVE_CAL_D)
+RVE_PER_CAL_D ?= 120 1700
 RVE_PER_CAL_P ?= $(RVE_CAL_P)
 RVE_COLUMNS := fibres,poisson,sigma_tot_11_Pa,nfm_share,time_solve_s,iterations,non_affinity,omega_deformed_11
 STUDY_FIGURES += rve-size rve-size-periodic boundaries
