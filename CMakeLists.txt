@@ -96,7 +96,7 @@ target_include_directories(fibnet_model SYSTEM PUBLIC ${GSL_INCLUDE_DIRS})
 fibnet_layer(geometry LINK fibnet_model ${FIBNET_QHULL} Boost::headers SOURCES
   src/geometry/seeds.cpp src/geometry/voronoi.cpp src/geometry/clip.cpp src/geometry/cell.cpp)
 # (newton.cpp alone is the longest unit: the solver's sources compile side by side)
-fibnet_layer(solver BATCH 1 LINK fibnet_model ${CMAKE_DL_LIBS} SOURCES src/solver/plugin.cpp src/solver/factorisation.cpp src/solver/krylov.cpp
+fibnet_layer(solver BATCH 1 LINK fibnet_model ${CMAKE_DL_LIBS} SOURCES src/solver/plugin.cpp src/solver/options.cpp src/solver/factorisation.cpp src/solver/krylov.cpp
   src/solver/cores.cpp src/solver/preconditioner.cpp src/solver/trust_region.cpp src/solver/newton.cpp)
 target_include_directories(fibnet_solver PRIVATE ${CHOLMOD_INCLUDE_DIR})
 fibnet_layer(io LINK fibnet_model ${FIBNET_NETTLE} SOURCES

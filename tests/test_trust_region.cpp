@@ -139,3 +139,39 @@ TEST(Steps, OptionsAndConstantsAreValidatedByName) {
 }
 
 }  // namespace
+
+// fn-solve's flags (options.hpp, solver_flags): each default is NewtonOptions{}'s and reads back
+// as it; a value it does not name is refused, listing the choices; a value reaches its own field.
+TEST(Steps, EveryFlagReadsBackItsDefaultAndSetsItsField) {
+  const NewtonOptions defaults;
+  NewtonOptions o;
+  o.step = StepKind::kTruncatedCg, o.preconditioner = PreconditionerKind::kJacobi, o.factorisation.ordering = Ordering::kAmd;
+  std::map<std::string, const SolverFlag*> by_flag;
+  for (const SolverFlag& f : solver_flags()) {
+    by_flag[f.flag] = &f;
+    EXPECT_EQ(f.set(f.default_text, o), "") << f.flag;
+    const std::string why = f.set("no-such-value", o);
+    EXPECT_EQ(why.rfind("must be ", 0), 0u) << f.flag << ": " << why;
+    EXPECT_NE(why.find("got 'no-such-value'"), std::string::npos) << f.flag << ": " << why;
+  }
+  EXPECT_EQ(o.step, defaults.step);
+  EXPECT_EQ(o.matrix, defaults.matrix);
+  EXPECT_EQ(o.scaling, defaults.scaling);
+  EXPECT_EQ(o.preconditioner, defaults.preconditioner);
+  EXPECT_EQ(o.linear_solver, defaults.linear_solver);
+  EXPECT_EQ(o.reuse, defaults.reuse);
+  EXPECT_EQ(o.factorisation.backend, defaults.factorisation.backend);
+  EXPECT_EQ(o.factorisation.ordering, defaults.factorisation.ordering);
+  EXPECT_TRUE(o.factorisation.adapt);  // (threads auto)
+  ASSERT_EQ(by_flag.size(), 9u);
+  EXPECT_EQ(by_flag.at("step")->set("regularised-cg", o), "");
+  EXPECT_EQ(o.step, StepKind::kRegularisedCg);
+  EXPECT_EQ(by_flag.at("preconditioner")->set("amg", o), "");
+  EXPECT_EQ(o.preconditioner, PreconditionerKind::kAmg);
+  EXPECT_EQ(by_flag.at("factorisation")->set("cholmod", o), "");
+  EXPECT_EQ(o.factorisation.backend, Backend::kCholmod);
+  EXPECT_EQ(by_flag.at("threads")->set("3", o), "");
+  EXPECT_EQ(o.factorisation.threads, 3);
+  EXPECT_FALSE(o.factorisation.adapt);
+  EXPECT_EQ(by_flag.at("threads")->set("0", o), "must be auto or an integer in [1, 1024], got '0'");
+}

@@ -2,13 +2,27 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 #include <ctime>
+#include <sched.h>
+#include <string>
+#include <thread>
 #include <unistd.h>
 
 namespace fibnet {
 
 namespace {
 constexpr double kShortest = 0.05;  // s: /proc/stat counts in ticks of 10 ms; shorter says little
+}
+
+int auto_threads() {
+  auto positive = [](const char* v) { return v ? std::max(0, std::atoi(v)) : 0; };
+  if (const int t = positive(std::getenv("SLURM_CPUS_PER_TASK"))) return t;
+  if (const char* mf = std::getenv("MAKEFLAGS"); mf && std::string(mf).find("jobserver") != std::string::npos) return 1;
+  if (const int t = positive(std::getenv("OMP_THREAD_LIMIT"))) return t;
+  cpu_set_t set;
+  if (::sched_getaffinity(0, sizeof set, &set) == 0) return std::max(1, CPU_COUNT(&set));
+  return std::max(1u, std::thread::hardware_concurrency());
 }
 
 CoreWatch::CoreWatch() : last_(now()) {}

@@ -8,6 +8,12 @@
 
 namespace fibnet {
 
+// The threads a solve may take where none is asked for (fn-solve --threads auto): at most
+// SLURM_CPUS_PER_TASK under Slurm, 1 under make -j (MAKEFLAGS names a jobserver: a solve per
+// core), else OMP_THREAD_LIMIT if set, else the cores this process may run on (its affinity:
+// taskset, a cpuset), not the machine's.
+int auto_threads();
+
 class CoreWatch {
  public:
   CoreWatch();  // the first sample

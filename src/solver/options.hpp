@@ -5,6 +5,7 @@
 #pragma once
 #include <functional>
 #include <string>
+#include <vector>
 
 #include "factorisation.hpp"
 #include "names.hpp"
@@ -141,5 +142,19 @@ struct NewtonOptions {
   // True if every option and constant is in its range; else false, with the first that is not in *why.
   bool validate(std::string* why) const;
 };
+
+// The solve's choices as command-line flags (fn-solve), each declared once: its flag, its default
+// (NewtonOptions{}'s, spelled by its Names table), what it does, and how a value given sets the
+// options. The tool makes its command line of the table and reads it back through it, so that a
+// flag's name, default, choices and field cannot drift apart.
+struct SolverFlag {
+  const char* flag;          // "step"
+  std::string default_text;  // "direct"
+  std::string doc;           // the help text
+  // Sets o from the value as given: "" if it is admissible, else the refusal without the flag
+  // ("must be direct, regularised-cg or truncated-cg, got 'x'").
+  std::function<std::string(const std::string& value, NewtonOptions& o)> set;
+};
+const std::vector<SolverFlag>& solver_flags();
 
 }  // namespace fibnet

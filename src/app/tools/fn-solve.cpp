@@ -8,8 +8,6 @@
 #include <gsl/gsl_rng.h>
 #include <memory>
 #include <optional>
-#include <sched.h>
-#include <thread>
 #include <iostream>
 
 #include "cli.hpp"
@@ -86,53 +84,16 @@ Files run_files(const po::variables_map& vm) {
   return {opt("network"), opt("output"), opt("fibres"), opt("state"), opt("initial"), opt("outcome"), opt("vtp")};
 }
 
-// --threads auto: what the situation calls for (see --help).
-int auto_threads() {
-  auto positive = [](const char* v) { return v ? std::max(0, std::atoi(v)) : 0; };
-  if (const int t = positive(std::getenv("SLURM_CPUS_PER_TASK"))) return t;
-  if (const char* mf = std::getenv("MAKEFLAGS"); mf && std::string(mf).find("jobserver") != std::string::npos) return 1;
-  if (const int t = positive(std::getenv("OMP_THREAD_LIMIT"))) return t;
-  // The cores this process may run on (its affinity: taskset, a cpuset), not the machine's.
-  cpu_set_t set;
-  if (::sched_getaffinity(0, sizeof set, &set) == 0) return std::max(1, CPU_COUNT(&set));
-  return std::max(1u, std::thread::hardware_concurrency());
-}
-
-int threads_option(const po::variables_map& vm) {
-  const std::string t = vm["threads"].as<std::string>();
-  if (t == "auto") return auto_threads();
-  char* end = nullptr;
-  const long n = std::strtol(t.c_str(), &end, 10);
-  require(!t.empty() && *end == '\0' && n >= 1 && n <= 1024, "threads", "must be auto or an integer in [1, 1024], got '" + t + "'");
-  return static_cast<int>(n);
-}
-
-// The value of an option named by one of an enumeration's names (options.hpp), or a refusal
-// listing them.
-template <class E, size_t N>
-E named(const po::variables_map& vm, const char* option, const Names<E, N>& names) {
-  const std::string v = vm[option].as<std::string>();
-  E e{};
-  require(names.parse(v, e), option, "must be " + names.choices() + ", got '" + v + "'");
-  return e;
-}
-
+// The solver's options: the counts, the trace, then every flag of the table (options.hpp) read
+// back through it.
 NewtonOptions solver_options(const po::variables_map& vm) {
   NewtonOptions opt;
   opt.tol = vm["tol"].as<double>();
   opt.load_steps = vm["load-steps"].as<int>();
   opt.max_iterations = vm["max-iterations"].as<int>();
   if (vm.count("verbose")) opt.trace = [](const std::string& line) { std::fprintf(stderr, "%s\n", line.c_str()); };
-  opt.step = named(vm, "step", kStepKindNames);
-  opt.matrix = named(vm, "step-matrix", kStepMatrixNames);
-  opt.scaling = named(vm, "scaling", kScalingNames);
-  opt.preconditioner = named(vm, "preconditioner", kPreconditionerNames);
-  opt.linear_solver = named(vm, "linear-solver", kLinearSolverNames);
-  opt.factorisation.backend = named(vm, "factorisation", kBackendNames);
-  opt.reuse = named(vm, "reuse-factor", kFactorReuseNames);
-  opt.factorisation.ordering = named(vm, "ordering", kOrderingNames);
-  opt.factorisation.threads = threads_option(vm);
-  opt.factorisation.adapt = vm["threads"].as<std::string>() == "auto";
+  for (const SolverFlag& f : solver_flags())
+    if (const std::string why = f.set(vm[f.flag].as<std::string>(), opt); !why.empty()) throw InputError(std::string("--") + f.flag + ": " + why);
   if (std::string why; !opt.validate(&why)) throw InputError("solver options: " + why);
   return opt;
 }
@@ -319,34 +280,9 @@ void add_options(Tool& tool) {
       ("label", label_option("label", "-"), "a name for the run (e.g. its group): 1-64 of A-Z a-z 0-9 . _ + -")
       ("axis", integer("axis", 1, 1, 3), "the loaded axis, 1, 2 or 3 (the paper's: 1); the other two are free")
       ("load-steps", integer("load-steps", NewtonOptions{}.load_steps, 1, 100000), "initial number of load steps")
-      ("max-iterations", integer("max-iterations", NewtonOptions{}.max_iterations, 1, 10000000), "Newton iterations per load step")
-      ("step", po::value<std::string>()->default_value(kStepKindNames(NewtonOptions{}.step)),
-          "the step of each iteration: direct (d = -(B + mu S)^-1 g, one factorisation), regularised-cg ((H + mu S) d = -g by "
-          "conjugate gradients preconditioned by H+ + mu' S, truncated at negative curvature: --preconditioner), or truncated-cg "
-          "(conjugate gradients on the true Hessian in a trust region, following negative curvature to its boundary, preconditioned: --preconditioner)")
-      ("step-matrix", po::value<std::string>()->default_value(kStepMatrixNames(NewtonOptions{}.matrix)),
-          "the direct step's B: hessian (H, its shift raised until H + mu S is positive definite, each failure a factorisation), "
-          "or convex (H+: H without the compressed fibres' negative stiffness, positive definite for any shift)")
-      ("scaling", po::value<std::string>()->default_value(kScalingNames(NewtonOptions{}.scaling)),
-          "the shift's scaling S: mean (mean |B_ii| for every unknown) or diagonal (each unknown's own |B_ii|)")
-      ("preconditioner", po::value<std::string>()->default_value(kPreconditionerNames(NewtonOptions{}.preconditioner)),
-          "the CG steps' preconditioner, of H+ + mu S: factor (kept while it serves), ichol (incomplete Cholesky), amg (a V-cycle of hypre's BoomerAMG, a plugin) or jacobi")
-      ("linear-solver", po::value<std::string>()->default_value(kLinearSolverNames(NewtonOptions{}.linear_solver)),
-          "the direct step's: ldlt (the sparse factorisation), or pcg: the baseline, Jacobi-preconditioned conjugate gradients")
-      ("factorisation", po::value<std::string>()->default_value("auto"),
-          "ldlt (Eigen's simplicial LDL^T), cholmod (CHOLMOD's supernodal LL^T), or auto: by size")
-      ("reuse-factor", po::value<std::string>()->default_value(kFactorReuseNames(NewtonOptions{}.reuse)),
-          "solve a Newton step with the factorisation of an earlier one (conjugate gradients preconditioned by it), "
-          "factorising afresh when they do not converge in a few iterations: on, off, or auto: with the CHOLMOD backend and G > 0 only (make bench)")
-      ("ordering", po::value<std::string>()->default_value("auto"),
-          "fill-reducing ordering of the CHOLMOD backend: amd (approximate minimum degree), metis (METIS' nested dissection), "
-          "nesdis (CHOLMOD's nested dissection), or auto: by size, as measured (make bench)")
-      ("threads", po::value<std::string>()->default_value("auto"),
-          ("threads of the CHOLMOD backend's factorisations (systems above " + std::to_string(kCholmodAbove) +
-           " unknowns; the small ones are single-threaded): a number, or auto: at most SLURM_CPUS_PER_TASK under Slurm, 1 under "
-           "make -j (a solve per core), else OMP_THREAD_LIMIT if set, else the cores this process may run on (its affinity), each "
-           "factorisation taking them only where it has more than " + shortest(kParallelFlops) + " flops and the other cores are free, else one").c_str())
-      ("verbose,v", "print one line per Newton iteration on stderr");
+      ("max-iterations", integer("max-iterations", NewtonOptions{}.max_iterations, 1, 10000000), "Newton iterations per load step");
+  for (const SolverFlag& f : solver_flags()) tool.options.add_options()(f.flag, po::value<std::string>()->default_value(f.default_text), f.doc.c_str());
+  tool.options.add_options()("verbose,v", "print one line per Newton iteration on stderr");
   add_parameters(tool.options, {"lambda1", "G", "nu-m", "B", "compression", "tol"});
   add_physical_options(tool.options, true);
   tool.enable_config();
