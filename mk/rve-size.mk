@@ -21,8 +21,8 @@ RVE_CAL_P ?= 1.75 2 2.25 2.5
 # same largest size. (Its NoAg ratio is above the affine target over RVE_CAL_P; at lower
 # prestretches the periodic NoAg solves do not all converge: at 1.5, 2 of the 5 networks at seed
 # density 120 reach no equilibrium in 500 iterations.) Its recalibration stops below the affine
-# one's largest density: at 5000, network 2's NoAg solve at prestretch 1.75 ends in a saddle it
-# cannot leave (doc/studies.md), so the table there would lack a network.
+# one's largest density: at 5000, two of the five NoAg solves at prestretch 1.75 end in a saddle
+# they cannot leave (doc/studies.md), so the table there would lack two networks.
 RVE_PER_D ?= $(RVE_D)
 RVE_PER_CAL_D ?= 120 1700
 RVE_PER_CAL_P ?= $(RVE_CAL_P)
