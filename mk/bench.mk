@@ -52,13 +52,13 @@ bench-steps: $(TOOLS) $(PLUGIN) $(BENCH_STEP_NETS)
 	BENCH_STEP_DENSITIES="$(BENCH_STEP_DENSITIES)" BENCH_STEP_PATHS="$(BENCH_STEP_PATHS)" $(BENCH) $(OUT) steps >$(OUT)/bench/steps.txt.tmp
 	mv $(OUT)/bench/steps.txt.tmp $(OUT)/bench/steps.txt && cat $(OUT)/bench/steps.txt
 # make bench-amg: section 3d for the multigrid preconditioner (--preconditioner amg): its two
-# paths beside the direct step and the factor-preconditioned ones, every solve run (no path
-# skipped for its time at the size below: multigrid's cost grows more slowly with the size than a
-# factor's), at ~1e3 and 1e4 fibres, clipped and periodic; then HiAg clipped at 1e5 (limit 600 s).
+# paths beside the direct step and the factor-preconditioned ones, at ~1e3 and 1e4 fibres, clipped
+# and periodic, no path skipped for its time at the size below (one that did not converge there
+# still is); then HiAg clipped at 1e5 (limit 600 s).
 BENCH_AMG_PATHS = regularised-cg regularised-cg-amg truncated-cg truncated-cg-amg
 bench-amg: $(TOOLS) $(PLUGIN) $(foreach d,170 1700,$(OUT)/rve/s1_d$(d)_p$(PRESTRETCH).net $(OUT)/rve/s1_d$(d)_p$(PRESTRETCH)_bcper.net) $(OUT)/rve/s1_d17000_p$(PRESTRETCH).net
 	@mkdir -p $(OUT)/bench/solves
-	{ BENCH_STEP_DENSITIES="170 1700" BENCH_STEP_SKIP=1e9 BENCH_STEP_PATHS="$(BENCH_AMG_PATHS)" $(BENCH) $(OUT) steps && \
+	set -o pipefail; { BENCH_STEP_DENSITIES="170 1700" BENCH_STEP_SKIP=1e9 BENCH_STEP_PATHS="$(BENCH_AMG_PATHS)" $(BENCH) $(OUT) steps && \
 	  BENCH_STEP_DENSITIES=17000 BENCH_STEP_BCS=clipped BENCH_STEP_GROUPS=HiAg BENCH_STEP_LIMIT=600 BENCH_STEP_PATHS="regularised-cg-amg truncated-cg-amg" \
 	    $(BENCH) $(OUT) steps | sed -n '/^## /,$$p'; } >$(OUT)/bench/amg.txt.tmp
 	mv $(OUT)/bench/amg.txt.tmp $(OUT)/bench/amg.txt && cat $(OUT)/bench/amg.txt

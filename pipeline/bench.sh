@@ -253,21 +253,20 @@ reuse() {
 # lower energy a deeper minimum). A path more than BENCH_STEP_SKIP (5) times slower than the
 # default at the size below (or that did not converge there) is not run at the next: it would
 # not end within BENCH_STEP_LIMIT (300 s) either; its row says so. BENCH_STEP_PATHS names the
-# paths to run (the default: all; direct always, the reference), BENCH_STEP_GROUPS the groups
-# (all), BENCH_STEP_BCS the boundaries (clipped periodic).
+# paths to run (by default all but multigrid's two, which make bench-amg runs; direct always, the
+# reference), BENCH_STEP_GROUPS the groups (all), BENCH_STEP_BCS the boundaries (clipped periodic).
 steps() {
   local all="direct:--step=direct direct-convex:--step-matrix=convex regularised-cg:--step=regularised-cg regularised-cg-amg:--step=regularised-cg,--preconditioner=amg
     truncated-cg:--step=truncated-cg truncated-cg-ichol:--step=truncated-cg,--preconditioner=ichol truncated-cg-amg:--step=truncated-cg,--preconditioner=amg"
-  local paths=$all
-  if [ -n "${BENCH_STEP_PATHS:-}" ]; then  # (by name, direct first: every row's reference)
-    paths=
-    for n in direct $BENCH_STEP_PATHS; do
-      local p; p=$(printf '%s\n' $all | grep "^$n:") || { echo "bench: BENCH_STEP_PATHS: no path named $n" >&2; return 2; }
-      [[ " $paths " == *" $p "* ]] || paths="$paths $p"
-    done
-  fi
+  # (by name, direct first: every row's reference; by default all but multigrid's, make bench-amg's)
+  local paths= p
+  for n in direct ${BENCH_STEP_PATHS:-direct-convex regularised-cg truncated-cg truncated-cg-ichol}; do
+    p=$(printf '%s\n' $all | grep "^$n:") || { echo "bench: BENCH_STEP_PATHS: no path named $n" >&2; return 2; }
+    [[ " $paths " == *" $p "* ]] || paths="$paths $p"
+  done
   local limit=${BENCH_STEP_LIMIT:-300} skip=${BENCH_STEP_SKIP:-5}
-  echo "## 3d. the steps (network 1; fn-solve --step direct | regularised-cg | truncated-cg, --step-matrix convex, --preconditioner ichol | amg; limit $limit s)"
+  local shown=; for p in $paths; do shown="$shown ${p%%:*}"; done
+  echo "## 3d. the steps (network 1; paths:$shown; fn-solve --step, --step-matrix, --preconditioner; limit $limit s)"
   echo "density bc        fibres group path                time_s  iters  factorisations  failed  cg_iters  status          energy_rel_diff  default/path"
   declare -A slow=()
   for d in ${BENCH_STEP_DENSITIES:-170 1700 17000}; do

@@ -12,28 +12,31 @@
 
 namespace {
 
-// MPI as a singleton: initialised on the plugin's first use, finalised when the process exits.
-void start_mpi() {
-  int started = 0;
-  MPI_Initialized(&started);
+// MPI as a singleton (Open MPI starts its helper daemon, orted, for it: ~0.35 s here) and hypre,
+// each initialised once, on the plugin's first use, and finalised when the process exits.
+void start() {
+  static bool started = false;
   if (started) return;
-  int argc = 0;
-  char** argv = nullptr;
-  MPI_Init(&argc, &argv);
+  started = true;
+  int mpi = 0;
+  MPI_Initialized(&mpi);
+  if (!mpi) {
+    int argc = 0;
+    char** argv = nullptr;
+    MPI_Init(&argc, &argv);
+  }
   HYPRE_Init();
   std::atexit([] {
+    HYPRE_Finalize();
     int done = 0;
     MPI_Finalized(&done);
-    if (!done) {
-      HYPRE_Finalize();
-      MPI_Finalize();
-    }
+    if (!done) MPI_Finalize();
   });
 }
 
 class BoomerAmg : public fibnet::SpdAmg {
  public:
-  explicit BoomerAmg(double strong_threshold) : strong_(strong_threshold) { start_mpi(); }
+  explicit BoomerAmg(double strong_threshold) : strong_(strong_threshold) { start(); }
   ~BoomerAmg() override { clear(); }
   BoomerAmg(const BoomerAmg&) = delete;
   BoomerAmg& operator=(const BoomerAmg&) = delete;
@@ -126,4 +129,5 @@ class BoomerAmg : public fibnet::SpdAmg {
 
 }  // namespace
 
+extern "C" void fibnet_hypre_start() { start(); }
 extern "C" fibnet::SpdAmg* fibnet_hypre_amg(double strong_threshold) { return new BoomerAmg(strong_threshold); }

@@ -1,7 +1,8 @@
 // Algebraic multigrid (hypre's BoomerAMG) as the CG steps' preconditioner, a plugin:
 // libfibnet_hypre.so beside the tools, loaded (dlopen) only when a solve asks for it
 // (fn-solve --preconditioner amg; preconditioner.hpp). hypre is built on MPI, so the plugin
-// brings MPI in (a singleton, one rank on MPI_COMM_SELF) and no other solve loads either.
+// brings MPI in (a singleton, one rank on MPI_COMM_SELF, for which Open MPI forks its helper
+// daemon, orted) and no other solve loads either.
 #pragma once
 #include <Eigen/Core>
 
@@ -22,6 +23,8 @@ struct SpdAmg {
 
 }  // namespace fibnet
 
-// The plugin's entry point: a new BoomerAMG whose coarsening keeps a connection strong above
+// The plugin's entry points: MPI and hypre started (once; what a solve does before its clock
+// starts, newton.hpp), and a new BoomerAMG whose coarsening keeps a connection strong above
 // strong_threshold (of the row's largest; 0.5 is hypre's advice for 3D problems).
+extern "C" void fibnet_hypre_start();
 extern "C" fibnet::SpdAmg* fibnet_hypre_amg(double strong_threshold);

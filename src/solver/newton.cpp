@@ -11,6 +11,7 @@
 #include "error.hpp"
 #include "factorisation.hpp"
 #include "format.hpp"
+#include "preconditioner.hpp"
 #include "trust_region.hpp"
 
 namespace fibnet {
@@ -479,6 +480,8 @@ Inertia certify(const Rve& rve, const Eigen::VectorXd& q, double lambda1, const 
 
 NewtonResult solve(const Rve& rve, double lambda1, const NewtonOptions& opt, const Start* from) {
   if (std::string why; !opt.validate(&why)) throw InputError("solver options: " + why);
+  // (a plugin's start, MPI's for multigrid, is the process's cost, not the solve's)
+  if (opt.step != StepKind::kDirect) load_preconditioner(opt.preconditioner);
   const auto start = Clock::now();
   NewtonResult res;
   res.lambda1 = lambda1;

@@ -1,6 +1,7 @@
 #include "preconditioner.hpp"
 
 #include <Eigen/IterativeLinearSolvers>
+#include <cstdlib>
 #include <mutex>
 
 #include "hypre_backend.hpp"
@@ -58,16 +59,25 @@ class JacobiPreconditioner : public SpdPreconditioner {
   bool ok_ = false;
 };
 
-// BoomerAMG from the plugin (hypre_backend.hpp), loaded on the first AMG preconditioner.
+// The multigrid plugin (hypre_backend.hpp), loaded and started once. OpenBLAS comes with
+// hypre's chain: unless the user set its threads, it takes one (the solve's threads are the
+// factorisation's, factorisation.cpp, which bounds them likewise before CHOLMOD loads).
+using AmgFactory = SpdAmg* (*)(double);
+AmgFactory amg_factory() {
+  static AmgFactory factory = nullptr;
+  static std::once_flag once;
+  std::call_once(once, [] {
+    if (!std::getenv("OPENBLAS_NUM_THREADS")) ::setenv("OPENBLAS_NUM_THREADS", "1", 1);
+    reinterpret_cast<void (*)()>(plugin_entry("libfibnet_hypre.so", "fibnet_hypre_start"))();
+    factory = reinterpret_cast<AmgFactory>(plugin_entry("libfibnet_hypre.so", "fibnet_hypre_amg"));
+  });
+  return factory;
+}
+
+// BoomerAMG from the plugin.
 class AmgPreconditioner : public SpdPreconditioner {
  public:
-  explicit AmgPreconditioner(double strong_threshold) {
-    using Factory = SpdAmg* (*)(double);
-    static Factory factory = nullptr;
-    static std::once_flag once;
-    std::call_once(once, [] { factory = reinterpret_cast<Factory>(plugin_entry("libfibnet_hypre.so", "fibnet_hypre_amg")); });
-    amg_.reset(factory(strong_threshold));
-  }
+  explicit AmgPreconditioner(double strong_threshold) : amg_(amg_factory()(strong_threshold)) {}
   bool build(const SparseMatrix& A) override { return ok_ = amg_->setup(A); }
   void apply(const Eigen::VectorXd& r, Eigen::VectorXd& z) const override { amg_->vcycle(r, z); }
   bool current() const override { return ok_; }
@@ -78,6 +88,10 @@ class AmgPreconditioner : public SpdPreconditioner {
 };
 
 }  // namespace
+
+void load_preconditioner(PreconditionerKind kind) {
+  if (kind == PreconditionerKind::kAmg) amg_factory();
+}
 
 std::unique_ptr<SpdPreconditioner> make_preconditioner(PreconditionerKind kind, Factorisation& f, const SolverConstants& c) {
   switch (kind) {

@@ -7,8 +7,7 @@
 //    diagonal shift until the incomplete factor exists): no fill beyond A's pattern, cheaper to
 //    make and apply, a poorer M;
 //  - algebraic multigrid: one V-cycle of hypre's BoomerAMG set up on A (a plugin,
-//    hypre_backend.hpp), made in about the time of a few matrix products and applied in about
-//    as many, its quality independent of the fill a factor would need;
+//    hypre_backend.hpp), with no fill: its set-up and cycle cost in proportion to A's nonzeros;
 //  - Jacobi, M = diag(A): the baseline, which the fibres' stiffnesses (four decades and more)
 //    leave far from A.
 #pragma once
@@ -29,6 +28,10 @@ class SpdPreconditioner {
   // Whether M is still the one build() made (a shared factorisation may have been used since).
   virtual bool current() const = 0;
 };
+
+// Loads what a kind needs from outside the library (the multigrid plugin, and MPI with it),
+// so that a solve can do so before its clock starts; nothing for the others.
+void load_preconditioner(PreconditionerKind kind);
 
 // A preconditioner of the kind asked for; the factor kind factorises with f (shared with the
 // solve: its generation tells whether the factor is still M).

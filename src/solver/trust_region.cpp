@@ -202,8 +202,12 @@ class LevenbergMarquardt : public TrustRegionStrategy {
     const auto t = Clock::now();
     const bool ok = other_->build(M_);
     n_.seconds_factorisation += since(t);
-    ++n_.factorisations;
-    if (!ok) ++n_.not_positive_definite;
+    ++n_.factorisations;  // (a multigrid hierarchy or an incomplete factor made afresh, counted as one)
+    if (!ok) {
+      ++n_.not_positive_definite;
+      if (other_last_ok_) ++n_.not_positive_definite_runs;
+    }
+    other_last_ok_ = ok;
     return ok;
   }
 
@@ -232,6 +236,7 @@ class LevenbergMarquardt : public TrustRegionStrategy {
   SparseMatrix M_;          // H+ + mu S, the regularised step's preconditioner's matrix
   Eigen::VectorXd s_;       // S
   std::unique_ptr<SpdPreconditioner> other_;  // its preconditioner if not the factor
+  bool other_last_ok_ = true;                 // whether the last one made was (the runs of failures)
   unsigned long kept_generation_ = 0;  // the factorisation's generation when the kept factor was made
   bool stale_ = false;      // the kept factor needed more than cg_refresh iterations: made afresh next
   double mu_ = 0;           // the shift, carried from step to step

@@ -34,6 +34,11 @@ check "[ \"\$(fields groups.txt G_Pa,label | tr '\t\n' ': ')\" = '0:NoAg 720:HiA
 printf '# fibnet data: groups\n# columns = label G_Pa nu_m\nNoAg 0 0.1\nHiAg 720\n' >short.txt
 expect 2 "^fn-report: short.txt:4: 2 columns, the header names 3 \(label G_Pa nu_m\)$" -- "$BIN/fn-report" fields short.txt --fields label --output -
 expect 2 "^fn-report: groups.txt: no column 'G' \(its columns: label G_Pa nu_m\)$" -- "$BIN/fn-report" fields groups.txt --fields G --output -
+# One block of a table (--block NAME): its rows alone; a block it has not refused.
+printf '# fibnet stats 2\n\n# block describe: d\ngroup\tmean\nA\t1\n\n\n# block anova: a\ntest\tp\nF\t0.5\n# end\n' >blocks.txt
+check "[ \"\$(fields blocks.txt group,mean 2>/dev/null | tr '\t\n' ': ')\" = '' ] && [ \"\$($BIN/fn-report fields blocks.txt --block describe --fields group,mean --output - | tr '\t\n' ': ')\" = 'A:1 ' ]" \
+  "--block describe: $($BIN/fn-report fields blocks.txt --block describe --fields group,mean --output - 2>&1 | tr '\t\n' ': ')"
+expect 2 "^fn-report: blocks.txt: no block 'posthoc'$" -- "$BIN/fn-report" fields blocks.txt --block posthoc --fields test --output -
 # Refusals: one line, exit 2, naming the file or the option.
 expect 2 "^fn-report: a_G110.sol: no field 'nope'$" -- "$BIN/fn-report" fields a_G110.sol --fields J,nope --output -
 expect 2 "^fn-report: my.cfg: no value 'nope'$" -- "$BIN/fn-report" fields my.cfg --fields nope --output -

@@ -15,7 +15,7 @@ for s in $(column seeds seed); do
   "$BIN/fn-generate" --seed "$s" --density "$density" --points "$W/p$s.pts" --output "$W/raw$s.net"
   "$BIN/fn-prestretch" --input "$W/raw$s.net" --stretch "$p" --output "$W/rve$s.net"
   for G in $(column groups G_Pa); do
-    [ "$G" = 0 ] && continue  # (the group without a matrix: its minima are not unique)
+    awk -v g="$G" 'BEGIN { exit !(g > 0) }' || continue  # (the group without a matrix: its minima are not unique)
     "$BIN/fn-solve" --network "$W/rve$s.net" --output "$W/a.sol" --G "$G" --nu-m 0.1 --state "$W/a.state"
     "$BIN/fn-solve" --network "$W/rve$s.net" --output "$W/cold.sol" --G "$G" --nu-m 0.15
     "$BIN/fn-solve" --network "$W/rve$s.net" --output "$W/warm.sol" --G "$G" --nu-m 0.15 --initial "$W/a.state"
@@ -26,6 +26,7 @@ for s in $(column seeds seed); do
     n=$((n + 1)) cold_it=$((cold_it + c)) warm_it=$((warm_it + w))
   done
 done
+[ "$n" -ge 2 ] || { echo "FAIL: $n network x G pairs: the seeds or the groups were not read"; status=1; }
 # A state of another network (network 1's, given to network 2), or along another axis.
 if "$BIN/fn-solve" --network "$W/rve2.net" --output "$W/x.sol" --G 110 --initial "$W/a.state" 2>"$W/err"; then
   echo "FAIL: a state of another network was accepted"; status=1; fi
