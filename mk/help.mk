@@ -76,7 +76,7 @@ help.var.SWEEP_G = the sweep's matrix shear moduli, Pa (data/sweep.txt)
 help.var.SWEEP_NU = the sweep's matrix Poisson's ratios (data/sweep.txt)
 help.var.SWEEP_CHAIN = 1: the sweep's solves chained along nu_m (fewer iterations)
 help.var.BC = make rve-size's and make minima's boundary: affine or periodic
-help.var.RVE_PER_CAL_D = make rve-size BC=periodic: the seed densities it recalibrates at (120 1700; at 5000 two NoAg solves end in a saddle: doc/studies.md)
+help.var.RVE_PER_CAL_D = make rve-size BC=periodic: the seed densities it recalibrates at (RVE_CAL_D but 5000, where two NoAg solves end in a saddle: doc/studies.md)
 help.var.RUN = a prefix for every solve (e.g. srun -N1 -n1 -c1)
 help.var.JOBS = the build's parallel jobs
 help.var.ARRAY_CHUNK = make array: solves per Slurm task

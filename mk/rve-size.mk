@@ -24,7 +24,7 @@ RVE_CAL_P ?= 1.75 2 2.25 2.5
 # one's largest density: at 5000, two of the five NoAg solves at prestretch 1.75 end in a saddle
 # they cannot leave (doc/studies.md), so the table there would lack two networks.
 RVE_PER_D ?= $(RVE_D)
-RVE_PER_CAL_D ?= 120 1700
+RVE_PER_CAL_D ?= $(filter-out 5000,$(RVE_CAL_D))
 RVE_PER_CAL_P ?= $(RVE_CAL_P)
 RVE_COLUMNS := fibres,poisson,sigma_tot_11_Pa,nfm_share,time_solve_s,iterations,non_affinity,omega_deformed_11
 STUDY_FIGURES += rve-size rve-size-periodic boundaries
