@@ -48,7 +48,9 @@ fi
 # (data/groups.txt, "label:G" in order of G) and their nu_m (the first has no matrix, the last the
 # stiffest; the scaling and orderings take those two, the warm starts the matrix groups), the
 # network's name, the seeds, the prestretch.
-: "${BENCH_SOLVE_FLAGS:?is not set: bench.sh is run by make bench (mk/bench.mk), which gives it the values of the study}"
+for v in BENCH_SOLVE_FLAGS BENCH_GROUPS BENCH_NU_M BENCH_NET BENCH_SEEDS BENCH_PRESTRETCH; do
+  [ -n "${!v:-}" ] || { echo "bench.sh: $v is not set: bench.sh is run by make bench (mk/bench.mk), which gives it the values of the study" >&2; exit 2; }
+done
 FLAGS=$BENCH_SOLVE_FLAGS GROUP_LIST=$BENCH_GROUPS NU_M=$BENCH_NU_M NET=$BENCH_NET SEEDS=$BENCH_SEEDS PRESTRETCH=$BENCH_PRESTRETCH
 BARE=${GROUP_LIST%% *} STIFFEST=${GROUP_LIST##* } MATRIX=${GROUP_LIST#* }
 # ---- 1b. the whole process, as make runs it ------------------------------------------------------

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/SparseCholesky>
+#include <iostream>
 #include <random>
 
 #include "fixtures.hpp"
@@ -105,6 +106,8 @@ TEST(Preconditioner, MultigridSolvesTheLaplacianInIterationsThatDoNotGrowWithThe
       (kind == PreconditionerKind::kAmg ? amg_iterations : jacobi_iterations)[which] = k.iterations;
     }
   }
+  std::cout << "conjugate gradients on the Laplacian at 12^3 and 24^3: multigrid " << amg_iterations[0] << " and " << amg_iterations[1]
+            << " iterations, Jacobi " << jacobi_iterations[0] << " and " << jacobi_iterations[1] << "\n";
   EXPECT_LE(amg_iterations[0], 10);
   EXPECT_LE(amg_iterations[1], amg_iterations[0] + 3);
   EXPECT_GE(jacobi_iterations[1], 1.7 * jacobi_iterations[0]);

@@ -54,10 +54,12 @@ n=$(LD_DEBUG=files "$BIN/fn-solve" --network rve.net --G 110 --factorisation cho
 [ "$n" -gt 0 ] && ok || fail "a CHOLMOD solve did not load libcholmod"
 # The multigrid plugin likewise: no other solve (a CHOLMOD one included) maps hypre or MPI; a
 # solve preconditioned by it does, and reaches the same equilibrium (G > 0: it is unique).
-n=$(LD_DEBUG=files "$BIN/fn-solve" --network rve.net --G 110 --factorisation cholmod --output s.sol 2>&1 | grep -c 'file=.*\(libHYPRE\|libmpi\)')
-[ "$n" -eq 0 ] && ok || fail "a solve without multigrid loaded hypre or MPI ($n)"
-n=$(LD_DEBUG=files "$BIN/fn-solve" --network rve.net --G 110 --step regularised-cg --preconditioner amg --output g.sol 2>&1 | grep -c 'file=.*libHYPRE')
-[ "$n" -gt 0 ] && ok || fail "a multigrid solve did not load libHYPRE"
+for args in "--factorisation ldlt" "--factorisation cholmod" "--step truncated-cg --preconditioner ichol"; do
+  n=$(LD_DEBUG=files "$BIN/fn-solve" --network rve.net --G 110 $args --output s.sol 2>&1 | grep -c 'file=.*\(libHYPRE\|libmpi\)')
+  [ "$n" -eq 0 ] && ok || fail "a solve without multigrid ($args) loaded hypre or MPI ($n)"
+done
+maps=$(LD_DEBUG=files "$BIN/fn-solve" --network rve.net --G 110 --step regularised-cg --preconditioner amg --output g.sol 2>&1)
+grep -q 'file=.*libHYPRE' <<<"$maps" && grep -q 'file=.*libmpi' <<<"$maps" && ok || fail "a multigrid solve did not load libHYPRE and libmpi"
 "$BIN/fn-report" diff-fields l.sol g.sol --fields lambda2,lambda3,poisson,sigma_tot_11_Pa --rtol 1e-9 --output - >diff.txt 2>&1 && ok ||
   fail "the multigrid solve's answer differs from the direct one's: $(head -n 3 diff.txt)"
 # CHOLMOD's parallel regions run serially in the plugin (cholmod_backend.cpp): libcholmod's
