@@ -39,6 +39,7 @@ printf '# fibnet stats 2\n\n# block describe: d\ngroup\tmean\nA\t1\n\n\n# block 
 check "[ \"\$(fields blocks.txt group,mean 2>/dev/null | tr '\t\n' ': ')\" = '' ] && [ \"\$($BIN/fn-report fields blocks.txt --block describe --fields group,mean --output - | tr '\t\n' ': ')\" = 'A:1 ' ]" \
   "--block describe: $($BIN/fn-report fields blocks.txt --block describe --fields group,mean --output - 2>&1 | tr '\t\n' ': ')"
 expect 2 "^fn-report: blocks.txt: no block 'posthoc'$" -- "$BIN/fn-report" fields blocks.txt --block posthoc --fields test --output -
+expect 2 "^fn-report: a_G110.sol: --block names a table's block; this is a solution file$" -- "$BIN/fn-report" fields a_G110.sol --block describe --fields J --output -
 # Refusals: one line, exit 2, naming the file or the option.
 expect 2 "^fn-report: a_G110.sol: no field 'nope'$" -- "$BIN/fn-report" fields a_G110.sol --fields J,nope --output -
 expect 2 "^fn-report: my.cfg: no value 'nope'$" -- "$BIN/fn-report" fields my.cfg --fields nope --output -

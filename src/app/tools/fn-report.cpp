@@ -236,6 +236,8 @@ Made fields(const Run& r) {
   std::string s;
   if (kind == "points" || kind == "state")
     throw InputError(path + ": a " + kind + " file: fields reads solutions, outcomes, networks, configuration files and tables");
+  const bool tabular = kind != "network" && kind != "solution" && kind != "outcome" && kind != "?" && kind.rfind("data:", 0) != 0;
+  if (r.vm.count("block") && !tabular) throw InputError(path + ": --block names a table's block; this is a " + (kind == "?" ? std::string("'key value'") : kind.rfind("data:", 0) == 0 ? std::string("data") : kind) + " file");
   if (kind == "network") {
     // A network's nodes (id x y z face) or its fibres (id a b, and s1 s2 s3 if periodic), a row a
     // line, as its reader has them: the names all of one kind.
