@@ -33,12 +33,15 @@ Eigen::VectorXd scaling_of(Scaling kind, const SparseMatrix& B, const std::vecto
 // A factorisation, counted: the failures come in runs (the shift falls below what the Hessian
 // needs and rises, x up, until it suffices); even a rule that knew the needed shift after a
 // failure would keep the first failure of each run, so the runs bound what it could save.
-class CountedFactor {
+// A preconditioner made afresh (an incomplete factor, a multigrid hierarchy) is counted as one.
+class BuildCounter {
  public:
-  CountedFactor(Factorisation& f, StepCounts& n) : f_(f), n_(n) {}
-  bool operator()(const SparseMatrix& A) {
+  explicit BuildCounter(StepCounts& n) : n_(n) {}
+  // make(): true if what it made is positive definite.
+  template <class Make>
+  bool operator()(Make make) {
     const auto t = Clock::now();
-    const bool pd = f_.factorise(A);
+    const bool pd = make();
     n_.seconds_factorisation += since(t);
     ++n_.factorisations;
     if (!pd) {
@@ -48,12 +51,28 @@ class CountedFactor {
     last_pd_ = pd;
     return pd;
   }
+
+ private:
+  StepCounts& n_;
+  bool last_pd_ = true;
+};
+
+// The solve's factorisation, each factorisation counted.
+class CountedFactor {
+ public:
+  CountedFactor(Factorisation& f, StepCounts& n) : f_(f), count_(n) {}
+  bool operator()(const SparseMatrix& A) {
+    return count_([&] { return f_.factorise(A); });
+  }
+  // M.build(A), counted with the factorisations (M may be a factor of f_ itself).
+  bool operator()(SpdPreconditioner& M, const SparseMatrix& A) {
+    return count_([&] { return M.build(A); });
+  }
   Factorisation& factorisation() { return f_; }
 
  private:
   Factorisation& f_;
-  StepCounts& n_;
-  bool last_pd_ = true;
+  BuildCounter count_;
 };
 
 // ---- the direct step ------------------------------------------------------------------------
@@ -62,8 +81,7 @@ class LevenbergMarquardt : public TrustRegionStrategy {
  public:
   LevenbergMarquardt(const NewtonOptions& opt, Factorisation& f, StepCounts& n, bool reuse, Trace trace)
       : opt_(opt), c_(opt.c), factor_(f, n), n_(n), reuse_(reuse), trace_(std::move(trace)),
-        other_(opt.step == StepKind::kRegularisedCg && opt.preconditioner != PreconditionerKind::kFactor
-                   ? make_preconditioner(opt.preconditioner, f, opt.c) : nullptr) {}
+        preconditioner_(opt.step == StepKind::kRegularisedCg ? make_preconditioner(opt.preconditioner, f, opt.c) : nullptr) {}
 
   void start(bool warm) override {
     mu_ = warm ? c_.mu_min : c_.mu0;
@@ -164,15 +182,14 @@ class LevenbergMarquardt : public TrustRegionStrategy {
       if (!kept_ || f.generation() != kept_generation_ || mu_ * c_.cg_shift_ratio < mu_kept_ || stale_ || attempt > 0) {
         mu_kept_ = std::max(mu_, c_.mu_min);
         shift(M_, in.H_plus, in.diagonal_slots, mu_kept_, s_);
-        kept_ = other_ ? build_other() : factor_(M_);  // (positive definite: H+ is PSD and mu_kept > 0)
+        kept_ = factor_(*preconditioner_, M_);  // (positive definite: H+ is PSD and mu_kept > 0)
         kept_generation_ = f.generation();
         stale_ = false;
         if (!kept_) return false;
       }
-      const auto precondition = [this, &f](const Eigen::VectorXd& r) {
-        if (!other_) return Eigen::VectorXd(f.solve(r));
+      const auto precondition = [this](const Eigen::VectorXd& r) {
         Eigen::VectorXd z;
-        other_->apply(r, z);
+        preconditioner_->apply(r, z);
         return z;
       };
       const auto t = Clock::now();
@@ -195,20 +212,6 @@ class LevenbergMarquardt : public TrustRegionStrategy {
         return k.converged || in.g.dot(d) < 0;
       }
     }
-  }
-
-  // M_'s preconditioner of another kind than the factor, made as a factorisation is counted.
-  bool build_other() {
-    const auto t = Clock::now();
-    const bool ok = other_->build(M_);
-    n_.seconds_factorisation += since(t);
-    ++n_.factorisations;  // (a multigrid hierarchy or an incomplete factor made afresh, counted as one)
-    if (!ok) {
-      ++n_.not_positive_definite;
-      if (other_last_ok_) ++n_.not_positive_definite_runs;
-    }
-    other_last_ok_ = ok;
-    return ok;
   }
 
   // The baseline: Jacobi-preconditioned conjugate gradients, which converge only on a positive
@@ -235,8 +238,7 @@ class LevenbergMarquardt : public TrustRegionStrategy {
   SparseMatrix A_;          // B + mu S
   SparseMatrix M_;          // H+ + mu S, the regularised step's preconditioner's matrix
   Eigen::VectorXd s_;       // S
-  std::unique_ptr<SpdPreconditioner> other_;  // its preconditioner if not the factor
-  bool other_last_ok_ = true;                 // whether the last one made was (the runs of failures)
+  std::unique_ptr<SpdPreconditioner> preconditioner_;  // the regularised step's, of M_ (the factor: of the solve's factorisation)
   unsigned long kept_generation_ = 0;  // the factorisation's generation when the kept factor was made
   bool stale_ = false;      // the kept factor needed more than cg_refresh iterations: made afresh next
   double mu_ = 0;           // the shift, carried from step to step
@@ -250,7 +252,7 @@ class LevenbergMarquardt : public TrustRegionStrategy {
 class SteihaugCg : public TrustRegionStrategy {
  public:
   SteihaugCg(const NewtonOptions& opt, Factorisation& f, StepCounts& n, Trace trace)
-      : opt_(opt), c_(opt.c), n_(n), trace_(std::move(trace)), M_(make_preconditioner(opt.preconditioner, f, opt.c)) {}
+      : opt_(opt), c_(opt.c), n_(n), trace_(std::move(trace)), M_(make_preconditioner(opt.preconditioner, f, opt.c)), count_(n) {}
 
   void start(bool) override {
     radius_ = 0;  // set from the first step's preconditioned gradient (compute)
@@ -335,15 +337,7 @@ class SteihaugCg : public TrustRegionStrategy {
     const Eigen::VectorXd s = scaling_of(opt_.scaling, in.H_plus, in.diagonal_slots, c_);
     for (double mu = c_.preconditioner_shift; mu <= c_.mu_max; mu *= 10) {
       shift(A_, in.H_plus, in.diagonal_slots, mu, s);
-      const auto t = Clock::now();
-      const bool ok = M_->build(A_);
-      n_.seconds_factorisation += since(t);
-      ++n_.factorisations;  // (an incomplete or a diagonal one too: each is M made afresh)
-      if (!ok) {
-        ++n_.not_positive_definite;
-        if (last_ok_) ++n_.not_positive_definite_runs;
-      }
-      last_ok_ = ok;
+      const bool ok = count_([&] { return M_->build(A_); });  // (an incomplete or a diagonal one too: each is M made afresh)
       if (ok) {
         refresh_ = false;
         return true;
@@ -357,7 +351,7 @@ class SteihaugCg : public TrustRegionStrategy {
   StepCounts& n_;
   Trace trace_;
   std::unique_ptr<SpdPreconditioner> M_;
-  bool last_ok_ = true;  // whether the last M made was positive definite (the runs of failures)
+  BuildCounter count_;
   SparseMatrix A_;
   double radius_ = 0, first_radius_ = 0;  // in M's norm
   double last_norm_ = 0;                   // ||d||_M of the last step
