@@ -11,6 +11,8 @@
 #include "cores.hpp"
 
 #include <Eigen/Eigenvalues>
+#include <Eigen/SparseCholesky>
+#include <stdexcept>
 
 #include "factorisation.hpp"
 #include "fixtures.hpp"
@@ -50,6 +52,33 @@ TEST(Factorisation, CholmodSolvesTheSameSystems) {
   const Eigen::VectorXd x = small.solve(b), y = large.solve(b);
   EXPECT_LT((x - y).norm(), 1e-9 * x.norm());
   EXPECT_LT((A.selfadjointView<Eigen::Lower>() * y - b).norm(), 1e-9 * b.norm());
+}
+
+// The LDL^T keeps the permuted matrix and copies each new matrix's values into it
+// (factorisation.cpp, PermutedLdlt): the answers are those of Eigen's SimplicialLDLT with its own
+// AMD ordering, which permutes afresh every time, to the bit, over a sequence of refactorisations
+// of one pattern with other values (definite and not); a matrix outside the pattern is refused.
+TEST(Factorisation, RefactorisingInPlaceGivesEigensOwnFactorToTheBit) {
+  const Problem p;
+  Factorisation f({Backend::kEigenLdlt}, p.rve.pattern());
+  Eigen::SimplicialLDLT<SparseMatrix, Eigen::Lower, Eigen::AMDOrdering<int>> eigen;
+  const Eigen::VectorXd b = Eigen::VectorXd::LinSpaced(p.H.rows(), -1.0, 2.0);
+  for (double shift : {0.3, -0.05, 1e-3, 0.3}) {
+    const SparseMatrix A = p.shifted(shift);
+    eigen.compute(A);
+    ASSERT_EQ(eigen.info(), Eigen::Success);
+    EXPECT_EQ(f.factorise(A), eigen.vectorD().minCoeff() > 0) << shift;
+    const Eigen::VectorXd x = f.solve(b), y = eigen.solve(b);
+    EXPECT_EQ((x - y).cwiseAbs().maxCoeff(), 0.0) << shift;
+    EXPECT_EQ(f.negative_pivots(), (eigen.vectorD().array() <= 0).count()) << shift;
+  }
+  SparseMatrix wider = p.H;
+  Eigen::Index row = 0;  // the first entry of column 0 that the pattern does not have
+  for (SparseMatrix::InnerIterator it(p.H, 0); it && it.row() == row; ++it) ++row;
+  wider.insert(row, 0) = 1.0;
+  wider.makeCompressed();
+  ASSERT_EQ(wider.nonZeros(), p.H.nonZeros() + 1);
+  EXPECT_THROW(f.factorise(wider), std::logic_error);
 }
 
 TEST(Factorisation, PivotsCountTheNegativeEigenvalues) {

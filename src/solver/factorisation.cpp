@@ -8,6 +8,7 @@
 #include <stdexcept>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include "cholmod_backend.hpp"
 #include "cores.hpp"
@@ -72,9 +73,65 @@ Backend choose_backend(Backend requested, Eigen::Index n) {
   return n > kCholmodAbove ? Backend::kCholmod : Backend::kEigenLdlt;
 }
 
+// The LDL^T factorises P A P^T for AMD's P. Eigen's SimplicialLDLT with its own ordering builds
+// that permuted matrix afresh at every factorisation (a copy of A's values and pattern, above
+// glibc's mmap threshold at the paper's size, so its pages are faulted in every time): here the
+// permutation and the permuted matrix's pattern are made once, with where each of A's stored
+// values lands in it, and a factorisation copies A's values into place and factorises that
+// matrix with the natural ordering. The same permuted matrix, the same arithmetic: the factor is
+// the one Eigen's ordering would give, to the bit.
+class PermutedLdlt {
+ public:
+  using LDLT = Eigen::SimplicialLDLT<SparseMatrix, Eigen::Upper, Eigen::NaturalOrdering<int>>;
+  using Permutation = Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int>;
+
+  // The ordering and the symbolic factorisation of the lower triangle `pattern`.
+  void analyse(const SparseMatrix& pattern) {
+    const SparseMatrix symmetric = pattern.selfadjointView<Eigen::Lower>();
+    Eigen::AMDOrdering<int>()(symmetric, Pinv_);  // (an ordering gives the inverse permutation)
+    P_ = Pinv_.inverse();
+    // Stored value k of the pattern carries k, exactly, to its place in the permuted matrix.
+    SparseMatrix index = pattern;
+    for (Eigen::Index k = 0; k < index.nonZeros(); ++k) index.valuePtr()[k] = static_cast<double>(k);
+    permuted_.resize(pattern.rows(), pattern.cols());
+    permuted_.selfadjointView<Eigen::Upper>() = index.selfadjointView<Eigen::Lower>().twistedBy(P_);
+    slot_.assign(static_cast<size_t>(pattern.nonZeros()), 0);
+    for (Eigen::Index j = 0; j < permuted_.nonZeros(); ++j) slot_[static_cast<size_t>(permuted_.valuePtr()[j])] = static_cast<int>(j);
+    ldlt_.analyzePattern(permuted_);
+    analysed_ = true;
+  }
+  bool analysed() const { return analysed_; }
+
+  // A: the lower triangle, in the analysed pattern.
+  void factorise(const SparseMatrix& A) {
+    if (A.nonZeros() != static_cast<Eigen::Index>(slot_.size()) || !A.isCompressed())
+      throw std::logic_error("a factorisation was given a matrix outside the pattern it analysed");
+    const double* a = A.valuePtr();
+    double* p = permuted_.valuePtr();
+    for (size_t k = 0; k < slot_.size(); ++k) p[slot_[k]] = a[k];
+    ldlt_.factorize(permuted_);
+  }
+  bool ok() const { return ldlt_.info() == Eigen::Success; }
+  Eigen::VectorXd pivots() const { return ldlt_.vectorD(); }
+  Eigen::VectorXd solve(const Eigen::VectorXd& b) const { return Pinv_ * Eigen::VectorXd(ldlt_.solve(P_ * b)); }
+  // P^-1 L^-T e_i: y^T A y = d_i.
+  Eigen::VectorXd pivot_direction(Eigen::Index i) const {
+    Eigen::VectorXd y = Eigen::VectorXd::Unit(ldlt_.rows(), i);
+    ldlt_.matrixU().solveInPlace(y);
+    return Pinv_ * y;
+  }
+  double factor_nonzeros() const { return static_cast<double>(ldlt_.matrixL().nestedExpression().nonZeros()); }
+
+ private:
+  Permutation P_, Pinv_;
+  SparseMatrix permuted_;   // the upper triangle of P A P^T
+  std::vector<int> slot_;   // A's stored value k goes to permuted_'s value slot_[k]
+  LDLT ldlt_;
+  bool analysed_ = false;
+};
+
 struct Factorisation::Impl {
-  using LDLT = Eigen::SimplicialLDLT<SparseMatrix, Eigen::Lower>;
-  LDLT ldlt;
+  PermutedLdlt ldlt;
   std::unique_ptr<SparseLLT> llt;  // the CHOLMOD backend only (the plugin)
   int most_threads = 1;            // allowed (FactorisationOptions::threads) ...
   bool adapt = false;              // ... or exactly these
@@ -84,9 +141,10 @@ struct Factorisation::Impl {
   bool ldlt_current = false;
   int threads_now(double flops);
   // The LDL^T of the last matrix factorised.
-  const LDLT& current_ldlt() {
+  const PermutedLdlt& current_ldlt() {
     if (!ldlt_current) {
-      ldlt.compute(last);
+      if (!ldlt.analysed()) ldlt.analyse(last);
+      ldlt.factorise(last);
       ldlt_current = true;
     }
     return ldlt;
@@ -103,7 +161,7 @@ Factorisation::Factorisation(const FactorisationOptions& o, const SparseMatrix& 
     if (!impl_->llt) throw std::runtime_error(std::string("the CHOLMOD backend has no ordering '") + ordering_name(ordering_) + "'");
     impl_->llt->analyse(pattern);
   } else {
-    impl_->ldlt.analyzePattern(pattern);
+    impl_->ldlt.analyse(pattern);
   }
 }
 
@@ -127,7 +185,7 @@ int adaptive_threads(int most, double flops, double others_busy, int cores, int 
   return std::max(1, std::min(most, free));
 }
 double Factorisation::flops() const { return impl_->llt ? impl_->llt->flops() : 0; }
-double Factorisation::factor_nonzeros() const { return impl_->llt ? impl_->llt->factor_nonzeros() : impl_->ldlt.matrixL().nestedExpression().nonZeros(); }
+double Factorisation::factor_nonzeros() const { return impl_->llt ? impl_->llt->factor_nonzeros() : impl_->ldlt.factor_nonzeros(); }
 
 bool Factorisation::factorise(const SparseMatrix& A) {
   Impl& m = *impl_;
@@ -138,28 +196,26 @@ bool Factorisation::factorise(const SparseMatrix& A) {
     if (const int t = m.threads_now(m.llt->flops()); t != m.threads) m.llt->set_threads(m.threads = t);
     return m.llt->factorise(A);
   }
-  m.ldlt.factorize(A);
+  m.ldlt.factorise(A);
   m.ldlt_current = true;
-  return m.ldlt.info() == Eigen::Success && m.ldlt.vectorD().minCoeff() > 0;
+  return m.ldlt.ok() && m.ldlt.pivots().minCoeff() > 0;
 }
 
 Eigen::VectorXd Factorisation::solve(const Eigen::VectorXd& b) const {
-  return backend_ == Backend::kCholmod ? Eigen::VectorXd(impl_->llt->solve(b)) : Eigen::VectorXd(impl_->ldlt.solve(b));
+  return backend_ == Backend::kCholmod ? Eigen::VectorXd(impl_->llt->solve(b)) : impl_->ldlt.solve(b);
 }
 
 int Factorisation::negative_pivots() {
-  const Impl::LDLT& f = impl_->current_ldlt();
-  if (f.info() != Eigen::Success) return -1;
-  return static_cast<int>((f.vectorD().array() <= 0).count());
+  const PermutedLdlt& f = impl_->current_ldlt();
+  if (!f.ok()) return -1;
+  return static_cast<int>((f.pivots().array() <= 0).count());
 }
 
 Eigen::VectorXd Factorisation::negative_curvature_direction() {
-  const Impl::LDLT& f = impl_->current_ldlt();
+  const PermutedLdlt& f = impl_->current_ldlt();
   Eigen::Index i;
-  f.vectorD().minCoeff(&i);
-  Eigen::VectorXd y = Eigen::VectorXd::Unit(f.rows(), i);
-  f.matrixU().solveInPlace(y);
-  return f.permutationPinv() * y;
+  f.pivots().minCoeff(&i);
+  return f.pivot_direction(i);
 }
 
 std::string cholmod_version() {
