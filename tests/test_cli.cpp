@@ -26,17 +26,14 @@ struct Outcome {
 // A tool that takes G and lambda1 (fn-solve's parameters) and --config, run on args.
 Outcome run(std::vector<std::string> args) {
   Tool tool("fn-test", "fn-test [options]", "a test tool");
-  add_parameters(tool.options, {"G", "lambda1"});
+  Outcome r;
+  add_parameters(tool.options, {{"G", &r.G}, {"lambda1", &r.lambda1}});
   tool.enable_config();
   args.insert(args.begin(), "fn-test");
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());
-  Outcome r;
   ::testing::internal::CaptureStderr();
-  r.code = tool.main(static_cast<int>(argv.size()), argv.data(), [&](const po::variables_map& vm) {
-    r.G = vm["G"].as<double>();
-    r.lambda1 = vm["lambda1"].as<double>();
-  });
+  r.code = tool.main(static_cast<int>(argv.size()), argv.data(), [&](const po::variables_map&) {});
   r.err = ::testing::internal::GetCapturedStderr();
   return r;
 }

@@ -142,15 +142,22 @@ double checked_parameter(const std::string& where, const std::string& name, cons
   return x;
 }
 
+// The file's values are stored as the command line's are, after it: Boost keeps a value given
+// on the command line (stored first, final) and replaces a default, and po::notify then checks
+// and lands both alike. Each value is stored as its shortest round-trip text, the double read here.
 void Tool::read_config(const std::string& path, po::variables_map& vm) const {
   const Config config = fibnet::read_config(path);
+  po::parsed_options parsed(&options);
   for (const ConfigEntry& e : config.entries) {
     const double x = checked_parameter(config.source + ":" + std::to_string(e.line), e.name, e.value);
-    if (!options.find_nothrow(e.name, false)) continue;       // another tool's parameter
-    if (vm.count(e.name) && !vm[e.name].defaulted()) continue;  // given on the command line
-    vm.erase(e.name);
-    vm.insert({e.name, po::variable_value(boost::any(x), false)});
+    if (!options.find_nothrow(e.name, false)) continue;  // another tool's parameter
+    po::option o;
+    o.string_key = e.name;
+    o.value.push_back(shortest(x));
+    o.original_tokens = {e.name, e.value};
+    parsed.options.push_back(o);
   }
+  po::store(parsed, vm);
 }
 
 void Tool::check_files(const std::vector<RunFile>& given_inputs, const std::vector<RunFile>& outputs) {
@@ -213,18 +220,28 @@ void require(bool ok, const std::string& option, const std::string& what) {
 }
 
 
-po::typed_value<double>* real(const std::string& name, const Range& r) {
-  return po::value<double>()->notifier([name, r](double x) {
-    require(r.contains(x), name, r.refusal(shortest(x)));
+namespace {
+// The range check of a real option, for a notifier.
+void check_real(const std::string& name, const Range& r, double x) { require(r.contains(x), name, r.refusal(shortest(x))); }
+}  // namespace
+
+po::typed_value<double>* real(const std::string& name, const Range& r, double* to) {
+  return po::value<double>(to)->notifier([name, r](double x) { check_real(name, r, x); });
+}
+
+po::typed_value<double>* real(const std::string& name, const Range& r, std::optional<double>* to) {
+  return po::value<double>()->notifier([name, r, to](double x) {
+    check_real(name, r, x);
+    *to = x;
   });
 }
 
-po::typed_value<double>* real(const std::string& name, double default_value, const Range& r) {
-  return real(name, r)->default_value(default_value, shortest(default_value));
+po::typed_value<double>* real(const std::string& name, double default_value, const Range& r, double* to) {
+  return real(name, r, to)->default_value(default_value, shortest(default_value));
 }
 
-po::typed_value<int>* integer(const std::string& name, int default_value, int lo, int hi) {
-  return po::value<int>()->default_value(default_value)->notifier([name, lo, hi](int x) {
+po::typed_value<int>* integer(const std::string& name, int default_value, int lo, int hi, int* to) {
+  return po::value<int>(to)->default_value(default_value)->notifier([name, lo, hi](int x) {
     require(x >= lo && x <= hi, name, "must be an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got " + std::to_string(x));
   });
 }
@@ -236,8 +253,8 @@ bool valid_label(const std::string& s) {
   return true;
 }
 
-po::typed_value<std::string>* label_option(const std::string& name, const std::string& default_value) {
-  return po::value<std::string>()->default_value(default_value)->notifier([name](const std::string& s) {
+po::typed_value<std::string>* label_option(const std::string& name, const std::string& default_value, std::string* to) {
+  return po::value<std::string>(to)->default_value(default_value)->notifier([name](const std::string& s) {
     require(valid_label(s), name, "must be 1 to 64 characters from A-Z a-z 0-9 . _ + - (one token in every file), got '" + message_text(s, 80) + "'");
   });
 }
@@ -314,29 +331,29 @@ void write_standard_output(const std::string& text) {
   if (!(written && flushed && clean && closed)) throw OutputError(std::string("standard output: write error: ") + std::strerror(errno ? errno : saved));
 }
 
-void add_parameters(po::options_description& o, const std::vector<std::string>& names) {
-  for (const auto& n : names) {
+void add_parameters(po::options_description& o, const std::vector<std::pair<std::string, double*>>& fields) {
+  for (const auto& [n, to] : fields) {
     const Parameter& p = parameter(n);
     const std::string unit = std::string(p.unit) == "-" ? "" : std::string(" [") + p.unit + "]";
     const std::string doc = std::string(p.doc) + unit + ", in " + p.range.text() + " (" + p.source + ")";
-    o.add_options()(p.name, real(p.name, p.value, p.range), doc.c_str());
+    o.add_options()(p.name, real(p.name, p.value, p.range, to), doc.c_str());
   }
 }
 
-void add_physical_options(po::options_description& o, bool with_modulus) {
-  add_parameters(o, {"fibre-radius", "concentration", "collagen-density", "side"});
-  if (with_modulus) add_parameters(o, {"fibre-modulus"});
+void add_physical_options(po::options_description& o, PhysicalArgs& a, bool with_modulus) {
+  add_parameters(o, {{"fibre-radius", &a.fibre_radius}, {"concentration", &a.concentration}, {"collagen-density", &a.collagen_density}, {"side", &a.side}});
+  if (with_modulus) add_parameters(o, {{"fibre-modulus", &a.fibre_modulus}});
+  a.with_modulus = with_modulus;
 }
 
-Physical physical_options(const po::variables_map& vm, bool with_modulus) {
+Physical PhysicalArgs::physical() const {
   Physical p;
-  auto si = [&](const char* name) { return parameter(name).to_si(vm[name].as<double>()); };
-  p.fibre_radius = si("fibre-radius");
-  p.concentration = si("concentration");
-  p.collagen_density = si("collagen-density");
-  p.side_given = si("side");
+  p.fibre_radius = parameter("fibre-radius").to_si(fibre_radius);
+  p.concentration = parameter("concentration").to_si(concentration);
+  p.collagen_density = parameter("collagen-density").to_si(collagen_density);
+  p.side_given = parameter("side").to_si(side);
   require(p.volume_fraction() < 1, "concentration", "must be below the collagen density (volume fraction c / rho < 1)");
-  if (with_modulus) p.fibre_modulus = si("fibre-modulus");
+  if (with_modulus) p.fibre_modulus = parameter("fibre-modulus").to_si(fibre_modulus);
   return p;
 }
 

@@ -4,6 +4,7 @@
 #pragma once
 #include <boost/program_options.hpp>
 #include <functional>
+#include <optional>
 #include <string>
 
 #include "parameters.hpp"
@@ -66,21 +67,37 @@ void require(bool ok, const std::string& option, const std::string& what);
 
 // Option values checked where they are declared: po::notify runs the check, and a value out
 // of range is "--name: must be in [lo, hi], got x" (exit 2), naming the flag that was given.
-po::typed_value<double>* real(const std::string& name, const Range& r);
-po::typed_value<double>* real(const std::string& name, double default_value, const Range& r);
-po::typed_value<int>* integer(const std::string& name, int default_value, int lo, int hi);
+// Each value lands in a field of the tool's own arguments, named where the option is declared
+// (Boost's store-to, filled by po::notify once the command line and --config are stored): a tool
+// reads its fields, typed, and never a value by its option's name (deal.II's step-44: declared
+// once, read back typed). An option with no default that may be absent lands in a std::optional.
+po::typed_value<double>* real(const std::string& name, const Range& r, double* to);
+po::typed_value<double>* real(const std::string& name, const Range& r, std::optional<double>* to);
+po::typed_value<double>* real(const std::string& name, double default_value, const Range& r, double* to);
+po::typed_value<int>* integer(const std::string& name, int default_value, int lo, int hi, int* to);
+// A value of any other type, into an optional (absent: empty).
+template <class T>
+po::typed_value<T>* optional_value(std::optional<T>* to) {
+  return po::value<T>()->notifier([to](const T& x) { *to = x; });
+}
 
-// Adds the named parameters to a tool's options, each with its default, range, unit and source.
-void add_parameters(po::options_description& o, const std::vector<std::string>& names);
+// Adds the named parameters to a tool's options, each with its default, range, unit and source,
+// and its value landing in the field given with its name.
+void add_parameters(po::options_description& o, const std::vector<std::pair<std::string, double*>>& fields);
 
-// --fibre-radius, --concentration, --collagen-density (and --fibre-modulus when with_modulus):
-// the physical constants of doc/model.md 3, read into Physical in SI units.
-void add_physical_options(po::options_description& o, bool with_modulus);
-Physical physical_options(const po::variables_map& vm, bool with_modulus);
+// --fibre-radius, --concentration, --collagen-density, --side (and --fibre-modulus when
+// with_modulus): the physical constants of doc/model.md 3, in the table's units; physical() is
+// them in SI units.
+struct PhysicalArgs {
+  double fibre_radius = 0, concentration = 0, collagen_density = 0, side = 0, fibre_modulus = 0;
+  bool with_modulus = false;
+  Physical physical() const;
+};
+void add_physical_options(po::options_description& o, PhysicalArgs& into, bool with_modulus);
 
 // A run label (fn-solve --label): 1 to 64 characters from [A-Za-z0-9._+-], so that it is one
 // token in every file the pipeline writes. "-" means no label.
-po::typed_value<std::string>* label_option(const std::string& name, const std::string& default_value);
+po::typed_value<std::string>* label_option(const std::string& name, const std::string& default_value, std::string* to);
 bool valid_label(const std::string& s);
 
 // The files of one run, checked before anything is read or written: an output that names an

@@ -38,6 +38,8 @@ expect 2 "--density: must be in \(0, 6250000\], got 0" "$O" -- "$BIN/fn-generate
 expect 2 "--density: must be in \(0, 6250000\], got -3" "$O" -- "$BIN/fn-generate" --seed 1 --density -3 --points "$O" --output "$O.net"
 expect 2 "density" "$O" -- "$BIN/fn-generate" --seed 1 --density nan --points "$O" --output "$O.net"
 expect 2 "seed" "$O" -- "$BIN/fn-generate" --density 10 --points "$O" --output "$O.net"
+# (without --density the value was read missing: "boost::bad_any_cast", exit 1)
+expect 2 "the option '--density' is required" "$O" -- "$BIN/fn-generate" --seed 1 --points "$O" --output "$O.net"
 expect 2 "unrecognised option|unrecognized option" "$O" -- "$BIN/fn-generate" --seed 1 --density 10 --points "$O" --output "$O.net" --bogus
 
 # fn-prestretch

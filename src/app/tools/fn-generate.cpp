@@ -20,24 +20,28 @@ int main(int argc, char** argv) {
             "--stretch P maps to the periodic unit RVE (doc/model.md 2). With --tessellation delaunay,\n"
             "the Delaunay network of the same seed points instead (a node per seed, a fibre per edge of\n"
             "the Delaunay tetrahedra: the connectivity control, make connectivity).");
+  struct {
+    std::string seed, tessellation, points, output;
+    double density = 0;
+    std::optional<double> periodic;
+  } a;
   tool.options.add_options()
-      ("seed", po::value<std::string>()->required(), "RNG seed (gsl_rng_mt19937), in [1, 4294967295]: each gives its own stream")
-      ("density", real("density", Range::above(0, 6.25e6)), "seed points per unit RVE volume, in (0, 6.25e6]")
-      ("periodic", real("periodic", Range::closed(1, 100)), "tessellate the periodic box (1/P, 1, 1) for the prestretch P, in [1, 100]")
-      ("tessellation", po::value<std::string>()->default_value("voronoi"), "the network: voronoi (the paper's) or delaunay (its dual, of higher connectivity)")
-      ("points", po::value<std::string>()->required(), "output: the seed points")
-      ("output,o", po::value<std::string>()->required(), "output: the raw Voronoi network");
+      ("seed", po::value(&a.seed)->required(), "RNG seed (gsl_rng_mt19937), in [1, 4294967295]: each gives its own stream")
+      ("density", real("density", Range::above(0, 6.25e6), &a.density)->required(), "seed points per unit RVE volume, in (0, 6.25e6]")
+      ("periodic", real("periodic", Range::closed(1, 100), &a.periodic), "tessellate the periodic box (1/P, 1, 1) for the prestretch P, in [1, 100]")
+      ("tessellation", po::value(&a.tessellation)->default_value("voronoi"), "the network: voronoi (the paper's) or delaunay (its dual, of higher connectivity)")
+      ("points", po::value(&a.points)->required(), "output: the seed points")
+      ("output,o", po::value(&a.output)->required(), "output: the raw Voronoi network");
   tool.examples = {"fn-generate --seed 1 --density 120 --points s1.pts --output s1-raw.net", "fn-generate --seed 1 --density 120 --periodic 2.5 --points s1p.pts --output s1p-raw.net"};
   return tool.main(argc, argv, [&](const po::variables_map& vm) {
-    const std::string points = vm["points"].as<std::string>(), output = vm["output"].as<std::string>();
+    const std::string &points = a.points, &output = a.output, &kind = a.tessellation;
     tool.check_files({}, {{"points", points}, {"output", output}});
-    const unsigned long seed = parse_seed(vm["seed"].as<std::string>());
-    const bool periodic = vm.count("periodic") > 0;
-    const std::string kind = vm["tessellation"].as<std::string>();
+    const unsigned long seed = parse_seed(a.seed);
+    const bool periodic = a.periodic.has_value();
     require(kind == "voronoi" || kind == "delaunay", "tessellation", "must be voronoi or delaunay, got '" + message_text(kind, 40) + "'");
     require(kind == "voronoi" || !periodic, "tessellation", "the periodic tessellation is Voronoi's only");
-    const Eigen::Vector3d box(periodic ? 1 / vm["periodic"].as<double>() : 2.0, periodic ? 1 : 2, periodic ? 1 : 2);
-    const long n = periodic ? seed_count(vm["density"].as<double>(), box.prod()) : seed_count(vm["density"].as<double>());
+    const Eigen::Vector3d box(periodic ? 1 / *a.periodic : 2.0, periodic ? 1 : 2, periodic ? 1 : 2);
+    const long n = periodic ? seed_count(a.density, box.prod()) : seed_count(a.density);
     require(n >= 5, "density", "gives " + std::to_string(n) + (periodic ? " seed points in the periodic box" : " seed points in the parent box") + "; need at least 5");
     const Points p = periodic ? draw_seed_points(seed, n, box) : draw_seed_points(seed, n);
     Voronoi v;

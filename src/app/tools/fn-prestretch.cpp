@@ -24,32 +24,39 @@ int main(int argc, char** argv) {
             "--translate-seed and --renumber-seed describe the same RVE otherwise, another start for\n"
             "the solver (make minima BC=periodic): the periodic cell's origin moved by a random\n"
             "vector, the nodes and fibres numbered in a random order.");
+  struct {
+    std::string input, output;
+    std::optional<double> stretch, omega11;
+    double merge_tol = 0;
+    int translate_seed = 0, renumber_seed = 0;
+    PhysicalArgs physical;
+  } a;
   tool.options.add_options()
-      ("input,i", po::value<std::string>()->required(), "the raw network (fn-generate)")
-      ("stretch", real("stretch", Range::closed(1, 100)), "prestretch p along the 1-axis, in [1, 100]")
-      ("omega11", real("omega11", Range::open(0, 1)), "target Omega_11, in (0, 1) (reachable: (1/3, 1)): find p")
-      ("merge-tol", real("merge-tol", 1e-9, Range::below(0, 0.01)), "merge nodes closer than this [RVE side], in [0, 0.01)")
-      ("translate-seed", integer("translate-seed", 0, 0, 2147483647),
+      ("input,i", po::value(&a.input)->required(), "the raw network (fn-generate)")
+      ("stretch", real("stretch", Range::closed(1, 100), &a.stretch), "prestretch p along the 1-axis, in [1, 100]")
+      ("omega11", real("omega11", Range::open(0, 1), &a.omega11), "target Omega_11, in (0, 1) (reachable: (1/3, 1)): find p")
+      ("merge-tol", real("merge-tol", 1e-9, Range::below(0, 0.01), &a.merge_tol), "merge nodes closer than this [RVE side], in [0, 0.01)")
+      ("translate-seed", integer("translate-seed", 0, 0, 2147483647, &a.translate_seed),
        "a periodic RVE only: move the cell's origin by a vector uniform in [0, 1)^3 periods drawn with this seed (gsl_rng_mt19937; 0: not moved)")
-      ("renumber-seed", integer("renumber-seed", 0, 0, 2147483647),
+      ("renumber-seed", integer("renumber-seed", 0, 0, 2147483647, &a.renumber_seed),
        "number the nodes and fibres in a random order drawn with this seed, each fibre's ends swapped with probability 1/2 (0: as they come)")
-      ("output,o", po::value<std::string>()->required(), "output: the RVE network");
-  add_physical_options(tool.options, false);
+      ("output,o", po::value(&a.output)->required(), "output: the RVE network");
+  add_physical_options(tool.options, a.physical, false);
   tool.enable_config();
   tool.examples = {"fn-prestretch --input s1-raw.net --stretch 2.5 --config data/model.txt --output s1.net"};
   return tool.main(argc, argv, [&](const po::variables_map& vm) {
-    require(vm.count("stretch") + vm.count("omega11") == 1, "stretch", "give exactly one of --stretch and --omega11");
-    const Physical phys = physical_options(vm, false);
-    const double tol = vm["merge-tol"].as<double>();
-    tool.check_files({{"input", vm["input"].as<std::string>()}}, {{"output", vm["output"].as<std::string>()}});
-    const NetworkFile input = read_network(vm["input"].as<std::string>());
+    require(a.stretch.has_value() + a.omega11.has_value() == 1, "stretch", "give exactly one of --stretch and --omega11");
+    const Physical phys = a.physical.physical();
+    const double tol = a.merge_tol;
+    tool.check_files({{"input", a.input}}, {{"output", a.output}});
+    const NetworkFile input = read_network(a.input);
     const Network& raw = input.net;
     // (A periodic network's box is drawn for its P: --omega11 would need a new tessellation per trial.)
-    require(!raw.periodic || vm.count("stretch"), "omega11", "a periodic network is tessellated for its prestretch: give --stretch P");
-    const double p = vm.count("stretch") ? vm["stretch"].as<double>() : stretch_for_alignment(raw, vm["omega11"].as<double>(), tol);
+    require(!raw.periodic || a.stretch, "omega11", "a periodic network is tessellated for its prestretch: give --stretch P");
+    const double p = a.stretch ? *a.stretch : stretch_for_alignment(raw, *a.omega11, tol);
     ClipReport r;
     Network rve = raw.periodic ? prestretch_periodic(raw, p, &r) : prestretch_and_clip(raw, p, tol, &r);
-    const int translate = vm["translate-seed"].as<int>(), order = vm["renumber-seed"].as<int>();
+    const int translate = a.translate_seed, order = a.renumber_seed;
     require(!translate || rve.periodic, "translate-seed", "only a periodic RVE translates (a clipped RVE's faces would move)");
     if (translate) rve = translate_cell(rve, random_translation(translate));
     if (order) rve = renumber(rve, order);
@@ -63,6 +70,6 @@ int main(int argc, char** argv) {
     for (const auto& [name, count] : r.counts()) h.add(name, std::to_string(count));
     h.add("total_length", rve.total_length());
     h.add("side_um", phys.side(rve.total_length()) * 1e6);
-    write_network(vm["output"].as<std::string>(), rve, h);
+    write_network(a.output, rve, h);
   });
 }

@@ -35,10 +35,22 @@ using namespace fibnet;
 namespace {
 
 // What a command is given: its inputs, the options, and readers of the files it names.
+// The tool's options (main declares each with its field). The files and texts a command reads by
+// its option's name (Command::reads) are `named`, each empty where not given.
+struct Args {
+  std::string command, output, form;
+  std::vector<std::string> inputs, set;
+  double lambda1 = 0, rtol = 0, atol = 0;
+  int draws = 0;
+  std::optional<std::string> list, fields, block, skip;
+  std::map<std::string, std::optional<std::string>> named;
+};
+
 struct Run {
   const std::vector<std::string>& in;
-  const po::variables_map& vm;
-  std::string path(const char* option) const { return vm[option].as<std::string>(); }
+  const Args& a;
+  bool given(const char* option) const { return a.named.at(option).has_value(); }
+  std::string path(const char* option) const { return a.named.at(option).value(); }
   Table table(size_t i, const char* kind = "stats") const { return read_table(in[i], kind); }
   Tables tables(size_t i, const char* kind = "stats") const { return read_tables(in[i], kind); }
   Values paper() const { return read_values(path("paper")); }
@@ -111,7 +123,7 @@ std::vector<Claim> claims_of(const Run& r, size_t first, const char* groups = "g
   if (r.in[first + 4] != "-") e.sweep_runs = r.table(first + 4, "summary");
   e.design = read_groups(r.path(groups));
   Resampling rs;
-  rs.draws = r.vm["draws"].as<int>();
+  rs.draws = r.a.draws;
   return compare(r.paper(), e, &rs);
 }
 
@@ -123,18 +135,17 @@ Made model_config(const Run& r) {
     if (x == parameter(name).value) changed.erase(name);
     else changed[name] = x;
   };
-  if (r.vm.count("base")) {
+  if (r.given("base")) {
     const Config base = read_config(r.path("base"));
     for (const auto& e : base.entries) take(e.name, checked_parameter(base.source + ":" + std::to_string(e.line), e.name, e.value));
   }
-  if (r.vm.count("set"))
-    for (const auto& kv : r.vm["set"].as<std::vector<std::string>>()) {
-      const size_t eq = kv.find('=');
-      if (eq == std::string::npos) throw InputError("--set " + message_text(kv) + ": not KEY=VALUE");
-      const std::string name = kv.substr(0, eq);
-      if (name == "G") throw InputError("--set " + message_text(kv) + ": G is each group's (give a groups file: make variant GROUPS_FILE=...)");
-      take(name, checked_parameter("--set " + message_text(kv), name, kv.substr(eq + 1)));
-    }
+  for (const auto& kv : r.a.set) {
+    const size_t eq = kv.find('=');
+    if (eq == std::string::npos) throw InputError("--set " + message_text(kv) + ": not KEY=VALUE");
+    const std::string name = kv.substr(0, eq);
+    if (name == "G") throw InputError("--set " + message_text(kv) + ": G is each group's (give a groups file: make variant GROUPS_FILE=...)");
+    take(name, checked_parameter("--set " + message_text(kv), name, kv.substr(eq + 1)));
+  }
   return text(config_text(changed));
 }
 
@@ -174,7 +185,7 @@ Made timing(const Run& r) {
 }
 
 std::string reference(const Run& r, const char* command) {
-  if (!r.vm.count("reference")) throw InputError(std::string(command) + ": --reference SETTING is required");
+  if (!r.given("reference")) throw InputError(std::string(command) + ": --reference SETTING is required");
   return r.path("reference");
 }
 
@@ -210,13 +221,13 @@ Made minima(const Run& r) {
 }
 
 // --fields NAME,...: the names, each one non-empty.
-std::vector<std::string> field_names(const Run& r, const char* option = "fields") {
+std::vector<std::string> field_names(const std::string& given, const char* option = "fields") {
   std::vector<std::string> names;
-  for (std::string rest = r.vm[option].as<std::string>(), name; !rest.empty();) {
+  for (std::string rest = given, name; !rest.empty();) {
     const size_t comma = rest.find(',');
     name = rest.substr(0, comma);
     rest = comma == std::string::npos ? "" : rest.substr(comma + 1);
-    if (name.empty()) throw InputError(std::string("--") + option + " '" + message_text(r.vm[option].as<std::string>()) + "': an empty name");
+    if (name.empty()) throw InputError(std::string("--") + option + " '" + message_text(given) + "': an empty name");
     names.push_back(name);
   }
   return names;
@@ -229,15 +240,15 @@ std::string join_words(const std::vector<std::string>& w) {
 }
 
 Made fields(const Run& r) {
-  if (!r.vm.count("fields")) throw InputError("fields: --fields NAME,... is required");
-  const std::vector<std::string> names = field_names(r);
+  if (!r.a.fields) throw InputError("fields: --fields NAME,... is required");
+  const std::vector<std::string> names = field_names(*r.a.fields);
   const std::string& path = r.in[0];
   const std::string kind = file_kind(path);
   std::string s;
   if (kind == "points" || kind == "state")
     throw InputError(path + ": a " + kind + " file: fields reads solutions, outcomes, networks, configuration files and tables");
   const bool tabular = kind != "network" && kind != "solution" && kind != "outcome" && kind != "?" && kind.rfind("data:", 0) != 0;
-  if (r.vm.count("block") && !tabular) throw InputError(path + ": --block names a table's block; this is a " + (kind == "?" ? std::string("'key value'") : kind.rfind("data:", 0) == 0 ? std::string("data") : kind) + " file");
+  if (r.a.block && !tabular) throw InputError(path + ": --block names a table's block; this is a " + (kind == "?" ? std::string("'key value'") : kind.rfind("data:", 0) == 0 ? std::string("data") : kind) + " file");
   if (kind == "network") {
     // A network's nodes (id x y z face) or its fibres (id a b, and s1 s2 s3 if periodic), a row a
     // line, as its reader has them: the names all of one kind.
@@ -250,7 +261,7 @@ Made fields(const Run& r) {
     };
     const bool nodes = all_in(node_columns), fibres = all_in(fibre_columns);  // (id alone is both: refused)
     if (nodes == fibres)
-      throw InputError(path + ": --fields " + message_text(r.vm["fields"].as<std::string>()) + ": name the nodes' columns (" + join_words(node_columns) +
+      throw InputError(path + ": --fields " + message_text(*r.a.fields) + ": name the nodes' columns (" + join_words(node_columns) +
                        ") or the fibres' (" + join_words(fibre_columns) + "), of one kind");
     const int rows = nodes ? net.nodes() : net.size();
     for (int i = 0; i < rows; ++i)
@@ -288,7 +299,7 @@ Made fields(const Run& r) {
       s += e->value + "\n";
     }
   } else {
-    const std::string block = r.vm.count("block") ? r.vm["block"].as<std::string>() : "";
+    const std::string block = r.a.block.value_or("");
     bool found = block.empty();
     for (const Table& t : read_tables(path, kind).blocks) {
       if (!block.empty() && t.name != block) continue;
@@ -323,10 +334,10 @@ std::vector<std::pair<std::string, std::string>> key_values(const std::string& p
 // every field of either (a field in one only is a difference); text fields equal as text.
 Made diff_fields(const Run& r) {
   const auto a = key_values(r.in[0]), b = key_values(r.in[1]);
-  const double rtol = r.vm["rtol"].as<double>(), atol = r.vm["atol"].as<double>();
+  const double rtol = r.a.rtol, atol = r.a.atol;
   std::map<std::string, std::string> va(a.begin(), a.end()), vb(b.begin(), b.end());
   std::vector<std::string> names;
-  if (r.vm.count("fields")) names = field_names(r);
+  if (r.a.fields) names = field_names(*r.a.fields);
   else {
     for (const auto& [k, v] : a) names.push_back(k);
     for (const auto& [k, v] : b)
@@ -334,7 +345,7 @@ Made diff_fields(const Run& r) {
   }
   // --skip NAME,...: fields left out, a name ending in '*' every field it begins.
   std::vector<std::string> skip;
-  if (r.vm.count("skip")) skip = field_names(r, "skip");
+  if (r.a.skip) skip = field_names(*r.a.skip, "skip");
   auto skipped = [&](const std::string& k) {
     for (const auto& p : skip)
       if (p.back() == '*' ? k.compare(0, p.size() - 1, p, 0, p.size() - 1) == 0 : k == p) return true;
@@ -386,7 +397,7 @@ const std::vector<Command>& commands() {
        "the paper's claims against ours, each verdict again over --draws resamples of the networks (Markdown; --paper); a '-' input is absent",
        {"paper", "groups"},
        [](const Run& r) {
-         const std::string form = r.vm["form"].as<std::string>();
+         const std::string& form = r.a.form;
          require(form == "full" || form == "brief" || form == "headline", "form", "must be full, brief or headline, got '" + form + "'");
          // (the resampled verdicts computed once for every form asked for)
          const auto claims = claims_of(r, 0);
@@ -395,7 +406,7 @@ const std::vector<Command>& commands() {
          };
          Made m = text(of(form));
          for (const char* f : {"brief", "headline"})
-           if (r.vm.count(f)) m.more.push_back({f, of(f)});
+           if (r.given(f)) m.more.push_back({f, of(f)});
          return m;
        }},
       {"compare-boundaries",
@@ -426,7 +437,7 @@ const std::vector<Command>& commands() {
       {"increments", "INCREMENTS_GRID", "the strain path's increments: a row per group and interval (Markdown; --groups)", {"groups"},
        [](const Run& r) { return text(increments_markdown(r.table(0), r.group_names())); }},
       {"path-vs-one-step", "PATH_SUMMARY GROUPS_SUMMARY", "the strain path's end against the one-step solves (table; --lambda1)", {},
-       [](const Run& r) { return table("path-vs-one-step", path_vs_one_step(r.table(0, "summary"), r.table(1, "summary"), r.vm["lambda1"].as<double>())); }},
+       [](const Run& r) { return table("path-vs-one-step", path_vs_one_step(r.table(0, "summary"), r.table(1, "summary"), r.a.lambda1)); }},
       {"minima", "MINIMA_SUMMARY GROUP_STATS [OUTCOME...]", "the NoAg minima per network and their spread; the outcomes of the starts that found none (Markdown)", {},
        minima},
       {"size", "SIZE_GRID", "the RVE-size study (Markdown; --groups)", {"groups"}, [](const Run& r) { return text(size_markdown(r.table(0), r.group_names())); }},
@@ -478,7 +489,7 @@ const std::vector<Command>& commands() {
       {"diff-data", "COMMITTED MADE", "make verify: two tables as numbers, within --rtol; the differences (text), exit 1 if any", {},
        [](const Run& r) {
          const std::string kind = file_kind(r.in[0]);  // (the committed file's: both must be one)
-         return differences(diff_tables(read_tables(r.in[0], kind), read_tables(r.in[1], kind), r.vm["rtol"].as<double>()), r);
+         return differences(diff_tables(read_tables(r.in[0], kind), read_tables(r.in[1], kind), r.a.rtol), r);
        }},
       {"diff-fields", "A B",
        "two files' fields (solutions, outcomes, 'key value' files: key-numbers), each number within --rtol x |A| + --atol, the --fields named or every one; the differences (text), exit 1 if any",
@@ -521,63 +532,71 @@ std::string help_text() {
 
 int main(int argc, char** argv) {
   Tool tool("fn-report", "COMMAND INPUT... --output FILE [options]", help_text());
+  Args a;
+  auto& named_options = a.named;
+  // A file or text option, by name: empty unless given, or its default.
+  auto named = [&named_options](const char* option, const char* default_value = nullptr) {
+    std::optional<std::string>* to = &named_options[option];
+    po::typed_value<std::string>* v = optional_value(to);
+    return default_value ? v->default_value(default_value) : v;
+  };
   tool.options.add_options()
-      ("command", po::value<std::string>()->required(), "what to make (above)")
-      ("inputs", po::value<std::vector<std::string>>()->default_value({}, ""), "input files")
-      ("output,o", po::value<std::string>()->required(), "output file ('-': standard output)")
-      ("list", po::value<std::string>(), "a file naming further inputs, separated by white space (more than a command line holds)")
-      ("paper", po::value<std::string>()->default_value("data/paper.txt"), "the paper's values and the claims' thresholds")
-      ("groups", po::value<std::string>()->default_value("data/groups.txt"), "the simulation groups (name G_Pa nu_m)")
-      ("recorded", po::value<std::string>()->default_value("data/calibration.txt"), "the recorded calibration")
-      ("readings", po::value<std::string>()->default_value("data/readings.txt"), "the readings of the paper (the first: this project's)")
-      ("reference", po::value<std::string>(), "accuracy: the setting the others are compared with")
-      ("lambda1", real("lambda1", 1.1, Range::above(0, 10)), "path-vs-one-step: the strain path's last lambda_1")
-      ("rtol", real("rtol", 1e-6, Range::closed(0, 1)), "diff-data, diff-fields: the relative tolerance")
-      ("atol", real("atol", 0, Range::closed(0, 1e300)), "diff-fields: the absolute tolerance")
-      ("draws", integer("draws", Resampling{}.draws, 0, 100000), "compare: resamples of the networks each verdict is judged on again (0: none)")
-      ("form", po::value<std::string>()->default_value("full"), "compare: full (every note), brief (short cells) or headline (the count and the differences)")
-      ("brief", po::value<std::string>(), "compare: the brief form as well, into this file")
-      ("headline", po::value<std::string>(), "compare: the headline as well, into this file")
-      ("exact", po::value<std::string>()->default_value(""), "diff-table: comma-separated columns compared as text")
-      ("fields", po::value<std::string>(), "fields, diff-fields: the comma-separated names to read")
-      ("block", po::value<std::string>(), "fields: the table's block to read (its '# block NAME' line), not every block")
-      ("skip", po::value<std::string>(), "diff-fields: the comma-separated names left out (NAME* : every name that begins NAME)")
-      ("base", po::value<std::string>(), "model-config: a model file whose values start from")
-      ("set", po::value<std::vector<std::string>>()->multitoken(), "model-config: KEY=VALUE ... on top (each a parameter in its range)")
-      ("names", po::value<std::string>()->default_value("this study,the variant"), "variant: the two settings' names, comma-separated")
-      ("variant-groups", po::value<std::string>()->default_value("data/groups.txt"), "variant: the variant's groups");
+      ("command", po::value(&a.command)->required(), "what to make (above)")
+      ("inputs", po::value(&a.inputs)->default_value({}, ""), "input files")
+      ("output,o", po::value(&a.output)->required(), "output file ('-': standard output)")
+      ("list", optional_value(&a.list), "a file naming further inputs, separated by white space (more than a command line holds)")
+      ("paper", named("paper", "data/paper.txt"), "the paper's values and the claims' thresholds")
+      ("groups", named("groups", "data/groups.txt"), "the simulation groups (name G_Pa nu_m)")
+      ("recorded", named("recorded", "data/calibration.txt"), "the recorded calibration")
+      ("readings", named("readings", "data/readings.txt"), "the readings of the paper (the first: this project's)")
+      ("reference", named("reference"), "accuracy: the setting the others are compared with")
+      ("lambda1", real("lambda1", 1.1, Range::above(0, 10), &a.lambda1), "path-vs-one-step: the strain path's last lambda_1")
+      ("rtol", real("rtol", 1e-6, Range::closed(0, 1), &a.rtol), "diff-data, diff-fields: the relative tolerance")
+      ("atol", real("atol", 0, Range::closed(0, 1e300), &a.atol), "diff-fields: the absolute tolerance")
+      ("draws", integer("draws", Resampling{}.draws, 0, 100000, &a.draws), "compare: resamples of the networks each verdict is judged on again (0: none)")
+      ("form", po::value(&a.form)->default_value("full"), "compare: full (every note), brief (short cells) or headline (the count and the differences)")
+      ("brief", named("brief"), "compare: the brief form as well, into this file")
+      ("headline", named("headline"), "compare: the headline as well, into this file")
+      ("exact", named("exact", ""), "diff-table: comma-separated columns compared as text")
+      ("fields", optional_value(&a.fields), "fields, diff-fields: the comma-separated names to read")
+      ("block", optional_value(&a.block), "fields: the table's block to read (its '# block NAME' line), not every block")
+      ("skip", optional_value(&a.skip), "diff-fields: the comma-separated names left out (NAME* : every name that begins NAME)")
+      ("base", named("base"), "model-config: a model file whose values start from")
+      ("set", po::value(&a.set)->multitoken(), "model-config: KEY=VALUE ... on top (each a parameter in its range)")
+      ("names", named("names", "this study,the variant"), "variant: the two settings' names, comma-separated")
+      ("variant-groups", named("variant-groups", "data/groups.txt"), "variant: the variant's groups");
   tool.positional.add("command", 1).add("inputs", -1);
   tool.examples = {"fn-report table stats.txt --output -", "fn-report model-config --set B=5 --output my-model.txt"};
   return tool.main(argc, argv, [&](const po::variables_map& vm) {
-    const std::string cmd = vm["command"].as<std::string>();
+    const std::string& cmd = a.command;
     const Command& c = find_command(cmd);
-    std::vector<std::string> in = vm["inputs"].as<std::vector<std::string>>();
-    if (vm.count("list")) {
-      LineReader list(vm["list"].as<std::string>());
+    std::vector<std::string> in = a.inputs;
+    if (a.list) {
+      LineReader list(*a.list);
       std::vector<std::string> t;
       while (list.next(t)) in.insert(in.end(), t.begin(), t.end());
     }
     const size_t n = arity(c);
     if (n == SIZE_MAX ? in.empty() && c.inputs[0] != '[' : in.size() != n)
       throw InputError(cmd + ": expected " + (n ? c.inputs : "no input") + ", got " + std::to_string(in.size()) + " input(s)");
-    const std::string output = vm["output"].as<std::string>();
+    const std::string& output = a.output;
     std::vector<RunFile> inputs;
     for (const auto& p : in)
       if (p != "-") inputs.push_back({"inputs", p});
-    if (vm.count("list")) inputs.push_back({"list", vm["list"].as<std::string>()});
+    if (a.list) inputs.push_back({"list", *a.list});
     for (const char* opt : c.reads)
-      if (vm.count(opt)) inputs.push_back({opt, vm[opt].as<std::string>()});  // an output never overwrites one
+      if (const auto& v = a.named.at(opt)) inputs.push_back({opt, *v});  // an output never overwrites one
     std::vector<RunFile> outputs;
     if (output != "-") outputs.push_back({"output", output});
     for (const char* extra : {"brief", "headline"})
-      if (vm.count(extra)) {
+      if (const auto& v = a.named.at(extra)) {
         if (cmd != "compare") throw InputError(std::string("--") + extra + ": an output of compare only");
-        outputs.push_back({extra, vm[extra].as<std::string>()});
+        outputs.push_back({extra, *v});
       }
     tool.check_files(inputs, outputs);
 
     if (arity(c) == SIZE_MAX) refuse_repeated_inputs("inputs", in);
-    const Made made = c.make(Run{in, vm});
+    const Made made = c.make(Run{in, a});
     if (made.tables) {
       if (output == "-") throw InputError(cmd + ": writes a table file: give --output FILE");
       Header h = tool.header(made.kind, vm);
@@ -592,7 +611,7 @@ int main(int argc, char** argv) {
     // Every output written under its temporary name first, then each renamed.
     std::vector<std::unique_ptr<AtomicFile>> files;
     for (const auto& [option, text] : made.more) {
-      files.push_back(std::make_unique<AtomicFile>(vm[option].as<std::string>()));
+      files.push_back(std::make_unique<AtomicFile>(*a.named.at(option)));
       files.back()->printf("%s", text.c_str());
     }
     if (output != "-") {

@@ -79,29 +79,36 @@ struct Files {
   }
 };
 
-Files run_files(const po::variables_map& vm) {
-  auto opt = [&](const char* name) { return vm.count(name) ? vm[name].as<std::string>() : std::string(); };
-  return {opt("network"), opt("output"), opt("fibres"), opt("state"), opt("initial"), opt("outcome"), opt("vtp")};
-}
+// The tool's options (add_options declares each with its field).
+struct Args {
+  Files files;
+  double perturb = 0;
+  int perturb_seed = 1, axis = 1, load_steps = 1, max_iterations = 1;
+  std::string label;
+  std::vector<std::string> solver_flags;  // the values of solver_flags(), in its order
+  double lambda1 = 0, G = 0, nu_m = 0, B = 0, compression = 0, tol = 0;
+  PhysicalArgs physical;
+};
 
 // The solver's options: the counts, the trace, then every flag of the table (options.hpp) read
 // back through it.
-NewtonOptions solver_options(const po::variables_map& vm) {
+NewtonOptions solver_options(const Args& a, bool verbose) {
   NewtonOptions opt;
-  opt.tol = vm["tol"].as<double>();
-  opt.load_steps = vm["load-steps"].as<int>();
-  opt.max_iterations = vm["max-iterations"].as<int>();
-  if (vm.count("verbose")) opt.trace = [](const std::string& line) { std::fprintf(stderr, "%s\n", line.c_str()); };
-  for (const SolverFlag& f : solver_flags())
-    if (const std::string why = f.set(vm[f.flag].as<std::string>(), opt); !why.empty()) throw InputError(std::string("--") + f.flag + ": " + why);
+  opt.tol = a.tol;
+  opt.load_steps = a.load_steps;
+  opt.max_iterations = a.max_iterations;
+  if (verbose) opt.trace = [](const std::string& line) { std::fprintf(stderr, "%s\n", line.c_str()); };
+  const auto& flags = solver_flags();
+  for (size_t i = 0; i < flags.size(); ++i)
+    if (const std::string why = flags[i].set(a.solver_flags[i], opt); !why.empty()) throw InputError(std::string("--") + flags[i].flag + ": " + why);
   if (std::string why; !opt.validate(&why)) throw InputError("solver options: " + why);
   return opt;
 }
 
 
 // Where the solve starts: the reference (none), a state (--initial), either perturbed (--perturb).
-std::optional<Start> starting_state(const Rve& rve, const po::variables_map& vm, const std::string& initial, int axis) {
-  const double perturb = vm["perturb"].as<double>();
+std::optional<Start> starting_state(const Rve& rve, const Args& a, const std::string& initial, int axis) {
+  const double perturb = a.perturb;
   if (initial.empty() && perturb == 0) return std::nullopt;
   Start start;
   if (!initial.empty()) {
@@ -112,7 +119,7 @@ std::optional<Start> starting_state(const Rve& rve, const po::variables_map& vm,
   } else {
     start.q = rve.affine_state(1, 1, 1);
   }
-  if (perturb > 0) perturb_interior(rve, start.q, perturb, vm["perturb-seed"].as<int>());
+  if (perturb > 0) perturb_interior(rve, start.q, perturb, a.perturb_seed);
   return start;
 }
 
@@ -148,10 +155,10 @@ Solution outcome_record(const NewtonResult& r, Status status, const std::string&
 
 // The solution's fields (doc/tools.md, "File formats"), in three parts: the run, the answer in
 // Pa, how it was found.
-void add_run(Solution& s, const po::variables_map& vm, const Files& files, const NetworkFile& file, const Rve& rve, const Physical& phys,
+void add_run(Solution& s, const Args& a, const Files& files, const NetworkFile& file, const Rve& rve, const Physical& phys,
              double side) {
   const Network& net = file.net;
-  s.add("label", vm["label"].as<std::string>());
+  s.add("label", a.label);
   s.add("network", encode_token(files.network));
   // (the network's header values, as text: one token each; an empty one is absent)
   for (const char* key : {"seed", "seed_density", "prestretch", "omega_11"}) {
@@ -163,9 +170,9 @@ void add_run(Solution& s, const po::variables_map& vm, const Files& files, const
   s.add("interior_degree", net.mean_interior_degree());
   s.add("dofs", rve.dofs());
   s.add("side_um", parameter("side").from_si(side));
-  s.add("G_Pa", vm["G"].as<double>());
-  s.add("nu_m", vm["nu-m"].as<double>());
-  s.add("B", vm["B"].as<double>());
+  s.add("G_Pa", a.G);
+  s.add("nu_m", a.nu_m);
+  s.add("B", a.B);
   s.add("E_f_Pa", phys.fibre_modulus);
   s.add("fibre_radius_nm", parameter("fibre-radius").from_si(phys.fibre_radius));
   s.add("side_given_um", parameter("side").from_si(phys.side_given));
@@ -247,11 +254,11 @@ void add_how_found(Solution& s, const NewtonResult& r) {
   s.add("time_krylov_s", r.seconds_krylov);
 }
 
-Solution results(const po::variables_map& vm, const Files& files, const NetworkFile& file, const Rve& rve, const NewtonResult& r,
+Solution results(const Args& a, const NetworkFile& file, const Rve& rve, const NewtonResult& r,
                  const Measures& m, const Physical& phys, double side, double unit) {
   Solution s;
-  add_run(s, vm, files, file, rve, phys, side);
-  add_answer(s, m, vm["axis"].as<int>() - 1, unit);
+  add_run(s, a, a.files, file, rve, phys, side);
+  add_answer(s, m, a.axis - 1, unit);
   add_how_found(s, r);
   return s;
 }
@@ -260,31 +267,35 @@ Solution results(const po::variables_map& vm, const Files& files, const NetworkF
 
 // The options: the files, the start, the solver's settings, then the model's parameters
 // (parameters.hpp) and --config.
-void add_options(Tool& tool) {
+void add_options(Tool& tool, Args& a) {
+  Files& f = a.files;
   tool.options.add_options()
-      ("network,n", po::value<std::string>()->required(), "the RVE network (fn-prestretch)")
-      ("output,o", po::value<std::string>()->required(), "output: the solution")
-      ("fibres", po::value<std::string>(), "output: per-fibre stretch and deformed coordinates")
-      ("state", po::value<std::string>(), "output: the equilibrium state (every node's position, the stretches), for --initial")
-      ("vtp", po::value<std::string>(), "output: the network and its solution as VTK XML PolyData, for ParaView: deformed nodes (um) with their "
+      ("network,n", po::value(&f.network)->required(), "the RVE network (fn-prestretch)")
+      ("output,o", po::value(&f.output)->required(), "output: the solution")
+      ("fibres", po::value(&f.fibres), "output: per-fibre stretch and deformed coordinates")
+      ("state", po::value(&f.state), "output: the equilibrium state (every node's position, the stretches), for --initial")
+      ("vtp", po::value(&f.vtp), "output: the network and its solution as VTK XML PolyData, for ParaView: deformed nodes (um) with their "
           "reference positions, displacements and boundary flag, fibres with their stretch, force, rest length and compression flag "
           "(a periodic network's crossing fibres cut at the cell's faces; doc/tools.md)")
-      ("outcome", po::value<std::string>(), "output: how the solve ended ('key value': status, reason, iterations, residual, time ...), "
+      ("outcome", po::value(&f.outcome), "output: how the solve ended ('key value': status, reason, iterations, residual, time ...), "
           "written also when it fails (exit 1): status converged, max_iterations, no_descent, not_positive_definite, saddle, "
           "nonfinite, collapsed, undetermined or unresolved")
-      ("initial", po::value<std::string>(), "start from this state (fn-solve --state of the same network and axis, at any lambda_1) "
+      ("initial", po::value(&f.initial), "start from this state (fn-solve --state of the same network and axis, at any lambda_1) "
           "instead of the stress-free reference: a warm start, or the next step of a strain path")
-      ("perturb", real("perturb", 0.0, Range::closed(0, 0.5)), "displace every interior node of the start (the reference, or --initial) by a "
+      ("perturb", real("perturb", 0.0, Range::closed(0, 0.5), &a.perturb), "displace every interior node of the start (the reference, or --initial) by a "
           "uniform random amount, along each axis up to this fraction of its shortest fibre, in [0, 0.5]: another start, to find other minima")
-      ("perturb-seed", integer("perturb-seed", 1, 1, 2147483647), "RNG seed of --perturb (gsl_rng_mt19937)")
-      ("label", label_option("label", "-"), "a name for the run (e.g. its group): 1-64 of A-Z a-z 0-9 . _ + -")
-      ("axis", integer("axis", 1, 1, 3), "the loaded axis, 1, 2 or 3 (the paper's: 1); the other two are free")
-      ("load-steps", integer("load-steps", NewtonOptions{}.load_steps, 1, 100000), "initial number of load steps")
-      ("max-iterations", integer("max-iterations", NewtonOptions{}.max_iterations, 1, 10000000), "Newton iterations per load step");
-  for (const SolverFlag& f : solver_flags()) tool.options.add_options()(f.flag, po::value<std::string>()->default_value(f.default_text), f.doc.c_str());
+      ("perturb-seed", integer("perturb-seed", 1, 1, 2147483647, &a.perturb_seed), "RNG seed of --perturb (gsl_rng_mt19937)")
+      ("label", label_option("label", "-", &a.label), "a name for the run (e.g. its group): 1-64 of A-Z a-z 0-9 . _ + -")
+      ("axis", integer("axis", 1, 1, 3, &a.axis), "the loaded axis, 1, 2 or 3 (the paper's: 1); the other two are free")
+      ("load-steps", integer("load-steps", NewtonOptions{}.load_steps, 1, 100000, &a.load_steps), "initial number of load steps")
+      ("max-iterations", integer("max-iterations", NewtonOptions{}.max_iterations, 1, 10000000, &a.max_iterations), "Newton iterations per load step");
+  const auto& flags = solver_flags();
+  a.solver_flags.resize(flags.size());
+  for (size_t i = 0; i < flags.size(); ++i)
+    tool.options.add_options()(flags[i].flag, po::value(&a.solver_flags[i])->default_value(flags[i].default_text), flags[i].doc.c_str());
   tool.options.add_options()("verbose,v", "print one line per Newton iteration on stderr");
-  add_parameters(tool.options, {"lambda1", "G", "nu-m", "B", "compression", "tol"});
-  add_physical_options(tool.options, true);
+  add_parameters(tool.options, {{"lambda1", &a.lambda1}, {"G", &a.G}, {"nu-m", &a.nu_m}, {"B", &a.B}, {"compression", &a.compression}, {"tol", &a.tol}});
+  add_physical_options(tool.options, a.physical, true);
   tool.enable_config();
 }
 
@@ -294,26 +305,27 @@ int main(int argc, char** argv) {
             "finds the stable equilibrium of fibres (Eq. 1) in parallel with a neo-Hookean matrix\n"
             "(Eq. 3) by Newton's method with the exact sparse Hessian and a trust region.\n"
             "Exit 1, with the reason, if it cannot.");
-  add_options(tool);
+  Args a;
+  add_options(tool, a);
   tool.examples = {"fn-solve --network s1.net --config data/model.txt --G 720 --label HiAg --output s1-HiAg.sol", "fn-solve --network s1.net --config data/model.txt --G 0 --label NoAg --fibres s1-NoAg.fib --vtp s1-NoAg.vtp --output s1-NoAg.sol"};
   return tool.main(argc, argv, [&](const po::variables_map& vm) {
-    const Files files = run_files(vm);
+    const Files& files = a.files;
     tool.check_files(files.inputs(), files.outputs());
-    const NewtonOptions opt = solver_options(vm);
-    const Physical phys = physical_options(vm, true);
-    const double l1 = vm["lambda1"].as<double>();
-    const int axis = vm["axis"].as<int>() - 1;
+    const NewtonOptions opt = solver_options(a, vm.count("verbose") > 0);
+    const Physical phys = a.physical.physical();
+    const double l1 = a.lambda1;
+    const int axis = a.axis - 1;
 
     const NetworkFile file = read_network(files.network);
     validate_rve(file);
     const Network& net = file.net;
     const double side = phys.side(net.total_length());
     const double unit = phys.stress_unit(side);  // Pa per natural stress unit
-    if (!std::isnormal(side) || !std::isnormal(unit) || !std::isnormal(vm["G"].as<double>() / unit + 1))
+    if (!std::isnormal(side) || !std::isnormal(unit) || !std::isnormal(a.G / unit + 1))
       throw InputError("--fibre-radius, --concentration, --collagen-density, --side, --fibre-modulus: the RVE's side " + shortest(side) +
                        " m and the stress unit E_f A / s^2 = " + shortest(unit) + " Pa under- or overflow a double");
-    const Rve rve(net, FibreLaw{vm["B"].as<double>(), vm["compression"].as<double>()}, MatrixLaw(vm["G"].as<double>() / unit, vm["nu-m"].as<double>()), axis);
-    const auto start = starting_state(rve, vm, files.initial, axis);
+    const Rve rve(net, FibreLaw{a.B, a.compression}, MatrixLaw(a.G / unit, a.nu_m), axis);
+    const auto start = starting_state(rve, a, files.initial, axis);
     const NewtonResult r = solve(rve, l1, opt, start ? &*start : nullptr);
     if (opt.trace)
       std::fprintf(stderr, "factorisation: %s, %d thread(s) of at most %d, ordering %s, %.4g nonzeros in the factor, %.4g flops\n",
@@ -330,7 +342,7 @@ int main(int argc, char** argv) {
     };
     if (!r.converged()) fail(r.status, r.reason);
     const Measures m = measure(rve, r.q, l1);
-    const Solution s = results(vm, files, file, rve, r, m, phys, side, unit);
+    const Solution s = results(a, file, rve, r, m, phys, side, unit);
     // A number this tool prints is the answer: a NaN or infinity in one is a failure.
     for (const auto& key : s.non_finite) fail(Status::kNonFinite, "the result '" + key + "' is not finite");
     // The outputs stand or fall together: the solution last, and the others removed if it fails.

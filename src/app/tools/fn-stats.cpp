@@ -36,17 +36,23 @@ std::vector<std::string> csv(const std::string& s) {
   }
   return out;
 }
+// The tool's options.
+struct Args {
+  std::string input, output, group_by, pair_by, test, columns;
+  std::optional<std::string> correlate, grid;
+};
+
 // The grid mode: rows grouped by the values of two or more numeric columns, in numeric order
 // (a blank line where the first changes, so that gnuplot sees one block per first value).
-void write_grid(const Table& t, const po::variables_map& vm, Header h) {
-  const auto keys = csv(vm["grid"].as<std::string>());
+void write_grid(const Table& t, const Args& a, Header h) {
+  const auto keys = csv(*a.grid);
   if (keys.size() < 2) throw InputError("--grid: give two or more columns, A,B[,C...]");
-  const auto columns = csv(vm["columns"].as<std::string>());
+  const auto columns = csv(a.columns);
   std::vector<std::vector<double>> values;
   for (const auto& c : columns) values.push_back(t.numbers(c));
   const auto cells = grid_cells(t, keys);
   h.add("cells", std::to_string(cells.size()));
-  TableWriter out(vm["output"].as<std::string>(), h);
+  TableWriter out(a.output, h);
   std::vector<std::string> cols = keys;
   cols.push_back("n");
   for (const auto& c : columns)
@@ -143,38 +149,39 @@ int main(int argc, char** argv) {
             "'anova' (one-way and repeated-measures ANOVA of the test column), 'posthoc' (the t-tests,\n"
             "two-sample and paired, Bonferroni-corrected over all pairs of groups) and, with\n"
             "--correlate, 'pearson'.");
+  Args a;
   tool.options.add_options()
-      ("input,i", po::value<std::string>()->required(), "summary table (fn-summarize)")
-      ("output,o", po::value<std::string>()->required(), "output: the statistics")
-      ("group-by", po::value<std::string>()->default_value("label"), "column that names the group")
-      ("pair-by", po::value<std::string>()->default_value("network"), "column that names the subject, or 'none'")
-      ("test", po::value<std::string>()->default_value("mean_fibre_stretch"), "column compared across groups")
-      ("columns", po::value<std::string>()->default_value(
+      ("input,i", po::value(&a.input)->required(), "summary table (fn-summarize)")
+      ("output,o", po::value(&a.output)->required(), "output: the statistics")
+      ("group-by", po::value(&a.group_by)->default_value("label"), "column that names the group")
+      ("pair-by", po::value(&a.pair_by)->default_value("network"), "column that names the subject, or 'none'")
+      ("test", po::value(&a.test)->default_value("mean_fibre_stretch"), "column compared across groups")
+      ("columns", po::value(&a.columns)->default_value(
           "poisson,J,sigma_col_11_Pa,sigma_nfm_11_Pa,sigma_tot_11_Pa,nfm_share,mean_fibre_stretch"),
           "comma-separated columns to describe per group")
-      ("correlate", po::value<std::string>(), "X,Y: also Pearson's r of two columns over all rows")
-      ("grid", po::value<std::string>(), "A,B[,C...]: instead, a table over the grid of two or more numeric columns "
+      ("correlate", optional_value(&a.correlate), "X,Y: also Pearson's r of two columns over all rows")
+      ("grid", optional_value(&a.grid), "A,B[,C...]: instead, a table over the grid of two or more numeric columns "
           "(a row per (A, B) with n and mean, SD, CI half-width of each column; a blank line after each A, for gnuplot)");
   tool.examples = {"fn-stats --input runs.tsv --pair-by none --columns poisson,nfm_share --output stats.txt"};
   return tool.main(argc, argv, [&](const po::variables_map& vm) {
-    tool.check_files({{"input", vm["input"].as<std::string>()}}, {{"output", vm["output"].as<std::string>()}});
-    const Table t = read_table(vm["input"].as<std::string>());
+    tool.check_files({{"input", a.input}}, {{"output", a.output}});
+    const Table t = read_table(a.input);
     if (t.rows.empty()) throw InputError(t.source + ": the table has no rows");
-    if (vm.count("grid")) return write_grid(t, vm, tool.header("stats", vm));
-    const bool pairing = vm["pair-by"].as<std::string>() != "none";
-    const Design d(t, vm["group-by"].as<std::string>(), pairing ? vm["pair-by"].as<std::string>() : vm["group-by"].as<std::string>());
-    const std::string test = vm["test"].as<std::string>();
+    if (a.grid) return write_grid(t, a, tool.header("stats", vm));
+    const bool pairing = a.pair_by != "none";
+    const Design d(t, a.group_by, pairing ? a.pair_by : a.group_by);
+    const std::string& test = a.test;
     const auto paired = pairing && d.groups.size() > 1 && d.subjects.size() > 1 ? d.paired(test) : std::vector<std::vector<double>>{};
     Header h = tool.header("stats", vm);
     h.add("groups", std::to_string(d.groups.size()));
     h.add("subjects", std::to_string(d.subjects.size()));
-    TableWriter out(vm["output"].as<std::string>(), h);
-    write_describe(out, d, csv(vm["columns"].as<std::string>()));
+    TableWriter out(a.output, h);
+    write_describe(out, d, csv(a.columns));
     write_anova(out, d, test, pairing ? t.columns[d.pcol] : "none", paired);
     write_posthoc(out, d, test, paired);
     if (d.groups.size() < 2)
       std::fprintf(stderr, "fn-stats: one group (%s): its ANOVA and post hoc tests need two or more, and are left undefined\n", d.groups.front().c_str());
-    if (vm.count("correlate")) write_pearson(out, t, vm["correlate"].as<std::string>());
+    if (a.correlate) write_pearson(out, t, *a.correlate);
     out.commit();
   });
 }

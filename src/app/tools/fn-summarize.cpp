@@ -17,16 +17,17 @@ int main(int argc, char** argv) {
   Tool tool("fn-summarize", "--output TABLE RUN.sol...",
             "Collects solution files into one table: a row per file, named by the file's stem, and\n"
             "a column per solution field. Every file must have the same fields.");
+  std::string output;
+  std::vector<std::string> inputs;
   tool.options.add_options()
-      ("output,o", po::value<std::string>()->required(), "output: the summary table")
-      ("inputs", po::value<std::vector<std::string>>()->required(), "solution files");
+      ("output,o", po::value(&output)->required(), "output: the summary table")
+      ("inputs", po::value(&inputs)->required(), "solution files");
   tool.positional.add("inputs", -1);
   tool.examples = {"fn-summarize --output runs.tsv s1-NoAg.sol s1-HiAg.sol"};
   return tool.main(argc, argv, [&](const po::variables_map& vm) {
-    const auto& inputs = vm["inputs"].as<std::vector<std::string>>();
     std::vector<RunFile> in;
     for (const auto& path : inputs) in.push_back({"inputs", path});
-    tool.check_files(in, {{"output", vm["output"].as<std::string>()}});
+    tool.check_files(in, {{"output", output}});
     // A run is a row once: the same file given twice (by another path, or a hard link) is refused.
     std::map<std::pair<dev_t, ino_t>, std::string> files;
     for (const auto& path : inputs) {
@@ -61,6 +62,6 @@ int main(int argc, char** argv) {
     Header h = tool.header("summary", vm);
     h.items.erase(std::remove_if(h.items.begin(), h.items.end(), [](const auto& kv) { return kv.first == "param.inputs"; }), h.items.end());
     h.add("runs", std::to_string(inputs.size()));
-    write_table(vm["output"].as<std::string>(), t, h);
+    write_table(output, t, h);
   });
 }
