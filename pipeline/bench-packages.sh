@@ -36,7 +36,6 @@ n=$(chroot "$R" dpkg-query -W -f='${Status}\n' | grep -c "install ok installed")
 rm -f "$R.log"
 mkdir -p "$OUT/bench"
 {
-  echo "# fibnet bench 1"
   echo "# machine = $(nproc) cores, $(awk '/MemTotal/ { printf "%.0f GiB", $2 / 1048576 }' /proc/meminfo); mirror ${mirror:-http://deb.debian.org/debian}"
   echo "# date = $(date -u +%Y-%m-%dT%H:%M:%SZ)"
   echo

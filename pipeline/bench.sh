@@ -176,9 +176,9 @@ answer_diffs() {
         if ($1 == "energy") e = d; else { d = d < 0 ? -d : d; if (d > a) a = d } }
       END { printf "%.2e %.2e", e, a }'
 }
-# The header of a bench's output: the machine, the date, the solver's version.
+# The header of a bench's output (a report, read by no tool but fn-report text): the machine, the
+# date, the solver's version.
 header() {
-  echo "# fibnet bench 1"
   echo "# machine = $(nproc) cores, $(awk '/MemTotal/ { printf "%.0f GiB", $2 / 1048576 }' /proc/meminfo), $(lscpu | awk -F: '/Model name/ { gsub(/^ +/, "", $2); print $2; exit }')"
   echo "# date = $(date -u +%Y-%m-%dT%H:%M:%SZ)"
   echo "# version = $($BIN/fn-solve --version)"
@@ -467,7 +467,9 @@ echo
 # ---- 3. scaling -----------------------------------------------------------------------------
 echo "## 3. scaling (network 1, prestretch $PRESTRETCH): time and peak memory per solve"
 echo "density fibres   dofs group    time_s  iters  factorisations (not PD in runs)  peak_MiB  pcg_time_s${BASE:+  before_s (at $rev)}"
-printf '# fibnet scaling 2\nfibres\ttime_s\tpeak_MiB\tgroup\n' >"$W/scaling.txt"
+# (a row per solve: its fibres and time from the solution, its peak memory from /usr/bin/time,
+# which no solution records; fn-report tabulate makes them a table)
+: >"$W/scaling.rows"
 for d in ${BENCH_DENSITIES:-170 1700 17000}; do
   rve=$OUT/rve/s1_d${d}_p$PRESTRETCH.net
   for g in $BARE $STIFFEST; do
@@ -490,10 +492,10 @@ for d in ${BENCH_DENSITIES:-170 1700 17000}; do
     elif [ -n "$BASE" ]; then bt=-; fi
     nf="$(field factorisations "$sol") ($(field not_positive_definite "$sol") in $(field not_positive_definite_runs "$sol"))"
     printf "%7s %6s %6s %-5s %9.3f %6s  %-30s %9.0f %11s %11s\n" "$d" "$fib" "$dofs" "${g%:*}" "$t" "$it" "$nf" "$((mem / 1024))" "$pt" "$bt"
-    printf '%s\t%s\t%s\t%s\n' "$fib" "$t" "$((mem / 1024))" "${g%:*}" >>"$W/scaling.txt"
+    echo "$fib $t $((mem / 1024)) ${g%:*}" >>"$W/scaling.rows"
   done
 done
-echo '# end' >>"$W/scaling.txt"
+$BIN/fn-report tabulate "$W/scaling.rows" --kind scaling --fields fibres,time_s,peak_MiB,group --output "$W/scaling.txt"
 $BIN/fn-report scaling "$W/scaling.txt" --output -
 echo
 

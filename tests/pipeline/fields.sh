@@ -4,6 +4,7 @@
 # the file writes them; a table's columns by name, a row a line, every block's rows, and a data
 # table's (data/groups.txt) by its header's names; fn-report
 # collapse from the runs' own files (solutions, and the outcomes of refused solves); fn-report
+# tabulate, a script's plain rows as a table; fn-report
 # diff-fields, two files' fields within a tolerance (what the checks compare). Refused with
 # one line and exit 2: a field that is not there, an empty name, no --fields, a file that is none
 # of these.
@@ -40,6 +41,17 @@ check "[ \"\$(fields blocks.txt group,mean 2>/dev/null | tr '\t\n' ': ')\" = '' 
   "--block describe: $($BIN/fn-report fields blocks.txt --block describe --fields group,mean --output - 2>&1 | tr '\t\n' ': ')"
 expect 2 "^fn-report: blocks.txt: no block 'posthoc'$" -- "$BIN/fn-report" fields blocks.txt --block posthoc --fields test --output -
 expect 2 "^fn-report: a_G110.sol: --block names a table's block; this is a solution file$" -- "$BIN/fn-report" fields a_G110.sol --block describe --fields J --output -
+# fn-report tabulate: a script's plain rows as a table of its --kind, the tool's header and
+# columns, read back by name; a row of another length refused with its line, as is a kind that is
+# not a word.
+printf '100 0.25 9 NoAg\n\n# a comment\n1000 2.5 12 HiAg\n' >rows.txt
+expect 0 "" -- "$BIN/fn-report" tabulate rows.txt --kind scaling --fields fibres,time_s,peak_MiB,group --output scaling.txt
+check "[ \"\$(head -n 2 scaling.txt | tr '\n' ' ')\" = '# fibnet scaling 2 # tool = fn-report 1.0.0 ' ] && [ \"\$(fields scaling.txt group,fibres | tr '\t\n' ': ')\" = 'NoAg:100 HiAg:1000 ' ]" \
+  "tabulate: $(head -n 2 scaling.txt | tr '\n' ' '); $(fields scaling.txt group,fibres 2>&1 | tr '\t\n' ': ')"
+printf '100 0.25 9 NoAg\n1000 2.5 12\n' >short-rows.txt
+expect 2 "^fn-report: short-rows.txt:2: 3 values, expected 4 \(--fields fibres,time_s,peak_MiB,group\)$" -- "$BIN/fn-report" tabulate short-rows.txt --kind scaling --fields fibres,time_s,peak_MiB,group --output t.txt
+expect 2 "^fn-report: --kind 'Scaling 2': a lower-case word" -- "$BIN/fn-report" tabulate rows.txt --kind 'Scaling 2' --fields fibres,time_s,peak_MiB,group --output t.txt
+check "[ ! -e t.txt ]" "a refused tabulate left t.txt"
 # Refusals: one line, exit 2, naming the file or the option.
 expect 2 "^fn-report: a_G110.sol: no field 'nope'$" -- "$BIN/fn-report" fields a_G110.sol --fields J,nope --output -
 expect 2 "^fn-report: my.cfg: no value 'nope'$" -- "$BIN/fn-report" fields my.cfg --fields nope --output -

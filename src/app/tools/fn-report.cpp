@@ -3,6 +3,7 @@
 // the registry below: its name, its inputs, what it makes, the data files it reads, and the small
 // function that makes it.
 #include <algorithm>
+#include <cctype>
 #include <cstdio>
 #include <filesystem>
 #include <functional>
@@ -42,7 +43,7 @@ struct Args {
   std::vector<std::string> inputs, set;
   double lambda1 = 0, rtol = 0, atol = 0;
   int draws = 0;
-  std::optional<std::string> list, fields, block, skip;
+  std::optional<std::string> list, fields, block, skip, kind;
   std::map<std::string, std::optional<std::string>> named;
 };
 
@@ -330,6 +331,27 @@ std::vector<std::pair<std::string, std::string>> key_values(const std::string& p
   return kv;
 }
 
+// A table file of --kind from plain rows: a value per --fields name on each line (blank lines and
+// '#' comments skipped), one token each. For what only a script measures (make bench's peak
+// memory from /usr/bin/time), so that the table's header is the tool's, as every table's is.
+Made tabulate(const Run& r) {
+  if (!r.a.fields) throw InputError("tabulate: --fields NAME,... is required");
+  if (!r.a.kind) throw InputError("tabulate: --kind KIND is required");
+  const std::string& kind = *r.a.kind;
+  const bool word = !kind.empty() && std::islower(static_cast<unsigned char>(kind[0])) &&
+                    std::all_of(kind.begin(), kind.end(), [](unsigned char c) { return std::islower(c) || std::isdigit(c) || c == '-'; });
+  if (!word) throw InputError("--kind '" + message_text(kind) + "': a lower-case word (a-z, 0-9, -)");
+  Table t;
+  t.columns = field_names(*r.a.fields);
+  LineReader in(r.in[0]);
+  for (std::vector<std::string> row; in.next(row);) {
+    if (row.size() != t.columns.size())
+      in.fail(std::to_string(row.size()) + " values, expected " + std::to_string(t.columns.size()) + " (--fields " + message_text(*r.a.fields) + ")");
+    t.rows.push_back(row);
+  }
+  return table(kind, std::move(t));
+}
+
 // Two files' numeric fields within |b - a| <= rtol |a| + atol: the --fields named (in both), or
 // every field of either (a field in one only is a difference); text fields equal as text.
 Made diff_fields(const Run& r) {
@@ -469,6 +491,8 @@ const std::vector<Command>& commands() {
        }},
       {"timing", "SUMMARY...", "make bench: per group the median, smallest, largest time, iterations, time shares; a second summary (the baseline): the ratio (text)",
        {}, timing},
+      {"tabulate", "ROWS", "a table file of --kind with the --fields columns, from plain rows (a value per name each line): a script's measurements as a table (table)", {},
+       tabulate},
       {"scaling", "SCALING_TABLE", "make bench: the power law time ~ fibres^b fitted per group (text)", {},
        [](const Run& r) { return text(scaling_fits(r.table(0, "scaling"))); }},
       {"table", "TABLE", "any table file, every block as it is (Markdown)", {},
@@ -558,7 +582,8 @@ int main(int argc, char** argv) {
       ("brief", named("brief"), "compare: the brief form as well, into this file")
       ("headline", named("headline"), "compare: the headline as well, into this file")
       ("exact", named("exact", ""), "diff-table: comma-separated columns compared as text")
-      ("fields", optional_value(&a.fields), "fields, diff-fields: the comma-separated names to read")
+      ("fields", optional_value(&a.fields), "fields, diff-fields, tabulate: the comma-separated names to read (tabulate: to write)")
+      ("kind", optional_value(&a.kind), "tabulate: the table's kind, its first line's '# fibnet KIND'")
       ("block", optional_value(&a.block), "fields: the table's block to read (its '# block NAME' line), not every block")
       ("skip", optional_value(&a.skip), "diff-fields: the comma-separated names left out (NAME* : every name that begins NAME)")
       ("base", named("base"), "model-config: a model file whose values start from")
