@@ -16,9 +16,9 @@ help.bench-backends = section 4b: LDL^T against CHOLMOD around the switch (a few
 help.bench-reuse = section 3b: every step factorised against the kept factor (~15 min at 1e5 fibres)
 help.bench-noag = section 3c: NoAg by continuation and load steps against one step (~20 min)
 help.bench-steps = section 3d: every step strategy, clipped and periodic (an hour or more)
-help.bench-amg = section 3d for algebraic multigrid: its paths at ~1e3 and 1e4 fibres, and HiAg at 1e5 (~half an hour)
+help.bench-amg = section 3d for algebraic multigrid (systems and scalar): its paths at ~1e3 and 1e4 fibres, and HiAg at 1e5 (~half an hour)
 help.bench-threads = section 6b: the thread rule at 1e4 and 1e5 fibres
-help.bench-million = section 7: one HiAg solve of a ~1e6-fibre RVE, its time and peak memory (~half an hour)
+help.bench-million = section 7: the HiAg solve of a ~1e6-fibre RVE by the direct step and by multigrid, each its time and peak memory (~45 minutes)
 help.bench-packages = the packages of a first make all, into a scratch Debian 12 root (~2 min; root)
 help.bench-scaling = time and memory per solve against the fibre count (make bench)
 help.work-precision = error against solve time, cold and warm (make bench)
@@ -51,15 +51,17 @@ bench-steps: $(TOOLS) $(PLUGIN) $(BENCH_STEP_NETS)
 	@mkdir -p $(OUT)/bench/solves
 	BENCH_STEP_DENSITIES="$(BENCH_STEP_DENSITIES)" BENCH_STEP_PATHS="$(BENCH_STEP_PATHS)" $(BENCH) $(OUT) steps >$(OUT)/bench/steps.txt.tmp
 	mv $(OUT)/bench/steps.txt.tmp $(OUT)/bench/steps.txt && cat $(OUT)/bench/steps.txt
-# make bench-amg: section 3d for the multigrid preconditioner (--preconditioner amg): its two
-# paths beside the direct step and the factor-preconditioned ones, at ~1e3 and 1e4 fibres, clipped
-# and periodic, no path skipped for its time at the size below (one that did not converge there
-# still is); then HiAg clipped at 1e5 (limit 600 s).
-BENCH_AMG_PATHS = regularised-cg regularised-cg-amg truncated-cg truncated-cg-amg
+# make bench-amg: section 3d for the multigrid preconditioner: the systems AMG (--preconditioner
+# amg) in both CG steps and the scalar one (amg-scalar) in the regularised step, beside the direct
+# step and the factor-preconditioned ones, at ~1e3 and 1e4 fibres, clipped and periodic, no path
+# skipped for its time at the size below (one that did not converge there still is); then HiAg
+# clipped at 1e5 (limit 600 s), the regularised step's two (the truncated step with multigrid
+# takes 10x the direct step's time at 1e4: not run there).
+BENCH_AMG_PATHS = regularised-cg regularised-cg-amg regularised-cg-amg-scalar truncated-cg truncated-cg-amg
 bench-amg: $(TOOLS) $(PLUGIN) $(foreach d,170 1700,$(OUT)/rve/s1_d$(d)_p$(PRESTRETCH).net $(OUT)/rve/s1_d$(d)_p$(PRESTRETCH)_bcper.net) $(OUT)/rve/s1_d17000_p$(PRESTRETCH).net
 	@mkdir -p $(OUT)/bench/solves
 	set -o pipefail; { BENCH_STEP_DENSITIES="170 1700" BENCH_STEP_SKIP=1e9 BENCH_STEP_PATHS="$(BENCH_AMG_PATHS)" $(BENCH) $(OUT) steps && \
-	  BENCH_STEP_DENSITIES=17000 BENCH_STEP_BCS=clipped BENCH_STEP_GROUPS=HiAg BENCH_STEP_LIMIT=600 BENCH_STEP_PATHS="regularised-cg-amg truncated-cg-amg" \
+	  BENCH_STEP_DENSITIES=17000 BENCH_STEP_BCS=clipped BENCH_STEP_GROUPS=HiAg BENCH_STEP_LIMIT=600 BENCH_STEP_PATHS="regularised-cg-amg regularised-cg-amg-scalar" \
 	    $(BENCH) $(OUT) steps | sed -n '/^## /,$$p'; } >$(OUT)/bench/amg.txt.tmp
 	mv $(OUT)/bench/amg.txt.tmp $(OUT)/bench/amg.txt && cat $(OUT)/bench/amg.txt
 $(TAB)/bench-amg.md: $(OUT)/bench/amg.txt $(BIN)/fn-report
@@ -69,11 +71,13 @@ README_BLOCKS += bench-amg:$(OUT)/bench/amg.txt
 bench-threads: $(TOOLS) $(PLUGIN) $(foreach d,$(BENCH_THREAD_DENSITIES),$(OUT)/rve/s1_d$(d)_p$(PRESTRETCH).net)
 	@mkdir -p $(OUT)/bench/solves
 	BENCH_THREAD_DENSITIES="$(BENCH_THREAD_DENSITIES)" $(BENCH) $(OUT) threads | tee $(OUT)/bench/threads.txt
-# make bench-million: section 7 alone (one HiAg solve at BENCH_MILLION_DENSITY, ~1e6 fibres: its
-# network's generation and prestretch, and the solve's time and peak memory; not in make bench).
+# make bench-million: section 7 alone (the HiAg solve at BENCH_MILLION_DENSITY, ~1e6 fibres, by
+# each of BENCH_MILLION_PATHS, the direct step and the regularised step with multigrid: its
+# network's generation and prestretch, and each solve's time and peak memory; not in make bench).
+BENCH_MILLION_PATHS ?= direct regularised-cg-amg
 bench-million: $(TOOLS) $(PLUGIN) $(OUT)/rve/s1_d$(BENCH_MILLION_DENSITY)_p$(PRESTRETCH).net
 	@mkdir -p $(OUT)/bench/solves
-	BENCH_MILLION_DENSITY=$(BENCH_MILLION_DENSITY) $(BENCH) $(OUT) million >$(OUT)/bench/million.txt.tmp && mv $(OUT)/bench/million.txt.tmp $(OUT)/bench/million.txt
+	BENCH_MILLION_DENSITY=$(BENCH_MILLION_DENSITY) BENCH_MILLION_PATHS="$(BENCH_MILLION_PATHS)" $(BENCH) $(OUT) million >$(OUT)/bench/million.txt.tmp && mv $(OUT)/bench/million.txt.tmp $(OUT)/bench/million.txt
 	cat $(OUT)/bench/million.txt
 $(TAB)/bench-million.md: $(OUT)/bench/million.txt $(BIN)/fn-report
 	@mkdir -p $(@D)

@@ -120,20 +120,33 @@ threads_under_load() {
 # factorisations, the factor's size, and the process's peak memory (/usr/bin/time).
 million() {
   local d=${BENCH_MILLION_DENSITY:-170000}
-  local rve=$OUT/rve/s1_d${d}_p$PRESTRETCH.net sol=$W/solves/million_d${d}.sol
-  echo "## 7. a million fibres (network 1, ${STIFFEST%:*}, density $d; one solve, limit $LIMIT s)"
-  echo "density fibres    dofs group   time_s  iters  factorisations  factorise_s  nnz(L)        status      peak_MiB"
-  local mem
-  /usr/bin/time -f "%M" -o "$sol.mem" timeout "$LIMIT" $BIN/fn-solve --network "$rve" $FLAGS --G "${STIFFEST#*:}" --nu-m "$NU_M" \
-    --output "$sol" --outcome "$sol.out" >/dev/null 2>&1 || true
-  mem=$(tail -n 1 "$sol.mem")
-  if [ -f "$sol" ]; then
-    printf "%7s %7s %7s %-5s %8.1f %6s  %14s  %11.1f  %-12.6g  %-10s  %8.0f\n" "$d" "$(field fibres "$sol")" "$(field dofs "$sol")" "${STIFFEST%:*}" \
-      "$(field time_solve_s "$sol")" "$(field iterations "$sol")" "$(field factorisations "$sol")" "$(field time_factorisation_s "$sol")" \
-      "$(field factor_nonzeros "$sol")" "$(field status "$sol")" "$((mem / 1024))"
-  else
-    printf "%7s %7s %7s %-5s  not solved: %s (peak %s MiB)\n" "$d" - - "${STIFFEST%:*}" "$( [ -f "$sol.out" ] && field status "$sol.out" || echo "timeout or killed at $LIMIT s")" "$((mem / 1024))"
-  fi
+  local rve=$OUT/rve/s1_d${d}_p$PRESTRETCH.net
+  # The paths by name (as section 3d's): the default direct step, and the regularised step
+  # preconditioned by multigrid by axis, whose V-cycles need no factor (the certificate's one
+  # factorisation of H at the end still does).
+  local paths=${BENCH_MILLION_PATHS:-direct regularised-cg-amg} name flags
+  echo "## 7. a million fibres (network 1, ${STIFFEST%:*}, density $d; one solve per path, limit $LIMIT s)"
+  echo "density fibres    dofs group path                  time_s  iters  factorisations  factorise_s  nnz(L)        status      peak_MiB"
+  for name in $paths; do
+    case $name in
+      direct) flags= ;;
+      regularised-cg-amg) flags="--step regularised-cg --preconditioner amg" ;;
+      *) echo "bench: BENCH_MILLION_PATHS: no path named $name" >&2; return 2 ;;
+    esac
+    local sol=$W/solves/million_d${d}_$name.sol mem
+    rm -f "$sol" "$sol.out" "$sol.mem"
+    /usr/bin/time -f "%M" -o "$sol.mem" timeout "$LIMIT" $BIN/fn-solve --network "$rve" $FLAGS --G "${STIFFEST#*:}" --nu-m "$NU_M" $flags \
+      --output "$sol" --outcome "$sol.out" >/dev/null 2>&1 || true
+    mem=$(tail -n 1 "$sol.mem")
+    if [ -f "$sol" ]; then
+      printf "%7s %7s %7s %-5s %-18s %9.1f %6s  %14s  %11.1f  %-12.6g  %-10s  %8.0f\n" "$d" "$(field fibres "$sol")" "$(field dofs "$sol")" "${STIFFEST%:*}" \
+        $name "$(field time_solve_s "$sol")" "$(field iterations "$sol")" "$(field factorisations "$sol")" "$(field time_factorisation_s "$sol")" \
+        "$(field factor_nonzeros "$sol")" "$(field status "$sol")" "$((mem / 1024))"
+    else
+      printf "%7s %7s %7s %-5s %-18s  not solved: %s (peak %s MiB)\n" "$d" - - "${STIFFEST%:*}" $name \
+        "$( [ -f "$sol.out" ] && field status "$sol.out" || echo "timeout or killed at $LIMIT s")" "$((mem / 1024))"
+    fi
+  done
   echo
 }
 # ---- 6b. the thread rule --------------------------------------------------------------------------
@@ -259,7 +272,7 @@ reuse() {
 # reference), BENCH_STEP_GROUPS the groups (all), BENCH_STEP_BCS the boundaries (clipped periodic).
 steps() {
   local all="direct:--step=direct direct-convex:--step-matrix=convex regularised-cg:--step=regularised-cg regularised-cg-amg:--step=regularised-cg,--preconditioner=amg
-    truncated-cg:--step=truncated-cg truncated-cg-ichol:--step=truncated-cg,--preconditioner=ichol truncated-cg-amg:--step=truncated-cg,--preconditioner=amg"
+    regularised-cg-amg-scalar:--step=regularised-cg,--preconditioner=amg-scalar truncated-cg:--step=truncated-cg truncated-cg-ichol:--step=truncated-cg,--preconditioner=ichol truncated-cg-amg:--step=truncated-cg,--preconditioner=amg"
   # (by name, direct first: every row's reference; by default all but multigrid's, make bench-amg's)
   local paths= p
   for n in direct ${BENCH_STEP_PATHS:-direct-convex regularised-cg truncated-cg truncated-cg-ichol}; do
@@ -269,7 +282,7 @@ steps() {
   local limit=${BENCH_STEP_LIMIT:-300} skip=${BENCH_STEP_SKIP:-5}
   local shown=; for p in $paths; do shown="$shown ${p%%:*}"; done
   echo "## 3d. the steps (network 1; paths:$shown; fn-solve --step, --step-matrix, --preconditioner; limit $limit s)"
-  echo "density bc        fibres group path                time_s  iters  factorisations  failed  cg_iters  status          energy_rel_diff  default/path"
+  echo "density bc        fibres group path                       time_s  iters  factorisations  failed  cg_iters  status          energy_rel_diff  default/path  peak_MiB"
   declare -A slow=()
   for d in ${BENCH_STEP_DENSITIES:-170 1700 17000}; do
     for bc in ${BENCH_STEP_BCS:-clipped periodic}; do
@@ -282,14 +295,15 @@ steps() {
           name=${p%%:*} flags=${p#*:} flags=${flags//,/ } flags=${flags//=/ }
           sol=$W/solves/step_d${d}_${bc}_${g%:*}_$name.sol
           if [ -n "${slow[$bc:${g%:*}:$name]:-}" ]; then
-            printf "%7s %-9s %6s %-5s %-18s  (not run: %s at the size below)\n" "$d" $bc - "${g%:*}" $name "${slow[$bc:${g%:*}:$name]}"
+            printf "%7s %-9s %6s %-5s %-25s  (not run: %s at the size below)\n" "$d" $bc - "${g%:*}" $name "${slow[$bc:${g%:*}:$name]}"
             continue
           fi
           rm -f "$sol" "$sol.out"
-          timeout "$limit" $BIN/fn-solve --network "$rve" $FLAGS --G "${g#*:}" --nu-m "$NU_M" $flags --output "$sol" --outcome "$sol.out" >/dev/null 2>&1 || true
+          rm -f "$sol.mem"  # (its peak resident memory, from /usr/bin/time: no solution records it)
+          /usr/bin/time -f %M -o "$sol.mem" timeout "$limit" $BIN/fn-solve --network "$rve" $FLAGS --G "${g#*:}" --nu-m "$NU_M" $flags --output "$sol" --outcome "$sol.out" >/dev/null 2>&1 || true
           local rec=$sol; [ -f "$sol" ] || rec=$sol.out
           if [ ! -f "$rec" ]; then
-            printf "%7s %-9s %6s %-5s %-18s  >%s s (not finished)\n" "$d" $bc - "${g%:*}" $name "$limit"
+            printf "%7s %-9s %6s %-5s %-25s  >%s s (not finished)\n" "$d" $bc - "${g%:*}" $name "$limit"
             slow[$bc:${g%:*}:$name]=">$limit s"
             continue
           fi
@@ -301,9 +315,10 @@ steps() {
           elif [ ! -f "$sol" ]; then
             slow[$bc:${g%:*}:$name]=$(field status "$rec")
           fi
-          printf "%7s %-9s %6s %-5s %-18s %7.3f %6s  %14s  %6s  %8s  %-14s  %15s  %s\n" "$d" $bc "$(field fibres "$rec")" "${g%:*}" $name \
+          mem=-; [ -s "$sol.mem" ] && mem=$(( $(tail -n 1 "$sol.mem") / 1024 ))
+          printf "%7s %-9s %6s %-5s %-25s %7.3f %6s  %14s  %6s  %8s  %-14s  %15s  %12s  %8s\n" "$d" $bc "$(field fibres "$rec")" "${g%:*}" $name \
             "$(field time_solve_s "$rec")" "$(field iterations "$rec")" "$(field factorisations "$rec")" "$(field not_positive_definite "$rec")" \
-            "$(field cg_iterations "$rec")" "$(field status "$rec")" "$diffs" "$ratio"
+            "$(field cg_iterations "$rec")" "$(field status "$rec")" "$diffs" "$ratio" "$mem"
         done
       done
     done

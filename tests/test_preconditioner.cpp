@@ -38,10 +38,16 @@ SparseMatrix laplacian(int m) {
   return A;
 }
 
+// A matrix and the axis of each of its unknowns (Rve::unknown_axes; the Laplacian's: none).
+struct Problem {
+  SparseMatrix A;
+  std::vector<int> axes;
+};
+
 // H+ + mu mean|diag| I of a NoAg network stretched to lambda_1 = 1.1 (the state the affine map
 // gives: fibres in tension and in compression), as the truncated-CG step builds it.
-SparseMatrix network_matrix() {
-  const Network net = fixtures::rve_network(1, 60, 2.0);
+Problem network_problem(int density = 60) {
+  const Network net = fixtures::rve_network(1, density, 2.0);
   const Rve rve(net, FibreLaw{3.8}, MatrixLaw(0.0, 0.1));
   const Eigen::VectorXd q = rve.affine_state(1.1, 1, 1);
   SparseMatrix H, Hp;
@@ -49,11 +55,11 @@ SparseMatrix network_matrix() {
   const double mean = Hp.diagonal().cwiseAbs().mean();
   SparseMatrix S(Hp.rows(), Hp.cols());
   S.setIdentity();
-  return Hp + 1e-6 * mean * S;
+  return {Hp + 1e-6 * mean * S, rve.unknown_axes()};
 }
 
 const PreconditionerKind kKinds[] = {PreconditionerKind::kFactor, PreconditionerKind::kIncompleteCholesky, PreconditionerKind::kAmg,
-                                     PreconditionerKind::kJacobi};
+                                     PreconditionerKind::kAmgScalar, PreconditionerKind::kJacobi};
 
 Eigen::VectorXd apply(const SpdPreconditioner& M, const Eigen::VectorXd& r) {
   Eigen::VectorXd z;
@@ -65,7 +71,10 @@ Eigen::VectorXd apply(const SpdPreconditioner& M, const Eigen::VectorXd& r) {
 
 TEST(Preconditioner, EveryKindIsSymmetricAndPositive) {
   const SolverConstants c;
-  for (const SparseMatrix& A : {laplacian(8), network_matrix()}) {
+  // (the Laplacian's unknowns given three axes in turn: a systems AMG of three decoupled copies)
+  std::vector<int> thirds(512);
+  for (size_t i = 0; i < thirds.size(); ++i) thirds[i] = static_cast<int>(i % 3);
+  for (const auto& [A, axes] : {Problem{laplacian(8), thirds}, network_problem()}) {
     std::mt19937 rng(3);
     std::normal_distribution<double> g;
     Eigen::VectorXd u(A.rows()), v(A.rows());
@@ -74,7 +83,7 @@ TEST(Preconditioner, EveryKindIsSymmetricAndPositive) {
       const char* name = kPreconditionerNames(kind);
       Factorisation f(FactorisationOptions{}, A);
       const auto M = make_preconditioner(kind, f, c);
-      ASSERT_TRUE(M->build(A)) << name;
+      ASSERT_TRUE(M->build(A, axes)) << name;
       EXPECT_TRUE(M->current()) << name;
       const double uMv = u.dot(apply(*M, v)), vMu = v.dot(apply(*M, u));
       EXPECT_NEAR(uMv, vMu, 1e-9 * (std::abs(uMv) + u.norm() * apply(*M, v).norm())) << name << ", " << A.rows() << " unknowns";
@@ -96,14 +105,14 @@ TEST(Preconditioner, MultigridSolvesTheLaplacianInIterationsThatDoNotGrowWithThe
     Eigen::SimplicialLDLT<SparseMatrix, Eigen::Lower> direct(A);
     const Eigen::VectorXd exact = direct.solve(b);
     Factorisation f(FactorisationOptions{}, A);
-    for (PreconditionerKind kind : {PreconditionerKind::kAmg, PreconditionerKind::kJacobi}) {
+    for (PreconditionerKind kind : {PreconditionerKind::kAmgScalar, PreconditionerKind::kJacobi}) {
       const auto M = make_preconditioner(kind, f, c);
-      ASSERT_TRUE(M->build(A));
+      ASSERT_TRUE(M->build(A, {}));
       Eigen::VectorXd x;
       const KrylovResult k = preconditioned_cg(A, b, [&M](const Eigen::VectorXd& r) { return apply(*M, r); }, 1e-8, 1000, x);
       ASSERT_TRUE(k.converged) << kPreconditionerNames(kind);
       EXPECT_LT((x - exact).norm(), 1e-6 * exact.norm()) << kPreconditionerNames(kind);
-      (kind == PreconditionerKind::kAmg ? amg_iterations : jacobi_iterations)[which] = k.iterations;
+      (kind == PreconditionerKind::kAmgScalar ? amg_iterations : jacobi_iterations)[which] = k.iterations;
     }
   }
   std::cout << "conjugate gradients on the Laplacian at 12^3 and 24^3: multigrid " << amg_iterations[0] << " and " << amg_iterations[1]
@@ -112,4 +121,31 @@ TEST(Preconditioner, MultigridSolvesTheLaplacianInIterationsThatDoNotGrowWithThe
   EXPECT_LE(amg_iterations[1], amg_iterations[0] + 3);
   EXPECT_GE(jacobi_iterations[1], 1.7 * jacobi_iterations[0]);
   EXPECT_GE(jacobi_iterations[0], 2 * amg_iterations[0]);
+}
+
+// On a network's H+ + mu S the unknowns are three displacements per node whose stiffnesses differ
+// by axis (the prestretch aligns the fibres with axis 1): the systems AMG, which coarsens each
+// axis apart (Rve::unknown_axes), takes fewer PCG iterations than the scalar AMG, which lets a
+// node's three unknowns interpolate from one another. Both to the direct solve's answer; the
+// counts printed.
+TEST(Preconditioner, SystemsMultigridTakesFewerIterationsThanScalarOnANetwork) {
+  const SolverConstants c;
+  const Problem p = network_problem(400);
+  const Eigen::VectorXd b = Eigen::VectorXd::LinSpaced(p.A.rows(), -1, 2);
+  Eigen::SimplicialLDLT<SparseMatrix, Eigen::Lower> direct(p.A);
+  const Eigen::VectorXd exact = direct.solve(b);
+  Factorisation f(FactorisationOptions{}, p.A);
+  int iterations[2];
+  for (PreconditionerKind kind : {PreconditionerKind::kAmg, PreconditionerKind::kAmgScalar}) {
+    const auto M = make_preconditioner(kind, f, c);
+    ASSERT_TRUE(M->build(p.A, p.axes));
+    Eigen::VectorXd x;
+    const KrylovResult k = preconditioned_cg(p.A, b, [&M](const Eigen::VectorXd& r) { return apply(*M, r); }, 1e-8, 20000, x);
+    ASSERT_TRUE(k.converged) << kPreconditionerNames(kind);
+    EXPECT_LT((x - exact).norm(), 1e-5 * exact.norm()) << kPreconditionerNames(kind);
+    iterations[kind == PreconditionerKind::kAmg] = k.iterations;
+  }
+  std::cout << "conjugate gradients on a network's H+ + mu S (" << p.A.rows() << " unknowns): systems multigrid " << iterations[1]
+            << " iterations, scalar " << iterations[0] << "\n";
+  EXPECT_LT(2 * iterations[1], iterations[0]);
 }

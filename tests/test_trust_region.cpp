@@ -27,7 +27,8 @@ const Path kPaths[] = {{"direct, H", StepKind::kDirect, StepMatrix::kHessian, Pr
                        {"truncated CG, factor", StepKind::kTruncatedCg, StepMatrix::kHessian, PreconditionerKind::kFactor},
                        {"truncated CG, ichol", StepKind::kTruncatedCg, StepMatrix::kHessian, PreconditionerKind::kIncompleteCholesky},
                        {"truncated CG, amg", StepKind::kTruncatedCg, StepMatrix::kHessian, PreconditionerKind::kAmg},
-                       {"regularised CG, amg", StepKind::kRegularisedCg, StepMatrix::kHessian, PreconditionerKind::kAmg}};
+                       {"regularised CG, amg", StepKind::kRegularisedCg, StepMatrix::kHessian, PreconditionerKind::kAmg},
+                       {"regularised CG, scalar amg", StepKind::kRegularisedCg, StepMatrix::kHessian, PreconditionerKind::kAmgScalar}};
 
 NewtonOptions options(const Path& p) {
   NewtonOptions o;

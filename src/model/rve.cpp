@@ -34,6 +34,11 @@ Rve::Rve(const Network& net, const FibreLaw& fibre, const MatrixLaw& matrix, int
       coord_[i][free_axis(0)] = {l2, net.X[i][free_axis(0)]};
       coord_[i][free_axis(1)] = {l3, net.X[i][free_axis(1)]};
     }
+  unknown_axis_.resize(static_cast<size_t>(n_));
+  for (int i = 0; i < net.nodes(); ++i)
+    for (int c = 0; c < 3; ++c)
+      if (!pinned_[i]) unknown_axis_[static_cast<size_t>(coord_[i][c].dof)] = c;
+  unknown_axis_[static_cast<size_t>(l2)] = free_axis(0), unknown_axis_[static_cast<size_t>(l3)] = free_axis(1);
   // Each fibre's terms, made once: the pattern, the slots and every evaluation read them.
   terms_of_.resize(static_cast<size_t>(net.size()) * terms_);
   for (int f = 0; f < net.size(); ++f)

@@ -128,6 +128,10 @@ class Rve {
 
   const SparseMatrix& pattern() const { return pattern_; }
   const std::vector<int>& diagonal_slots() const { return diag_slot_; }
+  // The axis along which each unknown moves (0, 1, 2): an interior node's three coordinates in
+  // order, then the two stretches' free axes. A systems multigrid coarsens each axis apart
+  // (preconditioner.hpp).
+  const std::vector<int>& unknown_axes() const { return unknown_axis_; }
 
  private:
   struct Coord {  // one node coordinate as a function of q
@@ -151,6 +155,7 @@ class Rve {
   int axis_ = 0;
   int n_ = 0;
   std::vector<std::array<Coord, 3>> coord_;  // per node
+  std::vector<int> unknown_axis_;  // (unknown_axes)
   std::vector<char> pinned_;  // boundary nodes; of a periodic network, node 0 (x = F X)
   int terms_ = 6;             // per fibre: 6, and 8 for a periodic network (term())
   std::vector<Coord> terms_of_;  // fibre f's term r at f * terms_ + r

@@ -6,6 +6,11 @@
 
 #include <HYPRE.h>
 #include <HYPRE_parcsr_ls.h>
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wunused-parameter"
+#include <_hypre_utilities.h>  // hypre_CTAlloc: the dof map is hypre's to free
+#pragma GCC diagnostic pop
+#include <algorithm>
 #include <cstdlib>
 #include <mpi.h>
 #include <vector>
@@ -41,7 +46,7 @@ class BoomerAmg : public fibnet::SpdAmg {
   BoomerAmg(const BoomerAmg&) = delete;
   BoomerAmg& operator=(const BoomerAmg&) = delete;
 
-  bool setup(const fibnet::SparseMatrix& lower) override {
+  bool setup(const fibnet::SparseMatrix& lower, const std::vector<int>& functions) override {
     clear();
     n_ = static_cast<HYPRE_Int>(lower.rows());
     // Whole rows, diagonal first (hypre's smoothers find it there).
@@ -93,6 +98,17 @@ class BoomerAmg : public fibnet::SpdAmg {
     HYPRE_BoomerAMGSetRelaxType(amg_, 8);     // l1-scaled symmetric Gauss-Seidel: M symmetric
     HYPRE_BoomerAMGSetRelaxOrder(amg_, 0);
     HYPRE_BoomerAMGSetNumSweeps(amg_, 1);
+    if (!functions.empty()) {
+      // The systems AMG by unknown: strength, coarsening and interpolation within each function
+      // only (the three axes' displacements; a fibre couples them, but an axis' stiffness
+      // dominates its own). hypre owns the map, and frees it with the solver.
+      int most = 0;
+      for (int f : functions) most = std::max(most, f);
+      HYPRE_Int* map = hypre_CTAlloc(HYPRE_Int, n_, HYPRE_MEMORY_HOST);
+      for (HYPRE_Int i = 0; i < n_; ++i) map[i] = functions[static_cast<size_t>(i)];
+      HYPRE_BoomerAMGSetNumFunctions(amg_, most + 1);
+      HYPRE_BoomerAMGSetDofFunc(amg_, map);
+    }
     HYPRE_ClearAllErrors();
     HYPRE_BoomerAMGSetup(amg_, parA_, parb_, parx_);
     ok_ = HYPRE_GetError() == 0;

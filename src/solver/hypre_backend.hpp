@@ -5,6 +5,7 @@
 // daemon, orted) and no other solve loads either.
 #pragma once
 #include <Eigen/Core>
+#include <vector>
 
 #include "plugin.hpp"
 
@@ -17,7 +18,9 @@ struct SpdAmg {
   virtual ~SpdAmg() = default;
   // The hierarchy of A (its lower triangle); false if hypre reported an error in the setup:
   // then vcycle() must not be called.
-  virtual bool setup(const SparseMatrix& lower) = 0;
+  // functions: unknown i's function (its axis), for the systems AMG that coarsens each function
+  // apart (hypre's "unknown" approach); empty: scalar AMG, every unknown alike.
+  virtual bool setup(const SparseMatrix& lower, const std::vector<int>& functions) = 0;
   virtual void vcycle(const Eigen::VectorXd& r, Eigen::VectorXd& z) const = 0;
 };
 

@@ -226,7 +226,7 @@ class Iteration {
   // the change in E.
   StepStatus step(const Eigen::VectorXd& q, double l1, double E, int it, std::string& why) {
     for (;;) {
-      const StepInput in{H_, H_plus_, g_, rve_.diagonal_slots(), forcing()};
+      const StepInput in{H_, H_plus_, g_, rve_.diagonal_slots(), rve_.unknown_axes(), forcing()};
       const StepOutcome o = strategy_->compute(in, d_);
       if (o == StepOutcome::kNotPositiveDefinite) {
         why = "Hessian could not be made positive definite";

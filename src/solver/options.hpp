@@ -40,10 +40,11 @@ inline constexpr auto kScalingNames = names(std::pair{Scaling::kMean, "mean"}, s
 // The CG steps' preconditioner M (preconditioner.hpp): a factor of H+ + mu S, kept
 // while it serves; an incomplete Cholesky factor of it; a V-cycle of algebraic multigrid
 // (hypre's BoomerAMG); its diagonal (Jacobi).
-enum class PreconditionerKind { kFactor, kIncompleteCholesky, kAmg, kJacobi };
+enum class PreconditionerKind { kFactor, kIncompleteCholesky, kAmg, kAmgScalar, kJacobi };
 inline constexpr auto kPreconditionerNames = names(std::pair{PreconditionerKind::kFactor, "factor"},
                                                    std::pair{PreconditionerKind::kIncompleteCholesky, "ichol"},
                                                    std::pair{PreconditionerKind::kAmg, "amg"},
+                                                   std::pair{PreconditionerKind::kAmgScalar, "amg-scalar"},
                                                    std::pair{PreconditionerKind::kJacobi, "jacobi"});
 
 // The direct step's linear solver: the sparse factorisation (ours), or the baseline of the

@@ -14,7 +14,7 @@ namespace {
 class FactorPreconditioner : public SpdPreconditioner {
  public:
   explicit FactorPreconditioner(Factorisation& f) : f_(f) {}
-  bool build(const SparseMatrix& A) override {
+  bool build(const SparseMatrix& A, const std::vector<int>&) override {
     ok_ = f_.factorise(A);
     generation_ = f_.generation();
     return ok_;
@@ -30,7 +30,7 @@ class FactorPreconditioner : public SpdPreconditioner {
 
 class IncompleteCholeskyPreconditioner : public SpdPreconditioner {
  public:
-  bool build(const SparseMatrix& A) override {
+  bool build(const SparseMatrix& A, const std::vector<int>&) override {
     ic_.compute(A);
     ok_ = ic_.info() == Eigen::Success;
     return ok_;
@@ -45,7 +45,7 @@ class IncompleteCholeskyPreconditioner : public SpdPreconditioner {
 
 class JacobiPreconditioner : public SpdPreconditioner {
  public:
-  bool build(const SparseMatrix& A) override {
+  bool build(const SparseMatrix& A, const std::vector<int>&) override {
     inverse_ = A.diagonal();
     ok_ = (inverse_.array() > 0).all();
     inverse_ = inverse_.cwiseInverse();
@@ -65,32 +65,40 @@ class JacobiPreconditioner : public SpdPreconditioner {
 using AmgFactory = SpdAmg* (*)(double);
 AmgFactory amg_factory() {
   static AmgFactory factory = nullptr;
+  static std::string failure;
   static std::once_flag once;
+  // (no exception may leave call_once: factorisation.cpp's cholmod_factory says why)
   std::call_once(once, [] {
-    if (!std::getenv("OPENBLAS_NUM_THREADS")) ::setenv("OPENBLAS_NUM_THREADS", "1", 1);
-    reinterpret_cast<void (*)()>(plugin_entry("libfibnet_hypre.so", "fibnet_hypre_start"))();
-    factory = reinterpret_cast<AmgFactory>(plugin_entry("libfibnet_hypre.so", "fibnet_hypre_amg"));
+    try {
+      if (!std::getenv("OPENBLAS_NUM_THREADS")) ::setenv("OPENBLAS_NUM_THREADS", "1", 1);
+      reinterpret_cast<void (*)()>(plugin_entry("libfibnet_hypre.so", "fibnet_hypre_start"))();
+      factory = reinterpret_cast<AmgFactory>(plugin_entry("libfibnet_hypre.so", "fibnet_hypre_amg"));
+    } catch (const std::exception& e) {
+      failure = e.what();
+    }
   });
+  if (!factory) throw std::runtime_error("the multigrid preconditioner could not be loaded: " + failure);
   return factory;
 }
 
 // BoomerAMG from the plugin.
 class AmgPreconditioner : public SpdPreconditioner {
  public:
-  explicit AmgPreconditioner(double strong_threshold) : amg_(amg_factory()(strong_threshold)) {}
-  bool build(const SparseMatrix& A) override { return ok_ = amg_->setup(A); }
+  AmgPreconditioner(double strong_threshold, bool systems) : amg_(amg_factory()(strong_threshold)), systems_(systems) {}
+  bool build(const SparseMatrix& A, const std::vector<int>& axes) override { return ok_ = amg_->setup(A, systems_ ? axes : std::vector<int>{}); }
   void apply(const Eigen::VectorXd& r, Eigen::VectorXd& z) const override { amg_->vcycle(r, z); }
   bool current() const override { return ok_; }
 
  private:
   std::unique_ptr<SpdAmg> amg_;
+  bool systems_;
   bool ok_ = false;
 };
 
 }  // namespace
 
 void load_preconditioner(PreconditionerKind kind) {
-  if (kind == PreconditionerKind::kAmg) amg_factory();
+  if (kind == PreconditionerKind::kAmg || kind == PreconditionerKind::kAmgScalar) amg_factory();
 }
 
 std::unique_ptr<SpdPreconditioner> make_preconditioner(PreconditionerKind kind, Factorisation& f, const SolverConstants& c) {
@@ -98,7 +106,8 @@ std::unique_ptr<SpdPreconditioner> make_preconditioner(PreconditionerKind kind, 
     case PreconditionerKind::kFactor: return std::make_unique<FactorPreconditioner>(f);
     case PreconditionerKind::kIncompleteCholesky: return std::make_unique<IncompleteCholeskyPreconditioner>();
     case PreconditionerKind::kJacobi: return std::make_unique<JacobiPreconditioner>();
-    case PreconditionerKind::kAmg: return std::make_unique<AmgPreconditioner>(c.amg_strong_threshold);
+    case PreconditionerKind::kAmg: return std::make_unique<AmgPreconditioner>(c.amg_strong_threshold, true);
+    case PreconditionerKind::kAmgScalar: return std::make_unique<AmgPreconditioner>(c.amg_strong_threshold, false);
   }
   return nullptr;
 }

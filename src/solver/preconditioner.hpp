@@ -7,7 +7,11 @@
 //    diagonal shift until the incomplete factor exists): no fill beyond A's pattern, cheaper to
 //    make and apply, a poorer M;
 //  - algebraic multigrid: one V-cycle of hypre's BoomerAMG set up on A (a plugin,
-//    hypre_backend.hpp), with no fill: its set-up and cycle cost in proportion to A's nonzeros;
+//    hypre_backend.hpp), with no fill: its set-up and cycle cost in proportion to A's nonzeros.
+//    By axis (amg): the unknowns are three displacements per node, each axis' coarsened and
+//    interpolated apart (hypre's systems AMG by unknown), which on a network takes 3x fewer
+//    iterations than the scalar form (amg-scalar, every unknown alike; test_preconditioner), and
+//    less time at every size measured (make bench-amg);
 //  - Jacobi, M = diag(A): the baseline, which the fibres' stiffnesses (four decades and more)
 //    leave far from A.
 #pragma once
@@ -22,8 +26,10 @@ namespace fibnet {
 class SpdPreconditioner {
  public:
   virtual ~SpdPreconditioner() = default;
-  // Makes M from A; false if A is not positive definite to it (then M is not usable).
-  virtual bool build(const SparseMatrix& A) = 0;
+  // Makes M from A, whose unknown i moves along axis axes[i] (a systems multigrid's functions;
+  // the other kinds do not need them); false if A is not positive definite to it (then M is not
+  // usable).
+  virtual bool build(const SparseMatrix& A, const std::vector<int>& axes) = 0;
   virtual void apply(const Eigen::VectorXd& r, Eigen::VectorXd& z) const = 0;
   // Whether M is still the one build() made (a shared factorisation may have been used since).
   virtual bool current() const = 0;

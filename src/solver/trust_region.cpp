@@ -65,8 +65,8 @@ class CountedFactor {
     return count_([&] { return f_.factorise(A); });
   }
   // M.build(A), counted with the factorisations (M may be a factor of f_ itself).
-  bool operator()(SpdPreconditioner& M, const SparseMatrix& A) {
-    return count_([&] { return M.build(A); });
+  bool operator()(SpdPreconditioner& M, const SparseMatrix& A, const std::vector<int>& axes) {
+    return count_([&] { return M.build(A, axes); });
   }
   Factorisation& factorisation() { return f_; }
 
@@ -182,7 +182,7 @@ class LevenbergMarquardt : public TrustRegionStrategy {
       if (!kept_ || f.generation() != kept_generation_ || mu_ * c_.cg_shift_ratio < mu_kept_ || stale_ || attempt > 0) {
         mu_kept_ = std::max(mu_, c_.mu_min);
         shift(M_, in.H_plus, in.diagonal_slots, mu_kept_, s_);
-        kept_ = factor_(*preconditioner_, M_);  // (positive definite: H+ is PSD and mu_kept > 0)
+        kept_ = factor_(*preconditioner_, M_, in.unknown_axes);  // (positive definite: H+ is PSD and mu_kept > 0)
         kept_generation_ = f.generation();
         stale_ = false;
         if (!kept_) return false;
@@ -337,7 +337,7 @@ class SteihaugCg : public TrustRegionStrategy {
     const Eigen::VectorXd s = scaling_of(opt_.scaling, in.H_plus, in.diagonal_slots, c_);
     for (double mu = c_.preconditioner_shift; mu <= c_.mu_max; mu *= 10) {
       shift(A_, in.H_plus, in.diagonal_slots, mu, s);
-      const bool ok = count_([&] { return M_->build(A_); });  // (an incomplete or a diagonal one too: each is M made afresh)
+      const bool ok = count_([&] { return M_->build(A_, in.unknown_axes); });  // (an incomplete or a diagonal one too: each is M made afresh)
       if (ok) {
         refresh_ = false;
         return true;

@@ -33,6 +33,7 @@ struct StepInput {
   const SparseMatrix& H_plus;  // its convex part (rve.hpp)
   const Eigen::VectorXd& g;
   const std::vector<int>& diagonal_slots;  // of the pattern's diagonal (Rve::diagonal_slots)
+  const std::vector<int>& unknown_axes;    // each unknown's axis (Rve::unknown_axes), for a systems multigrid
   double forcing;  // the relative residual an inexact step may stop at (newton.cpp: min(c, tol r / bound))
 };
 

@@ -5,7 +5,7 @@
 # -j, else OMP_THREAD_LIMIT, else every core, and one for a factorisation as small as these),
 # CHOLMOD's parallel regions run in the plugin, not through libgomp, and the answer depends
 # neither on the threads nor on the ordering (to 1e-9); the multigrid plugin (hypre, MPI) is
-# loaded by the solves that ask for it alone.
+# loaded by the solves that ask for it alone; a plugin missing is one line, not an abort.
 # Usage: threads.sh BIN_DIR
 set -u
 BIN=$1
@@ -76,5 +76,15 @@ facts() { "$BIN/fn-report" fields "$1" --fields factorisation,factorisation_thre
 [[ "$(facts a.sol)" =~ ^cholmod\ [0-9]+\ amd\ $ ]] && ok || fail "a.sol: no AMD ordering: $(facts a.sol)"
 "$BIN/fn-solve" --network rve.net --output x.sol --factorisation cholmod --ordering colamd 2>&1 | grep -q -- "--ordering: must be auto, amd, metis or nesdis" &&
   [ ! -e x.sol ] && ok || fail "--ordering colamd accepted"
+# A plugin that is not beside the tool: one line naming it, exit 1, no output (a copy of fn-solve
+# alone; the exception was raised inside std::call_once, and unwinding through it aborted the
+# process, exit 134, without a word).
+mkdir alone && cp "$BIN/fn-solve" alone/
+for asked in "--factorisation cholmod:libfibnet_cholmod.so" "--step regularised-cg --preconditioner amg:libfibnet_hypre.so"; do
+  alone/fn-solve --network rve.net --G 110 ${asked%%:*} --output alone.sol 2>alone.err
+  code=$?
+  if [ $code -eq 1 ] && [ "$(wc -l <alone.err)" -eq 1 ] && grep -q "could not be loaded: cannot load ${asked#*:}" alone.err && [ ! -e alone.sol ]; then ok
+  else fail "${asked%%:*} without its plugin: exit $code, $(head -c 300 alone.err)"; fi
+done
 echo "threads: $pass passed, $failed failed"
 [ $failed -eq 0 ]
