@@ -75,9 +75,10 @@ bench-threads: $(TOOLS) $(PLUGIN) $(foreach d,$(BENCH_THREAD_DENSITIES),$(OUT)/r
 # each of BENCH_MILLION_PATHS, the direct step and the regularised step with multigrid: its
 # network's generation and prestretch, and each solve's time and peak memory; not in make bench).
 BENCH_MILLION_PATHS ?= direct regularised-cg-amg
+BENCH_MILLION_LIMIT ?= 3000
 bench-million: $(TOOLS) $(PLUGIN) $(OUT)/rve/s1_d$(BENCH_MILLION_DENSITY)_p$(PRESTRETCH).net
 	@mkdir -p $(OUT)/bench/solves
-	BENCH_MILLION_DENSITY=$(BENCH_MILLION_DENSITY) BENCH_MILLION_PATHS="$(BENCH_MILLION_PATHS)" $(BENCH) $(OUT) million >$(OUT)/bench/million.txt.tmp && mv $(OUT)/bench/million.txt.tmp $(OUT)/bench/million.txt
+	BENCH_MILLION_DENSITY=$(BENCH_MILLION_DENSITY) BENCH_MILLION_PATHS="$(BENCH_MILLION_PATHS)" BENCH_LIMIT=$(BENCH_MILLION_LIMIT) $(BENCH) $(OUT) million >$(OUT)/bench/million.txt.tmp && mv $(OUT)/bench/million.txt.tmp $(OUT)/bench/million.txt
 	cat $(OUT)/bench/million.txt
 $(TAB)/bench-million.md: $(OUT)/bench/million.txt $(BIN)/fn-report
 	@mkdir -p $(@D)
