@@ -30,7 +30,10 @@ set -eu
 OUT=$1 BIN=build/bin
 R=${BENCH_REPS:-5} PCG_LIMIT=${BENCH_PCG_LIMIT:-120} LIMIT=${BENCH_LIMIT:-1200}
 W=$OUT/bench
-rm -rf "$W/solves" && mkdir -p "$W/solves"
+# The solves of this run, kept for inspection, each section run alone in its own folder (so that
+# make bench-amg does not remove make bench-million's): out/bench/solves/<section>, or all.
+S=$W/solves/${2:-all}
+rm -rf "$S" && mkdir -p "$S"
 # The revision to compare with, built once per revision (its sources from git, not the work tree).
 BASE=${BENCH_BASE:-}
 if [ -n "$BASE" ]; then
@@ -70,7 +73,7 @@ process_times() {
           [ $mode = linked ] && pre=(LD_PRELOAD="$chain")
           [ $mode = before ] && solver=$BASE_BIN
           a=$EPOCHREALTIME
-          env "${pre[@]}" "$solver" --network "$OUT/rve/s${s}_$NET.net" $FLAGS --G "${g#*:}" --nu-m "$NU_M" --output "$W/solves/proc.sol"
+          env "${pre[@]}" "$solver" --network "$OUT/rve/s${s}_$NET.net" $FLAGS --G "${g#*:}" --nu-m "$NU_M" --output "$S/proc.sol"
           b=$EPOCHREALTIME
           echo "$mode $a $b" >>"$W/process.txt"
         done
@@ -100,7 +103,7 @@ threads_under_load() {
   for rep in $(seq 1 "$reps"); do
     for mode in now ${BASE:+$rev}; do
       for t in 1 2; do
-        local solver=$BIN/fn-solve sol=$W/solves/load_${mode}_t${t}_$rep.sol
+        local solver=$BIN/fn-solve sol=$S/load_${mode}_t${t}_$rep.sol
         [ $mode = now ] || solver=$BASE_BIN
         env -u MAKEFLAGS "$solver" --network "$rve" $FLAGS --G "${BARE#*:}" --nu-m "$NU_M" --threads $t --label "$mode-threads$t" --output "$sol"
         sols+=("$sol")
@@ -115,9 +118,11 @@ threads_under_load() {
   echo
 }
 # ---- 7. a million fibres (make bench-million only) -----------------------------------------------
-# One HiAg solve of network 1 at BENCH_MILLION_DENSITY (~1e6 fibres), the network made by make
-# before (its generation and prestretch are not timed here): the solve's time, iterations,
-# factorisations, the factor's size, and the process's peak memory (/usr/bin/time).
+# The HiAg solve of network 1 at BENCH_MILLION_DENSITY (~1e6 fibres) by each path of
+# BENCH_MILLION_PATHS, the network made by make before (its generation and prestretch are not
+# timed here): each solve's time, iterations, factorisations, the factor's size, the process's
+# peak memory (/usr/bin/time), and its answer against the first path's (energy_rel_diff,
+# answer_rel_diff: as section 3b's).
 million() {
   local d=${BENCH_MILLION_DENSITY:-170000}
   local rve=$OUT/rve/s1_d${d}_p$PRESTRETCH.net
@@ -126,22 +131,25 @@ million() {
   # factorisation of H at the end still does).
   local paths=${BENCH_MILLION_PATHS:-direct regularised-cg-amg} name flags
   echo "## 7. a million fibres (network 1, ${STIFFEST%:*}, density $d; one solve per path, limit $LIMIT s)"
-  echo "density fibres    dofs group path                  time_s  iters  factorisations  factorise_s  nnz(L)        status      peak_MiB"
+  echo "density fibres    dofs group path                  time_s  iters  factorisations  factorise_s  nnz(L)        status      peak_MiB  energy_rel_diff  answer_rel_diff"
+  local first=
   for name in $paths; do
     case $name in
       direct) flags= ;;
       regularised-cg-amg) flags="--step regularised-cg --preconditioner amg" ;;
       *) echo "bench: BENCH_MILLION_PATHS: no path named $name" >&2; return 2 ;;
     esac
-    local sol=$W/solves/million_d${d}_$name.sol mem
+    local sol=$S/million_d${d}_$name.sol mem
     rm -f "$sol" "$sol.out" "$sol.mem"
     /usr/bin/time -f "%M" -o "$sol.mem" timeout "$LIMIT" $BIN/fn-solve --network "$rve" $FLAGS --G "${STIFFEST#*:}" --nu-m "$NU_M" $flags \
       --output "$sol" --outcome "$sol.out" >/dev/null 2>&1 || true
     mem=$(tail -n 1 "$sol.mem")
     if [ -f "$sol" ]; then
-      printf "%7s %7s %7s %-5s %-18s %9.1f %6s  %14s  %11.1f  %-12.6g  %-10s  %8.0f\n" "$d" "$(field fibres "$sol")" "$(field dofs "$sol")" "${STIFFEST%:*}" \
+      local diffs="- -"
+      if [ -z "$first" ]; then first=$sol diffs="0.00e+00 0.00e+00"; else diffs=$(answer_diffs "$first" "$sol"); fi
+      printf "%7s %7s %7s %-5s %-18s %9.1f %6s  %14s  %11.1f  %-12.6g  %-10s  %8.0f  %15s  %15s\n" "$d" "$(field fibres "$sol")" "$(field dofs "$sol")" "${STIFFEST%:*}" \
         $name "$(field time_solve_s "$sol")" "$(field iterations "$sol")" "$(field factorisations "$sol")" "$(field time_factorisation_s "$sol")" \
-        "$(field factor_nonzeros "$sol")" "$(field status "$sol")" "$((mem / 1024))"
+        "$(field factor_nonzeros "$sol")" "$(field status "$sol")" "$((mem / 1024))" ${diffs% *} ${diffs#* }
     else
       printf "%7s %7s %7s %-5s %-18s  not solved: %s (peak %s MiB)\n" "$d" - - "${STIFFEST%:*}" $name \
         "$( [ -f "$sol.out" ] && field status "$sol.out" || echo "timeout or killed at $LIMIT s")" "$((mem / 1024))"
@@ -164,13 +172,13 @@ threads_rule() {
       if [ $load = loaded ]; then ( while :; do :; done ) & busy=$!; fi
       for t in 1 2 auto; do
         env -u MAKEFLAGS -u OMP_THREAD_LIMIT -u SLURM_CPUS_PER_TASK $BIN/fn-solve --network "$rve" $FLAGS --G "${STIFFEST#*:}" --nu-m "$NU_M" \
-          --threads $t --output "$W/solves/thr_d${d}_${load}_$t.sol" >/dev/null 2>&1
+          --threads $t --output "$S/thr_d${d}_${load}_$t.sol" >/dev/null 2>&1
       done
       if [ -n "$busy" ]; then kill "$busy"; wait "$busy" 2>/dev/null || true; fi
       for t in 1 2 auto; do
-        sol=$W/solves/thr_d${d}_${load}_$t.sol
+        sol=$S/thr_d${d}_${load}_$t.sol
         ratio=-
-        [ $t = auto ] && ratio=$(awk -v a="$(field time_solve_s "$sol")" -v b="$(field time_solve_s "$W/solves/thr_d${d}_${load}_1.sol")" 'BEGIN { printf "%.2f", a / b }')
+        [ $t = auto ] && ratio=$(awk -v a="$(field time_solve_s "$sol")" -v b="$(field time_solve_s "$S/thr_d${d}_${load}_1.sol")" 'BEGIN { printf "%.2f", a / b }')
         printf "%7s %6s  %-7s %-7s %7.2f %11.2f  %4s  %s\n" "$d" "$(field fibres "$sol")" $load $t "$(field time_solve_s "$sol")" \
           "$(field time_factorisation_s "$sol")" "$(field factorisation_threads "$sol")" "$ratio"
       done
@@ -216,10 +224,10 @@ backends() {
     rve=$OUT/rve/s1_d${d}_p$PRESTRETCH.net
     for g in $BARE $STIFFEST; do
       args=(--network "$rve" $FLAGS --G "${g#*:}" --nu-m "$NU_M")
-      tl=$(best_time "$W/solves/backend_d${d}_${g%:*}_ldlt.sol" "${args[@]}" --factorisation ldlt)
-      tc=$(best_time "$W/solves/backend_d${d}_${g%:*}_cholmod.sol" "${args[@]}" --factorisation cholmod)
-      $BIN/fn-solve "${args[@]}" --output "$W/solves/backend_d${d}_${g%:*}_auto.sol" >/dev/null 2>&1 || true
-      sol=$W/solves/backend_d${d}_${g%:*}_auto.sol
+      tl=$(best_time "$S/backend_d${d}_${g%:*}_ldlt.sol" "${args[@]}" --factorisation ldlt)
+      tc=$(best_time "$S/backend_d${d}_${g%:*}_cholmod.sol" "${args[@]}" --factorisation cholmod)
+      $BIN/fn-solve "${args[@]}" --output "$S/backend_d${d}_${g%:*}_auto.sol" >/dev/null 2>&1 || true
+      sol=$S/backend_d${d}_${g%:*}_auto.sol
       ratio=$(awk -v a="$tl" -v b="$tc" 'BEGIN { if (a == "-" || b == "-" || b == 0) print "-"; else printf "%.2f", a / b }')
       printf "%7s %6s %6s %-5s  %-9s  %-9s  %-12s  %s\n" "$d" "$(field fibres "$sol")" "$(field dofs "$sol")" "${g%:*}" "$tl" "$tc" "$ratio" "$(field factorisation "$sol")"
     done
@@ -239,14 +247,14 @@ reuse() {
     for g in $BARE $STIFFEST; do
       for m in off on; do
         # (section 3's solve of this network and group, where its default was this mode: not again)
-        scale=$W/solves/scale_d${d}_${g%:*}.sol
-        if [ -f "$scale" ] && [ "$(field factor_reuse "$scale")" = $m ]; then cp "$scale" "$W/solves/reuse_d${d}_${g%:*}_$m.sol"; continue; fi
+        scale=$S/scale_d${d}_${g%:*}.sol
+        if [ -f "$scale" ] && [ "$(field factor_reuse "$scale")" = $m ]; then cp "$scale" "$S/reuse_d${d}_${g%:*}_$m.sol"; continue; fi
         timeout "$LIMIT" $BIN/fn-solve --network "$rve" $FLAGS --G "${g#*:}" --nu-m "$NU_M" --reuse-factor $m \
-          --output "$W/solves/reuse_d${d}_${g%:*}_$m.sol" >/dev/null 2>&1 || true
+          --output "$S/reuse_d${d}_${g%:*}_$m.sol" >/dev/null 2>&1 || true
       done
-      off=$W/solves/reuse_d${d}_${g%:*}_off.sol on=$W/solves/reuse_d${d}_${g%:*}_on.sol
+      off=$S/reuse_d${d}_${g%:*}_off.sol on=$S/reuse_d${d}_${g%:*}_on.sol
       for m in off on; do
-        sol=$W/solves/reuse_d${d}_${g%:*}_$m.sol
+        sol=$S/reuse_d${d}_${g%:*}_$m.sol
         [ -f "$sol" ] || { printf "%7s %6s %-5s %-5s  >%s (not finished)\n" "$d" - "${g%:*}" $m "$LIMIT"; continue; }
         diffs=$(answer_diffs "$off" "$sol" 2>/dev/null)
         ratio=-
@@ -268,7 +276,7 @@ reuse() {
 # lower energy a deeper minimum). A path more than BENCH_STEP_SKIP (5) times slower than the
 # default at the size below (or that did not converge there) is not run at the next: it would
 # not end within BENCH_STEP_LIMIT (300 s) either; its row says so. BENCH_STEP_PATHS names the
-# paths to run (by default all but multigrid's two, which make bench-amg runs; direct always, the
+# paths to run (by default all but multigrid's three, which make bench-amg runs; direct always, the
 # reference), BENCH_STEP_GROUPS the groups (all), BENCH_STEP_BCS the boundaries (clipped periodic).
 steps() {
   local all="direct:--step=direct direct-convex:--step-matrix=convex regularised-cg:--step=regularised-cg regularised-cg-amg:--step=regularised-cg,--preconditioner=amg
@@ -290,10 +298,10 @@ steps() {
       rve=$OUT/rve/s1_d${d}_p$PRESTRETCH$suffix.net
       for g in $GROUP_LIST; do
         [ -n "${BENCH_STEP_GROUPS:-}" ] && [[ " $BENCH_STEP_GROUPS " != *" ${g%:*} "* ]] && continue
-        ref=$W/solves/step_d${d}_${bc}_${g%:*}_direct.sol
+        ref=$S/step_d${d}_${bc}_${g%:*}_direct.sol
         for p in $paths; do
           name=${p%%:*} flags=${p#*:} flags=${flags//,/ } flags=${flags//=/ }
-          sol=$W/solves/step_d${d}_${bc}_${g%:*}_$name.sol
+          sol=$S/step_d${d}_${bc}_${g%:*}_$name.sol
           if [ -n "${slow[$bc:${g%:*}:$name]:-}" ]; then
             printf "%7s %-9s %6s %-5s %-25s  (not run: %s at the size below)\n" "$d" $bc - "${g%:*}" $name "${slow[$bc:${g%:*}:$name]}"
             continue
@@ -350,11 +358,11 @@ noag_paths() {
   echo "density fibres method           solves  time_s  time_G0  iters  iters_G0  factorisations  fact_G0  status      energy_rel_diff  answer_rel_diff  one-step/method"
   for d in ${BENCH_NOAG_DENSITIES:-170 1700 17000}; do
     rve=$OUT/rve/s1_d${d}_p$PRESTRETCH.net
-    ref=$W/solves/noag_d${d}_one-step.sol tref=""
+    ref=$S/noag_d${d}_one-step.sol tref=""
     methods=${BENCH_NOAG_METHODS:-one-step G:$G0,0 G:$G0,$(awk -v g="$G0" 'BEGIN { print g / 10 "," g / 100 }'),0 steps:4 lateral}
     [ "$d" -le "${BENCH_NOAG_ALL_MAX:-1700}" ] || methods=$(echo $methods | cut -d' ' -f1-2)
     for m in $methods; do
-      name=${m//,/-} name=${name//:/} sol=$W/solves/noag_d${d}_$name.sol prev="" t=0 it=0 nf=0 n=0 failed=""
+      name=${m//,/-} name=${name//:/} sol=$S/noag_d${d}_$name.sol prev="" t=0 it=0 nf=0 n=0 failed=""
       case $m in
         one-step) Gs=0 steps=1 ;;
         G:*) Gs=${m#G:} Gs=${Gs//,/ } steps=1 ;;
@@ -421,7 +429,7 @@ for rep in $(seq 1 "$R"); do
         bin=$BIN/fn-solve ls=$solver
         [ $solver = before ] && bin=$BASE_BIN ls=ldlt
         $bin --network "$OUT/rve/s${s}_$NET.net" $FLAGS --G "${g#*:}" --nu-m "$NU_M" --label "${g%:*}" \
-          --linear-solver "$ls" --output "$W/solves/${solver}_r${rep}_s${s}_${g%:*}.sol"
+          --linear-solver "$ls" --output "$S/${solver}_r${rep}_s${s}_${g%:*}.sol"
       done
     done
   done
@@ -488,7 +496,7 @@ echo "density fibres   dofs group    time_s  iters  factorisations (not PD in ru
 for d in ${BENCH_DENSITIES:-170 1700 17000}; do
   rve=$OUT/rve/s1_d${d}_p$PRESTRETCH.net
   for g in $BARE $STIFFEST; do
-    sol=$W/solves/scale_d${d}_${g%:*}.sol
+    sol=$S/scale_d${d}_${g%:*}.sol
     mem=$( { /usr/bin/time -f "%M" timeout "$LIMIT" $BIN/fn-solve --network "$rve" $FLAGS --G "${g#*:}" --nu-m "$NU_M" --output "$sol" >/dev/null; } 2>&1 | tail -n 1)
     if [ ! -f "$sol" ]; then
       printf "%7s %6s %6s %-5s %9s\n" "$d" "$("$BIN/fn-report" fields "$rve" --fields a --output - | wc -l)" - "${g%:*}" ">$LIMIT (not finished)"
@@ -524,7 +532,7 @@ for run in ${BENCH_ORDERING_RUNS:-1700:$BARE 1700:$STIFFEST 17000:$STIFFEST}; do
   d=${run%%:*} g=${run#*:}; G=${g#*:} g=${g%:*}
   rve=$OUT/rve/s1_d${d}_p$PRESTRETCH.net
   for o in amd metis nesdis; do
-    sol=$W/solves/order_d${d}_${g}_$o.sol
+    sol=$S/order_d${d}_${g}_$o.sol
     mem=$( { /usr/bin/time -f "%M" timeout "$LIMIT" $BIN/fn-solve --network "$rve" $FLAGS --G "$G" --nu-m "$NU_M" --factorisation cholmod --ordering $o \
       --output "$sol" >/dev/null; } 2>&1 | tail -n 1)
     [ -f "$sol" ] || { printf "%7s %6s %-5s %-8s  >%s (not finished)\n" "$d" - "$g" $o "$LIMIT"; continue; }

@@ -79,6 +79,20 @@ TEST(Factorisation, RefactorisingInPlaceGivesEigensOwnFactorToTheBit) {
   wider.makeCompressed();
   ASSERT_EQ(wider.nonZeros(), p.H.nonZeros() + 1);
   EXPECT_THROW(f.factorise(wider), std::logic_error);
+  // As many entries, one of them elsewhere: refused too (the index arrays are compared).
+  Eigen::Index gone = -1;  // column 1's first entry below the diagonal, moved to column 0
+  for (SparseMatrix::InnerIterator it(p.H, 1); it; ++it)
+    if (it.row() > 1) {
+      gone = it.row();
+      break;
+    }
+  ASSERT_GE(gone, 0);
+  SparseMatrix other = p.H;
+  other.prune([gone](Eigen::Index r, Eigen::Index c, double) { return !(c == 1 && r == gone); });
+  other.insert(row, 0) = 1.0;
+  other.makeCompressed();
+  ASSERT_EQ(other.nonZeros(), p.H.nonZeros());
+  EXPECT_THROW(f.factorise(other), std::logic_error);
 }
 
 TEST(Factorisation, PivotsCountTheNegativeEigenvalues) {

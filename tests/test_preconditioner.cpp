@@ -71,7 +71,9 @@ Eigen::VectorXd apply(const SpdPreconditioner& M, const Eigen::VectorXd& r) {
 
 TEST(Preconditioner, EveryKindIsSymmetricAndPositive) {
   const SolverConstants c;
-  // (the Laplacian's unknowns given three axes in turn: a systems AMG of three decoupled copies)
+  // (the Laplacian's unknowns given the functions i % 3: neighbours differ in index by 1, 8 or 64,
+  // so none shares a function and the systems set-up finds no strong coupling; its V-cycle must
+  // still be symmetric and positive)
   std::vector<int> thirds(512);
   for (size_t i = 0; i < thirds.size(); ++i) thirds[i] = static_cast<int>(i % 3);
   for (const auto& [A, axes] : {Problem{laplacian(8), thirds}, network_problem()}) {

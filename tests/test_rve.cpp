@@ -167,4 +167,34 @@ TEST(Rve, ZeroEnergyAndGradientAtRest) {
   }
 }
 
+// Rve::unknown_axes, the axis each unknown moves along (a systems multigrid's functions): moving
+// unknown i alone moves node coordinates along axes[i] only (an interior node's one coordinate;
+// a stretch, every pinned node's coordinate along its free axis), on clipped and periodic
+// networks and for each loaded axis.
+TEST(Rve, EachUnknownMovesTheNodesAlongItsAxis) {
+  for (const Network& net : {fixtures::rve_network(), fixtures::periodic_network()})
+    for (int axis = 0; axis < 3; ++axis) {
+      const Rve rve(net, FibreLaw{3.8}, MatrixLaw(0.05, 0.1), axis);
+      const std::vector<int>& axes = rve.unknown_axes();
+      ASSERT_EQ(axes.size(), static_cast<size_t>(rve.dofs()));
+      EXPECT_EQ(axes[axes.size() - 2], rve.free_axis(0));
+      EXPECT_EQ(axes[axes.size() - 1], rve.free_axis(1));
+      const Eigen::VectorXd q = rve.affine_state(1.1, 0.97, 0.98);
+      const auto x0 = rve.positions(q, 1.1);
+      for (int i = 0; i < rve.dofs(); ++i) {
+        Eigen::VectorXd p = q;
+        p[i] += 1e-3;
+        const auto x = rve.positions(p, 1.1);
+        int moved = 0;
+        for (size_t n = 0; n < x.size(); ++n)
+          for (int c = 0; c < 3; ++c)
+            if (x[n][c] != x0[n][c]) {
+              ++moved;
+              EXPECT_EQ(c, axes[static_cast<size_t>(i)]) << "unknown " << i << ", node " << n << (net.periodic ? ", periodic" : ", clipped");
+            }
+        EXPECT_GT(moved, 0) << "unknown " << i;
+      }
+    }
+}
+
 }  // namespace

@@ -1,6 +1,7 @@
 #include "factorisation.hpp"
 
 #include <Eigen/SparseCholesky>
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <malloc.h>
@@ -97,22 +98,29 @@ class PermutedLdlt {
     const SparseMatrix symmetric = pattern.selfadjointView<Eigen::Lower>();
     Eigen::AMDOrdering<int>()(symmetric, Pinv_);  // (an ordering gives the inverse permutation)
     P_ = Pinv_.inverse();
-    // Stored value k of the pattern carries k, exactly, to its place in the permuted matrix.
+    // Stored value k of the pattern carries k, exactly, to its place in the permuted matrix
+    // (every one of them: the pattern is a lower triangle, which the permutation keeps whole).
     SparseMatrix index = pattern;
+    index.makeCompressed();
     for (Eigen::Index k = 0; k < index.nonZeros(); ++k) index.valuePtr()[k] = static_cast<double>(k);
     permuted_.resize(pattern.rows(), pattern.cols());
     permuted_.selfadjointView<Eigen::Upper>() = index.selfadjointView<Eigen::Lower>().twistedBy(P_);
-    slot_.assign(static_cast<size_t>(pattern.nonZeros()), 0);
+    slot_.assign(static_cast<size_t>(index.nonZeros()), -1);
     for (Eigen::Index j = 0; j < permuted_.nonZeros(); ++j) slot_[static_cast<size_t>(permuted_.valuePtr()[j])] = static_cast<int>(j);
+    if (std::find(slot_.begin(), slot_.end(), -1) != slot_.end()) throw std::logic_error("a factorisation's pattern is not a lower triangle");
+    outer_.assign(index.outerIndexPtr(), index.outerIndexPtr() + index.outerSize() + 1);
+    inner_.assign(index.innerIndexPtr(), index.innerIndexPtr() + index.nonZeros());
     ldlt_.analyzePattern(permuted_);
     analysed_ = true;
   }
   bool analysed() const { return analysed_; }
 
-  // A: the lower triangle, in the analysed pattern.
+  // A: the lower triangle, compressed, in the analysed pattern (its index arrays compared: a
+  // matrix of another pattern would be factorised as if it had this one).
   void factorise(const SparseMatrix& A) {
-    if (A.nonZeros() != static_cast<Eigen::Index>(slot_.size()) || !A.isCompressed())
-      throw std::logic_error("a factorisation was given a matrix outside the pattern it analysed");
+    if (!A.isCompressed() || A.outerSize() + 1 != static_cast<Eigen::Index>(outer_.size()) || A.nonZeros() != static_cast<Eigen::Index>(inner_.size()) ||
+        !std::equal(outer_.begin(), outer_.end(), A.outerIndexPtr()) || !std::equal(inner_.begin(), inner_.end(), A.innerIndexPtr()))
+      throw std::logic_error("a factorisation was given a matrix outside the pattern it analysed (or not compressed)");
     const double* a = A.valuePtr();
     double* p = permuted_.valuePtr();
     for (size_t k = 0; k < slot_.size(); ++k) p[slot_[k]] = a[k];
@@ -133,6 +141,7 @@ class PermutedLdlt {
   Permutation P_, Pinv_;
   SparseMatrix permuted_;   // the upper triangle of P A P^T
   std::vector<int> slot_;   // A's stored value k goes to permuted_'s value slot_[k]
+  std::vector<int> outer_, inner_;  // the analysed pattern's index arrays
   LDLT ldlt_;
   bool analysed_ = false;
 };

@@ -99,6 +99,7 @@ class BoomerAmg : public fibnet::SpdAmg {
     HYPRE_BoomerAMGSetRelaxOrder(amg_, 0);
     HYPRE_BoomerAMGSetNumSweeps(amg_, 1);
     if (!functions.empty()) {
+      if (functions.size() != static_cast<size_t>(n_)) return ok_ = false;  // (not this matrix's unknowns)
       // The systems AMG by unknown: strength, coarsening and interpolation within each function
       // only (the three axes' displacements; a fibre couples them, but an axis' stiffness
       // dominates its own). hypre owns the map, and frees it with the solver.

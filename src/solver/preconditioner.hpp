@@ -11,7 +11,8 @@
 //    By axis (amg): the unknowns are three displacements per node, each axis' coarsened and
 //    interpolated apart (hypre's systems AMG by unknown), which on a network takes 3x fewer
 //    iterations than the scalar form (amg-scalar, every unknown alike; test_preconditioner), and
-//    less time at every size measured (make bench-amg);
+//    less time in every solve of the regularised step in make bench-amg (its block in
+//    doc/performance.md);
 //  - Jacobi, M = diag(A): the baseline, which the fibres' stiffnesses (four decades and more)
 //    leave far from A.
 #pragma once

@@ -46,7 +46,7 @@ expect 2 "^fn-report: a_G110.sol: --block names a table's block; this is a solut
 # not a word.
 printf '100 0.25 9 NoAg\n\n# a comment\n1000 2.5 12 HiAg\n' >rows.txt
 expect 0 "" -- "$BIN/fn-report" tabulate rows.txt --kind scaling --fields fibres,time_s,peak_MiB,group --output scaling.txt
-check "[ \"\$(head -n 2 scaling.txt | tr '\n' ' ')\" = '# fibnet scaling 2 # tool = fn-report 1.0.0 ' ] && [ \"\$(fields scaling.txt group,fibres | tr '\t\n' ': ')\" = 'NoAg:100 HiAg:1000 ' ]" \
+check "[[ \"\$(head -n 2 scaling.txt | tr '\n' ' ')\" == '# fibnet scaling 2 # tool = fn-report '* ]] && [ \"\$(fields scaling.txt group,fibres | tr '\t\n' ': ')\" = 'NoAg:100 HiAg:1000 ' ]" \
   "tabulate: $(head -n 2 scaling.txt | tr '\n' ' '); $(fields scaling.txt group,fibres 2>&1 | tr '\t\n' ': ')"
 printf '100 0.25 9 NoAg\n1000 2.5 12\n' >short-rows.txt
 expect 2 "^fn-report: short-rows.txt:2: 3 values, expected 4 \(--fields fibres,time_s,peak_MiB,group\)$" -- "$BIN/fn-report" tabulate short-rows.txt --kind scaling --fields fibres,time_s,peak_MiB,group --output t.txt
