@@ -16,7 +16,7 @@ help.bench-backends = section 4b: LDL^T against CHOLMOD around the switch (a few
 help.bench-reuse = section 3b: every step factorised against the kept factor (~15 min at 1e5 fibres)
 help.bench-noag = section 3c: NoAg by continuation and load steps against one step (~20 min)
 help.bench-steps = section 3d: every step strategy, clipped and periodic (an hour or more)
-help.bench-amg = section 3d for algebraic multigrid (systems and scalar): its paths at ~1e3 and 1e4 fibres, and HiAg at 1e5 (~half an hour)
+help.bench-amg = section 3d for algebraic multigrid (systems and scalar): its paths at ~1e3 and 1e4 fibres, and HiAg at 1e5 (~20 minutes)
 help.bench-threads = section 6b: the thread rule at 1e4 and 1e5 fibres
 help.bench-million = section 7: the HiAg solve of a ~1e6-fibre RVE by the direct step and by multigrid, each its time and peak memory (~45 minutes)
 help.bench-packages = the packages of a first make all, into a scratch Debian 12 root (~2 min; root)
@@ -56,7 +56,7 @@ bench-steps: $(TOOLS) $(PLUGIN) $(BENCH_STEP_NETS)
 # step and the factor-preconditioned ones, at ~1e3 and 1e4 fibres, clipped and periodic, no path
 # skipped for its time at the size below (one that did not converge there still is); then HiAg
 # clipped at 1e5 (limit 600 s), the regularised step's two (the truncated step with multigrid
-# takes 10x the direct step's time at 1e4: not run there).
+# takes 10x or more the direct step's time at 1e4: not run there).
 BENCH_AMG_PATHS = regularised-cg regularised-cg-amg regularised-cg-amg-scalar truncated-cg truncated-cg-amg
 bench-amg: $(TOOLS) $(PLUGIN) $(foreach d,170 1700,$(OUT)/rve/s1_d$(d)_p$(PRESTRETCH).net $(OUT)/rve/s1_d$(d)_p$(PRESTRETCH)_bcper.net) $(OUT)/rve/s1_d17000_p$(PRESTRETCH).net
 	@mkdir -p $(OUT)/bench/solves
