@@ -306,8 +306,7 @@ steps() {
             printf "%7s %-9s %6s %-5s %-25s  (not run: %s at the size below)\n" "$d" $bc - "${g%:*}" $name "${slow[$bc:${g%:*}:$name]}"
             continue
           fi
-          rm -f "$sol" "$sol.out"
-          rm -f "$sol.mem"  # (its peak resident memory, from /usr/bin/time: no solution records it)
+          rm -f "$sol" "$sol.out" "$sol.mem"  # (.mem: its peak resident memory, from /usr/bin/time: no solution records it)
           /usr/bin/time -f %M -o "$sol.mem" timeout "$limit" $BIN/fn-solve --network "$rve" $FLAGS --G "${g#*:}" --nu-m "$NU_M" $flags --output "$sol" --outcome "$sol.out" >/dev/null 2>&1 || true
           local rec=$sol; [ -f "$sol" ] || rec=$sol.out
           if [ ! -f "$rec" ]; then

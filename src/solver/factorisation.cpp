@@ -35,26 +35,20 @@ int thread_count(int asked) {
 using Factory = SparseLLT* (*)(int, const char*);
 Factory cholmod_factory(int asked_threads) {
   static Factory factory = nullptr;
-  static std::string failure;  // why it could not be loaded
+  static std::string failure;  // why it could not be loaded (plugin.hpp: nothing thrown in call_once)
   static std::once_flag once;
-  // (an exception must not leave call_once: libstdc++ runs it under pthread_once, and unwinding
-  // through that aborts the process; it is kept and thrown after)
   std::call_once(once, [asked_threads] {
-    try {
-      // CHOLMOD allocates the supernodal kernel's dense workspace afresh at every factorisation:
-      // with glibc's default thresholds, blocks of that size are mapped and unmapped each time and
-      // their pages faulted in again, which cost 15-20 % of the factorisation time at 1e4 fibres,
-      // depending on which blocks happened to raise glibc's adaptive threshold before. Large solves
-      // keep their freed memory in the heap instead (32 MiB is glibc's largest mmap threshold; the
-      // factor itself, far larger at 1e5 fibres, is allocated once per solve).
-      ::mallopt(M_MMAP_THRESHOLD, 32 << 20);
-      ::mallopt(M_TRIM_THRESHOLD, 512 << 20);
-      const int threads = thread_count(asked_threads);
-      if (!std::getenv("OPENBLAS_NUM_THREADS") || asked_threads > 0) ::setenv("OPENBLAS_NUM_THREADS", std::to_string(threads).c_str(), 1);
-      factory = reinterpret_cast<Factory>(plugin_entry("libfibnet_cholmod.so", "fibnet_cholmod_llt"));
-    } catch (const std::exception& e) {
-      failure = e.what();
-    }
+    // CHOLMOD allocates the supernodal kernel's dense workspace afresh at every factorisation:
+    // with glibc's default thresholds, blocks of that size are mapped and unmapped each time and
+    // their pages faulted in again, which cost 15-20 % of the factorisation time at 1e4 fibres,
+    // depending on which blocks happened to raise glibc's adaptive threshold before. Large solves
+    // keep their freed memory in the heap instead (32 MiB is glibc's largest mmap threshold; the
+    // factor itself, far larger at 1e5 fibres, is allocated once per solve).
+    ::mallopt(M_MMAP_THRESHOLD, 32 << 20);
+    ::mallopt(M_TRIM_THRESHOLD, 512 << 20);
+    const int threads = thread_count(asked_threads);
+    if (!std::getenv("OPENBLAS_NUM_THREADS") || asked_threads > 0) ::setenv("OPENBLAS_NUM_THREADS", std::to_string(threads).c_str(), 1);
+    factory = reinterpret_cast<Factory>(plugin_entry("libfibnet_cholmod.so", "fibnet_cholmod_llt", &failure));
   });
   if (!factory) throw std::runtime_error("the CHOLMOD backend could not be loaded: " + failure);
   return factory;

@@ -11,8 +11,10 @@ namespace fibnet {
 using SparseMatrix = Eigen::SparseMatrix<double>;
 
 // The entry point `symbol` of the plugin `library` ("libfibnet_cholmod.so"), loaded from the
-// executable's directory (once; later calls find it loaded); std::runtime_error naming the
-// library and dlopen's reason if it cannot be loaded or has no such symbol.
-void* plugin_entry(const std::string& library, const char* symbol);
+// executable's directory (once; later calls find it loaded); nullptr if it cannot be loaded or
+// has no such symbol, with *why naming the library and dlopen's reason. It throws nothing: its
+// callers load under std::call_once, which libstdc++ runs under pthread_once, and an exception
+// unwinding through that aborts the process; they throw after, with *why.
+void* plugin_entry(const std::string& library, const char* symbol, std::string* why);
 
 }  // namespace fibnet

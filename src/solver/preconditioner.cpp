@@ -65,16 +65,13 @@ class JacobiPreconditioner : public SpdPreconditioner {
 using AmgFactory = SpdAmg* (*)(double);
 AmgFactory amg_factory() {
   static AmgFactory factory = nullptr;
-  static std::string failure;
+  static std::string failure;  // (plugin.hpp: nothing thrown in call_once)
   static std::once_flag once;
-  // (no exception may leave call_once: factorisation.cpp's cholmod_factory says why)
   std::call_once(once, [] {
-    try {
-      if (!std::getenv("OPENBLAS_NUM_THREADS")) ::setenv("OPENBLAS_NUM_THREADS", "1", 1);
-      reinterpret_cast<void (*)()>(plugin_entry("libfibnet_hypre.so", "fibnet_hypre_start"))();
-      factory = reinterpret_cast<AmgFactory>(plugin_entry("libfibnet_hypre.so", "fibnet_hypre_amg"));
-    } catch (const std::exception& e) {
-      failure = e.what();
+    if (!std::getenv("OPENBLAS_NUM_THREADS")) ::setenv("OPENBLAS_NUM_THREADS", "1", 1);
+    if (void* start = plugin_entry("libfibnet_hypre.so", "fibnet_hypre_start", &failure)) {
+      reinterpret_cast<void (*)()>(start)();
+      factory = reinterpret_cast<AmgFactory>(plugin_entry("libfibnet_hypre.so", "fibnet_hypre_amg", &failure));
     }
   });
   if (!factory) throw std::runtime_error("the multigrid preconditioner could not be loaded: " + failure);
