@@ -202,7 +202,7 @@ answer_diffs() {
 header() {
   echo "# machine = $(nproc) cores, $(awk '/MemTotal/ { printf "%.0f GiB", $2 / 1048576 }' /proc/meminfo), $(lscpu | awk -F: '/Model name/ { gsub(/^ +/, "", $2); print $2; exit }')"
   echo "# date = $(date -u +%Y-%m-%dT%H:%M:%SZ)"
-  echo "# version = $($BIN/fn-solve --version)"
+  echo "# version = $($BIN/fn-solve --version), the tree at $(git describe --always --dirty)${BASE:+, before = $BASE}"
   echo
 }
 # ---- 4b. backends ---------------------------------------------------------------------------------
@@ -578,4 +578,5 @@ $BIN/fn-report table "$W/work-precision.txt" --output -
 echo
 threads_under_load
 threads_rule
+echo "# ended = $(date -u +%Y-%m-%dT%H:%M:%SZ)"
 exec >&- 2>&-
