@@ -56,6 +56,9 @@ for v in BENCH_SOLVE_FLAGS BENCH_GROUPS BENCH_NU_M BENCH_NET BENCH_SEEDS BENCH_P
 done
 FLAGS=$BENCH_SOLVE_FLAGS GROUP_LIST=$BENCH_GROUPS NU_M=$BENCH_NU_M NET=$BENCH_NET SEEDS=$BENCH_SEEDS PRESTRETCH=$BENCH_PRESTRETCH
 BARE=${GROUP_LIST%% *} STIFFEST=${GROUP_LIST##* } MATRIX=${GROUP_LIST#* }
+# That revision's fn-solve reads its own tree's model file (the same model: a parameter added since,
+# such as compression = 1, is the law it had; a value changed shows in the answers' comparison).
+[ -z "$BASE" ] || BASE_FLAGS=$(sed "s#--config [^ ]*#--config $W/base/$rev/src/data/model.txt#" <<<"$FLAGS")
 # ---- 1b. the whole process, as make runs it ------------------------------------------------------
 # Wall time of each fn-solve process (bash's EPOCHREALTIME: no process of its own) over the 15
 # group runs x R, each run timed twice in turn: as it is, and with CHOLMOD's chain preloaded
@@ -69,11 +72,11 @@ process_times() {
     for g in $GROUP_LIST; do
       for s in $SEEDS; do
         for mode in plugin linked ${BASE:+before}; do
-          local pre=() solver=$BIN/fn-solve
+          local pre=() solver=$BIN/fn-solve flags=$FLAGS
           [ $mode = linked ] && pre=(LD_PRELOAD="$chain")
-          [ $mode = before ] && solver=$BASE_BIN
+          [ $mode = before ] && solver=$BASE_BIN flags=$BASE_FLAGS
           a=$EPOCHREALTIME
-          env "${pre[@]}" "$solver" --network "$OUT/rve/s${s}_$NET.net" $FLAGS --G "${g#*:}" --nu-m "$NU_M" --output "$S/proc.sol"
+          env "${pre[@]}" "$solver" --network "$OUT/rve/s${s}_$NET.net" $flags --G "${g#*:}" --nu-m "$NU_M" --output "$S/proc.sol"
           b=$EPOCHREALTIME
           echo "$mode $a $b" >>"$W/process.txt"
         done
@@ -103,9 +106,9 @@ threads_under_load() {
   for rep in $(seq 1 "$reps"); do
     for mode in now ${BASE:+$rev}; do
       for t in 1 2; do
-        local solver=$BIN/fn-solve sol=$S/load_${mode}_t${t}_$rep.sol
-        [ $mode = now ] || solver=$BASE_BIN
-        env -u MAKEFLAGS "$solver" --network "$rve" $FLAGS --G "${BARE#*:}" --nu-m "$NU_M" --threads $t --label "$mode-threads$t" --output "$sol"
+        local solver=$BIN/fn-solve flags=$FLAGS sol=$S/load_${mode}_t${t}_$rep.sol
+        [ $mode = now ] || solver=$BASE_BIN flags=$BASE_FLAGS
+        env -u MAKEFLAGS "$solver" --network "$rve" $flags --G "${BARE#*:}" --nu-m "$NU_M" --threads $t --label "$mode-threads$t" --output "$sol"
         sols+=("$sol")
       done
     done
@@ -425,9 +428,9 @@ for rep in $(seq 1 "$R"); do
   for g in $GROUP_LIST; do
     for s in $SEEDS; do
       for solver in $SOLVERS; do
-        bin=$BIN/fn-solve ls=$solver
-        [ $solver = before ] && bin=$BASE_BIN ls=ldlt
-        $bin --network "$OUT/rve/s${s}_$NET.net" $FLAGS --G "${g#*:}" --nu-m "$NU_M" --label "${g%:*}" \
+        bin=$BIN/fn-solve ls=$solver flags=$FLAGS
+        [ $solver = before ] && bin=$BASE_BIN ls=ldlt flags=$BASE_FLAGS
+        $bin --network "$OUT/rve/s${s}_$NET.net" $flags --G "${g#*:}" --nu-m "$NU_M" --label "${g%:*}" \
           --linear-solver "$ls" --output "$S/${solver}_r${rep}_s${s}_${g%:*}.sol"
       done
     done
@@ -509,7 +512,7 @@ for d in ${BENCH_DENSITIES:-170 1700 17000}; do
     fi
     bt=
     if [ -n "$BASE" ] && [ "$d" -le "${BENCH_BASE_MAX_DENSITY:-1700}" ]; then
-      $BASE_BIN --network "$rve" $FLAGS --G "${g#*:}" --nu-m "$NU_M" --output "$sol.before" >/dev/null
+      $BASE_BIN --network "$rve" $BASE_FLAGS --G "${g#*:}" --nu-m "$NU_M" --output "$sol.before" >/dev/null
       bt=$(printf "%.3f" "$(field time_solve_s "$sol.before")")
     elif [ -n "$BASE" ]; then bt=-; fi
     nf="$(field factorisations "$sol") ($(field not_positive_definite "$sol") in $(field not_positive_definite_runs "$sol"))"
