@@ -436,16 +436,17 @@ for rep in $(seq 1 "$R"); do
     done
   done
 done
-for solver in $SOLVERS; do $BIN/fn-summarize --output "$W/$solver.tsv" "$W"/solves/"${solver}"_r*.sol; done
+for solver in $SOLVERS; do $BIN/fn-summarize --output "$W/$solver.tsv" "$S"/"${solver}"_r*.sol; done
 echo "## 1. per-solve wall time, the paper's networks ($R repetitions of the 15 group runs)"
 echo
 echo "sparse LDL^T (ours), then the baseline: Jacobi-preconditioned CG for each Newton step (fn-solve --linear-solver pcg)"
 $BIN/fn-report timing "$W/ldlt.tsv" "$W/pcg.tsv" --output -
 if [ -n "$BASE" ]; then
-  # The answers first: the same solves must give the same numbers (times, headers and the
-  # residual's report aside: since Issue 31 it is written in two parts, forces and stresses).
-  for f in "$W"/solves/ldlt_r1_*.sol; do
-    cmp -s <(grep -v -e '^#' -e '^time_' -e '^residual_' "$f") <(grep -v -e '^#' -e '^time_' -e '^residual_' "${f/ldlt_/before_}") ||
+  # The answers first: the same solves must give the same numbers, to 1e-9 (the fields both
+  # revisions write; a later one adds fields, and since issue 31 the residual is in two parts).
+  for f in "$S"/ldlt_r1_*.sol; do
+    $BIN/fn-report diff-fields "$f" "${f/ldlt_/before_}" --fields lambda2,lambda3,poisson,energy,sigma_tot_11_Pa,mean_fibre_stretch,iterations \
+      --rtol 1e-9 --atol 1e-12 --output - >/dev/null ||
       echo "bench: ${f##*/}: the answer differs from fn-solve at $rev's" >&2
   done
   echo
