@@ -1,6 +1,6 @@
 # ---- bench (make bench): the speed tables and figures of doc/performance.md ------------------------
 # BENCH_BASE=REV: that git revision's fn-solve is built and timed beside this one (before/after).
-.PHONY: bench bench-process bench-load bench-backends bench-reuse bench-noag bench-steps bench-amg bench-threads bench-million bench-packages print-seeds print-group-labels
+.PHONY: bench bench-process bench-load bench-backends bench-reuse bench-noag bench-steps bench-amg bench-ranks bench-threads bench-million bench-packages print-seeds print-group-labels
 BENCH_DENSITIES ?= 170 1700 17000
 BENCH_LOAD_DENSITY ?= 1000
 BENCH_BACKEND_DENSITIES ?= 20 120 400 800 1000 1700
@@ -17,8 +17,9 @@ help.bench-reuse = section 3b: every step factorised against the kept factor (~1
 help.bench-noag = section 3c: NoAg by continuation and load steps against one step (~20 min)
 help.bench-steps = section 3d: every step strategy, clipped and periodic (an hour or more)
 help.bench-amg = section 3d for algebraic multigrid (systems and scalar): its paths at ~1e3 and 1e4 fibres, and HiAg at 1e5 (~20 minutes)
+help.bench-ranks = section 3d for multigrid on 2 MPI ranks against one (mpirun -np 2 fn-solve), LoAg and HiAg at ~1e3, 1e4 and 1e5 fibres (a few minutes)
 help.bench-threads = section 6b: the thread rule at 1e4 and 1e5 fibres
-help.bench-million = section 7: the HiAg solve of a ~1e6-fibre RVE by the direct step and by multigrid, each its time and peak memory (~45 minutes)
+help.bench-million = section 7: the HiAg solve of a ~1e6-fibre RVE by the direct step and by multigrid on 1 and 2 MPI ranks, each its time and peak memory (~an hour)
 help.bench-packages = the packages of a first make all, into a scratch Debian 12 root (~2 min; root)
 help.bench-scaling = time and memory per solve against the fibre count (make bench)
 help.work-precision = error against solve time, cold and warm (make bench)
@@ -68,13 +69,27 @@ $(TAB)/bench-amg.md: $(OUT)/bench/amg.txt $(BIN)/fn-report
 	@mkdir -p $(@D)
 	$(fn-report) text $< --output $@
 README_BLOCKS += bench-amg:$(OUT)/bench/amg.txt
+# make bench-ranks: section 3d for the regularised step with multigrid by axis on one rank and on
+# 2 MPI ranks (mpirun -np 2 fn-solve: the hierarchy's rows shared, src/solver/hypre_backend.cpp),
+# beside the direct step, clipped, with a matrix (NoAg's direct solve at 1e5 alone takes minutes),
+# at ~1e3, 1e4 and 1e5 fibres, no path skipped, limit 600 s.
+bench-ranks: $(TOOLS) $(PLUGIN) $(foreach d,170 1700 17000,$(OUT)/rve/s1_d$(d)_p$(PRESTRETCH).net)
+	@mkdir -p $(OUT)/bench/solves
+	BENCH_STEP_DENSITIES="170 1700 17000" BENCH_STEP_BCS=clipped BENCH_STEP_GROUPS="LoAg HiAg" BENCH_STEP_SKIP=1e9 BENCH_STEP_LIMIT=600 \
+	  BENCH_STEP_PATHS="regularised-cg-amg regularised-cg-amg-2ranks" $(BENCH) $(OUT) steps >$(OUT)/bench/ranks.txt.tmp
+	mv $(OUT)/bench/ranks.txt.tmp $(OUT)/bench/ranks.txt && cat $(OUT)/bench/ranks.txt
+$(TAB)/bench-ranks.md: $(OUT)/bench/ranks.txt $(BIN)/fn-report
+	@mkdir -p $(@D)
+	$(fn-report) text $< --output $@
+README_BLOCKS += bench-ranks:$(OUT)/bench/ranks.txt
 bench-threads: $(TOOLS) $(PLUGIN) $(foreach d,$(BENCH_THREAD_DENSITIES),$(OUT)/rve/s1_d$(d)_p$(PRESTRETCH).net)
 	@mkdir -p $(OUT)/bench/solves
 	BENCH_THREAD_DENSITIES="$(BENCH_THREAD_DENSITIES)" $(BENCH) $(OUT) threads | tee $(OUT)/bench/threads.txt
 # make bench-million: section 7 alone (the HiAg solve at BENCH_MILLION_DENSITY, ~1e6 fibres, by
-# each of BENCH_MILLION_PATHS, the direct step and the regularised step with multigrid: its
-# network's generation and prestretch, and each solve's time and peak memory; not in make bench).
-BENCH_MILLION_PATHS ?= direct regularised-cg-amg
+# each of BENCH_MILLION_PATHS, the direct step and the regularised step with multigrid, on one
+# rank and on 2 MPI ranks: its network's generation and prestretch, and each solve's time and
+# peak memory; not in make bench).
+BENCH_MILLION_PATHS ?= direct regularised-cg-amg regularised-cg-amg-2ranks
 BENCH_MILLION_LIMIT ?= 3000
 bench-million: $(TOOLS) $(PLUGIN) $(OUT)/rve/s1_d$(BENCH_MILLION_DENSITY)_p$(PRESTRETCH).net
 	@mkdir -p $(OUT)/bench/solves

@@ -131,35 +131,42 @@ million() {
   local rve=$OUT/rve/s1_d${d}_p$PRESTRETCH.net
   # The paths by name (as section 3d's): the default direct step, and the regularised step
   # preconditioned by multigrid by axis, whose V-cycles need no factor (the certificate's one
-  # factorisation of H at the end still does).
-  local paths=${BENCH_MILLION_PATHS:-direct regularised-cg-amg} name flags
+  # factorisation of H at the end still does), on one rank or on 2 MPI ranks (mpirun -np 2: the
+  # hierarchy shared, hypre_backend.cpp; its peak is the larger rank's, rank 0's, which /usr/bin/time
+  # reports for the launcher's children).
+  local paths=${BENCH_MILLION_PATHS:-direct regularised-cg-amg} name flags launch
   echo "## 7. a million fibres (network 1, ${STIFFEST%:*}, density $d; one solve per path, limit $LIMIT s)"
-  echo "density fibres    dofs group path                  time_s  iters  factorisations  factorise_s  nnz(L)        status      peak_MiB  energy_rel_diff  answer_rel_diff"
+  echo "density fibres    dofs group path                         time_s  iters  factorisations  factorise_s  nnz(L)        status      peak_MiB  energy_rel_diff  answer_rel_diff"
   local first=
   for name in $paths; do
+    launch=
     case $name in
       direct) flags= ;;
       regularised-cg-amg) flags="--step regularised-cg --preconditioner amg" ;;
+      regularised-cg-amg-2ranks) flags="--step regularised-cg --preconditioner amg" launch=$MPI2 ;;
       *) echo "bench: BENCH_MILLION_PATHS: no path named $name" >&2; return 2 ;;
     esac
     local sol=$S/million_d${d}_$name.sol mem
     rm -f "$sol" "$sol.out" "$sol.mem"
-    /usr/bin/time -f "%M" -o "$sol.mem" timeout "$LIMIT" $BIN/fn-solve --network "$rve" $FLAGS --G "${STIFFEST#*:}" --nu-m "$NU_M" $flags \
+    /usr/bin/time -f "%M" -o "$sol.mem" timeout "$LIMIT" $launch $BIN/fn-solve --network "$rve" $FLAGS --G "${STIFFEST#*:}" --nu-m "$NU_M" $flags \
       --output "$sol" --outcome "$sol.out" >/dev/null 2>&1 || true
     mem=$(tail -n 1 "$sol.mem")
     if [ -f "$sol" ]; then
       local diffs="- -"
       if [ -z "$first" ]; then first=$sol diffs="0.00e+00 0.00e+00"; else diffs=$(answer_diffs "$first" "$sol"); fi
-      printf "%7s %7s %7s %-5s %-18s %9.1f %6s  %14s  %11.1f  %-12.6g  %-10s  %8.0f  %15s  %15s\n" "$d" "$(field fibres "$sol")" "$(field dofs "$sol")" "${STIFFEST%:*}" \
+      printf "%7s %7s %7s %-5s %-25s %9.1f %6s  %14s  %11.1f  %-12.6g  %-10s  %8.0f  %15s  %15s\n" "$d" "$(field fibres "$sol")" "$(field dofs "$sol")" "${STIFFEST%:*}" \
         $name "$(field time_solve_s "$sol")" "$(field iterations "$sol")" "$(field factorisations "$sol")" "$(field time_factorisation_s "$sol")" \
         "$(field factor_nonzeros "$sol")" "$(field status "$sol")" "$((mem / 1024))" ${diffs% *} ${diffs#* }
     else
-      printf "%7s %7s %7s %-5s %-18s  not solved: %s (peak %s MiB)\n" "$d" - - "${STIFFEST%:*}" $name \
+      printf "%7s %7s %7s %-5s %-25s  not solved: %s (peak %s MiB)\n" "$d" - - "${STIFFEST%:*}" $name \
         "$( [ -f "$sol.out" ] && field status "$sol.out" || echo "timeout or killed at $LIMIT s")" "$((mem / 1024))"
     fi
   done
   echo
 }
+# A path named ...-2ranks runs on 2 MPI ranks (multigrid's hierarchy shared; Open MPI refuses root
+# without the first two, and 2 ranks on fewer cores without the third).
+MPI2="env OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1 mpirun -np 2"
 # ---- 6b. the thread rule --------------------------------------------------------------------------
 # --threads 1, 2 and auto (at most the cores, each factorisation taking them only where it is
 # large and the other cores are free: src/solver/factorisation.hpp) on the HiAg solve of network 1
@@ -283,7 +290,8 @@ reuse() {
 # reference), BENCH_STEP_GROUPS the groups (all), BENCH_STEP_BCS the boundaries (clipped periodic).
 steps() {
   local all="direct:--step=direct direct-convex:--step-matrix=convex regularised-cg:--step=regularised-cg regularised-cg-amg:--step=regularised-cg,--preconditioner=amg
-    regularised-cg-amg-scalar:--step=regularised-cg,--preconditioner=amg-scalar truncated-cg:--step=truncated-cg truncated-cg-ichol:--step=truncated-cg,--preconditioner=ichol truncated-cg-amg:--step=truncated-cg,--preconditioner=amg"
+    regularised-cg-amg-scalar:--step=regularised-cg,--preconditioner=amg-scalar truncated-cg:--step=truncated-cg truncated-cg-ichol:--step=truncated-cg,--preconditioner=ichol truncated-cg-amg:--step=truncated-cg,--preconditioner=amg
+    regularised-cg-amg-2ranks:--step=regularised-cg,--preconditioner=amg"
   # (by name, direct first: every row's reference; by default all but multigrid's, make bench-amg's)
   local paths= p
   for n in direct ${BENCH_STEP_PATHS:-direct-convex regularised-cg truncated-cg truncated-cg-ichol}; do
@@ -303,14 +311,15 @@ steps() {
         [ -n "${BENCH_STEP_GROUPS:-}" ] && [[ " $BENCH_STEP_GROUPS " != *" ${g%:*} "* ]] && continue
         ref=$S/step_d${d}_${bc}_${g%:*}_direct.sol
         for p in $paths; do
-          name=${p%%:*} flags=${p#*:} flags=${flags//,/ } flags=${flags//=/ }
+          name=${p%%:*} flags=${p#*:} flags=${flags//,/ } flags=${flags//=/ } launch=
+          [[ $name == *-2ranks ]] && launch=$MPI2
           sol=$S/step_d${d}_${bc}_${g%:*}_$name.sol
           if [ -n "${slow[$bc:${g%:*}:$name]:-}" ]; then
             printf "%7s %-9s %6s %-5s %-25s  (not run: %s at the size below)\n" "$d" $bc - "${g%:*}" $name "${slow[$bc:${g%:*}:$name]}"
             continue
           fi
           rm -f "$sol" "$sol.out" "$sol.mem"  # (.mem: its peak resident memory, from /usr/bin/time: no solution records it)
-          /usr/bin/time -f %M -o "$sol.mem" timeout "$limit" $BIN/fn-solve --network "$rve" $FLAGS --G "${g#*:}" --nu-m "$NU_M" $flags --output "$sol" --outcome "$sol.out" >/dev/null 2>&1 || true
+          /usr/bin/time -f %M -o "$sol.mem" timeout "$limit" $launch $BIN/fn-solve --network "$rve" $FLAGS --G "${g#*:}" --nu-m "$NU_M" $flags --output "$sol" --outcome "$sol.out" >/dev/null 2>&1 || true
           local rec=$sol; [ -f "$sol" ] || rec=$sol.out
           if [ ! -f "$rec" ]; then
             printf "%7s %-9s %6s %-5s %-25s  >%s s (not finished)\n" "$d" $bc - "${g%:*}" $name "$limit"

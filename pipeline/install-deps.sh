@@ -5,8 +5,9 @@ set -eu
 PACKAGES="cmake make ninja-build g++ libeigen3-dev libqhull-dev libboost-dev libboost-program-options-dev \
 libgsl-dev libgtest-dev gnuplot-nox libsuitesparse-dev libopenblas0-pthread libhypre-dev nettle-dev git time"
 # "install-deps.sh test": also what make test needs beside the tools (VTK's Python reader, which
-# reads fn-solve --vtp back: tests/pipeline/vtk.sh).
-[ "${1:-}" = test ] && PACKAGES="$PACKAGES python3-vtk9"
+# reads fn-solve --vtp back: tests/pipeline/vtk.sh; Open MPI's mpirun, which starts a solve on 2
+# ranks: tests/pipeline/mpi.sh).
+[ "${1:-}" = test ] && PACKAGES="$PACKAGES python3-vtk9 openmpi-bin"
 # "install-deps.sh fuzz": also what make fuzz needs (clang and its libFuzzer runtime).
 [ "${1:-}" = fuzz ] && PACKAGES="$PACKAGES clang libclang-rt-14-dev"
 # "install-deps.sh slurm": also what make test-slurm needs (Slurm 22.05 and munge; installing

@@ -127,6 +127,25 @@ TEST(Threads, TheAdaptiveRuleTakesFreeCoresForLargeFactorisations) {
   EXPECT_EQ(adaptive_threads(1, 2 * kParallelFlops, 0, 2, 1), 1);    // at most one
 }
 
+// The ranks a launcher started the process among: Open MPI's count, else PMI's, else 1 (a count
+// of 1, or one that is not a number, is no launch of several).
+TEST(Threads, LaunchedRanksAreTheLaunchersCount) {
+  auto with = [](const char* ompi, const char* pmi) {
+    ompi ? ::setenv("OMPI_COMM_WORLD_SIZE", ompi, 1) : ::unsetenv("OMPI_COMM_WORLD_SIZE");
+    pmi ? ::setenv("PMI_SIZE", pmi, 1) : ::unsetenv("PMI_SIZE");
+    const int n = launched_ranks();
+    ::unsetenv("OMPI_COMM_WORLD_SIZE"), ::unsetenv("PMI_SIZE");
+    return n;
+  };
+  EXPECT_EQ(with(nullptr, nullptr), 1);
+  EXPECT_EQ(with("2", nullptr), 2);
+  EXPECT_EQ(with(nullptr, "3"), 3);
+  EXPECT_EQ(with("1", "4"), 4);
+  EXPECT_EQ(with("1", nullptr), 1);
+  EXPECT_EQ(with("two", nullptr), 1);
+  EXPECT_EQ(with("2x", ""), 1);
+}
+
 // CoreWatch sees another process's busy core, and not this process's own work.
 TEST(Threads, TheWatchSeesAnotherProcessNotItsOwn) {
   CoreWatch w;

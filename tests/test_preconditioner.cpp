@@ -151,3 +151,10 @@ TEST(Preconditioner, SystemsMultigridTakesFewerIterationsThanScalarOnANetwork) {
             << " iterations, scalar " << iterations[0] << "\n";
   EXPECT_LT(2 * iterations[1], iterations[0]);
 }
+
+// A process that no launcher started is one rank: multigrid runs on it alone (on several ranks,
+// mpirun's, the hierarchy is shared: tests/pipeline/mpi.sh), and the other kinds load nothing.
+TEST(Preconditioner, OneProcessIsOneRank) {
+  for (auto kind : {PreconditionerKind::kAmg, PreconditionerKind::kAmgScalar, PreconditionerKind::kFactor, PreconditionerKind::kJacobi})
+    EXPECT_EQ(load_preconditioner(kind), 1) << kPreconditionerNames(kind);
+}

@@ -25,6 +25,16 @@ int auto_threads() {
   return std::max(1u, std::thread::hardware_concurrency());
 }
 
+int launched_ranks() {
+  for (const char* v : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE"})
+    if (const char* s = std::getenv(v)) {
+      char* end = nullptr;
+      const long n = std::strtol(s, &end, 10);
+      if (end != s && *end == '\0' && n > 1) return static_cast<int>(std::min(n, 1L << 20));
+    }
+  return 1;
+}
+
 CoreWatch::CoreWatch() : last_(now()) {}
 
 CoreWatch::Sample CoreWatch::now() {

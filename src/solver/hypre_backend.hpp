@@ -1,8 +1,9 @@
 // Algebraic multigrid (hypre's BoomerAMG) as the CG steps' preconditioner, a plugin:
 // libfibnet_hypre.so beside the tools, loaded (dlopen) only when a solve asks for it
 // (fn-solve --preconditioner amg; preconditioner.hpp). hypre is built on MPI, so the plugin
-// brings MPI in (a singleton, one rank on MPI_COMM_SELF, for which Open MPI forks its helper
-// daemon, orted) and no other solve loads either.
+// brings MPI in (a singleton, for which Open MPI forks its helper daemon, orted; or, under
+// mpirun -np P, P ranks, which share the hierarchy: hypre_backend.cpp) and no other solve loads
+// either.
 #pragma once
 #include <Eigen/Core>
 #include <vector>
@@ -27,7 +28,10 @@ struct SpdAmg {
 }  // namespace fibnet
 
 // The plugin's entry points: MPI and hypre started (once; what a solve does before its clock
-// starts, newton.hpp), and a new BoomerAMG whose coarsening keeps a connection strong above
-// strong_threshold (of the row's largest; 0.5 is hypre's advice for 3D problems).
+// starts, newton.hpp; on a rank other than 0 of an mpirun it does not return: that rank serves
+// rank 0's hierarchies, and its process ends when rank 0's does); the ranks (MPI's world size);
+// and a new BoomerAMG whose coarsening keeps a connection strong above strong_threshold (of the
+// row's largest; 0.5 is hypre's advice for 3D problems).
 extern "C" void fibnet_hypre_start();
+extern "C" int fibnet_hypre_ranks();
 extern "C" fibnet::SpdAmg* fibnet_hypre_amg(double strong_threshold);

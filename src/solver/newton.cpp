@@ -8,6 +8,7 @@
 #include <cmath>
 #include <limits>
 
+#include "cores.hpp"
 #include "error.hpp"
 #include "factorisation.hpp"
 #include "format.hpp"
@@ -480,10 +481,19 @@ Inertia certify(const Rve& rve, const Eigen::VectorXd& q, double lambda1, const 
 
 NewtonResult solve(const Rve& rve, double lambda1, const NewtonOptions& opt, const Start* from) {
   if (std::string why; !opt.validate(&why)) throw InputError("solver options: " + why);
+  // Under mpirun every rank runs this solve: only multigrid shares it out (rank 0 solves, the
+  // others serve its hierarchies from load_preconditioner on); any other would be solved, and
+  // written, once per rank.
+  const bool multigrid = opt.step != StepKind::kDirect &&
+                         (opt.preconditioner == PreconditionerKind::kAmg || opt.preconditioner == PreconditionerKind::kAmgScalar);
+  if (const int n = launched_ranks(); n > 1 && !multigrid)
+    throw InputError("started as one of " + std::to_string(n) + " MPI ranks: only the multigrid preconditioner runs on more than one "
+                     "(--step regularised-cg or truncated-cg, --preconditioner amg or amg-scalar); start any other solve alone");
   // (a plugin's start, MPI's for multigrid, is the process's cost, not the solve's)
-  if (opt.step != StepKind::kDirect) load_preconditioner(opt.preconditioner);
+  const int ranks = opt.step != StepKind::kDirect ? load_preconditioner(opt.preconditioner) : 1;
   const auto start = Clock::now();
   NewtonResult res;
+  res.ranks = ranks;
   res.lambda1 = lambda1;
   Iteration newton(rve, opt, res);
   // By default lambda_1 = 1, the stress-free reference.

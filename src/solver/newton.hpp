@@ -125,6 +125,7 @@ struct NewtonResult : StepCounts {  // (the linear algebra's counts: trust_regio
   Backend backend = Backend::kEigenLdlt;  // of the factorisation, as chosen by size
   int threads = 1;                        // the threads of its last factorisation (CHOLMOD), else 1 ...
   int thread_limit = 1;                   // ... of at most these
+  int ranks = 1;                          // the MPI ranks the multigrid preconditioner ran on (mpirun -np)
   Ordering ordering = Ordering::kAmd;     // its fill-reducing ordering
   double flops = 0;                       // per factorisation (CHOLMOD's count; 0 for the LDL^T)
   double factor_nonzeros = 0;             // in its factor

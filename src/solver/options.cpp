@@ -45,7 +45,7 @@ const std::vector<SolverFlag>& solver_flags() {
       named("scaling", kScalingNames, [](auto& o) -> auto& { return o.scaling; },
             "the shift's scaling S: mean (mean |B_ii| for every unknown) or diagonal (each unknown's own |B_ii|)"),
       named("preconditioner", kPreconditionerNames, [](auto& o) -> auto& { return o.preconditioner; },
-            "the CG steps' preconditioner, of H+ + mu S: factor (kept while it serves), ichol (incomplete Cholesky), amg (a V-cycle of hypre's BoomerAMG, a plugin, each axis' unknowns coarsened apart), amg-scalar (every unknown alike) or jacobi"),
+            "the CG steps' preconditioner, of H+ + mu S: factor (kept while it serves), ichol (incomplete Cholesky), amg (a V-cycle of hypre's BoomerAMG, a plugin, each axis' unknowns coarsened apart), amg-scalar (every unknown alike) or jacobi; multigrid alone may run on several MPI ranks (mpirun -np P fn-solve ...: its hierarchy shared among them, rank 0 solving and writing)"),
       named("linear-solver", kLinearSolverNames, [](auto& o) -> auto& { return o.linear_solver; },
             "the direct step's: ldlt (the sparse factorisation), or pcg: the baseline, Jacobi-preconditioned conjugate gradients"),
       named("factorisation", kBackendNames, [](auto& o) -> auto& { return o.factorisation.backend; },

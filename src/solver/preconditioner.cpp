@@ -63,20 +63,27 @@ class JacobiPreconditioner : public SpdPreconditioner {
 // hypre's chain: unless the user set its threads, it takes one (the solve's threads are the
 // factorisation's, factorisation.cpp, which bounds them likewise before CHOLMOD loads).
 using AmgFactory = SpdAmg* (*)(double);
-AmgFactory amg_factory() {
-  static AmgFactory factory = nullptr;
+struct Amg {
+  AmgFactory factory = nullptr;
+  int ranks = 1;
+};
+const Amg& amg_plugin() {
+  static Amg amg;
   static std::string failure;  // (plugin.hpp: nothing thrown in call_once)
   static std::once_flag once;
   std::call_once(once, [] {
     if (!std::getenv("OPENBLAS_NUM_THREADS")) ::setenv("OPENBLAS_NUM_THREADS", "1", 1);
-    if (void* start = plugin_entry("libfibnet_hypre.so", "fibnet_hypre_start", &failure)) {
-      reinterpret_cast<void (*)()>(start)();
-      factory = reinterpret_cast<AmgFactory>(plugin_entry("libfibnet_hypre.so", "fibnet_hypre_amg", &failure));
-    }
+    void* start = plugin_entry("libfibnet_hypre.so", "fibnet_hypre_start", &failure);
+    void* ranks = start ? plugin_entry("libfibnet_hypre.so", "fibnet_hypre_ranks", &failure) : nullptr;
+    if (!ranks) return;
+    reinterpret_cast<void (*)()>(start)();
+    amg.ranks = reinterpret_cast<int (*)()>(ranks)();
+    amg.factory = reinterpret_cast<AmgFactory>(plugin_entry("libfibnet_hypre.so", "fibnet_hypre_amg", &failure));
   });
-  if (!factory) throw std::runtime_error("the multigrid preconditioner could not be loaded: " + failure);
-  return factory;
+  if (!amg.factory) throw std::runtime_error("the multigrid preconditioner could not be loaded: " + failure);
+  return amg;
 }
+AmgFactory amg_factory() { return amg_plugin().factory; }
 
 // BoomerAMG from the plugin.
 class AmgPreconditioner : public SpdPreconditioner {
@@ -94,8 +101,8 @@ class AmgPreconditioner : public SpdPreconditioner {
 
 }  // namespace
 
-void load_preconditioner(PreconditionerKind kind) {
-  if (kind == PreconditionerKind::kAmg || kind == PreconditionerKind::kAmgScalar) amg_factory();
+int load_preconditioner(PreconditionerKind kind) {
+  return kind == PreconditionerKind::kAmg || kind == PreconditionerKind::kAmgScalar ? amg_plugin().ranks : 1;
 }
 
 std::unique_ptr<SpdPreconditioner> make_preconditioner(PreconditionerKind kind, Factorisation& f, const SolverConstants& c) {

@@ -37,8 +37,10 @@ class SpdPreconditioner {
 };
 
 // Loads what a kind needs from outside the library (the multigrid plugin, and MPI with it),
-// so that a solve can do so before its clock starts; nothing for the others.
-void load_preconditioner(PreconditionerKind kind);
+// so that a solve can do so before its clock starts; nothing for the others. Returns the MPI
+// ranks the kind runs on: mpirun's, for multigrid (on a rank other than 0 it does not return:
+// hypre_backend.hpp); 1 for the others.
+int load_preconditioner(PreconditionerKind kind);
 
 // A preconditioner of the kind asked for; the factor kind factorises with f (shared with the
 // solve: its generation tells whether the factor is still M).

@@ -327,6 +327,13 @@ int main(int argc, char** argv) {
     const Rve rve(net, FibreLaw{a.B, a.compression}, MatrixLaw(a.G / unit, a.nu_m), axis);
     const auto start = starting_state(rve, a, files.initial, axis);
     const NewtonResult r = solve(rve, l1, opt, start ? &*start : nullptr);
+    // Every output's header; a solve whose multigrid ran on several MPI ranks says so.
+    auto header = [&](const char* kind) {
+      Header h = tool.header(kind, vm);
+      if (r.ranks > 1) h.add("mpi_ranks", std::to_string(r.ranks));
+      return h;
+    };
+    if (opt.trace && r.ranks > 1) std::fprintf(stderr, "multigrid: hypre's BoomerAMG on %d MPI ranks (this is rank 0)\n", r.ranks);
     if (opt.trace)
       std::fprintf(stderr, "factorisation: %s, %d thread(s) of at most %d, ordering %s, %.4g nonzeros in the factor, %.4g flops\n",
                    r.backend == Backend::kCholmod ? "CHOLMOD supernodal LL^T" : "Eigen simplicial LDL^T", r.threads, r.thread_limit,
@@ -337,7 +344,7 @@ int main(int argc, char** argv) {
     // The outcome as data (--outcome), whether or not the solve gave an answer; then exit 1
     // with the reason where it did not.
     auto fail = [&](Status status, const std::string& reason) {
-      if (!files.outcome.empty()) write_solution(files.outcome, outcome_record(r, status, reason), tool.header("outcome", vm));
+      if (!files.outcome.empty()) write_solution(files.outcome, outcome_record(r, status, reason), header("outcome"));
       throw NumericalError(reason);
     };
     if (!r.converged()) fail(r.status, r.reason);
@@ -350,23 +357,23 @@ int main(int argc, char** argv) {
     const DeferSignals defer;  // (until every output is committed, or all are removed)
     try {
       if (!files.fibres.empty()) {
-        write_fibres(files.fibres, rve, r.q, l1, tool.header("fibres", vm), phys.fibre_modulus * phys.area());
+        write_fibres(files.fibres, rve, r.q, l1, header("fibres"), phys.fibre_modulus * phys.area());
         written.push_back(files.fibres);
       }
       if (!files.vtp.empty()) {
         std::vector<VtkFibre> fd;
         for (const FibreState& f : rve.fibres(r.q, l1)) fd.push_back({f.stretch, f.force * phys.fibre_modulus * phys.area()});
-        write_vtp(files.vtp, rve.network(), rve.positions(r.q, l1), m.lambda, parameter("side").from_si(side), fd, tool.header("vtp", vm));
+        write_vtp(files.vtp, rve.network(), rve.positions(r.q, l1), m.lambda, parameter("side").from_si(side), fd, header("vtp"));
         written.push_back(files.vtp);
       }
       if (!files.state.empty()) {
-        write_state(files.state, State{axis, m.lambda, rve.positions(r.q, l1)}, tool.header("state", vm));
+        write_state(files.state, State{axis, m.lambda, rve.positions(r.q, l1)}, header("state"));
         written.push_back(files.state);
       }
-      const Header h = tool.header("solution", vm);
+      const Header h = header("solution");
       write_solution(files.output, s, h);
       written.push_back(files.output);
-      if (!files.outcome.empty()) write_solution(files.outcome, outcome_record(r, r.status, "", &s), tool.header("outcome", vm));
+      if (!files.outcome.empty()) write_solution(files.outcome, outcome_record(r, r.status, "", &s), header("outcome"));
     } catch (...) {
       for (const auto& f : written) std::remove(f.c_str());
       throw;

@@ -1,0 +1,61 @@
+#!/bin/bash
+# The multigrid preconditioner on several MPI ranks (mpirun -np 2 fn-solve ... --preconditioner
+# amg; src/solver/hypre_backend.cpp): the same equilibrium as on one rank and as the direct step
+# (G > 0: it is unique), on a clipped and a periodic network, both multigrid forms and both CG
+# steps; the solution's header says it ran on 2 ranks, one rank's says nothing; rank 1 writes
+# nothing (its outputs would be rank 0's names); a solve that cannot share its work (the direct
+# step, or another preconditioner) started on 2 ranks is refused in one line, exit 2, no output;
+# and a failing solve on 2 ranks ends with its own exit and message, not a hang.
+# Usage: mpi.sh BIN_DIR
+set -u
+BIN=$1
+W=$(mktemp -d)
+trap 'rm -rf "$W"' EXIT
+pass=0 failed=0
+ok() { pass=$((pass + 1)); }
+fail() { echo "FAIL: $*"; failed=$((failed + 1)); }
+cd "$W"
+command -v mpirun >/dev/null || { echo "FAIL: no mpirun (openmpi-bin: pipeline/install-deps.sh test)"; exit 1; }
+# (Open MPI refuses root without these; CI runs as root. --oversubscribe: 2 ranks on any core count.)
+export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
+mpi2() { timeout 120 mpirun -np 2 "$@"; }
+# (the clipped network is the paper's network 1, seed 1 at density 120; the periodic one smaller)
+"$BIN/fn-generate" --seed 1 --density 120 --points p.pts --output raw.net && "$BIN/fn-prestretch" --input raw.net --stretch 2.5 --output rve.net &&
+  "$BIN/fn-generate" --seed 4 --density 60 --periodic 2.5 --points pp.pts --output rawp.net &&
+  "$BIN/fn-prestretch" --input rawp.net --stretch 2.5 --output per.net || exit 1
+answer=lambda2,lambda3,poisson,sigma_tot_11_Pa,energy,mean_fibre_stretch
+for net in rve per; do
+  "$BIN/fn-solve" --network $net.net --G 110 --output ${net}_direct.sol || fail "$net: the direct solve failed"
+  for path in "regularised-cg amg" "regularised-cg amg-scalar" "truncated-cg amg"; do
+    step=${path% *} pre=${path#* } tag=${net}_${step}_$pre
+    "$BIN/fn-solve" --network $net.net --G 110 --step $step --preconditioner $pre --output ${tag}_1.sol || fail "$tag: one rank failed"
+    mpi2 "$BIN/fn-solve" --network $net.net --G 110 --step $step --preconditioner $pre --verbose --output ${tag}_2.sol 2>${tag}_2.err ||
+      fail "$tag: 2 ranks failed: $(tail -n 3 ${tag}_2.err)"
+    for other in ${tag}_1 ${net}_direct; do
+      "$BIN/fn-report" diff-fields $other.sol ${tag}_2.sol --fields $answer --rtol 1e-9 --atol 1e-12 --output - >diff.txt 2>&1 && ok ||
+        fail "$tag: 2 ranks' answer differs from $other's: $(head -n 3 diff.txt)"
+    done
+    grep -qx '# mpi_ranks = 2' ${tag}_2.sol && ok || fail "$tag: the 2-rank solution's header does not say 2 ranks"
+    ! grep -q mpi_ranks ${tag}_1.sol && ok || fail "$tag: a one-rank solution names ranks"
+    [ "$(grep -c '^multigrid: hypre.s BoomerAMG on 2 MPI ranks' ${tag}_2.err)" -eq 1 ] && ok || fail "$tag: the trace's rank line is not there once"
+  done
+done
+# Only rank 0 writes: every output of the 2-rank solve (the solution, its state, its outcome) is
+# one file, nothing else in the folder (a stray temporary of rank 1 would be).
+mkdir only && mpi2 "$BIN/fn-solve" --network rve.net --G 110 --step regularised-cg --preconditioner amg --output only/a.sol \
+  --state only/a.state --outcome only/a.out || fail "the 2-rank solve with every output failed"
+[ "$(ls -A only | tr '\n' ' ')" = "a.out a.sol a.state " ] && ok || fail "the 2-rank solve wrote: $(ls -A only | tr '\n' ' ')"
+# A solve that would run once per rank: refused in one line on each rank, before anything is written.
+for args in "" "--step regularised-cg --preconditioner factor" "--step truncated-cg --preconditioner ichol"; do
+  mpi2 "$BIN/fn-solve" --network rve.net --G 110 $args --output r.sol 2>r.err
+  code=$?
+  if [ $code -eq 2 ] && grep -q 'started as one of 2 MPI ranks: only the multigrid preconditioner runs on more than one' r.err && [ ! -e r.sol ]; then ok
+  else fail "2 ranks with '$args': exit $code, $(head -c 300 r.err)"; fi
+done
+# A solve that fails (too few iterations to converge) on 2 ranks: exit 1 with the solver's reason,
+# no solution, and rank 1 released (mpirun returns: timeout would give 124).
+mpi2 "$BIN/fn-solve" --network rve.net --G 110 --step regularised-cg --preconditioner amg --max-iterations 1 --output f.sol 2>f.err
+code=$?
+[ $code -eq 1 ] && [ ! -e f.sol ] && grep -q '^fn-solve: ' f.err && ok || fail "a failing 2-rank solve: exit $code, $(head -c 300 f.err)"
+echo "mpi: $pass passed, $failed failed"
+[ $failed -eq 0 ]
