@@ -209,21 +209,31 @@ TEST_F(Scratch, TheHashIsTheStandardsAndOfWhatWasRead) {
 }
 
 // data/groups.txt (io/values): in increasing G from the group without a matrix, one nu_m; the
-// pipeline takes the first as NoAg and the last as the stiffest, so another order is refused.
+// pipeline takes the first as NoAg and the last as the stiffest, so another order is refused. Its
+// columns are read by the names of its "# columns =" line, in any order, with others beside them.
 TEST_F(Scratch, GroupsAreInOrderOfGFromTheOneWithoutAMatrix) {
-  auto groups = [&](const std::string& text) {
+  auto groups = [&](const std::string& rows, const std::string& columns = "label G_Pa nu_m") {
     const std::string f = at("groups.txt");
-    { std::ofstream(f) << text; }
+    { std::ofstream(f) << "# columns = " << columns << "\n" << rows; }
     return f;
   };
-  const auto ok = read_groups(groups("# columns = label G_Pa nu_m\nA 0 0.1\nB 110 0.1 0.125\nC 720 0.1\n"));
+  const auto ok = read_groups(groups("A 0 0.1 0\nB 110 0.1 0.125\nC 720 0.1 0.25\n", "label G_Pa nu_m agarose_percent"));
   ASSERT_EQ(ok.size(), 3u);
   EXPECT_EQ(ok[2].name, "C");
   EXPECT_EQ(ok[1].G, 110);
+  const auto reordered = read_groups(groups("0.1 0 A\n0.1 110 B\n", "nu_m G_Pa label"));
+  ASSERT_EQ(reordered.size(), 2u);
+  EXPECT_EQ(reordered[1].name, "B");
+  EXPECT_EQ(reordered[1].G, 110);
+  EXPECT_EQ(reordered[1].nu, 0.1);
   const std::string f = at("groups.txt");
-  EXPECT_EQ(error_of([&] { read_groups(groups("A 110 0.1\nB 0 0.1\n")); }).rfind(f + ":1: the first group must be", 0), 0u);
-  EXPECT_EQ(error_of([&] { read_groups(groups("A 0 0.1\nB 720 0.1\nC 110 0.1\n")); }).rfind(f + ":3: the groups must be in increasing G_Pa", 0), 0u);
-  EXPECT_EQ(error_of([&] { read_groups(groups("A 0 0.1\nB 110 0.2\n")); }).rfind(f + ":2: every group has the same nu_m", 0), 0u);
-  EXPECT_EQ(error_of([&] { read_groups(groups("A 0 0.1\nA 110 0.1\n")); }).rfind(f + ":2: group 'A' given twice", 0), 0u);
-  EXPECT_NE(error_of([&] { read_groups(groups("# nothing\n")); }), "");
+  EXPECT_EQ(error_of([&] { read_groups(groups("A 110 0.1\nB 0 0.1\n")); }).rfind(f + ":2: the first group must be", 0), 0u);
+  EXPECT_EQ(error_of([&] { read_groups(groups("A 0 0.1\nB 720 0.1\nC 110 0.1\n")); }).rfind(f + ":4: the groups must be in increasing G_Pa", 0), 0u);
+  EXPECT_EQ(error_of([&] { read_groups(groups("A 0 0.1\nB 110 0.2\n")); }).rfind(f + ":3: every group has the same nu_m", 0), 0u);
+  EXPECT_EQ(error_of([&] { read_groups(groups("A 0 0.1\nA 110 0.1\n")); }), f + ":3: 'A' given twice (first on line 2)");
+  EXPECT_EQ(error_of([&] { read_groups(groups("A zero 0.1\n")); }), f + ":2: G_Pa: 'zero' is not a number");
+  EXPECT_EQ(error_of([&] { read_groups(groups("A 0 0.1\n", "label G nu_m")); }), f + ": no column 'G_Pa' (its columns: label G nu_m)");
+  EXPECT_EQ(error_of([&] { read_groups(groups("")); }), f + ": no rows");
+  { std::ofstream(f) << "A 0 0.1\n"; }
+  EXPECT_EQ(error_of([&] { read_groups(f); }).rfind(f + ": no '# columns = ...' line in its header", 0), 0u);
 }

@@ -8,17 +8,11 @@
 namespace fibnet {
 
 std::vector<Reading> read_readings(const std::string& path) {
-  LineReader in(path);
+  const DataTable d = read_data_table(path, reading_columns());
   std::vector<Reading> out;
-  std::vector<std::string> t;
-  while (in.next(t)) {
-    if (t.size() != 7) in.fail("expected 'name E_f_Pa B fibre_radius_nm side_um G_LoAg_Pa G_HiAg_Pa'");
-    for (const auto& r : out)
-      if (r.name == t[0]) in.fail("reading '" + t[0] + "' given twice");
-    out.push_back({t[0], in.to_double(t[1], "E_f_Pa"), in.to_double(t[2], "B"), in.to_double(t[3], "fibre_radius_nm"), in.to_double(t[4], "side_um"),
-                   in.to_double(t[5], "G_LoAg_Pa"), in.to_double(t[6], "G_HiAg_Pa")});
-  }
-  if (out.empty()) throw InputError(path + ": no reading");
+  for (size_t r = 0; r < d.rows.size(); ++r)
+    out.push_back({d.at(r, "name"), d.number(r, "E_f_Pa"), d.number(r, "B"), d.number(r, "fibre_radius_nm"), d.number(r, "side_um"),
+                   d.number(r, "G_LoAg_Pa"), d.number(r, "G_HiAg_Pa")});
   return out;
 }
 

@@ -29,29 +29,29 @@ Values values_of(const Config& c) {
 Values read_values(const std::string& path) { return values_of(read_config(path)); }
 Values parse_values(const std::string& name, const std::string& text) { return values_of(parse_config(name, text)); }
 
-std::vector<Group> read_groups(const std::string& path) {
-  LineReader in(path);
-  std::vector<Group> out;
-  std::vector<std::string> t;
-  while (in.next(t)) {
-    if (t.size() < 3) in.fail("expected 'name G_Pa nu_m ...'");
-    const Group g{t[0], in.to_double(t[1], "G_Pa"), in.to_double(t[2], "nu_m")};
-    // The pipeline takes the first group as the one without a matrix, the last as the stiffest,
-    // and one nu_m for all (the paper's 0.1): a file that says otherwise is refused, not misread.
-    if (out.empty() && g.G != 0) in.fail("the first group must be the one without a matrix (G_Pa 0), got " + t[1]);
-    if (!out.empty() && !(g.G > out.back().G)) in.fail("the groups must be in increasing G_Pa, got " + t[1] + " after " + shortest(out.back().G));
-    if (!out.empty() && g.nu != out.back().nu) in.fail("every group has the same nu_m (" + shortest(out.back().nu) + "), got " + t[2]);
-    for (const auto& o : out)
-      if (o.name == g.name) in.fail("group '" + g.name + "' given twice");
-    out.push_back(g);
+size_t DataTable::column(const std::string& name) const {
+  const auto it = std::find(columns.begin(), columns.end(), name);
+  if (it == columns.end()) {
+    std::string all;
+    for (const auto& c : columns) all += (all.empty() ? "" : " ") + c;
+    throw InputError(source + ": no column '" + name + "' (its columns: " + all + ")");
   }
-  if (out.empty()) in.fail("no groups");
-  return out;
+  return static_cast<size_t>(it - columns.begin());
 }
+
+double DataTable::number(size_t row, const std::string& name) const {
+  const std::string& v = at(row, name);
+  double x;
+  if (const std::string why = parse_decimal(v, x); !why.empty()) fail(row, name + ": '" + v + "' is not a number");
+  return x;
+}
+
+void DataTable::fail(size_t row, const std::string& what) const { throw InputError(source + ":" + std::to_string(lines[row]) + ": " + what); }
 
 std::optional<DataTable> read_data_table(const std::string& path) {
   LineReader in(path);
   DataTable d;
+  d.source = path;
   std::vector<std::string> t;
   bool more = in.next(t);  // (the header is read by then)
   const auto it = in.header().find("columns");
@@ -61,44 +61,58 @@ std::optional<DataTable> read_data_table(const std::string& path) {
     if (t.size() != d.columns.size())
       in.fail(std::to_string(t.size()) + " columns, the header names " + std::to_string(d.columns.size()) + " (" + it->second + ")");
     d.rows.push_back(t);
+    d.lines.push_back(in.line_number());
   }
   return d;
 }
 
-namespace {
-// The rows of a whitespace table (data/groups.txt ...), each of at least `columns` tokens, every
-// token of `numeric` a number; the tokens as written.
-// A row's first token names it (a seed, a group, a reading): given twice, refused (file:line).
-std::vector<std::vector<std::string>> rows_of(const std::string& path, size_t columns, const std::vector<size_t>& numeric, const char* expected) {
-  LineReader in(path);
-  std::vector<std::vector<std::string>> rows;
-  std::map<std::string, int> first;  // name -> line
-  std::vector<std::string> t;
-  while (in.next(t)) {
-    if (t.size() < columns) in.fail(std::string("expected '") + expected + "'");
-    for (size_t k : numeric) in.to_double(t[k], expected);
-    if (const auto [it, fresh] = first.emplace(t[0], in.line_number()); !fresh)
-      in.fail("'" + t[0] + "' given twice (first on line " + std::to_string(it->second) + ")");
-    rows.push_back(t);
-  }
-  if (rows.empty()) throw InputError(path + ": no rows");
-  return rows;
+DataTable read_data_table(const std::string& path, const std::vector<std::string>& needed) {
+  std::string names;
+  for (const auto& c : needed) names += (names.empty() ? "" : " ") + c;
+  std::optional<DataTable> d = read_data_table(path);
+  if (!d) throw InputError(path + ": no '# columns = ...' line in its header (a data table: its columns by name, at least " + names + ")");
+  for (const auto& c : needed) d->column(c);
+  if (d->rows.empty()) throw InputError(path + ": no rows");
+  std::map<std::string, size_t> first;  // the naming column's value -> row
+  for (size_t r = 0; r < d->rows.size(); ++r)
+    if (const auto [it, fresh] = first.emplace(d->at(r, needed.front()), r); !fresh)
+      d->fail(r, "'" + it->first + "' given twice (first on line " + std::to_string(d->lines[it->second]) + ")");
+  return *d;
 }
-}  // namespace
+
+std::vector<Group> read_groups(const std::string& path) {
+  const DataTable d = read_data_table(path, {"label", "G_Pa", "nu_m"});
+  std::vector<Group> out;
+  for (size_t r = 0; r < d.rows.size(); ++r) {
+    const Group g{d.at(r, "label"), d.number(r, "G_Pa"), d.number(r, "nu_m")};
+    // The pipeline takes the first group as the one without a matrix, the last as the stiffest,
+    // and one nu_m for all (the paper's 0.1): a file that says otherwise is refused, not misread.
+    if (out.empty() && g.G != 0) d.fail(r, "the first group must be the one without a matrix (G_Pa 0), got " + d.at(r, "G_Pa"));
+    if (!out.empty() && !(g.G > out.back().G))
+      d.fail(r, "the groups must be in increasing G_Pa, got " + d.at(r, "G_Pa") + " after " + shortest(out.back().G));
+    if (!out.empty() && g.nu != out.back().nu) d.fail(r, "every group has the same nu_m (" + shortest(out.back().nu) + "), got " + d.at(r, "nu_m"));
+    out.push_back(g);
+  }
+  return out;
+}
 
 std::string make_definitions(const DataFiles& f) {
   std::string out = "# made by fn-report make-data from data/*.txt; do not edit\n";
   auto def = [&](const std::string& k, const std::string& v) { out += k + " := " + v + "\n"; };
   const Config cal = read_config(f.calibration);
   for (const auto& e : cal.entries) cal.number(e), def("data." + e.name, e.value);
+  // (each value as its file writes it: the runs' names are made of them)
   std::string seeds;
-  for (const auto& r : rows_of(f.seeds, 1, {0}, "seed")) seeds += (seeds.empty() ? "" : " ") + r[0];
+  const DataTable sd = read_data_table(f.seeds, {"seed"});
+  for (size_t r = 0; r < sd.rows.size(); ++r) sd.number(r, "seed"), seeds += (seeds.empty() ? "" : " ") + sd.at(r, "seed");
   def("data.seeds", seeds);
   std::string groups;
   read_groups(f.groups);  // in order of G, the first without a matrix, one nu_m
-  for (const auto& r : rows_of(f.groups, 3, {1, 2}, "name G_Pa nu_m")) {
-    groups += (groups.empty() ? "" : " ") + r[0];
-    def("group_G." + r[0], r[1]), def("group_nu." + r[0], r[2]), def("label." + r[1] + "." + r[2], r[0]);
+  const DataTable gd = read_data_table(f.groups, {"label", "G_Pa", "nu_m"});
+  for (size_t r = 0; r < gd.rows.size(); ++r) {
+    const std::string &name = gd.at(r, "label"), &G = gd.at(r, "G_Pa"), &nu = gd.at(r, "nu_m");
+    groups += (groups.empty() ? "" : " ") + name;
+    def("group_G." + name, G), def("group_nu." + name, nu), def("label." + G + "." + nu, name);
   }
   def("data.groups", groups);
   const Config sweep = read_config(f.sweep);
@@ -113,13 +127,14 @@ std::string make_definitions(const DataFiles& f) {
   }
   const Config paper = read_config(f.paper);
   for (const auto& e : paper.entries) paper.number(e), def("paper." + e.name, e.value);
-  // A reading's values by their columns' names (reading.NAME.E_f_Pa ...), not by position.
+  // A reading's values by their columns' names (reading.NAME.E_f_Pa ...).
   std::string readings;
-  const char* columns = "name E_f_Pa B fibre_radius_nm side_um G_LoAg_Pa G_HiAg_Pa";
-  const std::vector<std::string> names = split(columns);
-  for (const auto& r : rows_of(f.readings, names.size(), {1, 2, 3, 4, 5, 6}, columns)) {
-    readings += (readings.empty() ? "" : " ") + r[0];
-    for (size_t k = 1; k < names.size(); ++k) def("reading." + r[0] + "." + names[k], r[k]);
+  const std::vector<std::string> names = reading_columns();
+  const DataTable rd = read_data_table(f.readings, names);
+  for (size_t r = 0; r < rd.rows.size(); ++r) {
+    const std::string& name = rd.at(r, names.front());
+    readings += (readings.empty() ? "" : " ") + name;
+    for (size_t k = 1; k < names.size(); ++k) rd.number(r, names[k]), def("reading." + name + "." + names[k], rd.at(r, names[k]));
   }
   def("data.readings", readings);
   return out;
