@@ -9,12 +9,7 @@
 # Usage: mpi.sh BIN_DIR
 set -u
 BIN=$1
-W=$(mktemp -d)
-trap 'rm -rf "$W"' EXIT
-pass=0 failed=0
-ok() { pass=$((pass + 1)); }
-fail() { echo "FAIL: $*"; failed=$((failed + 1)); }
-cd "$W"
+source "$(dirname "$0")/checks.sh"  # a scratch folder W, entered; pass, fail
 command -v mpirun >/dev/null || { echo "FAIL: no mpirun (openmpi-bin: pipeline/install-deps.sh test)"; exit 1; }
 # (Open MPI refuses root without these; CI runs as root. --oversubscribe: 2 ranks on any core count.)
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
@@ -32,30 +27,30 @@ for net in rve per; do
     mpi2 "$BIN/fn-solve" --network $net.net --G 110 --step $step --preconditioner $pre --verbose --output ${tag}_2.sol 2>${tag}_2.err ||
       fail "$tag: 2 ranks failed: $(tail -n 3 ${tag}_2.err)"
     for other in ${tag}_1 ${net}_direct; do
-      "$BIN/fn-report" diff-fields $other.sol ${tag}_2.sol --fields $answer --rtol 1e-9 --atol 1e-12 --output - >diff.txt 2>&1 && ok ||
+      "$BIN/fn-report" diff-fields $other.sol ${tag}_2.sol --fields $answer --rtol 1e-9 --atol 1e-12 --output - >diff.txt 2>&1 && pass ||
         fail "$tag: 2 ranks' answer differs from $other's: $(head -n 3 diff.txt)"
     done
-    grep -qx '# mpi_ranks = 2' ${tag}_2.sol && ok || fail "$tag: the 2-rank solution's header does not say 2 ranks"
-    ! grep -q mpi_ranks ${tag}_1.sol && ok || fail "$tag: a one-rank solution names ranks"
-    [ "$(grep -c '^multigrid: hypre.s BoomerAMG on 2 MPI ranks' ${tag}_2.err)" -eq 1 ] && ok || fail "$tag: the trace's rank line is not there once"
+    grep -qx '# mpi_ranks = 2' ${tag}_2.sol && pass || fail "$tag: the 2-rank solution's header does not say 2 ranks"
+    ! grep -q mpi_ranks ${tag}_1.sol && pass || fail "$tag: a one-rank solution names ranks"
+    [ "$(grep -c '^multigrid: hypre.s BoomerAMG on 2 MPI ranks' ${tag}_2.err)" -eq 1 ] && pass || fail "$tag: the trace's rank line is not there once"
   done
 done
 # Only rank 0 writes: every output of the 2-rank solve (the solution, its state, its outcome) is
 # one file, nothing else in the folder (a stray temporary of rank 1 would be).
 mkdir only && mpi2 "$BIN/fn-solve" --network rve.net --G 110 --step regularised-cg --preconditioner amg --output only/a.sol \
   --state only/a.state --outcome only/a.out || fail "the 2-rank solve with every output failed"
-[ "$(ls -A only | tr '\n' ' ')" = "a.out a.sol a.state " ] && ok || fail "the 2-rank solve wrote: $(ls -A only | tr '\n' ' ')"
+[ "$(ls -A only | tr '\n' ' ')" = "a.out a.sol a.state " ] && pass || fail "the 2-rank solve wrote: $(ls -A only | tr '\n' ' ')"
 # A solve that would run once per rank: refused in one line on each rank, before anything is written.
 for args in "" "--step regularised-cg --preconditioner factor" "--step truncated-cg --preconditioner ichol"; do
   mpi2 "$BIN/fn-solve" --network rve.net --G 110 $args --output r.sol 2>r.err
   code=$?
-  if [ $code -eq 2 ] && grep -q 'started as one of 2 MPI ranks: only the multigrid preconditioner runs on more than one' r.err && [ ! -e r.sol ]; then ok
+  if [ $code -eq 2 ] && grep -q 'started as one of 2 MPI ranks: only the multigrid preconditioner runs on more than one' r.err && [ ! -e r.sol ]; then pass
   else fail "2 ranks with '$args': exit $code, $(head -c 300 r.err)"; fi
 done
 # A solve that fails (too few iterations to converge) on 2 ranks: exit 1 with the solver's reason,
 # no solution, and rank 1 released (mpirun returns: timeout would give 124).
 mpi2 "$BIN/fn-solve" --network rve.net --G 110 --step regularised-cg --preconditioner amg --max-iterations 1 --output f.sol 2>f.err
 code=$?
-[ $code -eq 1 ] && [ ! -e f.sol ] && grep -q '^fn-solve: ' f.err && ok || fail "a failing 2-rank solve: exit $code, $(head -c 300 f.err)"
-echo "mpi: $pass passed, $failed failed"
-[ $failed -eq 0 ]
+[ $code -eq 1 ] && [ ! -e f.sol ] && grep -q '^fn-solve: ' f.err && pass || fail "a failing 2-rank solve: exit $code, $(head -c 300 f.err)"
+echo "mpi: $passes passed, $fails failed"
+[ "$fails" -eq 0 ]
