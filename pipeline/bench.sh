@@ -501,7 +501,7 @@ echo
 
 # ---- 3. scaling -----------------------------------------------------------------------------
 echo "## 3. scaling (network 1, prestretch $PRESTRETCH): time and peak memory per solve"
-echo "density fibres   dofs group    time_s  iters  factorisations (not PD in runs)  peak_MiB  pcg_time_s${BASE:+  before_s (at $rev)}"
+echo "density fibres   dofs group    time_s  iters  factorisations (not PD in runs)  peak_MiB  pcg_time_s${BASE:+  before_s (at $rev)  answer_rel_diff}"
 # (a row per solve: its fibres and time from the solution, its peak memory from /usr/bin/time,
 # which no solution records; fn-report tabulate makes them a table)
 : >"$W/scaling.rows"
@@ -524,6 +524,7 @@ for d in ${BENCH_DENSITIES:-170 1700 17000}; do
     if [ -n "$BASE" ] && [ "$d" -le "${BENCH_BASE_MAX_DENSITY:-1700}" ]; then
       $BASE_BIN --network "$rve" $BASE_FLAGS --G "${g#*:}" --nu-m "$NU_M" --output "$sol.before" >/dev/null
       bt=$(printf "%.3f" "$(field time_solve_s "$sol.before")")
+      ad=$(answer_diffs "$sol.before" "$sol") bt="$bt  ${ad#* }"  # (the answer's largest relative change from that revision's)
     elif [ -n "$BASE" ]; then bt=-; fi
     nf="$(field factorisations "$sol") ($(field not_positive_definite "$sol") in $(field not_positive_definite_runs "$sol"))"
     printf "%7s %6s %6s %-5s %9.3f %6s  %-30s %9.0f %11s %11s\n" "$d" "$fib" "$dofs" "${g%:*}" "$t" "$it" "$nf" "$((mem / 1024))" "$pt" "$bt"
