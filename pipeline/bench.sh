@@ -56,9 +56,13 @@ for v in BENCH_SOLVE_FLAGS BENCH_GROUPS BENCH_NU_M BENCH_NET BENCH_SEEDS BENCH_P
 done
 FLAGS=$BENCH_SOLVE_FLAGS GROUP_LIST=$BENCH_GROUPS NU_M=$BENCH_NU_M NET=$BENCH_NET SEEDS=$BENCH_SEEDS PRESTRETCH=$BENCH_PRESTRETCH
 BARE=${GROUP_LIST%% *} STIFFEST=${GROUP_LIST##* } MATRIX=${GROUP_LIST#* }
-# That revision's fn-solve reads its own tree's model file (the same model: a parameter added since,
-# such as compression = 1, is the law it had; a value changed shows in the answers' comparison).
-[ -z "$BASE" ] || BASE_FLAGS=$(sed "s#--config [^ ]*#--config $W/base/$rev/src/data/model.txt#" <<<"$FLAGS")
+# That revision's fn-solve reads its own tree's model file where ours reads the repository's (the
+# same model: a parameter added since, such as compression = 1, is the law it had; a value changed
+# shows in the answers' comparison); another model (a variant's MODEL) is handed to both as it is.
+BASE_FLAGS=$FLAGS
+if [ -n "$BASE" ] && [ -f "$W/base/$rev/src/data/model.txt" ]; then
+  BASE_FLAGS=${FLAGS/--config data\/model.txt/--config $W/base/$rev/src/data/model.txt}
+fi
 # ---- 1b. the whole process, as make runs it ------------------------------------------------------
 # Wall time of each fn-solve process (bash's EPOCHREALTIME: no process of its own) over the 15
 # group runs x R, each run timed twice in turn: as it is, and with CHOLMOD's chain preloaded
@@ -134,7 +138,7 @@ million() {
   # factorisation of H at the end still does), on one rank or on 2 MPI ranks (mpirun -np 2: the
   # hierarchy shared, hypre_backend.cpp; its peak is the larger rank's, rank 0's, which /usr/bin/time
   # reports for the launcher's children).
-  local paths=${BENCH_MILLION_PATHS:-direct regularised-cg-amg} name flags launch
+  local paths=${BENCH_MILLION_PATHS:-direct regularised-cg-amg regularised-cg-amg-2ranks} name flags launch
   echo "## 7. a million fibres (network 1, ${STIFFEST%:*}, density $d; one solve per path, limit $LIMIT s)"
   echo "density fibres    dofs group path                         time_s  iters  factorisations  factorise_s  nnz(L)        status      peak_MiB  energy_rel_diff  answer_rel_diff"
   local first=
@@ -165,8 +169,9 @@ million() {
   echo
 }
 # A path named ...-2ranks runs on 2 MPI ranks (multigrid's hierarchy shared; Open MPI refuses root
-# without the first two, and 2 ranks on fewer cores without the third).
-MPI2="env OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1 mpirun -np 2"
+# without the first two variables, and 2 ranks on fewer cores without the third; --bind-to none:
+# mpirun would bind each rank to one core, and rank 0's factorisation would have one thread).
+MPI2="env OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1 mpirun -np 2 --bind-to none"
 # ---- 6b. the thread rule --------------------------------------------------------------------------
 # --threads 1, 2 and auto (at most the cores, each factorisation taking them only where it is
 # large and the other cores are free: src/solver/factorisation.hpp) on the HiAg solve of network 1
@@ -525,7 +530,7 @@ for d in ${BENCH_DENSITIES:-170 1700 17000}; do
       $BASE_BIN --network "$rve" $BASE_FLAGS --G "${g#*:}" --nu-m "$NU_M" --output "$sol.before" >/dev/null
       bt=$(printf "%.3f" "$(field time_solve_s "$sol.before")")
       ad=$(answer_diffs "$sol.before" "$sol") bt="$bt  ${ad#* }"  # (the answer's largest relative change from that revision's)
-    elif [ -n "$BASE" ]; then bt=-; fi
+    elif [ -n "$BASE" ]; then bt="-  -"; fi
     nf="$(field factorisations "$sol") ($(field not_positive_definite "$sol") in $(field not_positive_definite_runs "$sol"))"
     printf "%7s %6s %6s %-5s %9.3f %6s  %-30s %9.0f %11s %11s\n" "$d" "$fib" "$dofs" "${g%:*}" "$t" "$it" "$nf" "$((mem / 1024))" "$pt" "$bt"
     echo "$fib $t $((mem / 1024)) ${g%:*}" >>"$W/scaling.rows"

@@ -127,8 +127,8 @@ TEST(Threads, TheAdaptiveRuleTakesFreeCoresForLargeFactorisations) {
   EXPECT_EQ(adaptive_threads(1, 2 * kParallelFlops, 0, 2, 1), 1);    // at most one
 }
 
-// The ranks a launcher started the process among: Open MPI's count, else PMI's, else 1 (a count
-// of 1, or one that is not a number, is no launch of several).
+// The ranks a launcher started the process among: Open MPI's count where it is more than one,
+// else PMI's, else 1 (a count of 1, or one that is not a number, is no launch of several).
 TEST(Threads, LaunchedRanksAreTheLaunchersCount) {
   auto with = [](const char* ompi, const char* pmi) {
     ompi ? ::setenv("OMPI_COMM_WORLD_SIZE", ompi, 1) : ::unsetenv("OMPI_COMM_WORLD_SIZE");

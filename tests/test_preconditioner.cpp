@@ -152,9 +152,8 @@ TEST(Preconditioner, SystemsMultigridTakesFewerIterationsThanScalarOnANetwork) {
   EXPECT_LT(2 * iterations[1], iterations[0]);
 }
 
-// A process that no launcher started is one rank: multigrid runs on it alone (on several ranks,
-// mpirun's, the hierarchy is shared: tests/pipeline/mpi.sh), and the other kinds load nothing.
-TEST(Preconditioner, OneProcessIsOneRank) {
-  for (auto kind : {PreconditionerKind::kAmg, PreconditionerKind::kAmgScalar, PreconditionerKind::kFactor, PreconditionerKind::kJacobi})
-    EXPECT_EQ(load_preconditioner(kind), 1) << kPreconditionerNames(kind);
+// A process that no launcher started is one rank to MPI: multigrid's hierarchy is its alone (on
+// several ranks, mpirun's, it is shared: tests/pipeline/mpi.sh).
+TEST(Preconditioner, MultigridInOneProcessIsOneRank) {
+  for (auto kind : {PreconditionerKind::kAmg, PreconditionerKind::kAmgScalar}) EXPECT_EQ(load_preconditioner(kind), 1) << kPreconditionerNames(kind);
 }

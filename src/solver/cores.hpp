@@ -14,9 +14,11 @@ namespace fibnet {
 // taskset, a cpuset), not the machine's.
 int auto_threads();
 
-// The MPI ranks a launcher started this process among (mpirun: Open MPI's OMPI_COMM_WORLD_SIZE;
-// MPICH's or Slurm's PMI_SIZE), 1 if none: each rank runs the same solve, so only one that
-// shares its work among them (the multigrid preconditioner, hypre_backend.hpp) may be started so.
+// The MPI ranks a launcher started this process among: Open MPI's OMPI_COMM_WORLD_SIZE (mpirun)
+// if it names more than one, else PMI_SIZE (MPICH's mpiexec, Slurm's srun --mpi=pmi2; a launch
+// that sets neither, such as srun's PMIx, is not seen), else 1. Each rank runs the same solve, so
+// only one that shares its work among them (the multigrid preconditioner, hypre_backend.hpp) may
+// be started so.
 int launched_ranks();
 
 class CoreWatch {

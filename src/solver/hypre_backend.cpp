@@ -18,6 +18,8 @@
 #pragma GCC diagnostic pop
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
+#include <exception>
 #include <cstdlib>
 #include <map>
 #include <memory>
@@ -37,8 +39,29 @@ void command(Command what, long long id) {
   for (int k = 1; k < ranks; ++k) MPI_Send(c, 2, MPI_LONG_LONG, k, kCommandTag, MPI_COMM_WORLD);
 }
 
-// Rank k's block of n rows: [first(n, k), first(n, k + 1)).
-HYPRE_BigInt first(HYPRE_BigInt n, int k) { return n * k / ranks; }
+// Rank k's block of n rows: [first(n, k), first(n, k + 1)) (the product in 64 bits: Debian's
+// hypre indexes in 32).
+HYPRE_BigInt first(HYPRE_BigInt n, int k) { return static_cast<HYPRE_BigInt>(static_cast<long long>(n) * k / ranks); }
+
+// A failure between two ranks' halves of a collective would leave the others waiting in it for
+// good (and MPI_Finalize waits for them): the job is ended instead, with the reason, exit 1.
+[[noreturn]] void abort_job(const char* where, const char* what) {
+  std::fprintf(stderr, "fn-solve: multigrid on %d MPI ranks: rank %d failed in %s: %s\n", ranks, rank, where, what);
+  std::fflush(stderr);
+  MPI_Abort(MPI_COMM_WORLD, 1);
+  std::_Exit(1);
+}
+template <class F>
+void or_abort(const char* where, F&& f) {
+  if (ranks == 1) return f();  // (alone, a failure is the solve's: thrown on)
+  try {
+    f();
+  } catch (const std::exception& e) {
+    abort_job(where, e.what());
+  } catch (...) {
+    abort_job(where, "an unknown exception");
+  }
+}
 
 // A block of A's rows, as rank 0 sends it: row lo + i has counts[i] entries, its diagonal first,
 // in cols and values; functions[i] its unknown's function (empty: scalar AMG).
@@ -110,6 +133,14 @@ class Part {
     return all == 1;
   }
 
+  void clear() {
+    if (amg_) HYPRE_BoomerAMGDestroy(amg_);
+    if (A_) HYPRE_IJMatrixDestroy(A_);
+    if (b_) HYPRE_IJVectorDestroy(b_);
+    if (x_) HYPRE_IJVectorDestroy(x_);
+    amg_ = nullptr, A_ = nullptr, b_ = nullptr, x_ = nullptr;
+  }
+
   // Collective: z = M^-1 r on this rank's rows.
   void cycle(const double* r, double* z) const {
     const HYPRE_Int m = static_cast<HYPRE_Int>(index_.size());
@@ -121,13 +152,6 @@ class Part {
   }
 
  private:
-  void clear() {
-    if (amg_) HYPRE_BoomerAMGDestroy(amg_);
-    if (A_) HYPRE_IJMatrixDestroy(A_);
-    if (b_) HYPRE_IJVectorDestroy(b_);
-    if (x_) HYPRE_IJVectorDestroy(x_);
-    amg_ = nullptr, A_ = nullptr, b_ = nullptr, x_ = nullptr;
-  }
   double strong_;
   std::vector<HYPRE_BigInt> index_;
   HYPRE_Solver amg_ = nullptr;
@@ -148,10 +172,10 @@ void blocks(HYPRE_BigInt n, std::vector<int>& sizes, std::vector<int>& offsets) 
 }
 
 // A rank other than 0: receives its block of each hierarchy rank 0 sets up and takes its part
-// in every cycle, until rank 0 quits; then the process ends here (it writes nothing). It waits
-// for a command asleep, not spinning as MPI's blocking receive does: the core is rank 0's
-// (its assembly, its factorisation's threads) between cycles.
-[[noreturn]] void serve() {
+// in every cycle, until rank 0 quits (it writes nothing). It waits for a command asleep, not
+// spinning as MPI's blocking receive does: between cycles the machine is rank 0's (its assembly,
+// and its factorisation's threads where mpirun binds no rank to a core: --bind-to none).
+void serve_commands() {
   std::map<long long, std::unique_ptr<Part>> parts;
   std::map<long long, HYPRE_BigInt> size;  // each hierarchy's n
   std::vector<double> r, z;
@@ -192,12 +216,17 @@ void blocks(HYPRE_BigInt n, std::vector<int>& sizes, std::vector<int>& offsets) 
     } else if (c[0] == kDestroy) {
       parts.erase(id), size.erase(id);
     } else {  // kQuit
-      parts.clear();
-      HYPRE_Finalize();
-      MPI_Finalize();
-      std::exit(0);
+      return;
     }
   }
+}
+// ... and then the process ends (nothing thrown out of it: it runs inside the loader's
+// std::call_once, plugin.hpp).
+[[noreturn]] void serve() {
+  or_abort("serving rank 0", serve_commands);
+  HYPRE_Finalize();
+  MPI_Finalize();
+  std::exit(0);
 }
 
 // MPI (as a singleton, for which Open MPI starts its helper daemon, orted: ~0.35 s here; or as
@@ -242,6 +271,10 @@ class BoomerAmg : public fibnet::SpdAmg {
   BoomerAmg& operator=(const BoomerAmg&) = delete;
 
   bool setup(const fibnet::SparseMatrix& lower, const std::vector<int>& functions) override {
+    // The last hierarchy goes first, on every rank: a failed set-up leaves none to cycle with.
+    if (set_) command(kDestroy, id_);
+    set_ = false;
+    part_.clear();
     n_ = static_cast<HYPRE_BigInt>(lower.rows());
     if (!functions.empty() && functions.size() != static_cast<size_t>(n_)) return false;  // (not this matrix's unknowns)
     if (n_ < ranks) return false;                                                          // (a block per rank)
@@ -272,10 +305,31 @@ class BoomerAmg : public fibnet::SpdAmg {
       all.functions = functions;
       all.num_functions = *std::max_element(functions.begin(), functions.end()) + 1;
     }
-    if (set_) command(kDestroy, id_);
+    // From the command on, the others are in the set-up with this rank: a failure here ends the
+    // job (abort_job), not this solve alone.
     set_ = true;
-    // Each other rank's block, sent; this rank's kept.
     if (ranks > 1) command(kSetup, id_);
+    bool ok = false;
+    or_abort("the set-up", [&] { ok = share_and_set_up(all, row_start); });
+    return ok;
+  }
+
+  void vcycle(const Eigen::VectorXd& r, Eigen::VectorXd& z) const override {
+    z.resize(static_cast<Eigen::Index>(n_));
+    if (ranks == 1) return part_.cycle(r.data(), z.data());
+    command(kCycle, id_);
+    or_abort("a V-cycle", [&] {
+      const int m = sizes_[0];
+      r0_.resize(static_cast<size_t>(m));
+      MPI_Scatterv(r.data(), sizes_.data(), offsets_.data(), MPI_DOUBLE, r0_.data(), m, MPI_DOUBLE, 0, MPI_COMM_WORLD);
+      part_.cycle(r0_.data(), z.data());  // (rank 0's block is z's first m entries)
+      MPI_Gatherv(MPI_IN_PLACE, m, MPI_DOUBLE, z.data(), sizes_.data(), offsets_.data(), MPI_DOUBLE, 0, MPI_COMM_WORLD);
+    });
+  }
+
+ private:
+  // Each other rank's block of `all` (rows starting at row_start), sent; this rank's kept and set up.
+  bool share_and_set_up(Rows& all, const std::vector<size_t>& row_start) {
     for (int k = 1; k < ranks; ++k) {
       const size_t lo = static_cast<size_t>(first(n_, k)), hi = static_cast<size_t>(first(n_, k + 1));
       const size_t a = row_start[lo], b = row_start[hi];
@@ -295,18 +349,6 @@ class BoomerAmg : public fibnet::SpdAmg {
     return part_.setup(all);
   }
 
-  void vcycle(const Eigen::VectorXd& r, Eigen::VectorXd& z) const override {
-    z.resize(static_cast<Eigen::Index>(n_));
-    if (ranks == 1) return part_.cycle(r.data(), z.data());
-    command(kCycle, id_);
-    const int m = sizes_[0];
-    r0_.resize(static_cast<size_t>(m));
-    MPI_Scatterv(r.data(), sizes_.data(), offsets_.data(), MPI_DOUBLE, r0_.data(), m, MPI_DOUBLE, 0, MPI_COMM_WORLD);
-    part_.cycle(r0_.data(), z.data());  // (rank 0's block is z's first m entries)
-    MPI_Gatherv(MPI_IN_PLACE, m, MPI_DOUBLE, z.data(), sizes_.data(), offsets_.data(), MPI_DOUBLE, 0, MPI_COMM_WORLD);
-  }
-
- private:
   double strong_;
   Part part_;
   long long id_ = 0;

@@ -484,13 +484,13 @@ NewtonResult solve(const Rve& rve, double lambda1, const NewtonOptions& opt, con
   // Under mpirun every rank runs this solve: only multigrid shares it out (rank 0 solves, the
   // others serve its hierarchies from load_preconditioner on); any other would be solved, and
   // written, once per rank.
-  const bool multigrid = opt.step != StepKind::kDirect &&
+  const bool multigrid = opt.step != StepKind::kDirect && opt.linear_solver == LinearSolver::kLdlt &&
                          (opt.preconditioner == PreconditionerKind::kAmg || opt.preconditioner == PreconditionerKind::kAmgScalar);
   if (const int n = launched_ranks(); n > 1 && !multigrid)
     throw InputError("started as one of " + std::to_string(n) + " MPI ranks: only the multigrid preconditioner runs on more than one "
                      "(--step regularised-cg or truncated-cg, --preconditioner amg or amg-scalar); start any other solve alone");
   // (a plugin's start, MPI's for multigrid, is the process's cost, not the solve's)
-  const int ranks = opt.step != StepKind::kDirect ? load_preconditioner(opt.preconditioner) : 1;
+  const int ranks = opt.step != StepKind::kDirect ? load_preconditioner(opt.preconditioner) : 1;  // (1 for all but multigrid)
   const auto start = Clock::now();
   NewtonResult res;
   res.ranks = ranks;

@@ -3,8 +3,8 @@
 # amg; src/solver/hypre_backend.cpp): the same equilibrium as on one rank and as the direct step
 # (G > 0: it is unique), on a clipped and a periodic network, both multigrid forms and both CG
 # steps; the solution's header says it ran on 2 ranks, one rank's says nothing; rank 1 writes
-# nothing (its outputs would be rank 0's names); a solve that cannot share its work (the direct
-# step, or another preconditioner) started on 2 ranks is refused in one line, exit 2, no output;
+# and prints nothing; a solve that cannot share its work (the direct step, or another
+# preconditioner) started on 2 ranks is refused by each rank in one line, exit 2, no output;
 # and a failing solve on 2 ranks ends with its own exit and message, not a hang.
 # Usage: mpi.sh BIN_DIR
 set -u
@@ -36,15 +36,23 @@ for net in rve per; do
   done
 done
 # Only rank 0 writes: every output of the 2-rank solve (the solution, its state, its outcome) is
-# one file, nothing else in the folder (a stray temporary of rank 1 would be).
-mkdir only && mpi2 "$BIN/fn-solve" --network rve.net --G 110 --step regularised-cg --preconditioner amg --output only/a.sol \
-  --state only/a.state --outcome only/a.out || fail "the 2-rank solve with every output failed"
+# one file, nothing else in the folder (a stray temporary of rank 1 would be), and rank 1 printed
+# nothing, with --verbose (mpirun --output-filename: each rank's streams apart; a rank 1 that
+# went on to the end of the solve would print the trace and write the same names).
+mkdir only && mpi2 --output-filename logs "$BIN/fn-solve" --network rve.net --G 110 --step regularised-cg --preconditioner amg --output only/a.sol \
+  --state only/a.state --outcome only/a.out --verbose 2>/dev/null || fail "the 2-rank solve with every output failed"
 [ "$(ls -A only | tr '\n' ' ')" = "a.out a.sol a.state " ] && pass || fail "the 2-rank solve wrote: $(ls -A only | tr '\n' ' ')"
-# A solve that would run once per rank: refused in one line on each rank, before anything is written.
-for args in "" "--step regularised-cg --preconditioner factor" "--step truncated-cg --preconditioner ichol"; do
+[ -s logs/1/rank.0/stderr ] && [ ! -s logs/1/rank.1/stderr ] && [ ! -s logs/1/rank.1/stdout ] && pass ||
+  fail "rank 0 traced nothing, or rank 1 printed: $(head -c 200 logs/1/rank.1/stderr 2>&1)"
+# A solve that would run once per rank (the baseline linear solver ignores the preconditioner):
+# refused by each rank in one line, before anything is written (mpirun adds its own lines about
+# the exit, and may stop rank 1 before it prints its own: every fn-solve line is the refusal).
+for args in "" "--step regularised-cg --preconditioner factor" "--step truncated-cg --preconditioner ichol" \
+    "--step regularised-cg --preconditioner amg --linear-solver pcg"; do
   mpi2 "$BIN/fn-solve" --network rve.net --G 110 $args --output r.sol 2>r.err
   code=$?
-  if [ $code -eq 2 ] && grep -q 'started as one of 2 MPI ranks: only the multigrid preconditioner runs on more than one' r.err && [ ! -e r.sol ]; then pass
+  refusals=$(grep -c '^fn-solve: started as one of 2 MPI ranks: only the multigrid preconditioner runs on more than one' r.err)
+  if [ $code -eq 2 ] && [ "$refusals" -ge 1 ] && [ "$(grep -c '^fn-solve:' r.err)" -eq "$refusals" ] && [ ! -e r.sol ]; then pass
   else fail "2 ranks with '$args': exit $code, $(head -c 300 r.err)"; fi
 done
 # A solve that fails (too few iterations to converge) on 2 ranks: exit 1 with the solver's reason,
