@@ -104,7 +104,7 @@ process_times() {
 # loop occupies one core; each run in turn (with BENCH_BASE, that revision's fn-solve too), the
 # solve time (time_solve_s), median and range over BENCH_LOAD_REPS (5) runs (fn-report timing).
 threads_under_load() {
-  local rve=$OUT/rve/s1_d${BENCH_LOAD_DENSITY:-1000}_p$PRESTRETCH.net reps=${BENCH_LOAD_REPS:-5} sols=()
+  local rve=$OUT/rve/s1_d${BENCH_LOAD_DENSITY:-1000}_p$PRESTRETCH.net reps=${BENCH_LOAD_REPS:-5} mode
   ( while :; do :; done ) &
   local busy=$!
   for rep in $(seq 1 "$reps"); do
@@ -113,15 +113,19 @@ threads_under_load() {
         local solver=$BIN/fn-solve flags=$FLAGS sol=$S/load_${mode}_t${t}_$rep.sol
         [ $mode = now ] || solver=$BASE_BIN flags=$BASE_FLAGS
         env -u MAKEFLAGS "$solver" --network "$rve" $flags --G "${BARE#*:}" --nu-m "$NU_M" --threads $t --label "$mode-threads$t" --output "$sol"
-        sols+=("$sol")
       done
     done
   done
   kill "$busy"
   wait "$busy" 2>/dev/null || true  # (killed: its status is 143)
-  "$BIN/fn-summarize" --output "$W/load.tsv" "${sols[@]}"
-  echo "## 6. threads under load: network 1 at density ${BENCH_LOAD_DENSITY:-1000} ($(field fibres "${sols[0]}") fibres, $(field dofs "${sols[0]}") unknowns), ${BARE%:*}, beside a busy loop on one of the $(nproc) cores ($reps runs each, interleaved; a group per fn-solve and thread count)"
-  "$BIN/fn-report" timing "$W/load.tsv" --output -
+  local one=$S/load_now_t1_1.sol
+  echo "## 6. threads under load: network 1 at density ${BENCH_LOAD_DENSITY:-1000} ($(field fibres "$one") fibres, $(field dofs "$one") unknowns), ${BARE%:*}, beside a busy loop on one of the $(nproc) cores ($reps runs each, interleaved; a group per fn-solve and thread count)"
+  # (a table per fn-solve: another revision's solutions may have other fields, and one summary
+  # holds solutions of one field set)
+  for mode in now ${BASE:+$rev}; do
+    "$BIN/fn-summarize" --output "$W/load-$mode.tsv" "$S"/load_"${mode}"_t*.sol
+    "$BIN/fn-report" timing "$W/load-$mode.tsv" --output -
+  done
   echo
 }
 # ---- 7. a million fibres (make bench-million only) -----------------------------------------------
