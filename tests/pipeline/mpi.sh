@@ -35,6 +35,12 @@ for net in rve per; do
     [ "$(grep -c '^multigrid: hypre.s BoomerAMG on 2 MPI ranks' ${tag}_2.err)" -eq 1 ] && pass || fail "$tag: the trace's rank line is not there once"
   done
 done
+# The V-cycle itself on 2 ranks: test_preconditioner's checks (every kind symmetric and positive
+# on the Laplacian and a network's H+ + mu S; multigrid's iterations that do not grow with the
+# grid; the systems form in fewer than half the scalar one's) with the hierarchy shared.
+# (BIN is the build's stage, where the unit tests are built beside the tools)
+mpi2 --output-filename tp "$BIN/test_preconditioner" --gtest_filter='*Symmetric*:*Laplacian*:*Systems*' >/dev/null 2>&1 &&
+  [ "$(grep -c 'OK \]' tp/1/rank.0/stdout)" -eq 3 ] && pass || fail "test_preconditioner on 2 ranks: $(grep -m 3 -i 'fail' tp/1/rank.0/stdout 2>&1)"
 # Only rank 0 writes: every output of the 2-rank solve (the solution, its state, its outcome) is
 # one file, nothing else in the folder (a stray temporary of rank 1 would be), and rank 1 printed
 # nothing, with --verbose (mpirun --output-filename: each rank's streams apart; a rank 1 that
