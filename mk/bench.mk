@@ -17,7 +17,7 @@ help.bench-reuse = section 3b: every step factorised against the kept factor (~1
 help.bench-noag = section 3c: NoAg by continuation and load steps against one step (~20 min)
 help.bench-steps = section 3d: every step strategy, clipped and periodic (an hour or more)
 help.bench-amg = section 3d for algebraic multigrid (systems and scalar): its paths at ~1e3 and 1e4 fibres, and HiAg at 1e5 (~20 minutes)
-help.bench-ranks = section 3d for multigrid on 2 MPI ranks against one (mpirun -np 2 fn-solve), LoAg and HiAg at ~1e3, 1e4 and 1e5 fibres (a few minutes)
+help.bench-ranks = sections 3d and 7 for multigrid on 2 MPI ranks against one (mpirun -np 2 fn-solve): LoAg and HiAg at ~1e3 to 1e5 fibres, HiAg at ~1e6 (~30 minutes)
 help.bench-threads = section 6b: the thread rule at 1e4 and 1e5 fibres
 help.bench-million = section 7: the HiAg solve of a ~1e6-fibre RVE by the direct step and by multigrid on 1 and 2 MPI ranks, each its time and peak memory (~an hour)
 help.bench-packages = the packages of a first make all, into a scratch Debian 12 root (~2 min; root)
@@ -72,11 +72,15 @@ README_BLOCKS += bench-amg:$(OUT)/bench/amg.txt
 # make bench-ranks: section 3d for the regularised step with multigrid by axis on one rank and on
 # 2 MPI ranks (mpirun -np 2 fn-solve: the hierarchy's rows shared, src/solver/hypre_backend.cpp),
 # beside the direct step, clipped, with a matrix (NoAg's direct solve at 1e5 alone takes minutes),
-# at ~1e3, 1e4 and 1e5 fibres, no path skipped, limit 600 s.
-bench-ranks: $(TOOLS) $(PLUGIN) $(foreach d,170 1700 17000,$(OUT)/rve/s1_d$(d)_p$(PRESTRETCH).net)
+# at ~1e3, 1e4 and 1e5 fibres, no path skipped, limit 600 s; then section 7's HiAg solve at
+# BENCH_MILLION_DENSITY by the same two (not the direct step's half hour: make bench-million's
+# block has it). About 30 minutes.
+bench-ranks: $(TOOLS) $(PLUGIN) $(foreach d,170 1700 17000 $(BENCH_MILLION_DENSITY),$(OUT)/rve/s1_d$(d)_p$(PRESTRETCH).net)
 	@mkdir -p $(OUT)/bench/solves
-	BENCH_STEP_DENSITIES="170 1700 17000" BENCH_STEP_BCS=clipped BENCH_STEP_GROUPS="LoAg HiAg" BENCH_STEP_SKIP=1e9 BENCH_STEP_LIMIT=600 \
-	  BENCH_STEP_PATHS="regularised-cg-amg regularised-cg-amg-2ranks" $(BENCH) $(OUT) steps >$(OUT)/bench/ranks.txt.tmp
+	set -o pipefail; { BENCH_STEP_DENSITIES="170 1700 17000" BENCH_STEP_BCS=clipped BENCH_STEP_GROUPS="LoAg HiAg" BENCH_STEP_SKIP=1e9 BENCH_STEP_LIMIT=600 \
+	  BENCH_STEP_PATHS="regularised-cg-amg regularised-cg-amg-2ranks" $(BENCH) $(OUT) steps && \
+	  BENCH_MILLION_DENSITY=$(BENCH_MILLION_DENSITY) BENCH_MILLION_PATHS="regularised-cg-amg regularised-cg-amg-2ranks" BENCH_LIMIT=$(BENCH_MILLION_LIMIT) \
+	    $(BENCH) $(OUT) million | sed -n '/^## /,$$p'; } >$(OUT)/bench/ranks.txt.tmp
 	mv $(OUT)/bench/ranks.txt.tmp $(OUT)/bench/ranks.txt && cat $(OUT)/bench/ranks.txt
 $(TAB)/bench-ranks.md: $(OUT)/bench/ranks.txt $(BIN)/fn-report
 	@mkdir -p $(@D)
