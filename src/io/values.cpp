@@ -80,8 +80,10 @@ DataTable read_data_table(const std::string& path, const std::vector<std::string
   return *d;
 }
 
-std::vector<Group> read_groups(const std::string& path) {
-  const DataTable d = read_data_table(path, {"label", "G_Pa", "nu_m"});
+namespace {
+DataTable groups_table(const std::string& path) { return read_data_table(path, {"label", "G_Pa", "nu_m"}); }
+// The groups of a groups table, checked in order (read_groups).
+std::vector<Group> groups_of(const DataTable& d) {
   std::vector<Group> out;
   for (size_t r = 0; r < d.rows.size(); ++r) {
     const Group g{d.at(r, "label"), d.number(r, "G_Pa"), d.number(r, "nu_m")};
@@ -95,6 +97,9 @@ std::vector<Group> read_groups(const std::string& path) {
   }
   return out;
 }
+}  // namespace
+
+std::vector<Group> read_groups(const std::string& path) { return groups_of(groups_table(path)); }
 
 std::string make_definitions(const DataFiles& f) {
   std::string out = "# made by fn-report make-data from data/*.txt; do not edit\n";
@@ -107,8 +112,8 @@ std::string make_definitions(const DataFiles& f) {
   for (size_t r = 0; r < sd.rows.size(); ++r) sd.number(r, "seed"), seeds += (seeds.empty() ? "" : " ") + sd.at(r, "seed");
   def("data.seeds", seeds);
   std::string groups;
-  read_groups(f.groups);  // in order of G, the first without a matrix, one nu_m
-  const DataTable gd = read_data_table(f.groups, {"label", "G_Pa", "nu_m"});
+  const DataTable gd = groups_table(f.groups);
+  groups_of(gd);  // in order of G, the first without a matrix, one nu_m
   for (size_t r = 0; r < gd.rows.size(); ++r) {
     const std::string &name = gd.at(r, "label"), &G = gd.at(r, "G_Pa"), &nu = gd.at(r, "nu_m");
     groups += (groups.empty() ? "" : " ") + name;
