@@ -19,7 +19,7 @@ help.bench-steps = section 3d: every step strategy, clipped and periodic (an hou
 help.bench-amg = section 3d for algebraic multigrid (systems and scalar): its paths at ~1e3 and 1e4 fibres, and HiAg at 1e5 (~20 minutes)
 help.bench-ranks = sections 3d and 7 for multigrid on 2 MPI ranks against one (mpirun -np 2 fn-solve): LoAg and HiAg at ~1e3 to 1e5 fibres, HiAg at ~1e6 (~30 minutes)
 help.bench-threads = section 6b: the thread rule at 1e4 and 1e5 fibres
-help.bench-million = section 7: the HiAg solve of a ~1e6-fibre RVE by the direct step and by multigrid on 1 and 2 MPI ranks, each its time and peak memory (~an hour)
+help.bench-million = section 7: the HiAg solve of a ~1e6-fibre RVE by the direct step and by multigrid, each its time and peak memory (~45 minutes)
 help.bench-packages = the packages of a first make all, into a scratch Debian 12 root (~2 min; root)
 help.bench-scaling = time and memory per solve against the fibre count (make bench)
 help.work-precision = error against solve time, cold and warm (make bench)
@@ -90,10 +90,10 @@ bench-threads: $(TOOLS) $(PLUGIN) $(foreach d,$(BENCH_THREAD_DENSITIES),$(OUT)/r
 	@mkdir -p $(OUT)/bench/solves
 	BENCH_THREAD_DENSITIES="$(BENCH_THREAD_DENSITIES)" $(BENCH) $(OUT) threads | tee $(OUT)/bench/threads.txt
 # make bench-million: section 7 alone (the HiAg solve at BENCH_MILLION_DENSITY, ~1e6 fibres, by
-# each of BENCH_MILLION_PATHS, the direct step and the regularised step with multigrid, on one
-# rank and on 2 MPI ranks: its network's generation and prestretch, and each solve's time and
-# peak memory; not in make bench).
-BENCH_MILLION_PATHS ?= direct regularised-cg-amg regularised-cg-amg-2ranks
+# each of BENCH_MILLION_PATHS, the direct step and the regularised step with multigrid: its
+# network's generation and prestretch, and each solve's time and peak memory; not in make bench.
+# (Multigrid on 2 MPI ranks at this size is make bench-ranks' question, and its block's row.)
+BENCH_MILLION_PATHS ?= direct regularised-cg-amg
 BENCH_MILLION_LIMIT ?= 3000
 bench-million: $(TOOLS) $(PLUGIN) $(OUT)/rve/s1_d$(BENCH_MILLION_DENSITY)_p$(PRESTRETCH).net
 	@mkdir -p $(OUT)/bench/solves

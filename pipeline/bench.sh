@@ -142,7 +142,7 @@ million() {
   # factorisation of H at the end still does), on one rank or on 2 MPI ranks (mpirun -np 2: the
   # hierarchy shared, hypre_backend.cpp; its peak is the larger rank's, rank 0's, which /usr/bin/time
   # reports for the launcher's children).
-  local paths=${BENCH_MILLION_PATHS:-direct regularised-cg-amg regularised-cg-amg-2ranks} name flags launch
+  local paths=${BENCH_MILLION_PATHS:-direct regularised-cg-amg} name flags launch
   echo "## 7. a million fibres (network 1, ${STIFFEST%:*}, density $d; one solve per path, limit $LIMIT s)"
   echo "density fibres    dofs group path                         time_s  iters  factorisations  factorise_s  nnz(L)        status      peak_MiB  energy_rel_diff  answer_rel_diff"
   local first=
@@ -222,7 +222,17 @@ header() {
   echo "# machine = $(nproc) cores, $(awk '/MemTotal/ { printf "%.0f GiB", $2 / 1048576 }' /proc/meminfo), $(lscpu | awk -F: '/Model name/ { gsub(/^ +/, "", $2); print $2; exit }')"
   echo "# date = $(date -u +%Y-%m-%dT%H:%M:%SZ)"
   echo "# version = $($BIN/fn-solve --version), the tree at $(git describe --always --dirty)${BASE:+, before = $BASE}"
+  echo "# tools = $(tools_id)"
   echo
+}
+# The sources the tools are built from (src/ and the build's CMakeLists.txt; make rebuilds the
+# tools from them before any bench target runs): blocks with the same id, of whatever commits,
+# timed the same tools.
+tools_id() {
+  local id
+  id=$(git ls-tree HEAD src CMakeLists.txt | git hash-object --stdin | cut -c1-12)
+  [ -z "$(git status --porcelain -- src CMakeLists.txt)" ] || id="$id-dirty"
+  echo "sources $id (src/ and CMakeLists.txt)"
 }
 # ---- 4b. backends ---------------------------------------------------------------------------------
 # fn-solve --factorisation auto takes the LDL^T below a size and CHOLMOD above it: both on the same

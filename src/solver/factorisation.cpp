@@ -82,15 +82,28 @@ Backend choose_backend(Backend requested, Eigen::Index n) {
 // values lands in it, and a factorisation copies A's values into place and factorises that
 // matrix with the natural ordering. The same permuted matrix, the same arithmetic: the factor is
 // the one Eigen's ordering would give, to the bit.
+//
+// The analysis is once per solve, but at the paper's size it cost about as much as the solve's
+// factorisations (by perf): Eigen's AMD of a general matrix orders A^T + A, a transpose and a sum
+// of a pattern that is symmetric already (its overload for a self-adjoint view orders the pattern
+// itself: the same pattern, in the same order, so the same permutation), and SimplicialLDLT's
+// analyzePattern with NaturalOrdering<int> copies the matrix twice more, since it recognises the
+// natural ordering only as NaturalOrdering<Eigen::Index>. LDLT::analyse_preordered calls the symbolic factorisation
+// on the permuted upper triangle directly, as analyzePattern does after those copies.
 class PermutedLdlt {
  public:
-  using LDLT = Eigen::SimplicialLDLT<SparseMatrix, Eigen::Upper, Eigen::NaturalOrdering<int>>;
+  struct LDLT : Eigen::SimplicialLDLT<SparseMatrix, Eigen::Upper, Eigen::NaturalOrdering<int>> {
+    void analyse_preordered(const SparseMatrix& upper) {
+      m_P.resize(0);
+      m_Pinv.resize(0);
+      analyzePattern_preordered(upper, true);
+    }
+  };
   using Permutation = Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int>;
 
   // The ordering and the symbolic factorisation of the lower triangle `pattern`.
   void analyse(const SparseMatrix& pattern) {
-    const SparseMatrix symmetric = pattern.selfadjointView<Eigen::Lower>();
-    Eigen::AMDOrdering<int>()(symmetric, Pinv_);  // (an ordering gives the inverse permutation)
+    Eigen::AMDOrdering<int>()(pattern.selfadjointView<Eigen::Lower>(), Pinv_);  // (an ordering gives the inverse permutation)
     P_ = Pinv_.inverse();
     // Stored value k of the pattern carries k, exactly, to its place in the permuted matrix
     // (every one of them: the pattern is a lower triangle, which the permutation keeps whole).
@@ -104,7 +117,7 @@ class PermutedLdlt {
     if (std::find(slot_.begin(), slot_.end(), -1) != slot_.end()) throw std::logic_error("a factorisation's pattern is not a lower triangle");
     outer_.assign(index.outerIndexPtr(), index.outerIndexPtr() + index.outerSize() + 1);
     inner_.assign(index.innerIndexPtr(), index.innerIndexPtr() + index.nonZeros());
-    ldlt_.analyzePattern(permuted_);
+    ldlt_.analyse_preordered(permuted_);
     analysed_ = true;
   }
   bool analysed() const { return analysed_; }
