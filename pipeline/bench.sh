@@ -349,14 +349,17 @@ steps() {
           if [ -f "$sol" ] && [ -f "$ref" ]; then
             diffs=$(answer_diffs "$ref" "$sol") diffs=${diffs% *}
             ratio=$(awk -v a="$(field time_solve_s "$ref")" -v b="$(field time_solve_s "$sol")" 'BEGIN { printf "%.2f", a / b }')
-            awk -v r="$ratio" -v k="$skip" 'BEGIN { exit !(r < 1 / k) }' && slow[$bc:${g%:*}:$name]="$(awk -v r="$ratio" 'BEGIN { printf "%.1fx the default'"'"'s time", 1 / r }')"
+            awk -v r="$ratio" -v k="$skip" 'BEGIN { exit !(r < 1 / k) }' &&
+              slow[$bc:${g%:*}:$name]="$(awk -v a="$(field time_solve_s "$ref")" -v b="$(field time_solve_s "$sol")" 'BEGIN { printf "%.1fx the default'"'"'s time", b / a }')"
           elif [ ! -f "$sol" ]; then
             slow[$bc:${g%:*}:$name]=$(field status "$rec")
           fi
           mem=-; [ -s "$sol.mem" ] && mem=$(( $(tail -n 1 "$sol.mem") / 1024 ))
-          printf "%7s %-9s %6s %-5s %-25s %7.3f %6s  %14s  %6s  %8s  %-14s  %15s  %12s  %8s\n" "$d" $bc "$(field fibres "$rec")" "${g%:*}" $name \
-            "$(field time_solve_s "$rec")" "$(field iterations "$rec")" "$(field factorisations "$rec")" "$(field not_positive_definite "$rec")" \
-            "$(field cg_iterations "$rec")" "$(field status "$rec")" "$diffs" "$ratio" "$mem"
+          # An outcome (a solve that did not converge) records no network or factorisation counts.
+          local fibres=- nf=- failed=- cg=-
+          [ "$rec" = "$sol" ] && fibres=$(field fibres "$sol") nf=$(field factorisations "$sol") failed=$(field not_positive_definite "$sol") cg=$(field cg_iterations "$sol")
+          printf "%7s %-9s %6s %-5s %-25s %7.3f %6s  %14s  %6s  %8s  %-14s  %15s  %12s  %8s\n" "$d" $bc "$fibres" "${g%:*}" $name \
+            "$(field time_solve_s "$rec")" "$(field iterations "$rec")" "$nf" "$failed" "$cg" "$(field status "$rec")" "$diffs" "$ratio" "$mem"
         done
       done
     done
