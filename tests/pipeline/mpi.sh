@@ -51,15 +51,21 @@ mkdir only && mpi2 --output-filename logs "$BIN/fn-solve" --network rve.net --G 
 [ -s logs/1/rank.0/stderr ] && [ ! -s logs/1/rank.1/stderr ] && [ ! -s logs/1/rank.1/stdout ] && pass ||
   fail "rank 0 traced nothing, or rank 1 printed: $(head -c 200 logs/1/rank.1/stderr 2>&1)"
 # A solve that would run once per rank (the baseline linear solver ignores the preconditioner):
-# refused by each rank in one line, before anything is written (mpirun adds its own lines about
-# the exit, and may stop rank 1 before it prints its own: every fn-solve line is the refusal).
+# refused by each rank in one line, before anything is written. Each rank's stderr is read apart
+# (mpirun --output-filename): on one stream the two ranks' lines can interleave mid-line. mpirun
+# may stop rank 1 before it prints: a rank prints the refusal alone, or nothing.
+refusal='fn-solve: started as one of 2 MPI ranks: only the multigrid preconditioner runs on more than one'
 for args in "" "--step regularised-cg --preconditioner factor" "--step truncated-cg --preconditioner ichol" \
     "--step regularised-cg --preconditioner amg --linear-solver pcg"; do
-  mpi2 "$BIN/fn-solve" --network rve.net --G 110 $args --output r.sol 2>r.err
-  code=$?
-  refusals=$(grep -c '^fn-solve: started as one of 2 MPI ranks: only the multigrid preconditioner runs on more than one' r.err)
-  if [ $code -eq 2 ] && [ "$refusals" -ge 1 ] && [ "$(grep -c '^fn-solve:' r.err)" -eq "$refusals" ] && [ ! -e r.sol ]; then pass
-  else fail "2 ranks with '$args': exit $code, $(head -c 300 r.err)"; fi
+  rm -rf refused && mpi2 --output-filename refused "$BIN/fn-solve" --network rve.net --G 110 $args --output r.sol >/dev/null 2>&1
+  code=$? refusals=0 other=
+  for k in 0 1; do
+    e=refused/1/rank.$k/stderr
+    [ -s "$e" ] || continue
+    if [ "$(wc -l <"$e")" -eq 1 ] && grep -q "^$refusal" "$e"; then refusals=$((refusals + 1)); else other="$other rank $k: $(head -c 200 "$e")"; fi
+  done
+  if [ $code -eq 2 ] && [ "$refusals" -ge 1 ] && [ -z "$other" ] && [ ! -e r.sol ]; then pass
+  else fail "2 ranks with '$args': exit $code, $refusals refusals,$other"; fi
 done
 # A solve that fails (too few iterations to converge) on 2 ranks: exit 1 with the solver's reason,
 # no solution, and rank 1 released (mpirun returns: timeout would give 124).
