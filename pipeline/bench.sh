@@ -348,16 +348,18 @@ steps() {
           diffs=- ratio=-
           if [ -f "$sol" ] && [ -f "$ref" ]; then
             diffs=$(answer_diffs "$ref" "$sol") diffs=${diffs% *}
-            ratio=$(awk -v a="$(field time_solve_s "$ref")" -v b="$(field time_solve_s "$sol")" 'BEGIN { printf "%.2f", a / b }')
+            local t_ref t_sol
+            t_ref=$(field time_solve_s "$ref") t_sol=$(field time_solve_s "$sol")
+            ratio=$(awk -v a="$t_ref" -v b="$t_sol" 'BEGIN { printf "%.2f", a / b }')
             awk -v r="$ratio" -v k="$skip" 'BEGIN { exit !(r < 1 / k) }' &&
-              slow[$bc:${g%:*}:$name]="$(awk -v a="$(field time_solve_s "$ref")" -v b="$(field time_solve_s "$sol")" 'BEGIN { printf "%.1fx the default'"'"'s time", b / a }')"
+              slow[$bc:${g%:*}:$name]="$(awk -v a="$t_ref" -v b="$t_sol" 'BEGIN { printf "%.1fx the default'"'"'s time", b / a }')"
           elif [ ! -f "$sol" ]; then
             slow[$bc:${g%:*}:$name]=$(field status "$rec")
           fi
           mem=-; [ -s "$sol.mem" ] && mem=$(( $(tail -n 1 "$sol.mem") / 1024 ))
           # An outcome (a solve that did not converge) records no network or factorisation counts.
           local fibres=- nf=- failed=- cg=-
-          [ "$rec" = "$sol" ] && fibres=$(field fibres "$sol") nf=$(field factorisations "$sol") failed=$(field not_positive_definite "$sol") cg=$(field cg_iterations "$sol")
+          [ "$rec" = "$sol" ] && read -r fibres nf failed cg <<<"$(field fibres,factorisations,not_positive_definite,cg_iterations "$sol" | tr '\n' ' ')"
           printf "%7s %-9s %6s %-5s %-25s %7.3f %6s  %14s  %6s  %8s  %-14s  %15s  %12s  %8s\n" "$d" $bc "$fibres" "${g%:*}" $name \
             "$(field time_solve_s "$rec")" "$(field iterations "$rec")" "$nf" "$failed" "$cg" "$(field status "$rec")" "$diffs" "$ratio" "$mem"
         done
