@@ -477,13 +477,17 @@ $BIN/fn-report timing "$W/ldlt.tsv" "$W/pcg.tsv" --output -
 if [ -n "$BASE" ]; then
   # The answers first: the same solves must give the same numbers, to 1e-9 (the fields both
   # revisions write; a later one adds fields, and since issue 31 the residual is in two parts).
+  same=0 all=0
   for f in "$S"/ldlt_r1_*.sol; do
-    $BIN/fn-report diff-fields "$f" "${f/ldlt_/before_}" --fields lambda2,lambda3,poisson,energy,sigma_tot_11_Pa,mean_fibre_stretch,iterations \
-      --rtol 1e-9 --atol 1e-12 --output - >/dev/null ||
-      echo "bench: ${f##*/}: the answer differs from fn-solve at $rev's" >&2
+    all=$((all + 1))
+    if $BIN/fn-report diff-fields "$f" "${f/ldlt_/before_}" --fields lambda2,lambda3,poisson,energy,sigma_tot_11_Pa,mean_fibre_stretch,iterations \
+      --rtol 1e-9 --atol 1e-12 --output - >/dev/null
+    then same=$((same + 1))
+    else echo "bench: ${f##*/}: the answer differs from fn-solve at $rev's" >&2
+    fi
   done
   echo
-  echo "before: the same LDL^T solves by fn-solve at $rev (BENCH_BASE), interleaved with ours"
+  echo "before: the same LDL^T solves by fn-solve at $rev (BENCH_BASE), interleaved with ours; the answers of $same of the $all the same (lambda2, lambda3, poisson, energy, sigma_tot_11_Pa, mean_fibre_stretch and iterations within 1e-9 relative, 1e-12 absolute)"
   $BIN/fn-report timing "$W/ldlt.tsv" "$W/before.tsv" --output - | awk 'p; /^$/ { p = 1 }' | sed 's/ratio baseline \/ ours/ratio before \/ now/'
 fi
 echo
