@@ -101,7 +101,7 @@ fibnet_layer(solver BATCH 1 LINK fibnet_model ${CMAKE_DL_LIBS} SOURCES src/solve
 target_include_directories(fibnet_solver PRIVATE ${CHOLMOD_INCLUDE_DIR})
 fibnet_layer(io LINK fibnet_model ${FIBNET_NETTLE} SOURCES
   src/io/textio.cpp src/io/table.cpp src/io/solution.cpp src/io/state.cpp src/io/network_io.cpp src/io/points.cpp
-  src/io/config.cpp src/io/values.cpp src/io/provenance.cpp src/io/vtk.cpp)
+  src/io/config.cpp src/io/run_key.cpp src/io/values.cpp src/io/provenance.cpp src/io/vtk.cpp)
 target_include_directories(fibnet_io PRIVATE ${NETTLE_INCLUDE_DIR})
 fibnet_layer(analysis BATCH 7 LINK fibnet_io ${FIBNET_GSL} SOURCES
   src/analysis/stats.cpp src/analysis/design.cpp src/analysis/markdown.cpp src/analysis/paper_tables.cpp src/analysis/bootstrap.cpp src/analysis/claims.cpp

@@ -32,16 +32,13 @@ run_stem = s$(1)_$(NET)_G$(2)_nu$(3)
 # The label a solution carries: its group's name if (G, nu_m) is a group's, else "-".
 label_of = $(or $(label.$(1).$(2)),-)
 
-# A solve of the run named by the stem $*: fields s, d, p name the network, G and nu_m the matrix;
-# optional fields override data/model.txt: B (fibre B), E (E_f), L (lambda_1), R (fibre radius),
-# S (the RVE's side in um, instead of sqrt(A L / phi)), t (tolerance), k (initial load steps, else 1); a and r, if given, perturb the start by amplitude
-# a with seed r (fn-solve --perturb, make minima).
-override_if = $(if $(call field,$(1),$*),--$(2) $(call field,$(1),$*))
-SOLVE_FLAGS = --config $(MODEL) $(call override_if,E,fibre-modulus)
-solve_args = --network $< $(SOLVE_FLAGS) --G $(call field,G,$*) --nu-m $(call field,nu,$*) \
-  $(call override_if,L,lambda1) $(call override_if,B,B) $(call override_if,R,fibre-radius) $(call override_if,S,side) $(call override_if,t,tol) --load-steps $(or $(call field,k,$*),1) \
-  --label $(call label_of,$(call field,G,$*),$(call field,nu,$*)) \
-  $(if $(call field,r,$*),--perturb $(call field,a,$*) --perturb-seed $(call field,r,$*)) $(if $(SOLVE_VERBOSE),--verbose)
+# A solve of the run named by the stem $*: fn-solve reads what the run is from its name (--run;
+# src/io/run_key.cpp declares the fields: G and nu the matrix, and the optional overrides of
+# data/model.txt and the solver's defaults, E B L R S t k a r; fn-solve --help lists them).
+# Make reads of a name only the files it needs: the network (rve_of), the group's label and a
+# chain's previous step.
+SOLVE_FLAGS = --config $(MODEL)
+solve_args = --network $< $(SOLVE_FLAGS) --run $* --label $(call label_of,$(call field,G,$*),$(call field,nu,$*)) $(if $(SOLVE_VERBOSE),--verbose)
 # The tools as the recipes run them: each run is a line of make's progress (mk/progress.mk;
 # $(call step,TOOL) prints it as the recipe starts, and is empty otherwise).
 solve = $(call step,fn-solve)$(RUN) $(BIN)/fn-solve $(solve_args)
@@ -56,12 +53,12 @@ periodic_stem = $(filter per,$(call field,bc,$(1)))
 raw_of = $(OUT)/raw/$(subst $(eval) ,_,$(filter s% d% $(if $(call periodic_stem,$(1)),p% bc%) C%,$(subst _, ,$(1)))).net
 $(OUT)/points/%.pts $(OUT)/raw/%.net &: $(BIN)/fn-generate
 	@mkdir -p $(OUT)/points $(OUT)/raw
-	$(fn-generate) --seed $(call field,s,$*) --density $(call field,d,$*) $(if $(call periodic_stem,$*),--periodic $(call field,p,$*)) $(call override_if,C,tessellation) \
+	$(fn-generate) --run $* $(if $(call periodic_stem,$*),--periodic $(call field,p,$*)) \
 	  --points $(OUT)/points/$*.pts --output $(OUT)/raw/$*.net
 
 $(OUT)/rve/%.net: $$(call raw_of,$$*) $(BIN)/fn-prestretch $(MODEL)
 	@mkdir -p $(@D)
-	$(fn-prestretch) --input $< --stretch $(call field,p,$*) --config $(MODEL) $(call override_if,T,translate-seed) $(call override_if,N,renumber-seed) --output $@
+	$(fn-prestretch) --input $< --run $* --config $(MODEL) --output $@
 
 # ---- solves: out/sol without, out/fib with per-fibre output -----------------------------------
 # A solve's recipe is the solve alone (its directory made once, order-only): at ~20 ms a solve,

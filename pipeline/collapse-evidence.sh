@@ -18,8 +18,9 @@ while read -r s B L status; do
   for G in 100 10 1; do
     # A solve may be refused (exit 1: its lateral stretch below what the tolerance resolves, say):
     # its outcome is the run's record, with fn-solve's status, not taken as a stretch.
+    # The run's name sets B, lambda1 and G (fn-solve --run; src/io/run_key.cpp).
     run=${s}_B${B}_L${L}_G$G
-    if "$@" --network "$rves/${s}_$net.net" --B "$B" --lambda1 "$L" --G "$G" --output "$W/$run.sol" --outcome "$W/$run.out" </dev/null 2>/dev/null
+    if "$@" --network "$rves/${s}_$net.net" --run "$run" --output "$W/$run.sol" --outcome "$W/$run.out" </dev/null 2>/dev/null
     then runs+=("$W/$run.sol"); else runs+=("$W/$run.out"); fi
   done
 done <<<"$cases"

@@ -1,6 +1,6 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
-foreach(t fibre_law matrix_law voronoi clip cell rve periodic factorisation krylov preconditioner trust_region mechanics newton network_io textio cli stats report claims fuzz_corpus)
+foreach(t fibre_law matrix_law voronoi clip cell rve periodic factorisation krylov preconditioner trust_region mechanics newton network_io textio run_key cli stats report claims fuzz_corpus)
   add_executable(test_${t} test_${t}.cpp)
   target_compile_options(test_${t} PRIVATE -Wall -Wextra)
   target_link_libraries(test_${t} PRIVATE fibnet GTest::gtest_main)

@@ -11,6 +11,7 @@
 #include "cli.hpp"
 #include "config.hpp"
 #include "error.hpp"
+#include "textio.hpp"
 
 namespace fs = std::filesystem;
 using namespace fibnet;
@@ -21,6 +22,7 @@ struct Outcome {
   int code = -1;
   std::string err;
   double G = NAN, lambda1 = NAN;
+  std::vector<std::pair<std::string, std::string>> header;  // the header's items
 };
 
 // A tool that takes G and lambda1 (fn-solve's parameters) and --config, run on args.
@@ -29,11 +31,12 @@ Outcome run(std::vector<std::string> args) {
   Outcome r;
   add_parameters(tool.options, {{"G", &r.G}, {"lambda1", &r.lambda1}});
   tool.enable_config();
+  tool.enable_run();
   args.insert(args.begin(), "fn-test");
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());
   ::testing::internal::CaptureStderr();
-  r.code = tool.main(static_cast<int>(argv.size()), argv.data(), [&](const po::variables_map&) {});
+  r.code = tool.main(static_cast<int>(argv.size()), argv.data(), [&](const po::variables_map& vm) { r.header = tool.header("test", vm).items; });
   r.err = ::testing::internal::GetCapturedStderr();
   return r;
 }
@@ -86,6 +89,48 @@ TEST(Cli, TheCommandLineOverridesTheConfigFile) {
   EXPECT_EQ(given.G, 110);
   EXPECT_EQ(given.lambda1, 1.2);
   fs::remove(f);
+}
+
+// A run's name (run_key.hpp) sets the options its fields name, over the config file and under
+// the command line (where both set one, refused); the fields of another tool's options are
+// skipped, and the header records the options set, not the name.
+TEST(Cli, ARunsNameSetsTheOptionsItsFieldsName) {
+  const Outcome r = run({"--run", "s1_d120_p2.5_G110_L1.2_nu0.1_t1e-6"});
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(r.G, 110);
+  EXPECT_EQ(r.lambda1, 1.2);
+  auto item = [&](const Outcome& o, const std::string& key) {
+    for (const auto& [k, v] : o.header)
+      if (k == key) return v;
+    return std::string("(absent)");
+  };
+  EXPECT_EQ(item(r, "param.G"), "110");
+  EXPECT_EQ(item(r, "param.lambda1"), "1.2");
+  EXPECT_EQ(item(r, "param.run"), "(absent)");
+  // The same values given as options make the same header.
+  const Outcome given = run({"--G", "110", "--lambda1", "1.2"});
+  EXPECT_EQ(given.header, r.header);
+
+  const std::string f = write("run.cfg", "G = 720\nlambda1 = 1.5\n");
+  const Outcome over = run({"--config", f, "--run", "s1_G110"});
+  EXPECT_EQ(over.code, 0) << over.err;
+  EXPECT_EQ(over.G, 110);
+  EXPECT_EQ(over.lambda1, 1.5);
+  fs::remove(f);
+  const Outcome both = run({"--run", "s1_G110", "--G", "5"});
+  EXPECT_EQ(both.code, 2);
+  EXPECT_EQ(both.err, "fn-test: --run: the run 's1_G110' sets --G (its field G110), which is given as well\n");
+}
+
+TEST(Cli, ARunsNameWithABadFieldIsRefused) {
+  EXPECT_EQ(run({"--run", "s1_q7"}).err, "fn-test: run 's1_q7': 'q7' is no field of a run (fn-solve --help lists them)\n");
+  const Outcome range = run({"--run", "s1_G-1"});
+  EXPECT_EQ(range.code, 2);
+  EXPECT_EQ(range.err.rfind("fn-test: --G: must be in [0, ", 0), 0u) << range.err;
+  const Outcome word = run({"--run", "s1_Gabc"});
+  EXPECT_EQ(word.code, 2);
+  EXPECT_EQ(word.err.rfind("fn-test: --run: the run 's1_Gabc': ", 0), 0u) << word.err;
+  EXPECT_EQ(run({"--run", "s1_G1_G2"}).err, "fn-test: run 's1_G1_G2': the field G given twice\n");
 }
 
 TEST(Cli, AnOutputThatIsAnInputIsRefusedBeforeAnyWork) {

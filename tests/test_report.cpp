@@ -221,6 +221,14 @@ TEST(Report, MinimaCountsEveryStartAndTheOnesThatFoundNone) {
   EXPECT_THROW(minima_markdown(parse_table("m", head + rows + "# end\n"), gs, one), InputError);
   const Table stranger = parse_table("refused", "# fibnet summary 2\nrun\tstatus\ns3_d1_G0_nu0.1_k2\tmax_iterations\n# end\n");
   EXPECT_THROW(minima_markdown(parse_table("m", head + rows + "# end\n"), gs, stranger), InputError);
+  // A start whose name is no run's (run_key.hpp) is refused with the table's line.
+  const Table unnamed = parse_table("refused", "# fibnet summary 2\nrun\tstatus\ns1_d1_G0_nu0.1_q4\tmax_iterations\n# end\n");
+  try {
+    minima_markdown(parse_table("m", head + rows + "# end\n"), gs, unnamed);
+    ADD_FAILURE() << "a start named s1_d1_G0_nu0.1_q4 accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), "refused:3: run 's1_d1_G0_nu0.1_q4': 'q4' is no field of a run (fn-solve --help lists them)");
+  }
 }
 
 // A size grid (fn-stats --grid seed_density,G_Pa) whose means follow y = a + b n^(-1/3) exactly.

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <array>
-#include <cctype>
 #include <cmath>
 #include <cstdlib>
 #include <map>
@@ -11,6 +10,7 @@
 #include "error.hpp"
 #include "markdown.hpp"
 #include "paper_tables.hpp"
+#include "run_key.hpp"
 #include "values.hpp"
 
 namespace fibnet {
@@ -22,27 +22,24 @@ struct Start {
   std::string kind;  // "one step", "2 load steps", "strain path", "perturbed", "continuation in G"
   double amplitude = 0;
 };
-Start start_of(const std::string& run) {
-  std::vector<std::string> f;
-  for (size_t a = 0, b; a <= run.size(); a = b + 1) f.push_back(run.substr(a, (b = std::min(run.find('_', a), run.size())) - a));
-  auto field = [&](char c) -> std::string {
-    for (const auto& x : f)
-      if (x.size() > 1 && x[0] == c && (std::isdigit(static_cast<unsigned char>(x[1])) || x[1] == '.')) return x.substr(1);
-    return "";
-  };
-  if (f.back() == "cont") return {"continuation in G"};
-  if (!field('L').empty()) return {"strain path"};
-  if (!field('k').empty()) return {field('k') + " load steps"};
-  if (const std::string a = field('a'); !a.empty()) {
-    char* end = nullptr;
-    const double v = std::strtod(a.c_str(), &end);
-    if (*end != '\0' || !std::isfinite(v)) throw InputError("run " + run + ": the perturbation amplitude '" + a + "' is not a number");
-    return {"perturbed", v};
-  }
+Start start_of(const RunKey& key) {
+  if (key.has("cont")) return {"continuation in G"};
+  if (key.has("L")) return {"strain path"};
+  if (const auto k = key.value("k")) return {*k + " load steps"};
+  if (const auto a = key.number("a")) return {"perturbed", *a};
   // The same periodic cell described otherwise (geometry/cell.hpp; fn-prestretch's seeds).
-  const bool moved = !field('T').empty(), renumbered = !field('N').empty();
+  const bool moved = key.has("T"), renumbered = key.has("N");
   if (moved || renumbered) return {moved && renumbered ? "translated, renumbered cell" : moved ? "translated cell" : "renumbered cell"};
   return {"one step"};
+}
+
+// Row r's run, from its name (run_key.hpp), errors naming the table and line.
+RunKey key_of(const Table& t, size_t r) {
+  try {
+    return RunKey(decode_token(t.at(r, "run")));
+  } catch (const InputError& e) {
+    throw InputError(t.source + ":" + std::to_string(t.row_line.empty() ? 0 : t.row_line[r]) + ": " + e.what());
+  }
 }
 
 struct Run {
@@ -100,13 +97,13 @@ std::string minima_markdown(const Table& m, const Tables& gs, const Table& refus
   std::map<std::string, std::map<std::string, int>> none;
   Basins basins;
   for (size_t r = 0; r < refused.rows.size(); ++r) {
-    const std::string run = decode_token(refused.at(r, "run"));
-    const size_t u = run.find('_');
-    if (run.size() < 2 || run[0] != 's' || u == std::string::npos || u < 2 || run.find_first_not_of("0123456789", 1) != u)
-      throw InputError(refused.source + ": run '" + run + "' is not named s<seed>_...");
+    const RunKey run = key_of(refused, r);
+    const std::string seed = run.value("s").value_or("");
+    if (seed.empty() || seed.find_first_not_of("0123456789") != std::string::npos)
+      throw InputError(refused.source + ": run '" + run.name() + "' is not named s<seed>_...");
     const Start start = start_of(run);
-    if (start.kind == "one step") throw InputError(refused.source + ": run '" + run + "': the one-step start (the tables' run) found no minimum");
-    ++none[run.substr(0, u)][refused.at(r, "status")];
+    if (start.kind == "one step") throw InputError(refused.source + ": run '" + run.name() + "': the one-step start (the tables' run) found no minimum");
+    ++none["s" + seed][refused.at(r, "status")];
     auto& b = basin(basins, basin_name(start));
     ++b[0], ++b[4];
   }
@@ -114,7 +111,7 @@ std::string minima_markdown(const Table& m, const Tables& gs, const Table& refus
     if (m.number(r, "stable") != 1) throw InputError(m.source + ":" + std::to_string(m.row_line[r]) + ": an unstable state among the minima");
     const std::string net = "s" + m.at(r, "seed");
     if (!by.count(net)) nets.push_back(net);
-    by[net].push_back({start_of(decode_token(m.at(r, "run"))), m.number(r, "energy"), m.number(r, "poisson"), m.number(r, "sigma_tot_11_Pa"),
+    by[net].push_back({start_of(key_of(m, r)), m.number(r, "energy"), m.number(r, "poisson"), m.number(r, "sigma_tot_11_Pa"),
                        m.number(r, "mean_fibre_stretch")});
   }
   Markdown found, spread, basin;

@@ -6,6 +6,7 @@
 #include <map>
 #include <set>
 #include "markdown.hpp"
+#include "run_key.hpp"
 #include "solution.hpp"
 
 #include "error.hpp"
@@ -59,24 +60,21 @@ Table cases_table(const std::vector<std::string>& files) {
     const Solution o = read_solution(path, "outcome");
     std::map<std::string, std::string> v(o.fields.begin(), o.fields.end());
     if (!v.count("status")) throw InputError(path + ": an outcome without a status");
-    // The case's parameters are the fields of its name: s1_d120_p2.5_B3.8_L1.1_G0_nu0.1.case
+    // The case's parameters are the fields of its name (run_key.hpp): s1_d120_p2.5_B3.8_L1.1_G0_nu0.1.case
     std::string stem = path.substr(path.find_last_of('/') + 1);
-    stem = stem.substr(0, stem.rfind('.'));
-    std::map<std::string, std::string> f;
-    size_t a = 0;
-    while (a <= stem.size()) {
-      size_t b = stem.find('_', a);
-      if (b == std::string::npos) b = stem.size();
-      const std::string p = stem.substr(a, b - a);
-      if (p.rfind("nu", 0) == 0) f["nu"] = p.substr(2);
-      else if (!p.empty()) f[p.substr(0, 1)] = p.substr(1);
-      a = b + 1;
-    }
+    const RunKey key = [&] {
+      try {
+        return RunKey(stem.substr(0, stem.rfind('.')));
+      } catch (const InputError& e) {
+        throw InputError(path + ": " + e.what());
+      }
+    }();
+    auto field = [&](const std::string& k) { return key.value(k).value_or("-"); };
     auto get = [](const std::map<std::string, std::string>& m, const std::string& k) {
       auto it = m.find(k);
       return it == m.end() || it->second.empty() ? std::string("-") : it->second;
     };
-    t.rows.push_back({"s" + get(f, "s"), get(f, "B"), get(f, "L"), get(f, "G"), get(f, "nu"), get(v, "status"), get(v, "iterations"),
+    t.rows.push_back({"s" + field("s"), field("B"), field("L"), field("G"), field("nu"), get(v, "status"), get(v, "iterations"),
                       get(v, "load_steps"), get(v, "halvings"), get(v, "residual"), get(v, "time_solve_s"), get(v, "lambda_min"),
                       get(v, "poisson"), get(v, "sigma_tot_11_Pa"), encode_token(decode_token(get(v, "reason")))});
   }
@@ -91,10 +89,9 @@ Table collapse_table(const Table& runs, const Table& refused) {
   std::vector<std::string> order;
   std::set<double> all_G;
   auto case_of = [&](const Table& t, size_t r) {
-    const std::string run = decode_token(t.at(r, "run"));
-    const size_t u = run.rfind("_G");
-    if (u == std::string::npos) throw InputError(t.source + ": run '" + run + "' is not named <case>_G<G>");
-    const std::string name = run.substr(0, u);
+    const RunKey run(decode_token(t.at(r, "run")));
+    if (!run.has("G")) throw InputError(t.source + ": run '" + run.name() + "' is not named <case>_G<G>");
+    const std::string name = run.without("G");
     if (std::find(order.begin(), order.end(), name) == order.end()) order.push_back(name);
     all_G.insert(t.number(r, "G_Pa"));
     return name;
@@ -144,11 +141,10 @@ Table collapse_table(const std::vector<std::string>& files) {
       throw InputError(path + ": no field '" + k + "'");
     };
     const std::string run = std::filesystem::path(path).stem().string();
-    const size_t u = run.rfind("_G");
-    if (u == std::string::npos) throw InputError(path + ": not named <case>_G<G>");
-    const std::string G = run.substr(u + 2);
-    if (solved) runs.rows.push_back({encode_token(run), G, field("lambda2"), field("lambda3")});
-    else refused.rows.push_back({encode_token(run), G, field("status")});
+    const std::optional<std::string> G = RunKey(run).value("G");
+    if (!G) throw InputError(path + ": not named <case>_G<G>");
+    if (solved) runs.rows.push_back({encode_token(run), *G, field("lambda2"), field("lambda3")});
+    else refused.rows.push_back({encode_token(run), *G, field("status")});
   }
   return collapse_table(runs, refused);
 }

@@ -20,6 +20,7 @@
 #include "factorisation.hpp"  // cholmod_version
 #include "parameters.hpp"
 #include "provenance.hpp"
+#include "run_key.hpp"
 #include "voronoi.hpp"  // qhull_version
 
 namespace fibnet {
@@ -57,6 +58,10 @@ int Tool::main(int argc, char** argv, const std::function<void(const po::variabl
         std::cout << name_ << " " << FIBNET_VERSION << "\n";
         return printed();
       }
+      // The run's key before the config file: each sets what is not yet given, so that the
+      // command line overrides the key's fields (or is refused where both set one) and the key
+      // overrides the file.
+      if (run_ && vm.count("run")) store_run_key(vm["run"].as<std::string>(), vm);
       if (config_ && vm.count("config")) read_config(config_path_ = vm["config"].as<std::string>(), vm);
       po::notify(vm);
     } catch (const po::unknown_option& e) {
@@ -127,6 +132,33 @@ void Tool::enable_config() {
                                                             "data/model.txt); the command line overrides it");
 }
 
+void Tool::enable_run() {
+  run_ = true;
+  options.add_options()("run", po::value<std::string>(), "the run's name, whose fields set the options they name (below; "
+                                                         "e.g. s1_d120_p2.5_G0_nu0.1_t1e-6); an option given as well is refused");
+}
+
+void Tool::store_run_key(const std::string& name, po::variables_map& vm) const {
+  const RunKey key(name);
+  po::parsed_options parsed(&options);
+  for (const auto& f : key.fields()) {
+    const std::string& option = f.field->option;
+    if (option.empty() || !options.find_nothrow(option, false)) continue;  // another tool's field, or one that sets none
+    if (vm.count(option) && !vm[option].defaulted())
+      throw InputError("--run: the run '" + name + "' sets --" + option + " (its field " + f.field->key + f.value + "), which is given as well");
+    po::option o;
+    o.string_key = option;
+    o.value.push_back(f.value);
+    o.original_tokens = {f.field->key + f.value};
+    parsed.options.push_back(o);
+  }
+  try {
+    po::store(parsed, vm);
+  } catch (const po::error& e) {
+    throw InputError("--run: the run '" + name + "': " + message_text(e.what()));
+  }
+}
+
 double checked_parameter(const std::string& where, const std::string& name, const std::string& text) {
   const Parameter* p = nullptr;
   for (const auto& q : parameters())
@@ -186,6 +218,7 @@ Header Tool::header(const std::string& kind, const po::variables_map& vm) const 
   h.add("build", build_description());
   h.add("libraries", library_versions());
   for (const auto& [key, value] : vm) {
+    if (key == "run") continue;  // recorded as the options its fields set
     const auto& v = value.value();
     std::string s;
     if (auto p = boost::any_cast<double>(&v)) s = shortest(*p);

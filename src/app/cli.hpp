@@ -42,12 +42,16 @@ class Tool {
   // comments; the command line overrides the file, and a parameter this tool does not take is
   // skipped (one file serves every tool). Each error names the file and line.
   void enable_config();
+  // Adds --run NAME: a run's name (run_key.hpp), whose fields set the options of this tool that
+  // they name (those of another tool skipped); the header records the options, not the name.
+  void enable_run();
 
  private:
   void read_config(const std::string& path, po::variables_map& vm) const;
+  void store_run_key(const std::string& name, po::variables_map& vm) const;
   std::string nearest_option(const std::string& given) const;
   std::string name_, synopsis_, description_;
-  bool config_ = false;
+  bool config_ = false, run_ = false;
   std::string config_path_;
   std::vector<std::pair<std::string, std::vector<std::string>>> inputs_;  // by option
   mutable std::vector<std::pair<std::string, std::string>> hashes_;      // computed once

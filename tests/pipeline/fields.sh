@@ -63,13 +63,13 @@ expect 2 "^fn-report: p.pts: " -- "$BIN/fn-report" fields p.pts --fields x --out
 # fn-report collapse from the runs' files: a solved run's smaller lateral stretch at its G, a
 # refused one's status (made-up: fn-solve's files with the status, or the stretches / 100 at G / 100:
 # lambda_lat ~ G^1), none: no rows.
-cp a_G110.sol c1_B30_G100.sol
+cp a_G110.sol s1_B30_G100.sol
 l2=$(fields a_G110.sol lambda2) l3=$(fields a_G110.sol lambda3)
-sed "s/^lambda2 .*/lambda2 $(awk -v a="$l2" 'BEGIN { printf "%.17g", a / 100 }')/; s/^lambda3 .*/lambda3 $(awk -v a="$l3" 'BEGIN { printf "%.17g", a / 100 }')/" a_G110.sol >c1_B30_G1.sol
-sed 's/^status converged$/status unresolved/' a_G110.out >c1_B30_G10.out
-expect 0 "" -- "$BIN/fn-report" collapse c1_B30_G100.sol c1_B30_G10.out c1_B30_G1.sol --output collapse.tsv
+sed "s/^lambda2 .*/lambda2 $(awk -v a="$l2" 'BEGIN { printf "%.17g", a / 100 }')/; s/^lambda3 .*/lambda3 $(awk -v a="$l3" 'BEGIN { printf "%.17g", a / 100 }')/" a_G110.sol >s1_B30_G1.sol
+sed 's/^status converged$/status unresolved/' a_G110.out >s1_B30_G10.out
+expect 0 "" -- "$BIN/fn-report" collapse s1_B30_G100.sol s1_B30_G10.out s1_B30_G1.sol --output collapse.tsv
 lat=$(awk -v a="$l2" -v b="$l3" 'BEGIN { printf "%.4g", a < b ? a : b }')
-check "[ \"\$(fields collapse.tsv case,lat_G100,lat_G10,exponent,refused | tr '\t' ' ')\" = 'c1_B30 $lat - 1.000 G10:unresolved' ]" \
+check "[ \"\$(fields collapse.tsv case,lat_G100,lat_G10,exponent,refused | tr '\t' ' ')\" = 's1_B30 $lat - 1.000 G10:unresolved' ]" \
   "the collapse row: $(fields collapse.tsv case,lat_G100,lat_G10,exponent,refused 2>&1 | tr '\t' ' ') (lateral $lat)"
 expect 0 "" -- "$BIN/fn-report" collapse --output none.tsv
 check "out=\$(fields none.tsv case) && [ -z \"\$out\" ]" "no runs: rows $(fields none.tsv case 2>&1)"

@@ -43,6 +43,7 @@ int main(int argc, char** argv) {
       ("output,o", po::value(&a.output)->required(), "output: the RVE network");
   add_physical_options(tool.options, a.physical, false);
   tool.enable_config();
+  tool.enable_run();
   tool.examples = {"fn-prestretch --input s1-raw.net --stretch 2.5 --config data/model.txt --output s1.net"};
   return tool.main(argc, argv, [&](const po::variables_map& vm) {
     require(a.stretch.has_value() + a.omega11.has_value() == 1, "stretch", "give exactly one of --stretch and --omega11");

@@ -11,6 +11,7 @@
 #include <iostream>
 
 #include "cli.hpp"
+#include "run_key.hpp"
 #include "parameters.hpp"
 #include "error.hpp"
 #include "network_io.hpp"
@@ -297,6 +298,7 @@ void add_options(Tool& tool, Args& a) {
   add_parameters(tool.options, {{"lambda1", &a.lambda1}, {"G", &a.G}, {"nu-m", &a.nu_m}, {"B", &a.B}, {"compression", &a.compression}, {"tol", &a.tol}});
   add_physical_options(tool.options, a.physical, true);
   tool.enable_config();
+  tool.enable_run();
 }
 
 int main(int argc, char** argv) {
@@ -304,10 +306,14 @@ int main(int argc, char** argv) {
             "Applies lambda_1 to the RVE along --axis (default 1), leaves the other faces free, and\n"
             "finds the stable equilibrium of fibres (Eq. 1) in parallel with a neo-Hookean matrix\n"
             "(Eq. 3) by Newton's method with the exact sparse Hessian and a trust region.\n"
-            "Exit 1, with the reason, if it cannot.");
+            "Exit 1, with the reason, if it cannot.\n\n"
+            "A run's name (--run; the pipeline names each run by it) sets, field by field, the\n"
+            "options of this tool that its fields name; those of the network's tools it skips:\n" +
+                run_fields_help());
   Args a;
   add_options(tool, a);
-  tool.examples = {"fn-solve --network s1.net --config data/model.txt --G 720 --label HiAg --output s1-HiAg.sol", "fn-solve --network s1.net --config data/model.txt --G 0 --label NoAg --fibres s1-NoAg.fib --vtp s1-NoAg.vtp --output s1-NoAg.sol"};
+  tool.examples = {"fn-solve --network s1.net --config data/model.txt --G 720 --label HiAg --output s1-HiAg.sol", "fn-solve --network s1.net --config data/model.txt --G 0 --label NoAg --fibres s1-NoAg.fib --vtp s1-NoAg.vtp --output s1-NoAg.sol",
+                   "fn-solve --network s1.net --config data/model.txt --run s1_d120_p2.5_G0_nu0.1_t1e-6 --output s1-NoAg-tol.sol"};
   return tool.main(argc, argv, [&](const po::variables_map& vm) {
     const Files& files = a.files;
     tool.check_files(files.inputs(), files.outputs());
