@@ -34,9 +34,10 @@ label_of = $(or $(label.$(1).$(2)),-)
 
 # A solve of the run named by the stem $*: fn-solve reads what the run is from its name (--run;
 # src/io/run_key.cpp declares the fields: G and nu the matrix, and the optional overrides of
-# data/model.txt and the solver's defaults, E B L R S t k a r; fn-solve --help lists them).
-# Make reads of a name only the files it needs: the network (rve_of), the group's label and a
-# chain's previous step.
+# data/model.txt and the solver's defaults, E B L R S t k a r; fn-solve --help lists them), as
+# fn-generate and fn-prestretch read the network's. Make reads of a name the files a run needs
+# (its network: rve_of, raw_of; a chain's previous step) and, for --label, its G and nu: the
+# group's name for that matrix (data/groups.txt), which is no field of the run.
 SOLVE_FLAGS = --config $(MODEL)
 solve_args = --network $< $(SOLVE_FLAGS) --run $* --label $(call label_of,$(call field,G,$*),$(call field,nu,$*)) $(if $(SOLVE_VERBOSE),--verbose)
 # The tools as the recipes run them: each run is a line of make's progress (mk/progress.mk;
@@ -53,7 +54,7 @@ periodic_stem = $(filter per,$(call field,bc,$(1)))
 raw_of = $(OUT)/raw/$(subst $(eval) ,_,$(filter s% d% $(if $(call periodic_stem,$(1)),p% bc%) C%,$(subst _, ,$(1)))).net
 $(OUT)/points/%.pts $(OUT)/raw/%.net &: $(BIN)/fn-generate
 	@mkdir -p $(OUT)/points $(OUT)/raw
-	$(fn-generate) --run $* $(if $(call periodic_stem,$*),--periodic $(call field,p,$*)) \
+	$(fn-generate) --run $* \
 	  --points $(OUT)/points/$*.pts --output $(OUT)/raw/$*.net
 
 $(OUT)/rve/%.net: $$(call raw_of,$$*) $(BIN)/fn-prestretch $(MODEL)

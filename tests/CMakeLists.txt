@@ -36,7 +36,7 @@ add_test(NAME layers COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/layers/check.sh ${
 set_tests_properties(layers PROPERTIES RESOURCE_LOCK build_tree)
 
 # Pipeline checks: the tools as a user runs them.
-foreach(t bad_input guards hostile determinism threads mpi vtk fields)
+foreach(t bad_input guards hostile determinism threads mpi vtk fields run_key)
   add_test(NAME pipeline.${t} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/pipeline/${t}.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY})
 endforeach()
 add_test(NAME pipeline.help COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/pipeline/help.sh ${PROJECT_SOURCE_DIR})

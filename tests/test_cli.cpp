@@ -25,14 +25,15 @@ struct Outcome {
   std::vector<std::pair<std::string, std::string>> header;  // the header's items
 };
 
-// A tool that takes G and lambda1 (fn-solve's parameters) and --config, run on args.
-Outcome run(std::vector<std::string> args) {
-  Tool tool("fn-test", "fn-test [options]", "a test tool");
+// A tool that takes G and lambda1 (fn-solve's parameters), --config and --run, run on args; named
+// fn-solve, it takes the fields of a run's name that set fn-solve's options (run_key.cpp).
+Outcome run(std::vector<std::string> args, const std::string& name = "fn-test") {
+  Tool tool(name, name + " [options]", "a test tool");
   Outcome r;
   add_parameters(tool.options, {{"G", &r.G}, {"lambda1", &r.lambda1}});
   tool.enable_config();
   tool.enable_run();
-  args.insert(args.begin(), "fn-test");
+  args.insert(args.begin(), name);
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());
   ::testing::internal::CaptureStderr();
@@ -91,11 +92,11 @@ TEST(Cli, TheCommandLineOverridesTheConfigFile) {
   fs::remove(f);
 }
 
-// A run's name (run_key.hpp) sets the options its fields name, over the config file and under
-// the command line (where both set one, refused); the fields of another tool's options are
+// A run's name (run_key.hpp) sets the options of its fields that are this tool's, over the config
+// file and under the command line (where both set one, refused); another tool's fields are
 // skipped, and the header records the options set, not the name.
 TEST(Cli, ARunsNameSetsTheOptionsItsFieldsName) {
-  const Outcome r = run({"--run", "s1_d120_p2.5_G110_L1.2_nu0.1_t1e-6"});
+  const Outcome r = run({"--run", "s1_d120_p2.5_G110_L1.2_T1"}, "fn-solve");
   EXPECT_EQ(r.code, 0) << r.err;
   EXPECT_EQ(r.G, 110);
   EXPECT_EQ(r.lambda1, 1.2);
@@ -108,29 +109,41 @@ TEST(Cli, ARunsNameSetsTheOptionsItsFieldsName) {
   EXPECT_EQ(item(r, "param.lambda1"), "1.2");
   EXPECT_EQ(item(r, "param.run"), "(absent)");
   // The same values given as options make the same header.
-  const Outcome given = run({"--G", "110", "--lambda1", "1.2"});
-  EXPECT_EQ(given.header, r.header);
+  EXPECT_EQ(run({"--G", "110", "--lambda1", "1.2"}, "fn-solve").header, r.header);
+  // Another tool takes none of fn-solve's fields.
+  const Outcome other = run({"--run", "s1_G110"});
+  EXPECT_EQ(other.code, 0) << other.err;
+  EXPECT_EQ(other.G, parameter("G").value);
 
   const std::string f = write("run.cfg", "G = 720\nlambda1 = 1.5\n");
-  const Outcome over = run({"--config", f, "--run", "s1_G110"});
+  const Outcome over = run({"--config", f, "--run", "s1_G110"}, "fn-solve");
   EXPECT_EQ(over.code, 0) << over.err;
   EXPECT_EQ(over.G, 110);
   EXPECT_EQ(over.lambda1, 1.5);
   fs::remove(f);
-  const Outcome both = run({"--run", "s1_G110", "--G", "5"});
+  const Outcome both = run({"--run", "s1_G110", "--G", "5"}, "fn-solve");
   EXPECT_EQ(both.code, 2);
-  EXPECT_EQ(both.err, "fn-test: --run: the run 's1_G110' sets --G (its field G110), which is given as well\n");
+  EXPECT_EQ(both.err, "fn-solve: --run: the run 's1_G110' sets --G (110), which is given as well\n");
 }
 
 TEST(Cli, ARunsNameWithABadFieldIsRefused) {
-  EXPECT_EQ(run({"--run", "s1_q7"}).err, "fn-test: run 's1_q7': 'q7' is no field of a run (fn-solve --help lists them)\n");
-  const Outcome range = run({"--run", "s1_G-1"});
+  const Outcome unknown = run({"--run", "s1_q7"}, "fn-solve");
+  EXPECT_EQ(unknown.code, 2);
+  EXPECT_EQ(unknown.err, "fn-solve: --run: run 's1_q7': 'q7' is no field of a run (fn-solve --help lists them)\n");
+  const Outcome range = run({"--run", "s1_G-1"}, "fn-solve");
   EXPECT_EQ(range.code, 2);
-  EXPECT_EQ(range.err.rfind("fn-test: --G: must be in [0, ", 0), 0u) << range.err;
-  const Outcome word = run({"--run", "s1_Gabc"});
+  EXPECT_EQ(range.err.rfind("fn-solve: --G: must be in [0, ", 0), 0u) << range.err;
+  const Outcome word = run({"--run", "s1_Gabc"}, "fn-solve");
   EXPECT_EQ(word.code, 2);
-  EXPECT_EQ(word.err.rfind("fn-test: --run: the run 's1_Gabc': ", 0), 0u) << word.err;
-  EXPECT_EQ(run({"--run", "s1_G1_G2"}).err, "fn-test: run 's1_G1_G2': the field G given twice\n");
+  EXPECT_EQ(word.err.rfind("fn-solve: --run: the run 's1_Gabc': ", 0), 0u) << word.err;
+  const Outcome twice = run({"--run", "s1_G1_G2"}, "fn-solve");
+  EXPECT_EQ(twice.code, 2);
+  EXPECT_EQ(twice.err, "fn-solve: --run: run 's1_G1_G2': the field G given twice\n");
+  // A field of fn-solve's whose option the tool has not: the table and the tool disagree, and
+  // every solve with that field fails (exit 1) instead of running at the default.
+  const Outcome missing = run({"--run", "s1_G110_t1e-6"}, "fn-solve");
+  EXPECT_EQ(missing.code, 1);
+  EXPECT_EQ(missing.err, "fn-solve: error: run_key.cpp's field t sets fn-solve --tol, which fn-solve has not\n");
 }
 
 TEST(Cli, AnOutputThatIsAnInputIsRefusedBeforeAnyWork) {

@@ -120,8 +120,8 @@ TEST(Report, ReorderedColumnsGiveTheSameReport) {
 TEST(Report, AccuracyAgainstTheReferenceSetting) {
   const Table s = parse_table("acc.tsv",
                               "# fibnet summary 2\nrun\tsigma_tot_11_Pa\tpoisson\tmean_fibre_stretch\titerations\tload_steps\ttime_solve_s\n"
-                              "a_t1e-4\t101\t0.5\t1.01\t5\t1\t0.1\na_t1e-9\t100\t0.6\t1.03\t9\t1\t0.2\n"
-                              "b_t1e-4\t200\t1.0\t1.00\t7\t1\t0.3\nb_t1e-9\t200\t1.0\t1.00\t11\t1\t0.4\n# end\n");
+                              "s1_G0_t1e-4\t101\t0.5\t1.01\t5\t1\t0.1\ns1_G0_t1e-9\t100\t0.6\t1.03\t9\t1\t0.2\n"
+                              "s2_G0_t1e-4\t200\t1.0\t1.00\t7\t1\t0.3\ns2_G0_t1e-9\t200\t1.0\t1.00\t11\t1\t0.4\n# end\n");
   const Table t = accuracy_table(s, "1e-9");
   ASSERT_EQ(t.rows.size(), 2u);
   EXPECT_EQ(t.at(0, "setting"), "1e-4");
@@ -130,6 +130,15 @@ TEST(Report, AccuracyAgainstTheReferenceSetting) {
   EXPECT_DOUBLE_EQ(t.number(0, "median_iterations"), 6);
   EXPECT_DOUBLE_EQ(t.number(1, "max_rel_err_sigma_tot11"), 0);
   EXPECT_THROW(accuracy_table(s, "1e-3"), InputError);  // no reference runs
+  // A run whose name is no run's key (run_key.hpp) is refused with the table's line.
+  const Table bad = parse_table("bad.tsv", "# fibnet summary 2\nrun\tsigma_tot_11_Pa\tpoisson\tmean_fibre_stretch\titerations\tload_steps\ttime_solve_s\n"
+                                           "a_t1e-4\t101\t0.5\t1.01\t5\t1\t0.1\n# end\n");
+  try {
+    accuracy_table(bad, "1e-9");
+    ADD_FAILURE() << "a run named a_t1e-4 accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), "bad.tsv:3: run 'a_t1e-4': 'a' is no field of a run (fn-solve --help lists them)");
+  }
 }
 
 TEST(Report, MaskHidesTimesAndTheToolVersionOnly) {

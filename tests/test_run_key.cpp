@@ -1,6 +1,6 @@
-// A run's name (io/run_key): each field the longest key of the table that begins it, a flag's
-// value exactly its own, and a name with a field that is no key's, an empty value or a key
-// given twice refused with the run and the field.
+// A run's name (io/run_key): each field the key of the table that begins it (no key begins
+// another, so that a name reads one way), a flag's value exactly its own, and a name with a field
+// that is no key's, an empty value or a key given twice refused with the run and the field.
 #include <gtest/gtest.h>
 
 #include "error.hpp"
@@ -15,7 +15,7 @@ TEST(RunKey, ReadsEachFieldByItsKey) {
   EXPECT_EQ(k.number("p"), 2.5);
   EXPECT_EQ(k.value("bc"), "per");
   EXPECT_EQ(k.value("T"), "1");
-  EXPECT_EQ(k.value("N"), "2");  // N (renumber) and nu (the matrix) by the longest key
+  EXPECT_EQ(k.value("N"), "2");  // N (renumber) and nu (the matrix): keys by case
   EXPECT_EQ(k.value("nu"), "0.1");
   EXPECT_EQ(k.number("t"), 1e-6);
   EXPECT_EQ(k.value("k"), "4");
@@ -60,6 +60,30 @@ TEST(RunKey, RefusesWhatIsNoRun) {
   EXPECT_EQ(message(""), "run '': an empty name");
   EXPECT_THROW(RunKey("s1_ax").number("a"), InputError);
   EXPECT_THROW(RunKey("s1_anan").number("a"), InputError);
+  EXPECT_THROW(RunKey("s1_a0x10").number("a"), InputError);  // decimals only, as the config files'
+  EXPECT_EQ(message("s1_G1_q2").rfind("run 's1_G1_q2': 'q2'", 0), 0u);
+  try {
+    run_key("runs.tsv:4", "s1_q2");
+    ADD_FAILURE();
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), "runs.tsv:4: run 's1_q2': 'q2' is no field of a run (fn-solve --help lists them)");
+  }
+}
+
+TEST(RunKey, NoKeyBeginsAnotherAndEachNamesItsToolsOption) {
+  const auto& fields = run_fields();
+  for (const auto& a : fields) {
+    for (const auto& b : fields) {
+      if (&a != &b) {
+        EXPECT_NE(b.key.rfind(a.key, 0), 0u) << a.key << " begins " << b.key;
+      }
+    }
+    // A field sets one tool's option, or none.
+    EXPECT_EQ(a.tool.empty(), a.option.empty()) << a.key;
+    if (!a.tool.empty()) {
+      EXPECT_TRUE(a.tool == "fn-generate" || a.tool == "fn-prestretch" || a.tool == "fn-solve") << a.key;
+    }
+  }
 }
 
 TEST(RunKey, EveryKeyIsReadBackAndHasAMeaning) {
@@ -73,5 +97,5 @@ TEST(RunKey, EveryKeyIsReadBackAndHasAMeaning) {
     EXPECT_EQ(k.fields()[0].field, &f) << f.key;
     EXPECT_EQ(k.value(f.key), v);
   }
-  EXPECT_NE(run_fields_help().find("--tol"), std::string::npos);
+  EXPECT_NE(run_fields_help().find("fn-solve --tol"), std::string::npos);
 }

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <cstdlib>
 #include <map>
 #include <utility>
 
@@ -35,11 +34,7 @@ Start start_of(const RunKey& key) {
 
 // Row r's run, from its name (run_key.hpp), errors naming the table and line.
 RunKey key_of(const Table& t, size_t r) {
-  try {
-    return RunKey(decode_token(t.at(r, "run")));
-  } catch (const InputError& e) {
-    throw InputError(t.source + ":" + std::to_string(t.row_line.empty() ? 0 : t.row_line[r]) + ": " + e.what());
-  }
+  return run_key(t.source + ":" + std::to_string(t.row_line.empty() ? 0 : t.row_line[r]), decode_token(t.at(r, "run")));
 }
 
 struct Run {

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <gsl/gsl_fit.h>
 #include "markdown.hpp"
+#include "run_key.hpp"
 
 #include "error.hpp"
 
@@ -12,12 +13,20 @@ namespace fibnet {
 
 // ---- accuracy ----------------------------------------------------------------------------------
 namespace {
-// "s1_d120_p2.5_G0_nu0.1_t1e-6" -> ("s1_d120_p2.5_G0_nu0.1", "1e-6"), or with the field's letter
-// kept, "t1e-6".
-std::pair<std::string, std::string> split_setting(const std::string& run, const std::string& where, bool letter) {
+// A run's base and setting. make accuracy's runs are named by their keys (run_key.hpp), the
+// setting the last field: "s1_d120_p2.5_G0_nu0.1_t1e-6" -> ("s1_d120_p2.5_G0_nu0.1", "1e-6").
+// The bench's work-precision solves are its own files, named <run>_<method letter><tolerance>
+// (c cold, w warm): the setting is the last '_' field whole, "c1e-6".
+std::pair<std::string, std::string> split_setting(const std::string& run, const std::string& where, bool bench) {
+  if (!bench) {
+    const RunKey key = run_key(where, run);
+    const auto& last = key.fields().back();
+    if (key.fields().size() < 2) throw InputError(where + ": run '" + run + "' has no setting field (\"..._t1e-6\")");
+    return {key.without(last.field->key), last.value};
+  }
   const size_t u = run.rfind('_');
-  if (u == std::string::npos || u + 2 > run.size()) throw InputError(where + ": run '" + run + "' has no setting field (\"..._t1e-6\")");
-  return {run.substr(0, u), run.substr(u + (letter ? 1 : 2))};
+  if (u == std::string::npos || u + 2 > run.size()) throw InputError(where + ": run '" + run + "' has no setting field (\"..._c1e-6\")");
+  return {run.substr(0, u), run.substr(u + 1)};
 }
 double median(std::vector<double> x) {
   std::sort(x.begin(), x.end());
@@ -28,11 +37,11 @@ double median(std::vector<double> x) {
 
 
 namespace {
-Table accuracy_rows(const Table& s, const std::string& reference, bool letter) {
+Table accuracy_rows(const Table& s, const std::string& reference, bool bench) {
   std::map<std::pair<std::string, std::string>, size_t> at;  // (base, setting) -> row
   std::vector<std::string> settings;
   for (size_t r = 0; r < s.rows.size(); ++r) {
-    const auto [base, set] = split_setting(decode_token(s.at(r, "run")), s.source + ":" + std::to_string(s.row_line.empty() ? 0 : s.row_line[r]), letter);
+    const auto [base, set] = split_setting(decode_token(s.at(r, "run")), s.source + ":" + std::to_string(s.row_line.empty() ? 0 : s.row_line[r]), bench);
     at[{base, set}] = r;
     if (std::find(settings.begin(), settings.end(), set) == settings.end()) settings.push_back(set);
   }

@@ -62,13 +62,7 @@ Table cases_table(const std::vector<std::string>& files) {
     if (!v.count("status")) throw InputError(path + ": an outcome without a status");
     // The case's parameters are the fields of its name (run_key.hpp): s1_d120_p2.5_B3.8_L1.1_G0_nu0.1.case
     std::string stem = path.substr(path.find_last_of('/') + 1);
-    const RunKey key = [&] {
-      try {
-        return RunKey(stem.substr(0, stem.rfind('.')));
-      } catch (const InputError& e) {
-        throw InputError(path + ": " + e.what());
-      }
-    }();
+    const RunKey key = run_key(path, stem.substr(0, stem.rfind('.')));
     auto field = [&](const std::string& k) { return key.value(k).value_or("-"); };
     auto get = [](const std::map<std::string, std::string>& m, const std::string& k) {
       auto it = m.find(k);
@@ -89,7 +83,7 @@ Table collapse_table(const Table& runs, const Table& refused) {
   std::vector<std::string> order;
   std::set<double> all_G;
   auto case_of = [&](const Table& t, size_t r) {
-    const RunKey run(decode_token(t.at(r, "run")));
+    const RunKey run = run_key(t.source + ":" + std::to_string(t.row_line.empty() ? 0 : t.row_line[r]), decode_token(t.at(r, "run")));
     if (!run.has("G")) throw InputError(t.source + ": run '" + run.name() + "' is not named <case>_G<G>");
     const std::string name = run.without("G");
     if (std::find(order.begin(), order.end(), name) == order.end()) order.push_back(name);
@@ -141,7 +135,7 @@ Table collapse_table(const std::vector<std::string>& files) {
       throw InputError(path + ": no field '" + k + "'");
     };
     const std::string run = std::filesystem::path(path).stem().string();
-    const std::optional<std::string> G = RunKey(run).value("G");
+    const std::optional<std::string> G = run_key(path, run).value("G");
     if (!G) throw InputError(path + ": not named <case>_G<G>");
     if (solved) runs.rows.push_back({encode_token(run), *G, field("lambda2"), field("lambda3")});
     else refused.rows.push_back({encode_token(run), *G, field("status")});

@@ -132,24 +132,41 @@ void Tool::enable_config() {
                                                             "data/model.txt); the command line overrides it");
 }
 
-void Tool::enable_run() {
+void Tool::enable_run(RunOptions derived) {
   run_ = true;
-  options.add_options()("run", po::value<std::string>(), "the run's name, whose fields set the options they name (below; "
-                                                         "e.g. s1_d120_p2.5_G0_nu0.1_t1e-6); an option given as well is refused");
+  derived_ = std::move(derived);
+  options.add_options()("run", po::value<std::string>(), "the run's name, whose fields set the options of this tool they name "
+                                                         "(fn-solve --help lists the fields; e.g. s1_d120_p2.5_G0_nu0.1_t1e-6); "
+                                                         "an option given as well is refused");
 }
 
 void Tool::store_run_key(const std::string& name, po::variables_map& vm) const {
-  const RunKey key(name);
-  po::parsed_options parsed(&options);
+  const RunKey key = [&] {
+    try {
+      return RunKey(name);
+    } catch (const InputError& e) {
+      throw InputError(std::string("--run: ") + e.what());
+    }
+  }();
+  // This tool's fields (run_key.cpp names the tool of each), then what it derives from the name.
+  std::vector<std::pair<std::string, std::string>> set;
   for (const auto& f : key.fields()) {
-    const std::string& option = f.field->option;
-    if (option.empty() || !options.find_nothrow(option, false)) continue;  // another tool's field, or one that sets none
+    if (f.field->tool != name_) continue;
+    // The table and the tool disagree: a programming error, loud in every solve the pipeline runs.
+    if (!options.find_nothrow(f.field->option, false))
+      throw std::logic_error("run_key.cpp's field " + f.field->key + " sets " + name_ + " --" + f.field->option + ", which " + name_ + " has not");
+    set.emplace_back(f.field->option, f.value);
+  }
+  if (derived_)
+    for (auto& o : derived_(key)) set.push_back(std::move(o));
+  po::parsed_options parsed(&options);
+  for (const auto& [option, value] : set) {
     if (vm.count(option) && !vm[option].defaulted())
-      throw InputError("--run: the run '" + name + "' sets --" + option + " (its field " + f.field->key + f.value + "), which is given as well");
+      throw InputError("--run: the run '" + name + "' sets --" + option + " (" + value + "), which is given as well");
     po::option o;
     o.string_key = option;
-    o.value.push_back(f.value);
-    o.original_tokens = {f.field->key + f.value};
+    o.value.push_back(value);
+    o.original_tokens = {"--" + option, value};
     parsed.options.push_back(o);
   }
   try {

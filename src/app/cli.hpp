@@ -8,6 +8,7 @@
 #include <string>
 
 #include "parameters.hpp"
+#include "run_key.hpp"
 #include "textio.hpp"
 #include "units.hpp"
 
@@ -42,9 +43,12 @@ class Tool {
   // comments; the command line overrides the file, and a parameter this tool does not take is
   // skipped (one file serves every tool). Each error names the file and line.
   void enable_config();
-  // Adds --run NAME: a run's name (run_key.hpp), whose fields set the options of this tool that
-  // they name (those of another tool skipped); the header records the options, not the name.
-  void enable_run();
+  // Adds --run NAME: a run's name (run_key.hpp), whose fields of this tool set the options they
+  // name (another tool's skipped), and `derived` the options this tool reads from the name as a
+  // whole (fn-generate: --periodic P where the name has bcper); the header records the options,
+  // not the name.
+  using RunOptions = std::function<std::vector<std::pair<std::string, std::string>>(const RunKey&)>;
+  void enable_run(RunOptions derived = {});
 
  private:
   void read_config(const std::string& path, po::variables_map& vm) const;
@@ -52,6 +56,7 @@ class Tool {
   std::string nearest_option(const std::string& given) const;
   std::string name_, synopsis_, description_;
   bool config_ = false, run_ = false;
+  RunOptions derived_;
   std::string config_path_;
   std::vector<std::pair<std::string, std::vector<std::string>>> inputs_;  // by option
   mutable std::vector<std::pair<std::string, std::string>> hashes_;      // computed once

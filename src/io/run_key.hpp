@@ -1,9 +1,10 @@
 // A run's name, its key: what the run is, as fields joined by '_', each a field's key and its
 // value ("s1_d120_p2.5_G0_nu0.1_t1e-6": network 1 at density 120 and prestretch 2.5, G = 0 Pa,
 // nu_m = 0.1, solved to tol 1e-6). The fields are declared once, here (run_fields): make names a
-// run and the files it makes by its key, fn-solve reads what the run is from it (--run), and the
-// reports read a run's parameters back from its name by the same table (doc/pipeline.md, "Runs").
-// The short keys are those of the names the committed figures' data carry.
+// run and the files it makes by its key, the tools read what the run is from it (--run), and the
+// reports read a run's parameters back from its name by the same table (doc/tools.md, "Files are
+// named by the parameters that made them"). The short keys are those of the names the committed
+// figures' data carry.
 #pragma once
 #include <optional>
 #include <string>
@@ -13,7 +14,8 @@ namespace fibnet {
 
 struct RunField {
   std::string key;      // "t"
-  std::string option;   // the tool option the field's value sets ("tol"); empty for one that sets none
+  std::string tool;     // the tool whose option it sets ("fn-solve"); empty for one that sets none
+  std::string option;   // that option ("tol")
   std::string meaning;  // for --help and errors
   std::vector<std::string> values;  // the values it may take (bc: "per"; cont: none, ""); empty: any
 };
@@ -23,15 +25,15 @@ std::string run_fields_help();
 
 class RunKey {
  public:
-  // The fields of NAME, each the longest key of the table that begins it with a value after it
-  // (a flag's exactly); InputError "run 'NAME': ..." for a field that is no key's, an empty
-  // value, or a key given twice.
+  // The fields of NAME, each the key of the table that begins it (no key begins another) and
+  // its value (a flag's exactly); InputError "run 'NAME': ..." for a field that is no key's, an
+  // empty value, or a key given twice.
   explicit RunKey(const std::string& name);
   const std::string& name() const { return name_; }
   bool has(const std::string& key) const { return find(key) != nullptr; }
-  // The value of the field KEY, or empty if the name has none.
+  // The value of the field KEY (a flag's: "" for cont), or nullopt if the name has none.
   std::optional<std::string> value(const std::string& key) const;
-  // The value as a finite number, or InputError naming the run and the field.
+  // The value as a finite decimal number (parse_decimal), or InputError naming the run and the field.
   std::optional<double> number(const std::string& key) const;
   // The name without the field KEY ("s1_B30_L2_G100" without G: "s1_B30_L2"); the name itself
   // if it has none.
@@ -48,5 +50,8 @@ class RunKey {
   std::string name_;
   std::vector<Field> fields_;
 };
+
+// RunKey(name), its error prefixed with WHERE, the file (and line) the name was read from.
+RunKey run_key(const std::string& where, const std::string& name);
 
 }  // namespace fibnet

@@ -32,7 +32,12 @@ int main(int argc, char** argv) {
       ("tessellation", po::value(&a.tessellation)->default_value("voronoi"), "the network: voronoi (the paper's) or delaunay (its dual, of higher connectivity)")
       ("points", po::value(&a.points)->required(), "output: the seed points")
       ("output,o", po::value(&a.output)->required(), "output: the raw Voronoi network");
-  tool.enable_run();
+  // A periodic RVE's network is tessellated in the periodic box of its prestretch (doc/model.md
+  // 2): a name with bcper sets --periodic to its p.
+  tool.enable_run([](const RunKey& k) -> std::vector<std::pair<std::string, std::string>> {
+    if (k.value("bc") == "per" && k.value("p")) return {{"periodic", *k.value("p")}};
+    return {};
+  });
   tool.examples = {"fn-generate --seed 1 --density 120 --points s1.pts --output s1-raw.net", "fn-generate --seed 1 --density 120 --periodic 2.5 --points s1p.pts --output s1p-raw.net"};
   return tool.main(argc, argv, [&](const po::variables_map& vm) {
     const std::string &points = a.points, &output = a.output, &kind = a.tessellation;
