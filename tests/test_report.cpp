@@ -238,6 +238,13 @@ TEST(Report, MinimaCountsEveryStartAndTheOnesThatFoundNone) {
   } catch (const InputError& e) {
     EXPECT_EQ(std::string(e.what()), "refused:3: run 's1_d1_G0_nu0.1_q4': 'q4' is no field of a run (fn-solve --help lists them)");
   }
+  const Table amplitude = parse_table("refused", "# fibnet summary 2\nrun\tstatus\ns1_d1_G0_nu0.1_ax_r1\tmax_iterations\n# end\n");
+  try {
+    minima_markdown(parse_table("m", head + rows + "# end\n"), gs, amplitude);
+    ADD_FAILURE() << "a perturbation amplitude 'x' accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("refused:3: run 's1_d1_G0_nu0.1_ax_r1': the field a ('x') ", 0), 0u) << e.what();
+  }
 }
 
 // A size grid (fn-stats --grid seed_density,G_Pa) whose means follow y = a + b n^(-1/3) exactly.

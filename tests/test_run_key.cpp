@@ -44,6 +44,15 @@ TEST(RunKey, WithoutAFieldIsTheRestInOrder) {
   EXPECT_EQ(RunKey("s1_B30").without("G"), "s1_B30");
 }
 
+std::string number_message(const std::string& name) {
+  try {
+    RunKey(name, "").number("a");
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "(accepted)";
+}
+
 TEST(RunKey, RefusesWhatIsNoRun) {
   auto message = [](const std::string& name) {
     try {
@@ -60,7 +69,7 @@ TEST(RunKey, RefusesWhatIsNoRun) {
   EXPECT_EQ(message(""), "run '': an empty name");
   EXPECT_THROW(RunKey("s1_ax").number("a"), InputError);
   EXPECT_THROW(RunKey("s1_anan").number("a"), InputError);
-  EXPECT_THROW(RunKey("s1_a0x10").number("a"), InputError);  // decimals only, as the config files'
+  EXPECT_EQ(number_message("s1_a0x10").rfind("run 's1_a0x10': the field a ('0x10') ", 0), 0u);  // decimals only, as the config files'
   EXPECT_EQ(message("s1_G1_q2").rfind("run 's1_G1_q2': 'q2'", 0), 0u);
   try {
     run_key("runs.tsv:4", "s1_q2");

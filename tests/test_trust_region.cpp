@@ -36,11 +36,11 @@ NewtonOptions options(const Path& p) {
   return o;
 }
 
-// The group networks' LoAg and HiAg (seed 1 and 2, the paper's density and prestretch): the
+// The group networks' LoAg and HiAg (all five seeds, the paper's density and prestretch): the
 // minimum is unique there, so every path gives the same answer, to the tolerance.
 TEST(Steps, EveryPathReachesTheSameEquilibriumWithAMatrix) {
   const Physical phys;
-  for (unsigned long seed : {1, 2}) {
+  for (unsigned long seed : {1, 2, 3, 4, 5}) {
     const Network net = fixtures::rve_network(seed, 120, 2.5);
     const double unit = phys.stress_unit(phys.side(net.total_length()));
     for (double G : {110.0, 720.0}) {

@@ -141,13 +141,7 @@ void Tool::enable_run(RunOptions derived) {
 }
 
 void Tool::store_run_key(const std::string& name, po::variables_map& vm) const {
-  const RunKey key = [&] {
-    try {
-      return RunKey(name);
-    } catch (const InputError& e) {
-      throw InputError(std::string("--run: ") + e.what());
-    }
-  }();
+  const RunKey key(name, "--run");
   // This tool's fields (run_key.cpp names the tool of each), then what it derives from the name.
   std::vector<std::pair<std::string, std::string>> set;
   for (const auto& f : key.fields()) {

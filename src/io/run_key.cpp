@@ -45,8 +45,11 @@ std::string run_fields_help() {
   return s;
 }
 
-RunKey::RunKey(const std::string& name) : name_(name) {
-  auto fail = [&](const std::string& what) -> void { throw InputError("run '" + name + "': " + what); };
+void RunKey::fail(const std::string& what) const {
+  throw InputError((where_.empty() ? "" : where_ + ": ") + "run '" + name_ + "': " + what);
+}
+
+RunKey::RunKey(const std::string& name, const std::string& where) : name_(name), where_(where) {
   if (name.empty()) fail("an empty name");
   for (size_t a = 0, b; a <= name.size(); a = b + 1) {
     b = std::min(name.find('_', a), name.size());
@@ -78,8 +81,7 @@ std::optional<double> RunKey::number(const std::string& key) const {
   const Field* f = find(key);
   if (!f) return std::nullopt;
   double x = 0;
-  if (const std::string why = parse_decimal(f->value, x); !why.empty())
-    throw InputError("run '" + name_ + "': the field " + key + " ('" + f->value + "') " + why);
+  if (const std::string why = parse_decimal(f->value, x); !why.empty()) fail("the field " + key + " ('" + f->value + "') " + why);
   return x;
 }
 
@@ -88,14 +90,6 @@ std::string RunKey::without(const std::string& key) const {
   for (const auto& f : fields_)
     if (f.field->key != key) s += (s.empty() ? "" : "_") + f.field->key + f.value;
   return s;
-}
-
-RunKey run_key(const std::string& where, const std::string& name) {
-  try {
-    return RunKey(name);
-  } catch (const InputError& e) {
-    throw InputError(where + ": " + e.what());
-  }
 }
 
 }  // namespace fibnet

@@ -28,7 +28,8 @@ class RunKey {
   // The fields of NAME, each the key of the table that begins it (no key begins another) and
   // its value (a flag's exactly); InputError "run 'NAME': ..." for a field that is no key's, an
   // empty value, or a key given twice.
-  explicit RunKey(const std::string& name);
+  // WHERE, if given, begins every error of this name (its file, and line: "runs.tsv:4: run ...").
+  explicit RunKey(const std::string& name, const std::string& where = "");
   const std::string& name() const { return name_; }
   bool has(const std::string& key) const { return find(key) != nullptr; }
   // The value of the field KEY (a flag's: "" for cont), or nullopt if the name has none.
@@ -47,11 +48,12 @@ class RunKey {
 
  private:
   const Field* find(const std::string& key) const;
-  std::string name_;
+  [[noreturn]] void fail(const std::string& what) const;
+  std::string name_, where_;
   std::vector<Field> fields_;
 };
 
-// RunKey(name), its error prefixed with WHERE, the file (and line) the name was read from.
-RunKey run_key(const std::string& where, const std::string& name);
+// RunKey(name, where): the name read from the file (and line) WHERE.
+inline RunKey run_key(const std::string& where, const std::string& name) { return RunKey(name, where); }
 
 }  // namespace fibnet

@@ -33,10 +33,11 @@ int main(int argc, char** argv) {
       ("points", po::value(&a.points)->required(), "output: the seed points")
       ("output,o", po::value(&a.output)->required(), "output: the raw Voronoi network");
   // A periodic RVE's network is tessellated in the periodic box of its prestretch (doc/model.md
-  // 2): a name with bcper sets --periodic to its p.
+  // 2): a name with bcper sets --periodic to its p, and has one.
   tool.enable_run([](const RunKey& k) -> std::vector<std::pair<std::string, std::string>> {
-    if (k.value("bc") == "per" && k.value("p")) return {{"periodic", *k.value("p")}};
-    return {};
+    if (k.value("bc") != "per") return {};
+    if (!k.value("p")) throw InputError("--run: run '" + k.name() + "': bcper without p (the prestretch whose periodic box is tessellated)");
+    return {{"periodic", *k.value("p")}};
   });
   tool.examples = {"fn-generate --seed 1 --density 120 --points s1.pts --output s1-raw.net", "fn-generate --seed 1 --density 120 --periodic 2.5 --points s1p.pts --output s1p-raw.net"};
   return tool.main(argc, argv, [&](const po::variables_map& vm) {
