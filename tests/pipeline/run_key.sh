@@ -12,7 +12,7 @@ set -u
 BIN=$1
 source "$(dirname "$0")/checks.sh"  # a scratch folder W, entered; pass, fail, expect
 same() { if cmp -s "A/$1" "B/$1"; then pass; else fail "$2: A/$1 and B/$1 differ: $(diff "A/$1" "B/$1" | head -4 | tr '\n' ' ')"; fi; }
-untimed() { grep -v '^time_' "$1/$2" >"$1/$2.untimed"; }
+untimed() { "$BIN/fn-report" mask "$1/$2" --output "$1/$2.untimed"; }  # run times masked
 # The same command lines in A (from the name) and B (from the options): their files by the same names.
 mkdir A B
 solve=s1_d20_p2_bcper_T1_N2_G110_nu0.2_E7e6_B4_L1.05_R30_S300_t1e-8_k2_a0.01_r3
