@@ -1,6 +1,6 @@
 # ---- bench (make bench): the speed tables and figures of doc/performance.md ------------------------
 # BENCH_BASE=REV: that git revision's fn-solve is built and timed beside this one (before/after).
-.PHONY: bench bench-process bench-load bench-backends bench-reuse bench-noag bench-steps bench-amg bench-ranks bench-threads bench-million bench-packages print-seeds print-group-labels
+.PHONY: bench bench-process bench-load bench-backends bench-reuse bench-noag bench-steps bench-amg bench-ranks bench-threads bench-million bench-answers bench-packages print-seeds print-group-labels
 BENCH_DENSITIES ?= 170 1700 17000
 BENCH_LOAD_DENSITY ?= 1000
 BENCH_BACKEND_DENSITIES ?= 20 120 400 800 1000 1700
@@ -19,6 +19,7 @@ help.bench-steps = section 3d: every step strategy, clipped and periodic (an hou
 help.bench-amg = section 3d for algebraic multigrid (systems and scalar): its paths at ~1e3 and 1e4 fibres, and HiAg at 1e5 (~20 minutes)
 help.bench-ranks = sections 3d and 7 for multigrid on 2 MPI ranks against one (mpirun -np 2 fn-solve): LoAg and HiAg at ~1e3 to 1e5 fibres, HiAg at ~1e6 (~30 minutes)
 help.bench-threads = section 6b: the thread rule at 1e4 and 1e5 fibres
+help.bench-answers = section 1c: the answers of the group runs and of network 1 at 1e4 and 1e5 fibres against BENCH_BASE's fn-solve (a few minutes)
 help.bench-million = section 7: the HiAg solve of a ~1e6-fibre RVE by the direct step and by multigrid, each its time and peak memory (~45 minutes)
 help.bench-packages = the packages of a first make all, into a scratch Debian 12 root (~2 min; root)
 help.bench-scaling = time and memory per solve against the fibre count (make bench)
@@ -89,6 +90,18 @@ README_BLOCKS += bench-ranks:$(OUT)/bench/ranks.txt
 bench-threads: $(TOOLS) $(PLUGIN) $(foreach d,$(BENCH_THREAD_DENSITIES),$(OUT)/rve/s1_d$(d)_p$(PRESTRETCH).net)
 	@mkdir -p $(OUT)/bench/solves
 	BENCH_THREAD_DENSITIES="$(BENCH_THREAD_DENSITIES)" $(BENCH) $(OUT) threads | tee $(OUT)/bench/threads.txt
+# make bench-answers BENCH_BASE=REV: section 1c alone (every group run, and network 1 at
+# BENCH_ANSWER_DENSITIES with a matrix, by fn-solve now and at REV: the same answers?); not in
+# make bench, whose section 1 counts the group runs' only.
+BENCH_ANSWER_DENSITIES ?= 1700 17000
+bench-answers: $(TOOLS) $(PLUGIN) $(foreach s,$(SEEDS),$(OUT)/rve/s$(s)_$(NET).net) $(foreach d,$(BENCH_ANSWER_DENSITIES),$(OUT)/rve/s1_d$(d)_p$(PRESTRETCH).net)
+	@mkdir -p $(OUT)/bench/solves
+	BENCH_ANSWER_DENSITIES="$(BENCH_ANSWER_DENSITIES)" BENCH_BASE="$(BENCH_BASE)" $(BENCH) $(OUT) answers >$(OUT)/bench/answers.txt.tmp && mv $(OUT)/bench/answers.txt.tmp $(OUT)/bench/answers.txt
+	cat $(OUT)/bench/answers.txt
+$(TAB)/bench-answers.md: $(OUT)/bench/answers.txt $(BIN)/fn-report
+	@mkdir -p $(@D)
+	$(fn-report) text $< --output $@
+README_BLOCKS += bench-answers:$(OUT)/bench/answers.txt
 # make bench-million: section 7 alone (the HiAg solve at BENCH_MILLION_DENSITY, ~1e6 fibres, by
 # each of BENCH_MILLION_PATHS, the direct step and the regularised step with multigrid: its
 # network's generation and prestretch, and each solve's time and peak memory; not in make bench.

@@ -41,7 +41,7 @@ help:
 	@$(call help_line,reference,record the reduced study's key numbers that make test checks (on purpose only))
 	@echo 'Speed (doc/performance.md; BENCH_BASE=REV times that revision beside):'
 	@$(call help_line,bench,every section below and more: some hours)
-	@$(foreach b,process load backends reuse noag steps amg ranks threads million packages,$(call help_line,bench-$(b),$(help.bench-$(b))))
+	@$(foreach b,process load backends reuse noag steps amg ranks threads million answers packages,$(call help_line,bench-$(b),$(help.bench-$(b))))
 	@echo 'The cluster (doc/cluster.md): make -j64 RUN="srun -N1 -n1 -c1" all, or'
 	@$(call help_line,array,the solves as one Slurm job array of ARRAY_CHUNK per task)
 	@echo 'The repository:'

@@ -205,6 +205,36 @@ threads_rule() {
   done
   echo
 }
+# ---- 1c. the answers against BENCH_BASE (make bench-answers) -------------------------------------
+# Every group run (the seeds x the groups, the paper's networks) and network 1 at
+# BENCH_ANSWER_DENSITIES with each matrix group, solved by fn-solve now and by BENCH_BASE's: each
+# answer's differences (answer_diffs), the iterations of both, and whether the answer is the same
+# (lambda2, lambda3, poisson, energy, sigma_tot_11_Pa and mean_fibre_stretch within 1e-9
+# relative, 1e-12 absolute: fn-report diff-fields; the iterations apart, a path and not an answer).
+answers() {
+  [ -n "$BASE" ] || { echo "bench: make bench-answers compares with a revision: give BENCH_BASE" >&2; exit 2; }
+  local densities=${BENCH_ANSWER_DENSITIES:-1700 17000} same=0 all=0
+  echo "## 1c. the answers against fn-solve at $rev (BENCH_BASE): the group runs, and network 1 at densities $densities with a matrix"
+  echo "density seed group  iters_before  iters_now  energy_rel_diff  answer_rel_diff  same"
+  local runs=() s g d
+  for s in $SEEDS; do for g in $GROUP_LIST; do runs+=("${NET%%_*}|$s|${g%:*}|${g#*:}|$OUT/rve/s${s}_$NET.net"); done; done
+  for d in $densities; do for g in $MATRIX; do runs+=("d$d|1|${g%:*}|${g#*:}|$OUT/rve/s1_d${d}_p$PRESTRETCH.net"); done; done
+  local r G rve
+  for r in "${runs[@]}"; do
+    IFS='|' read -r d s g G rve <<<"$r"
+    local a=$S/ans_${d}_s${s}_${g}_before.sol b=$S/ans_${d}_s${s}_${g}_now.sol ok=no
+    $BASE_BIN --network "$rve" $BASE_FLAGS --G "$G" --nu-m "$NU_M" --output "$a" >/dev/null 2>&1 || { echo "bench: $rev's fn-solve failed on $rve at G $G" >&2; exit 1; }
+    $BIN/fn-solve --network "$rve" $FLAGS --G "$G" --nu-m "$NU_M" --output "$b" >/dev/null 2>&1 || { echo "bench: fn-solve failed on $rve at G $G" >&2; exit 1; }
+    $BIN/fn-report diff-fields "$a" "$b" --fields lambda2,lambda3,poisson,energy,sigma_tot_11_Pa,mean_fibre_stretch \
+      --rtol 1e-9 --atol 1e-12 --output - >/dev/null 2>&1 && ok=yes && same=$((same + 1))
+    all=$((all + 1))
+    local diffs
+    diffs=$(answer_diffs "$a" "$b")
+    printf "%7s %4s %-5s %13s %10s %16s %16s  %s\n" "${d#d}" "$s" "$g" "$(field iterations "$a")" "$(field iterations "$b")" "${diffs% *}" "${diffs#* }" $ok
+  done
+  echo "the same answer in $same of the $all runs"
+  echo
+}
 field() { "$BIN/fn-report" fields "$2" --fields "$1" --output -; }  # FIELD FILE: a solution's field, as fn-report reads it
 # answer_diffs A B: B's answer against A's: the energy (B - A, relative) and the largest relative
 # difference of lambda_2, lambda_3, J, Poisson's ratio and sigma^tot_11 (sections 3b, 3c).
@@ -450,6 +480,7 @@ if [ "${2:-}" = backends ]; then backends; exit 0; fi  # make bench-backends: th
 if [ "${2:-}" = steps ]; then header; steps; exit 0; fi  # make bench-steps: this section alone
 if [ "${2:-}" = threads ]; then header; threads_rule; exit 0; fi  # make bench-threads: this section alone
 if [ "${2:-}" = million ]; then header; million; exit 0; fi  # make bench-million: this section alone (not in make bench)
+if [ "${2:-}" = answers ]; then header; answers; exit 0; fi  # make bench-answers: this section alone (not in make bench)
 exec > >(tee "$W/bench.txt.tmp")
 header
 
